@@ -1,0 +1,89 @@
+cmake_minimum_required(VERSION 3.16)
+project(SLIM
+  VERSION 0.1.0
+  DESCRIPTION "Direct GPU ray casting of point-based implicit surfaces (SLIM) for VTK"
+  LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif ()
+
+include(GNUInstallDirs)
+include(CTest)
+
+# Debian 12 ships VTK 9.1; the Python interpreter that can import it is /usr/bin/python3.
+if (NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python that imports VTK")
+endif ()
+
+find_package(VTK 9.1 REQUIRED
+  COMPONENTS
+    CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
+    FiltersCore FiltersGeneral FiltersSources FiltersGeometry
+    IOCore IOXML IOPLY IOGeometry IOImage IOLegacy
+    ImagingCore ImagingHybrid
+    RenderingCore RenderingOpenGL2 RenderingLOD InteractionStyle
+    TestingCore TestingRendering
+    WrappingPythonCore
+  OPTIONAL_COMPONENTS
+    GUISupportQt)
+message(STATUS "SLIM: VTK ${VTK_VERSION} from ${VTK_DIR}")
+
+# Build-tree layout mirrors the install tree.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+# Test infrastructure shared by every module (see Testing/CMake/SLIMTesting.cmake).
+set(SLIM_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
+  "Folder with the project's shared reference data (data/models, data/slim)")
+include("${CMAKE_SOURCE_DIR}/Testing/CMake/SLIMTesting.cmake")
+
+vtk_module_find_modules(slim_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Module")
+vtk_module_scan(
+  MODULE_FILES      ${slim_module_files}
+  REQUEST_MODULES   SLIM::Core SLIM::Rendering
+  PROVIDES_MODULES  slim_modules
+  ENABLE_TESTS      "${BUILD_TESTING}")
+
+vtk_module_python_default_destination(SLIM_PYTHON_DESTINATION)
+vtk_module_build(
+  MODULES                    ${slim_modules}
+  INSTALL_EXPORT             SLIM
+  CMAKE_DESTINATION          "${CMAKE_INSTALL_LIBDIR}/cmake/slim"
+  VERSION                    "${PROJECT_VERSION}"
+  SOVERSION                  "0"
+  TEST_INPUT_DATA_DIRECTORY  "${CMAKE_CURRENT_SOURCE_DIR}"
+  TEST_OUTPUT_DATA_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/ExternalData")
+
+vtk_module_wrap_python(
+  MODULES             ${slim_modules}
+  PYTHON_PACKAGE      "vtkslim"
+  MODULE_DESTINATION  "${SLIM_PYTHON_DESTINATION}"
+  TARGET              SLIM::Python
+  INSTALL_EXPORT      SLIM
+  CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/slim"
+  BUILD_STATIC        OFF
+  INSTALL_HEADERS     OFF)
+# Installed extension modules find the SLIM libraries relative to themselves.
+file(RELATIVE_PATH slim_python_to_lib
+  "/prefix/${SLIM_PYTHON_DESTINATION}/vtkslim" "/prefix/${CMAKE_INSTALL_LIBDIR}")
+foreach (module IN LISTS slim_modules)
+  string(REPLACE "SLIM::" "vtkSLIM" python_target "${module}Python")
+  if (TARGET "${python_target}")
+    set_property(TARGET "${python_target}" PROPERTY INSTALL_RPATH "$ORIGIN/${slim_python_to_lib}")
+  endif ()
+endforeach ()
+add_subdirectory(Module/Python)
+
+add_subdirectory(Utilities/SlimTool)
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+  set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")
+  ExternalData_add_target(SLIMData)
+endif ()

@@ -1,0 +1,136 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkSLIMTree: breadth-first construction, the schema checks and the error messages.
+#include "vtkSLIMTree.h"
+
+#include "vtkDataArray.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <string>
+
+namespace
+{
+int failures = 0;
+
+void Expect(bool condition, const std::string& what)
+{
+  if (!condition)
+  {
+    std::cerr << "FAILED: " << what << "\n";
+    ++failures;
+  }
+}
+
+void ExpectProblem(vtkPolyData* tree, const std::string& fragment, const std::string& what)
+{
+  const std::string problem = vtkSLIMTree::Check(tree);
+  if (problem.find(fragment) == std::string::npos)
+  {
+    std::cerr << "FAILED: " << what << ": expected a problem containing '" << fragment
+              << "', got '" << problem << "'\n";
+    ++failures;
+  }
+}
+
+// Nodes given children-first: 0,1 children of 3; 2 child of 4; 3,4 children of root 5;
+// 6 a second root.
+std::vector<vtkSLIMNode> MakeNodes()
+{
+  std::vector<vtkSLIMNode> nodes(7);
+  const vtkIdType parents[7] = { 3, 3, 4, 5, 5, -1, -1 };
+  for (int i = 0; i < 7; ++i)
+  {
+    nodes[i].Center[0] = i;
+    nodes[i].Radius = 1.0 + i;
+    nodes[i].Coefficients[6] = 1.0;
+    nodes[i].Coefficients[9] = -0.01 * i;
+    nodes[i].Parent = parents[i];
+    nodes[i].Error = 0.1 * i;
+  }
+  return nodes;
+}
+} // namespace
+
+int TestSLIMTree(int, char*[])
+{
+  std::vector<vtkIdType> newIds;
+  std::string why;
+  auto tree = vtkSLIMTree::FromNodes(MakeNodes(), true, &why, &newIds);
+  Expect(tree != nullptr, "FromNodes: " + why);
+  if (!tree)
+  {
+    return 1;
+  }
+  Expect(vtkSLIMTree::Check(tree).empty(), "valid tree: " + vtkSLIMTree::Check(tree));
+  Expect(vtkSLIMTree::GetNumberOfNodes(tree) == 7, "7 nodes");
+  Expect(vtkSLIMTree::GetNumberOfLeaves(tree) == 4, "4 leaves (0, 1, 2 and root 6)");
+  Expect(vtkSLIMTree::GetNumberOfRoots(tree) == 2, "2 roots");
+  Expect(vtkSLIMTree::GetMaximumLevel(tree) == 2, "max level 2");
+  Expect(vtkSLIMTree::IsOriented(tree), "oriented flag");
+  // Breadth first: roots 5, 6 first, then 3, 4, then 0, 1, 2.
+  const vtkIdType expected[7] = { 4, 5, 6, 2, 3, 0, 1 };
+  for (int i = 0; i < 7; ++i)
+  {
+    Expect(newIds[i] == expected[i], "new id of node " + std::to_string(i));
+  }
+  // Round trip of the node data.
+  auto nodes = vtkSLIMTree::ToNodes(tree);
+  Expect(nodes.size() == 7, "ToNodes size");
+  Expect(nodes[newIds[2]].Radius == 3.0 && nodes[newIds[2]].Parent == newIds[4],
+    "node 2 keeps radius and parent");
+  vtkNew<vtkIdList> leaves;
+  vtkSLIMTree::GetLeaves(tree, leaves);
+  Expect(leaves->GetNumberOfIds() == 4 && leaves->GetId(0) == 1, "leaf ids");
+
+  // Cycles and bad parents are refused with the node named.
+  auto cyclic = MakeNodes();
+  cyclic[5].Parent = 0; // 5 -> 0 -> 3 -> 5
+  Expect(!vtkSLIMTree::FromNodes(cyclic, true, &why), "cycle rejected");
+  Expect(why.find("cycle") != std::string::npos, "cycle message: " + why);
+  auto badParent = MakeNodes();
+  badParent[2].Parent = 99;
+  Expect(!vtkSLIMTree::FromNodes(badParent, true, &why), "bad parent rejected");
+  Expect(why.find("node 2") != std::string::npos, "bad parent message: " + why);
+  Expect(!vtkSLIMTree::FromNodes({}, true, &why), "zero nodes rejected");
+
+  // Check() names the node and the problem.
+  ExpectProblem(nullptr, "null", "null tree");
+  {
+    vtkNew<vtkPolyData> copy;
+    copy->DeepCopy(tree);
+    copy->GetPointData()->GetArray("Radius")->SetComponent(3, 0, -1.0);
+    ExpectProblem(copy, "node 3: radius", "negative radius");
+  }
+  {
+    vtkNew<vtkPolyData> copy;
+    copy->DeepCopy(tree);
+    copy->GetPointData()->GetArray("Coefficients")->SetComponent(
+      2, 4, std::numeric_limits<double>::quiet_NaN());
+    ExpectProblem(copy, "node 2: coefficient a4", "NaN coefficient");
+  }
+  {
+    vtkNew<vtkPolyData> copy;
+    copy->DeepCopy(tree);
+    copy->GetPointData()->GetArray("Parent")->SetComponent(3, 0, 5.0);
+    ExpectProblem(copy, "node 3: parent 5 does not come before", "forward parent");
+  }
+  {
+    vtkNew<vtkPolyData> copy;
+    copy->DeepCopy(tree);
+    copy->GetPointData()->GetArray("ChildCount")->SetComponent(2, 0, 3.0);
+    ExpectProblem(copy, "node 2: ChildCount", "child count");
+  }
+  {
+    vtkNew<vtkPolyData> copy;
+    copy->DeepCopy(tree);
+    copy->GetPointData()->RemoveArray("Level");
+    ExpectProblem(copy, "missing point-data array 'Level'", "missing array");
+  }
+  return failures == 0 ? 0 : 1;
+}

@@ -1,0 +1,459 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkSLIMTree.h"
+
+#include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+vtkStandardNewMacro(vtkSLIMTree);
+
+namespace
+{
+vtkDataArray* GetArray(vtkPolyData* tree, const char* name)
+{
+  return tree ? tree->GetPointData()->GetArray(name) : nullptr;
+}
+
+std::string CheckArray(vtkPolyData* tree, const char* name, int comps, vtkIdType n)
+{
+  vtkDataArray* a = GetArray(tree, name);
+  std::ostringstream s;
+  if (!a)
+  {
+    s << "missing point-data array '" << name << "'";
+  }
+  else if (a->GetNumberOfComponents() != comps)
+  {
+    s << "array '" << name << "' has " << a->GetNumberOfComponents() << " components, expected "
+      << comps;
+  }
+  else if (a->GetNumberOfTuples() != n)
+  {
+    s << "array '" << name << "' has " << a->GetNumberOfTuples() << " tuples, expected " << n
+      << " (one per node)";
+  }
+  return s.str();
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+std::string vtkSLIMTree::Check(vtkPolyData* tree)
+{
+  if (!tree)
+  {
+    return "no tree (null vtkPolyData)";
+  }
+  const vtkIdType n = tree->GetNumberOfPoints();
+  if (n < 1)
+  {
+    return "the tree has no nodes";
+  }
+  for (const char* name : { RadiusArrayName(), ParentArrayName(), LevelArrayName(),
+         FirstChildArrayName(), ChildCountArrayName(), ErrorArrayName() })
+  {
+    std::string problem = CheckArray(tree, name, 1, n);
+    if (!problem.empty())
+    {
+      return problem;
+    }
+  }
+  std::string problem = CheckArray(tree, CoefficientsArrayName(), 10, n);
+  if (!problem.empty())
+  {
+    return problem;
+  }
+  if (tree->GetNumberOfVerts() != n)
+  {
+    std::ostringstream s;
+    s << "the tree has " << tree->GetNumberOfVerts() << " vertex cells, expected " << n
+      << " (one per node)";
+    return s.str();
+  }
+
+  vtkDataArray* radius = GetArray(tree, RadiusArrayName());
+  vtkDataArray* coeffs = GetArray(tree, CoefficientsArrayName());
+  vtkDataArray* parent = GetArray(tree, ParentArrayName());
+  vtkDataArray* level = GetArray(tree, LevelArrayName());
+  vtkDataArray* first = GetArray(tree, FirstChildArrayName());
+  vtkDataArray* count = GetArray(tree, ChildCountArrayName());
+  vtkDataArray* error = GetArray(tree, ErrorArrayName());
+
+  std::vector<vtkIdType> children(static_cast<size_t>(n), 0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    std::ostringstream s;
+    s << "node " << i << ": ";
+    double p[3];
+    tree->GetPoint(i, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      s << "centre is not finite";
+      return s.str();
+    }
+    const double r = radius->GetComponent(i, 0);
+    if (!std::isfinite(r) || !(r > 0.0))
+    {
+      s << "radius " << r << " is not a positive finite number";
+      return s.str();
+    }
+    for (int c = 0; c < 10; ++c)
+    {
+      if (!std::isfinite(coeffs->GetComponent(i, c)))
+      {
+        s << "coefficient a" << c << " is not finite";
+        return s.str();
+      }
+    }
+    if (!std::isfinite(error->GetComponent(i, 0)))
+    {
+      s << "error is not finite";
+      return s.str();
+    }
+    const double pd = parent->GetComponent(i, 0);
+    const vtkIdType pid = static_cast<vtkIdType>(pd);
+    const int lev = static_cast<int>(level->GetComponent(i, 0));
+    if (pid < -1 || static_cast<double>(pid) != pd)
+    {
+      s << "parent " << pd << " is not a node id or -1";
+      return s.str();
+    }
+    if (pid >= i)
+    {
+      s << "parent " << pid << " does not come before the node (breadth-first order "
+        << "required; this also rules out cycles)";
+      return s.str();
+    }
+    if (pid == -1)
+    {
+      if (lev != 0)
+      {
+        s << "root has level " << lev << ", expected 0";
+        return s.str();
+      }
+    }
+    else
+    {
+      const int plev = static_cast<int>(level->GetComponent(pid, 0));
+      if (lev != plev + 1)
+      {
+        s << "level " << lev << " is not its parent's level " << plev << " + 1";
+        return s.str();
+      }
+      ++children[pid];
+    }
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    std::ostringstream s;
+    s << "node " << i << ": ";
+    const vtkIdType fc = static_cast<vtkIdType>(first->GetComponent(i, 0));
+    const vtkIdType cc = static_cast<vtkIdType>(count->GetComponent(i, 0));
+    if (cc != children[i])
+    {
+      s << "ChildCount " << cc << " but " << children[i] << " nodes name it as parent";
+      return s.str();
+    }
+    if (cc == 0)
+    {
+      if (fc != -1)
+      {
+        s << "leaf has FirstChild " << fc << ", expected -1";
+        return s.str();
+      }
+      continue;
+    }
+    if (fc <= i || fc + cc > n)
+    {
+      s << "child range [" << fc << ", " << fc + cc << ") is outside (" << i << ", " << n << "]";
+      return s.str();
+    }
+    for (vtkIdType c = fc; c < fc + cc; ++c)
+    {
+      if (static_cast<vtkIdType>(parent->GetComponent(c, 0)) != i)
+      {
+        s << "child " << c << " in its child range has parent "
+          << static_cast<vtkIdType>(parent->GetComponent(c, 0));
+        return s.str();
+      }
+    }
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkSLIMTree::GetNumberOfNodes(vtkPolyData* tree)
+{
+  return tree ? tree->GetNumberOfPoints() : 0;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkSLIMTree::GetNumberOfLeaves(vtkPolyData* tree)
+{
+  vtkDataArray* count = GetArray(tree, ChildCountArrayName());
+  if (!count)
+  {
+    return 0;
+  }
+  vtkIdType leaves = 0;
+  for (vtkIdType i = 0; i < count->GetNumberOfTuples(); ++i)
+  {
+    leaves += count->GetComponent(i, 0) == 0 ? 1 : 0;
+  }
+  return leaves;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkSLIMTree::GetNumberOfRoots(vtkPolyData* tree)
+{
+  vtkDataArray* parent = GetArray(tree, ParentArrayName());
+  if (!parent)
+  {
+    return 0;
+  }
+  vtkIdType roots = 0;
+  for (vtkIdType i = 0; i < parent->GetNumberOfTuples(); ++i)
+  {
+    roots += parent->GetComponent(i, 0) < 0 ? 1 : 0;
+  }
+  return roots;
+}
+
+//------------------------------------------------------------------------------
+int vtkSLIMTree::GetMaximumLevel(vtkPolyData* tree)
+{
+  vtkDataArray* level = GetArray(tree, LevelArrayName());
+  if (!level || level->GetNumberOfTuples() == 0)
+  {
+    return -1;
+  }
+  return static_cast<int>(level->GetRange(0)[1]);
+}
+
+//------------------------------------------------------------------------------
+bool vtkSLIMTree::IsOriented(vtkPolyData* tree)
+{
+  vtkDataArray* a = tree ? tree->GetFieldData()->GetArray(OrientedArrayName()) : nullptr;
+  return a && a->GetNumberOfTuples() > 0 && a->GetComponent(0, 0) != 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMTree::GetLeaves(vtkPolyData* tree, vtkIdList* ids)
+{
+  ids->Reset();
+  vtkDataArray* count = GetArray(tree, ChildCountArrayName());
+  if (!count)
+  {
+    return;
+  }
+  for (vtkIdType i = 0; i < count->GetNumberOfTuples(); ++i)
+  {
+    if (count->GetComponent(i, 0) == 0)
+    {
+      ids->InsertNextId(i);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> vtkSLIMTree::FromNodes(const std::vector<vtkSLIMNode>& nodes,
+  bool oriented, std::string* why, std::vector<vtkIdType>* newIds)
+{
+  const vtkIdType n = static_cast<vtkIdType>(nodes.size());
+  auto fail = [why](const std::string& msg) -> vtkSmartPointer<vtkPolyData> {
+    if (why)
+    {
+      *why = msg;
+    }
+    return nullptr;
+  };
+  if (n == 0)
+  {
+    return fail("no nodes");
+  }
+  // Children lists in input order (CSR).
+  std::vector<vtkIdType> offsets(static_cast<size_t>(n) + 1, 0);
+  std::vector<vtkIdType> roots;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const vtkIdType p = nodes[i].Parent;
+    if (p == -1)
+    {
+      roots.push_back(i);
+    }
+    else if (p < 0 || p >= n || p == i)
+    {
+      std::ostringstream s;
+      s << "node " << i << ": parent " << p << " is not another node id or -1";
+      return fail(s.str());
+    }
+    else
+    {
+      ++offsets[p + 1];
+    }
+  }
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  std::vector<vtkIdType> childList(static_cast<size_t>(offsets[n]));
+  {
+    std::vector<vtkIdType> fill(offsets.begin(), offsets.end() - 1);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      if (nodes[i].Parent >= 0)
+      {
+        childList[fill[nodes[i].Parent]++] = i;
+      }
+    }
+  }
+  // Breadth-first order; nodes not reached from a root sit on a cycle.
+  std::vector<vtkIdType> order;
+  order.reserve(static_cast<size_t>(n));
+  order.insert(order.end(), roots.begin(), roots.end());
+  for (size_t k = 0; k < order.size(); ++k)
+  {
+    const vtkIdType i = order[k];
+    order.insert(order.end(), childList.begin() + offsets[i], childList.begin() + offsets[i + 1]);
+  }
+  if (static_cast<vtkIdType>(order.size()) != n)
+  {
+    std::vector<char> reached(static_cast<size_t>(n), 0);
+    for (vtkIdType i : order)
+    {
+      reached[i] = 1;
+    }
+    vtkIdType bad = 0;
+    while (reached[bad])
+    {
+      ++bad;
+    }
+    std::ostringstream s;
+    s << "node " << bad << " is on a parent cycle (not reachable from any root)";
+    return fail(s.str());
+  }
+  std::vector<vtkIdType> newId(static_cast<size_t>(n));
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    newId[order[k]] = k;
+  }
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  auto makeDouble = [n](const char* name, int comps) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->SetNumberOfComponents(comps);
+    a->SetNumberOfTuples(n);
+    return vtkSmartPointer<vtkDoubleArray>(a);
+  };
+  auto radius = makeDouble(RadiusArrayName(), 1);
+  auto coeffs = makeDouble(CoefficientsArrayName(), 10);
+  auto error = makeDouble(ErrorArrayName(), 1);
+  vtkNew<vtkIdTypeArray> parent;
+  parent->SetName(ParentArrayName());
+  parent->SetNumberOfTuples(n);
+  vtkNew<vtkIdTypeArray> firstChild;
+  firstChild->SetName(FirstChildArrayName());
+  firstChild->SetNumberOfTuples(n);
+  vtkNew<vtkIntArray> childCount;
+  childCount->SetName(ChildCountArrayName());
+  childCount->SetNumberOfTuples(n);
+  vtkNew<vtkIntArray> level;
+  level->SetName(LevelArrayName());
+  level->SetNumberOfTuples(n);
+
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    const vtkSLIMNode& node = nodes[order[k]];
+    const vtkIdType i = order[k];
+    points->SetPoint(k, node.Center);
+    radius->SetValue(k, node.Radius);
+    coeffs->SetTypedTuple(k, node.Coefficients);
+    error->SetValue(k, node.Error);
+    const vtkIdType p = node.Parent >= 0 ? newId[node.Parent] : -1;
+    parent->SetValue(k, p);
+    level->SetValue(k, p >= 0 ? level->GetValue(p) + 1 : 0);
+    const vtkIdType nc = offsets[i + 1] - offsets[i];
+    childCount->SetValue(k, static_cast<int>(nc));
+    firstChild->SetValue(k, nc > 0 ? newId[childList[offsets[i]]] : -1);
+  }
+
+  vtkNew<vtkCellArray> verts;
+  {
+    vtkNew<vtkIdTypeArray> conn;
+    conn->SetNumberOfTuples(n);
+    std::iota(conn->GetPointer(0), conn->GetPointer(0) + n, vtkIdType(0));
+    vtkNew<vtkIdTypeArray> offs;
+    offs->SetNumberOfTuples(n + 1);
+    std::iota(offs->GetPointer(0), offs->GetPointer(0) + n + 1, vtkIdType(0));
+    verts->SetData(offs, conn);
+  }
+
+  auto tree = vtkSmartPointer<vtkPolyData>::New();
+  tree->SetPoints(points);
+  tree->SetVerts(verts);
+  vtkPointData* pd = tree->GetPointData();
+  pd->AddArray(radius);
+  pd->AddArray(coeffs);
+  pd->AddArray(parent);
+  pd->AddArray(level);
+  pd->AddArray(firstChild);
+  pd->AddArray(childCount);
+  pd->AddArray(error);
+  vtkNew<vtkIntArray> version;
+  version->SetName(SchemaVersionArrayName());
+  version->InsertNextValue(GetSchemaVersion());
+  tree->GetFieldData()->AddArray(version);
+  vtkNew<vtkIntArray> orientedFlag;
+  orientedFlag->SetName(OrientedArrayName());
+  orientedFlag->InsertNextValue(oriented ? 1 : 0);
+  tree->GetFieldData()->AddArray(orientedFlag);
+  if (newIds)
+  {
+    *newIds = std::move(newId);
+  }
+  return tree;
+}
+
+//------------------------------------------------------------------------------
+std::vector<vtkSLIMNode> vtkSLIMTree::ToNodes(vtkPolyData* tree)
+{
+  std::vector<vtkSLIMNode> nodes;
+  vtkDataArray* radius = GetArray(tree, RadiusArrayName());
+  vtkDataArray* coeffs = GetArray(tree, CoefficientsArrayName());
+  vtkDataArray* parent = GetArray(tree, ParentArrayName());
+  vtkDataArray* error = GetArray(tree, ErrorArrayName());
+  if (!radius || !coeffs || !parent)
+  {
+    return nodes;
+  }
+  const vtkIdType n = tree->GetNumberOfPoints();
+  nodes.resize(static_cast<size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    vtkSLIMNode& node = nodes[i];
+    tree->GetPoint(i, node.Center);
+    node.Radius = radius->GetComponent(i, 0);
+    coeffs->GetTuple(i, node.Coefficients);
+    node.Parent = static_cast<vtkIdType>(parent->GetComponent(i, 0));
+    node.Error = error ? error->GetComponent(i, 0) : 0.0;
+  }
+  return nodes;
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMTree::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SchemaVersion: " << GetSchemaVersion() << "\n";
+}

@@ -1,0 +1,29 @@
+set(classes
+  vtkSLIMEGLRenderWindow
+  vtkSLIMOpenGLProbe
+  vtkSLIMRenderWindowFactory)
+
+# GLSL sources are embedded at build time as C strings (vtk_encode_string).
+set(shader_files
+  glsl/vtkSLIMProbeBlendFS.glsl)
+
+set(sources)
+set(private_headers)
+foreach (file IN LISTS shader_files)
+  vtk_encode_string(
+    INPUT         "${file}"
+    HEADER_OUTPUT header
+    SOURCE_OUTPUT source)
+  list(APPEND sources "${source}")
+  list(APPEND private_headers "${header}")
+endforeach ()
+
+vtk_module_add_module(SLIM::Rendering
+  CLASSES         ${classes}
+  SOURCES         ${sources}
+  PRIVATE_HEADERS ${private_headers})
+
+# The EGL window talks to libEGL directly; the factory checks the X connection itself.
+vtk_module_find_package(PACKAGE OpenGL COMPONENTS EGL)
+vtk_module_find_package(PACKAGE X11)
+vtk_module_link(SLIM::Rendering PRIVATE OpenGL::EGL X11::X11)

@@ -1,0 +1,7 @@
+set(tests)
+slim_add_rendering_tests_cxx(vtkSLIMRenderingCxxTests tests
+  TestSLIMBasicScene.cxx
+  TestSLIMEGLRenderWindow.cxx,NO_VALID)
+vtk_test_cxx_executable(vtkSLIMRenderingCxxTests tests
+  RENDERING_FACTORY
+  DISABLE_FLOATING_POINT_EXCEPTIONS)

@@ -1,0 +1,22 @@
+# `slim`: the command-line front end (subcommands share the SLIM classes).
+find_package(CLI11 CONFIG QUIET)
+if (NOT TARGET CLI11::CLI11)
+  find_path(SLIM_CLI11_INCLUDE_DIR NAMES CLI/CLI.hpp REQUIRED)
+  add_library(CLI11::CLI11 INTERFACE IMPORTED)
+  target_include_directories(CLI11::CLI11 INTERFACE "${SLIM_CLI11_INCLUDE_DIR}")
+endif ()
+
+add_executable(slim
+  SlimMain.cxx
+  SlimCommands.h
+  SlimInfo.cxx)
+target_link_libraries(slim PRIVATE
+  CLI11::CLI11
+  SLIM::Core
+  SLIM::Rendering
+  VTK::CommonCore
+  VTK::RenderingCore
+  VTK::RenderingOpenGL2)
+target_compile_definitions(slim PRIVATE "SLIM_VERSION=\"${PROJECT_VERSION}\"")
+vtk_module_autoinit(TARGETS slim MODULES VTK::RenderingOpenGL2 SLIM::Rendering)
+install(TARGETS slim RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

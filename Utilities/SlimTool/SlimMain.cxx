@@ -1,0 +1,48 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+// `slim`: fit, inspect, convert, render and benchmark SLIM surfaces.
+#include "SlimCommands.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <map>
+
+int slim::Fail(const std::string& message)
+{
+  std::cerr << "slim: " << message << std::endl;
+  return 1;
+}
+
+int main(int argc, char* argv[])
+{
+  CLI::App app{ "SLIM-VTK " SLIM_VERSION
+                ": sparse low-degree implicit surfaces, ray cast on the GPU with VTK" };
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("slim ") + SLIM_VERSION);
+
+  std::map<const CLI::App*, slim::Command> commands;
+  auto add = [&](slim::Command (*adder)(CLI::App&)) {
+    const size_t before = app.get_subcommands({}).size();
+    slim::Command cmd = adder(app);
+    commands[app.get_subcommands({})[before]] = std::move(cmd);
+  };
+  add(&slim::AddInfoCommand);
+
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch (const CLI::ParseError& e)
+  {
+    return app.exit(e);
+  }
+  for (auto& entry : commands)
+  {
+    if (entry.first->parsed())
+    {
+      return entry.second();
+    }
+  }
+  return slim::Fail("no subcommand");
+}
