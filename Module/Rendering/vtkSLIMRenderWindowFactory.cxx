@@ -34,13 +34,26 @@ bool XDisplayWorks(std::string& why)
     why = "DISPLAY is not set";
     return false;
   }
-  Display* dpy = XOpenDisplay(nullptr);
-  if (!dpy)
+  // The probe connection stays open for the life of the process: closing it could make
+  // it the X server's last client, and servers that reset then (Xvfb's default) refuse
+  // the render window's own connection while they do.
+  static std::string openedFor;
+  static Display* probe = nullptr;
+  if (probe && openedFor != display)
+  {
+    XCloseDisplay(probe);
+    probe = nullptr;
+  }
+  if (!probe)
+  {
+    probe = XOpenDisplay(nullptr);
+    openedFor = display;
+  }
+  if (!probe)
   {
     why = std::string("cannot open X display '") + display + "'";
     return false;
   }
-  XCloseDisplay(dpy);
   return true;
 }
 #endif

@@ -31,14 +31,41 @@ function (_slim_backend_environment backend out_var)
 endfunction ()
 
 #[==[
-slim_add_rendering_tests_cxx(<exename> <tests_var> <Test.cxx[,OPTIONS]>...)
+slim_add_tests_cxx(<exename> <tests_var> <Test.cxx[,OPTIONS]>...)
 
-Like vtk_add_test_cxx, but declares each test once per backend in SLIM_TEST_BACKENDS.
-Call vtk_test_cxx_executable(<exename> <tests_var> RENDERING_FACTORY
-DISABLE_FLOATING_POINT_EXCEPTIONS) afterwards, as with vtk_add_test_cxx.
+vtk_add_test_cxx for tests that do not render; they also get SLIM_SHARED_DIR in their
+environment (see slimTestUtilities.h). Follow with slim_test_cxx_executable().
 #]==]
-function (slim_add_rendering_tests_cxx exename tests_var)
-  set(all_tests ${${tests_var}})
+function (slim_add_tests_cxx exename tests_var)
+  set(names)
+  _slim_test_names(names ${ARGN})
+  set(local_tests ${${tests_var}})
+  vtk_add_test_cxx("${exename}" local_tests ${ARGN})
+  foreach (name IN LISTS names)
+    set_property(TEST "${_vtk_build_test}Cxx-${name}" APPEND PROPERTY
+      ENVIRONMENT "SLIM_SHARED_DIR=${SLIM_SHARED_DIR}")
+  endforeach ()
+  set("${tests_var}" ${local_tests} PARENT_SCOPE)
+endfunction ()
+
+#[==[
+slim_test_cxx_executable(<exename> <tests_var> [RENDERING])
+
+vtk_test_cxx_executable with floating-point exceptions off (Mesa's contexts trip them)
+and Testing/Cxx (slimTestUtilities.h) on the include path.
+#]==]
+function (slim_test_cxx_executable exename tests_var)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "RENDERING" "" "")
+  set(factory)
+  if (arg_RENDERING)
+    set(factory RENDERING_FACTORY)
+  endif ()
+  vtk_test_cxx_executable("${exename}" "${tests_var}" ${factory}
+    DISABLE_FLOATING_POINT_EXCEPTIONS)
+  target_include_directories("${exename}" PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Cxx")
+endfunction ()
+
+function (_slim_test_names out_var)
   set(names)
   foreach (spec IN LISTS ARGN)
     if (spec MATCHES "^([^,]+)\\.cxx")
@@ -46,6 +73,19 @@ function (slim_add_rendering_tests_cxx exename tests_var)
       list(APPEND names "${name}")
     endif ()
   endforeach ()
+  set("${out_var}" ${names} PARENT_SCOPE)
+endfunction ()
+
+#[==[
+slim_add_rendering_tests_cxx(<exename> <tests_var> <Test.cxx[,OPTIONS]>...)
+
+Like vtk_add_test_cxx, but declares each test once per backend in SLIM_TEST_BACKENDS.
+Follow with slim_test_cxx_executable(<exename> <tests_var> RENDERING).
+#]==]
+function (slim_add_rendering_tests_cxx exename tests_var)
+  set(all_tests ${${tests_var}})
+  set(names)
+  _slim_test_names(names ${ARGN})
   foreach (backend IN LISTS SLIM_TEST_BACKENDS)
     set(vtk_test_prefix "${backend}-")
     set(_vtk_build_TEST_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary/${backend}")
@@ -62,7 +102,8 @@ function (slim_add_rendering_tests_cxx exename tests_var)
     foreach (name IN LISTS names)
       set(test "${_vtk_build_test}Cxx-${backend}-${name}")
       set_property(TEST "${test}" APPEND PROPERTY LABELS "${backend}" "rendering")
-      set_property(TEST "${test}" APPEND PROPERTY ENVIRONMENT ${env})
+      set_property(TEST "${test}" APPEND PROPERTY ENVIRONMENT ${env}
+        "SLIM_SHARED_DIR=${SLIM_SHARED_DIR}")
     endforeach ()
   endforeach ()
   list(REMOVE_DUPLICATES all_tests)

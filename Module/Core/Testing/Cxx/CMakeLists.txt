@@ -1,4 +1,5 @@
-vtk_add_test_cxx(vtkSLIMCoreCxxTests tests
+set(tests)
+slim_add_tests_cxx(vtkSLIMCoreCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestSLIMTree.cxx)
-vtk_test_cxx_executable(vtkSLIMCoreCxxTests tests)
+slim_test_cxx_executable(vtkSLIMCoreCxxTests tests)

@@ -2,6 +2,4 @@ set(tests)
 slim_add_rendering_tests_cxx(vtkSLIMRenderingCxxTests tests
   TestSLIMBasicScene.cxx
   TestSLIMEGLRenderWindow.cxx,NO_VALID)
-vtk_test_cxx_executable(vtkSLIMRenderingCxxTests tests
-  RENDERING_FACTORY
-  DISABLE_FLOATING_POINT_EXCEPTIONS)
+slim_test_cxx_executable(vtkSLIMRenderingCxxTests tests RENDERING)

@@ -1,0 +1,53 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file slimTestUtilities.h
+ * @brief Small helpers for SLIM's C++ tests (header only, tests only).
+ */
+#ifndef slimTestUtilities_h
+#define slimTestUtilities_h
+
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace slimtest
+{
+/// Exit status ctest reports as "skipped" (VTK_SKIP_RETURN_CODE).
+constexpr int SkipReturnCode = 125;
+
+/// ../shared beside the checkout, as configured (env SLIM_SHARED_DIR); "" when absent.
+inline std::string SharedDir()
+{
+  const char* dir = std::getenv("SLIM_SHARED_DIR");
+  if (!dir || !*dir)
+  {
+    return std::string();
+  }
+  std::ifstream probe(std::string(dir) + "/README.md");
+  return probe.good() ? std::string(dir) : std::string();
+}
+
+/// Path of a file under the shared folder (e.g. "data/slim/pai.slim2t"), or "" if the
+/// folder or the file is missing; prints why, so the caller can skip.
+inline std::string SharedFile(const std::string& relative)
+{
+  const std::string dir = SharedDir();
+  if (dir.empty())
+  {
+    std::cout << "SKIP: ../shared is not present (SLIM_SHARED_DIR unset or missing)\n";
+    return std::string();
+  }
+  const std::string path = dir + "/" + relative;
+  std::ifstream probe(path, std::ios::binary);
+  if (!probe.good())
+  {
+    std::cout << "SKIP: " << path << " is missing\n";
+    return std::string();
+  }
+  return path;
+}
+} // namespace slimtest
+
+#endif
