@@ -1,11 +1,23 @@
 set(classes
   vtkSLIMEGLRenderWindow
+  vtkSLIMMapper
   vtkSLIMOpenGLProbe
   vtkSLIMRenderWindowFactory)
 
 # GLSL sources are embedded at build time as C strings (vtk_encode_string).
 set(shader_files
-  glsl/vtkSLIMProbeBlendFS.glsl)
+  glsl/vtkSLIMBillboardGS.glsl
+  glsl/vtkSLIMBillboardVS.glsl
+  glsl/vtkSLIMBlendFS.glsl
+  glsl/vtkSLIMNearestHitFS.glsl
+  glsl/vtkSLIMProbeBlendFS.glsl
+  glsl/vtkSLIMRayQuadric.glsl
+  glsl/vtkSLIMResolveDec.glsl
+  glsl/vtkSLIMResolveDepthImpl.glsl
+  glsl/vtkSLIMResolveModeImpl.glsl
+  glsl/vtkSLIMResolveNormalImpl.glsl
+  glsl/vtkSLIMResolvePositionImpl.glsl
+  glsl/vtkSLIMResolveVS.glsl)
 
 set(sources)
 set(private_headers)

@@ -1,0 +1,98 @@
+//VTK::System::Dec
+// vtkSLIMBillboardGS: a screen-aligned quad, emitted directly in NDC, that covers the
+// projection of the node's sphere of radius slimSupportFactor * R (R for the nearest-hit
+// pass, the blend radius for the blend pass).
+//
+// Perspective: the tight bound of the projected sphere. For each screen axis a, with the
+// centre c in VC and D = -c.z, the planes through the eye tangent to the sphere have slopes
+// u = (c_a D +- r sqrt(c_a^2 + D^2 - r^2)) / (D^2 - r^2), and ndc_a = P_aa u - P_a2
+// (Mara and McGuire 2013). A sphere that reaches the eye plane covers the whole viewport.
+// Parallel: the centre +- r through VCDCMatrix.
+//
+// Uniforms: MCVCMatrix, VCDCMatrix, cameraParallel, slimRadiusScale (largest singular value
+// of MCVC's 3x3 times the pass's support factor).
+
+layout(points) in;
+layout(triangle_strip, max_vertices = 4) out;
+
+uniform mat4 MCVCMatrix;
+uniform mat4 VCDCMatrix;
+uniform int cameraParallel;
+uniform float slimRadiusScale;
+
+in vec4 centerMCVSOutput[];
+in vec4 coefAVSOutput[];
+in vec4 coefBVSOutput[];
+in vec2 coefCVSOutput[];
+in vec2 nodeVSOutput[];
+
+flat out vec4 centerMCGSOutput;
+flat out vec4 coefAGSOutput;
+flat out vec4 coefBGSOutput;
+flat out vec2 coefCGSOutput;
+flat out vec2 nodeGSOutput;
+
+void emitCorner(vec2 ndc)
+{
+  centerMCGSOutput = centerMCVSOutput[0];
+  coefAGSOutput = coefAVSOutput[0];
+  coefBGSOutput = coefBVSOutput[0];
+  coefCGSOutput = coefCVSOutput[0];
+  nodeGSOutput = nodeVSOutput[0];
+  // Any depth inside the clip volume: the fragment shaders write gl_FragDepth.
+  gl_Position = vec4(ndc, 0.0, 1.0);
+  EmitVertex();
+}
+
+void main()
+{
+  vec3 c = (MCVCMatrix * vec4(centerMCVSOutput[0].xyz, 1.0)).xyz;
+  float r = centerMCVSOutput[0].w * slimRadiusScale;
+  vec2 lo;
+  vec2 hi;
+  if (cameraParallel != 0)
+  {
+    vec4 a = VCDCMatrix * vec4(c.xy - vec2(r), c.z, 1.0);
+    vec4 b = VCDCMatrix * vec4(c.xy + vec2(r), c.z, 1.0);
+    lo = min(a.xy, b.xy);
+    hi = max(a.xy, b.xy);
+  }
+  else
+  {
+    float D = -c.z;
+    if (D <= -r)
+    {
+      return; // entirely behind the eye
+    }
+    float den = D * D - r * r;
+    if (D <= r || den <= 1e-6 * D * D)
+    {
+      lo = vec2(-1.0);
+      hi = vec2(1.0);
+    }
+    else
+    {
+      vec2 s = r * sqrt(max(c.xy * c.xy + vec2(den), vec2(0.0)));
+      vec2 u0 = (c.xy * D - s) / den;
+      vec2 u1 = (c.xy * D + s) / den;
+      vec2 P = vec2(VCDCMatrix[0][0], VCDCMatrix[1][1]);
+      vec2 Q = vec2(VCDCMatrix[2][0], VCDCMatrix[2][1]);
+      vec2 n0 = P * u0 - Q;
+      vec2 n1 = P * u1 - Q;
+      lo = min(n0, n1);
+      hi = max(n0, n1);
+    }
+  }
+  // View-frustum test of the bound; clamping keeps quads of huge spheres small.
+  if (lo.x > 1.0 || lo.y > 1.0 || hi.x < -1.0 || hi.y < -1.0)
+  {
+    return;
+  }
+  lo = max(lo, vec2(-1.0));
+  hi = min(hi, vec2(1.0));
+  emitCorner(vec2(lo.x, lo.y));
+  emitCorner(vec2(hi.x, lo.y));
+  emitCorner(vec2(lo.x, hi.y));
+  emitCorner(vec2(hi.x, hi.y));
+  EndPrimitive();
+}

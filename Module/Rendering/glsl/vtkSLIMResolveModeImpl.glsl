@@ -1,0 +1,25 @@
+  // vtkSLIMResolveModeImpl (after the lighting): the inspection display modes.
+  if (slimDisplayMode == 1) // normal
+  {
+    gl_FragData[0] = vec4(0.5 * normalVCVSOutput + 0.5, 1.0);
+  }
+  else if (slimDisplayMode == 2) // depth
+  {
+    float slimD = (length(vertexVC.xyz) - slimDepthRange.x) / max(slimDepthRange.y - slimDepthRange.x, 1e-30);
+    gl_FragData[0] = vec4(vec3(1.0 - clamp(slimD, 0.0, 1.0)), 1.0);
+  }
+  else if (slimDisplayMode == 3) // node id of the nearest hit, hashed to a colour
+  {
+    uint slimId = uint(slimHit.w - 1.0);
+    slimId = (slimId ^ 61u) ^ (slimId >> 16u);
+    slimId *= 9u;
+    slimId = slimId ^ (slimId >> 4u);
+    slimId *= 0x27d4eb2du;
+    slimId = slimId ^ (slimId >> 15u);
+    gl_FragData[0] = vec4(vec3(float(slimId & 255u), float((slimId >> 8u) & 255u),
+      float((slimId >> 16u) & 255u)) / 255.0, 1.0);
+  }
+  else if (slimDisplayMode == 4) // sum of weights
+  {
+    gl_FragData[0] = vec4(vec3(clamp(slimPosition.w, 0.0, 1.0)), 1.0);
+  }

@@ -1,0 +1,745 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkSLIMMapper.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkMath.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLActor.h"
+#include "vtkOpenGLCamera.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLIndexBufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLRenderer.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkOpenGLVertexBufferObjectGroup.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkRenderer.h"
+#include "vtkSLIMTree.h"
+#include "vtkShader.h"
+#include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include "vtkSLIMBillboardGS.h"
+#include "vtkSLIMBillboardVS.h"
+#include "vtkSLIMBlendFS.h"
+#include "vtkSLIMNearestHitFS.h"
+#include "vtkSLIMRayQuadric.h"
+#include "vtkSLIMResolveDec.h"
+#include "vtkSLIMResolveDepthImpl.h"
+#include "vtkSLIMResolveModeImpl.h"
+#include "vtkSLIMResolveNormalImpl.h"
+#include "vtkSLIMResolvePositionImpl.h"
+#include "vtkSLIMResolveVS.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+vtkStandardNewMacro(vtkSLIMMapper);
+
+namespace
+{
+// Upload `m` so that GLSL sees `m` (vtkShaderProgram copies rows into a column-major
+// uniform, i.e. uploads the transpose).
+void SetMatrix(vtkShaderProgram* program, const char* name, const vtkMatrix4x4* m)
+{
+  vtkNew<vtkMatrix4x4> t;
+  vtkMatrix4x4::Transpose(m, t);
+  program->SetUniformMatrix(name, t);
+}
+
+void SetMatrix(vtkShaderProgram* program, const char* name, vtkMatrix3x3* m)
+{
+  vtkNew<vtkMatrix3x3> t;
+  vtkMatrix3x3::Transpose(m, t);
+  program->SetUniformMatrix(name, t);
+}
+
+vtkSmartPointer<vtkTextureObject> MakeFloatTarget(vtkOpenGLRenderWindow* win, int w, int h)
+{
+  auto t = vtkSmartPointer<vtkTextureObject>::New();
+  t->SetContext(win);
+  t->SetInternalFormat(GL_RGBA32F);
+  t->SetFormat(GL_RGBA);
+  t->SetDataType(GL_FLOAT);
+  t->SetMinificationFilter(vtkTextureObject::Nearest);
+  t->SetMagnificationFilter(vtkTextureObject::Nearest);
+  t->SetWrapS(vtkTextureObject::ClampToEdge);
+  t->SetWrapT(vtkTextureObject::ClampToEdge);
+  t->Allocate2D(w, h, 4, VTK_FLOAT);
+  return t;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+struct vtkSLIMMapper::vtkInternals
+{
+  vtkOpenGLHelper NearestHitBO; // pass 1
+  vtkOpenGLHelper BlendBO;      // pass 2
+  vtkOpenGLHelper ResolveBO;    // pass 3
+
+  // Render targets, sized to the viewport.
+  vtkSmartPointer<vtkOpenGLFramebufferObject> HitFBO;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> AccumFBO;
+  vtkSmartPointer<vtkTextureObject> HitTexture;
+  vtkSmartPointer<vtkTextureObject> DepthTexture;
+  vtkSmartPointer<vtkTextureObject> AccumPosition;
+  vtkSmartPointer<vtkTextureObject> AccumGradient;
+  int TargetSize[2] = { 0, 0 };
+
+  // Node buffers (owned so that the VBO cache keys stay valid).
+  vtkSmartPointer<vtkFloatArray> Centers, Radii, CoefA, CoefB, CoefC, Levels;
+  vtkIdType NumberOfNodes = 0;
+  double Shift[3] = { 0.0, 0.0, 0.0 };
+  bool TreeOriented = true;
+  vtkPolyData* BuiltInput = nullptr;
+  vtkTimeStamp BuildTime;
+
+  // The drawn subset: the leaves, or explicit ids.
+  std::vector<unsigned int> Leaves;
+  std::vector<unsigned int> ExplicitIds;
+  bool UseExplicit = false;
+  vtkTimeStamp SelectionTime;
+  vtkTimeStamp IndexUploadTime;
+  size_t IndexCount = 0;
+
+  // Per-frame matrices (GLSL orientation, not VTK's transposed storage).
+  vtkNew<vtkMatrix4x4> MCVC, VCMC, VCDC, DCVC;
+  vtkNew<vtkMatrix3x3> GradientToVC;
+  double RadiusScale = 1.0;
+  int ViewportSize[2] = { 1, 1 };
+  int ViewportOrigin[2] = { 0, 0 };
+  int Parallel = 0;
+  double DepthRange[2] = { 0.0, 1.0 };
+
+  vtkInternals()
+  {
+    for (vtkOpenGLHelper* bo : { &this->NearestHitBO, &this->BlendBO, &this->ResolveBO })
+    {
+      bo->PrimitiveType = vtkOpenGLPolyDataMapper::PrimitiveTris;
+    }
+  }
+
+  void ReleaseTargets(vtkWindow* win)
+  {
+    for (auto* fbo : { this->HitFBO.Get(), this->AccumFBO.Get() })
+    {
+      if (fbo)
+      {
+        fbo->ReleaseGraphicsResources(win);
+      }
+    }
+    for (auto* t : { this->HitTexture.Get(), this->DepthTexture.Get(), this->AccumPosition.Get(),
+           this->AccumGradient.Get() })
+    {
+      if (t)
+      {
+        t->ReleaseGraphicsResources(win);
+      }
+    }
+    this->HitFBO = nullptr;
+    this->AccumFBO = nullptr;
+    this->HitTexture = nullptr;
+    this->DepthTexture = nullptr;
+    this->AccumPosition = nullptr;
+    this->AccumGradient = nullptr;
+    this->TargetSize[0] = this->TargetSize[1] = 0;
+  }
+
+  // Create the FBOs lazily, resize them with the viewport.
+  bool PrepareTargets(vtkOpenGLRenderWindow* win, int w, int h)
+  {
+    if (this->HitFBO && this->HitFBO->GetContext() != win)
+    {
+      this->ReleaseTargets(win);
+    }
+    vtkOpenGLState* ostate = win->GetState();
+    if (!this->HitFBO)
+    {
+      this->HitTexture = MakeFloatTarget(win, w, h);
+      this->AccumPosition = MakeFloatTarget(win, w, h);
+      this->AccumGradient = MakeFloatTarget(win, w, h);
+      this->DepthTexture = vtkSmartPointer<vtkTextureObject>::New();
+      this->DepthTexture->SetContext(win);
+      this->DepthTexture->AllocateDepth(w, h, vtkTextureObject::Float32);
+
+      ostate->PushFramebufferBindings();
+      this->HitFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+      this->HitFBO->SetContext(win);
+      this->HitFBO->Bind();
+      this->HitFBO->AddColorAttachment(0, this->HitTexture);
+      this->HitFBO->AddDepthAttachment(this->DepthTexture);
+      this->AccumFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+      this->AccumFBO->SetContext(win);
+      this->AccumFBO->Bind();
+      this->AccumFBO->AddColorAttachment(0, this->AccumPosition);
+      this->AccumFBO->AddColorAttachment(1, this->AccumGradient);
+      ostate->PopFramebufferBindings();
+    }
+    else if (this->TargetSize[0] != w || this->TargetSize[1] != h)
+    {
+      // Resize keeps the GL names, so the attachments stay valid.
+      this->HitTexture->Resize(w, h);
+      this->AccumPosition->Resize(w, h);
+      this->AccumGradient->Resize(w, h);
+      this->DepthTexture->Resize(w, h);
+    }
+    this->TargetSize[0] = w;
+    this->TargetSize[1] = h;
+    return this->HitTexture->GetHandle() != 0;
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkSLIMMapper::vtkSLIMMapper()
+  : Internals(new vtkInternals)
+{
+  // Scalars of the tree (radius, error...) are not colours.
+  this->ScalarVisibilityOff();
+  for (vtkOpenGLHelper* bo :
+    { &this->Internals->NearestHitBO, &this->Internals->BlendBO, &this->Internals->ResolveBO })
+  {
+    this->PrimitiveInfo[bo].LastLightComplexity = -1;
+    this->PrimitiveInfo[bo].LastLightCount = 0;
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkSLIMMapper::~vtkSLIMMapper()
+{
+  // The base destructor only releases its own objects; the FBOs and textures release
+  // themselves when deleted (their own resource callbacks).
+  for (vtkOpenGLHelper* bo :
+    { &this->Internals->NearestHitBO, &this->Internals->BlendBO, &this->Internals->ResolveBO })
+  {
+    this->PrimitiveInfo.erase(bo);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMMapper::ReleaseGraphicsResources(vtkWindow* win)
+{
+  // Called twice per release (the resource callback bounces): idempotent.
+  auto& in = *this->Internals;
+  in.NearestHitBO.ReleaseGraphicsResources(win);
+  in.BlendBO.ReleaseGraphicsResources(win);
+  in.ResolveBO.ReleaseGraphicsResources(win);
+  in.ReleaseTargets(win);
+  in.IndexCount = 0;
+  in.IndexUploadTime = vtkTimeStamp();
+  in.BuildTime = vtkTimeStamp();
+  in.BuiltInput = nullptr;
+  this->Superclass::ReleaseGraphicsResources(win);
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMMapper::SetNodeIds(vtkIdList* ids)
+{
+  auto& in = *this->Internals;
+  if (!ids)
+  {
+    this->UseLeaves();
+    return;
+  }
+  in.ExplicitIds.resize(static_cast<size_t>(ids->GetNumberOfIds()));
+  for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+  {
+    in.ExplicitIds[i] = static_cast<unsigned int>(ids->GetId(i));
+  }
+  in.UseExplicit = true;
+  in.SelectionTime.Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMMapper::UseLeaves()
+{
+  auto& in = *this->Internals;
+  in.ExplicitIds.clear();
+  in.UseExplicit = false;
+  in.SelectionTime.Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMMapper::ComputeBounds()
+{
+  vtkPolyData* input = this->GetInput();
+  vtkMath::UninitializeBounds(this->Bounds);
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    return;
+  }
+  vtkDataArray* radius = input->GetPointData()->GetArray(vtkSLIMTree::RadiusArrayName());
+  if (!radius || radius->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
+    input->GetPoints()->GetBounds(this->Bounds);
+    return;
+  }
+  double b[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MIN };
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    const double r = radius->GetComponent(i, 0);
+    for (int k = 0; k < 3; ++k)
+    {
+      b[2 * k] = std::min(b[2 * k], p[k] - r);
+      b[2 * k + 1] = std::max(b[2 * k + 1], p[k] + r);
+    }
+  }
+  std::copy(b, b + 6, this->Bounds);
+}
+
+//------------------------------------------------------------------------------
+double* vtkSLIMMapper::GetBounds()
+{
+  if (!this->GetInput())
+  {
+    vtkMath::UninitializeBounds(this->Bounds);
+    return this->Bounds;
+  }
+  if (!this->Static)
+  {
+    this->Update();
+  }
+  this->ComputeBounds();
+  return this->Bounds;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSLIMMapper::GetNeedToRebuildBufferObjects(vtkRenderer*, vtkActor*)
+{
+  // Only a new input (not a new node subset or option) means new node buffers.
+  const auto& in = *this->Internals;
+  return in.BuiltInput != this->CurrentInput || in.BuildTime < this->CurrentInput->GetMTime() ||
+    in.NumberOfNodes == 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor*)
+{
+  auto& in = *this->Internals;
+  vtkPolyData* poly = this->CurrentInput;
+  in.BuiltInput = poly;
+  in.BuildTime.Modified();
+  in.NumberOfNodes = 0;
+  in.Leaves.clear();
+  const vtkIdType n = poly ? poly->GetNumberOfPoints() : 0;
+  vtkPointData* pd = poly ? poly->GetPointData() : nullptr;
+  vtkDataArray* radius = pd ? pd->GetArray(vtkSLIMTree::RadiusArrayName()) : nullptr;
+  vtkDataArray* coeffs = pd ? pd->GetArray(vtkSLIMTree::CoefficientsArrayName()) : nullptr;
+  vtkDataArray* levels = pd ? pd->GetArray(vtkSLIMTree::LevelArrayName()) : nullptr;
+  vtkDataArray* children = pd ? pd->GetArray(vtkSLIMTree::ChildCountArrayName()) : nullptr;
+  if (n == 0 || !radius || !coeffs || coeffs->GetNumberOfComponents() != 10 ||
+    radius->GetNumberOfTuples() != n || coeffs->GetNumberOfTuples() != n)
+  {
+    vtkErrorMacro("The input is not a SLIM tree (needs point arrays '"
+      << vtkSLIMTree::RadiusArrayName() << "' and '" << vtkSLIMTree::CoefficientsArrayName()
+      << "' with 10 components; see vtkSLIMTree).");
+    return;
+  }
+  if (n > (vtkIdType(1) << 24))
+  {
+    // Node ids travel as floats through pass 1.
+    vtkErrorMacro("Trees of more than 2^24 nodes are not supported (" << n << " nodes).");
+    return;
+  }
+
+  double bounds[6];
+  poly->GetPoints()->GetBounds(bounds);
+  for (int k = 0; k < 3; ++k)
+  {
+    in.Shift[k] = 0.5 * (bounds[2 * k] + bounds[2 * k + 1]);
+  }
+  in.TreeOriented = true;
+  if (vtkDataArray* flag = poly->GetFieldData()->GetArray(vtkSLIMTree::OrientedArrayName()))
+  {
+    in.TreeOriented = flag->GetNumberOfTuples() > 0 && flag->GetComponent(0, 0) != 0;
+  }
+
+  auto make = [n](int comps) {
+    auto a = vtkSmartPointer<vtkFloatArray>::New();
+    a->SetNumberOfComponents(comps);
+    a->SetNumberOfTuples(n);
+    return a;
+  };
+  in.Centers = make(3);
+  in.Radii = make(1);
+  in.CoefA = make(4);
+  in.CoefB = make(4);
+  in.CoefC = make(2);
+  in.Levels = make(1);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    poly->GetPoint(i, p);
+    for (int k = 0; k < 3; ++k)
+    {
+      in.Centers->SetTypedComponent(i, k, static_cast<float>(p[k] - in.Shift[k]));
+    }
+    in.Radii->SetValue(i, static_cast<float>(radius->GetComponent(i, 0)));
+    double a[10];
+    coeffs->GetTuple(i, a);
+    for (int k = 0; k < 4; ++k)
+    {
+      in.CoefA->SetTypedComponent(i, k, static_cast<float>(a[k]));
+      in.CoefB->SetTypedComponent(i, k, static_cast<float>(a[4 + k]));
+    }
+    in.CoefC->SetTypedComponent(i, 0, static_cast<float>(a[8]));
+    in.CoefC->SetTypedComponent(i, 1, static_cast<float>(a[9]));
+    in.Levels->SetValue(i, levels ? static_cast<float>(levels->GetComponent(i, 0)) : 0.0f);
+    if (!children || children->GetComponent(i, 0) == 0)
+    {
+      in.Leaves.push_back(static_cast<unsigned int>(i));
+    }
+  }
+  this->VBOs->CacheDataArray("vertexMC", in.Centers, ren, VTK_FLOAT);
+  this->VBOs->CacheDataArray("radiusMC", in.Radii, ren, VTK_FLOAT);
+  this->VBOs->CacheDataArray("coefA", in.CoefA, ren, VTK_FLOAT);
+  this->VBOs->CacheDataArray("coefB", in.CoefB, ren, VTK_FLOAT);
+  this->VBOs->CacheDataArray("coefC", in.CoefC, ren, VTK_FLOAT);
+  this->VBOs->CacheDataArray("levelMC", in.Levels, ren, VTK_FLOAT);
+  this->VBOs->BuildAllVBOs(ren);
+  in.NumberOfNodes = n;
+  this->VBOBuildTime.Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMMapper::GetShaderTemplate(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+{
+  auto& in = *this->Internals;
+  if (this->LastBoundBO == &in.NearestHitBO || this->LastBoundBO == &in.BlendBO)
+  {
+    std::string fs =
+      this->LastBoundBO == &in.NearestHitBO ? vtkSLIMNearestHitFS : vtkSLIMBlendFS;
+    vtkShaderProgram::Substitute(fs, "//SLIM::RayQuadric::Dec", vtkSLIMRayQuadric);
+    shaders[vtkShader::Vertex]->SetSource(vtkSLIMBillboardVS);
+    shaders[vtkShader::Geometry]->SetSource(vtkSLIMBillboardGS);
+    shaders[vtkShader::Fragment]->SetSource(fs);
+    return;
+  }
+  // Resolve: VTK's polydata fragment template (its colour, lighting and picking code)
+  // over an attribute-less full-screen triangle.
+  this->Superclass::GetShaderTemplate(shaders, ren, act);
+  if (this->LastBoundBO == &in.ResolveBO)
+  {
+    shaders[vtkShader::Vertex]->SetSource(vtkSLIMResolveVS);
+    shaders[vtkShader::Geometry]->SetSource("");
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMMapper::ReplaceShaderValues(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+{
+  auto& in = *this->Internals;
+  if (this->LastBoundBO == &in.NearestHitBO || this->LastBoundBO == &in.BlendBO)
+  {
+    // Complete shaders of their own: no base replacements (render passes would inject
+    // extra outputs into these multi-target passes).
+    return;
+  }
+  if (this->LastBoundBO == &in.ResolveBO)
+  {
+    // Pre-empt the base replacements of these tags: the surface point, normal and depth
+    // come from the accumulation targets.
+    std::string fs = shaders[vtkShader::Fragment]->GetSource();
+    vtkShaderProgram::Substitute(fs, "//VTK::PositionVC::Dec", vtkSLIMResolveDec);
+    vtkShaderProgram::Substitute(fs, "//VTK::PositionVC::Impl", vtkSLIMResolvePositionImpl);
+    vtkShaderProgram::Substitute(fs, "//VTK::Depth::Impl", vtkSLIMResolveDepthImpl);
+    vtkShaderProgram::Substitute(fs, "//VTK::Normal::Dec", "");
+    vtkShaderProgram::Substitute(fs, "//VTK::Normal::Impl", vtkSLIMResolveNormalImpl);
+    vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
+      std::string("//VTK::Light::Impl\n") + vtkSLIMResolveModeImpl);
+    vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Dec", "");
+    vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Impl", "");
+    // The coincident-topology offset would overwrite gl_FragDepth.
+    vtkShaderProgram::Substitute(fs, "//VTK::Coincident::Dec", "");
+    vtkShaderProgram::Substitute(fs, "//VTK::Coincident::Impl", "");
+    shaders[vtkShader::Fragment]->SetSource(fs);
+  }
+  this->Superclass::ReplaceShaderValues(shaders, ren, act);
+}
+
+//------------------------------------------------------------------------------
+bool vtkSLIMMapper::GetNeedToRebuildShaders(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+{
+  return this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMMapper::SetMapperShaderParameters(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+{
+  this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
+  auto& in = *this->Internals;
+  vtkShaderProgram* program = cellBO.Program;
+  if (&cellBO == &in.NearestHitBO || &cellBO == &in.BlendBO)
+  {
+    const int oriented = this->Orientation >= 0 ? this->Orientation : (in.TreeOriented ? 1 : 0);
+    program->SetUniformi("slimOriented", oriented);
+    const float size[2] = { static_cast<float>(in.ViewportSize[0]),
+      static_cast<float>(in.ViewportSize[1]) };
+    program->SetUniform2f("slimViewportSize", size);
+    const bool blend = &cellBO == &in.BlendBO;
+    program->SetUniformf(
+      "slimRadiusScale", static_cast<float>(in.RadiusScale * (blend ? this->BlendRadiusFactor : 1.0)));
+    if (blend)
+    {
+      program->SetUniformf("slimBlendFactor", static_cast<float>(this->BlendRadiusFactor));
+      program->SetUniformf("slimProximity", static_cast<float>(this->ProximityFactor));
+      program->SetUniformf("slimRadiusScaleVC", static_cast<float>(in.RadiusScale));
+      program->SetUniformi("slimWeightExponent", this->WeightExponent);
+      SetMatrix(program, "slimNormalMatrix", in.GradientToVC);
+    }
+  }
+  else if (&cellBO == &in.ResolveBO)
+  {
+    program->SetUniformi("slimDisplayMode", this->DisplayMode);
+    program->SetUniform2i("slimViewportOrigin", in.ViewportOrigin);
+    const float range[2] = { static_cast<float>(in.DepthRange[0]),
+      static_cast<float>(in.DepthRange[1]) };
+    program->SetUniform2f("slimDepthRange", range);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMMapper::SetCameraShaderParameters(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+{
+  auto& in = *this->Internals;
+  vtkShaderProgram* program = cellBO.Program;
+  if (&cellBO == &in.ResolveBO)
+  {
+    // normalMatrix, cameraParallel, ... for VTK's lighting code.
+    this->Superclass::SetCameraShaderParameters(cellBO, ren, act);
+    SetMatrix(program, "VCDCMatrix", in.VCDC);
+    return;
+  }
+  if (&cellBO != &in.NearestHitBO && &cellBO != &in.BlendBO)
+  {
+    this->Superclass::SetCameraShaderParameters(cellBO, ren, act);
+    return;
+  }
+  SetMatrix(program, "MCVCMatrix", in.MCVC);
+  SetMatrix(program, "VCMCMatrix", in.VCMC);
+  SetMatrix(program, "VCDCMatrix", in.VCDC);
+  SetMatrix(program, "DCVCMatrix", in.DCVC);
+  program->SetUniformi("cameraParallel", in.Parallel);
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
+{
+  auto& in = *this->Internals;
+  this->NumberOfDrawnNodes = 0;
+  if (in.NumberOfNodes == 0)
+  {
+    return;
+  }
+  auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  vtkOpenGLState* ostate = renWin->GetState();
+
+  // The node subset: upload indices only when it changed.
+  if (in.IndexUploadTime < in.SelectionTime || in.IndexUploadTime < in.BuildTime)
+  {
+    std::vector<unsigned int> valid;
+    const std::vector<unsigned int>* ids = &in.Leaves;
+    if (in.UseExplicit)
+    {
+      valid.reserve(in.ExplicitIds.size());
+      for (unsigned int id : in.ExplicitIds)
+      {
+        if (static_cast<vtkIdType>(id) < in.NumberOfNodes)
+        {
+          valid.push_back(id);
+        }
+      }
+      if (valid.size() != in.ExplicitIds.size())
+      {
+        vtkWarningMacro(<< in.ExplicitIds.size() - valid.size()
+                        << " node ids are not in the tree and are ignored.");
+      }
+      ids = &valid;
+    }
+    in.IndexCount = ids->size();
+    if (!ids->empty())
+    {
+      in.NearestHitBO.IBO->Upload(*ids, vtkOpenGLBufferObject::ElementArrayBuffer);
+    }
+    in.NearestHitBO.IBO->IndexCount = in.IndexCount;
+    // Non-zero counts make the base bind the VAO of every pass (and attributes).
+    in.BlendBO.IBO->IndexCount = in.IndexCount;
+    in.ResolveBO.IBO->IndexCount = 3;
+    in.IndexUploadTime.Modified();
+  }
+  if (in.IndexCount == 0)
+  {
+    return;
+  }
+
+  // Viewport and matrices for this frame.
+  int vp[4];
+  ostate->vtkglGetIntegerv(GL_VIEWPORT, vp);
+  const int w = std::max(vp[2], 1);
+  const int h = std::max(vp[3], 1);
+  in.ViewportOrigin[0] = vp[0];
+  in.ViewportOrigin[1] = vp[1];
+  in.ViewportSize[0] = w;
+  in.ViewportSize[1] = h;
+  {
+    vtkMatrix4x4* wcvcT;
+    vtkMatrix3x3* normT;
+    vtkMatrix4x4* vcdcT;
+    vtkMatrix4x4* wcdcT;
+    static_cast<vtkOpenGLCamera*>(ren->GetActiveCamera())
+      ->GetKeyMatrices(ren, wcvcT, normT, vcdcT, wcdcT);
+    vtkNew<vtkMatrix4x4> wcvc;
+    vtkMatrix4x4::Transpose(wcvcT, wcvc);
+    vtkMatrix4x4::Transpose(vcdcT, in.VCDC);
+    vtkNew<vtkMatrix4x4> mcwc;
+    if (!act->GetIsIdentity())
+    {
+      act->GetMatrix(mcwc);
+    }
+    vtkNew<vtkMatrix4x4> shift;
+    for (int k = 0; k < 3; ++k)
+    {
+      shift->SetElement(k, 3, in.Shift[k]);
+    }
+    vtkMatrix4x4::Multiply4x4(mcwc, shift, mcwc);
+    vtkMatrix4x4::Multiply4x4(wcvc, mcwc, in.MCVC);
+    vtkMatrix4x4::Invert(in.MCVC, in.VCMC);
+    vtkMatrix4x4::Invert(in.VCDC, in.DCVC);
+    double m3[3][3];
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        m3[r][c] = in.MCVC->GetElement(r, c);
+        // Gradients are covectors: MC -> VC by the inverse transpose.
+        in.GradientToVC->SetElement(r, c, in.VCMC->GetElement(c, r));
+      }
+    }
+    double u[3][3], sigma[3], vt[3][3];
+    vtkMath::SingularValueDecomposition3x3(m3, u, sigma, vt);
+    in.RadiusScale = std::max({ std::abs(sigma[0]), std::abs(sigma[1]), std::abs(sigma[2]) });
+    in.Parallel = ren->GetActiveCamera()->GetParallelProjection() ? 1 : 0;
+    const double* range = ren->GetActiveCamera()->GetClippingRange();
+    in.DepthRange[0] = range[0];
+    in.DepthRange[1] = range[1];
+  }
+
+  if (!in.PrepareTargets(renWin, w, h))
+  {
+    vtkErrorMacro("Could not allocate the RGBA32F render targets.");
+    return;
+  }
+
+  const float zero[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+  const float one = 1.0f;
+  {
+    vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
+    vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
+    vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable depthTestSaver(ostate, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(ostate);
+    vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(ostate);
+    vtkOpenGLState::ScopedglDepthMask depthMaskSaver(ostate);
+    vtkOpenGLState::ScopedglColorMask colorMaskSaver(ostate);
+    ostate->PushFramebufferBindings();
+    ostate->vtkglViewport(0, 0, w, h);
+    ostate->vtkglDisable(GL_SCISSOR_TEST);
+    ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+
+    // Pass 1: nearest hit.
+    in.HitFBO->Bind();
+    in.HitFBO->ActivateDrawBuffers(1);
+    ostate->vtkglDepthMask(GL_TRUE);
+    glClearBufferfv(GL_COLOR, 0, zero);
+    glClearBufferfv(GL_DEPTH, 0, &one);
+    ostate->vtkglDisable(GL_BLEND);
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthFunc(GL_LESS);
+    this->UpdateShaders(in.NearestHitBO, ren, act);
+    in.NearestHitBO.IBO->Bind();
+    glDrawElements(GL_POINTS, static_cast<GLsizei>(in.IndexCount), GL_UNSIGNED_INT, nullptr);
+    in.NearestHitBO.IBO->Release();
+
+    // Pass 2: blend.
+    in.AccumFBO->Bind();
+    in.AccumFBO->ActivateDrawBuffers(2);
+    glClearBufferfv(GL_COLOR, 0, zero);
+    glClearBufferfv(GL_COLOR, 1, zero);
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+    ostate->vtkglDepthMask(GL_FALSE);
+    ostate->vtkglEnable(GL_BLEND);
+    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+    in.HitTexture->Activate();
+    this->UpdateShaders(in.BlendBO, ren, act);
+    in.BlendBO.Program->SetUniformi("slimNearestHit", in.HitTexture->GetTextureUnit());
+    in.NearestHitBO.IBO->Bind();
+    glDrawElements(GL_POINTS, static_cast<GLsizei>(in.IndexCount), GL_UNSIGNED_INT, nullptr);
+    in.NearestHitBO.IBO->Release();
+    in.HitTexture->Deactivate();
+
+    in.AccumFBO->DeactivateDrawBuffers();
+    ostate->PopFramebufferBindings();
+  }
+
+  // Pass 3: resolve into whatever framebuffer the renderer (or a render pass) has bound.
+  {
+    vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable depthTestSaver(ostate, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(ostate);
+    vtkOpenGLState::ScopedglDepthMask depthMaskSaver(ostate);
+    ostate->vtkglDisable(GL_BLEND);
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthFunc(GL_LEQUAL);
+    ostate->vtkglDepthMask(GL_TRUE);
+    in.HitTexture->Activate();
+    in.AccumPosition->Activate();
+    in.AccumGradient->Activate();
+    this->UpdateShaders(in.ResolveBO, ren, act);
+    vtkShaderProgram* program = in.ResolveBO.Program;
+    program->SetUniformi("slimNearestHit", in.HitTexture->GetTextureUnit());
+    program->SetUniformi("slimAccumPosition", in.AccumPosition->GetTextureUnit());
+    program->SetUniformi("slimAccumGradient", in.AccumGradient->GetTextureUnit());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    in.AccumGradient->Deactivate();
+    in.AccumPosition->Deactivate();
+    in.HitTexture->Deactivate();
+  }
+  this->NumberOfDrawnNodes = static_cast<vtkIdType>(in.IndexCount);
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  static const char* modes[] = { "Shaded", "Normal", "Depth", "NodeId", "WeightSum" };
+  os << indent << "DisplayMode: " << modes[this->DisplayMode] << "\n";
+  os << indent << "BlendRadiusFactor: " << this->BlendRadiusFactor << "\n";
+  os << indent << "ProximityFactor: " << this->ProximityFactor << "\n";
+  os << indent << "WeightExponent: " << this->WeightExponent << "\n";
+  os << indent << "Orientation: " << this->Orientation << "\n";
+  os << indent << "NodeIds: "
+     << (this->Internals->UseExplicit ? std::to_string(this->Internals->ExplicitIds.size())
+                                      : std::string("leaves"))
+     << "\n";
+  os << indent << "NumberOfDrawnNodes: " << this->NumberOfDrawnNodes << "\n";
+}

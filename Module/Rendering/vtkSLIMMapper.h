@@ -1,0 +1,156 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkSLIMMapper
+ * @brief   Renders a SLIM tree by GPU ray casting (no polygonization).
+ *
+ * The input is a SLIM tree (vtkSLIMTree schema: one point per node with `Radius` and
+ * `Coefficients`). Every node stays resident in GPU buffers (one vertex per node:
+ * centre, radius, ten coefficients, level); a frame draws a subset, the leaves by default
+ * or the ids given with SetNodeIds(), through an index list, so changing the subset
+ * uploads only indices. Each node is one billboard, emitted by a geometry shader
+ * directly in NDC and provably covering the projection of its sphere (the tight bound
+ * under perspective, centre +- r under parallel projection). Three passes, after Kanai,
+ * Ohtake, Kawata and Kase, "Direct Rendering of Point-Based Implicit Surfaces on GPUs"
+ * (2006):
+ *
+ *  1. **Nearest hit**: per fragment, the eye ray in node-local coordinates is intersected
+ *     with the node's quadric (numerically stable roots; linear and degenerate cases)
+ *     inside its support sphere R; front-facing hits only for oriented trees. The nearest
+ *     hit wins a depth test on `gl_FragDepth` computed from the hit; its position (VC)
+ *     and node id go to an RGBA32F target.
+ *  2. **Blend**: depth test off, additive blending into two RGBA32F targets (two draw
+ *     buffers): (sum w (p - P), sum w) and (sum w grad f, sum w), where each node whose
+ *     blend sphere (BlendRadiusFactor x R) the ray crosses contributes its hit p nearest to
+ *     the pass-1 hit P, unless farther than ProximityFactor x R. w is the quadratic
+ *     B-spline of |p - c| over the blend radius (continuous zero at the rim), raised to
+ *     WeightExponent (1 by default; the authors' GPU code squares it by accident).
+ *  3. **Resolve**: divide, normalize the gradient, shade with VTK's own lighting code
+ *     (the renderer's lights and the actor's vtkProperty), write the depth of the blended
+ *     point so the surface composites with other opaque geometry in either order. Pixels
+ *     with no hit keep what was there. It draws (no blit) into whatever framebuffer is
+ *     bound, so it works in multisampled windows and inside render passes.
+ *
+ * Own FBOs and textures are created lazily, sized to the current viewport each frame and
+ * freed in ReleaseGraphicsResources(). GL state goes through vtkOpenGLState and is
+ * restored; the previous framebuffer bindings are restored, never bound to 0.
+ *
+ * Display modes for inspection: shaded, normal, depth, node id, weight sum.
+ *
+ * @warning The surface is opaque: property opacity is ignored (HasTranslucent... false).
+ * @warning Node coordinates are uploaded as floats relative to the tree's centre.
+ * @sa vtkSLIMTree vtkSLIMRayCaster
+ */
+#ifndef vtkSLIMMapper_h
+#define vtkSLIMMapper_h
+
+#include "vtkOpenGLPolyDataMapper.h"
+#include "vtkSLIMRenderingModule.h" // For export macro
+
+#include <memory> // for std::unique_ptr
+#include <vector> // for std::vector
+
+class vtkIdList;
+
+class VTKSLIMRENDERING_EXPORT vtkSLIMMapper : public vtkOpenGLPolyDataMapper
+{
+public:
+  static vtkSLIMMapper* New();
+  vtkTypeMacro(vtkSLIMMapper, vtkOpenGLPolyDataMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum DisplayModes
+  {
+    SHADED = 0,
+    NORMAL = 1,
+    DEPTH = 2,
+    NODE_ID = 3,
+    WEIGHT_SUM = 4
+  };
+
+  ///@{
+  /** What the resolve pass shows (default SHADED). */
+  vtkSetClampMacro(DisplayMode, int, SHADED, WEIGHT_SUM);
+  vtkGetMacro(DisplayMode, int);
+  void SetDisplayModeToShaded() { this->SetDisplayMode(SHADED); }
+  void SetDisplayModeToNormal() { this->SetDisplayMode(NORMAL); }
+  void SetDisplayModeToDepth() { this->SetDisplayMode(DEPTH); }
+  void SetDisplayModeToNodeId() { this->SetDisplayMode(NODE_ID); }
+  void SetDisplayModeToWeightSum() { this->SetDisplayMode(WEIGHT_SUM); }
+  ///@}
+
+  ///@{
+  /** Blend radius in units of the support radius R (default 1.5, as the authors). */
+  vtkSetClampMacro(BlendRadiusFactor, double, 1.0, 4.0);
+  vtkGetMacro(BlendRadiusFactor, double);
+  ///@}
+
+  ///@{
+  /** Blend-pass hits farther than this times R from the pass-1 hit are rejected (k). */
+  vtkSetClampMacro(ProximityFactor, double, 0.0, 100.0);
+  vtkGetMacro(ProximityFactor, double);
+  ///@}
+
+  ///@{
+  /** Blend with w (1, default) or w^2 (2, what the authors' GPU blend state did). */
+  vtkSetClampMacro(WeightExponent, int, 1, 2);
+  vtkGetMacro(WeightExponent, int);
+  ///@}
+
+  ///@{
+  /**
+   * Orientation: -1 (default) from the tree's `SLIMOriented` field, 1 oriented (only hits
+   * where the ray enters the surface), 0 unoriented (any hit).
+   */
+  vtkSetClampMacro(Orientation, int, -1, 1);
+  vtkGetMacro(Orientation, int);
+  ///@}
+
+  /**
+   * Draw these node ids instead of the leaves (nullptr or an empty call to
+   * UseLeaves() goes back to the leaves). Only the index list is uploaded.
+   */
+  void SetNodeIds(vtkIdList* ids);
+  void UseLeaves();
+
+  /** Number of nodes drawn by the last frame. */
+  vtkGetMacro(NumberOfDrawnNodes, vtkIdType);
+
+  void ReleaseGraphicsResources(vtkWindow* win) override;
+  bool HasTranslucentPolygonalGeometry() override { return false; }
+  using vtkOpenGLPolyDataMapper::GetBounds;
+  double* GetBounds() override;
+
+protected:
+  vtkSLIMMapper();
+  ~vtkSLIMMapper() override;
+
+  void RenderPieceDraw(vtkRenderer* ren, vtkActor* act) override;
+  void ComputeBounds() override;
+  bool GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
+  void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
+
+  void GetShaderTemplate(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
+  void ReplaceShaderValues(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
+  void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  void SetCameraShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+
+  int DisplayMode = SHADED;
+  double BlendRadiusFactor = 1.5;
+  double ProximityFactor = 1.0;
+  int WeightExponent = 1;
+  int Orientation = -1;
+  vtkIdType NumberOfDrawnNodes = 0;
+
+private:
+  vtkSLIMMapper(const vtkSLIMMapper&) = delete;
+  void operator=(const vtkSLIMMapper&) = delete;
+
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif
