@@ -116,13 +116,91 @@ struct vtkSLIMMapper::vtkInternals
   size_t IndexCount = 0;
 
   // Per-frame matrices (GLSL orientation, not VTK's transposed storage).
-  vtkNew<vtkMatrix4x4> MCVC, VCMC, VCDC, DCVC;
+  vtkNew<vtkMatrix4x4> MCVC, VCMC, VCDC, DCVC, MCDC;
   vtkNew<vtkMatrix3x3> GradientToVC;
   double RadiusScale = 1.0;
   int ViewportSize[2] = { 1, 1 };
   int ViewportOrigin[2] = { 0, 0 };
   int Parallel = 0;
   double DepthRange[2] = { 0.0, 1.0 };
+
+  // GL queries of MeasurePasses: time elapsed and fragment-shader invocations per pass.
+  GLuint TimeQueries[3] = { 0, 0, 0 };
+  GLuint FragmentQueries[3] = { 0, 0, 0 };
+  double PassTime[3] = { 0.0, 0.0, 0.0 };
+  vtkIdType PassFragments[3] = { -1, -1, -1 };
+  bool Measuring = false;
+
+  void BeginPass(int pass)
+  {
+    if (!this->Measuring)
+    {
+      return;
+    }
+    if (!this->TimeQueries[0])
+    {
+      glGenQueries(3, this->TimeQueries);
+      if (GLEW_ARB_pipeline_statistics_query)
+      {
+        glGenQueries(3, this->FragmentQueries);
+      }
+    }
+    glBeginQuery(GL_TIME_ELAPSED, this->TimeQueries[pass]);
+    if (this->FragmentQueries[0])
+    {
+      glBeginQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB, this->FragmentQueries[pass]);
+    }
+  }
+
+  void EndPass()
+  {
+    if (!this->Measuring)
+    {
+      return;
+    }
+    glEndQuery(GL_TIME_ELAPSED);
+    if (this->FragmentQueries[0])
+    {
+      glEndQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB);
+    }
+  }
+
+  void CollectPasses()
+  {
+    if (!this->Measuring)
+    {
+      return;
+    }
+    for (int pass = 0; pass < 3; ++pass)
+    {
+      GLuint64 ns = 0;
+      glGetQueryObjectui64v(this->TimeQueries[pass], GL_QUERY_RESULT, &ns);
+      this->PassTime[pass] = 1e-6 * static_cast<double>(ns);
+      this->PassFragments[pass] = -1;
+      if (this->FragmentQueries[0])
+      {
+        GLuint64 count = 0;
+        glGetQueryObjectui64v(this->FragmentQueries[pass], GL_QUERY_RESULT, &count);
+        this->PassFragments[pass] = static_cast<vtkIdType>(count);
+      }
+    }
+  }
+
+  void ReleaseQueries()
+  {
+    if (this->TimeQueries[0])
+    {
+      glDeleteQueries(3, this->TimeQueries);
+    }
+    if (this->FragmentQueries[0])
+    {
+      glDeleteQueries(3, this->FragmentQueries);
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      this->TimeQueries[i] = this->FragmentQueries[i] = 0;
+    }
+  }
 
   vtkInternals()
   {
@@ -237,6 +315,11 @@ void vtkSLIMMapper::ReleaseGraphicsResources(vtkWindow* win)
   in.BlendBO.ReleaseGraphicsResources(win);
   in.ResolveBO.ReleaseGraphicsResources(win);
   in.ReleaseTargets(win);
+  if (in.TimeQueries[0] && win)
+  {
+    static_cast<vtkOpenGLRenderWindow*>(win)->MakeCurrent();
+    in.ReleaseQueries();
+  }
   in.IndexCount = 0;
   in.IndexUploadTime = vtkTimeStamp();
   in.BuildTime = vtkTimeStamp();
@@ -539,6 +622,7 @@ void vtkSLIMMapper::SetCameraShaderParameters(
   SetMatrix(program, "VCMCMatrix", in.VCMC);
   SetMatrix(program, "VCDCMatrix", in.VCDC);
   SetMatrix(program, "DCVCMatrix", in.DCVC);
+  SetMatrix(program, "MCDCMatrix", in.MCDC);
   program->SetUniformi("cameraParallel", in.Parallel);
 }
 
@@ -624,6 +708,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     vtkMatrix4x4::Multiply4x4(mcwc, shift, mcwc);
     vtkMatrix4x4::Multiply4x4(wcvc, mcwc, in.MCVC);
     vtkMatrix4x4::Invert(in.MCVC, in.VCMC);
+    vtkMatrix4x4::Multiply4x4(in.VCDC, in.MCVC, in.MCDC);
     vtkMatrix4x4::Invert(in.VCDC, in.DCVC);
     double m3[3][3];
     for (int r = 0; r < 3; ++r)
@@ -667,6 +752,8 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 
     // Pass 1: nearest hit.
+    in.Measuring = this->MeasurePasses;
+    in.BeginPass(NEAREST_HIT_PASS);
     in.HitFBO->Bind();
     in.HitFBO->ActivateDrawBuffers(1);
     ostate->vtkglDepthMask(GL_TRUE);
@@ -679,8 +766,10 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     in.NearestHitBO.IBO->Bind();
     glDrawElements(GL_POINTS, static_cast<GLsizei>(in.IndexCount), GL_UNSIGNED_INT, nullptr);
     in.NearestHitBO.IBO->Release();
+    in.EndPass();
 
     // Pass 2: blend.
+    in.BeginPass(BLEND_PASS);
     in.AccumFBO->Bind();
     in.AccumFBO->ActivateDrawBuffers(2);
     glClearBufferfv(GL_COLOR, 0, zero);
@@ -696,6 +785,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     glDrawElements(GL_POINTS, static_cast<GLsizei>(in.IndexCount), GL_UNSIGNED_INT, nullptr);
     in.NearestHitBO.IBO->Release();
     in.HitTexture->Deactivate();
+    in.EndPass();
 
     in.AccumFBO->DeactivateDrawBuffers();
     ostate->PopFramebufferBindings();
@@ -711,6 +801,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     ostate->vtkglEnable(GL_DEPTH_TEST);
     ostate->vtkglDepthFunc(GL_LEQUAL);
     ostate->vtkglDepthMask(GL_TRUE);
+    in.BeginPass(RESOLVE_PASS);
     in.HitTexture->Activate();
     in.AccumPosition->Activate();
     in.AccumGradient->Activate();
@@ -723,8 +814,22 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     in.AccumGradient->Deactivate();
     in.AccumPosition->Deactivate();
     in.HitTexture->Deactivate();
+    in.EndPass();
   }
+  in.CollectPasses();
   this->NumberOfDrawnNodes = static_cast<vtkIdType>(in.IndexCount);
+}
+
+//------------------------------------------------------------------------------
+double vtkSLIMMapper::GetPassTime(int pass) const
+{
+  return (pass >= 0 && pass < 3) ? this->Internals->PassTime[pass] : 0.0;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkSLIMMapper::GetPassFragments(int pass) const
+{
+  return (pass >= 0 && pass < 3) ? this->Internals->PassFragments[pass] : -1;
 }
 
 //------------------------------------------------------------------------------
@@ -742,4 +847,5 @@ void vtkSLIMMapper::PrintSelf(ostream& os, vtkIndent indent)
                                       : std::string("leaves"))
      << "\n";
   os << indent << "NumberOfDrawnNodes: " << this->NumberOfDrawnNodes << "\n";
+  os << indent << "MeasurePasses: " << (this->MeasurePasses ? "On" : "Off") << "\n";
 }

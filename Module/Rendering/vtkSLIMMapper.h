@@ -116,6 +116,30 @@ public:
   /** Number of nodes drawn by the last frame. */
   vtkGetMacro(NumberOfDrawnNodes, vtkIdType);
 
+  enum Passes
+  {
+    NEAREST_HIT_PASS = 0,
+    BLEND_PASS = 1,
+    RESOLVE_PASS = 2
+  };
+
+  ///@{
+  /**
+   * When on, each pass of every frame is measured with GL queries: GPU time and, where
+   * the driver has ARB_pipeline_statistics_query, fragment-shader invocations. Reading
+   * the results waits for the GPU, so leave it off except to profile (default off).
+   */
+  vtkSetMacro(MeasurePasses, bool);
+  vtkGetMacro(MeasurePasses, bool);
+  vtkBooleanMacro(MeasurePasses, bool);
+  ///@}
+
+  ///@{
+  /** Measurements of the last frame (MeasurePasses on): milliseconds, fragments (-1: n/a). */
+  double GetPassTime(int pass) const;
+  vtkIdType GetPassFragments(int pass) const;
+  ///@}
+
   void ReleaseGraphicsResources(vtkWindow* win) override;
   bool HasTranslucentPolygonalGeometry() override { return false; }
   using vtkOpenGLPolyDataMapper::GetBounds;
@@ -143,6 +167,7 @@ protected:
   double ProximityFactor = 1.0;
   int WeightExponent = 1;
   int Orientation = -1;
+  bool MeasurePasses = false;
   vtkIdType NumberOfDrawnNodes = 0;
 
 private:

@@ -9,14 +9,22 @@
 // (Mara and McGuire 2013). A sphere that reaches the eye plane covers the whole viewport.
 // Parallel: the centre +- r through VCDCMatrix.
 //
-// Uniforms: MCVCMatrix, VCDCMatrix, cameraParallel, slimRadiusScale (largest singular value
-// of MCVC's 3x3 times the pass's support factor).
+// Each corner also carries the eye ray in node-local model coordinates (origin relative
+// to the centre, unnormalized direction). Both are affine in screen position for
+// perspective and parallel cameras, so the fragment shaders get them by linear
+// interpolation instead of two matrix products per fragment.
+//
+// Uniforms: MCVCMatrix, VCMCMatrix, VCDCMatrix, DCVCMatrix, MCDCMatrix, cameraParallel,
+// slimRadiusScale (largest singular value of MCVC's 3x3 times the pass's support factor).
 
 layout(points) in;
 layout(triangle_strip, max_vertices = 4) out;
 
 uniform mat4 MCVCMatrix;
+uniform mat4 VCMCMatrix;
 uniform mat4 VCDCMatrix;
+uniform mat4 DCVCMatrix;
+uniform mat4 MCDCMatrix;
 uniform int cameraParallel;
 uniform float slimRadiusScale;
 
@@ -31,9 +39,24 @@ flat out vec4 coefAGSOutput;
 flat out vec4 coefBGSOutput;
 flat out vec2 coefCGSOutput;
 flat out vec2 nodeGSOutput;
+flat out vec4 centerVCGSOutput; // node centre in VC, w = R scaled to VC
+flat out vec4 centerDCGSOutput; // node centre in clip coordinates
+noperspective out vec3 rayOriginGSOutput; // eye ray, MC relative to the centre
+noperspective out vec3 rayDirGSOutput;    // eye ray direction, MC, unnormalized
+
+vec3 centerVC;
+float radiusVC;
 
 void emitCorner(vec2 ndc)
 {
+  vec4 q = DCVCMatrix * vec4(ndc, -1.0, 1.0);
+  q /= q.w;
+  vec3 originVC = (cameraParallel != 0) ? q.xyz : vec3(0.0);
+  vec3 dirVC = (cameraParallel != 0) ? vec3(0.0, 0.0, -1.0) : q.xyz;
+  rayOriginGSOutput = (VCMCMatrix * vec4(originVC, 1.0)).xyz - centerMCVSOutput[0].xyz;
+  rayDirGSOutput = (VCMCMatrix * vec4(dirVC, 0.0)).xyz;
+  centerVCGSOutput = vec4(centerVC, radiusVC);
+  centerDCGSOutput = MCDCMatrix * vec4(centerMCVSOutput[0].xyz, 1.0);
   centerMCGSOutput = centerMCVSOutput[0];
   coefAGSOutput = coefAVSOutput[0];
   coefBGSOutput = coefBVSOutput[0];
@@ -48,6 +71,8 @@ void main()
 {
   vec3 c = (MCVCMatrix * vec4(centerMCVSOutput[0].xyz, 1.0)).xyz;
   float r = centerMCVSOutput[0].w * slimRadiusScale;
+  centerVC = c;
+  radiusVC = r;
   vec2 lo;
   vec2 hi;
   if (cameraParallel != 0)

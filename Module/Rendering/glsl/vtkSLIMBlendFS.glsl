@@ -6,9 +6,11 @@
 // Hits farther than slimProximity * R (in VC) from P are rejected. Additive blending
 // (GL_ONE, GL_ONE) accumulates, relative to P for precision:
 //   output 0: (sum w (p - P), sum w)      output 1: (sum w grad f, sum w), both in VC.
+// A node whose centre is farther than (slimBlendFactor + slimProximity) R from P cannot
+// contribute: that cheap test runs first.
 // Uniforms: slimNearestHit (pass-1 texture), slimBlendFactor, slimProximity,
 // slimRadiusScaleVC (MC->VC length scale), slimWeightExponent, slimNormalMatrix (MC->VC
-// for gradients), and those of vtkSLIMRayQuadric.
+// for gradients), MCVCMatrix, VCMCMatrix, and those of vtkSLIMRayQuadric.
 
 //SLIM::RayQuadric::Dec
 
@@ -18,12 +20,17 @@ uniform float slimProximity;
 uniform float slimRadiusScaleVC;
 uniform int slimWeightExponent;
 uniform mat3 slimNormalMatrix;
+uniform mat4 MCVCMatrix;
+uniform mat4 VCMCMatrix;
 
 flat in vec4 centerMCGSOutput;
 flat in vec4 coefAGSOutput;
 flat in vec4 coefBGSOutput;
 flat in vec2 coefCGSOutput;
 flat in vec2 nodeGSOutput;
+flat in vec4 centerVCGSOutput;
+noperspective in vec3 rayOriginGSOutput;
+noperspective in vec3 rayDirGSOutput;
 
 //VTK::Output::Dec
 
@@ -49,13 +56,18 @@ void main()
   {
     discard;
   }
-  vec3 originVC;
-  vec3 dirVC;
-  slimEyeRay(originVC, dirVC);
-  float tNearest = dot(nearest.xyz - originVC, dirVC);
-  vec3 o = (VCMCMatrix * vec4(originVC, 1.0)).xyz - centerMCGSOutput.xyz;
-  vec3 d = (VCMCMatrix * vec4(dirVC, 0.0)).xyz;
   float R = centerMCGSOutput.w;
+  float radiusVC = R * slimRadiusScaleVC;
+  vec3 toCenter = nearest.xyz - centerVCGSOutput.xyz;
+  float reach = (slimBlendFactor + slimProximity) * radiusVC;
+  if (dot(toCenter, toCenter) > reach * reach)
+  {
+    discard;
+  }
+  vec3 o = rayOriginGSOutput;
+  vec3 d = rayDirGSOutput;
+  vec3 nearestMC = (VCMCMatrix * vec4(nearest.xyz, 1.0)).xyz - centerMCGSOutput.xyz;
+  float tNearest = dot(nearestMC - o, d) / dot(d, d);
   float support = slimBlendFactor * R;
   float t;
   vec3 x;
@@ -63,7 +75,9 @@ void main()
   {
     discard;
   }
-  if (abs(t - tNearest) > slimProximity * R * slimRadiusScaleVC)
+  vec3 deltaVC = mat3(MCVCMatrix) * ((t - tNearest) * d);
+  float gate = slimProximity * radiusVC;
+  if (dot(deltaVC, deltaVC) > gate * gate)
   {
     discard;
   }
@@ -77,6 +91,6 @@ void main()
     discard;
   }
   vec3 gradientVC = slimNormalMatrix * slimGradient(x, coefAGSOutput, coefBGSOutput, coefCGSOutput);
-  gl_FragData[0] = vec4(w * (t - tNearest) * dirVC, w);
+  gl_FragData[0] = vec4(w * deltaVC, w);
   gl_FragData[1] = vec4(w * gradientVC, w);
 }

@@ -3,32 +3,11 @@
 //   f = a0 x^2 + a1 y^2 + a2 z^2 + a3 xy + a4 yz + a5 zx + a6 x + a7 y + a8 z + a9
 // in coordinates local to the node centre, A = (a0..a3), B = (a4..a7), C = (a8, a9).
 //
-// Uniforms: DCVCMatrix, VCMCMatrix (inverse of MCVC, shift included), slimViewportSize,
-// cameraParallel, slimOriented (1: only hits where the ray enters, dot(d, grad f) < 0).
+// The eye ray comes from vtkSLIMBillboardGS, interpolated, in node-local model
+// coordinates. Uniform: slimOriented (1: only hits where the ray enters the surface,
+// dot(d, grad f) < 0).
 
-uniform mat4 DCVCMatrix;
-uniform mat4 VCMCMatrix;
-uniform vec2 slimViewportSize;
-uniform int cameraParallel;
 uniform int slimOriented;
-
-// The eye ray through this fragment in view coordinates (unit direction).
-void slimEyeRay(out vec3 originVC, out vec3 dirVC)
-{
-  vec2 ndc = 2.0 * gl_FragCoord.xy / slimViewportSize - 1.0;
-  vec4 q = DCVCMatrix * vec4(ndc, -1.0, 1.0);
-  q /= q.w;
-  if (cameraParallel != 0)
-  {
-    originVC = q.xyz;
-    dirVC = vec3(0.0, 0.0, -1.0);
-  }
-  else
-  {
-    originVC = vec3(0.0);
-    dirVC = normalize(q.xyz);
-  }
-}
 
 float slimValue(vec3 x, vec4 A, vec4 B, vec2 C)
 {

@@ -1,5 +1,9 @@
 set(tests)
 slim_add_rendering_tests_cxx(vtkSLIMRenderingCxxTests tests
   TestSLIMBasicScene.cxx
-  TestSLIMEGLRenderWindow.cxx,NO_VALID)
+  TestSLIMEGLRenderWindow.cxx,NO_VALID
+  TestSLIMMapperCompositing.cxx
+  TestSLIMMapperLifecycle.cxx,NO_VALID
+  TestSLIMMapperNodes.cxx
+  TestSLIMMapperTorus.cxx)
 slim_test_cxx_executable(vtkSLIMRenderingCxxTests tests RENDERING)

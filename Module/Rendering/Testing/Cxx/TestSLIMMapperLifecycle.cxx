@@ -1,0 +1,193 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkSLIMMapper over a window's life: resizes, released graphics resources, a new
+// context, several SLIM actors, a multisampled window, 500 frames without GL errors or
+// memory growth, GL state left as found, bad input rejected without a crash.
+#include "vtkSLIMMapper.h"
+
+#include "slimTestRendering.h"
+#include "slimTestTrees.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkPointData.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtk_glew.h"
+
+#include <iostream>
+
+namespace
+{
+int failures = 0;
+void Expect(bool ok, const std::string& what)
+{
+  if (!ok)
+  {
+    std::cerr << "FAILED: " << what << "\n";
+    ++failures;
+  }
+}
+
+const unsigned char Background[3] = { 26, 26, 38 };
+}
+
+int TestSLIMMapperLifecycle(int, char*[])
+{
+  auto renWin = slimtest::MakeWindow(300, 300);
+  if (!renWin)
+  {
+    return EXIT_FAILURE;
+  }
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(Background[0] / 255.0, Background[1] / 255.0, Background[2] / 255.0);
+  renWin->AddRenderer(renderer);
+
+  // Two SLIM actors sharing nothing.
+  vtkNew<vtkSLIMMapper> torusMapper;
+  torusMapper->SetInputData(slimtest::TorusTree(1.0, 0.35, 48, 16, 0.3));
+  vtkNew<vtkActor> torus;
+  torus->SetMapper(torusMapper);
+  vtkNew<vtkSLIMMapper> sphereMapper;
+  sphereMapper->SetInputData(slimtest::SphereTree(0, 0, 0, 0.4, 0.5));
+  vtkNew<vtkActor> sphere;
+  sphere->SetMapper(sphereMapper);
+  sphere->GetProperty()->SetColor(0.3, 0.6, 0.9);
+  renderer->AddActor(torus);
+  renderer->AddActor(sphere);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Elevation(40);
+  renderer->ResetCameraClippingRange();
+
+  renWin->Render();
+  auto reference = slimtest::Grab(renWin);
+  const vtkIdType covered = slimtest::CountNot(reference, Background);
+  Expect(covered > 10000, "the surfaces cover the picture (" + std::to_string(covered) + " px)");
+  Expect(glGetError() == GL_NO_ERROR, "no GL error after the first frame");
+
+  // GL state is left as VTK's cache knows it (blend, depth test, the framebuffer).
+  auto* ogl = vtkOpenGLRenderWindow::SafeDownCast(renWin);
+  {
+    GLint drawFbo = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawFbo);
+    unsigned int cachedDraw = 0, cachedRead = 0;
+    ogl->GetState()->GetCurrentDrawFramebufferState(cachedDraw, cachedRead);
+    Expect(static_cast<unsigned int>(drawFbo) == cachedDraw, "draw framebuffer matches the state cache");
+    GLboolean blend = glIsEnabled(GL_BLEND);
+    Expect((blend == GL_TRUE) == ogl->GetState()->GetEnumState(GL_BLEND),
+      "blend enable matches the state cache");
+  }
+
+  // Resize and back.
+  renWin->SetSize(200, 150);
+  renWin->Render();
+  auto small = slimtest::Grab(renWin);
+  Expect(small->GetDimensions()[0] == 200 && small->GetDimensions()[1] == 150, "resized grab");
+  Expect(slimtest::CountNot(small, Background) > 3000, "surfaces after a resize");
+  renWin->SetSize(300, 300);
+  renWin->Render();
+  Expect(slimtest::MaxDifference(slimtest::Grab(renWin), reference) == 0,
+    "same picture after resizing back");
+
+  // Released resources, then a fresh context. VTK 9.1's own X window cannot render again
+  // after vtkOpenGLRenderWindow::ReleaseGraphicsResources (its texture-unit manager is left
+  // exhausted, even with plain polydata mappers), so there the mappers release theirs.
+  if (std::string(renWin->GetClassName()) == "vtkXOpenGLRenderWindow")
+  {
+    torusMapper->ReleaseGraphicsResources(renWin);
+    sphereMapper->ReleaseGraphicsResources(renWin);
+  }
+  else
+  {
+    renWin->ReleaseGraphicsResources(renWin);
+  }
+  renWin->Render();
+  Expect(slimtest::MaxDifference(slimtest::Grab(renWin), reference) == 0,
+    "same picture after ReleaseGraphicsResources");
+  renWin->Finalize();
+  renWin->Render();
+  Expect(slimtest::MaxDifference(slimtest::Grab(renWin), reference) == 0,
+    "same picture in a new context");
+
+  // A multisampled window (as a Qt widget's) gives the same surface.
+  {
+    auto msaa = slimtest::MakeWindow(300, 300, 4);
+    vtkNew<vtkRenderer> ren2;
+    ren2->SetBackground(renderer->GetBackground());
+    ren2->SetActiveCamera(renderer->GetActiveCamera());
+    ren2->AddActor(torus);
+    ren2->AddActor(sphere);
+    msaa->AddRenderer(ren2);
+    msaa->Render();
+    auto image = slimtest::Grab(msaa);
+    // Silhouettes of the polygon-free SLIM surfaces are per pixel, so only the edge of
+    // the background resolve may differ slightly.
+    const vtkIdType coveredMsaa = slimtest::CountNot(image, Background);
+    Expect(std::abs(coveredMsaa - covered) < covered / 50,
+      "MSAA window covers the same pixels (" + std::to_string(coveredMsaa) + " vs " +
+        std::to_string(covered) + ")");
+  }
+
+  // 500 frames, the camera moving: no GL error, no memory growth (small frames keep the
+  // test quick on a software renderer).
+  renWin->SetSize(100, 100);
+  long rssAfterWarmup = 0;
+  bool glError = false;
+  for (int frame = 0; frame < 500; ++frame)
+  {
+    renderer->GetActiveCamera()->Azimuth(0.72);
+    renWin->Render();
+    glError = glError || glGetError() != GL_NO_ERROR;
+    if (frame == 49)
+    {
+      rssAfterWarmup = slimtest::ResidentBytes();
+    }
+  }
+  const long growth = slimtest::ResidentBytes() - rssAfterWarmup;
+  Expect(!glError, "no GL error in 500 frames");
+  Expect(growth < 16L * 1024 * 1024,
+    "resident memory grew by " + std::to_string(growth / 1024) + " KiB over 450 frames");
+  std::cout << "memory growth over 450 frames: " << growth / 1024 << " KiB\n";
+
+  // Node subsets: the roots only, then back to the leaves.
+  vtkNew<vtkIdList> roots;
+  vtkPolyData* tree = vtkPolyData::SafeDownCast(torusMapper->GetInput());
+  for (vtkIdType i = 0; i < tree->GetNumberOfPoints(); ++i)
+  {
+    if (tree->GetPointData()->GetArray("Parent")->GetComponent(i, 0) < 0)
+    {
+      roots->InsertNextId(i);
+    }
+  }
+  torusMapper->SetNodeIds(roots);
+  renWin->Render();
+  Expect(torusMapper->GetNumberOfDrawnNodes() == 48, "48 roots drawn");
+  torusMapper->UseLeaves();
+  renWin->Render();
+  Expect(torusMapper->GetNumberOfDrawnNodes() == 768, "768 leaves drawn again");
+
+  // Not a SLIM tree: an error, nothing drawn, no crash.
+  {
+    vtkNew<vtkPolyData> bogus;
+    vtkNew<vtkPoints> pts;
+    pts->InsertNextPoint(0, 0, 0);
+    bogus->SetPoints(pts);
+    vtkNew<vtkCellArray> verts;
+    verts->InsertNextCell(1);
+    verts->InsertCellPoint(0);
+    bogus->SetVerts(verts);
+    vtkNew<vtkSLIMMapper> bad;
+    bad->SetInputData(bogus);
+    vtkNew<vtkActor> badActor;
+    badActor->SetMapper(bad);
+    renderer->AddActor(badActor);
+    std::cout << "(an error about a missing 'Radius' array is expected next)\n";
+    bad->SetGlobalWarningDisplay(0);
+    renWin->Render();
+    Expect(bad->GetNumberOfDrawnNodes() == 0, "nothing drawn for a bogus input");
+    renderer->RemoveActor(badActor);
+  }
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
