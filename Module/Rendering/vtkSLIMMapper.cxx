@@ -8,6 +8,8 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
+#include "vtkImageData.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkMath.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
@@ -123,6 +125,10 @@ struct vtkSLIMMapper::vtkInternals
   int ViewportOrigin[2] = { 0, 0 };
   int Parallel = 0;
   double DepthRange[2] = { 0.0, 1.0 };
+  vtkNew<vtkMatrix4x4> VCWC;                 // for GetSurfaceBuffers
+  float EyeMC[3] = { 0.0f, 0.0f, 0.0f };     // eye in (shifted) model coordinates
+  float ViewDirMC[3] = { 0.0f, 0.0f, -1.0f }; // parallel view direction in MC
+  vtkOpenGLRenderWindow* LastWindow = nullptr; // the context of the last frame
 
   // GL queries of MeasurePasses: time elapsed and fragment-shader invocations per pass.
   GLuint TimeQueries[3] = { 0, 0, 0 };
@@ -264,6 +270,8 @@ struct vtkSLIMMapper::vtkInternals
       this->AccumFBO->Bind();
       this->AccumFBO->AddColorAttachment(0, this->AccumPosition);
       this->AccumFBO->AddColorAttachment(1, this->AccumGradient);
+      // Pass 1's depth, tested (not written) by pass 2.
+      this->AccumFBO->AddDepthAttachment(this->DepthTexture);
       ostate->PopFramebufferBindings();
     }
     else if (this->TargetSize[0] != w || this->TargetSize[1] != h)
@@ -315,6 +323,7 @@ void vtkSLIMMapper::ReleaseGraphicsResources(vtkWindow* win)
   in.BlendBO.ReleaseGraphicsResources(win);
   in.ResolveBO.ReleaseGraphicsResources(win);
   in.ReleaseTargets(win);
+  in.LastWindow = nullptr;
   if (in.TimeQueries[0] && win)
   {
     static_cast<vtkOpenGLRenderWindow*>(win)->MakeCurrent();
@@ -581,6 +590,13 @@ void vtkSLIMMapper::SetMapperShaderParameters(
     const bool blend = &cellBO == &in.BlendBO;
     program->SetUniformf(
       "slimRadiusScale", static_cast<float>(in.RadiusScale * (blend ? this->BlendRadiusFactor : 1.0)));
+    program->SetUniformf(
+      "slimSupportFactor", static_cast<float>(blend ? this->BlendRadiusFactor : 1.0));
+    program->SetUniform3f("slimEyeMC", in.EyeMC);
+    program->SetUniform3f("slimViewDirMC", in.ViewDirMC);
+    program->SetUniformf("slimDepthRadiusScale",
+      static_cast<float>(
+        in.RadiusScale * (blend ? this->BlendRadiusFactor + this->ProximityFactor : 1.0)));
     if (blend)
     {
       program->SetUniformf("slimBlendFactor", static_cast<float>(this->BlendRadiusFactor));
@@ -694,6 +710,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
       ->GetKeyMatrices(ren, wcvcT, normT, vcdcT, wcdcT);
     vtkNew<vtkMatrix4x4> wcvc;
     vtkMatrix4x4::Transpose(wcvcT, wcvc);
+    vtkMatrix4x4::Invert(wcvc, in.VCWC);
     vtkMatrix4x4::Transpose(vcdcT, in.VCDC);
     vtkNew<vtkMatrix4x4> mcwc;
     if (!act->GetIsIdentity())
@@ -709,6 +726,17 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     vtkMatrix4x4::Multiply4x4(wcvc, mcwc, in.MCVC);
     vtkMatrix4x4::Invert(in.MCVC, in.VCMC);
     vtkMatrix4x4::Multiply4x4(in.VCDC, in.MCVC, in.MCDC);
+    const double eyeVC[4] = { 0.0, 0.0, 0.0, 1.0 };
+    const double viewVC[4] = { 0.0, 0.0, -1.0, 0.0 };
+    double eye[4], view[4];
+    in.VCMC->MultiplyPoint(eyeVC, eye);
+    in.VCMC->MultiplyPoint(viewVC, view);
+    vtkMath::Normalize(view);
+    for (int k = 0; k < 3; ++k)
+    {
+      in.EyeMC[k] = static_cast<float>(eye[k] / eye[3]);
+      in.ViewDirMC[k] = static_cast<float>(view[k]);
+    }
     vtkMatrix4x4::Invert(in.VCDC, in.DCVC);
     double m3[3][3];
     for (int r = 0; r < 3; ++r)
@@ -774,7 +802,9 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     in.AccumFBO->ActivateDrawBuffers(2);
     glClearBufferfv(GL_COLOR, 0, zero);
     glClearBufferfv(GL_COLOR, 1, zero);
-    ostate->vtkglDisable(GL_DEPTH_TEST);
+    // Nodes whose reach lies wholly behind the nearest hit fail this test early.
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthFunc(GL_LEQUAL);
     ostate->vtkglDepthMask(GL_FALSE);
     ostate->vtkglEnable(GL_BLEND);
     ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
@@ -817,7 +847,98 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     in.EndPass();
   }
   in.CollectPasses();
+  in.LastWindow = renWin;
   this->NumberOfDrawnNodes = static_cast<vtkIdType>(in.IndexCount);
+}
+
+//------------------------------------------------------------------------------
+bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
+{
+  auto& in = *this->Internals;
+  if (!buffers || !in.LastWindow || !in.HitFBO || in.TargetSize[0] <= 0)
+  {
+    return false;
+  }
+  const int w = in.TargetSize[0];
+  const int h = in.TargetSize[1];
+  const size_t n = static_cast<size_t>(w) * h;
+  std::vector<float> hit(4 * n), position(4 * n), gradient(4 * n);
+  vtkOpenGLRenderWindow* win = in.LastWindow;
+  win->MakeCurrent();
+  vtkOpenGLState* ostate = win->GetState();
+  ostate->PushReadFramebufferBinding();
+  in.HitFBO->Bind(GL_READ_FRAMEBUFFER);
+  in.HitFBO->ActivateReadBuffer(0);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, hit.data());
+  in.AccumFBO->Bind(GL_READ_FRAMEBUFFER);
+  in.AccumFBO->ActivateReadBuffer(0);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, position.data());
+  in.AccumFBO->ActivateReadBuffer(1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, gradient.data());
+  ostate->PopReadFramebufferBinding();
+
+  buffers->Initialize();
+  buffers->SetDimensions(w, h, 1);
+  auto makeFloat = [n](const char* name, int comps) {
+    auto a = vtkSmartPointer<vtkFloatArray>::New();
+    a->SetName(name);
+    a->SetNumberOfComponents(comps);
+    a->SetNumberOfTuples(static_cast<vtkIdType>(n));
+    return a;
+  };
+  auto depth = makeFloat("Depth", 1);
+  auto pos = makeFloat("Position", 3);
+  auto normal = makeFloat("Normal", 3);
+  vtkNew<vtkUnsignedCharArray> mask;
+  mask->SetName("Mask");
+  mask->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const double nearDistance = in.DepthRange[0];
+  for (size_t i = 0; i < n; ++i)
+  {
+    const float* hp = &hit[4 * i];
+    const float* pp = &position[4 * i];
+    const float* gp = &gradient[4 * i];
+    const bool covered = hp[3] > 0.0f && pp[3] > 0.0f;
+    const vtkIdType id = static_cast<vtkIdType>(i);
+    mask->SetValue(id, covered ? 1 : 0);
+    if (!covered)
+    {
+      depth->SetValue(id, nan);
+      pos->SetTuple3(id, nan, nan, nan);
+      normal->SetTuple3(id, 0.0, 0.0, 0.0);
+      continue;
+    }
+    double vc[4] = { hp[0] + pp[0] / pp[3], hp[1] + pp[1] / pp[3], hp[2] + pp[2] / pp[3], 1.0 };
+    double g[3] = { gp[0], gp[1], gp[2] };
+    vtkMath::Normalize(g);
+    const double view[3] = { in.Parallel ? 0.0 : vc[0], in.Parallel ? 0.0 : vc[1],
+      in.Parallel ? -1.0 : vc[2] };
+    if (vtkMath::Dot(g, view) > 0.0)
+    {
+      g[0] = -g[0];
+      g[1] = -g[1];
+      g[2] = -g[2];
+    }
+    depth->SetValue(id,
+      static_cast<float>(in.Parallel ? -vc[2] - nearDistance : std::sqrt(vtkMath::Dot(vc, vc))));
+    double wc[4];
+    in.VCWC->MultiplyPoint(vc, wc);
+    pos->SetTuple3(id, wc[0] / wc[3], wc[1] / wc[3], wc[2] / wc[3]);
+    double gw[3];
+    for (int r = 0; r < 3; ++r)
+    {
+      gw[r] = in.VCWC->GetElement(r, 0) * g[0] + in.VCWC->GetElement(r, 1) * g[1] +
+        in.VCWC->GetElement(r, 2) * g[2];
+    }
+    vtkMath::Normalize(gw);
+    normal->SetTuple(id, gw);
+  }
+  buffers->GetPointData()->AddArray(depth);
+  buffers->GetPointData()->AddArray(pos);
+  buffers->GetPointData()->AddArray(normal);
+  buffers->GetPointData()->AddArray(mask);
+  return true;
 }
 
 //------------------------------------------------------------------------------

@@ -51,6 +51,7 @@
 #include <vector> // for std::vector
 
 class vtkIdList;
+class vtkImageData;
 
 class VTKSLIMRENDERING_EXPORT vtkSLIMMapper : public vtkOpenGLPolyDataMapper
 {
@@ -139,6 +140,17 @@ public:
   double GetPassTime(int pass) const;
   vtkIdType GetPassFragments(int pass) const;
   ///@}
+
+  /**
+   * The surface of the last frame as images, read back from the mapper's render targets
+   * (call right after the render, with the window's context available): an image of the
+   * last viewport's size with point arrays `Depth` (float; distance along the ray from
+   * the eye, or from the near-plane point under parallel projection; NaN where no hit),
+   * `Position` (3 floats, world), `Normal` (3 floats, world, toward the viewer), `Mask`
+   * (unsigned char, 1 where hit) — the layout of vtkSLIMRayCaster's output. Row 0 is the
+   * bottom. Returns false if nothing was rendered yet.
+   */
+  bool GetSurfaceBuffers(vtkImageData* buffers);
 
   void ReleaseGraphicsResources(vtkWindow* win) override;
   bool HasTranslucentPolygonalGeometry() override { return false; }

@@ -14,8 +14,21 @@
 // perspective and parallel cameras, so the fragment shaders get them by linear
 // interpolation instead of two matrix products per fragment.
 //
+// The quad's depth is that of the point of the sphere of radius slimDepthRadiusScale * R
+// nearest to the eye: no fragment of the node can be nearer, so the depth test can reject
+// whole nodes behind what is already there (pass 1 declares depth_greater; pass 2 tests
+// against pass 1's depth without writing).
+//
+// Oriented trees: a node all of whose hits inside its sphere (radius slimSupportFactor R)
+// must face away from the eye emits nothing, since those hits would be discarded. With
+// g0 = grad f(0) and |grad f(x) - g0| <= 2 |Q| |x| (|Q| <= Frobenius norm), every ray
+// direction d through the sphere sees d . grad f >= v . g0 - |g0| |d - v| - 2 |Q| R > 0
+// when that bound is positive, v being the direction to the centre and |d - v| at most
+// (pi/2) R / D at distance D (0 under parallel projection).
+//
 // Uniforms: MCVCMatrix, VCMCMatrix, VCDCMatrix, DCVCMatrix, MCDCMatrix, cameraParallel,
-// slimRadiusScale (largest singular value of MCVC's 3x3 times the pass's support factor).
+// slimRadiusScale (largest singular value of MCVC's 3x3 times the pass's support factor),
+// slimDepthRadiusScale (the same for the depth bound).
 
 layout(points) in;
 layout(triangle_strip, max_vertices = 4) out;
@@ -27,6 +40,11 @@ uniform mat4 DCVCMatrix;
 uniform mat4 MCDCMatrix;
 uniform int cameraParallel;
 uniform float slimRadiusScale;
+uniform float slimDepthRadiusScale;
+uniform float slimSupportFactor;
+uniform int slimOriented;
+uniform vec3 slimEyeMC;
+uniform vec3 slimViewDirMC;
 
 in vec4 centerMCVSOutput[];
 in vec4 coefAVSOutput[];
@@ -46,6 +64,7 @@ noperspective out vec3 rayDirGSOutput;    // eye ray direction, MC, unnormalized
 
 vec3 centerVC;
 float radiusVC;
+float frontDepthNDC;
 
 void emitCorner(vec2 ndc)
 {
@@ -62,17 +81,57 @@ void emitCorner(vec2 ndc)
   coefBGSOutput = coefBVSOutput[0];
   coefCGSOutput = coefCVSOutput[0];
   nodeGSOutput = nodeVSOutput[0];
-  // Any depth inside the clip volume: the fragment shaders write gl_FragDepth.
-  gl_Position = vec4(ndc, 0.0, 1.0);
+  gl_Position = vec4(ndc, frontDepthNDC, 1.0);
   EmitVertex();
+}
+
+bool slimFacesAway()
+{
+  if (slimOriented == 0)
+  {
+    return false;
+  }
+  vec4 A = coefAVSOutput[0];
+  vec4 B = coefBVSOutput[0];
+  vec2 C = coefCVSOutput[0];
+  vec3 g0 = vec3(B.z, B.w, C.x);
+  float q = sqrt(A.x * A.x + A.y * A.y + A.z * A.z + 0.5 * (A.w * A.w + B.x * B.x + B.y * B.y));
+  float R = centerMCVSOutput[0].w * slimSupportFactor;
+  vec3 v;
+  float spread;
+  if (cameraParallel != 0)
+  {
+    v = slimViewDirMC;
+    spread = 0.0;
+  }
+  else
+  {
+    vec3 toCenter = centerMCVSOutput[0].xyz - slimEyeMC;
+    float D = length(toCenter);
+    if (D <= R)
+    {
+      return false;
+    }
+    v = toCenter / D;
+    spread = 1.5707964 * R / D;
+  }
+  return dot(v, g0) - length(g0) * spread - 2.0 * q * R > 0.0;
 }
 
 void main()
 {
+  if (slimFacesAway())
+  {
+    return;
+  }
   vec3 c = (MCVCMatrix * vec4(centerMCVSOutput[0].xyz, 1.0)).xyz;
   float r = centerMCVSOutput[0].w * slimRadiusScale;
   centerVC = c;
   radiusVC = r;
+  // Depth of the sphere's point nearest to the eye (the near plane if it reaches it).
+  float zFront = c.z + centerMCVSOutput[0].w * slimDepthRadiusScale;
+  vec4 front = VCDCMatrix * vec4(0.0, 0.0, zFront, 1.0);
+  frontDepthNDC = (cameraParallel == 0 && zFront >= 0.0) ? -1.0 : clamp(front.z / front.w, -1.0, 0.999999);
   vec2 lo;
   vec2 hi;
   if (cameraParallel != 0)

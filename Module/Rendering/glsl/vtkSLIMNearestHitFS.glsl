@@ -1,4 +1,7 @@
 //VTK::System::Dec
+#ifdef GL_ARB_conservative_depth
+#extension GL_ARB_conservative_depth : enable
+#endif
 // vtkSLIMNearestHitFS (pass 1, intersect): the node's quadric along the eye ray, inside its
 // support sphere R; the nearest hit wins through the depth test on gl_FragDepth (computed
 // from the hit, not the billboard).
@@ -21,6 +24,11 @@ noperspective in vec3 rayOriginGSOutput;
 noperspective in vec3 rayDirGSOutput;
 
 //VTK::Output::Dec
+
+#ifdef GL_ARB_conservative_depth
+// The hit lies behind the billboard (the sphere's front point): early depth tests stay valid.
+layout(depth_greater) out float gl_FragDepth;
+#endif
 
 void main()
 {

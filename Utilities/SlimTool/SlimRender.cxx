@@ -1,0 +1,299 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+// `slim render FILE -o out.png`: a SLIM surface rendered headless by vtkSLIMMapper (GPU
+// ray casting) or, with --reference, by the CPU reference vtkSLIMRayCaster. FILE is a
+// SLIM tree (.slim2t, .slim2, .vtp) or a mesh / point cloud, which is fitted first.
+#include "SlimCommands.h"
+#include "SlimTreeFile.h"
+
+#include "vtkSLIMFitter.h"
+#include "vtkSLIMMapper.h"
+#include "vtkSLIMPointCloudReader.h"
+#include "vtkSLIMRayCaster.h"
+#include "vtkSLIMReader.h"
+#include "vtkSLIMRenderWindowFactory.h"
+#include "vtkSLIMTree.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtkXMLImageDataWriter.h"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace
+{
+struct RenderOptions
+{
+  std::string Input;
+  std::string Output;
+  std::string Size = "512x512";
+  std::string Backend;
+  std::string Camera = "0,0,1";
+  std::string Mode = "shaded";
+  bool Reference = false;
+  std::string Buffers;
+  bool Stats = false;
+  double Tolerance = 1e-3;
+  std::vector<double> Color = { 0.85, 0.75, 0.6 };
+  std::vector<double> Background = { 0.1, 0.1, 0.15 };
+};
+
+bool ParsePair(const std::string& text, char sep, int out[2])
+{
+  char extra = 0;
+  char s = 0;
+  return std::sscanf(text.c_str(), "%d%c%d%c", &out[0], &s, &out[1], &extra) == 3 &&
+    (s == sep || (sep == 'x' && s == 'X')) && out[0] > 0 && out[1] > 0;
+}
+
+/// A SLIM tree from FILE: read it, or fit the mesh / point cloud it holds.
+bool LoadSurface(const RenderOptions& opt, vtkSmartPointer<vtkPolyData>& tree, std::string& why)
+{
+  const int format = vtkSLIMReader::GetFormatFromFileName(opt.Input.c_str());
+  if (format != vtkSLIMReader::FORMAT_AUTO)
+  {
+    vtkNew<vtkSLIMReader> reader;
+    std::string readWhy;
+    if (slim::ReadTree(reader, opt.Input, readWhy))
+    {
+      tree = reader->GetOutput();
+      return true;
+    }
+    if (format != vtkSLIMReader::FORMAT_VTP)
+    {
+      why = readWhy;
+      return false;
+    }
+    // A .vtp that is not a tree: points to fit.
+  }
+  vtkNew<vtkSLIMPointCloudReader> points;
+  points->SetFileName(opt.Input.c_str());
+  points->Update();
+  vtkPolyData* cloud = points->GetOutput();
+  if (!cloud || cloud->GetNumberOfPoints() == 0)
+  {
+    why = "cannot read '" + opt.Input + "' as a SLIM tree, a mesh or a point cloud";
+    return false;
+  }
+  vtkNew<vtkSLIMFitter> fitter;
+  fitter->SetInputData(cloud);
+  fitter->SetTolerance(opt.Tolerance);
+  const auto start = std::chrono::steady_clock::now();
+  fitter->Update();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  tree = fitter->GetOutput();
+  if (!tree || tree->GetNumberOfPoints() == 0)
+  {
+    why = "fitting '" + opt.Input + "' gave no tree";
+    return false;
+  }
+  std::cerr << "slim: fitted " << cloud->GetNumberOfPoints() << " points -> "
+            << tree->GetNumberOfPoints() << " nodes (" << vtkSLIMTree::GetNumberOfLeaves(tree)
+            << " leaves) in " << std::fixed << std::setprecision(2) << seconds << " s\n";
+  return true;
+}
+
+bool WritePNG(vtkImageData* image, const std::string& path, std::string& why)
+{
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(image);
+  writer->Write();
+  if (writer->GetErrorCode() != 0)
+  {
+    why = "cannot write '" + path + "'";
+    return false;
+  }
+  return true;
+}
+
+int Run(const RenderOptions& opt)
+{
+  int size[2];
+  if (!ParsePair(opt.Size, 'x', size))
+  {
+    return slim::Fail("--size wants WxH, e.g. 512x512 (got '" + opt.Size + "')");
+  }
+  double azimuth = 0, elevation = 0, zoom = 1;
+  {
+    char extra = 0;
+    if (std::sscanf(opt.Camera.c_str(), "%lf,%lf,%lf%c", &azimuth, &elevation, &zoom, &extra) !=
+        3 ||
+      !(zoom > 0))
+    {
+      return slim::Fail("--camera wants azimuth,elevation,zoom (got '" + opt.Camera + "')");
+    }
+  }
+  const std::map<std::string, int> modes = { { "shaded", vtkSLIMMapper::SHADED },
+    { "normal", vtkSLIMMapper::NORMAL }, { "depth", vtkSLIMMapper::DEPTH },
+    { "nodes", vtkSLIMMapper::NODE_ID }, { "weights", vtkSLIMMapper::WEIGHT_SUM } };
+  auto mode = modes.find(opt.Mode);
+  if (mode == modes.end())
+  {
+    return slim::Fail("--mode is one of shaded, normal, depth, nodes, weights");
+  }
+  if (opt.Reference && mode->second != vtkSLIMMapper::SHADED)
+  {
+    return slim::Fail("--reference renders the shaded mode only");
+  }
+
+  vtkSmartPointer<vtkPolyData> tree;
+  std::string why;
+  if (!LoadSurface(opt, tree, why))
+  {
+    return slim::Fail(why);
+  }
+
+  // The scene: the same camera, lights and property for the GPU and the CPU paths.
+  vtkNew<vtkSLIMMapper> mapper;
+  mapper->SetInputData(tree);
+  mapper->SetDisplayMode(mode->second);
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(opt.Color[0], opt.Color[1], opt.Color[2]);
+  actor->GetProperty()->SetSpecular(0.25);
+  actor->GetProperty()->SetSpecularPower(25);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(opt.Background[0], opt.Background[1], opt.Background[2]);
+  renderer->AddActor(actor);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Azimuth(azimuth);
+  renderer->GetActiveCamera()->Elevation(elevation);
+  renderer->GetActiveCamera()->OrthogonalizeViewUp();
+  renderer->GetActiveCamera()->Zoom(zoom);
+  renderer->ResetCameraClippingRange();
+
+  vtkSmartPointer<vtkImageData> picture;
+  vtkSmartPointer<vtkImageData> buffers;
+  double seconds = 0.0;
+  if (opt.Reference)
+  {
+    vtkNew<vtkSLIMRayCaster> caster;
+    caster->SetInputData(tree);
+    caster->SetImageSize(size[0], size[1]);
+    caster->SetRenderer(renderer);
+    caster->SetCamera(renderer->GetActiveCamera());
+    caster->SetProperty(actor->GetProperty());
+    caster->SetBackground(opt.Background[0], opt.Background[1], opt.Background[2]);
+    const auto start = std::chrono::steady_clock::now();
+    caster->Update();
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    buffers = caster->GetOutput();
+    picture = vtkSmartPointer<vtkImageData>::New();
+    picture->SetDimensions(size[0], size[1], 1);
+    picture->GetPointData()->SetScalars(buffers->GetPointData()->GetArray("Colors"));
+  }
+  else
+  {
+    vtkSmartPointer<vtkRenderWindow> win;
+    win.TakeReference(vtkSLIMRenderWindowFactory::CreateRenderWindow(opt.Backend, why));
+    if (!win)
+    {
+      return slim::Fail(why);
+    }
+    win->SetSize(size[0], size[1]);
+    win->SetMultiSamples(0);
+    win->AddRenderer(renderer);
+    // A first frame builds the buffers and shaders; the second is timed.
+    win->Render();
+    mapper->SetMeasurePasses(opt.Stats);
+    const auto start = std::chrono::steady_clock::now();
+    win->Render();
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!opt.Buffers.empty())
+    {
+      buffers = vtkSmartPointer<vtkImageData>::New();
+      mapper->GetSurfaceBuffers(buffers);
+    }
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(win);
+    grab->SetInputBufferTypeToRGB();
+    grab->ReadFrontBufferOff();
+    grab->ShouldRerenderOff();
+    grab->Update();
+    picture = grab->GetOutput();
+  }
+
+  if (!WritePNG(picture, opt.Output, why))
+  {
+    return slim::Fail(why);
+  }
+  if (!opt.Buffers.empty() && buffers)
+  {
+    vtkNew<vtkImageData> out;
+    out->SetDimensions(size[0], size[1], 1);
+    for (const char* name : { "Depth", "Normal", "Position", "Mask" })
+    {
+      out->GetPointData()->AddArray(buffers->GetPointData()->GetArray(name));
+    }
+    vtkNew<vtkXMLImageDataWriter> writer;
+    writer->SetFileName(opt.Buffers.c_str());
+    writer->SetInputData(out);
+    if (!writer->Write())
+    {
+      return slim::Fail("cannot write '" + opt.Buffers + "'");
+    }
+  }
+  std::cout << "wrote " << opt.Output << " (" << size[0] << "x" << size[1] << ", "
+            << (opt.Reference ? "CPU reference" : "vtkSLIMMapper") << ", "
+            << tree->GetNumberOfPoints() << " nodes, " << vtkSLIMTree::GetNumberOfLeaves(tree)
+            << " leaves) in " << std::fixed << std::setprecision(1) << 1000.0 * seconds
+            << " ms\n";
+  if (opt.Stats && !opt.Reference)
+  {
+    const char* passes[] = { "nearest hit", "blend", "resolve" };
+    std::cout << "nodes drawn: " << mapper->GetNumberOfDrawnNodes() << "\n";
+    for (int p = 0; p < 3; ++p)
+    {
+      std::cout << "pass " << p + 1 << " (" << passes[p] << "): " << std::setprecision(2)
+                << mapper->GetPassTime(p) << " ms, " << mapper->GetPassFragments(p)
+                << " fragments\n";
+    }
+  }
+  return 0;
+}
+} // namespace
+
+slim::Command slim::AddRenderCommand(CLI::App& app)
+{
+  auto opt = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand("render",
+    "Render a SLIM surface (or a mesh / point cloud, fitted first) to a PNG, headless");
+  cmd->add_option("FILE", opt->Input, "SLIM tree (.slim2t, .slim2, .vtp) or mesh / points")
+    ->required();
+  cmd->add_option("-o,--output", opt->Output, "PNG file to write")->required();
+  cmd->add_option("--size", opt->Size, "Image size WxH")->capture_default_str();
+  cmd->add_option("--backend", opt->Backend, "OpenGL backend: egl, x (default: auto)");
+  cmd->add_option("--camera", opt->Camera,
+       "azimuth,elevation,zoom applied to the camera that frames the surface")
+    ->capture_default_str();
+  cmd->add_option("--mode", opt->Mode, "shaded, normal, depth, nodes or weights")
+    ->capture_default_str();
+  cmd->add_flag("--reference", opt->Reference, "Use the CPU reference ray caster");
+  cmd->add_option("--buffers", opt->Buffers,
+    "Also write Depth, Normal, Position, Mask as a .vti image");
+  cmd->add_flag("--stats", opt->Stats, "Print nodes drawn and time/fragments per pass");
+  cmd->add_option("--tolerance", opt->Tolerance, "Fit tolerance when FILE is not a tree")
+    ->capture_default_str();
+  cmd->add_option("--color", opt->Color, "Surface colour r g b in [0,1]")->expected(3);
+  cmd->add_option("--background", opt->Background, "Background r g b in [0,1]")->expected(3);
+  return [opt]() { return Run(*opt); };
+}
