@@ -47,7 +47,7 @@ include("${CMAKE_SOURCE_DIR}/Testing/CMake/SLIMTesting.cmake")
 vtk_module_find_modules(slim_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Module")
 vtk_module_scan(
   MODULE_FILES      ${slim_module_files}
-  REQUEST_MODULES   SLIM::Core SLIM::Rendering
+  REQUEST_MODULES   SLIM::Core SLIM::Rendering SLIM::IO
   PROVIDES_MODULES  slim_modules
   ENABLE_TESTS      "${BUILD_TESTING}")
 
@@ -82,6 +82,7 @@ endforeach ()
 add_subdirectory(Module/Python)
 
 add_subdirectory(Utilities/SlimTool)
+add_subdirectory(Utilities/Benchmarks)
 if (BUILD_TESTING)
   add_subdirectory(Testing)
   set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")

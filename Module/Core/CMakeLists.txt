@@ -1,4 +1,8 @@
 set(classes
+  vtkSLIMFitter
+  vtkSLIMImplicitFunction
+  vtkSLIMNormalEstimation
+  vtkSLIMRayCaster
   vtkSLIMTree)
 
 set(headers
@@ -8,3 +12,10 @@ set(headers
 vtk_module_add_module(SLIM::Core
   CLASSES ${classes}
   NOWRAP_HEADERS ${headers})
+
+# Header-only third-party libraries (Debian: libeigen3-dev, libnanoflann-dev), private.
+vtk_module_find_package(PRIVATE PACKAGE Eigen3)
+vtk_module_find_package(PRIVATE PACKAGE nanoflann)
+vtk_module_link(SLIM::Core PRIVATE
+  $<BUILD_INTERFACE:Eigen3::Eigen>
+  $<BUILD_INTERFACE:nanoflann::nanoflann>)

@@ -127,6 +127,26 @@ inline T BSplineWeight(T d, T s)
   }
   return T(0);
 }
+
+/**
+ * d/dd of BSplineWeight(d, s) (for exact gradients of the blend), divided by d so that
+ * grad w = BSplineWeightDerivativeOverD(d, s) * (x - c) stays finite at the centre.
+ */
+template <typename T>
+inline T BSplineWeightDerivativeOverD(T d, T s)
+{
+  const T k = T(1.5) / s;
+  const T u = k * d;
+  if (u < T(0.5))
+  {
+    return T(-2) * k * k; // d(0.75 - k^2 d^2)/dd / d
+  }
+  if (u < T(1.5))
+  {
+    return -(T(1.5) - u) * k / d; // d(0.5 (1.5 - k d)^2)/dd / d
+  }
+  return T(0);
+}
 } // namespace vtkSLIMQuadric
 
 #endif

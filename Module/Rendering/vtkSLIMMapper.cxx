@@ -590,8 +590,10 @@ void vtkSLIMMapper::SetMapperShaderParameters(
     const bool blend = &cellBO == &in.BlendBO;
     program->SetUniformf(
       "slimRadiusScale", static_cast<float>(in.RadiusScale * (blend ? this->BlendRadiusFactor : 1.0)));
-    program->SetUniformf(
-      "slimSupportFactor", static_cast<float>(blend ? this->BlendRadiusFactor : 1.0));
+    // Back-facing culling must bound every hit a pass can use: within R in pass 1, within
+    // the proximity gate around a point of the blend sphere in pass 2.
+    program->SetUniformf("slimSupportFactor",
+      static_cast<float>(blend ? this->BlendRadiusFactor + this->ProximityFactor : 1.0));
     program->SetUniform3f("slimEyeMC", in.EyeMC);
     program->SetUniform3f("slimViewDirMC", in.ViewDirMC);
     program->SetUniformf("slimDepthRadiusScale",

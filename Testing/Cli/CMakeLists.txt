@@ -20,3 +20,98 @@ foreach (backend IN LISTS SLIM_TEST_BACKENDS)
     PASS_REGULAR_EXPRESSION "2 draw buffers: yes"
     FAIL_REGULAR_EXPRESSION "available: +no")
 endforeach ()
+
+# slim info FILE / slim convert IN OUT (SLIM::IO). Bad input: non-zero exit, one line.
+add_test(NAME SLIM::Cli-InfoMissingFile
+  COMMAND "$<TARGET_FILE:slim>" info "${CMAKE_CURRENT_BINARY_DIR}/no-such-tree.slim2t")
+add_test(NAME SLIM::Cli-InfoNotATree
+  COMMAND "$<TARGET_FILE:slim>" info --format slim2t "${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt")
+add_test(NAME SLIM::Cli-ConvertMissingInput
+  COMMAND "$<TARGET_FILE:slim>" convert "${CMAKE_CURRENT_BINARY_DIR}/no-such-tree.slim2"
+    "${CMAKE_CURRENT_BINARY_DIR}/never-written.vtp")
+set_tests_properties(SLIM::Cli-InfoMissingFile SLIM::Cli-InfoNotATree
+  SLIM::Cli-ConvertMissingInput PROPERTIES LABELS "cli" WILL_FAIL TRUE)
+add_test(NAME SLIM::Cli-InfoNotATreeReason
+  COMMAND "$<TARGET_FILE:slim>" info --format slim2t "${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt")
+set_tests_properties(SLIM::Cli-InfoNotATreeReason PROPERTIES LABELS "cli"
+  PASS_REGULAR_EXPRESSION "slim: [^\n]*CMakeLists.txt: [^\n]*not a \\.slim2t file")
+
+set(slim_moai "${SLIM_SHARED_DIR}/data/slim/moai_0.02.slim2")
+set(slim_pai "${SLIM_SHARED_DIR}/data/slim/pai.slim2t")
+if (EXISTS "${slim_moai}" AND EXISTS "${slim_pai}")
+  set(out "${CMAKE_CURRENT_BINARY_DIR}/convert")
+  file(MAKE_DIRECTORY "${out}")
+  add_test(NAME SLIM::Cli-InfoMoai COMMAND "$<TARGET_FILE:slim>" info "${slim_moai}")
+  set_tests_properties(SLIM::Cli-InfoMoai PROPERTIES LABELS "cli"
+    PASS_REGULAR_EXPRESSION "format: +slim2 \\(degree 2\\)\nnodes: +6948\nleaves: +5421\nroots: +410\nlevels: +5 ")
+  add_test(NAME SLIM::Cli-InfoPai COMMAND "$<TARGET_FILE:slim>" info "${slim_pai}")
+  set_tests_properties(SLIM::Cli-InfoPai PROPERTIES LABELS "cli"
+    PASS_REGULAR_EXPRESSION "nodes: +49367\nleaves: +24684\nroots: +1\nlevels: +19 \\(max depth 18\\)")
+  # moai .slim2 -> .vtp -> info; pai .slim2t -> .vtp -> .slim2t, byte-identical to the input.
+  add_test(NAME SLIM::Cli-ConvertMoaiToVtp
+    COMMAND "$<TARGET_FILE:slim>" convert "${slim_moai}" "${out}/moai.vtp")
+  add_test(NAME SLIM::Cli-InfoMoaiVtp COMMAND "$<TARGET_FILE:slim>" info "${out}/moai.vtp")
+  add_test(NAME SLIM::Cli-ConvertPaiToVtp
+    COMMAND "$<TARGET_FILE:slim>" convert "${slim_pai}" "${out}/pai.vtp")
+  add_test(NAME SLIM::Cli-ConvertPaiBack
+    COMMAND "$<TARGET_FILE:slim>" convert "${out}/pai.vtp" "${out}/pai.slim2t")
+  add_test(NAME SLIM::Cli-ConvertPaiIdentical
+    COMMAND "${CMAKE_COMMAND}" -E compare_files "${slim_pai}" "${out}/pai.slim2t")
+  set_tests_properties(SLIM::Cli-ConvertMoaiToVtp PROPERTIES LABELS "cli"
+    FIXTURES_SETUP slim_moai_vtp PASS_REGULAR_EXPRESSION "6948 nodes, 5421 leaves")
+  set_tests_properties(SLIM::Cli-InfoMoaiVtp PROPERTIES LABELS "cli"
+    FIXTURES_REQUIRED slim_moai_vtp
+    PASS_REGULAR_EXPRESSION "format: +vtp\nnodes: +6948\nleaves: +5421\n")
+  set_tests_properties(SLIM::Cli-ConvertPaiToVtp PROPERTIES LABELS "cli"
+    FIXTURES_SETUP slim_pai_vtp PASS_REGULAR_EXPRESSION "49367 nodes, 24684 leaves")
+  set_tests_properties(SLIM::Cli-ConvertPaiBack PROPERTIES LABELS "cli"
+    FIXTURES_REQUIRED slim_pai_vtp FIXTURES_SETUP slim_pai_back)
+  set_tests_properties(SLIM::Cli-ConvertPaiIdentical PROPERTIES LABELS "cli"
+    FIXTURES_REQUIRED slim_pai_back)
+endif ()
+
+# slim fit (vtkSLIMFitter). Bad input: non-zero exit and a one-line reason.
+set(fit_out "${CMAKE_CURRENT_BINARY_DIR}/fit")
+file(MAKE_DIRECTORY "${fit_out}")
+add_test(NAME SLIM::Cli-FitMissingInput
+  COMMAND "$<TARGET_FILE:slim>" fit "${fit_out}/no-such-points.xyz" -o "${fit_out}/never.vtp")
+add_test(NAME SLIM::Cli-FitNotPoints
+  COMMAND "$<TARGET_FILE:slim>" fit "${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt" -o "${fit_out}/never.vtp")
+add_test(NAME SLIM::Cli-FitBadDegree
+  COMMAND "$<TARGET_FILE:slim>" fit "${fit_out}/no-such-points.xyz" -o "${fit_out}/never.vtp"
+    --degree cubic)
+set_tests_properties(SLIM::Cli-FitMissingInput SLIM::Cli-FitNotPoints SLIM::Cli-FitBadDegree
+  PROPERTIES LABELS "cli" WILL_FAIL TRUE)
+add_test(NAME SLIM::Cli-FitMissingInputReason
+  COMMAND "$<TARGET_FILE:slim>" fit "${fit_out}/no-such-points.xyz" -o "${fit_out}/never.vtp")
+set_tests_properties(SLIM::Cli-FitMissingInputReason PROPERTIES LABELS "cli"
+  PASS_REGULAR_EXPRESSION "^slim: [^\n]*no-such-points.xyz: no such file\n$")
+add_test(NAME SLIM::Cli-FitNotPointsReason
+  COMMAND "$<TARGET_FILE:slim>" fit "${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt" -o "${fit_out}/never.vtp")
+set_tests_properties(SLIM::Cli-FitNotPointsReason PROPERTIES LABELS "cli"
+  PASS_REGULAR_EXPRESSION "^slim: [^\n]*CMakeLists.txt: unknown point file type '.txt'[^\n]*\n$")
+
+set(slim_bunny_pts "${SLIM_SHARED_DIR}/data/models/bunny_pts.xyz")
+if (EXISTS "${slim_bunny_pts}")
+  # The same fit with 1 and 2 threads: byte-identical files; the tree reads back oriented.
+  foreach (threads IN ITEMS 1 2)
+    add_test(NAME SLIM::Cli-FitBunnyThreads${threads}
+      COMMAND "$<TARGET_FILE:slim>" fit "${slim_bunny_pts}" -o "${fit_out}/bunny-${threads}.vtp"
+        --tolerance 2e-3 --threads ${threads})
+    set_tests_properties(SLIM::Cli-FitBunnyThreads${threads} PROPERTIES LABELS "cli"
+      FIXTURES_SETUP slim_fit_bunny${threads}
+      PASS_REGULAR_EXPRESSION "input: +[^\n]*bunny_pts.xyz \\(34835 points, normals: [^\n]*\\)\nnodes: +[0-9]+\nleaves: +[0-9]+ \\([0-9]+ linear\\)\ndepth: +[0-9]+\ntolerance: +0.002 [^\n]*\nRMS error: +[0-9.e-]+ x diagonal[^\n]*\nmax error: [^\n]*\nseconds: [^\n]*, ${threads} threads\\)\nwritten: ")
+  endforeach ()
+  add_test(NAME SLIM::Cli-FitBunnyIdentical
+    COMMAND "${CMAKE_COMMAND}" -E compare_files "${fit_out}/bunny-1.vtp" "${fit_out}/bunny-2.vtp")
+  add_test(NAME SLIM::Cli-FitBunnyInfo COMMAND "$<TARGET_FILE:slim>" info "${fit_out}/bunny-1.vtp")
+  add_test(NAME SLIM::Cli-FitTreeIsNotPoints
+    COMMAND "$<TARGET_FILE:slim>" fit "${fit_out}/bunny-1.vtp" -o "${fit_out}/never.vtp")
+  set_tests_properties(SLIM::Cli-FitBunnyIdentical PROPERTIES LABELS "cli"
+    FIXTURES_REQUIRED "slim_fit_bunny1;slim_fit_bunny2")
+  set_tests_properties(SLIM::Cli-FitBunnyInfo PROPERTIES LABELS "cli"
+    FIXTURES_REQUIRED slim_fit_bunny1 PASS_REGULAR_EXPRESSION "roots: +1\n[^\n]*\n[^\n]*\n[^\n]*\noriented: +yes")
+  set_tests_properties(SLIM::Cli-FitTreeIsNotPoints PROPERTIES LABELS "cli"
+    FIXTURES_REQUIRED slim_fit_bunny1
+    PASS_REGULAR_EXPRESSION "^slim: [^\n]*bunny-1.vtp: the points have no 'Normals' array\n$")
+endif ()

@@ -9,12 +9,20 @@ endif ()
 add_executable(slim
   SlimMain.cxx
   SlimCommands.h
-  SlimInfo.cxx)
+  SlimInfo.cxx
+  SlimConvert.cxx
+  SlimFit.cxx
+  SlimRender.cxx
+  SlimTreeFile.h
+  SlimTreeFile.cxx)
 target_link_libraries(slim PRIVATE
   CLI11::CLI11
   SLIM::Core
+  SLIM::IO
   SLIM::Rendering
   VTK::CommonCore
+  VTK::IOImage
+  VTK::IOXML
   VTK::RenderingCore
   VTK::RenderingOpenGL2)
 target_compile_definitions(slim PRIVATE "SLIM_VERSION=\"${PROJECT_VERSION}\"")

@@ -19,6 +19,9 @@ namespace slim
 using Command = std::function<int()>;
 
 Command AddInfoCommand(CLI::App& app);
+Command AddConvertCommand(CLI::App& app);
+Command AddFitCommand(CLI::App& app);
+Command AddRenderCommand(CLI::App& app);
 
 /// Print "slim: <message>" on stderr and return the failure exit status.
 int Fail(const std::string& message);

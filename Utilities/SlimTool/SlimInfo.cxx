@@ -1,13 +1,20 @@
 // SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
 // SPDX-License-Identifier: BSD-3-Clause
-// `slim info [--gl] [--backend B]`: versions and what each OpenGL backend offers.
+// `slim info [FILE] [--gl] [--backend B]`: versions, what each OpenGL backend offers, and
+// with FILE a summary of a SLIM tree file (.slim2t, .slim2, .vtp).
 #include "SlimCommands.h"
+#include "SlimTreeFile.h"
 
 #include "vtkSLIMEGLRenderWindow.h"
+#include "vtkSLIMReader.h"
+#include "vtkSLIMTree.h"
 #include "vtkSLIMOpenGLProbe.h"
 #include "vtkSLIMRenderWindowFactory.h"
 
+#include "vtkDataArray.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
 #include "vtkSmartPointer.h"
 #include "vtkVersion.h"
@@ -24,7 +31,63 @@ struct InfoOptions
 {
   bool GL = false;
   std::string Backend;
+  std::string File;
+  std::string Format = "auto";
 };
+
+// Format, counts, bounds, radius range and oriented flag of a tree file.
+int ReportFile(const InfoOptions& opt)
+{
+  const int format = slim::ParseTreeFormat(opt.Format);
+  if (format < 0)
+  {
+    return slim::Fail("unknown format '" + opt.Format + "' (use auto, slim2t, slim2 or vtp)");
+  }
+  vtkNew<vtkSLIMReader> reader;
+  reader->SetFormat(format);
+  std::string why;
+  if (!slim::ReadTree(reader, opt.File, why))
+  {
+    return slim::Fail(why);
+  }
+  vtkPolyData* tree = reader->GetOutput();
+  double b[6];
+  tree->GetBounds(b);
+  double r[2];
+  tree->GetPointData()->GetArray(vtkSLIMTree::RadiusArrayName())->GetRange(r, 0);
+  std::cout << "file:      " << opt.File << "\n"
+            << "format:    " << vtkSLIMReader::GetFormatAsString(reader->GetFormatRead());
+  if (reader->GetFileDegree() != 0)
+  {
+    std::cout << " (degree " << reader->GetFileDegree() << ")";
+  }
+  std::cout << "\n"
+            << "nodes:     " << reader->GetNumberOfNodes() << "\n"
+            << "leaves:    " << reader->GetNumberOfLeaves() << "\n"
+            << "roots:     " << reader->GetNumberOfRoots() << "\n"
+            << "levels:    " << reader->GetNumberOfLevels() << " (max depth "
+            << reader->GetNumberOfLevels() - 1 << ")\n";
+  if (reader->GetNumberOfChildlessInternalNodes() > 0)
+  {
+    std::cout << "childless internal balls: " << reader->GetNumberOfChildlessInternalNodes()
+              << "\n";
+  }
+  if (reader->GetNumberOfUnparentedNodes() > 0)
+  {
+    std::cout << "unparented balls (roots): " << reader->GetNumberOfUnparentedNodes() << "\n";
+  }
+  std::cout << "bounds:    x [" << b[0] << ", " << b[1] << "]  y [" << b[2] << ", " << b[3]
+            << "]  z [" << b[4] << ", " << b[5] << "] (centres)\n"
+            << "radius:    [" << r[0] << ", " << r[1] << "]\n"
+            << "oriented:  " << (vtkSLIMTree::IsOriented(tree) ? "yes" : "no");
+  if (reader->GetFormatRead() == vtkSLIMReader::FORMAT_SLIM2T && reader->GetFileDegree() < 0 &&
+    vtkSLIMTree::IsOriented(tree))
+  {
+    std::cout << " (the .slim2t default: the header's unoriented flag is unreliable)";
+  }
+  std::cout << "\n";
+  return 0;
+}
 
 int ReportGL(const InfoOptions& opt)
 {
@@ -84,12 +147,25 @@ slim::Command slim::AddInfoCommand(CLI::App& app)
 {
   auto opt = std::make_shared<InfoOptions>();
   CLI::App* cmd =
-    app.add_subcommand("info", "Versions; with --gl, what each OpenGL backend offers here");
+    app.add_subcommand("info",
+      "Versions; with FILE, a summary of a SLIM tree file; with --gl, what each OpenGL "
+      "backend offers here");
   cmd->add_flag("--gl", opt->GL, "Probe the OpenGL backends (context, limits, float blending)");
   cmd->add_option("--backend", opt->Backend, "Probe only this backend (egl, x, osmesa)");
+  cmd->add_option("FILE", opt->File, "A SLIM tree file (.slim2t, .slim2, .vtp) to summarise");
+  cmd->add_option("--format", opt->Format, "Format of FILE: auto (from the extension), slim2t, "
+                                           "slim2 or vtp");
   return [opt]() {
     std::cout << "SLIM-VTK " << SLIM_VERSION << "\n"
               << "VTK " << vtkVersion::GetVTKVersion() << "\n";
+    if (!opt->File.empty())
+    {
+      const int status = ReportFile(*opt);
+      if (status != 0 || !(opt->GL || !opt->Backend.empty()))
+      {
+        return status;
+      }
+    }
     if (opt->GL || !opt->Backend.empty())
     {
       return ReportGL(*opt);

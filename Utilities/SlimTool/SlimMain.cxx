@@ -28,6 +28,9 @@ int main(int argc, char* argv[])
     commands[app.get_subcommands({})[before]] = std::move(cmd);
   };
   add(&slim::AddInfoCommand);
+  add(&slim::AddConvertCommand);
+  add(&slim::AddFitCommand);
+  add(&slim::AddRenderCommand);
 
   try
   {

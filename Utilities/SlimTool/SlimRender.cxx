@@ -51,6 +51,9 @@ struct RenderOptions
   std::string Buffers;
   bool Stats = false;
   double Tolerance = 1e-3;
+  int WeightExponent = 1;
+  double BlendFactor = 1.5;
+  double Proximity = 1.0;
   std::vector<double> Color = { 0.85, 0.75, 0.6 };
   std::vector<double> Background = { 0.1, 0.1, 0.15 };
 };
@@ -166,6 +169,9 @@ int Run(const RenderOptions& opt)
   vtkNew<vtkSLIMMapper> mapper;
   mapper->SetInputData(tree);
   mapper->SetDisplayMode(mode->second);
+  mapper->SetWeightExponent(opt.WeightExponent);
+  mapper->SetBlendRadiusFactor(opt.BlendFactor);
+  mapper->SetProximityFactor(opt.Proximity);
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(opt.Color[0], opt.Color[1], opt.Color[2]);
@@ -193,6 +199,7 @@ int Run(const RenderOptions& opt)
     caster->SetCamera(renderer->GetActiveCamera());
     caster->SetProperty(actor->GetProperty());
     caster->SetBackground(opt.Background[0], opt.Background[1], opt.Background[2]);
+    caster->SetBlendRadiusFactor(opt.BlendFactor);
     const auto start = std::chrono::steady_clock::now();
     caster->Update();
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -292,6 +299,16 @@ slim::Command slim::AddRenderCommand(CLI::App& app)
     "Also write Depth, Normal, Position, Mask as a .vti image");
   cmd->add_flag("--stats", opt->Stats, "Print nodes drawn and time/fragments per pass");
   cmd->add_option("--tolerance", opt->Tolerance, "Fit tolerance when FILE is not a tree")
+    ->capture_default_str();
+  cmd->add_option("--weight-exponent", opt->WeightExponent, "Blend with w (1) or w^2 (2)")
+    ->check(CLI::Range(1, 2))
+    ->capture_default_str();
+  cmd->add_option("--blend-factor", opt->BlendFactor, "Blend radius in units of R")
+    ->check(CLI::Range(1.0, 4.0))
+    ->capture_default_str();
+  cmd->add_option("--proximity", opt->Proximity,
+       "Blend hits farther than this times R from the nearest hit are rejected")
+    ->check(CLI::Range(0.0, 100.0))
     ->capture_default_str();
   cmd->add_option("--color", opt->Color, "Surface colour r g b in [0,1]")->expected(3);
   cmd->add_option("--background", opt->Background, "Background r g b in [0,1]")->expected(3);

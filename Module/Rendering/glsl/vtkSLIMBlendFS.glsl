@@ -1,9 +1,11 @@
 //VTK::System::Dec
-// vtkSLIMBlendFS (pass 2, blend): each node whose blend sphere (slimBlendFactor * R) the
-// ray crosses contributes its own hit nearest to the pixel's pass-1 hit P, weighted by
-// the quadratic B-spline of the distance to its centre over the blend radius (zero
-// continuously at the rim; vtkSLIMQuadric::BSplineWeight), raised to slimWeightExponent.
-// Hits farther than slimProximity * R (in VC) from P are rejected. Additive blending
+// vtkSLIMBlendFS (pass 2, blend): each node whose blend sphere (slimBlendFactor * R)
+// contains the pixel's pass-1 hit P contributes its own hit p nearest to P along the ray
+// (none farther than slimProximity * R from P) and its gradient there, weighted by the
+// quadratic B-spline of |P - c| over the blend radius (zero continuously at the rim;
+// vtkSLIMQuadric::BSplineWeight), raised to slimWeightExponent. Taking the weight at P,
+// where the blend is evaluated, rather than at each p matched the CPU reference best
+// (Utilities/Benchmarks figures in the README). Additive blending
 // (GL_ONE, GL_ONE) accumulates, relative to P for precision:
 //   output 0: (sum w (p - P), sum w)      output 1: (sum w grad f, sum w), both in VC.
 // A node whose centre is farther than (slimBlendFactor + slimProximity) R from P cannot
@@ -69,26 +71,26 @@ void main()
   vec3 nearestMC = (VCMCMatrix * vec4(nearest.xyz, 1.0)).xyz - centerMCGSOutput.xyz;
   float tNearest = dot(nearestMC - o, d) / dot(d, d);
   float support = slimBlendFactor * R;
+  // The weight is taken at P, where the blend is evaluated: nodes whose blend sphere does
+  // not contain P do not count.
+  float w = slimWeight(length(nearestMC), support);
+  if (w <= 0.0)
+  {
+    discard;
+  }
+  // This node's own surface along the ray, within the proximity gate around P.
+  float gateT = slimProximity * radiusVC / length(mat3(MCVCMatrix) * d);
   float t;
   vec3 x;
-  if (!slimIntersect(o, d, support, coefAGSOutput, coefBGSOutput, coefCGSOutput, tNearest, t, x))
+  if (!slimIntersectInterval(o, d, tNearest - gateT, tNearest + gateT, coefAGSOutput,
+        coefBGSOutput, coefCGSOutput, tNearest, t, x))
   {
     discard;
   }
   vec3 deltaVC = mat3(MCVCMatrix) * ((t - tNearest) * d);
-  float gate = slimProximity * radiusVC;
-  if (dot(deltaVC, deltaVC) > gate * gate)
-  {
-    discard;
-  }
-  float w = slimWeight(length(x), support);
   if (slimWeightExponent == 2)
   {
     w *= w;
-  }
-  if (w <= 0.0)
-  {
-    discard;
   }
   vec3 gradientVC = slimNormalMatrix * slimGradient(x, coefAGSOutput, coefBGSOutput, coefCGSOutput);
   gl_FragData[0] = vec4(w * deltaVC, w);

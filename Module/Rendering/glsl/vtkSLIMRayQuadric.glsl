@@ -75,17 +75,11 @@ int slimSolve(float qa, float qb, float qc, float span, out vec2 roots)
   return 2;
 }
 
-// Roots of the node's quadric along o + t d inside the sphere of radius R, facing the
-// viewer when oriented. Finds the one nearest to tTarget (tTarget = -1e30: the first).
-bool slimIntersect(vec3 o, vec3 d, float R, vec4 A, vec4 B, vec2 C, float tTarget,
-  out float tHit, out vec3 xHit)
+// Roots of the node's quadric along o + t d for t in [t0, t1], facing the viewer when
+// oriented. Finds the one nearest to tTarget (tTarget = -1e30: the first).
+bool slimIntersectInterval(vec3 o, vec3 d, float t0, float t1, vec4 A, vec4 B, vec2 C,
+  float tTarget, out float tHit, out vec3 xHit)
 {
-  float t0;
-  float t1;
-  if (!slimSphereInterval(o, d, R, t0, t1))
-  {
-    return false;
-  }
   // Solve from the entry point for precision.
   vec3 e = o + t0 * d;
   float span = t1 - t0;
@@ -120,4 +114,17 @@ bool slimIntersect(vec3 o, vec3 d, float R, vec4 A, vec4 B, vec2 C, float tTarge
     }
   }
   return found;
+}
+
+// The same inside the sphere |x| <= R.
+bool slimIntersect(vec3 o, vec3 d, float R, vec4 A, vec4 B, vec2 C, float tTarget,
+  out float tHit, out vec3 xHit)
+{
+  float t0;
+  float t1;
+  if (!slimSphereInterval(o, d, R, t0, t1))
+  {
+    return false;
+  }
+  return slimIntersectInterval(o, d, t0, t1, A, B, C, tTarget, tHit, xHit);
 }

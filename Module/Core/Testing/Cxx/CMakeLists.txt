@@ -1,5 +1,26 @@
 set(tests)
 slim_add_tests_cxx(vtkSLIMCoreCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
+  TestSLIMImplicitFunction.cxx
+  TestSLIMImplicitFunctionSurfaces.cxx
+  TestSLIMRayCaster.cxx
   TestSLIMTree.cxx)
 slim_test_cxx_executable(vtkSLIMCoreCxxTests tests)
+
+# Normal estimation for fitting input (own executable, so other lists stay independent).
+set(normals_tests)
+slim_add_tests_cxx(vtkSLIMCoreNormalsCxxTests normals_tests
+  NO_DATA NO_VALID NO_OUTPUT
+  TestSLIMNormalEstimation.cxx)
+slim_test_cxx_executable(vtkSLIMCoreNormalsCxxTests normals_tests)
+
+# vtkSLIMFitter (own executable).
+set(fitter_tests)
+slim_add_tests_cxx(vtkSLIMCoreFitterCxxTests fitter_tests
+  NO_DATA NO_VALID NO_OUTPUT
+  TestSLIMFitterBadInput.cxx
+  TestSLIMFitterDegree.cxx
+  TestSLIMFitterScans.cxx
+  TestSLIMFitterShapes.cxx
+  TestSLIMFitterThreads.cxx)
+slim_test_cxx_executable(vtkSLIMCoreFitterCxxTests fitter_tests)

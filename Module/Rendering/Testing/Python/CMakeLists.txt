@@ -1,3 +1,6 @@
 slim_add_python_test(SLIM::RenderingPython TestSLIMBasicScene
   SCRIPT TestSLIMBasicScene.py
   RENDERING)
+slim_add_python_test(SLIM::RenderingPython TestSLIMMapperReference
+  SCRIPT TestSLIMMapperReference.py
+  RENDERING)

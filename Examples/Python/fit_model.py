@@ -1,0 +1,107 @@
+"""Fit a SLIM tree (sparse low-degree implicit) to oriented points and write it.
+
+    . build/slim-env.sh
+    /usr/bin/python3 Examples/Python/fit_model.py -o torus.vtp
+    /usr/bin/python3 Examples/Python/fit_model.py -i ../shared/data/models/bunny_pts.xyz -o bunny.slim2t
+
+Without ``-i`` the input is a generated torus (major radius 1, minor 0.35) sampled with
+exact outward normals; with ``-i`` any point file vtkSLIMPointCloudReader reads (.ply,
+.obj, .off, .stl, .xyz, ...). The tree is written by vtkSLIMWriter (.vtp, .slim2t or
+.slim2 by extension) and the fit's figures are printed.
+"""
+
+import argparse
+import math
+import random
+import sys
+import time
+
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+
+from vtkslim.vtkSLIMCore import vtkSLIMFitter, vtkSLIMTree
+from vtkslim.vtkSLIMIO import vtkSLIMPointCloudReader, vtkSLIMWriter
+
+
+def torus_points(count, seed=1, major=1.0, minor=0.35):
+    """`count` points uniformly spread (in area) on a torus, with outward unit normals."""
+    rng = random.Random(seed)
+    points = vtkPoints()
+    points.SetDataTypeToDouble()
+    normals = vtkDoubleArray()
+    normals.SetName("Normals")
+    normals.SetNumberOfComponents(3)
+    while points.GetNumberOfPoints() < count:
+        theta = 2.0 * math.pi * rng.random()
+        phi = 2.0 * math.pi * rng.random()
+        # rejection sampling: the area element is proportional to major + minor cos(phi)
+        if rng.random() * (major + minor) > major + minor * math.cos(phi):
+            continue
+        n = (math.cos(phi) * math.cos(theta), math.cos(phi) * math.sin(theta), math.sin(phi))
+        ring = major + minor * math.cos(phi)
+        points.InsertNextPoint(ring * math.cos(theta), ring * math.sin(theta), minor * n[2])
+        normals.InsertNextTuple3(*n)
+    cloud = vtkPolyData()
+    cloud.SetPoints(points)
+    cloud.GetPointData().AddArray(normals)
+    return cloud
+
+
+def read_points(path):
+    reader = vtkSLIMPointCloudReader()
+    reader.SetFileName(path)
+    reader.Update()
+    if reader.GetOutput().GetNumberOfPoints() == 0:
+        raise SystemExit("fit_model.py: could not read oriented points from %s" % path)
+    return reader.GetOutput()
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("-i", "--input", help="point file (default: a generated torus)")
+    parser.add_argument("-o", "--output", default="fit_model.vtp",
+                        help="tree file to write (.vtp, .slim2t, .slim2)")
+    parser.add_argument("--points", type=int, default=20000,
+                        help="points of the generated torus")
+    parser.add_argument("--tolerance", type=float, default=1e-3,
+                        help="tolerance relative to the bounding-box diagonal")
+    parser.add_argument("--degree", choices=("adaptive", "linear", "quadratic"),
+                        default="adaptive")
+    args = parser.parse_args(argv)
+
+    cloud = read_points(args.input) if args.input else torus_points(args.points)
+
+    fitter = vtkSLIMFitter()
+    fitter.SetInputData(cloud)
+    fitter.SetTolerance(args.tolerance)
+    fitter.SetDegreePolicy({"adaptive": vtkSLIMFitter.ADAPTIVE, "linear": vtkSLIMFitter.LINEAR,
+                            "quadratic": vtkSLIMFitter.QUADRATIC}[args.degree])
+    start = time.perf_counter()
+    fitter.Update()
+    seconds = time.perf_counter() - start
+    tree = fitter.GetOutput()
+    if not vtkSLIMTree.IsValid(tree):
+        raise SystemExit("fit_model.py: the fit failed: %s" % vtkSLIMTree.Check(tree))
+
+    writer = vtkSLIMWriter()
+    writer.SetInputData(tree)
+    writer.SetFileName(args.output)
+    if not writer.Write():
+        raise SystemExit("fit_model.py: could not write %s" % args.output)
+
+    diagonal = fitter.GetBoundingBoxDiagonal()
+    print("input:     %s (%d points)" % (args.input or "generated torus",
+                                          cloud.GetNumberOfPoints()))
+    print("nodes:     %d" % fitter.GetNumberOfNodes())
+    print("leaves:    %d (%d linear)" % (fitter.GetNumberOfLeaves(),
+                                         fitter.GetNumberOfLinearLeaves()))
+    print("depth:     %d" % fitter.GetDepth())
+    print("RMS error: %.3g x diagonal" % (fitter.GetBlendedRMSError() / diagonal))
+    print("max error: %.3g x diagonal" % (fitter.GetBlendedMaximumError() / diagonal))
+    print("seconds:   %.2f" % seconds)
+    print("written:   %s" % args.output)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,261 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkSLIMFitter
+ * @brief   Fit a SLIM tree (sparse low-degree implicit) to oriented points.
+ *
+ * Input: a vtkPolyData whose points carry unit outward normals in a 3-component point
+ * array named `Normals` (or the active normals). Output: a SLIM tree in the schema of
+ * vtkSLIMTree (one root; breadth-first; every node with its own fit, so that interior
+ * nodes serve as level of detail).
+ *
+ * The construction follows Ohtake, Belyaev, Alexa, "Sparse Low-degree Implicit
+ * Surfaces with Applications to High Quality Rendering, Feature Extraction, and
+ * Smoothing" (SGP 2005) and their multi-level partition of unity (MPU, SIGGRAPH 2003):
+ *
+ * 1. An adaptive octree over the bounding cube of the points (the bounding box made
+ *    cubic and enlarged by BoundingBoxPadding on each side).
+ * 2. Every cell gets a support ball centred at the cell centre with radius
+ *    R = SupportFactor x cell diagonal. If the ball holds fewer than MinimumPoints
+ *    points, R grows to the distance of the MinimumPoints-th nearest point (at most
+ *    25 times): growing to exactly that radius, rather than in 1.5x steps, keeps the
+ *    leaves at the sampling resolution as small, hence as accurate, as N_min allows.
+ *    Cells are kept only where they hold points; balls holding more than
+ *    MaximumFitPoints points are fitted to an even subset (errors still use all).
+ * 3. A local polynomial is fitted by weighted least squares to the points within the
+ *    blend radius 1.5 R (the radius over which vtkSLIMImplicitFunction and the renderer
+ *    blend a node), with the renderer's weights w_i =
+ *    vtkSLIMQuadric::BSplineWeight(|p_i - c|, 1.5 R). It minimises
+ *    sum_i w_i (f(p_i)^2 + NormalWeight |P_i grad f(p_i)|^2), P_i = I - n_i n_i^T the
+ *    projection on the tangent plane (the gradient must follow the normal), subject to
+ *    sum_i w_i grad f(p_i) . n_i = sum_i w_i (mean normal derivative 1: f grows
+ *    outward, f < 0 inside, |grad f| ~ 1 on the points). The objective is homogeneous,
+ *    so a surface a quadric represents exactly (sphere, ellipsoid, cylinder) is fitted
+ *    exactly: no position is traded for a unit gradient. The fit runs in a local frame
+ *    (centred, scaled by the points' weighted RMS distance, rotated so that z is the
+ *    mean normal), with a small rotation-invariant ridge (Regularization, on the
+ *    Frobenius norm of the quadratic part) that picks the flattest quadric where planar
+ *    data leave it free; the result is expressed in the schema's coordinates (local to
+ *    the centre, unscaled, the authors' monomial order).
+ * 4. Degree ("low-degree"): with DegreePolicy Adaptive a linear fit is kept where its
+ *    error is within the tolerance (or not worse than the quadric's), else the quadric;
+ *    Linear and Quadratic force one.
+ * 5. The node error is the largest Taubin distance |f(p)| / |grad f(p)| over the points
+ *    of the support ball |p - c| <= R (a point where grad f opposes the normal counts
+ *    as an error of 1.5 R). A cell is subdivided into its octants that contain points
+ *    while its error exceeds Tolerance x the bounding-box diagonal and its depth is
+ *    below MaximumDepth.
+ *    With StopAtDataResolution (default on) a cell whose ball had to grow is a leaf:
+ *    its children would only refit the same points. Every node keeps its own fit, and
+ *    its Error array entry is that error (input units).
+ * 6. Optionally (ComputeBlendedError, default on) the blend of the leaves, exactly as
+ *    rendered (leaves, 1.5 R, B-spline weights), is evaluated at every input point, and
+ *    the RMS and largest Taubin distance are reported by GetBlendedRMSError() and
+ *    GetBlendedMaximumError().
+ *
+ * Unlike the authors' mesh2slim (one leaf per triangle, binary merges), the tree is
+ * sparse: a leaf covers many points wherever a plane or a quadric is accurate enough.
+ * Measured with the 1e-3 default: the Stanford bunny (34,835 points) gives 14,725 nodes
+ * and 10,572 leaves with an RMS blended error of 2.4e-4 of the diagonal; a 1,000,000
+ * point bumpy sphere 4,480 nodes. Where the data cannot be fitted to the tolerance (scan
+ * noise, parts thinner than the ball at the sampling resolution, e.g. ears and fingers)
+ * the leaves sit at the sampling resolution and there hold a few points each.
+ *
+ * @warning The octree is processed level by level, the cells of a level in parallel
+ * with vtkSMPTools; every cell's result depends on that cell alone and nodes are
+ * numbered serially, so the output is bit-identical for any number of threads and any
+ * SMP backend.
+ *
+ * @warning Bad input (no points, no or wrongly sized normals, non-finite coordinates,
+ * zero normals, a degenerate bounding box) is reported with vtkErrorMacro and yields an
+ * empty output. An aborted execution (SetAbortExecute) yields an empty output too.
+ *
+ * @warning Normals must be consistently oriented (outward). The fit trusts them: f < 0
+ * inside follows from them.
+ *
+ * @warning A child's ball is not always inside its parent's (grown balls), and a child
+ * can have a larger error than its parent (its smaller ball may hold fewer, harder
+ * points); the tree format allows both (readers of .slim2t warn).
+ *
+ * @sa vtkSLIMTree vtkSLIMQuadric vtkSLIMNode
+ */
+#ifndef vtkSLIMFitter_h
+#define vtkSLIMFitter_h
+
+#include "vtkPolyDataAlgorithm.h"
+#include "vtkSLIMCoreModule.h" // For export macro
+
+class VTKSLIMCORE_EXPORT vtkSLIMFitter : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkSLIMFitter* New();
+  vtkTypeMacro(vtkSLIMFitter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** Polynomial degrees the fitter may use for a node. */
+  enum DegreePolicies
+  {
+    ADAPTIVE = 0,  ///< linear where accurate enough, else quadratic (SLIM's "low degree")
+    LINEAR = 1,    ///< planes only
+    QUADRATIC = 2  ///< quadrics only
+  };
+
+  ///@{
+  /**
+   * Approximation tolerance epsilon, relative to the diagonal of the points' bounding
+   * box: a node is subdivided while its error exceeds Tolerance x diagonal. Default
+   * 1e-3 (the order of the paper's models); 1e-4 for close fits of smooth data.
+   */
+  vtkSetClampMacro(Tolerance, double, 1e-9, 1.0);
+  vtkGetMacro(Tolerance, double);
+  ///@}
+
+  ///@{
+  /** Deepest octree level (the root is level 0). Default 12, at most 20. */
+  vtkSetClampMacro(MaximumDepth, int, 0, 20);
+  vtkGetMacro(MaximumDepth, int);
+  ///@}
+
+  ///@{
+  /**
+   * N_min: a support ball grows (1.5x steps) until it holds at least this many points.
+   * Default 15.
+   */
+  vtkSetClampMacro(MinimumPoints, int, 1, 100000);
+  vtkGetMacro(MinimumPoints, int);
+  ///@}
+
+  ///@{
+  /**
+   * Largest number of points a node's polynomial is fitted to: a ball holding more
+   * (coarse levels of large inputs) is fitted to an evenly strided subset of them, with
+   * weights scaled to match; its error is still measured on every point. Default 4096.
+   */
+  vtkSetClampMacro(MaximumFitPoints, vtkIdType, 64, VTK_ID_MAX);
+  vtkGetMacro(MaximumFitPoints, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
+   * alpha: the initial support radius of a cell is alpha x the cell's diagonal. It must
+   * exceed 1/2 for the balls to cover their cells. Default 0.75, as in MPU.
+   */
+  vtkSetClampMacro(SupportFactor, double, 0.5, 4.0);
+  vtkGetMacro(SupportFactor, double);
+  ///@}
+
+  ///@{
+  /** Degrees the fitter may use (see DegreePolicies). Default ADAPTIVE. */
+  vtkSetClampMacro(DegreePolicy, int, ADAPTIVE, QUADRATIC);
+  vtkGetMacro(DegreePolicy, int);
+  void SetDegreePolicyToAdaptive() { this->SetDegreePolicy(ADAPTIVE); }
+  void SetDegreePolicyToLinear() { this->SetDegreePolicy(LINEAR); }
+  void SetDegreePolicyToQuadratic() { this->SetDegreePolicy(QUADRATIC); }
+  const char* GetDegreePolicyAsString();
+  ///@}
+
+  ///@{
+  /**
+   * Weight of the normal term |P grad f(p)|^2 (the gradient's component across the
+   * normal) against the value term f(p)^2, both in the node's frame scaled to unit RMS
+   * radius. Larger values follow the normals more closely, smaller ones the positions.
+   * Default 0.1.
+   */
+  vtkSetClampMacro(NormalWeight, double, 1e-6, 1e3);
+  vtkGetMacro(NormalWeight, double);
+  ///@}
+
+  ///@{
+  /**
+   * Ridge on the Frobenius norm of a quadric's second-order part, relative to the sum
+   * of the weights, in the node's frame. It only matters where the data leave a
+   * direction undetermined (planar patches). Default 1e-6.
+   */
+  vtkSetClampMacro(Regularization, double, 0.0, 1.0);
+  vtkGetMacro(Regularization, double);
+  ///@}
+
+  ///@{
+  /**
+   * Padding of the bounding cube on each side, relative to its largest extent.
+   * Default 0.05.
+   */
+  vtkSetClampMacro(BoundingBoxPadding, double, 0.0, 1.0);
+  vtkGetMacro(BoundingBoxPadding, double);
+  ///@}
+
+  ///@{
+  /**
+   * Make a cell a leaf when its support ball had to grow to hold MinimumPoints points
+   * (its children would refit the same points at a finer level). Default on. Off is
+   * MPU's rule, subdividing until the error or MaximumDepth stops it: slightly more
+   * accurate at the sampling resolution, but with long chains of single children that
+   * share nearly the same ball (e.g. 4.6 times more nodes than leaves on a scan).
+   */
+  vtkSetMacro(StopAtDataResolution, bool);
+  vtkGetMacro(StopAtDataResolution, bool);
+  vtkBooleanMacro(StopAtDataResolution, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Evaluate the rendered blend of the leaves at every input point after the fit and
+   * record its RMS and largest Taubin distance. Default on.
+   */
+  vtkSetMacro(ComputeBlendedError, bool);
+  vtkGetMacro(ComputeBlendedError, bool);
+  vtkBooleanMacro(ComputeBlendedError, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Results of the last execution. Errors are Taubin distances |F| / |grad F| of the
+   * leaves' blend F at the input points, in input units (0 unless
+   * ComputeBlendedError); BlendedUncoveredPoints counts points no leaf covers (expected
+   * 0). The bounding-box diagonal is the unit of Tolerance.
+   */
+  vtkGetMacro(BlendedRMSError, double);
+  vtkGetMacro(BlendedMaximumError, double);
+  vtkGetMacro(BlendedUncoveredPoints, vtkIdType);
+  vtkGetMacro(BoundingBoxDiagonal, double);
+  vtkGetMacro(NumberOfNodes, vtkIdType);
+  vtkGetMacro(NumberOfLeaves, vtkIdType);
+  vtkGetMacro(NumberOfLinearLeaves, vtkIdType);
+  vtkGetMacro(Depth, int);
+  ///@}
+
+protected:
+  vtkSLIMFitter();
+  ~vtkSLIMFitter() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double Tolerance = 1e-3;
+  int MaximumDepth = 12;
+  int MinimumPoints = 15;
+  vtkIdType MaximumFitPoints = 4096;
+  double SupportFactor = 0.75;
+  int DegreePolicy = ADAPTIVE;
+  double NormalWeight = 0.1;
+  double Regularization = 1e-6;
+  double BoundingBoxPadding = 0.05;
+  bool StopAtDataResolution = true;
+  bool ComputeBlendedError = true;
+
+  double BlendedRMSError = 0.0;
+  double BlendedMaximumError = 0.0;
+  vtkIdType BlendedUncoveredPoints = 0;
+  double BoundingBoxDiagonal = 0.0;
+  vtkIdType NumberOfNodes = 0;
+  vtkIdType NumberOfLeaves = 0;
+  vtkIdType NumberOfLinearLeaves = 0;
+  int Depth = 0;
+
+private:
+  vtkSLIMFitter(const vtkSLIMFitter&) = delete;
+  void operator=(const vtkSLIMFitter&) = delete;
+
+  void ResetResults();
+};
+
+#endif

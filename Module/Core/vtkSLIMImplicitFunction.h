@@ -1,0 +1,288 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkSLIMImplicitFunction
+ * @brief   The partition-of-unity blend of a SLIM tree's node polynomials, as a
+ *          vtkImplicitFunction.
+ *
+ * A SLIM surface (Ohtake, Belyaev, Alexa, "Sparse Low-degree Implicits", SGP 2005) is the
+ * zero set of
+ *
+ *   F(x) = sum_i w_i(x) f_i(x - c_i) / sum_i w_i(x),
+ *   w_i(x) = vtkSLIMQuadric::BSplineWeight(|x - c_i|, s_i),  s_i = BlendRadiusFactor * R_i,
+ *
+ * over a set of nodes of the tree (vtkSLIMTree schema): the leaves (default), a level cut,
+ * an error cut or explicit ids (NodeSelection). f_i is the node quadric in coordinates
+ * local to its centre c_i, R_i its support radius; the blend radius s_i = 1.5 R_i is the
+ * one the authors' renderers use (Kanai et al. 2006), and the weight is the quadratic
+ * B-spline that reaches 0 continuously at s_i (the GPU mapper uses the same kernel).
+ * F < 0 inside, F > 0 outside.
+ *
+ * Two gradients are available:
+ * - EvaluateGradient() / EvaluateWithGradient(): the exact gradient of F, including the
+ *   terms of grad w_i: (sum w_i grad f_i + sum f_i grad w_i - F sum grad w_i) / sum w_i.
+ * - Evaluate(): the "blended gradient" sum w_i grad f_i / sum w_i, the normal the paper
+ *   shades with (and the GPU mapper computes); it agrees with the exact gradient on the
+ *   surface up to the f_i grad w_i terms, which vanish where every f_i vanishes.
+ *
+ * Outside every support (sum w_i = 0) F is defined as follows (OutsideMode):
+ * - OUTSIDE_NEAREST_NODE (default): the polynomial of a nearest node, f_j(x - c_j), and
+ *   its gradient. j is the node whose centre is nearest to the centre of the cell of x in
+ *   a coarse grid over the support bounds (about 8 cells per node, at most 2^21; points
+ *   beyond the bounds use the nearest boundary cell), so the lookup is one memory access
+ *   (an exact nearest search degenerates deep inside a closed surface, where many
+ *   centres are almost equidistant). Deep inside a closed surface (beyond the inner edge
+ *   of the support shell) this value is negative and outside it is positive, so marching
+ *   cubes over a vtkSampleFunction of the bounding box finds no spurious sheets at the
+ *   support boundaries. F is discontinuous across the boundary of the union of supports
+ *   (and between cells outside it), but keeps its sign there wherever the surface is
+ *   well covered. Far from the surface a quadric of negative curvature can change sign;
+ *   use OUTSIDE_CONSTANT where only the supports matter.
+ * - OUTSIDE_CONSTANT: OutsideValue and a zero gradient (OutsideValue is also the value
+ *   when no node is selected).
+ *
+ * The evaluation uses a static index over the support spheres: a hashed uniform grid per
+ * radius class (the nodes of one class have blend radii within a factor 2, and the cell
+ * size is that class's largest blend radius), holding in each cell the nodes whose
+ * support sphere meets the cell; nodes are stored in Z order. A point query looks up one
+ * cell per class and tests only the nodes listed there. A bounding-volume hierarchy over
+ * the same spheres serves ray queries (IntersectRay(), used by vtkSLIMRayCaster), and
+ * the nearest-node map the outside value. Nothing is allocated per evaluation.
+ *
+ * @warning Evaluate(), EvaluateWithGradient() and IntersectRay() are const and thread
+ * safe once the index is built: call BuildIndex() (or any non-const Evaluate* method once
+ * from a single thread) after changing the tree or the selection. The non-const
+ * EvaluateFunction()/EvaluateGradient() check the modification time and rebuild the index
+ * when needed; that rebuild is serialized by a mutex, so vtkSampleFunction may call them
+ * from vtkSMPTools threads directly. Do not modify the tree while evaluating.
+ *
+ * @warning An invalid tree (vtkSLIMTree::Check()) is reported with vtkErrorMacro and
+ * selects no node; F is then OutsideValue everywhere.
+ *
+ * @sa vtkSLIMTree vtkSLIMQuadric vtkSLIMRayCaster
+ */
+#ifndef vtkSLIMImplicitFunction_h
+#define vtkSLIMImplicitFunction_h
+
+#include "vtkImplicitFunction.h"
+#include "vtkSLIMCoreModule.h" // For export macro
+
+#include <memory> // for std::unique_ptr
+#include <vector> // for RayWorkspace
+
+class vtkIdList;
+class vtkPolyData;
+
+class VTKSLIMCORE_EXPORT vtkSLIMImplicitFunction : public vtkImplicitFunction
+{
+public:
+  static vtkSLIMImplicitFunction* New();
+  vtkTypeMacro(vtkSLIMImplicitFunction, vtkImplicitFunction);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** The SLIM tree (vtkSLIMTree schema). The function keeps a reference. */
+  void SetTree(vtkPolyData* tree);
+  vtkGetObjectMacro(Tree, vtkPolyData);
+  ///@}
+
+  /** Which nodes of the tree are blended. */
+  enum NodeSelectionModes
+  {
+    LEAVES = 0,          ///< every node without children
+    LEVEL = 1,           ///< the nodes of level Level and the leaves above it
+    ERROR_THRESHOLD = 2, ///< top-down cut: the first node with Error < ErrorThreshold, or a leaf
+    NODE_IDS = 3         ///< the ids in NodeIds
+  };
+
+  ///@{
+  /** Node selection mode, LEAVES by default. */
+  vtkSetClampMacro(NodeSelection, int, LEAVES, NODE_IDS);
+  vtkGetMacro(NodeSelection, int);
+  void SetNodeSelectionToLeaves() { this->SetNodeSelection(LEAVES); }
+  void SetNodeSelectionToLevel() { this->SetNodeSelection(LEVEL); }
+  void SetNodeSelectionToErrorThreshold() { this->SetNodeSelection(ERROR_THRESHOLD); }
+  void SetNodeSelectionToNodeIds() { this->SetNodeSelection(NODE_IDS); }
+  const char* GetNodeSelectionAsString();
+  ///@}
+
+  ///@{
+  /**
+   * LEVEL: the nodes at this level plus the leaves shallower than it, which is a complete
+   * cut of the tree (every leaf has exactly one selected ancestor or is selected). A level
+   * below 0 selects the roots; one beyond the deepest level selects the leaves. Default 0.
+   */
+  vtkSetMacro(Level, int);
+  vtkGetMacro(Level, int);
+  ///@}
+
+  ///@{
+  /**
+   * ERROR_THRESHOLD: walk down from every root and stop at the first node whose Error is
+   * below the threshold, or at a leaf (so any threshold gives a complete cut). Default 1e-5
+   * (the authors' viewer default).
+   */
+  vtkSetMacro(ErrorThreshold, double);
+  vtkGetMacro(ErrorThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * NODE_IDS: the tree node ids to blend. Ids outside the tree are reported and skipped;
+   * duplicates count once. The list is referenced, and its changes are tracked.
+   */
+  void SetNodeIds(vtkIdList* ids);
+  vtkGetObjectMacro(NodeIds, vtkIdList);
+  ///@}
+
+  ///@{
+  /** Blend radius s = BlendRadiusFactor * R. Default 1.5 (the authors' value). */
+  vtkSetClampMacro(BlendRadiusFactor, double, 1e-6, 1e6);
+  vtkGetMacro(BlendRadiusFactor, double);
+  ///@}
+
+  /** Value of F outside every support; see the class description. */
+  enum OutsideModes
+  {
+    OUTSIDE_NEAREST_NODE = 0,
+    OUTSIDE_CONSTANT = 1
+  };
+
+  ///@{
+  /** Outside behaviour, OUTSIDE_NEAREST_NODE by default. */
+  vtkSetClampMacro(OutsideMode, int, OUTSIDE_NEAREST_NODE, OUTSIDE_CONSTANT);
+  vtkGetMacro(OutsideMode, int);
+  void SetOutsideModeToNearestNode() { this->SetOutsideMode(OUTSIDE_NEAREST_NODE); }
+  void SetOutsideModeToConstant() { this->SetOutsideMode(OUTSIDE_CONSTANT); }
+  ///@}
+
+  ///@{
+  /** Value for OUTSIDE_CONSTANT, and when no node is selected. Default 1. */
+  vtkSetMacro(OutsideValue, double);
+  vtkGetMacro(OutsideValue, double);
+  ///@}
+
+  using Superclass::EvaluateFunction;
+  /** F(x); rebuilds the index if the tree or the settings changed. */
+  double EvaluateFunction(double x[3]) override;
+
+  /**
+   * F at each tuple of `input` (3 components) into `output` (resized to one component,
+   * one tuple per point), in parallel with vtkSMPTools.
+   */
+  void EvaluateFunction(vtkDataArray* input, vtkDataArray* output) override;
+
+  /** The exact gradient of F (see the class description). */
+  void EvaluateGradient(double x[3], double g[3]) override;
+
+  /**
+   * F(x), the blended gradient sum w_i grad f_i / sum w_i and the weight sum. Returns true
+   * when x lies in some support (weightSum > 0); otherwise value and gradient follow
+   * OutsideMode and weightSum is 0. Thread safe after BuildIndex().
+   */
+  bool Evaluate(const double x[3], double& value, double blendedGradient[3], double& weightSum) const;
+
+  /** F(x) and its exact gradient. Thread safe after BuildIndex(). */
+  void EvaluateWithGradient(const double x[3], double& value, double gradient[3]) const;
+
+  /**
+   * Select the nodes and build the spatial index now, if the tree or the settings changed
+   * since the last build. Call from one thread before using the const methods.
+   */
+  void BuildIndex();
+
+  ///@{
+  /** The selected nodes (tree ids, ascending). Builds the index if needed. */
+  vtkIdType GetNumberOfSelectedNodes();
+  void GetSelectedNodeIds(vtkIdList* ids);
+  ///@}
+
+  /**
+   * Bounding box of the union of the selected support spheres (blend radius). Returns
+   * false, and an empty box (1, -1, ...), when no node is selected. Builds the index if
+   * needed.
+   */
+  bool GetSupportBounds(double bounds[6]);
+
+  /** Whether the tree declares its gradients consistently outward (SLIMOriented). */
+  bool GetTreeOriented();
+
+  /** Includes the tree's and the NodeIds' modification times. */
+  vtkMTimeType GetMTime() override;
+
+#if !defined(__VTK_WRAP__)
+  ///@{
+  /**
+   * Ray queries, for vtkSLIMRayCaster and other C++ callers. A RayWorkspace is per-thread
+   * scratch storage; reuse one per thread so that no ray allocates.
+   */
+  struct RaySupport
+  {
+    double T0;         ///< entry into the support sphere
+    double T1;         ///< exit
+    double Q[3];       ///< the node polynomial on the ray: Q0 t^2 + Q1 t + Q2
+    unsigned int Node; ///< internal node index
+  };
+  struct RayWorkspace
+  {
+    std::vector<RaySupport> Supports;
+    std::vector<unsigned int> Active;
+    std::vector<int> Stack;
+  };
+  struct RayHit
+  {
+    double T = 0.0;               ///< ray parameter of the hit
+    double Position[3] = { 0, 0, 0 };
+    double Gradient[3] = { 0, 0, 0 }; ///< blended gradient at the hit (not normalized)
+    double WeightSum = 0.0;
+    int NumberOfEvaluations = 0; ///< evaluations of F spent on this ray
+  };
+  ///@}
+
+  /**
+   * First zero crossing of F along origin + t * direction (direction of unit length) for
+   * t in [tMin, tMax]. The ray is clipped to the union of the support spheres; each
+   * interval of that union is marched with a step of stepFactor times the smallest
+   * support radius R among the supports containing the current point (never across the
+   * entry of a new support). On a step, F is a weighted mean of the node quadratics
+   * q_i(t) of the supports that meet it, so min q_i > 0 (or max q_i < 0) over the step,
+   * computed exactly, proves that F keeps its sign there and the step is skipped without
+   * evaluating F. Otherwise F is evaluated at the ends; a sign change is narrowed by
+   * bisection toward the first crossing, and a step without one is split (to 1/16 of a
+   * step) where the bounds allow a hidden pair of crossings, so grazing rays and thin
+   * features are not stepped over. The bracket is refined by the Illinois variant of
+   * regula falsi until it is shorter than tolerance. With plusToMinusOnly only crossings
+   * from F > 0 to F <= 0 (entering the solid) count. Samples never straddle a gap
+   * between supports, so there are no false hits where the weight sum is 0. Returns
+   * whether a hit was found. Thread safe after BuildIndex().
+   */
+  bool IntersectRay(const double origin[3], const double direction[3], double tMin, double tMax,
+    double stepFactor, double tolerance, bool plusToMinusOnly, RayWorkspace& workspace,
+    RayHit& hit) const;
+#endif
+
+protected:
+  vtkSLIMImplicitFunction();
+  ~vtkSLIMImplicitFunction() override;
+
+  vtkPolyData* Tree = nullptr;
+  int NodeSelection = LEAVES;
+  int Level = 0;
+  double ErrorThreshold = 1e-5;
+  vtkIdList* NodeIds = nullptr;
+  double BlendRadiusFactor = 1.5;
+  int OutsideMode = OUTSIDE_NEAREST_NODE;
+  double OutsideValue = 1.0;
+
+private:
+  vtkSLIMImplicitFunction(const vtkSLIMImplicitFunction&) = delete;
+  void operator=(const vtkSLIMImplicitFunction&) = delete;
+
+  void EnsureIndex();
+  void SelectNodes(std::vector<vtkIdType>& ids);
+
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif

@@ -1,0 +1,620 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkSLIMNormalEstimation.h"
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <Eigen/Eigenvalues> // for SelfAdjointEigenSolver (PCA)
+#include <nanoflann.hpp>     // for the k-d tree
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <tuple>
+#include <vector>
+
+vtkStandardNewMacro(vtkSLIMNormalEstimation);
+
+namespace
+{
+// nanoflann's view of an interleaved xyz array.
+struct CloudAdaptor
+{
+  const std::vector<double>& X;
+  size_t kdtree_get_point_count() const { return this->X.size() / 3; }
+  double kdtree_get_pt(size_t i, size_t d) const { return this->X[3 * i + d]; }
+  template<class BBox>
+  bool kdtree_get_bbox(BBox&) const
+  {
+    return false;
+  }
+};
+using KdTree =
+  nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, CloudAdaptor>,
+    CloudAdaptor,
+    3,
+    uint32_t>;
+
+double Dot(const double* a, const double* b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+// Unit copy of v into out; false (out untouched) for a zero or non-finite vector.
+bool Normalized(const double v[3], double out[3])
+{
+  const double len = std::sqrt(Dot(v, v));
+  if (!(len > 0.0) || !std::isfinite(len))
+  {
+    return false;
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    out[c] = v[c] / len;
+  }
+  return true;
+}
+
+// The k nearest neighbours of every point (the point itself excluded), nearest first,
+// and the squared distance to the farthest of them.
+struct Neighbourhoods
+{
+  int K = 0;
+  std::vector<uint32_t> Ids; // N * K
+  std::vector<double> Radius2;
+
+  const uint32_t* Of(vtkIdType i) const { return this->Ids.data() + i * this->K; }
+};
+
+Neighbourhoods FindNeighbours(const std::vector<double>& x, int k)
+{
+  const vtkIdType n = static_cast<vtkIdType>(x.size() / 3);
+  CloudAdaptor cloud{ x };
+  KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10)); // builds the index
+  Neighbourhoods nb;
+  nb.K = k;
+  nb.Ids.resize(static_cast<size_t>(n) * k);
+  nb.Radius2.resize(n);
+  // Queries are const on the tree, hence safe from several threads.
+  vtkSMPTools::For(0,
+    n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      std::vector<uint32_t> ids(k + 1);
+      std::vector<double> d2(k + 1);
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const size_t found = tree.knnSearch(&x[3 * i], k + 1, ids.data(), d2.data());
+        // Drop the point itself; among more than k coincident points it may not be
+        // returned, then the farthest hit goes.
+        size_t self = found - 1;
+        for (size_t m = 0; m < found; ++m)
+        {
+          if (ids[m] == static_cast<uint32_t>(i))
+          {
+            self = m;
+            break;
+          }
+        }
+        uint32_t* out = nb.Ids.data() + i * k;
+        int c = 0;
+        for (size_t m = 0; m < found && c < k; ++m)
+        {
+          if (m != self)
+          {
+            out[c++] = ids[m];
+          }
+        }
+        for (; c < k; ++c) // fewer hits than asked (cannot happen for n > k)
+        {
+          out[c] = static_cast<uint32_t>(i);
+        }
+        nb.Radius2[i] = d2[found - 1];
+      }
+    });
+  return nb;
+}
+
+// Tangent-plane normals by PCA; planar[i] = 0 where the neighbourhood spans no plane.
+void EstimatePlaneNormals(const std::vector<double>& x,
+  const Neighbourhoods& nb,
+  std::vector<double>& normals,
+  std::vector<char>& planar)
+{
+  const vtkIdType n = static_cast<vtkIdType>(x.size() / 3);
+  normals.assign(3 * n, 0.0);
+  planar.assign(n, 0);
+  vtkSMPTools::For(0,
+    n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        // Coordinates relative to the point itself, to keep precision far from the origin.
+        const Eigen::Vector3d origin(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+        const uint32_t* ids = nb.Of(i);
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+        for (int m = 0; m < nb.K; ++m)
+        {
+          mean += Eigen::Vector3d(x[3 * ids[m]], x[3 * ids[m] + 1], x[3 * ids[m] + 2]) - origin;
+        }
+        mean /= (nb.K + 1); // the point itself contributes 0
+        Eigen::Matrix3d cov = mean * mean.transpose();
+        for (int m = 0; m < nb.K; ++m)
+        {
+          const Eigen::Vector3d d =
+            Eigen::Vector3d(x[3 * ids[m]], x[3 * ids[m] + 1], x[3 * ids[m] + 2]) - origin - mean;
+          cov += d * d.transpose();
+        }
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+        const Eigen::Vector3d lambda = solver.eigenvalues(); // ascending
+        if (solver.info() != Eigen::Success || !(lambda(2) > 0.0) ||
+          !(lambda(1) > 1e-10 * lambda(2)))
+        {
+          continue; // coincident or collinear neighbours: no tangent plane
+        }
+        const Eigen::Vector3d v = solver.eigenvectors().col(0).normalized();
+        normals[3 * i] = v(0);
+        normals[3 * i + 1] = v(1);
+        normals[3 * i + 2] = v(2);
+        planar[i] = 1;
+      }
+    });
+}
+
+// Union-find with path halving.
+struct DisjointSets
+{
+  std::vector<vtkIdType> Parent;
+  explicit DisjointSets(vtkIdType n)
+    : Parent(n)
+  {
+    std::iota(this->Parent.begin(), this->Parent.end(), vtkIdType(0));
+  }
+  vtkIdType Find(vtkIdType i)
+  {
+    while (this->Parent[i] != i)
+    {
+      this->Parent[i] = this->Parent[this->Parent[i]];
+      i = this->Parent[i];
+    }
+    return i;
+  }
+  void Union(vtkIdType a, vtkIdType b)
+  {
+    a = this->Find(a);
+    b = this->Find(b);
+    if (a != b)
+    {
+      // The smaller id becomes the root, so labels do not depend on the union order.
+      this->Parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+};
+
+// Signs (+1/-1) making the PCA normals of planar points consistent: passes 4 and 5.
+// Returns the component label of every planar point (-1 elsewhere) in `component` and
+// the number of components.
+vtkIdType OrientByPropagation(const std::vector<double>& x,
+  const Neighbourhoods& nb,
+  const std::vector<double>& normals,
+  const std::vector<char>& planar,
+  std::vector<signed char>& sign,
+  std::vector<vtkIdType>& component,
+  bool reflect)
+{
+  const vtkIdType n = static_cast<vtkIdType>(planar.size());
+
+  // PASS 4a: the symmetric kNN graph over planar points, as adjacency lists (CSR). The
+  // serial count / prefix sum / fill is a small part of the cost.
+  std::vector<vtkIdType> offsets(n + 1, 0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (!planar[i])
+    {
+      continue;
+    }
+    const uint32_t* ids = nb.Of(i);
+    for (int m = 0; m < nb.K; ++m)
+    {
+      if (planar[ids[m]] && ids[m] != static_cast<uint32_t>(i))
+      {
+        ++offsets[i + 1];
+        ++offsets[ids[m] + 1];
+      }
+    }
+  }
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  std::vector<uint32_t> adjacent(offsets[n]);
+  std::vector<vtkIdType> fill(offsets.begin(), offsets.end() - 1);
+  DisjointSets sets(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (!planar[i])
+    {
+      continue;
+    }
+    const uint32_t* ids = nb.Of(i);
+    for (int m = 0; m < nb.K; ++m)
+    {
+      const uint32_t j = ids[m];
+      if (planar[j] && j != static_cast<uint32_t>(i))
+      {
+        adjacent[fill[i]++] = j;
+        adjacent[fill[j]++] = static_cast<uint32_t>(i);
+        sets.Union(i, j);
+      }
+    }
+  }
+
+  // PASS 4b: component labels in order of their smallest point id, and their seeds
+  // (largest z, smallest id on ties).
+  component.assign(n, -1);
+  std::vector<vtkIdType> label(n, -1);
+  std::vector<vtkIdType> seeds;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (!planar[i])
+    {
+      continue;
+    }
+    const vtkIdType root = sets.Find(i);
+    if (label[root] < 0)
+    {
+      label[root] = static_cast<vtkIdType>(seeds.size());
+      seeds.push_back(i);
+    }
+    const vtkIdType c = label[root];
+    component[i] = c;
+    if (x[3 * i + 2] > x[3 * seeds[c] + 2])
+    {
+      seeds[c] = i;
+    }
+  }
+
+  // PASS 5: Prim's algorithm from each seed; a point takes the sign that agrees with the
+  // tree neighbour it is reached from. Ties in the heap resolve by ids (deterministic).
+  sign.assign(n, 0);
+  using Edge = std::tuple<double, uint32_t, uint32_t>; // weight, to, from
+  std::priority_queue<Edge, std::vector<Edge>, std::greater<Edge>> heap;
+  auto agreement = [&](vtkIdType a, vtkIdType b)
+  {
+    const double* na = &normals[3 * a];
+    const double* nb = &normals[3 * b];
+    if (!reflect)
+    {
+      return Dot(na, nb);
+    }
+    // Mirror n_a in the plane bisecting the segment a-b: on a circular arc, and across a
+    // symmetric crease, the mirror image of a normal is the other normal.
+    double e[3] = { x[3 * b] - x[3 * a], x[3 * b + 1] - x[3 * a + 1], x[3 * b + 2] - x[3 * a + 2] };
+    const double len2 = Dot(e, e);
+    if (!(len2 > 0.0))
+    {
+      return Dot(na, nb);
+    }
+    const double k = 2.0 * Dot(na, e) / len2;
+    const double r[3] = { na[0] - k * e[0], na[1] - k * e[1], na[2] - k * e[2] };
+    return Dot(r, nb);
+  };
+  auto pushEdges = [&](vtkIdType from)
+  {
+    for (vtkIdType e = offsets[from]; e < offsets[from + 1]; ++e)
+    {
+      const uint32_t to = adjacent[e];
+      if (!sign[to])
+      {
+        heap.emplace(1.0 - std::fabs(agreement(from, to)), to, static_cast<uint32_t>(from));
+      }
+    }
+  };
+  for (const vtkIdType seed : seeds)
+  {
+    sign[seed] = normals[3 * seed + 2] >= 0.0 ? 1 : -1;
+    pushEdges(seed);
+    while (!heap.empty())
+    {
+      const uint32_t to = std::get<1>(heap.top());
+      const uint32_t from = std::get<2>(heap.top());
+      heap.pop();
+      if (sign[to])
+      {
+        continue;
+      }
+      const double d = agreement(from, to);
+      sign[to] = static_cast<signed char>(d >= 0.0 ? sign[from] : -sign[from]);
+      pushEdges(to);
+    }
+  }
+  return static_cast<vtkIdType>(seeds.size());
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+int vtkSLIMNormalEstimation::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkSLIMNormalEstimation::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  this->NumberOfRemovedPoints = 0;
+  this->NumberOfFlippedNormals = 0;
+  this->NumberOfComponents = 0;
+  this->NumberOfClosedComponents = 0;
+  this->NumberOfComponentsFlippedOutward = 0;
+  output->Initialize();
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("The input has no points.");
+    return 1;
+  }
+  vtkPointData* inPD = input->GetPointData();
+  vtkDataArray* given = nullptr;
+  if (this->KeepExistingNormals)
+  {
+    given = inPD->GetNormals() ? inPD->GetNormals() : inPD->GetArray("Normals");
+    if (!given || given->GetNumberOfComponents() != 3)
+    {
+      vtkErrorMacro("KeepExistingNormals is on but the input has no 3-component point normals "
+                    "(active normals or an array named 'Normals').");
+      return 1;
+    }
+  }
+
+  // PASS 1: points with finite coordinates.
+  const vtkIdType numInput = input->GetNumberOfPoints();
+  std::vector<vtkIdType> inputId;
+  std::vector<double> x;
+  inputId.reserve(numInput);
+  x.reserve(3 * numInput);
+  for (vtkIdType i = 0; i < numInput; ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
+    {
+      inputId.push_back(i);
+      x.insert(x.end(), p, p + 3);
+    }
+  }
+  const vtkIdType n = static_cast<vtkIdType>(inputId.size());
+  if (n < 3)
+  {
+    vtkErrorMacro("Normal estimation needs at least 3 points with finite coordinates; the input "
+                  "has "
+      << n << " of " << numInput << ".");
+    return 1;
+  }
+  if (static_cast<uint64_t>(n) > std::numeric_limits<uint32_t>::max())
+  {
+    vtkErrorMacro("Too many points (" << n << "); at most 2^32 - 1 are supported.");
+    return 1;
+  }
+
+  // Given normals (unit, or zero where unusable).
+  std::vector<double> givenUnit;
+  std::vector<char> givenValid;
+  if (given)
+  {
+    givenUnit.assign(3 * n, 0.0);
+    givenValid.assign(n, 0);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double g[3];
+      given->GetTuple(inputId[i], g);
+      givenValid[i] = Normalized(g, &givenUnit[3 * i]) ? 1 : 0;
+    }
+  }
+
+  // PASS 2 and 3: neighbourhoods and tangent planes.
+  const int k = static_cast<int>(std::min<vtkIdType>(this->NumberOfNeighbors, n - 1));
+  const Neighbourhoods nb = FindNeighbours(x, k);
+  std::vector<double> pca;
+  std::vector<char> planar;
+  EstimatePlaneNormals(x, nb, pca, planar);
+
+  // PASS 4 and 5: consistent signs of the PCA normals.
+  std::vector<signed char> sign(n, 1);
+  std::vector<vtkIdType> component;
+  if (this->ConsistentOrientation)
+  {
+    this->NumberOfComponents = OrientByPropagation(
+      x, nb, pca, planar, sign, component, this->PropagationCriterion == PROPAGATE_MIRRORED_DOT);
+
+    // PASS 6: outward check (closed components) or the given normals' majority vote.
+    const vtkIdType nc = this->NumberOfComponents;
+    std::vector<double> area(nc, 0.0), normalSum(3 * nc, 0.0), centroid(3 * nc, 0.0);
+    std::vector<vtkIdType> agree(nc, 0), disagree(nc, 0);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const vtkIdType c = component[i];
+      if (c < 0)
+      {
+        continue;
+      }
+      const double a = nb.Radius2[i];
+      area[c] += a;
+      for (int d = 0; d < 3; ++d)
+      {
+        normalSum[3 * c + d] += a * sign[i] * pca[3 * i + d];
+        centroid[3 * c + d] += a * x[3 * i + d];
+      }
+      if (given && givenValid[i])
+      {
+        const double d = sign[i] * Dot(&pca[3 * i], &givenUnit[3 * i]);
+        agree[c] += d > 0.0 ? 1 : 0;
+        disagree[c] += d < 0.0 ? 1 : 0;
+      }
+    }
+    std::vector<double> flux(nc, 0.0);
+    for (vtkIdType c = 0; c < nc; ++c)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        centroid[3 * c + d] = area[c] > 0.0 ? centroid[3 * c + d] / area[c] : 0.0;
+      }
+    }
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const vtkIdType c = component[i];
+      if (c >= 0)
+      {
+        const double r[3] = { x[3 * i] - centroid[3 * c],
+          x[3 * i + 1] - centroid[3 * c + 1],
+          x[3 * i + 2] - centroid[3 * c + 2] };
+        flux[c] += nb.Radius2[i] * sign[i] * Dot(r, &pca[3 * i]);
+      }
+    }
+    std::vector<char> flip(nc, 0);
+    for (vtkIdType c = 0; c < nc; ++c)
+    {
+      const double closure =
+        area[c] > 0.0 ? std::sqrt(Dot(&normalSum[3 * c], &normalSum[3 * c])) / area[c] : 1.0;
+      if (this->OutwardCheck && closure <= this->ClosureTolerance)
+      {
+        ++this->NumberOfClosedComponents;
+        flip[c] = flux[c] < 0.0 ? 1 : 0;
+        this->NumberOfComponentsFlippedOutward += flip[c];
+      }
+      else if (given)
+      {
+        flip[c] = disagree[c] > agree[c] ? 1 : 0;
+      }
+      vtkDebugMacro("component " << c << ": closure " << closure << ", flux " << flux[c]
+                                 << (flip[c] ? ", flipped" : ""));
+    }
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      if (component[i] >= 0 && flip[component[i]])
+      {
+        sign[i] = static_cast<signed char>(-sign[i]);
+      }
+    }
+  }
+
+  // PASS 7: output normals. A point without a tangent plane takes the oriented normal of
+  // its nearest neighbour that has one.
+  std::vector<double> out(3 * n, 0.0);
+  std::vector<char> keep(n, 0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    vtkIdType ref = planar[i] ? i : -1;
+    for (int m = 0; ref < 0 && m < k; ++m)
+    {
+      if (planar[nb.Of(i)[m]])
+      {
+        ref = nb.Of(i)[m];
+      }
+    }
+    double o[3] = { 0.0, 0.0, 0.0 };
+    if (ref >= 0)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        o[d] = sign[ref] * pca[3 * ref + d];
+      }
+    }
+    double* result = &out[3 * i];
+    if (given && givenValid[i])
+    {
+      const double* g = &givenUnit[3 * i];
+      const double s = (this->ConsistentOrientation && Dot(g, o) < 0.0) ? -1.0 : 1.0;
+      for (int d = 0; d < 3; ++d)
+      {
+        result[d] = s * g[d];
+      }
+      this->NumberOfFlippedNormals += s < 0.0 ? 1 : 0;
+      keep[i] = 1;
+    }
+    else if (ref >= 0)
+    {
+      std::copy(o, o + 3, result);
+      this->NumberOfFlippedNormals += (!given && sign[ref] < 0) ? 1 : 0;
+      keep[i] = 1;
+    }
+  }
+
+  // Assemble the output.
+  const vtkIdType numKept = std::accumulate(keep.begin(), keep.end(), vtkIdType(0));
+  this->NumberOfRemovedPoints = numInput - numKept;
+  if (this->NumberOfRemovedPoints > 0)
+  {
+    vtkWarningMacro("Removed " << this->NumberOfRemovedPoints << " of " << numInput
+                               << " points: " << (numInput - n) << " with non-finite coordinates, "
+                               << (n - numKept) << " whose neighbourhood gave no normal.");
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(numKept);
+  vtkNew<vtkDoubleArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(numKept);
+  vtkPointData* outPD = output->GetPointData();
+  outPD->CopyNormalsOff();
+  outPD->CopyFieldOff("Normals");
+  outPD->CopyAllocate(inPD, numKept);
+  vtkIdType o = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (keep[i])
+    {
+      points->SetPoint(o, &x[3 * i]);
+      normals->SetTypedTuple(o, &out[3 * i]);
+      outPD->CopyData(inPD, inputId[i], o);
+      ++o;
+    }
+  }
+  outPD->SetNormals(normals);
+  vtkNew<vtkCellArray> verts;
+  verts->AllocateExact(numKept, numKept);
+  for (vtkIdType i = 0; i < numKept; ++i)
+  {
+    verts->InsertNextCell(1, &i);
+  }
+  output->SetPoints(points);
+  output->SetVerts(verts);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMNormalEstimation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfNeighbors: " << this->NumberOfNeighbors << "\n";
+  os << indent << "KeepExistingNormals: " << (this->KeepExistingNormals ? "On" : "Off") << "\n";
+  os << indent << "ConsistentOrientation: " << (this->ConsistentOrientation ? "On" : "Off") << "\n";
+  os << indent << "OutwardCheck: " << (this->OutwardCheck ? "On" : "Off") << "\n";
+  os << indent << "PropagationCriterion: "
+     << (this->PropagationCriterion == PROPAGATE_NORMAL_DOT ? "NormalDot" : "MirroredDot") << "\n";
+  os << indent << "ClosureTolerance: " << this->ClosureTolerance << "\n";
+  os << indent << "NumberOfRemovedPoints: " << this->NumberOfRemovedPoints << "\n";
+  os << indent << "NumberOfFlippedNormals: " << this->NumberOfFlippedNormals << "\n";
+  os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
+  os << indent << "NumberOfClosedComponents: " << this->NumberOfClosedComponents << "\n";
+  os << indent << "NumberOfComponentsFlippedOutward: " << this->NumberOfComponentsFlippedOutward
+     << "\n";
+}

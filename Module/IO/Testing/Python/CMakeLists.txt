@@ -1,0 +1,1 @@
+slim_add_python_test(SLIM::IOPython TestSLIMReaderWriter SCRIPT TestSLIMReaderWriter.py)

@@ -1,0 +1,191 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkSLIMPointCloudReader
+ * @brief   Points with outward unit normals (the SLIM fit's input) from meshes and point files.
+ *
+ * The SLIM fit (Ohtake, Belyaev, Alexa, "Sparse Low-degree Implicits", SGP 2005) takes
+ * points with consistently oriented, outward normals. This reader produces them from
+ * real files, chosen by extension (case-insensitive):
+ *
+ * - `.ply`: ascii, binary little or big endian; element `vertex` (x, y, z of any scalar
+ *   type, optional nx, ny, nz), `face` (`vertex_indices` or `vertex_index`) or
+ *   `tristrips` (-1 separated); other elements and properties are skipped.
+ * - `.obj`: `v`, `vn`, `f` with corners v, v/vt, v//vn or v/vt/vn, negative (relative)
+ *   indices, polygons; other statements are ignored.
+ * - `.off`: ascii OFF, COFF, NOFF, STOFF (NOFF: nx ny nz after x y z), comments.
+ * - `.stl`: binary or ascii (VTK's vtkSTLReader, after checking a binary file's size).
+ * - `.xyz`, `.npts`, `.pwn`: text, one point a line, `x y z nx ny nz` or `x y z`; `#`
+ *   starts a comment.
+ *
+ * Normals policy (NormalSource):
+ * - Auto: from the file when it has them, else the mesh's vertex normals when it has
+ *   faces, else estimated (vtkSLIMNormalEstimation, with a warning).
+ * - File: the file's normals (an error if there are none).
+ * - MeshVertexNormals: area-weighted vertex normals of the faces (an error without faces).
+ * - Estimate: vtkSLIMNormalEstimation on the points, whatever the file holds.
+ *
+ * Meshes: exactly coincident vertices are merged and vertices used by no face dropped.
+ * The edges are classified (boundary, manifold, non-manifold; inconsistent when both
+ * faces of a manifold edge run it the same way). Inconsistent faces are re-oriented by
+ * a traversal across manifold edges; when that fails (a non-orientable mesh) the normals
+ * are estimated for all points. A face-connected component that is closed (no boundary
+ * edge, or |sum of area vectors| / area below 0.05) and has a negative signed volume is
+ * turned outward (FlipInwardNormals). Vertices on non-manifold edges, or whose area
+ * vector vanishes, get an estimated normal oriented like their faces' other vertices.
+ *
+ * File normals: normalised; the signs are checked against a consistent outward
+ * orientation (the mesh's, or vtkSLIMNormalEstimation's with KeepExistingNormals). With
+ * ReorientFileNormals = Detect, when at most 10% disagree the file is trusted; when at
+ * least 90% disagree they are consistently inward and all flipped (FlipInwardNormals,
+ * and for meshes only when closed); in between they count as unoriented (e.g. from PCA)
+ * and are re-oriented, with a warning, provided that lowers the share of nearly opposite
+ * normals among each point's 8 nearest neighbours; otherwise the reference is what went
+ * wrong (thin or sparse parts) and the file's normals are kept, with a warning. Always
+ * re-orients, Never takes them as they are.
+ *
+ * Output: a vtkPolyData with double points, a unit double `Normals` point array (the
+ * active normals), one vertex cell per point, and a field-data string `SLIMNormalSource`
+ * ("file", "file (re-oriented)", "file (flipped outward)", "mesh", "mesh (partly
+ * estimated)", "estimated"). Points with a non-finite coordinate or a zero / non-finite
+ * normal are removed, with their count in a warning.
+ *
+ * Bad input (missing or unreadable file, unknown extension, truncated data, garbage,
+ * indices out of range, no points) gives a vtkErrorMacro, an error code
+ * (vtkErrorCode) and an empty output, never a crash.
+ *
+ * @warning vtkPLYReader is not used: in VTK 9.1 it aborts the process on a truncated
+ * ascii file and ignores `tristrips`. vtkOBJReader is not used either: it accepts
+ * garbage silently and splits vertices at texture seams.
+ * @warning Normal estimation and the orientation check are heuristics (see
+ * vtkSLIMNormalEstimation); files with good normals and NormalSource File and
+ * ReorientFileNormals Never bypass them.
+ *
+ * @sa vtkSLIMNormalEstimation
+ */
+#ifndef vtkSLIMPointCloudReader_h
+#define vtkSLIMPointCloudReader_h
+
+#include "vtkAbstractPolyDataReader.h"
+#include "vtkSLIMIOModule.h" // For export macro
+
+class VTKSLIMIO_EXPORT vtkSLIMPointCloudReader : public vtkAbstractPolyDataReader
+{
+public:
+  static vtkSLIMPointCloudReader* New();
+  vtkTypeMacro(vtkSLIMPointCloudReader, vtkAbstractPolyDataReader);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** Where the normals come from (see the class description). */
+  enum NormalSources
+  {
+    NORMALS_AUTO = 0,
+    NORMALS_FROM_FILE = 1,
+    NORMALS_FROM_MESH = 2,
+    NORMALS_ESTIMATE = 3
+  };
+
+  /** What to do with the signs of normals read from the file. */
+  enum FileNormalsOrientations
+  {
+    REORIENT_DETECT = 0,
+    REORIENT_NEVER = 1,
+    REORIENT_ALWAYS = 2
+  };
+
+  ///@{
+  /** Normals policy. Default Auto. */
+  vtkSetClampMacro(NormalSource, int, NORMALS_AUTO, NORMALS_ESTIMATE);
+  vtkGetMacro(NormalSource, int);
+  void SetNormalSourceToAuto() { this->SetNormalSource(NORMALS_AUTO); }
+  void SetNormalSourceToFile() { this->SetNormalSource(NORMALS_FROM_FILE); }
+  void SetNormalSourceToMeshVertexNormals() { this->SetNormalSource(NORMALS_FROM_MESH); }
+  void SetNormalSourceToEstimate() { this->SetNormalSource(NORMALS_ESTIMATE); }
+  static const char* GetNormalSourceAsString(int source);
+  ///@}
+
+  ///@{
+  /** Sign handling of file normals. Default Detect. */
+  vtkSetClampMacro(ReorientFileNormals, int, REORIENT_DETECT, REORIENT_ALWAYS);
+  vtkGetMacro(ReorientFileNormals, int);
+  void SetReorientFileNormalsToDetect() { this->SetReorientFileNormals(REORIENT_DETECT); }
+  void SetReorientFileNormalsToNever() { this->SetReorientFileNormals(REORIENT_NEVER); }
+  void SetReorientFileNormalsToAlways() { this->SetReorientFileNormals(REORIENT_ALWAYS); }
+  ///@}
+
+  ///@{
+  /**
+   * Turn inward data outward: closed meshes with a negative signed volume, and
+   * consistently inward normals of closed data (mesh or point cloud). Default on.
+   */
+  vtkSetMacro(FlipInwardNormals, bool);
+  vtkGetMacro(FlipInwardNormals, bool);
+  vtkBooleanMacro(FlipInwardNormals, bool);
+  ///@}
+
+  ///@{
+  /** Neighbours for normal estimation and orientation checks. Default 16. */
+  vtkSetClampMacro(NumberOfNeighbors, int, 3, 128);
+  vtkGetMacro(NumberOfNeighbors, int);
+  ///@}
+
+  /** Whether the extension of `fileName` is one this reader handles. */
+  static bool CanReadFile(VTK_FILEPATH const char* fileName);
+
+  ///@{
+  /**
+   * Figures of the last read. UsedNormalSource is FROM_FILE, FROM_MESH or ESTIMATE.
+   * FileNormalsDisagreement is the fraction of file normals whose sign disagreed with
+   * the reference orientation (-1 when not checked). Removed points had a non-finite
+   * coordinate or normal; merged points coincided exactly with another mesh vertex;
+   * unused vertices belonged to no face; estimated points are mesh vertices that got an
+   * estimated normal. The edge counts are those of the file's faces, before repairs (0
+   * when the faces were not analysed: NormalSource Estimate, or file normals taken with
+   * ReorientFileNormals Never).
+   */
+  vtkGetMacro(UsedNormalSource, int);
+  vtkGetMacro(FileNormalsReoriented, bool);
+  vtkGetMacro(NormalsFlippedOutward, bool);
+  vtkGetMacro(FileNormalsDisagreement, double);
+  vtkGetMacro(NumberOfRemovedPoints, vtkIdType);
+  vtkGetMacro(NumberOfMergedPoints, vtkIdType);
+  vtkGetMacro(NumberOfUnusedVertices, vtkIdType);
+  vtkGetMacro(NumberOfEstimatedPoints, vtkIdType);
+  vtkGetMacro(NumberOfFaces, vtkIdType);
+  vtkGetMacro(NumberOfBoundaryEdges, vtkIdType);
+  vtkGetMacro(NumberOfNonManifoldEdges, vtkIdType);
+  vtkGetMacro(NumberOfInconsistentEdges, vtkIdType);
+  ///@}
+
+protected:
+  vtkSLIMPointCloudReader();
+  ~vtkSLIMPointCloudReader() override = default;
+
+  int RequestData(vtkInformation* request,
+    vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  int NormalSource = NORMALS_AUTO;
+  int ReorientFileNormals = REORIENT_DETECT;
+  bool FlipInwardNormals = true;
+  int NumberOfNeighbors = 16;
+
+  int UsedNormalSource = NORMALS_AUTO;
+  bool FileNormalsReoriented = false;
+  bool NormalsFlippedOutward = false;
+  double FileNormalsDisagreement = -1.0;
+  vtkIdType NumberOfRemovedPoints = 0;
+  vtkIdType NumberOfMergedPoints = 0;
+  vtkIdType NumberOfUnusedVertices = 0;
+  vtkIdType NumberOfEstimatedPoints = 0;
+  vtkIdType NumberOfFaces = 0;
+  vtkIdType NumberOfBoundaryEdges = 0;
+  vtkIdType NumberOfNonManifoldEdges = 0;
+  vtkIdType NumberOfInconsistentEdges = 0;
+
+private:
+  vtkSLIMPointCloudReader(const vtkSLIMPointCloudReader&) = delete;
+  void operator=(const vtkSLIMPointCloudReader&) = delete;
+};
+
+#endif

@@ -1,0 +1,307 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+// `slim fit INPUT -o OUT [--tolerance E] [--max-depth D] [--min-points N]
+// [--support-factor A] [--degree adaptive|linear|quadratic] [--threads T]`: fits a SLIM
+// tree to oriented points (vtkSLIMFitter). INPUT is anything vtkSLIMPointCloudReader
+// reads (.ply .obj .off .stl .xyz .npts .pwn) or a .vtp with a `Normals` point array;
+// OUT is a tree file (.vtp, .slim2t, .slim2). Progress on stderr, summary on stdout.
+#include "SlimCommands.h"
+#include "SlimTreeFile.h"
+
+#include "vtkSLIMFitter.h"
+#include "vtkSLIMPointCloudReader.h"
+#include "vtkSLIMTree.h"
+#include "vtkSLIMWriter.h"
+
+#include "vtkCommand.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace
+{
+struct FitOptions
+{
+  std::string Input;
+  std::string Output;
+  double Tolerance = 1e-3;
+  int MaximumDepth = 12;
+  int MinimumPoints = 15;
+  double SupportFactor = 0.75;
+  std::string Degree = "adaptive";
+  int Threads = 0;
+  bool Quiet = false;
+};
+
+/// Keeps the first VTK error of an object as one line ("message", without VTK's "ERROR:
+/// In file, line" header) and prints warnings as "slim: warning: ...".
+class MessageCatcher : public vtkCommand
+{
+public:
+  static MessageCatcher* New() { return new MessageCatcher; }
+  void Execute(vtkObject*, unsigned long event, void* callData) override
+  {
+    if (!callData)
+    {
+      return;
+    }
+    const std::string text = OneLine(static_cast<const char*>(callData));
+    if (event == vtkCommand::ErrorEvent)
+    {
+      if (this->Error.empty())
+      {
+        this->Error = text;
+      }
+    }
+    else if (event == vtkCommand::WarningEvent)
+    {
+      std::cerr << "slim: warning: " << text << std::endl;
+    }
+  }
+  void Watch(vtkObject* object)
+  {
+    object->AddObserver(vtkCommand::ErrorEvent, this);
+    object->AddObserver(vtkCommand::WarningEvent, this);
+  }
+  std::string Error;
+
+private:
+  static std::string OneLine(std::string text)
+  {
+    // "ERROR: In file, line N\nClass (0x...): message\n\n" -> "message"
+    const size_t eol = text.find('\n');
+    if ((text.compare(0, 10, "ERROR: In ") == 0 || text.compare(0, 12, "Warning: In ") == 0) &&
+      eol != std::string::npos)
+    {
+      text = text.substr(eol + 1);
+    }
+    const size_t colon = text.find("): ");
+    if (colon != std::string::npos)
+    {
+      text = text.substr(colon + 3);
+    }
+    for (char& c : text)
+    {
+      c = (c == '\n') ? ' ' : c;
+    }
+    while (!text.empty() && text.back() == ' ')
+    {
+      text.pop_back();
+    }
+    return text;
+  }
+};
+
+/// A progress bar on stderr, redrawn when the percentage changes.
+class ProgressBar : public vtkCommand
+{
+public:
+  static ProgressBar* New() { return new ProgressBar; }
+  void Execute(vtkObject*, unsigned long, void* callData) override
+  {
+    const int percent = static_cast<int>(100.0 * *static_cast<double*>(callData));
+    if (percent == this->Last)
+    {
+      return;
+    }
+    this->Last = percent;
+    const int filled = percent * 30 / 100;
+    std::cerr << "\rfitting [" << std::string(filled, '#') << std::string(30 - filled, ' ')
+              << "] " << std::setw(3) << percent << "%" << std::flush;
+  }
+  void Finish()
+  {
+    if (this->Last >= 0)
+    {
+      std::cerr << std::endl;
+    }
+  }
+
+private:
+  int Last = -1;
+};
+
+/// Reads the oriented points; nullptr with the reason in `why`.
+vtkSmartPointer<vtkPolyData> ReadCloud(const std::string& path, std::string& why,
+  std::string& normalsFrom)
+{
+  if (!vtksys::SystemTools::FileExists(path, true))
+  {
+    why = path + ": no such file";
+    return nullptr;
+  }
+  const std::string ext =
+    vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(path));
+  vtkNew<MessageCatcher> messages;
+  if (ext == ".vtp")
+  {
+    vtkNew<vtkXMLPolyDataReader> reader;
+    messages->Watch(reader);
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    if (!messages->Error.empty() || reader->GetErrorCode() != 0 ||
+      reader->GetOutput()->GetNumberOfPoints() == 0)
+    {
+      why = path + ": " +
+        (messages->Error.empty() ? std::string("not a VTK XML PolyData file with points")
+                                 : messages->Error);
+      return nullptr;
+    }
+    vtkPolyData* cloud = reader->GetOutput();
+    if (!cloud->GetPointData()->GetArray("Normals") && !cloud->GetPointData()->GetNormals())
+    {
+      why = path + ": the points have no 'Normals' array";
+      return nullptr;
+    }
+    normalsFrom = "file";
+    return cloud;
+  }
+  if (!vtkSLIMPointCloudReader::CanReadFile(path.c_str()))
+  {
+    why = path + ": unknown point file type '" + ext +
+      "' (use .ply .obj .off .stl .xyz .npts .pwn or .vtp)";
+    return nullptr;
+  }
+  vtkNew<vtkSLIMPointCloudReader> reader;
+  messages->Watch(reader);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  if (!messages->Error.empty() || reader->GetOutput()->GetNumberOfPoints() == 0)
+  {
+    why = messages->Error.empty() ? path + ": no points" : messages->Error;
+    if (why.find(path) == std::string::npos)
+    {
+      why = path + ": " + why;
+    }
+    return nullptr;
+  }
+  normalsFrom = vtkSLIMPointCloudReader::GetNormalSourceAsString(reader->GetUsedNormalSource());
+  return reader->GetOutput();
+}
+
+int Fit(const FitOptions& opt)
+{
+  const std::string degrees[] = { "adaptive", "linear", "quadratic" };
+  int policy = -1;
+  for (int i = 0; i < 3; ++i)
+  {
+    policy = (opt.Degree == degrees[i]) ? i : policy;
+  }
+  if (policy < 0)
+  {
+    return slim::Fail("unknown degree '" + opt.Degree + "' (use adaptive, linear or quadratic)");
+  }
+  std::string why, normalsFrom;
+  vtkSmartPointer<vtkPolyData> cloud = ReadCloud(opt.Input, why, normalsFrom);
+  if (!cloud)
+  {
+    return slim::Fail(why);
+  }
+  if (opt.Threads > 0)
+  {
+    vtkSMPTools::Initialize(opt.Threads);
+  }
+
+  vtkNew<vtkSLIMFitter> fitter;
+  fitter->SetInputData(cloud);
+  fitter->SetTolerance(opt.Tolerance);
+  fitter->SetMaximumDepth(opt.MaximumDepth);
+  fitter->SetMinimumPoints(opt.MinimumPoints);
+  fitter->SetSupportFactor(opt.SupportFactor);
+  fitter->SetDegreePolicy(policy);
+  vtkNew<MessageCatcher> messages;
+  messages->Watch(fitter);
+  vtkNew<ProgressBar> progress;
+  if (!opt.Quiet)
+  {
+    fitter->AddObserver(vtkCommand::ProgressEvent, progress);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  fitter->Update();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  progress->Finish();
+  vtkPolyData* tree = fitter->GetOutput();
+  if (!messages->Error.empty() || tree->GetNumberOfPoints() == 0)
+  {
+    return slim::Fail(opt.Input + ": " +
+      (messages->Error.empty() ? std::string("the fit produced no tree") : messages->Error));
+  }
+  if (!slim::WriteTree(tree, opt.Output, vtkSLIMWriter::FORMAT_AUTO, why))
+  {
+    return slim::Fail(why);
+  }
+
+  const double diag = fitter->GetBoundingBoxDiagonal();
+  std::ostringstream s;
+  s << std::setprecision(4);
+  s << "input:      " << opt.Input << " (" << cloud->GetNumberOfPoints()
+    << " points, normals: " << normalsFrom << ")\n";
+  s << "nodes:      " << fitter->GetNumberOfNodes() << "\n";
+  s << "leaves:     " << fitter->GetNumberOfLeaves() << " (" << fitter->GetNumberOfLinearLeaves()
+    << " linear)\n";
+  s << "depth:      " << fitter->GetDepth() << "\n";
+  s << "tolerance:  " << opt.Tolerance << " x diagonal " << diag << " = "
+    << opt.Tolerance * diag << "\n";
+  s << "RMS error:  " << fitter->GetBlendedRMSError() / diag << " x diagonal ("
+    << fitter->GetBlendedRMSError() << ")\n";
+  s << "max error:  " << fitter->GetBlendedMaximumError() / diag << " x diagonal ("
+    << fitter->GetBlendedMaximumError() << ")\n";
+  if (fitter->GetBlendedUncoveredPoints() > 0)
+  {
+    s << "uncovered:  " << fitter->GetBlendedUncoveredPoints() << " points\n";
+  }
+  s << "seconds:    " << seconds << " (" << vtkSMPTools::GetBackend() << ", "
+    << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads)\n";
+  s << "written:    " << opt.Output << "\n";
+  std::cout << s.str();
+  return 0;
+}
+} // namespace
+
+slim::Command slim::AddFitCommand(CLI::App& app)
+{
+  auto opt = std::make_shared<FitOptions>();
+  CLI::App* sub = app.add_subcommand("fit", "Fit a SLIM tree to oriented points");
+  sub->add_option("input", opt->Input,
+       "Points with outward normals: .ply .obj .off .stl .xyz .npts .pwn (read by "
+       "vtkSLIMPointCloudReader) or .vtp with a 'Normals' point array")
+    ->required();
+  sub->add_option("-o,--output", opt->Output, "Tree file to write (.vtp, .slim2t, .slim2)")
+    ->required();
+  sub->add_option("--tolerance", opt->Tolerance,
+       "Approximation tolerance relative to the bounding-box diagonal")
+    ->check(CLI::Range(1e-9, 1.0))
+    ->capture_default_str();
+  sub->add_option("--max-depth", opt->MaximumDepth, "Deepest octree level")
+    ->check(CLI::Range(0, 20))
+    ->capture_default_str();
+  sub->add_option("--min-points", opt->MinimumPoints,
+       "Points a support ball must hold (N_min); smaller balls grow")
+    ->check(CLI::Range(1, 100000))
+    ->capture_default_str();
+  sub->add_option("--support-factor", opt->SupportFactor,
+       "Support radius over the cell diagonal (alpha)")
+    ->check(CLI::Range(0.5, 4.0))
+    ->capture_default_str();
+  sub->add_option("--degree", opt->Degree, "Node degrees: adaptive, linear or quadratic")
+    ->check(CLI::IsMember({ "adaptive", "linear", "quadratic" }))
+    ->capture_default_str();
+  sub->add_option("--threads", opt->Threads, "Threads (0: vtkSMPTools' default)")
+    ->check(CLI::Range(0, 1024))
+    ->capture_default_str();
+  sub->add_flag("-q,--quiet", opt->Quiet, "No progress bar");
+  return [opt]() { return Fit(*opt); };
+}

@@ -1,0 +1,30 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+// Reading and writing SLIM tree files for the `slim` subcommands: vtkSLIMReader and
+// vtkSLIMWriter with their errors turned into one-line reasons (not VTK's multi-line
+// "ERROR: In ..." output) and their warnings printed as "slim: warning: ...".
+#ifndef SlimTreeFile_h
+#define SlimTreeFile_h
+
+#include <string>
+
+class vtkPolyData;
+class vtkSLIMReader;
+
+namespace slim
+{
+/// vtkSLIMReader::FORMAT_* for "auto", "slim2t", "slim2", "vtp"; -1 for anything else.
+int ParseTreeFormat(const std::string& name);
+
+/// vtkSLIMReader::ORIENTATION_* for "default", "from-file", "oriented", "unoriented"; -1
+/// for anything else.
+int ParseOrientation(const std::string& name);
+
+/// Runs `reader` (already configured) on `path`; false with the reason in `why`.
+bool ReadTree(vtkSLIMReader* reader, const std::string& path, std::string& why);
+
+/// Writes `tree` to `path` in `format` (vtkSLIMWriter::FORMAT_*); false with the reason.
+bool WriteTree(vtkPolyData* tree, const std::string& path, int format, std::string& why);
+}
+
+#endif
