@@ -366,6 +366,8 @@ void vtkSLIMMapper::UseLeaves()
 //------------------------------------------------------------------------------
 void vtkSLIMMapper::ComputeBounds()
 {
+  // The surface lies in the supports of the leaves; coarse nodes (a root's support spans
+  // the whole model and more) would make the camera frame far too much.
   vtkPolyData* input = this->GetInput();
   vtkMath::UninitializeBounds(this->Bounds);
   if (!input || input->GetNumberOfPoints() == 0)
@@ -373,6 +375,7 @@ void vtkSLIMMapper::ComputeBounds()
     return;
   }
   vtkDataArray* radius = input->GetPointData()->GetArray(vtkSLIMTree::RadiusArrayName());
+  vtkDataArray* children = input->GetPointData()->GetArray(vtkSLIMTree::ChildCountArrayName());
   if (!radius || radius->GetNumberOfTuples() != input->GetNumberOfPoints())
   {
     input->GetPoints()->GetBounds(this->Bounds);
@@ -382,6 +385,11 @@ void vtkSLIMMapper::ComputeBounds()
     VTK_DOUBLE_MIN };
   for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
   {
+    if (children && children->GetNumberOfTuples() == input->GetNumberOfPoints() &&
+      children->GetComponent(i, 0) != 0)
+    {
+      continue;
+    }
     double p[3];
     input->GetPoint(i, p);
     const double r = radius->GetComponent(i, 0);

@@ -2,6 +2,7 @@ set(tests)
 slim_add_rendering_tests_cxx(vtkSLIMRenderingCxxTests tests
   TestSLIMBasicScene.cxx
   TestSLIMEGLRenderWindow.cxx,NO_VALID
+  TestSLIMMapperAuthorsModels.cxx
   TestSLIMMapperCompositing.cxx
   TestSLIMMapperLifecycle.cxx,NO_VALID
   TestSLIMMapperNodes.cxx
