@@ -3,7 +3,8 @@ set(classes
   vtkSLIMImplicitFunction
   vtkSLIMNormalEstimation
   vtkSLIMRayCaster
-  vtkSLIMTree)
+  vtkSLIMTree
+  vtkSLIMTreeCut)
 
 set(headers
   vtkSLIMNode.h

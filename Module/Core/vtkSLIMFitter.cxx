@@ -119,8 +119,10 @@ struct MortonIndex
     int64_t lo[3], hi[3];
     for (int k = 0; k < 3; ++k)
     {
-      lo[k] = std::max<int64_t>(0, static_cast<int64_t>(std::floor((c[k] - r - this->Origin[k]) / side)));
-      hi[k] = std::min<int64_t>(last, static_cast<int64_t>(std::floor((c[k] + r - this->Origin[k]) / side)));
+      lo[k] = std::max<int64_t>(
+        0, static_cast<int64_t>(std::floor((c[k] - r - this->Origin[k]) / side)));
+      hi[k] = std::min<int64_t>(
+        last, static_cast<int64_t>(std::floor((c[k] + r - this->Origin[k]) / side)));
     }
     const double r2 = r * r;
     const int shift = 3 * (this->KeyLevel - level);
@@ -137,7 +139,7 @@ struct MortonIndex
           double gap2 = 0;
           for (int k = 0; k < 3; ++k)
           {
-            const double a = this->Origin[k] + cellIndex[k] * side;
+            const double a = this->Origin[k] + static_cast<double>(cellIndex[k]) * side;
             const double g = c[k] < a ? a - c[k] : (c[k] > a + side ? c[k] - a - side : 0.0);
             gap2 += g * g;
           }
@@ -541,7 +543,7 @@ void FitContext::Fit(const Cell& cell, CellResult& out, Scratch& scratch) const
 
   const bool useLinear = this->DegreePolicy == vtkSLIMFitter::LINEAR ||
     (this->DegreePolicy == vtkSLIMFitter::ADAPTIVE &&
-      (linearError <= this->Tolerance || linearError <= quadricError));
+      (linearError <= this->Tolerance || linearError < quadricError));
   const double* q = useLinear ? linear : quadric;
   const double error = useLinear ? linearError : quadricError;
 

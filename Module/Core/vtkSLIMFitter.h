@@ -38,7 +38,7 @@
  *    data leave it free; the result is expressed in the schema's coordinates (local to
  *    the centre, unscaled, the authors' monomial order).
  * 4. Degree ("low-degree"): with DegreePolicy Adaptive a linear fit is kept where its
- *    error is within the tolerance (or not worse than the quadric's), else the quadric;
+ *    error is within the tolerance (or below the quadric's), else the quadric;
  *    Linear and Quadratic force one.
  * 5. The node error is the largest Taubin distance |f(p)| / |grad f(p)| over the points
  *    of the support ball |p - c| <= R (a point where grad f opposes the normal counts
@@ -57,9 +57,9 @@
  * sparse: a leaf covers many points wherever a plane or a quadric is accurate enough.
  * Measured with the 1e-3 default: the Stanford bunny (34,835 points) gives 14,725 nodes
  * and 10,572 leaves with an RMS blended error of 2.4e-4 of the diagonal; a 1,000,000
- * point bumpy sphere 4,480 nodes. Where the data cannot be fitted to the tolerance (scan
- * noise, parts thinner than the ball at the sampling resolution, e.g. ears and fingers)
- * the leaves sit at the sampling resolution and there hold a few points each.
+ * point bumpy sphere about 4,500 nodes. Where the data cannot be fitted to the tolerance
+ * (scan noise, parts thinner than the ball at the sampling resolution, e.g. ears and
+ * fingers) the leaves sit at the sampling resolution and there hold a few points each.
  *
  * @warning The octree is processed level by level, the cells of a level in parallel
  * with vtkSMPTools; every cell's result depends on that cell alone and nodes are

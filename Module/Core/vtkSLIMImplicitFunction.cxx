@@ -334,7 +334,6 @@ struct vtkSLIMImplicitFunction::vtkInternals
   std::vector<Index> BVHItems;
   NearestMap NearestCells;
   double Bounds[6] = { 1, -1, 1, -1, 1, -1 };
-  bool Oriented = false;
 
   void Clear()
   {
@@ -348,7 +347,6 @@ struct vtkSLIMImplicitFunction::vtkInternals
     {
       this->Bounds[i] = (i % 2) ? -1.0 : 1.0;
     }
-    this->Oriented = false;
   }
 
   void Build(const std::vector<vtkIdType>& ids, vtkPolyData* tree, double factor);
@@ -397,7 +395,6 @@ void vtkSLIMImplicitFunction::vtkInternals::Build(
   {
     return;
   }
-  this->Oriented = vtkSLIMTree::IsOriented(tree);
   vtkDataArray* radius = tree->GetPointData()->GetArray(vtkSLIMTree::RadiusArrayName());
   vtkDataArray* coeffs = tree->GetPointData()->GetArray(vtkSLIMTree::CoefficientsArrayName());
   const size_t m = ids.size();
@@ -411,12 +408,9 @@ void vtkSLIMImplicitFunction::vtkInternals::Build(
     sMin = std::min(sMin, s[k]);
   }
   std::vector<int> cls(m);
-  int numClasses = 0;
   for (size_t k = 0; k < m; ++k)
   {
-    cls[k] = std::min(62, static_cast<int>(std::floor(std::log2(s[k] / sMin))));
-    cls[k] = std::max(cls[k], 0);
-    numClasses = std::max(numClasses, cls[k] + 1);
+    cls[k] = std::max(0, std::min(62, static_cast<int>(std::floor(std::log2(s[k] / sMin)))));
   }
   // Order: by class (only non-empty classes get a grid).
   std::vector<size_t> order(m);

@@ -27,6 +27,8 @@
 #include "vtkPolyData.h"
 #include "vtkRenderer.h"
 #include "vtkSLIMTree.h"
+#include "vtkSLIMTreeCut.h"
+#include "vtkTimerLog.h"
 #include "vtkShader.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
@@ -109,13 +111,18 @@ struct vtkSLIMMapper::vtkInternals
   vtkPolyData* BuiltInput = nullptr;
   vtkTimeStamp BuildTime;
 
-  // The drawn subset: the leaves, or explicit ids.
-  std::vector<unsigned int> Leaves;
+  // The drawn subset: a cut of the tree, or explicit ids.
+  vtkNew<vtkSLIMTreeCut> Cut;
   std::vector<unsigned int> ExplicitIds;
-  bool UseExplicit = false;
-  vtkTimeStamp SelectionTime;
-  vtkTimeStamp IndexUploadTime;
+  bool WarnedIds = false;
+  std::vector<unsigned int> Uploaded; // what the index buffer holds
+  bool UploadValid = false;
   size_t IndexCount = 0;
+
+  // Whole-frame GPU time, read one frame late so that nothing waits (ping-pong queries).
+  GLuint FrameQueries[2] = { 0, 0 };
+  int FrameQueryIndex = 0;
+  bool FrameQueryPending[2] = { false, false };
 
   // Per-frame matrices (GLSL orientation, not VTK's transposed storage).
   vtkNew<vtkMatrix4x4> MCVC, VCMC, VCDC, DCVC, MCDC;
@@ -194,6 +201,12 @@ struct vtkSLIMMapper::vtkInternals
 
   void ReleaseQueries()
   {
+    if (this->FrameQueries[0])
+    {
+      glDeleteQueries(2, this->FrameQueries);
+      this->FrameQueries[0] = this->FrameQueries[1] = 0;
+      this->FrameQueryPending[0] = this->FrameQueryPending[1] = false;
+    }
     if (this->TimeQueries[0])
     {
       glDeleteQueries(3, this->TimeQueries);
@@ -324,13 +337,13 @@ void vtkSLIMMapper::ReleaseGraphicsResources(vtkWindow* win)
   in.ResolveBO.ReleaseGraphicsResources(win);
   in.ReleaseTargets(win);
   in.LastWindow = nullptr;
-  if (in.TimeQueries[0] && win)
+  if ((in.TimeQueries[0] || in.FrameQueries[0]) && win)
   {
     static_cast<vtkOpenGLRenderWindow*>(win)->MakeCurrent();
     in.ReleaseQueries();
   }
   in.IndexCount = 0;
-  in.IndexUploadTime = vtkTimeStamp();
+  in.UploadValid = false;
   in.BuildTime = vtkTimeStamp();
   in.BuiltInput = nullptr;
   this->Superclass::ReleaseGraphicsResources(win);
@@ -350,17 +363,8 @@ void vtkSLIMMapper::SetNodeIds(vtkIdList* ids)
   {
     in.ExplicitIds[i] = static_cast<unsigned int>(ids->GetId(i));
   }
-  in.UseExplicit = true;
-  in.SelectionTime.Modified();
-}
-
-//------------------------------------------------------------------------------
-void vtkSLIMMapper::UseLeaves()
-{
-  auto& in = *this->Internals;
-  in.ExplicitIds.clear();
-  in.UseExplicit = false;
-  in.SelectionTime.Modified();
+  in.WarnedIds = false;
+  this->SetCutMode(CUT_NODE_IDS);
 }
 
 //------------------------------------------------------------------------------
@@ -435,7 +439,7 @@ void vtkSLIMMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor*)
   in.BuiltInput = poly;
   in.BuildTime.Modified();
   in.NumberOfNodes = 0;
-  in.Leaves.clear();
+  in.UploadValid = false;
   const vtkIdType n = poly ? poly->GetNumberOfPoints() : 0;
   vtkPointData* pd = poly ? poly->GetPointData() : nullptr;
   vtkDataArray* radius = pd ? pd->GetArray(vtkSLIMTree::RadiusArrayName()) : nullptr;
@@ -500,10 +504,11 @@ void vtkSLIMMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor*)
     in.CoefC->SetTypedComponent(i, 0, static_cast<float>(a[8]));
     in.CoefC->SetTypedComponent(i, 1, static_cast<float>(a[9]));
     in.Levels->SetValue(i, levels ? static_cast<float>(levels->GetComponent(i, 0)) : 0.0f);
-    if (!children || children->GetComponent(i, 0) == 0)
-    {
-      in.Leaves.push_back(static_cast<unsigned int>(i));
-    }
+  }
+  if (!children)
+  {
+    vtkWarningMacro("The tree has no '" << vtkSLIMTree::ChildCountArrayName()
+                                        << "' array: every node is drawn as a leaf.");
   }
   this->VBOs->CacheDataArray("vertexMC", in.Centers, ren, VTK_FLOAT);
   this->VBOs->CacheDataArray("radiusMC", in.Radii, ren, VTK_FLOAT);
@@ -664,44 +669,6 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
   auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   vtkOpenGLState* ostate = renWin->GetState();
 
-  // The node subset: upload indices only when it changed.
-  if (in.IndexUploadTime < in.SelectionTime || in.IndexUploadTime < in.BuildTime)
-  {
-    std::vector<unsigned int> valid;
-    const std::vector<unsigned int>* ids = &in.Leaves;
-    if (in.UseExplicit)
-    {
-      valid.reserve(in.ExplicitIds.size());
-      for (unsigned int id : in.ExplicitIds)
-      {
-        if (static_cast<vtkIdType>(id) < in.NumberOfNodes)
-        {
-          valid.push_back(id);
-        }
-      }
-      if (valid.size() != in.ExplicitIds.size())
-      {
-        vtkWarningMacro(<< in.ExplicitIds.size() - valid.size()
-                        << " node ids are not in the tree and are ignored.");
-      }
-      ids = &valid;
-    }
-    in.IndexCount = ids->size();
-    if (!ids->empty())
-    {
-      in.NearestHitBO.IBO->Upload(*ids, vtkOpenGLBufferObject::ElementArrayBuffer);
-    }
-    in.NearestHitBO.IBO->IndexCount = in.IndexCount;
-    // Non-zero counts make the base bind the VAO of every pass (and attributes).
-    in.BlendBO.IBO->IndexCount = in.IndexCount;
-    in.ResolveBO.IBO->IndexCount = 3;
-    in.IndexUploadTime.Modified();
-  }
-  if (in.IndexCount == 0)
-  {
-    return;
-  }
-
   // Viewport and matrices for this frame.
   int vp[4];
   ostate->vtkglGetIntegerv(GL_VIEWPORT, vp);
@@ -767,6 +734,11 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     in.DepthRange[1] = range[1];
   }
 
+  if (!this->UpdateCut(ren, act))
+  {
+    return;
+  }
+
   if (!in.PrepareTargets(renWin, w, h))
   {
     vtkErrorMacro("Could not allocate the RGBA32F render targets.");
@@ -788,6 +760,28 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     ostate->vtkglViewport(0, 0, w, h);
     ostate->vtkglDisable(GL_SCISSOR_TEST);
     ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+
+    // Whole-frame timer: read the previous use of this query (one frame late) first.
+    if (!in.FrameQueries[0])
+    {
+      glGenQueries(2, in.FrameQueries);
+    }
+    {
+      const int q = in.FrameQueryIndex;
+      if (in.FrameQueryPending[q])
+      {
+        GLuint64 ns = 0;
+        glGetQueryObjectui64v(in.FrameQueries[q], GL_QUERY_RESULT, &ns);
+        this->LastFrameTime = 1e-9 * static_cast<double>(ns);
+        this->TimeToDraw = this->LastFrameTime;
+        in.FrameQueryPending[q] = false;
+      }
+    }
+    const bool measureFrame = !this->MeasurePasses;
+    if (measureFrame)
+    {
+      glBeginQuery(GL_TIME_ELAPSED, in.FrameQueries[in.FrameQueryIndex]);
+    }
 
     // Pass 1: nearest hit.
     in.Measuring = this->MeasurePasses;
@@ -829,6 +823,13 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
 
     in.AccumFBO->DeactivateDrawBuffers();
     ostate->PopFramebufferBindings();
+    if (measureFrame)
+    {
+      // Passes 1-2 dominate; the resolve is one full-screen triangle.
+      glEndQuery(GL_TIME_ELAPSED);
+      in.FrameQueryPending[in.FrameQueryIndex] = true;
+      in.FrameQueryIndex = 1 - in.FrameQueryIndex;
+    }
   }
 
   // Pass 3: resolve into whatever framebuffer the renderer (or a render pass) has bound.
@@ -857,8 +858,117 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     in.EndPass();
   }
   in.CollectPasses();
+  if (this->MeasurePasses)
+  {
+    this->LastFrameTime = 1e-3 * (in.PassTime[0] + in.PassTime[1] + in.PassTime[2]);
+    this->TimeToDraw = this->LastFrameTime;
+  }
   in.LastWindow = renWin;
   this->NumberOfDrawnNodes = static_cast<vtkIdType>(in.IndexCount);
+}
+
+//------------------------------------------------------------------------------
+bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
+{
+  auto& in = *this->Internals;
+  const std::vector<unsigned int>* ids = nullptr;
+  std::vector<unsigned int> valid;
+  this->NumberOfCulledNodes = 0;
+  this->NumberOfVisitedNodes = 0;
+  this->LastCutTime = 0.0;
+  if (this->CutMode == CUT_NODE_IDS)
+  {
+    valid.reserve(in.ExplicitIds.size());
+    for (unsigned int id : in.ExplicitIds)
+    {
+      if (static_cast<vtkIdType>(id) < in.NumberOfNodes)
+      {
+        valid.push_back(id);
+      }
+    }
+    if (valid.size() != in.ExplicitIds.size() && !in.WarnedIds)
+    {
+      in.WarnedIds = true;
+      vtkWarningMacro(<< in.ExplicitIds.size() - valid.size()
+                      << " node ids are not in the tree and are ignored.");
+    }
+    ids = &valid;
+  }
+  else
+  {
+    // Level of detail: adapt the threshold to the time the renderer allots.
+    double threshold = this->PixelThreshold;
+    if (this->CutMode == CUT_SCREEN_RADIUS && this->AdaptPixelThreshold)
+    {
+      const double allotted = act->GetAllocatedRenderTime();
+      if (allotted < 1.0 && this->LastFrameTime > 0.0)
+      {
+        threshold = std::max(this->EffectivePixelThreshold, this->PixelThreshold);
+        if (this->LastFrameTime > allotted)
+        {
+          threshold = std::min(threshold * 1.5, this->MaximumPixelThreshold);
+        }
+        else if (this->LastFrameTime < 0.5 * allotted)
+        {
+          threshold = std::max(threshold / 1.25, this->PixelThreshold);
+        }
+      }
+    }
+    this->EffectivePixelThreshold = threshold;
+
+    const double start = vtkTimerLog::GetUniversalTime();
+    vtkSLIMTreeCut* cut = in.Cut;
+    cut->SetTree(this->CurrentInput);
+    static const int modes[] = { vtkSLIMTreeCut::LEAVES, vtkSLIMTreeCut::LEVEL,
+      vtkSLIMTreeCut::ERROR_THRESHOLD, vtkSLIMTreeCut::SCREEN_RADIUS };
+    cut->SetMode(modes[this->CutMode]);
+    cut->SetLevel(this->Level);
+    cut->SetErrorThreshold(this->ErrorThreshold);
+    cut->SetPixelThreshold(threshold);
+    cut->SetFrustumCulling(this->FrustumCulling);
+    // Culling must keep every node that can reach a pixel: the blend sphere in pass 2.
+    cut->SetCullRadiusFactor(std::max(1.0, this->BlendRadiusFactor));
+    if (this->FrustumCulling || this->CutMode == CUT_SCREEN_RADIUS)
+    {
+      // The tree's coordinates to clip coordinates: MCDC of the shifted nodes, unshifted.
+      vtkNew<vtkMatrix4x4> unshift;
+      for (int k = 0; k < 3; ++k)
+      {
+        unshift->SetElement(k, 3, -in.Shift[k]);
+      }
+      vtkNew<vtkMatrix4x4> modelToClip;
+      vtkMatrix4x4::Multiply4x4(in.MCDC, unshift, modelToClip);
+      double eye[3] = { in.EyeMC[0] + in.Shift[0], in.EyeMC[1] + in.Shift[1],
+        in.EyeMC[2] + in.Shift[2] };
+      cut->SetView(modelToClip->GetData(), in.ViewportSize[1], eye, in.Parallel != 0);
+    }
+    else
+    {
+      cut->ClearView();
+    }
+    cut->Update();
+    this->LastCutTime = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
+    this->NumberOfCulledNodes = cut->GetNumberOfCulledNodes();
+    this->NumberOfVisitedNodes = cut->GetNumberOfVisitedNodes();
+    ids = &cut->GetCut();
+  }
+  // Upload the indices only when the cut changed.
+  if (!in.UploadValid || *ids != in.Uploaded)
+  {
+    in.Uploaded = *ids;
+    in.IndexCount = ids->size();
+    if (!ids->empty())
+    {
+      in.NearestHitBO.IBO->Upload(*ids, vtkOpenGLBufferObject::ElementArrayBuffer);
+    }
+    in.NearestHitBO.IBO->IndexCount = in.IndexCount;
+    // Non-zero counts make the base bind the VAO of every pass (and attributes).
+    in.BlendBO.IBO->IndexCount = in.IndexCount;
+    in.ResolveBO.IBO->IndexCount = 3;
+    in.UploadValid = true;
+  }
+  (void)ren;
+  return in.IndexCount > 0;
 }
 
 //------------------------------------------------------------------------------
@@ -973,10 +1083,19 @@ void vtkSLIMMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ProximityFactor: " << this->ProximityFactor << "\n";
   os << indent << "WeightExponent: " << this->WeightExponent << "\n";
   os << indent << "Orientation: " << this->Orientation << "\n";
-  os << indent << "NodeIds: "
-     << (this->Internals->UseExplicit ? std::to_string(this->Internals->ExplicitIds.size())
-                                      : std::string("leaves"))
-     << "\n";
+  static const char* cuts[] = { "Leaves", "Level", "ErrorThreshold", "ScreenRadius", "NodeIds" };
+  os << indent << "CutMode: " << cuts[this->CutMode] << "\n";
+  os << indent << "Level: " << this->Level << "\n";
+  os << indent << "ErrorThreshold: " << this->ErrorThreshold << "\n";
+  os << indent << "PixelThreshold: " << this->PixelThreshold << "\n";
+  os << indent << "AdaptPixelThreshold: " << (this->AdaptPixelThreshold ? "On" : "Off") << "\n";
+  os << indent << "MaximumPixelThreshold: " << this->MaximumPixelThreshold << "\n";
+  os << indent << "FrustumCulling: " << (this->FrustumCulling ? "On" : "Off") << "\n";
+  os << indent << "NodeIds: " << this->Internals->ExplicitIds.size() << "\n";
+  os << indent << "NumberOfCulledNodes: " << this->NumberOfCulledNodes << "\n";
+  os << indent << "EffectivePixelThreshold: " << this->EffectivePixelThreshold << "\n";
+  os << indent << "LastCutTime: " << this->LastCutTime << " ms\n";
+  os << indent << "LastFrameTime: " << this->LastFrameTime << " s\n";
   os << indent << "NumberOfDrawnNodes: " << this->NumberOfDrawnNodes << "\n";
   os << indent << "MeasurePasses: " << (this->MeasurePasses ? "On" : "Off") << "\n";
 }

@@ -111,14 +111,94 @@ public:
   ///@}
 
   /**
-   * Draw these node ids instead of the leaves (nullptr or an empty call to
-   * UseLeaves() goes back to the leaves). Only the index list is uploaded.
+   * Which nodes a frame draws (a cut of the tree, see vtkSLIMTreeCut), default LEAVES:
+   *  - LEAVES: the leaves;
+   *  - LEVEL: the nodes of level Level and the leaves above it;
+   *  - ERROR_THRESHOLD: the first node of each path with Error below ErrorThreshold;
+   *  - SCREEN_RADIUS: level of detail, the first node of each path whose projected support
+   *    radius is at most PixelThreshold pixels (recomputed every frame);
+   *  - NODE_IDS: the ids given to SetNodeIds().
+   * Only the index list of the cut is uploaded; the nodes stay resident.
+   */
+  enum CutModes
+  {
+    CUT_LEAVES = 0,
+    CUT_LEVEL = 1,
+    CUT_ERROR_THRESHOLD = 2,
+    CUT_SCREEN_RADIUS = 3,
+    CUT_NODE_IDS = 4
+  };
+  ///@{
+  vtkSetClampMacro(CutMode, int, CUT_LEAVES, CUT_NODE_IDS);
+  vtkGetMacro(CutMode, int);
+  void SetCutModeToLeaves() { this->SetCutMode(CUT_LEAVES); }
+  void SetCutModeToLevel() { this->SetCutMode(CUT_LEVEL); }
+  void SetCutModeToErrorThreshold() { this->SetCutMode(CUT_ERROR_THRESHOLD); }
+  void SetCutModeToScreenRadius() { this->SetCutMode(CUT_SCREEN_RADIUS); }
+  ///@}
+
+  ///@{
+  /** LEVEL: depth of the cut. */
+  vtkSetClampMacro(Level, int, 0, VTK_INT_MAX);
+  vtkGetMacro(Level, int);
+  ///@}
+
+  ///@{
+  /** ERROR_THRESHOLD: stop at nodes whose Error is below this (default 1e-5). */
+  vtkSetMacro(ErrorThreshold, double);
+  vtkGetMacro(ErrorThreshold, double);
+  ///@}
+
+  ///@{
+  /** SCREEN_RADIUS: projected support radius, in pixels, at which a node is drawn instead
+   * of its subtree for still renders (default 2). */
+  vtkSetClampMacro(PixelThreshold, double, 0.1, 1e4);
+  vtkGetMacro(PixelThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * SCREEN_RADIUS: while the renderer gives the actor less than a second (interaction:
+   * vtkRenderWindowInteractor's DesiredUpdateRate), the threshold is raised, up to
+   * MaximumPixelThreshold, while the last frame took longer than the allocated time, and
+   * lowered back toward PixelThreshold when it took less than half of it. Still renders
+   * (StillUpdateRate) use PixelThreshold. Default on.
+   */
+  vtkSetMacro(AdaptPixelThreshold, bool);
+  vtkGetMacro(AdaptPixelThreshold, bool);
+  vtkBooleanMacro(AdaptPixelThreshold, bool);
+  vtkSetClampMacro(MaximumPixelThreshold, double, 0.1, 1e4);
+  vtkGetMacro(MaximumPixelThreshold, double);
+  ///@}
+
+  ///@{
+  /** Skip nodes whose blend sphere lies outside the view frustum (default on; the
+   * picture does not change). */
+  vtkSetMacro(FrustumCulling, bool);
+  vtkGetMacro(FrustumCulling, bool);
+  vtkBooleanMacro(FrustumCulling, bool);
+  ///@}
+
+  /**
+   * Draw these node ids (sets CUT_NODE_IDS); nullptr goes back to the leaves. Ids outside
+   * the tree are ignored with a warning.
    */
   void SetNodeIds(vtkIdList* ids);
-  void UseLeaves();
+  /** Same as SetCutMode(CUT_LEAVES). */
+  void UseLeaves() { this->SetCutMode(CUT_LEAVES); }
 
-  /** Number of nodes drawn by the last frame. */
+  ///@{
+  /** Statistics of the last frame. */
   vtkGetMacro(NumberOfDrawnNodes, vtkIdType);
+  vtkGetMacro(NumberOfCulledNodes, vtkIdType);
+  vtkGetMacro(NumberOfVisitedNodes, vtkIdType);
+  /** Threshold the last frame used (PixelThreshold, or raised while interacting). */
+  vtkGetMacro(EffectivePixelThreshold, double);
+  /** CPU time of the last cut, milliseconds. */
+  vtkGetMacro(LastCutTime, double);
+  /** GPU time of the last measured frame (all three passes), seconds. */
+  vtkGetMacro(LastFrameTime, double);
+  ///@}
 
   enum Passes
   {
@@ -177,13 +257,28 @@ protected:
   void SetCameraShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
 
+  /** Choose this frame's nodes and upload their indices if they changed; false if none. */
+  bool UpdateCut(vtkRenderer* ren, vtkActor* act);
+
   int DisplayMode = SHADED;
   double BlendRadiusFactor = 1.5;
   double ProximityFactor = 1.0;
   int WeightExponent = 1;
   int Orientation = -1;
   bool MeasurePasses = false;
+  int CutMode = CUT_LEAVES;
+  int Level = 0;
+  double ErrorThreshold = 1e-5;
+  double PixelThreshold = 2.0;
+  bool AdaptPixelThreshold = true;
+  double MaximumPixelThreshold = 64.0;
+  bool FrustumCulling = true;
   vtkIdType NumberOfDrawnNodes = 0;
+  vtkIdType NumberOfCulledNodes = 0;
+  vtkIdType NumberOfVisitedNodes = 0;
+  double EffectivePixelThreshold = 2.0;
+  double LastCutTime = 0.0;
+  double LastFrameTime = 0.0;
 
 private:
   vtkSLIMMapper(const vtkSLIMMapper&) = delete;

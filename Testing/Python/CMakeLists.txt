@@ -1,3 +1,7 @@
 slim_add_python_test(SLIM::Python TestImport SCRIPT TestImport.py)
 # Examples/Python/fit_model.py (vtkSLIMFitter) end to end.
 slim_add_python_test(SLIM::Python TestFitModelExample SCRIPT TestFitModelExample.py)
+# vtkSLIMRayCaster's shading against VTK's OpenGL Phong (one sphere, three light setups).
+slim_add_python_test(SLIM::Python TestSLIMRayCasterVTKShading
+  SCRIPT TestSLIMRayCasterVTKShading.py
+  RENDERING)

@@ -52,6 +52,10 @@ struct RenderOptions
   bool Stats = false;
   double Tolerance = 1e-3;
   int WeightExponent = 1;
+  std::string Cut = "leaves";
+  double PixelThreshold = 2.0;
+  double ErrorThreshold = 1e-5;
+  int Level = 0;
   double BlendFactor = 1.5;
   double Proximity = 1.0;
   std::vector<double> Color = { 0.85, 0.75, 0.6 };
@@ -153,6 +157,10 @@ int Run(const RenderOptions& opt)
   {
     return slim::Fail("--mode is one of shaded, normal, depth, nodes, weights");
   }
+  if (opt.Cut != "leaves" && opt.Cut != "lod" && opt.Cut != "error" && opt.Cut != "level")
+  {
+    return slim::Fail("--cut is one of leaves, lod, error, level");
+  }
   if (opt.Reference && mode->second != vtkSLIMMapper::SHADED)
   {
     return slim::Fail("--reference renders the shaded mode only");
@@ -170,6 +178,13 @@ int Run(const RenderOptions& opt)
   mapper->SetInputData(tree);
   mapper->SetDisplayMode(mode->second);
   mapper->SetWeightExponent(opt.WeightExponent);
+  const std::map<std::string, int> cuts = { { "leaves", vtkSLIMMapper::CUT_LEAVES },
+    { "lod", vtkSLIMMapper::CUT_SCREEN_RADIUS }, { "error", vtkSLIMMapper::CUT_ERROR_THRESHOLD },
+    { "level", vtkSLIMMapper::CUT_LEVEL } };
+  mapper->SetCutMode(cuts.at(opt.Cut));
+  mapper->SetPixelThreshold(opt.PixelThreshold);
+  mapper->SetErrorThreshold(opt.ErrorThreshold);
+  mapper->SetLevel(opt.Level);
   mapper->SetBlendRadiusFactor(opt.BlendFactor);
   mapper->SetProximityFactor(opt.Proximity);
   vtkNew<vtkActor> actor;
@@ -267,7 +282,15 @@ int Run(const RenderOptions& opt)
   if (opt.Stats && !opt.Reference)
   {
     const char* passes[] = { "nearest hit", "blend", "resolve" };
-    std::cout << "nodes drawn: " << mapper->GetNumberOfDrawnNodes() << "\n";
+    std::cout << "nodes drawn: " << mapper->GetNumberOfDrawnNodes() << " (cut: " << opt.Cut
+              << ", " << mapper->GetNumberOfCulledNodes() << " culled, "
+              << mapper->GetNumberOfVisitedNodes() << " visited, " << std::setprecision(2)
+              << mapper->GetLastCutTime() << " ms";
+    if (opt.Cut == "lod")
+    {
+      std::cout << ", threshold " << mapper->GetEffectivePixelThreshold() << " px";
+    }
+    std::cout << ")\n";
     for (int p = 0; p < 3; ++p)
     {
       std::cout << "pass " << p + 1 << " (" << passes[p] << "): " << std::setprecision(2)
@@ -310,6 +333,14 @@ slim::Command slim::AddRenderCommand(CLI::App& app)
        "Blend hits farther than this times R from the nearest hit are rejected")
     ->check(CLI::Range(0.0, 100.0))
     ->capture_default_str();
+  cmd->add_option("--cut", opt->Cut,
+       "Nodes to draw: leaves, lod (projected radius), error (stored error), level")
+    ->capture_default_str();
+  cmd->add_option("--pixel-threshold", opt->PixelThreshold, "lod: projected radius in pixels")
+    ->capture_default_str();
+  cmd->add_option("--error-threshold", opt->ErrorThreshold, "error: stored-error threshold")
+    ->capture_default_str();
+  cmd->add_option("--level", opt->Level, "level: depth of the cut")->capture_default_str();
   cmd->add_option("--color", opt->Color, "Surface colour r g b in [0,1]")->expected(3);
   cmd->add_option("--background", opt->Background, "Background r g b in [0,1]")->expected(3);
   return [opt]() { return Run(*opt); };

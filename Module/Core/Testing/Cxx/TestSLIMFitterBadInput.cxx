@@ -98,6 +98,20 @@ int TestSLIMFitterBadInput(int, char*[])
     ExpectError(c, "degenerate", "coincident points");
   }
 
+  // Tiny inputs are not errors: 2 and 3 points give valid trees that interpolate them.
+  for (int n = 2; n <= 3; ++n)
+  {
+    auto c = Cloud(n);
+    vtkNew<vtkSLIMFitter> fitter;
+    fitter->SetInputData(c);
+    fitter->Update();
+    Expect(vtkSLIMTree::IsValid(fitter->GetOutput()),
+      std::to_string(n) + " points: a valid tree: " + vtkSLIMTree::Check(fitter->GetOutput()));
+    Expect(fitter->GetBlendedUncoveredPoints() == 0 &&
+        fitter->GetBlendedMaximumError() < 1e-6 * fitter->GetBoundingBoxDiagonal(),
+      std::to_string(n) + " points: fitted exactly");
+  }
+
   // The same filter: bad input, then good input (recovers), normals as the active
   // normals with another name and unnormalized (accepted).
   {

@@ -521,7 +521,36 @@ void ExpectedColour(int complexity, const std::vector<vtkLight*>& lights, vtkCam
         dir[r] += mv->GetElement(r, k) * dirW[k];
       }
     }
-    const double df = std::max(0.0, -vtkMath::Dot(n, dir));
+    double attenuation = 1.0;
+    if (complexity == 3 && l->GetPositional())
+    {
+      // vertLightDirectionVC = vertexVC - lightPositionVC, with attenuation and cone.
+      double lp[3] = { 0, 0, 0 };
+      for (int r = 0; r < 3; ++r)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          lp[r] += mv->GetElement(r, k) * l->GetPosition()[k];
+        }
+        lp[r] += mv->GetElement(r, 3);
+      }
+      const double coneAxis[3] = { dir[0], dir[1], dir[2] };
+      for (int k = 0; k < 3; ++k)
+      {
+        dir[k] = p[k] - lp[k];
+      }
+      const double dist = vtkMath::Normalize(dir);
+      const double* at = l->GetAttenuationValues();
+      attenuation = 1.0 / (at[0] + at[1] * dist + at[2] * dist * dist);
+      if (l->GetConeAngle() < 90.0)
+      {
+        const double coneDot = vtkMath::Dot(dir, coneAxis);
+        attenuation = coneDot >= std::cos(vtkMath::RadiansFromDegrees(l->GetConeAngle()))
+          ? attenuation * std::pow(coneDot, l->GetExponent())
+          : 0.0;
+      }
+    }
+    const double df = std::max(0.0, -attenuation * vtkMath::Dot(n, dir));
     double refl[3], v[3] = { -p[0], -p[1], -p[2] };
     vtkMath::Normalize(v);
     const double nd = vtkMath::Dot(n, dir);
@@ -529,7 +558,7 @@ void ExpectedColour(int complexity, const std::vector<vtkLight*>& lights, vtkCam
     {
       refl[k] = dir[k] - 2 * nd * n[k];
     }
-    const double sf = (df > 0 ? 1.0 : 0.0) *
+    const double sf = (df > 0 ? 1.0 : 0.0) * attenuation *
       std::pow(std::max(0.0, vtkMath::Dot(refl, v)), prop->GetSpecularPower());
     for (int k = 0; k < 3; ++k)
     {
@@ -562,7 +591,7 @@ void CheckShading()
   prop->SetSpecularColor(0.9, 0.9, 1.0);
   prop->SetSpecularPower(25);
   const int w = 40, h = 40;
-  for (int config = 0; config < 2; ++config)
+  for (int config = 0; config < 3; ++config)
   {
     vtkNew<vtkSLIMRayCaster> caster;
     caster->SetInputData(tree);
@@ -570,13 +599,37 @@ void CheckShading()
     caster->SetProperty(prop);
     caster->SetImageSize(w, h);
     vtkNew<vtkRenderer> ren;
-    vtkNew<vtkLight> l1, l2, head;
+    vtkNew<vtkLight> l1, l2, head, spot;
     std::vector<vtkLight*> lights;
     int complexity = 1;
     if (config == 0)
     {
       // Headlight (no renderer): white, intensity 1.
       lights.push_back(head);
+      Cast(caster);
+    }
+    else if (config == 2)
+    {
+      // A positional spot light and a directional one (complexity 3).
+      spot->SetLightTypeToSceneLight();
+      spot->SetPositional(true);
+      spot->SetPosition(0.8, 1.2, 1.5);
+      spot->SetFocalPoint(c);
+      spot->SetConeAngle(12);
+      spot->SetExponent(3);
+      spot->SetAttenuationValues(1.0, 0.2, 0.05);
+      spot->SetDiffuseColor(1.0, 1.0, 0.9);
+      spot->SetIntensity(1.5);
+      l2->SetLightTypeToSceneLight();
+      l2->SetPosition(-1, 0.2, 0.5);
+      l2->SetFocalPoint(0, 0, 0);
+      l2->SetIntensity(0.3);
+      ren->AddLight(spot);
+      ren->AddLight(l2);
+      ren->SetBackground(0.1, 0.2, 0.3);
+      caster->SetRenderer(ren);
+      lights = { spot, l2 };
+      complexity = 3;
       Cast(caster);
     }
     else
@@ -613,7 +666,7 @@ void CheckShading()
         const vtkIdType p = j * w + i;
         if (mask->GetComponent(p, 0) == 0)
         {
-          if (config == 1)
+          if (config != 0)
           {
             worst = std::max(worst, static_cast<int>(std::abs(colors->GetComponent(p, 2) - 77)));
           }
