@@ -8,6 +8,8 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
+#include "vtkLODProp3D.h"
+#include "vtkProperty.h"
 #include "vtkImageData.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkMath.h"
@@ -761,19 +763,29 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     ostate->vtkglDisable(GL_SCISSOR_TEST);
     ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 
-    // Whole-frame timer: read the previous use of this query (one frame late) first.
+    // Whole-frame timer: the previous frame's query is read when its result is available
+    // (usually at once here); the one about to be reused is two frames old.
     if (!in.FrameQueries[0])
     {
       glGenQueries(2, in.FrameQueries);
     }
+    for (int q : { 1 - in.FrameQueryIndex, in.FrameQueryIndex })
     {
-      const int q = in.FrameQueryIndex;
-      if (in.FrameQueryPending[q])
+      if (!in.FrameQueryPending[q])
+      {
+        continue;
+      }
+      GLuint available = GL_TRUE;
+      if (q != in.FrameQueryIndex)
+      {
+        glGetQueryObjectuiv(in.FrameQueries[q], GL_QUERY_RESULT_AVAILABLE, &available);
+      }
+      if (available)
       {
         GLuint64 ns = 0;
         glGetQueryObjectui64v(in.FrameQueries[q], GL_QUERY_RESULT, &ns);
         this->LastFrameTime = 1e-9 * static_cast<double>(ns);
-        this->TimeToDraw = this->LastFrameTime;
+        this->TimeToDraw = std::max(this->LastFrameTime, 1e-6);
         in.FrameQueryPending[q] = false;
       }
     }
@@ -865,6 +877,46 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
   }
   in.LastWindow = renWin;
   this->NumberOfDrawnNodes = static_cast<vtkIdType>(in.IndexCount);
+}
+
+//------------------------------------------------------------------------------
+int vtkSLIMMapper::AddLevelsToLODProp3D(
+  vtkLODProp3D* prop, vtkPolyData* tree, vtkProperty* property, vtkIdList* lodIds)
+{
+  if (lodIds)
+  {
+    lodIds->Reset();
+  }
+  if (!prop || !vtkSLIMTree::IsValid(tree))
+  {
+    vtkGenericWarningMacro("AddLevelsToLODProp3D needs a vtkLODProp3D and a valid SLIM tree: "
+      << vtkSLIMTree::Check(tree));
+    return 0;
+  }
+  const int levels = vtkSLIMTree::GetMaximumLevel(tree) + 1;
+  for (int level = 0; level < levels; ++level)
+  {
+    vtkNew<vtkSLIMMapper> mapper;
+    mapper->SetInputData(tree);
+    if (level + 1 == levels)
+    {
+      mapper->SetCutModeToLeaves();
+    }
+    else
+    {
+      mapper->SetCutModeToLevel();
+      mapper->SetLevel(level);
+    }
+    // Unknown times: vtkLODProp3D measures each level when it first renders it.
+    const int id = property ? prop->AddLOD(mapper, property, 0.0) : prop->AddLOD(mapper, 0.0);
+    // vtkLODProp3D prefers lower levels: the leaves are level 0, the roots the highest.
+    prop->SetLODLevel(id, static_cast<double>(levels - 1 - level));
+    if (lodIds)
+    {
+      lodIds->InsertNextId(id);
+    }
+  }
+  return levels;
 }
 
 //------------------------------------------------------------------------------

@@ -55,6 +55,8 @@
 
 class vtkIdList;
 class vtkImageData;
+class vtkLODProp3D;
+class vtkProperty;
 
 class VTKSLIMRENDERING_EXPORT vtkSLIMMapper : public vtkOpenGLPolyDataMapper
 {
@@ -186,6 +188,16 @@ public:
   void SetNodeIds(vtkIdList* ids);
   /** Same as SetCutMode(CUT_LEAVES). */
   void UseLeaves() { this->SetCutMode(CUT_LEAVES); }
+
+  /**
+   * Fill a vtkLODProp3D with one vtkSLIMMapper per tree depth (CUT_LEVEL 0 .. max level;
+   * the finest is the leaves) sharing `property`, so that its automatic selection picks
+   * the finest level that fits the allocated render time. Returns the number of LODs
+   * added (0 for an invalid tree); `lodIds`, if given, receives the vtkLODProp3D ids,
+   * coarsest first.
+   */
+  static int AddLevelsToLODProp3D(vtkLODProp3D* prop, vtkPolyData* tree, vtkProperty* property,
+    vtkIdList* lodIds = nullptr);
 
   ///@{
   /** Statistics of the last frame. */

@@ -117,6 +117,70 @@ inline vtkSmartPointer<vtkPolyData> TorusTree(
   }
   return vtkSLIMTree::FromNodes(nodes, true);
 }
+/// Second-order patch of the torus (ring radius R0, tube radius r) at angles (u, v): the
+/// quadric f(x) = n.x + (k1 (e1.x)^2 + k2 (e2.x)^2) / 2 in coordinates local to the point.
+inline vtkSLIMNode TorusPatch(double R0, double r, double u, double v, double support)
+{
+  const double n[3] = { std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v) };
+  const double e1[3] = { -std::sin(u), std::cos(u), 0.0 };
+  const double e2[3] = { -std::sin(v) * std::cos(u), -std::sin(v) * std::sin(u), std::cos(v) };
+  const double k1 = std::cos(v) / (R0 + r * std::cos(v));
+  const double k2 = 1.0 / r;
+  vtkSLIMNode node;
+  node.Center[0] = (R0 + r * std::cos(v)) * std::cos(u);
+  node.Center[1] = (R0 + r * std::cos(v)) * std::sin(u);
+  node.Center[2] = r * std::sin(v);
+  node.Radius = support;
+  auto q = [&](int a, int b) { return 0.5 * (k1 * e1[a] * e1[b] + k2 * e2[a] * e2[b]); };
+  node.Coefficients[0] = q(0, 0);
+  node.Coefficients[1] = q(1, 1);
+  node.Coefficients[2] = q(2, 2);
+  node.Coefficients[3] = 2.0 * q(0, 1);
+  node.Coefficients[4] = 2.0 * q(1, 2);
+  node.Coefficients[5] = 2.0 * q(2, 0);
+  node.Coefficients[6] = n[0];
+  node.Coefficients[7] = n[1];
+  node.Coefficients[8] = n[2];
+  return node;
+}
+
+/**
+ * A multi-level torus tree of second-order patches: level l has nu * f^l x nv * f^l nodes
+ * on a regular (u, v) grid, each the child of the level-(l-1) node whose grid cell holds
+ * it, with support 1.6 x the level's largest grid spacing. `levels` >= 1; the finest level
+ * holds the leaves. Error = the level's spacing (coarser = larger).
+ */
+inline vtkSmartPointer<vtkPolyData> TorusPatchTree(
+  double R0, double r, int nu, int nv, int factor, int levels)
+{
+  const double pi = 3.14159265358979323846;
+  std::vector<vtkSLIMNode> nodes;
+  std::vector<vtkIdType> previous; // ids of the previous level, row-major (i, j)
+  int pu = 0, pv = 0;
+  for (int l = 0, lu = nu, lv = nv; l < levels; ++l, lu *= factor, lv *= factor)
+  {
+    const double spacing = std::max(2.0 * pi * (R0 + r) / lu, 2.0 * pi * r / lv);
+    std::vector<vtkIdType> current;
+    current.reserve(static_cast<size_t>(lu) * lv);
+    for (int i = 0; i < lu; ++i)
+    {
+      for (int j = 0; j < lv; ++j)
+      {
+        vtkSLIMNode node =
+          TorusPatch(R0, r, 2.0 * pi * (i + 0.5) / lu, 2.0 * pi * (j + 0.5) / lv, 1.6 * spacing);
+        node.Error = (l + 1 < levels) ? spacing : 0.0;
+        node.Parent = l == 0 ? -1 : previous[static_cast<size_t>(i / factor) * pv + j / factor];
+        current.push_back(static_cast<vtkIdType>(nodes.size()));
+        nodes.push_back(node);
+      }
+    }
+    previous.swap(current);
+    pu = lu;
+    pv = lv;
+  }
+  (void)pu;
+  return vtkSLIMTree::FromNodes(nodes, true);
+}
 } // namespace slimtest
 
 #endif

@@ -4,7 +4,9 @@ slim_add_rendering_tests_cxx(vtkSLIMRenderingCxxTests tests
   TestSLIMEGLRenderWindow.cxx,NO_VALID
   TestSLIMMapperAuthorsModels.cxx
   TestSLIMMapperCompositing.cxx
+  TestSLIMMapperInteractiveLOD.cxx,NO_VALID
   TestSLIMMapperLifecycle.cxx,NO_VALID
+  TestSLIMMapperLOD.cxx,NO_VALID
   TestSLIMMapperNodes.cxx
   TestSLIMMapperTorus.cxx)
 slim_test_cxx_executable(vtkSLIMRenderingCxxTests tests RENDERING)
