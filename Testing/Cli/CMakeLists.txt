@@ -115,3 +115,52 @@ if (EXISTS "${slim_bunny_pts}")
     FIXTURES_REQUIRED slim_fit_bunny1
     PASS_REGULAR_EXPRESSION "^slim: [^\n]*bunny-1.vtp: the points have no 'Normals' array\n$")
 endif ()
+
+# slim render: a generated torus (fitted by the Python example), every backend, GPU and
+# CPU reference, buffers; bad input fails with a reason.
+set(render_out "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-render")
+file(MAKE_DIRECTORY "${render_out}")
+add_test(NAME SLIM::Cli-RenderFitTorus
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Examples/Python/fit_model.py"
+          -o "${render_out}/torus.vtp")
+set_tests_properties(SLIM::Cli-RenderFitTorus PROPERTIES
+  LABELS "cli;python"
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SLIM_PYTHON_DESTINATION}"
+  FIXTURES_SETUP slim_render_torus)
+foreach (backend IN LISTS SLIM_TEST_BACKENDS)
+  set(cmd "$<TARGET_FILE:slim>" render "${render_out}/torus.vtp" -o "${render_out}/torus-${backend}.png"
+    --size 200x150 --camera 0,50,1 --stats --buffers "${render_out}/torus-${backend}.vti")
+  if (backend STREQUAL "x11")
+    list(PREPEND cmd "${SLIM_X11_TEST_WRAPPER}")
+  endif ()
+  _slim_backend_environment("${backend}" env)
+  add_test(NAME "SLIM::Cli-Render-${backend}" COMMAND ${cmd})
+  set_tests_properties("SLIM::Cli-Render-${backend}" PROPERTIES
+    LABELS "cli;rendering;${backend}"
+    ENVIRONMENT "${env}"
+    FIXTURES_REQUIRED slim_render_torus
+    PASS_REGULAR_EXPRESSION "wrote [^\n]*200x150, vtkSLIMMapper, [0-9]+ nodes[^\n]*\nnodes drawn: [1-9]")
+endforeach ()
+add_test(NAME SLIM::Cli-RenderReference
+  COMMAND "$<TARGET_FILE:slim>" render "${render_out}/torus.vtp" -o "${render_out}/torus-cpu.png"
+          --size 120x90 --reference --buffers "${render_out}/torus-cpu.vti")
+set_tests_properties(SLIM::Cli-RenderReference PROPERTIES
+  LABELS "cli"
+  FIXTURES_REQUIRED slim_render_torus
+  PASS_REGULAR_EXPRESSION "wrote [^\n]*120x90, CPU reference")
+add_test(NAME SLIM::Cli-RenderLOD
+  COMMAND "$<TARGET_FILE:slim>" render "${render_out}/torus.vtp" -o "${render_out}/torus-lod.png"
+          --size 100x100 --cut lod --pixel-threshold 8 --stats)
+set_tests_properties(SLIM::Cli-RenderLOD PROPERTIES
+  LABELS "cli;egl"
+  ENVIRONMENT "SLIM_GL_BACKEND=egl;DISPLAY="
+  FIXTURES_REQUIRED slim_render_torus
+  PASS_REGULAR_EXPRESSION "cut: lod, [0-9]+ culled[^\n]*threshold 8")
+add_test(NAME SLIM::Cli-RenderMissingFile
+  COMMAND "$<TARGET_FILE:slim>" render "${render_out}/no-such-file.slim2t" -o "${render_out}/x.png")
+set_tests_properties(SLIM::Cli-RenderMissingFile PROPERTIES
+  LABELS "cli" PASS_REGULAR_EXPRESSION "^slim: [^\n]*no-such-file")
+add_test(NAME SLIM::Cli-RenderBadSize
+  COMMAND "$<TARGET_FILE:slim>" render "${render_out}/torus.vtp" -o "${render_out}/x.png" --size 12)
+set_tests_properties(SLIM::Cli-RenderBadSize PROPERTIES
+  LABELS "cli" FIXTURES_REQUIRED slim_render_torus PASS_REGULAR_EXPRESSION "--size wants WxH")
