@@ -7,6 +7,7 @@ set(classes
   vtkSLIMTreeCut)
 
 set(headers
+  vtkSLIMDisjointSets.h
   vtkSLIMNode.h
   vtkSLIMQuadric.h)
 

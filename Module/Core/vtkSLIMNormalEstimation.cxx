@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSLIMNormalEstimation.h"
 
+#include "vtkSLIMDisjointSets.h"
+
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -178,35 +180,6 @@ void EstimatePlaneNormals(const std::vector<double>& x,
     });
 }
 
-// Union-find with path halving.
-struct DisjointSets
-{
-  std::vector<vtkIdType> Parent;
-  explicit DisjointSets(vtkIdType n)
-    : Parent(n)
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), vtkIdType(0));
-  }
-  vtkIdType Find(vtkIdType i)
-  {
-    while (this->Parent[i] != i)
-    {
-      this->Parent[i] = this->Parent[this->Parent[i]];
-      i = this->Parent[i];
-    }
-    return i;
-  }
-  void Union(vtkIdType a, vtkIdType b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a != b)
-    {
-      // The smaller id becomes the root, so labels do not depend on the union order.
-      this->Parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-};
 
 // Signs (+1/-1) making the PCA normals of planar points consistent: passes 4 and 5.
 // Returns the component label of every planar point (-1 elsewhere) in `component` and
@@ -243,7 +216,7 @@ vtkIdType OrientByPropagation(const std::vector<double>& x,
   std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
   std::vector<uint32_t> adjacent(offsets[n]);
   std::vector<vtkIdType> fill(offsets.begin(), offsets.end() - 1);
-  DisjointSets sets(n);
+  vtkSLIMDisjointSets sets(n);
   for (vtkIdType i = 0; i < n; ++i)
   {
     if (!planar[i])

@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSLIMPointCloudReader.h"
 
+#include "vtkSLIMDisjointSets.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -1192,33 +1194,6 @@ void AreaVector(const std::vector<double>& x, const vtkIdType* ids, vtkIdType n,
   }
 }
 
-struct DisjointSets
-{
-  std::vector<vtkIdType> Parent;
-  explicit DisjointSets(vtkIdType n)
-    : Parent(n)
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), vtkIdType(0));
-  }
-  vtkIdType Find(vtkIdType i)
-  {
-    while (this->Parent[i] != i)
-    {
-      this->Parent[i] = this->Parent[this->Parent[i]];
-      i = this->Parent[i];
-    }
-    return i;
-  }
-  void Union(vtkIdType a, vtkIdType b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a != b)
-    {
-      this->Parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-};
 
 // Analyse and repair the faces in place; vertexNormals (unit or zero) and the vertices
 // on non-manifold edges (unreliable) come back.
@@ -1262,7 +1237,7 @@ MeshReport ProcessMesh(RawData& raw,
   };
   std::vector<std::vector<Link>> links(nf);
   unreliable.assign(np, 0);
-  DisjointSets faceSets(nf);
+  vtkSLIMDisjointSets faceSets(nf);
   std::vector<char> boundaryFace(nf, 0);
   for (size_t i = 0; i < uses.size();)
   {
