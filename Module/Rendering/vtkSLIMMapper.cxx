@@ -17,6 +17,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLActor.h"
+#include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLCamera.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLIndexBufferObject.h"
@@ -107,6 +108,10 @@ struct vtkSLIMMapper::vtkInternals
 
   // Node buffers (owned so that the VBO cache keys stay valid).
   vtkSmartPointer<vtkFloatArray> Centers, Radii, CoefA, CoefB, CoefC, Levels;
+  // Per-node levels for the LEVEL display mode (a buffer texture, no size limit of 2D).
+  vtkSmartPointer<vtkOpenGLBufferObject> LevelBuffer;
+  vtkSmartPointer<vtkTextureObject> LevelTexture;
+  float MaxLevel = 0.0f;
   vtkIdType NumberOfNodes = 0;
   double Shift[3] = { 0.0, 0.0, 0.0 };
   bool TreeOriented = true;
@@ -338,6 +343,13 @@ void vtkSLIMMapper::ReleaseGraphicsResources(vtkWindow* win)
   in.BlendBO.ReleaseGraphicsResources(win);
   in.ResolveBO.ReleaseGraphicsResources(win);
   in.ReleaseTargets(win);
+  if (in.LevelTexture)
+  {
+    in.LevelTexture->ReleaseGraphicsResources(win);
+    in.LevelBuffer->ReleaseGraphicsResources();
+    in.LevelTexture = nullptr;
+    in.LevelBuffer = nullptr;
+  }
   in.LastWindow = nullptr;
   if ((in.TimeQueries[0] || in.FrameQueries[0]) && win)
   {
@@ -519,6 +531,9 @@ void vtkSLIMMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor*)
   this->VBOs->CacheDataArray("coefC", in.CoefC, ren, VTK_FLOAT);
   this->VBOs->CacheDataArray("levelMC", in.Levels, ren, VTK_FLOAT);
   this->VBOs->BuildAllVBOs(ren);
+  in.MaxLevel = static_cast<float>(in.Levels->GetRange(0)[1]);
+  in.LevelTexture = nullptr;
+  in.LevelBuffer = nullptr;
   in.NumberOfNodes = n;
   this->VBOBuildTime.Modified();
 }
@@ -599,10 +614,13 @@ void vtkSLIMMapper::SetMapperShaderParameters(
   {
     const int oriented = this->Orientation >= 0 ? this->Orientation : (in.TreeOriented ? 1 : 0);
     program->SetUniformi("slimOriented", oriented);
+    const bool blend = &cellBO == &in.BlendBO;
+    program->SetUniformi("slimGeometry", this->DisplayMode == SUPPORT_SPHERES ? 1
+        : this->DisplayMode == BILLBOARDS                                    ? 2
+                                                                             : 0);
     const float size[2] = { static_cast<float>(in.ViewportSize[0]),
       static_cast<float>(in.ViewportSize[1]) };
     program->SetUniform2f("slimViewportSize", size);
-    const bool blend = &cellBO == &in.BlendBO;
     program->SetUniformf(
       "slimRadiusScale", static_cast<float>(in.RadiusScale * (blend ? this->BlendRadiusFactor : 1.0)));
     // Back-facing culling must bound every hit a pass can use: within R in pass 1, within
@@ -626,6 +644,7 @@ void vtkSLIMMapper::SetMapperShaderParameters(
   else if (&cellBO == &in.ResolveBO)
   {
     program->SetUniformi("slimDisplayMode", this->DisplayMode);
+    program->SetUniformf("slimMaxLevel", in.MaxLevel);
     program->SetUniform2i("slimViewportOrigin", in.ViewportOrigin);
     const float range[2] = { static_cast<float>(in.DepthRange[0]),
       static_cast<float>(in.DepthRange[1]) };
@@ -855,15 +874,40 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     ostate->vtkglDepthFunc(GL_LEQUAL);
     ostate->vtkglDepthMask(GL_TRUE);
     in.BeginPass(RESOLVE_PASS);
+    // Always bound: a sampler left on a unit that holds a texture of another type would
+    // make the draw invalid.
+    if (!in.LevelTexture)
+    {
+      in.LevelBuffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+      in.LevelBuffer->SetType(vtkOpenGLBufferObject::TextureBuffer);
+      in.LevelBuffer->Upload(in.Levels->GetPointer(0),
+        static_cast<size_t>(in.Levels->GetNumberOfTuples()), vtkOpenGLBufferObject::TextureBuffer);
+      in.LevelTexture = vtkSmartPointer<vtkTextureObject>::New();
+      in.LevelTexture->SetContext(renWin);
+      in.LevelTexture->CreateTextureBuffer(
+        static_cast<unsigned int>(in.Levels->GetNumberOfTuples()), 1, VTK_FLOAT, in.LevelBuffer);
+    }
     in.HitTexture->Activate();
     in.AccumPosition->Activate();
     in.AccumGradient->Activate();
+    if (in.LevelTexture)
+    {
+      in.LevelTexture->Activate();
+    }
     this->UpdateShaders(in.ResolveBO, ren, act);
     vtkShaderProgram* program = in.ResolveBO.Program;
+    if (in.LevelTexture)
+    {
+      program->SetUniformi("slimLevels", in.LevelTexture->GetTextureUnit());
+    }
     program->SetUniformi("slimNearestHit", in.HitTexture->GetTextureUnit());
     program->SetUniformi("slimAccumPosition", in.AccumPosition->GetTextureUnit());
     program->SetUniformi("slimAccumGradient", in.AccumGradient->GetTextureUnit());
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    if (in.LevelTexture)
+    {
+      in.LevelTexture->Deactivate();
+    }
     in.AccumGradient->Deactivate();
     in.AccumPosition->Deactivate();
     in.HitTexture->Deactivate();
@@ -1129,7 +1173,8 @@ vtkIdType vtkSLIMMapper::GetPassFragments(int pass) const
 void vtkSLIMMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  static const char* modes[] = { "Shaded", "Normal", "Depth", "NodeId", "WeightSum" };
+  static const char* modes[] = { "Shaded", "Normal", "Depth", "NodeId", "WeightSum", "Level",
+    "SupportSpheres", "Billboards" };
   os << indent << "DisplayMode: " << modes[this->DisplayMode] << "\n";
   os << indent << "BlendRadiusFactor: " << this->BlendRadiusFactor << "\n";
   os << indent << "ProximityFactor: " << this->ProximityFactor << "\n";

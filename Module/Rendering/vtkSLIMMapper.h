@@ -38,7 +38,8 @@
  * freed in ReleaseGraphicsResources(). GL state goes through vtkOpenGLState and is
  * restored; the previous framebuffer bindings are restored, never bound to 0.
  *
- * Display modes for inspection: shaded, normal, depth, node id, weight sum.
+ * Display modes for inspection: shaded, normal, depth, node id, weight sum, level, the
+ * support spheres, the billboards.
  *
  * @warning The surface is opaque: property opacity is ignored (HasTranslucent... false).
  * @warning Node coordinates are uploaded as floats relative to the tree's centre.
@@ -71,18 +72,24 @@ public:
     NORMAL = 1,
     DEPTH = 2,
     NODE_ID = 3,
-    WEIGHT_SUM = 4
+    WEIGHT_SUM = 4,
+    LEVEL = 5,           ///< tree depth of the node hit first, blue (roots) to red
+    SUPPORT_SPHERES = 6, ///< the support spheres (radius R) of the drawn nodes, shaded
+    BILLBOARDS = 7       ///< the pass-1 billboards, flat, coloured by node id
   };
 
   ///@{
   /** What the resolve pass shows (default SHADED). */
-  vtkSetClampMacro(DisplayMode, int, SHADED, WEIGHT_SUM);
+  vtkSetClampMacro(DisplayMode, int, SHADED, BILLBOARDS);
   vtkGetMacro(DisplayMode, int);
   void SetDisplayModeToShaded() { this->SetDisplayMode(SHADED); }
   void SetDisplayModeToNormal() { this->SetDisplayMode(NORMAL); }
   void SetDisplayModeToDepth() { this->SetDisplayMode(DEPTH); }
   void SetDisplayModeToNodeId() { this->SetDisplayMode(NODE_ID); }
   void SetDisplayModeToWeightSum() { this->SetDisplayMode(WEIGHT_SUM); }
+  void SetDisplayModeToLevel() { this->SetDisplayMode(LEVEL); }
+  void SetDisplayModeToSupportSpheres() { this->SetDisplayMode(SUPPORT_SPHERES); }
+  void SetDisplayModeToBillboards() { this->SetDisplayMode(BILLBOARDS); }
   ///@}
 
   ///@{

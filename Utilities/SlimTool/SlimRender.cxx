@@ -151,11 +151,14 @@ int Run(const RenderOptions& opt)
   }
   const std::map<std::string, int> modes = { { "shaded", vtkSLIMMapper::SHADED },
     { "normal", vtkSLIMMapper::NORMAL }, { "depth", vtkSLIMMapper::DEPTH },
-    { "nodes", vtkSLIMMapper::NODE_ID }, { "weights", vtkSLIMMapper::WEIGHT_SUM } };
+    { "nodes", vtkSLIMMapper::NODE_ID }, { "weights", vtkSLIMMapper::WEIGHT_SUM },
+    { "level", vtkSLIMMapper::LEVEL }, { "spheres", vtkSLIMMapper::SUPPORT_SPHERES },
+    { "billboards", vtkSLIMMapper::BILLBOARDS } };
   auto mode = modes.find(opt.Mode);
   if (mode == modes.end())
   {
-    return slim::Fail("--mode is one of shaded, normal, depth, nodes, weights");
+    return slim::Fail(
+      "--mode is one of shaded, normal, depth, nodes, weights, level, spheres, billboards");
   }
   if (opt.Cut != "leaves" && opt.Cut != "lod" && opt.Cut != "error" && opt.Cut != "level")
   {
@@ -315,7 +318,7 @@ slim::Command slim::AddRenderCommand(CLI::App& app)
   cmd->add_option("--camera", opt->Camera,
        "azimuth,elevation,zoom applied to the camera that frames the surface")
     ->capture_default_str();
-  cmd->add_option("--mode", opt->Mode, "shaded, normal, depth, nodes or weights")
+  cmd->add_option("--mode", opt->Mode, "shaded, normal, depth, nodes, weights, level, spheres or billboards")
     ->capture_default_str();
   cmd->add_flag("--reference", opt->Reference, "Use the CPU reference ray caster");
   cmd->add_option("--buffers", opt->Buffers,

@@ -43,6 +43,7 @@ uniform float slimRadiusScale;
 uniform float slimDepthRadiusScale;
 uniform float slimSupportFactor;
 uniform int slimOriented;
+uniform int slimGeometry; // 0: quadrics; spheres and billboards are never culled here
 uniform vec3 slimEyeMC;
 uniform vec3 slimViewDirMC;
 
@@ -87,7 +88,7 @@ void emitCorner(vec2 ndc)
 
 bool slimFacesAway()
 {
-  if (slimOriented == 0)
+  if (slimOriented == 0 || slimGeometry != 0)
   {
     return false;
   }

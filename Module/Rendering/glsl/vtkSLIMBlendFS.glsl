@@ -24,6 +24,7 @@ uniform int slimWeightExponent;
 uniform mat3 slimNormalMatrix;
 uniform mat4 MCVCMatrix;
 uniform mat4 VCMCMatrix;
+uniform int slimGeometry; // as in vtkSLIMNearestHitFS
 
 flat in vec4 centerMCGSOutput;
 flat in vec4 coefAGSOutput;
@@ -58,6 +59,22 @@ void main()
   {
     discard;
   }
+  if (slimGeometry == 2)
+  {
+    // Billboards: the pass-1 picture as it is, facing the viewer.
+    gl_FragData[0] = vec4(0.0, 0.0, 0.0, 1.0);
+    gl_FragData[1] = vec4(0.0, 0.0, 1.0, 1.0);
+    return;
+  }
+  vec4 A = coefAGSOutput;
+  vec4 B = coefBGSOutput;
+  vec2 C = coefCGSOutput;
+  if (slimGeometry == 1)
+  {
+    A = vec4(1.0, 1.0, 1.0, 0.0);
+    B = vec4(0.0);
+    C = vec2(0.0, -0.998 * centerMCGSOutput.w * centerMCGSOutput.w);
+  }
   float R = centerMCGSOutput.w;
   float radiusVC = R * slimRadiusScaleVC;
   vec3 toCenter = nearest.xyz - centerVCGSOutput.xyz;
@@ -82,8 +99,7 @@ void main()
   float gateT = slimProximity * radiusVC / length(mat3(MCVCMatrix) * d);
   float t;
   vec3 x;
-  if (!slimIntersectInterval(o, d, tNearest - gateT, tNearest + gateT, coefAGSOutput,
-        coefBGSOutput, coefCGSOutput, tNearest, t, x))
+  if (!slimIntersectInterval(o, d, tNearest - gateT, tNearest + gateT, A, B, C, tNearest, t, x))
   {
     discard;
   }
@@ -92,7 +108,7 @@ void main()
   {
     w *= w;
   }
-  vec3 gradientVC = slimNormalMatrix * slimGradient(x, coefAGSOutput, coefBGSOutput, coefCGSOutput);
+  vec3 gradientVC = slimNormalMatrix * slimGradient(x, A, B, C);
   gl_FragData[0] = vec4(w * deltaVC, w);
   gl_FragData[1] = vec4(w * gradientVC, w);
 }

@@ -12,6 +12,9 @@
 
 uniform mat4 MCVCMatrix;
 uniform mat4 MCDCMatrix;
+uniform mat4 DCVCMatrix;
+uniform vec2 slimViewportSize;
+uniform int slimGeometry; // 0: the node's quadric, 1: its support sphere, 2: its billboard
 
 flat in vec4 centerMCGSOutput;
 flat in vec4 coefAGSOutput;
@@ -32,10 +35,29 @@ layout(depth_greater) out float gl_FragDepth;
 
 void main()
 {
+  if (slimGeometry == 2)
+  {
+    // The billboard itself, at its own depth (the sphere's front).
+    vec4 ndc = vec4(2.0 * gl_FragCoord.xy / slimViewportSize - 1.0, 2.0 * gl_FragCoord.z - 1.0, 1.0);
+    vec4 vc = DCVCMatrix * ndc;
+    gl_FragDepth = gl_FragCoord.z;
+    gl_FragData[0] = vec4(vc.xyz / vc.w, nodeGSOutput.x + 1.0);
+    return;
+  }
+  vec4 A = coefAGSOutput;
+  vec4 B = coefBGSOutput;
+  vec2 C = coefCGSOutput;
+  float R = centerMCGSOutput.w;
+  if (slimGeometry == 1)
+  {
+    // The support sphere (just inside, so that its roots are inside the support).
+    A = vec4(1.0, 1.0, 1.0, 0.0);
+    B = vec4(0.0);
+    C = vec2(0.0, -0.998 * R * R);
+  }
   float t;
   vec3 x;
-  if (!slimIntersect(rayOriginGSOutput, rayDirGSOutput, centerMCGSOutput.w, coefAGSOutput,
-        coefBGSOutput, coefCGSOutput, -1e30, t, x))
+  if (!slimIntersect(rayOriginGSOutput, rayDirGSOutput, R, A, B, C, -1e30, t, x))
   {
     discard;
   }

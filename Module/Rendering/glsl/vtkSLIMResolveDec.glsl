@@ -7,3 +7,4 @@ uniform mat4 VCDCMatrix;
 uniform int slimDisplayMode;         // vtkSLIMMapper::DisplayModes
 uniform vec2 slimDepthRange;         // VC distance range for the depth display mode
 uniform float slimMaxLevel;          // for the level display mode
+uniform samplerBuffer slimLevels;    // per-node level, indexed by node id

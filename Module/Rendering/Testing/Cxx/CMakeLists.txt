@@ -4,6 +4,7 @@ slim_add_rendering_tests_cxx(vtkSLIMRenderingCxxTests tests
   TestSLIMEGLRenderWindow.cxx,NO_VALID
   TestSLIMMapperAuthorsModels.cxx
   TestSLIMMapperCompositing.cxx
+  TestSLIMMapperDisplayModes.cxx
   TestSLIMMapperFittedScans.cxx
   TestSLIMMapperInteractiveLOD.cxx,NO_VALID
   TestSLIMMapperLifecycle.cxx,NO_VALID
