@@ -11,6 +11,7 @@
 #include "vtkPolyData.h"
 #include "vtkSLIMQuadric.h"
 #include "vtkSLIMTree.h"
+#include "vtkSLIMTreeCut.h"
 #include "vtkSMPTools.h"
 #include "vtkTimeStamp.h"
 
@@ -857,54 +858,9 @@ void vtkSLIMImplicitFunction::SelectNodes(std::vector<vtkIdType>& ids)
     vtkErrorMacro("Invalid SLIM tree, no node selected: " << problem);
     return;
   }
-  vtkPointData* pd = this->Tree->GetPointData();
-  vtkDataArray* count = pd->GetArray(vtkSLIMTree::ChildCountArrayName());
-  vtkDataArray* first = pd->GetArray(vtkSLIMTree::FirstChildArrayName());
-  vtkDataArray* level = pd->GetArray(vtkSLIMTree::LevelArrayName());
-  vtkDataArray* error = pd->GetArray(vtkSLIMTree::ErrorArrayName());
-  vtkDataArray* parent = pd->GetArray(vtkSLIMTree::ParentArrayName());
   const vtkIdType n = this->Tree->GetNumberOfPoints();
   switch (this->NodeSelection)
   {
-    case LEVEL:
-    {
-      const int target = std::max(this->Level, 0);
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        const int l = static_cast<int>(level->GetComponent(i, 0));
-        if (l == target || (l < target && count->GetComponent(i, 0) == 0))
-        {
-          ids.push_back(i);
-        }
-      }
-      break;
-    }
-    case ERROR_THRESHOLD:
-    {
-      // Top-down from every root; a breadth-first queue keeps parents before children.
-      std::vector<vtkIdType> queue;
-      for (vtkIdType i = 0; i < n && parent->GetComponent(i, 0) < 0; ++i)
-      {
-        queue.push_back(i);
-      }
-      for (size_t k = 0; k < queue.size(); ++k)
-      {
-        const vtkIdType i = queue[k];
-        const vtkIdType nc = static_cast<vtkIdType>(count->GetComponent(i, 0));
-        if (nc == 0 || error->GetComponent(i, 0) < this->ErrorThreshold)
-        {
-          ids.push_back(i);
-          continue;
-        }
-        const vtkIdType fc = static_cast<vtkIdType>(first->GetComponent(i, 0));
-        for (vtkIdType c = fc; c < fc + nc; ++c)
-        {
-          queue.push_back(c);
-        }
-      }
-      std::sort(ids.begin(), ids.end());
-      break;
-    }
     case NODE_IDS:
     {
       if (!this->NodeIds || this->NodeIds->GetNumberOfIds() == 0)
@@ -922,15 +878,20 @@ void vtkSLIMImplicitFunction::SelectNodes(std::vector<vtkIdType>& ids)
       }
       break;
     }
-    default: // LEAVES
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        if (count->GetComponent(i, 0) == 0)
-        {
-          ids.push_back(i);
-        }
-      }
+    default: // LEAVES, LEVEL, ERROR_THRESHOLD: the same cuts as the renderer's.
+    {
+      vtkNew<vtkSLIMTreeCut> cut;
+      cut->SetTree(this->Tree);
+      cut->SetMode(this->NodeSelection == LEVEL ? vtkSLIMTreeCut::LEVEL
+          : this->NodeSelection == ERROR_THRESHOLD ? vtkSLIMTreeCut::ERROR_THRESHOLD
+                                                   : vtkSLIMTreeCut::LEAVES);
+      cut->SetLevel(std::max(this->Level, 0));
+      cut->SetErrorThreshold(this->ErrorThreshold);
+      cut->Update();
+      ids.assign(cut->GetCut().begin(), cut->GetCut().end());
+      std::sort(ids.begin(), ids.end());
       break;
+    }
   }
   if (ids.size() >= static_cast<size_t>(std::numeric_limits<Index>::max()))
   {
