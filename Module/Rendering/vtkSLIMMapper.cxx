@@ -597,13 +597,6 @@ void vtkSLIMMapper::ReplaceShaderValues(
 }
 
 //------------------------------------------------------------------------------
-bool vtkSLIMMapper::GetNeedToRebuildShaders(
-  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
-{
-  return this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
-}
-
-//------------------------------------------------------------------------------
 void vtkSLIMMapper::SetMapperShaderParameters(
   vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {
