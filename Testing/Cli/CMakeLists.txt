@@ -164,3 +164,31 @@ add_test(NAME SLIM::Cli-RenderBadSize
   COMMAND "$<TARGET_FILE:slim>" render "${render_out}/torus.vtp" -o "${render_out}/x.png" --size 12)
 set_tests_properties(SLIM::Cli-RenderBadSize PROPERTIES
   LABELS "cli" FIXTURES_REQUIRED slim_render_torus PASS_REGULAR_EXPRESSION "--size wants WxH")
+
+# slim bench on the generated torus only (no shared data): a few frames at a small size.
+if ("egl" IN_LIST SLIM_TEST_BACKENDS)
+  set(bench_out "${CMAKE_CURRENT_BINARY_DIR}/bench")
+  _slim_backend_environment(egl env)
+  add_test(NAME SLIM::Cli-BenchTable-egl
+    COMMAND "$<TARGET_FILE:slim>" bench generated --size 96x96 --frames 3 --warmup 1
+      --generated-points 8000 --csv "${bench_out}")
+  set_tests_properties(SLIM::Cli-BenchTable-egl PROPERTIES
+    LABELS "cli;egl"
+    ENVIRONMENT "${env}"
+    FIXTURES_SETUP slim_bench_csv
+    PASS_REGULAR_EXPRESSION "GL renderer: [^\n]+\n.*\\| model +\\| total nodes +\\| leaf nodes +\\| CPU fps +\\| mapper fps \\(leaves\\) +\\| mapper fps \\(LOD\\) +\\| LOD nodes +\\|[^\n]*\n\\|:-+\\|[^\n]*\n\\| generated +\\| +[0-9,]+ \\| +[0-9,]+ \\| +[0-9.]+ \\| +[0-9.]+ \\| +[0-9.]+ \\| +[0-9,]+ \\|"
+    FAIL_REGULAR_EXPRESSION "ERROR: ")
+  add_test(NAME SLIM::Cli-BenchCsv COMMAND "${CMAKE_COMMAND}" -E cat "${bench_out}/table1.csv")
+  set_tests_properties(SLIM::Cli-BenchCsv PROPERTIES
+    LABELS "cli"
+    FIXTURES_REQUIRED slim_bench_csv
+    PASS_REGULAR_EXPRESSION "^model,total_nodes,leaf_nodes,cpu_fps,mapper_fps_leaves,mapper_fps_lod,lod_nodes,[^\n]*\ngenerated,[0-9]+,[0-9]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9]+,")
+  add_test(NAME SLIM::Cli-BenchRender-egl
+    COMMAND "$<TARGET_FILE:slim>" bench --render generated --size 96x96 --frames 3 --warmup 1
+      --generated-points 8000)
+  set_tests_properties(SLIM::Cli-BenchRender-egl PROPERTIES
+    LABELS "cli;egl"
+    ENVIRONMENT "${env}"
+    PASS_REGULAR_EXPRESSION "\\| model +\\| nodes +\\| drawn +\\| mapper fps best +\\|[^\n]*\\| CPU fps +\\| mapper/CPU +\\|[^\n]*\n[^\n]*\n\\| generated +\\|.*\\| model +\\| pass +\\| cut nodes +\\| billboards +\\| fragments +\\| sphere area px +\\| fragments/area +\\|[^\n]*\n[^\n]*\n\\| generated +\\| +1 \\(R\\) \\|"
+    FAIL_REGULAR_EXPRESSION "ERROR: ")
+endif ()

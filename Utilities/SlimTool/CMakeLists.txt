@@ -13,6 +13,7 @@ add_executable(slim
   SlimConvert.cxx
   SlimFit.cxx
   SlimRender.cxx
+  SlimBench.cxx
   SlimTreeFile.h
   SlimTreeFile.cxx)
 target_link_libraries(slim PRIVATE
@@ -21,7 +22,10 @@ target_link_libraries(slim PRIVATE
   SLIM::IO
   SLIM::Rendering
   VTK::CommonCore
+  VTK::FiltersCore
+  VTK::IOGeometry
   VTK::IOImage
+  VTK::IOPLY
   VTK::IOXML
   VTK::RenderingCore
   VTK::RenderingOpenGL2)

@@ -22,6 +22,7 @@ Command AddInfoCommand(CLI::App& app);
 Command AddConvertCommand(CLI::App& app);
 Command AddFitCommand(CLI::App& app);
 Command AddRenderCommand(CLI::App& app);
+Command AddBenchCommand(CLI::App& app);
 
 /// Print "slim: <message>" on stderr and return the failure exit status.
 int Fail(const std::string& message);

@@ -31,6 +31,7 @@ int main(int argc, char* argv[])
   add(&slim::AddConvertCommand);
   add(&slim::AddFitCommand);
   add(&slim::AddRenderCommand);
+  add(&slim::AddBenchCommand);
 
   try
   {
