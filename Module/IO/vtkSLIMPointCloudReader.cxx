@@ -46,6 +46,15 @@ vtkStandardNewMacro(vtkSLIMPointCloudReader);
 
 namespace
 {
+// A scalar of type T from bytes already in host order (no alignment needed).
+template <typename T>
+double LoadAs(const unsigned char* bytes)
+{
+  T x;
+  std::memcpy(&x, bytes, sizeof(T));
+  return static_cast<double>(x);
+}
+
 //------------------------------------------------------------------------------
 // What a parser hands over: points, optional per-point normals, polygons.
 struct RawData
@@ -738,48 +747,28 @@ public:
     switch (t.Kind * 16 + t.Size)
     {
       case 'i' * 16 + 1:
-        v = *reinterpret_cast<const int8_t*>(b);
+        v = LoadAs<int8_t>(b);
         break;
       case 'u' * 16 + 1:
-        v = b[0];
+        v = LoadAs<uint8_t>(b);
         break;
       case 'i' * 16 + 2:
-      {
-        int16_t x;
-        std::memcpy(&x, b, 2);
-        v = x;
+        v = LoadAs<int16_t>(b);
         break;
-      }
       case 'u' * 16 + 2:
-      {
-        uint16_t x;
-        std::memcpy(&x, b, 2);
-        v = x;
+        v = LoadAs<uint16_t>(b);
         break;
-      }
       case 'i' * 16 + 4:
-      {
-        int32_t x;
-        std::memcpy(&x, b, 4);
-        v = x;
+        v = LoadAs<int32_t>(b);
         break;
-      }
       case 'u' * 16 + 4:
-      {
-        uint32_t x;
-        std::memcpy(&x, b, 4);
-        v = x;
+        v = LoadAs<uint32_t>(b);
         break;
-      }
       case 'f' * 16 + 4:
-      {
-        float x;
-        std::memcpy(&x, b, 4);
-        v = x;
+        v = LoadAs<float>(b);
         break;
-      }
       default:
-        std::memcpy(&v, b, 8);
+        v = LoadAs<double>(b);
         break;
     }
     return true;
