@@ -19,17 +19,17 @@ if (NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python that imports VTK")
 endif ()
 
+set(SLIM_VTK_COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
+  FiltersCore FiltersGeneral FiltersSources FiltersGeometry
+  IOCore IOXML IOPLY IOGeometry IOImage IOLegacy
+  ImagingCore ImagingHybrid
+  RenderingCore RenderingOpenGL2 RenderingLOD InteractionStyle
+  TestingCore TestingRendering
+  WrappingPythonCore)
 find_package(VTK 9.1 REQUIRED
-  COMPONENTS
-    CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
-    FiltersCore FiltersGeneral FiltersSources FiltersGeometry
-    IOCore IOXML IOPLY IOGeometry IOImage IOLegacy
-    ImagingCore ImagingHybrid
-    RenderingCore RenderingOpenGL2 RenderingLOD InteractionStyle
-    TestingCore TestingRendering
-    WrappingPythonCore
-  OPTIONAL_COMPONENTS
-    GUISupportQt)
+  COMPONENTS ${SLIM_VTK_COMPONENTS}
+  OPTIONAL_COMPONENTS GUISupportQt)
 message(STATUS "SLIM: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
 # Build-tree layout mirrors the install tree.
@@ -80,6 +80,15 @@ foreach (module IN LISTS slim_modules)
   endif ()
 endforeach ()
 add_subdirectory(Module/Python)
+
+# find_package(SLIM) from an install tree.
+include(CMakePackageConfigHelpers)
+string(REPLACE ";" " " SLIM_VTK_COMPONENTS_SPACED "${SLIM_VTK_COMPONENTS}")
+configure_file(CMake/SLIMConfig.cmake.in "${CMAKE_BINARY_DIR}/SLIMConfig.cmake" @ONLY)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/SLIMConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/SLIMConfig.cmake" "${CMAKE_BINARY_DIR}/SLIMConfigVersion.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/slim")
 
 add_subdirectory(Utilities/SlimTool)
 add_subdirectory(Utilities/Benchmarks)

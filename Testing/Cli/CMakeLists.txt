@@ -192,3 +192,18 @@ if ("egl" IN_LIST SLIM_TEST_BACKENDS)
     PASS_REGULAR_EXPRESSION "\\| model +\\| nodes +\\| drawn +\\| mapper fps best +\\|[^\n]*\\| CPU fps +\\| mapper/CPU +\\|[^\n]*\n[^\n]*\n\\| generated +\\|.*\\| model +\\| pass +\\| cut nodes +\\| billboards +\\| fragments +\\| sphere area px +\\| fragments/area +\\|[^\n]*\n[^\n]*\n\\| generated +\\| +1 \\(R\\) \\|"
     FAIL_REGULAR_EXPRESSION "ERROR: ")
 endif ()
+
+# The install tree is usable from another project: install into the build folder, build
+# Examples/Cxx/RenderTree against it with find_package(SLIM), render the generated torus.
+set(install_check "${CMAKE_BINARY_DIR}/Testing/Temporary/install-check")
+add_test(NAME SLIM::Install-FindPackage
+  COMMAND "${CMAKE_COMMAND}"
+    "-DBUILD_DIR=${CMAKE_BINARY_DIR}" "-DSOURCE_DIR=${CMAKE_SOURCE_DIR}"
+    "-DWORK_DIR=${install_check}" "-DTREE=${render_out}/torus.vtp"
+    -P "${CMAKE_SOURCE_DIR}/Testing/CMake/CheckInstall.cmake")
+set_tests_properties(SLIM::Install-FindPackage PROPERTIES
+  LABELS "install;egl"
+  ENVIRONMENT "SLIM_GL_BACKEND=egl;DISPLAY="
+  FIXTURES_REQUIRED slim_render_torus
+  PASS_REGULAR_EXPRESSION "drew [1-9][0-9]* nodes"
+  TIMEOUT 600)
