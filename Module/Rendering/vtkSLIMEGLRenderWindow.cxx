@@ -3,6 +3,7 @@
 #include "vtkSLIMEGLRenderWindow.h"
 
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLState.h"
 #include "vtkRendererCollection.h"
 #include "vtk_glew.h"
@@ -584,6 +585,24 @@ void vtkSLIMEGLRenderWindow::OpenGLInitContext()
   GLfloat range[2] = { 1.0f, 1.0f };
   glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, range);
   this->MaximumHardwareLineWidth = (glGetError() == GL_NO_ERROR) ? range[1] : 1.0f;
+}
+
+//------------------------------------------------------------------------------
+int vtkSLIMEGLRenderWindow::GetColorBufferSizes(int* rgba)
+{
+  vtkOpenGLFramebufferObject* fbo = this->GetRenderFramebuffer();
+  if (!rgba || !this->Initialized || !fbo || fbo->GetFBOIndex() == 0)
+  {
+    return this->Superclass::GetColorBufferSizes(rgba);
+  }
+  this->MakeCurrent();
+  vtkOpenGLState* ostate = this->GetState();
+  ostate->PushDrawFramebufferBinding();
+  fbo->Bind(GL_DRAW_FRAMEBUFFER);
+  fbo->ActivateDrawBuffer(0);
+  const int bits = this->Superclass::GetColorBufferSizes(rgba);
+  ostate->PopDrawFramebufferBinding();
+  return bits;
 }
 
 //------------------------------------------------------------------------------

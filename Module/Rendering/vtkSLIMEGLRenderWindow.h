@@ -90,6 +90,13 @@ public:
   const char* ReportCapabilities() override;
   ///@}
 
+  /**
+   * Bit depths of VTK's render framebuffer (what this window renders into): there is no
+   * default framebuffer to ask, and vtkHardwareSelector (prop picking) refuses a window
+   * that reports 0 bits.
+   */
+  int GetColorBufferSizes(int* rgba) override;
+
 protected:
   vtkSLIMEGLRenderWindow();
   ~vtkSLIMEGLRenderWindow() override;
