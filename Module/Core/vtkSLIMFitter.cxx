@@ -260,6 +260,42 @@ void AddGradientGram(const Moments& moments, double lambda, Matrix10& m)
   m.noalias() += lambda * gram;
 }
 
+/// Whether the frame-unit quadric q (the local frame's z is the mean normal) has a second
+/// sheet inside the ball |u| <= rho: along the normal through a grid of tangent-plane
+/// points, two roots both inside the ball. Such a node renders a spurious surface where it
+/// has no data ("dust" around thin parts of scans), so the fit refines instead; it is
+/// only asked where the data are one sheet.
+bool HasSecondSheet(const double q[10], double rho)
+{
+  constexpr int steps = 4; // (2 steps + 1)^2 lateral samples
+  for (int i = -steps; i <= steps; ++i)
+  {
+    for (int j = -steps; j <= steps; ++j)
+    {
+      const double x = rho * i / steps;
+      const double y = rho * j / steps;
+      const double lateral = x * x + y * y;
+      if (lateral >= rho * rho)
+      {
+        continue;
+      }
+      const double a = q[2];
+      const double b = q[4] * y + q[5] * x + q[8];
+      const double c = q[0] * x * x + q[1] * y * y + q[3] * x * y + q[6] * x + q[7] * y + q[9];
+      double roots[2];
+      if (vtkSLIMQuadric::SolveQuadratic(a, b, c, 2.0 * rho, roots) == 2)
+      {
+        const double limit = rho * rho - lateral;
+        if (roots[0] * roots[0] <= limit && roots[1] * roots[1] <= limit)
+        {
+          return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
 /// The largest Taubin distance |g| / |grad g| of frame-unit values (one division per
 /// new maximum, not per point); a gradient that opposes the normal (or vanishes) counts
 /// as the cap, the blend radius.
@@ -538,6 +574,14 @@ void FitContext::Fit(const Cell& cell, CellResult& out, Scratch& scratch) const
         }
       }
       quadricError = worst.Get(h, s);
+      // Only where the data are one oriented sheet (strong mean normal): closed or
+      // two-sided data (a whole small sphere, both sides of a thin wall) have two sheets
+      // for real.
+      if (used >= this->MinimumPoints && meanLength > 0.5 * weightSum &&
+        HasSecondSheet(quadric, radius / h))
+      {
+        quadricError = std::max(quadricError, linearError + 4.0 * this->Tolerance);
+      }
     }
   }
 

@@ -39,7 +39,12 @@
  *    the centre, unscaled, the authors' monomial order).
  * 4. Degree ("low-degree"): with DegreePolicy Adaptive a linear fit is kept where its
  *    error is within the tolerance (or below the quadric's), else the quadric;
- *    Linear and Quadratic force one.
+ *    Linear and Quadratic force one. Where the ball's data are one oriented sheet
+ *    (strong mean normal, at least MinimumPoints points), a quadric with a second sheet
+ *    inside R (two roots along the normal through a grid of tangent-plane points) counts
+ *    as failing the tolerance: it would render a spurious surface where there are no
+ *    data, so the cell takes the plane or is refined (this removed the "dust" around the
+ *    bunny's and armadillo's thin parts for about 26% more nodes on the bunny).
  * 5. The node error is the largest Taubin distance |f(p)| / |grad f(p)| over the points
  *    of the support ball |p - c| <= R (a point where grad f opposes the normal counts
  *    as an error of 1.5 R). A cell is subdivided into its octants that contain points
