@@ -207,3 +207,13 @@ set_tests_properties(SLIM::Install-FindPackage PROPERTIES
   FIXTURES_REQUIRED slim_render_torus
   PASS_REGULAR_EXPRESSION "drew [1-9][0-9]* nodes"
   TIMEOUT 600)
+
+# The Python rendering example on the generated torus, GPU and CPU reference.
+add_test(NAME SLIM::Python-ExampleRenderTree
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Examples/Python/render_tree.py"
+          "${render_out}/torus.vtp" -o "${render_out}/example.png" --size 160x120 --reference)
+set_tests_properties(SLIM::Python-ExampleRenderTree PROPERTIES
+  LABELS "python;egl"
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SLIM_PYTHON_DESTINATION};SLIM_GL_BACKEND=egl;DISPLAY="
+  FIXTURES_REQUIRED slim_render_torus
+  PASS_REGULAR_EXPRESSION "depths within 0.2% of the diagonal on (99|100)\\.[0-9]+%")
