@@ -117,6 +117,8 @@ struct vtkSLIMMapper::vtkInternals
   bool TreeOriented = true;
   vtkPolyData* BuiltInput = nullptr;
   vtkTimeStamp BuildTime;
+  vtkPolyData* BoundsInput = nullptr; // bounds cache of GetBounds()
+  vtkTimeStamp BoundsTime;
 
   // The drawn subset: a cut of the tree, or explicit ids.
   vtkNew<vtkSLIMTreeCut> Cut;
@@ -432,7 +434,16 @@ double* vtkSLIMMapper::GetBounds()
   {
     this->Update();
   }
-  this->ComputeBounds();
+  // The renderer asks several times a frame (culling, clipping range): a pass over the
+  // nodes only when the input changed.
+  vtkPolyData* input = this->GetInput();
+  auto& in = *this->Internals;
+  if (input != in.BoundsInput || in.BoundsTime < input->GetMTime())
+  {
+    this->ComputeBounds();
+    in.BoundsInput = input;
+    in.BoundsTime.Modified();
+  }
   return this->Bounds;
 }
 

@@ -21,7 +21,6 @@
 #include "vtkSLIMFitter.h"
 #include "vtkSLIMMapper.h"
 #include "vtkSLIMOpenGLProbe.h"
-#include "vtkSLIMPointCloudReader.h"
 #include "vtkSLIMRayCaster.h"
 #include "vtkSLIMReader.h"
 #include "vtkSLIMRenderWindowFactory.h"
@@ -438,40 +437,25 @@ std::string DataDirectory(const BenchOptions& opt)
 
 bool LoadTreeOrFit(const std::string& path, double tolerance, Model& model, std::string& why)
 {
-  const int format = vtkSLIMReader::GetFormatFromFileName(path.c_str());
-  if (format != vtkSLIMReader::FORMAT_AUTO)
+  slim::LoadedSurface surface;
+  if (!slim::LoadTreeOrFit(path, tolerance, surface, why))
   {
-    vtkNew<vtkSLIMReader> reader;
-    std::string readWhy;
-    if (slim::ReadTree(reader, path, readWhy))
-    {
-      model.Tree = reader->GetOutput();
-      model.Source = vtksys::SystemTools::GetFilenameName(path);
-      return true;
-    }
-    if (format != vtkSLIMReader::FORMAT_VTP)
-    {
-      why = readWhy;
-      return false;
-    }
-  }
-  vtkNew<vtkSLIMPointCloudReader> points;
-  points->SetFileName(path.c_str());
-  points->Update();
-  vtkPolyData* cloud = points->GetOutput();
-  if (!cloud || cloud->GetNumberOfPoints() == 0)
-  {
-    why = "cannot read '" + path + "' as a SLIM tree, a mesh or a point cloud";
     return false;
   }
-  model.Tree = Fit(cloud, tolerance, vtksys::SystemTools::GetFilenameName(path));
-  if (!model.Tree)
+  model.Tree = surface.Tree;
+  const std::string file = vtksys::SystemTools::GetFilenameName(path);
+  if (surface.FittedPoints == 0)
   {
-    why = "fitting '" + path + "' gave no tree";
-    return false;
+    model.Source = file;
+    return true;
   }
+  std::cerr << "slim bench: fitted " << file << ": " << Grouped(surface.FittedPoints)
+            << " points, tolerance " << tolerance << " -> "
+            << Grouped(model.Tree->GetNumberOfPoints()) << " nodes ("
+            << Grouped(vtkSLIMTree::GetNumberOfLeaves(model.Tree)) << " leaves) in "
+            << Fixed(surface.FitSeconds, 1) << " s\n";
   std::ostringstream s;
-  s << vtksys::SystemTools::GetFilenameName(path) << " fitted, tolerance " << tolerance;
+  s << file << " fitted, tolerance " << tolerance;
   model.Source = s.str();
   return true;
 }
@@ -632,6 +616,30 @@ vtkSmartPointer<vtkRenderWindow> MakeWindow(const BenchOptions& opt, const int s
   }
   return win;
 }
+
+/// A vtkSLIMMapper of a tree in the `slim render` scene, in a window of its own.
+struct MapperScene
+{
+  vtkNew<vtkSLIMMapper> Mapper;
+  vtkNew<vtkActor> Actor;
+  vtkNew<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkRenderWindow> Window;
+
+  bool Open(const BenchOptions& opt, vtkPolyData* tree, const int size[2], std::string& why)
+  {
+    this->Mapper->SetInputData(tree);
+    this->Mapper->AdaptPixelThresholdOff();
+    this->Actor->SetMapper(this->Mapper);
+    SetUpScene(this->Renderer, this->Actor);
+    this->Window = MakeWindow(opt, size, why);
+    if (!this->Window)
+    {
+      return false;
+    }
+    this->Window->AddRenderer(this->Renderer);
+    return true;
+  }
+};
 
 struct GLDescription
 {
@@ -1218,19 +1226,15 @@ int RunRender(const BenchOptions& opt, const int size[2])
       }
       return slim::Fail(why);
     }
-    vtkNew<vtkSLIMMapper> mapper;
-    mapper->SetInputData(model.Tree);
-    mapper->AdaptPixelThresholdOff();
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    vtkNew<vtkRenderer> renderer;
-    SetUpScene(renderer, actor);
-    vtkSmartPointer<vtkRenderWindow> win = MakeWindow(opt, size, why);
-    if (!win)
+    MapperScene scene;
+    if (!scene.Open(opt, model.Tree, size, why))
     {
       return slim::Fail(why);
     }
-    win->AddRenderer(renderer);
+    vtkSLIMMapper* mapper = scene.Mapper;
+    vtkActor* actor = scene.Actor;
+    vtkRenderer* renderer = scene.Renderer;
+    vtkSmartPointer<vtkRenderWindow>& win = scene.Window;
     const MapperFigures fig = MeasureMapper(opt, win, renderer, mapper, model.Tree, size, true);
     const double cpu = CpuReferenceSeconds(model.Tree, renderer, actor, size, opt.CpuFrames);
     renderer->RemoveAllViewProps();
@@ -1385,19 +1389,15 @@ int RunTable(const BenchOptions& opt, const int size[2])
     row.Nodes = model.Tree->GetNumberOfPoints();
     row.Leaves = vtkSLIMTree::GetNumberOfLeaves(model.Tree);
 
-    vtkNew<vtkSLIMMapper> mapper;
-    mapper->SetInputData(model.Tree);
-    mapper->AdaptPixelThresholdOff();
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    vtkNew<vtkRenderer> renderer;
-    SetUpScene(renderer, actor);
-    vtkSmartPointer<vtkRenderWindow> win = MakeWindow(opt, size, why);
-    if (!win)
+    MapperScene scene;
+    if (!scene.Open(opt, model.Tree, size, why))
     {
       return slim::Fail(why);
     }
-    win->AddRenderer(renderer);
+    vtkSLIMMapper* mapper = scene.Mapper;
+    vtkActor* actor = scene.Actor;
+    vtkRenderer* renderer = scene.Renderer;
+    vtkSmartPointer<vtkRenderWindow>& win = scene.Window;
 
     mapper->SetCutModeToLeaves();
     const MapperFigures leaves = MeasureMapper(opt, win, renderer, mapper, model.Tree, size, false);

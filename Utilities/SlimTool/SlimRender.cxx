@@ -6,9 +6,7 @@
 #include "SlimCommands.h"
 #include "SlimTreeFile.h"
 
-#include "vtkSLIMFitter.h"
 #include "vtkSLIMMapper.h"
-#include "vtkSLIMPointCloudReader.h"
 #include "vtkSLIMRayCaster.h"
 #include "vtkSLIMReader.h"
 #include "vtkSLIMRenderWindowFactory.h"
@@ -70,54 +68,6 @@ bool ParsePair(const std::string& text, char sep, int out[2])
     (s == sep || (sep == 'x' && s == 'X')) && out[0] > 0 && out[1] > 0;
 }
 
-/// A SLIM tree from FILE: read it, or fit the mesh / point cloud it holds.
-bool LoadSurface(const RenderOptions& opt, vtkSmartPointer<vtkPolyData>& tree, std::string& why)
-{
-  const int format = vtkSLIMReader::GetFormatFromFileName(opt.Input.c_str());
-  if (format != vtkSLIMReader::FORMAT_AUTO)
-  {
-    vtkNew<vtkSLIMReader> reader;
-    std::string readWhy;
-    if (slim::ReadTree(reader, opt.Input, readWhy))
-    {
-      tree = reader->GetOutput();
-      return true;
-    }
-    if (format != vtkSLIMReader::FORMAT_VTP)
-    {
-      why = readWhy;
-      return false;
-    }
-    // A .vtp that is not a tree: points to fit.
-  }
-  vtkNew<vtkSLIMPointCloudReader> points;
-  points->SetFileName(opt.Input.c_str());
-  points->Update();
-  vtkPolyData* cloud = points->GetOutput();
-  if (!cloud || cloud->GetNumberOfPoints() == 0)
-  {
-    why = "cannot read '" + opt.Input + "' as a SLIM tree, a mesh or a point cloud";
-    return false;
-  }
-  vtkNew<vtkSLIMFitter> fitter;
-  fitter->SetInputData(cloud);
-  fitter->SetTolerance(opt.Tolerance);
-  const auto start = std::chrono::steady_clock::now();
-  fitter->Update();
-  const double seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  tree = fitter->GetOutput();
-  if (!tree || tree->GetNumberOfPoints() == 0)
-  {
-    why = "fitting '" + opt.Input + "' gave no tree";
-    return false;
-  }
-  std::cerr << "slim: fitted " << cloud->GetNumberOfPoints() << " points -> "
-            << tree->GetNumberOfPoints() << " nodes (" << vtkSLIMTree::GetNumberOfLeaves(tree)
-            << " leaves) in " << std::fixed << std::setprecision(2) << seconds << " s\n";
-  return true;
-}
-
 bool WritePNG(vtkImageData* image, const std::string& path, std::string& why)
 {
   vtkNew<vtkPNGWriter> writer;
@@ -169,11 +119,19 @@ int Run(const RenderOptions& opt)
     return slim::Fail("--reference renders the shaded mode only");
   }
 
-  vtkSmartPointer<vtkPolyData> tree;
   std::string why;
-  if (!LoadSurface(opt, tree, why))
+  slim::LoadedSurface surface;
+  if (!slim::LoadTreeOrFit(opt.Input, opt.Tolerance, surface, why))
   {
     return slim::Fail(why);
+  }
+  vtkSmartPointer<vtkPolyData> tree = surface.Tree;
+  if (surface.FittedPoints > 0)
+  {
+    std::cerr << "slim: fitted " << surface.FittedPoints << " points -> "
+              << tree->GetNumberOfPoints() << " nodes (" << vtkSLIMTree::GetNumberOfLeaves(tree)
+              << " leaves) in " << std::fixed << std::setprecision(2) << surface.FitSeconds
+              << " s\n";
   }
 
   // The scene: the same camera, lights and property for the GPU and the CPU paths.

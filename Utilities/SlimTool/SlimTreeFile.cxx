@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SlimTreeFile.h"
 
+#include "vtkSLIMFitter.h"
+#include "vtkSLIMPointCloudReader.h"
 #include "vtkSLIMReader.h"
 #include "vtkSLIMWriter.h"
 
@@ -9,6 +11,7 @@
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 
+#include <chrono>
 #include <iostream>
 
 namespace
@@ -100,4 +103,52 @@ bool slim::WriteTree(vtkPolyData* tree, const std::string& path, int format, std
     why = path + ": the write failed";
   }
   return ok && why.empty();
+}
+
+bool slim::LoadTreeOrFit(
+  const std::string& path, double tolerance, LoadedSurface& out, std::string& why)
+{
+  out = LoadedSurface();
+  const int format = vtkSLIMReader::GetFormatFromFileName(path.c_str());
+  if (format != vtkSLIMReader::FORMAT_AUTO)
+  {
+    vtkNew<vtkSLIMReader> reader;
+    std::string readWhy;
+    if (slim::ReadTree(reader, path, readWhy))
+    {
+      out.Tree = reader->GetOutput();
+      return true;
+    }
+    if (format != vtkSLIMReader::FORMAT_VTP)
+    {
+      why = readWhy;
+      return false;
+    }
+    // A .vtp that is not a tree: points to fit.
+  }
+  vtkNew<vtkSLIMPointCloudReader> points;
+  points->SetFileName(path.c_str());
+  points->Update();
+  vtkPolyData* cloud = points->GetOutput();
+  if (!cloud || cloud->GetNumberOfPoints() == 0)
+  {
+    why = "cannot read '" + path + "' as a SLIM tree, a mesh or a point cloud";
+    return false;
+  }
+  vtkNew<vtkSLIMFitter> fitter;
+  fitter->SetInputData(cloud);
+  fitter->SetTolerance(tolerance);
+  fitter->ComputeBlendedErrorOff();
+  const auto start = std::chrono::steady_clock::now();
+  fitter->Update();
+  out.FitSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.FittedPoints = cloud->GetNumberOfPoints();
+  out.Tree = fitter->GetOutput();
+  if (!out.Tree || out.Tree->GetNumberOfPoints() == 0)
+  {
+    why = "fitting '" + path + "' gave no tree";
+    out.Tree = nullptr;
+    return false;
+  }
+  return true;
 }

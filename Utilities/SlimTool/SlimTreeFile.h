@@ -6,6 +6,9 @@
 #ifndef SlimTreeFile_h
 #define SlimTreeFile_h
 
+#include "vtkSmartPointer.h" // for LoadedSurface
+#include "vtkType.h"         // for vtkIdType
+
 #include <string>
 
 class vtkPolyData;
@@ -22,6 +25,19 @@ int ParseOrientation(const std::string& name);
 
 /// Runs `reader` (already configured) on `path`; false with the reason in `why`.
 bool ReadTree(vtkSLIMReader* reader, const std::string& path, std::string& why);
+
+/// What LoadTreeOrFit() gives: the tree, and for a fitted file the points and the seconds.
+struct LoadedSurface
+{
+  vtkSmartPointer<vtkPolyData> Tree;
+  vtkIdType FittedPoints = 0; ///< 0 when the file held a tree
+  double FitSeconds = 0.0;
+};
+
+/// The SLIM tree in `path` (.slim2t, .slim2, a .vtp tree), or the tree vtkSLIMFitter fits at
+/// `tolerance` to the mesh or point cloud it holds (vtkSLIMPointCloudReader); false with
+/// the reason in `why`.
+bool LoadTreeOrFit(const std::string& path, double tolerance, LoadedSurface& out, std::string& why);
 
 /// Writes `tree` to `path` in `format` (vtkSLIMWriter::FORMAT_*); false with the reason.
 bool WriteTree(vtkPolyData* tree, const std::string& path, int format, std::string& why);
