@@ -74,18 +74,35 @@ void SetMatrix(vtkShaderProgram* program, const char* name, vtkMatrix3x3* m)
   program->SetUniformMatrix(name, t);
 }
 
-vtkSmartPointer<vtkTextureObject> MakeFloatTarget(vtkOpenGLRenderWindow* win, int w, int h)
+void SetMatrix(vtkShaderProgram* program, const char* name, const double m[3][3])
 {
+  vtkNew<vtkMatrix3x3> t;
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      t->SetElement(c, r, m[r][c]);
+    }
+  }
+  program->SetUniformMatrix(name, t);
+}
+
+// A float render target of `components` (1, 2 or 4) channels.
+vtkSmartPointer<vtkTextureObject> MakeFloatTarget(
+  vtkOpenGLRenderWindow* win, int w, int h, int components)
+{
+  static const GLenum internal[] = { GL_R32F, GL_RG32F, GL_RGBA32F, GL_RGBA32F };
+  static const GLenum format[] = { GL_RED, GL_RG, GL_RGBA, GL_RGBA };
   auto t = vtkSmartPointer<vtkTextureObject>::New();
   t->SetContext(win);
-  t->SetInternalFormat(GL_RGBA32F);
-  t->SetFormat(GL_RGBA);
+  t->SetInternalFormat(internal[components - 1]);
+  t->SetFormat(format[components - 1]);
   t->SetDataType(GL_FLOAT);
   t->SetMinificationFilter(vtkTextureObject::Nearest);
   t->SetMagnificationFilter(vtkTextureObject::Nearest);
   t->SetWrapS(vtkTextureObject::ClampToEdge);
   t->SetWrapT(vtkTextureObject::ClampToEdge);
-  t->Allocate2D(w, h, 4, VTK_FLOAT);
+  t->Allocate2D(w, h, components, VTK_FLOAT);
   return t;
 }
 } // namespace
@@ -93,17 +110,40 @@ vtkSmartPointer<vtkTextureObject> MakeFloatTarget(vtkOpenGLRenderWindow* win, in
 //------------------------------------------------------------------------------
 struct vtkSLIMMapper::vtkInternals
 {
-  vtkOpenGLHelper NearestHitBO; // pass 1
-  vtkOpenGLHelper BlendBO;      // pass 2
-  vtkOpenGLHelper ResolveBO;    // pass 3
+  // Passes 1 and 2 draw each node as a point sprite (NearestHitBO, BlendBO) or, when its
+  // square would exceed the largest point size, as a quad (the *QuadBO programs).
+  vtkOpenGLHelper NearestHitBO;     // pass 1
+  vtkOpenGLHelper NearestHitQuadBO; // pass 1, large nodes
+  vtkOpenGLHelper BlendBO;          // pass 2
+  vtkOpenGLHelper BlendQuadBO;      // pass 2, large nodes
+  vtkOpenGLHelper ResolveBO;        // pass 3
+
+  bool IsBillboardPass(const vtkOpenGLHelper* bo) const
+  {
+    return bo == &this->NearestHitBO || bo == &this->NearestHitQuadBO || bo == &this->BlendBO ||
+      bo == &this->BlendQuadBO;
+  }
+  bool IsBlendPass(const vtkOpenGLHelper* bo) const
+  {
+    return bo == &this->BlendBO || bo == &this->BlendQuadBO;
+  }
+  bool IsQuadPass(const vtkOpenGLHelper* bo) const
+  {
+    return bo == &this->NearestHitQuadBO || bo == &this->BlendQuadBO;
+  }
+  std::vector<vtkOpenGLHelper*> Helpers()
+  {
+    return { &this->NearestHitBO, &this->NearestHitQuadBO, &this->BlendBO, &this->BlendQuadBO,
+      &this->ResolveBO };
+  }
 
   // Render targets, sized to the viewport.
   vtkSmartPointer<vtkOpenGLFramebufferObject> HitFBO;
   vtkSmartPointer<vtkOpenGLFramebufferObject> AccumFBO;
-  vtkSmartPointer<vtkTextureObject> HitTexture;
-  vtkSmartPointer<vtkTextureObject> DepthTexture;
-  vtkSmartPointer<vtkTextureObject> AccumPosition;
-  vtkSmartPointer<vtkTextureObject> AccumGradient;
+  vtkSmartPointer<vtkTextureObject> HitTexture;    // RG32F (t, node id + 1)
+  vtkSmartPointer<vtkTextureObject> DepthTexture;  // pass 1's depth
+  vtkSmartPointer<vtkTextureObject> AccumGradient; // RGBA32F (sum w grad f, sum w)
+  vtkSmartPointer<vtkTextureObject> AccumOffset;   // R32F sum w s
   int TargetSize[2] = { 0, 0 };
 
   // Node buffers (owned so that the VBO cache keys stay valid).
@@ -114,6 +154,8 @@ struct vtkSLIMMapper::vtkInternals
   float MaxLevel = 0.0f;
   vtkIdType NumberOfNodes = 0;
   double Shift[3] = { 0.0, 0.0, 0.0 };
+  double CenterBounds[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }; // of the shifted centres
+  double MaxRadius = 0.0;
   bool TreeOriented = true;
   vtkPolyData* BuiltInput = nullptr;
   vtkTimeStamp BuildTime;
@@ -136,6 +178,14 @@ struct vtkSLIMMapper::vtkInternals
   // Per-frame matrices (GLSL orientation, not VTK's transposed storage).
   vtkNew<vtkMatrix4x4> MCVC, VCMC, VCDC, DCVC, MCDC;
   vtkNew<vtkMatrix3x3> GradientToVC;
+  // The eye ray of pixel (x, y) of the viewport (gl_FragCoord convention): origin and
+  // direction = M (1, x, y), in shifted model coordinates.
+  double RayOrigin[3][3];
+  double RayDirection[3][3];
+  float ImplementationPointSize = 1.0f;        // GL_POINT_SIZE_RANGE's maximum
+  float MaxPointSize = 1.0f;                   // largest point sprite drawn this frame
+  vtkOpenGLRenderWindow* PointSizeWindow = nullptr;
+  bool DrawQuads[2] = { true, true };          // this frame needs the quad draws
   double RadiusScale = 1.0;
   int ViewportSize[2] = { 1, 1 };
   int ViewportOrigin[2] = { 0, 0 };
@@ -232,10 +282,94 @@ struct vtkSLIMMapper::vtkInternals
 
   vtkInternals()
   {
-    for (vtkOpenGLHelper* bo : { &this->NearestHitBO, &this->BlendBO, &this->ResolveBO })
+    for (vtkOpenGLHelper* bo : this->Helpers())
     {
       bo->PrimitiveType = vtkOpenGLPolyDataMapper::PrimitiveTris;
     }
+  }
+
+  // The eye ray of the viewport's pixels as affine maps of (1, x, y): exact for
+  // perspective and parallel projections (VTK's DCVC keeps w fixed on a plane of constant
+  // NDC z). Perspective: origin at the eye, direction to the near-plane point; parallel:
+  // origin on the near plane, direction -z of VC.
+  void ComputeRays()
+  {
+    const double px[3][2] = { { 0.0, 0.0 }, { 1.0, 0.0 }, { 0.0, 1.0 } };
+    double origin[3][3];
+    double direction[3][3];
+    for (int i = 0; i < 3; ++i)
+    {
+      const double ndc[4] = { 2.0 * px[i][0] / this->ViewportSize[0] - 1.0,
+        2.0 * px[i][1] / this->ViewportSize[1] - 1.0, -1.0, 1.0 };
+      double q[4];
+      this->DCVC->MultiplyPoint(ndc, q);
+      const double originVC[4] = { this->Parallel ? q[0] / q[3] : 0.0,
+        this->Parallel ? q[1] / q[3] : 0.0, this->Parallel ? q[2] / q[3] : 0.0, 1.0 };
+      const double dirVC[4] = { this->Parallel ? 0.0 : q[0] / q[3],
+        this->Parallel ? 0.0 : q[1] / q[3], this->Parallel ? -1.0 : q[2] / q[3], 0.0 };
+      double o[4];
+      double d[4];
+      this->VCMC->MultiplyPoint(originVC, o);
+      this->VCMC->MultiplyPoint(dirVC, d);
+      for (int k = 0; k < 3; ++k)
+      {
+        origin[i][k] = o[k] / o[3];
+        direction[i][k] = d[k];
+      }
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      this->RayOrigin[k][0] = origin[0][k];
+      this->RayOrigin[k][1] = origin[1][k] - origin[0][k];
+      this->RayOrigin[k][2] = origin[2][k] - origin[0][k];
+      this->RayDirection[k][0] = direction[0][k];
+      this->RayDirection[k][1] = direction[1][k] - direction[0][k];
+      this->RayDirection[k][2] = direction[2][k] - direction[0][k];
+    }
+  }
+
+  // Whether some node of the tree, at `factor` times its radius, may project to a square
+  // larger than the largest point sprite (then the quad draws run too). A bound over the
+  // whole tree: the largest radius r, the nearest depth D and the farthest distance |c|
+  // of the centres' bounding box; per axis the bound is P_aa W_a r |c| / (D^2 - r^2).
+  bool MayNeedQuads(double factor) const
+  {
+    const double width = this->ViewportSize[0];
+    const double height = this->ViewportSize[1];
+    // The geometry shader's square is at most the viewport plus a pixel.
+    if (std::max(width, height) + 2.0 <= this->MaxPointSize)
+    {
+      return false;
+    }
+    const double r = this->MaxRadius * this->RadiusScale * factor;
+    const double scale = std::max(std::abs(this->VCDC->GetElement(0, 0)) * width,
+      std::abs(this->VCDC->GetElement(1, 1)) * height);
+    double bound = 0.0;
+    if (this->Parallel)
+    {
+      bound = scale * r;
+    }
+    else
+    {
+      double nearest = VTK_DOUBLE_MAX;
+      double farthest = 0.0;
+      for (int corner = 0; corner < 8; ++corner)
+      {
+        const double p[4] = { this->CenterBounds[(corner & 1) ? 1 : 0],
+          this->CenterBounds[(corner & 2) ? 3 : 2], this->CenterBounds[(corner & 4) ? 5 : 4],
+          1.0 };
+        double v[4];
+        this->MCVC->MultiplyPoint(p, v);
+        nearest = std::min(nearest, -v[2]);
+        farthest = std::max(farthest, std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+      }
+      if (nearest <= 1.001 * r)
+      {
+        return true;
+      }
+      bound = scale * r * farthest / (nearest * nearest - r * r);
+    }
+    return bound + 1.0 > this->MaxPointSize;
   }
 
   void ReleaseTargets(vtkWindow* win)
@@ -247,8 +381,8 @@ struct vtkSLIMMapper::vtkInternals
         fbo->ReleaseGraphicsResources(win);
       }
     }
-    for (auto* t : { this->HitTexture.Get(), this->DepthTexture.Get(), this->AccumPosition.Get(),
-           this->AccumGradient.Get() })
+    for (auto* t : { this->HitTexture.Get(), this->DepthTexture.Get(), this->AccumGradient.Get(),
+           this->AccumOffset.Get() })
     {
       if (t)
       {
@@ -259,8 +393,8 @@ struct vtkSLIMMapper::vtkInternals
     this->AccumFBO = nullptr;
     this->HitTexture = nullptr;
     this->DepthTexture = nullptr;
-    this->AccumPosition = nullptr;
     this->AccumGradient = nullptr;
+    this->AccumOffset = nullptr;
     this->TargetSize[0] = this->TargetSize[1] = 0;
   }
 
@@ -274,9 +408,9 @@ struct vtkSLIMMapper::vtkInternals
     vtkOpenGLState* ostate = win->GetState();
     if (!this->HitFBO)
     {
-      this->HitTexture = MakeFloatTarget(win, w, h);
-      this->AccumPosition = MakeFloatTarget(win, w, h);
-      this->AccumGradient = MakeFloatTarget(win, w, h);
+      this->HitTexture = MakeFloatTarget(win, w, h, 2);
+      this->AccumGradient = MakeFloatTarget(win, w, h, 4);
+      this->AccumOffset = MakeFloatTarget(win, w, h, 1);
       this->DepthTexture = vtkSmartPointer<vtkTextureObject>::New();
       this->DepthTexture->SetContext(win);
       this->DepthTexture->AllocateDepth(w, h, vtkTextureObject::Float32);
@@ -290,8 +424,8 @@ struct vtkSLIMMapper::vtkInternals
       this->AccumFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
       this->AccumFBO->SetContext(win);
       this->AccumFBO->Bind();
-      this->AccumFBO->AddColorAttachment(0, this->AccumPosition);
-      this->AccumFBO->AddColorAttachment(1, this->AccumGradient);
+      this->AccumFBO->AddColorAttachment(0, this->AccumGradient);
+      this->AccumFBO->AddColorAttachment(1, this->AccumOffset);
       // Pass 1's depth, tested (not written) by pass 2.
       this->AccumFBO->AddDepthAttachment(this->DepthTexture);
       ostate->PopFramebufferBindings();
@@ -300,8 +434,8 @@ struct vtkSLIMMapper::vtkInternals
     {
       // Resize keeps the GL names, so the attachments stay valid.
       this->HitTexture->Resize(w, h);
-      this->AccumPosition->Resize(w, h);
       this->AccumGradient->Resize(w, h);
+      this->AccumOffset->Resize(w, h);
       this->DepthTexture->Resize(w, h);
     }
     this->TargetSize[0] = w;
@@ -316,8 +450,7 @@ vtkSLIMMapper::vtkSLIMMapper()
 {
   // Scalars of the tree (radius, error...) are not colours.
   this->ScalarVisibilityOff();
-  for (vtkOpenGLHelper* bo :
-    { &this->Internals->NearestHitBO, &this->Internals->BlendBO, &this->Internals->ResolveBO })
+  for (vtkOpenGLHelper* bo : this->Internals->Helpers())
   {
     this->PrimitiveInfo[bo].LastLightComplexity = -1;
     this->PrimitiveInfo[bo].LastLightCount = 0;
@@ -329,8 +462,7 @@ vtkSLIMMapper::~vtkSLIMMapper()
 {
   // The base destructor only releases its own objects; the FBOs and textures release
   // themselves when deleted (their own resource callbacks).
-  for (vtkOpenGLHelper* bo :
-    { &this->Internals->NearestHitBO, &this->Internals->BlendBO, &this->Internals->ResolveBO })
+  for (vtkOpenGLHelper* bo : this->Internals->Helpers())
   {
     this->PrimitiveInfo.erase(bo);
   }
@@ -341,9 +473,11 @@ void vtkSLIMMapper::ReleaseGraphicsResources(vtkWindow* win)
 {
   // Called twice per release (the resource callback bounces): idempotent.
   auto& in = *this->Internals;
-  in.NearestHitBO.ReleaseGraphicsResources(win);
-  in.BlendBO.ReleaseGraphicsResources(win);
-  in.ResolveBO.ReleaseGraphicsResources(win);
+  for (vtkOpenGLHelper* bo : in.Helpers())
+  {
+    bo->ReleaseGraphicsResources(win);
+  }
+  in.PointSizeWindow = nullptr;
   in.ReleaseTargets(win);
   if (in.LevelTexture)
   {
@@ -543,6 +677,12 @@ void vtkSLIMMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor*)
   this->VBOs->CacheDataArray("levelMC", in.Levels, ren, VTK_FLOAT);
   this->VBOs->BuildAllVBOs(ren);
   in.MaxLevel = static_cast<float>(in.Levels->GetRange(0)[1]);
+  in.MaxRadius = in.Radii->GetRange(0)[1];
+  for (int k = 0; k < 3; ++k)
+  {
+    in.CenterBounds[2 * k] = bounds[2 * k] - in.Shift[k];
+    in.CenterBounds[2 * k + 1] = bounds[2 * k + 1] - in.Shift[k];
+  }
   in.LevelTexture = nullptr;
   in.LevelBuffer = nullptr;
   in.NumberOfNodes = n;
@@ -554,13 +694,25 @@ void vtkSLIMMapper::GetShaderTemplate(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
 {
   auto& in = *this->Internals;
-  if (this->LastBoundBO == &in.NearestHitBO || this->LastBoundBO == &in.BlendBO)
+  if (in.IsBillboardPass(this->LastBoundBO))
   {
-    std::string fs =
-      this->LastBoundBO == &in.NearestHitBO ? vtkSLIMNearestHitFS : vtkSLIMBlendFS;
+    // The display mode's geometry and the billboard kind are compiled in, not branched on:
+    // SIMD rasterizers run every side of a branch.
+    const int geometry = this->DisplayMode == SUPPORT_SPHERES ? 1
+      : this->DisplayMode == BILLBOARDS                       ? 2
+                                                              : 0;
+    std::string defines = "//VTK::System::Dec\n#define SLIM_GEOMETRY " + std::to_string(geometry);
+    std::string fs = in.IsBlendPass(this->LastBoundBO) ? vtkSLIMBlendFS : vtkSLIMNearestHitFS;
+    vtkShaderProgram::Substitute(fs, "//VTK::System::Dec", defines);
     vtkShaderProgram::Substitute(fs, "//SLIM::RayQuadric::Dec", vtkSLIMRayQuadric);
+    std::string gs = vtkSLIMBillboardGS;
+    if (in.IsQuadPass(this->LastBoundBO))
+    {
+      vtkShaderProgram::Substitute(
+        gs, "//VTK::System::Dec", "//VTK::System::Dec\n#define SLIM_BILLBOARD_QUADS");
+    }
     shaders[vtkShader::Vertex]->SetSource(vtkSLIMBillboardVS);
-    shaders[vtkShader::Geometry]->SetSource(vtkSLIMBillboardGS);
+    shaders[vtkShader::Geometry]->SetSource(gs);
     shaders[vtkShader::Fragment]->SetSource(fs);
     return;
   }
@@ -579,7 +731,7 @@ void vtkSLIMMapper::ReplaceShaderValues(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
 {
   auto& in = *this->Internals;
-  if (this->LastBoundBO == &in.NearestHitBO || this->LastBoundBO == &in.BlendBO)
+  if (in.IsBillboardPass(this->LastBoundBO))
   {
     // Complete shaders of their own: no base replacements (render passes would inject
     // extra outputs into these multi-target passes).
@@ -614,17 +766,18 @@ void vtkSLIMMapper::SetMapperShaderParameters(
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
   auto& in = *this->Internals;
   vtkShaderProgram* program = cellBO.Program;
-  if (&cellBO == &in.NearestHitBO || &cellBO == &in.BlendBO)
+  if (in.IsBillboardPass(&cellBO))
   {
     const int oriented = this->Orientation >= 0 ? this->Orientation : (in.TreeOriented ? 1 : 0);
     program->SetUniformi("slimOriented", oriented);
-    const bool blend = &cellBO == &in.BlendBO;
+    const bool blend = in.IsBlendPass(&cellBO);
     program->SetUniformi("slimGeometry", this->DisplayMode == SUPPORT_SPHERES ? 1
         : this->DisplayMode == BILLBOARDS                                    ? 2
                                                                              : 0);
     const float size[2] = { static_cast<float>(in.ViewportSize[0]),
       static_cast<float>(in.ViewportSize[1]) };
     program->SetUniform2f("slimViewportSize", size);
+    program->SetUniformf("slimMaxPointSize", in.MaxPointSize);
     program->SetUniformf(
       "slimRadiusScale", static_cast<float>(in.RadiusScale * (blend ? this->BlendRadiusFactor : 1.0)));
     // Back-facing culling must bound every hit a pass can use: within R in pass 1, within
@@ -636,13 +789,13 @@ void vtkSLIMMapper::SetMapperShaderParameters(
     program->SetUniformf("slimDepthRadiusScale",
       static_cast<float>(
         in.RadiusScale * (blend ? this->BlendRadiusFactor + this->ProximityFactor : 1.0)));
+    SetMatrix(program, "slimRayOrigin", in.RayOrigin);
+    SetMatrix(program, "slimRayDirection", in.RayDirection);
     if (blend)
     {
       program->SetUniformf("slimBlendFactor", static_cast<float>(this->BlendRadiusFactor));
       program->SetUniformf("slimProximity", static_cast<float>(this->ProximityFactor));
-      program->SetUniformf("slimRadiusScaleVC", static_cast<float>(in.RadiusScale));
       program->SetUniformi("slimWeightExponent", this->WeightExponent);
-      SetMatrix(program, "slimNormalMatrix", in.GradientToVC);
     }
   }
   else if (&cellBO == &in.ResolveBO)
@@ -653,6 +806,10 @@ void vtkSLIMMapper::SetMapperShaderParameters(
     const float range[2] = { static_cast<float>(in.DepthRange[0]),
       static_cast<float>(in.DepthRange[1]) };
     program->SetUniform2f("slimDepthRange", range);
+    SetMatrix(program, "slimRayOrigin", in.RayOrigin);
+    SetMatrix(program, "slimRayDirection", in.RayDirection);
+    SetMatrix(program, "slimMCVCMatrix", in.MCVC);
+    SetMatrix(program, "slimGradientMatrix", in.GradientToVC);
   }
 }
 
@@ -669,7 +826,7 @@ void vtkSLIMMapper::SetCameraShaderParameters(
     SetMatrix(program, "VCDCMatrix", in.VCDC);
     return;
   }
-  if (&cellBO != &in.NearestHitBO && &cellBO != &in.BlendBO)
+  if (!in.IsBillboardPass(&cellBO))
   {
     this->Superclass::SetCameraShaderParameters(cellBO, ren, act);
     return;
@@ -757,6 +914,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     const double* range = ren->GetActiveCamera()->GetClippingRange();
     in.DepthRange[0] = range[0];
     in.DepthRange[1] = range[1];
+    in.ComputeRays();
   }
 
   if (!this->UpdateCut(ren, act))
@@ -766,9 +924,21 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
 
   if (!in.PrepareTargets(renWin, w, h))
   {
-    vtkErrorMacro("Could not allocate the RGBA32F render targets.");
+    vtkErrorMacro("Could not allocate the float render targets.");
     return;
   }
+  if (in.PointSizeWindow != renWin)
+  {
+    GLfloat range[2] = { 1.0f, 1.0f };
+    glGetFloatv(GL_POINT_SIZE_RANGE, range);
+    in.ImplementationPointSize = std::max(1.0f, std::min(range[1], 8192.0f));
+    in.PointSizeWindow = renWin;
+  }
+  in.MaxPointSize = this->MaximumPointSpriteSize > 0.0
+    ? std::min(in.ImplementationPointSize, static_cast<float>(this->MaximumPointSpriteSize))
+    : in.ImplementationPointSize;
+  in.DrawQuads[0] = in.MayNeedQuads(1.0);
+  in.DrawQuads[1] = in.MayNeedQuads(this->BlendRadiusFactor);
 
   const float zero[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
   const float one = 1.0f;
@@ -818,6 +988,25 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
       glBeginQuery(GL_TIME_ELAPSED, in.FrameQueries[in.FrameQueryIndex]);
     }
 
+    // Point sprites take their size from the geometry shader (state not tracked by
+    // vtkOpenGLState: restored below).
+    const GLboolean programPointSize = glIsEnabled(GL_PROGRAM_POINT_SIZE);
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    // One draw of the node indices with the helper's program; false if it did not build.
+    bool ready = true;
+    auto drawNodes = [&](vtkOpenGLHelper& bo) {
+      this->UpdateShaders(bo, ren, act);
+      if (!bo.Program)
+      {
+        ready = false;
+        return false;
+      }
+      in.NearestHitBO.IBO->Bind();
+      glDrawElements(GL_POINTS, static_cast<GLsizei>(in.IndexCount), GL_UNSIGNED_INT, nullptr);
+      in.NearestHitBO.IBO->Release();
+      return true;
+    };
+
     // Pass 1: nearest hit.
     in.Measuring = this->MeasurePasses;
     in.BeginPass(NEAREST_HIT_PASS);
@@ -829,10 +1018,10 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     ostate->vtkglDisable(GL_BLEND);
     ostate->vtkglEnable(GL_DEPTH_TEST);
     ostate->vtkglDepthFunc(GL_LESS);
-    this->UpdateShaders(in.NearestHitBO, ren, act);
-    in.NearestHitBO.IBO->Bind();
-    glDrawElements(GL_POINTS, static_cast<GLsizei>(in.IndexCount), GL_UNSIGNED_INT, nullptr);
-    in.NearestHitBO.IBO->Release();
+    if (drawNodes(in.NearestHitBO) && in.DrawQuads[0])
+    {
+      drawNodes(in.NearestHitQuadBO);
+    }
     in.EndPass();
 
     // Pass 2: blend.
@@ -848,13 +1037,24 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     ostate->vtkglEnable(GL_BLEND);
     ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
     in.HitTexture->Activate();
-    this->UpdateShaders(in.BlendBO, ren, act);
-    in.BlendBO.Program->SetUniformi("slimNearestHit", in.HitTexture->GetTextureUnit());
-    in.NearestHitBO.IBO->Bind();
-    glDrawElements(GL_POINTS, static_cast<GLsizei>(in.IndexCount), GL_UNSIGNED_INT, nullptr);
-    in.NearestHitBO.IBO->Release();
+    for (vtkOpenGLHelper* bo : { &in.BlendBO, &in.BlendQuadBO })
+    {
+      if (ready && (bo == &in.BlendBO || in.DrawQuads[1]))
+      {
+        this->UpdateShaders(*bo, ren, act);
+        if (bo->Program)
+        {
+          bo->Program->SetUniformi("slimNearestHit", in.HitTexture->GetTextureUnit());
+        }
+        drawNodes(*bo);
+      }
+    }
     in.HitTexture->Deactivate();
     in.EndPass();
+    if (!programPointSize)
+    {
+      glDisable(GL_PROGRAM_POINT_SIZE);
+    }
 
     in.AccumFBO->DeactivateDrawBuffers();
     ostate->PopFramebufferBindings();
@@ -864,6 +1064,12 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
       glEndQuery(GL_TIME_ELAPSED);
       in.FrameQueryPending[in.FrameQueryIndex] = true;
       in.FrameQueryIndex = 1 - in.FrameQueryIndex;
+    }
+    if (!ready)
+    {
+      vtkErrorMacro("The ray-casting shaders did not build; nothing drawn.");
+      in.Measuring = false;
+      return;
     }
   }
 
@@ -892,28 +1098,35 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
         static_cast<unsigned int>(in.Levels->GetNumberOfTuples()), 1, VTK_FLOAT, in.LevelBuffer);
     }
     in.HitTexture->Activate();
-    in.AccumPosition->Activate();
     in.AccumGradient->Activate();
+    in.AccumOffset->Activate();
     if (in.LevelTexture)
     {
       in.LevelTexture->Activate();
     }
     this->UpdateShaders(in.ResolveBO, ren, act);
     vtkShaderProgram* program = in.ResolveBO.Program;
-    if (in.LevelTexture)
+    if (!program)
+    {
+      vtkErrorMacro("The resolve shader did not build; nothing drawn.");
+    }
+    else if (in.LevelTexture)
     {
       program->SetUniformi("slimLevels", in.LevelTexture->GetTextureUnit());
     }
-    program->SetUniformi("slimNearestHit", in.HitTexture->GetTextureUnit());
-    program->SetUniformi("slimAccumPosition", in.AccumPosition->GetTextureUnit());
-    program->SetUniformi("slimAccumGradient", in.AccumGradient->GetTextureUnit());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    if (program)
+    {
+      program->SetUniformi("slimNearestHit", in.HitTexture->GetTextureUnit());
+      program->SetUniformi("slimAccumGradient", in.AccumGradient->GetTextureUnit());
+      program->SetUniformi("slimAccumOffset", in.AccumOffset->GetTextureUnit());
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
     if (in.LevelTexture)
     {
       in.LevelTexture->Deactivate();
     }
+    in.AccumOffset->Deactivate();
     in.AccumGradient->Deactivate();
-    in.AccumPosition->Deactivate();
     in.HitTexture->Deactivate();
     in.EndPass();
   }
@@ -1063,7 +1276,9 @@ bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
     }
     in.NearestHitBO.IBO->IndexCount = in.IndexCount;
     // Non-zero counts make the base bind the VAO of every pass (and attributes).
+    in.NearestHitQuadBO.IBO->IndexCount = in.IndexCount;
     in.BlendBO.IBO->IndexCount = in.IndexCount;
+    in.BlendQuadBO.IBO->IndexCount = in.IndexCount;
     in.ResolveBO.IBO->IndexCount = 3;
     in.UploadValid = true;
   }
@@ -1082,19 +1297,24 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
   const int w = in.TargetSize[0];
   const int h = in.TargetSize[1];
   const size_t n = static_cast<size_t>(w) * h;
-  std::vector<float> hit(4 * n), position(4 * n), gradient(4 * n);
+  std::vector<float> hit(2 * n), gradient(4 * n), offset(n);
   vtkOpenGLRenderWindow* win = in.LastWindow;
   win->MakeCurrent();
   vtkOpenGLState* ostate = win->GetState();
   ostate->PushReadFramebufferBinding();
   in.HitFBO->Bind(GL_READ_FRAMEBUFFER);
   in.HitFBO->ActivateReadBuffer(0);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, hit.data());
+  // Tightly packed rows whatever the widths.
+  GLint packAlignment = 4;
+  glGetIntegerv(GL_PACK_ALIGNMENT, &packAlignment);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RG, GL_FLOAT, hit.data());
   in.AccumFBO->Bind(GL_READ_FRAMEBUFFER);
   in.AccumFBO->ActivateReadBuffer(0);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, position.data());
-  in.AccumFBO->ActivateReadBuffer(1);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, gradient.data());
+  in.AccumFBO->ActivateReadBuffer(1);
+  glReadPixels(0, 0, w, h, GL_RED, GL_FLOAT, offset.data());
+  glPixelStorei(GL_PACK_ALIGNMENT, packAlignment);
   ostate->PopReadFramebufferBinding();
 
   buffers->Initialize();
@@ -1116,10 +1336,9 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
   const double nearDistance = in.DepthRange[0];
   for (size_t i = 0; i < n; ++i)
   {
-    const float* hp = &hit[4 * i];
-    const float* pp = &position[4 * i];
+    const float* hp = &hit[2 * i];
     const float* gp = &gradient[4 * i];
-    const bool covered = hp[3] > 0.0f && pp[3] > 0.0f;
+    const bool covered = hp[1] > 0.0f && gp[3] > 0.0f;
     const vtkIdType id = static_cast<vtkIdType>(i);
     mask->SetValue(id, covered ? 1 : 0);
     if (!covered)
@@ -1129,8 +1348,26 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
       normal->SetTuple3(id, 0.0, 0.0, 0.0);
       continue;
     }
-    double vc[4] = { hp[0] + pp[0] / pp[3], hp[1] + pp[1] / pp[3], hp[2] + pp[2] / pp[3], 1.0 };
-    double g[3] = { gp[0], gp[1], gp[2] };
+    // The blended point on the pixel's ray, as the resolve pass computes it.
+    const double x = static_cast<double>(i % static_cast<size_t>(w)) + 0.5;
+    const double y = static_cast<double>(i / static_cast<size_t>(w)) + 0.5;
+    const double t = static_cast<double>(hp[0]) + offset[i] / gp[3];
+    double mc[4] = { 0.0, 0.0, 0.0, 1.0 };
+    for (int k = 0; k < 3; ++k)
+    {
+      mc[k] = in.RayOrigin[k][0] + x * in.RayOrigin[k][1] + y * in.RayOrigin[k][2] +
+        t * (in.RayDirection[k][0] + x * in.RayDirection[k][1] + y * in.RayDirection[k][2]);
+    }
+    double vc[4];
+    in.MCVC->MultiplyPoint(mc, vc);
+    double g[3] = { 0.0, 0.0, 0.0 };
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        g[r] += in.GradientToVC->GetElement(r, c) * gp[c];
+      }
+    }
     vtkMath::Normalize(g);
     const double view[3] = { in.Parallel ? 0.0 : vc[0], in.Parallel ? 0.0 : vc[1],
       in.Parallel ? -1.0 : vc[2] };
@@ -1199,4 +1436,5 @@ void vtkSLIMMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastFrameTime: " << this->LastFrameTime << " s\n";
   os << indent << "NumberOfDrawnNodes: " << this->NumberOfDrawnNodes << "\n";
   os << indent << "MeasurePasses: " << (this->MeasurePasses ? "On" : "Off") << "\n";
+  os << indent << "MaximumPointSpriteSize: " << this->MaximumPointSpriteSize << "\n";
 }

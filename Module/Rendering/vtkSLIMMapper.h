@@ -10,24 +10,26 @@
  * or the ids given with SetNodeIds(), through an index list, so changing the subset
  * uploads only indices. Each node is one billboard, emitted by a geometry shader
  * directly in NDC and provably covering the projection of its sphere (the tight bound
- * under perspective, centre +- r under parallel projection). Three passes, after Kanai,
+ * under perspective, centre +- r under parallel projection): a point sprite whose square
+ * holds that bound, or a quad of the bound for nodes larger than the largest point
+ * sprite (see MaximumPointSpriteSize). Three passes, after Kanai,
  * Ohtake, Kawata and Kase, "Direct Rendering of Point-Based Implicit Surfaces on GPUs"
  * (2006):
  *
- *  1. **Nearest hit**: per fragment, the eye ray in node-local coordinates is intersected
- *     with the node's quadric (numerically stable roots; linear and degenerate cases)
- *     inside its support sphere R; front-facing hits only for oriented trees. The nearest
- *     hit wins a depth test on `gl_FragDepth` computed from the hit; its position (VC)
- *     and node id go to an RGBA32F target.
- *  2. **Blend**: additive blending into two RGBA32F targets (two draw buffers):
- *     (sum w (p - P), sum w) and (sum w grad f(p), sum w), where each node whose blend
- *     sphere (BlendRadiusFactor x R) contains the pass-1 hit P contributes its own hit p
- *     nearest to P along the ray, unless farther than ProximityFactor x R. w is the
- *     quadratic B-spline of |P - c| over the blend radius (continuous zero at the rim),
- *     raised to WeightExponent: 1 by default (the authors' GPU blend state squared it by
- *     accident; against the CPU reference on the moai, w gives normals within 3 degrees on
- *     99.2% of pixels, w^2 on 98.5%). The depth test (no writes) against pass 1's depth
- *     skips nodes whose reach lies wholly behind P.
+ *  1. **Nearest hit**: per fragment, the pixel's eye ray (computed from gl_FragCoord) is
+ *     intersected, in node-local coordinates, with the node's quadric (numerically stable
+ *     roots; linear and degenerate cases) inside its support sphere R; front-facing hits
+ *     only for oriented trees. The nearest hit wins a depth test on `gl_FragDepth`
+ *     computed from the hit; its ray parameter t and node id go to an RG32F target.
+ *  2. **Blend**: additive blending into an RGBA32F and an R32F target (two draw buffers):
+ *     (sum w grad f(p), sum w) and sum w s, where each node whose blend sphere
+ *     (BlendRadiusFactor x R) contains the pass-1 hit P contributes its own hit
+ *     p = P + s D nearest to P along the ray, unless farther than ProximityFactor x R.
+ *     w is the quadratic B-spline of |P - c| over the blend radius (continuous zero at
+ *     the rim), raised to WeightExponent: 1 by default (the authors' GPU blend state
+ *     squared it by accident; against the CPU reference on the moai, w gives normals
+ *     within 3 degrees on 99.2% of pixels, w^2 on 98.5%). The depth test (no writes)
+ *     against pass 1's depth skips nodes whose reach lies wholly behind P.
  *  3. **Resolve**: divide, normalize the gradient, shade with VTK's own lighting code
  *     (the renderer's lights and the actor's vtkProperty), write the depth of the blended
  *     point so the surface composites with other opaque geometry in either order. Pixels
@@ -219,6 +221,18 @@ public:
   vtkGetMacro(LastFrameTime, double);
   ///@}
 
+  ///@{
+  /**
+   * Largest billboard, in pixels, drawn as a point sprite; larger ones are drawn as
+   * two-triangle quads by a second draw of the same nodes (it runs only when the camera
+   * and the tree's largest node make it possible). 0 (default): the OpenGL
+   * implementation's limit (GL_POINT_SIZE_RANGE; 255 on Mesa's llvmpipe). The picture does
+   * not depend on it; it is here to test and profile both paths.
+   */
+  vtkSetClampMacro(MaximumPointSpriteSize, double, 0.0, 8192.0);
+  vtkGetMacro(MaximumPointSpriteSize, double);
+  ///@}
+
   enum Passes
   {
     NEAREST_HIT_PASS = 0,
@@ -284,6 +298,7 @@ protected:
   int WeightExponent = 1;
   int Orientation = -1;
   bool MeasurePasses = false;
+  double MaximumPointSpriteSize = 0.0;
   int CutMode = CUT_LEAVES;
   int Level = 0;
   double ErrorThreshold = 1e-5;

@@ -1,20 +1,26 @@
 //VTK::System::Dec
-// vtkSLIMBillboardGS: a screen-aligned quad, emitted directly in NDC, that covers the
-// projection of the node's sphere of radius slimSupportFactor * R (R for the nearest-hit
-// pass, the blend radius for the blend pass).
+// vtkSLIMBillboardGS: the screen-aligned square or rectangle, emitted directly in NDC,
+// that covers the projection of the node's sphere of radius slimSupportFactor * R (R for
+// the nearest-hit pass, the blend radius for the blend pass).
 //
 // Perspective: the tight bound of the projected sphere. For each screen axis a, with the
 // centre c in VC and D = -c.z, the planes through the eye tangent to the sphere have slopes
 // u = (c_a D +- r sqrt(c_a^2 + D^2 - r^2)) / (D^2 - r^2), and ndc_a = P_aa u - P_a2
 // (Mara and McGuire 2013). A sphere that reaches the eye plane covers the whole viewport.
-// Parallel: the centre +- r through VCDCMatrix.
+// Parallel: the centre +- r through VCDCMatrix. The bound is clamped to the viewport.
 //
-// Each corner also carries the eye ray in node-local model coordinates (origin relative
-// to the centre, unnormalized direction). Both are affine in screen position for
-// perspective and parallel cameras, so the fragment shaders get them by linear
-// interpolation instead of two matrix products per fragment.
+// Two variants (SLIM_BILLBOARD_QUADS defined or not, one draw each): by default a point
+// sprite whose square holds the bound, for nodes whose square fits slimMaxPointSize
+// pixels; with SLIM_BILLBOARD_QUADS, a two-triangle quad of the bound itself for the
+// others. A point is one primitive to the rasterizer where a quad is two: Mesa's llvmpipe
+// shades whole 4x4 blocks per primitive, so the quad's diagonal costs blocks twice. The
+// point's centre is the centre of the clamped bound, so it lies inside the viewport and no
+// implementation clips it away.
 //
-// The quad's depth is that of the point of the sphere of radius slimDepthRadiusScale * R
+// The fragment shaders compute the eye ray from gl_FragCoord (vtkSLIMRayQuadric), so
+// nothing but the node's own data is passed on.
+//
+// The depth is that of the point of the sphere of radius slimDepthRadiusScale * R
 // nearest to the eye: no fragment of the node can be nearer, so the depth test can reject
 // whole nodes behind what is already there (pass 1 declares depth_greater; pass 2 tests
 // against pass 1's depth without writing).
@@ -26,18 +32,19 @@
 // when that bound is positive, v being the direction to the centre and |d - v| at most
 // (pi/2) R / D at distance D (0 under parallel projection).
 //
-// Uniforms: MCVCMatrix, VCMCMatrix, VCDCMatrix, DCVCMatrix, MCDCMatrix, cameraParallel,
-// slimRadiusScale (largest singular value of MCVC's 3x3 times the pass's support factor),
-// slimDepthRadiusScale (the same for the depth bound).
+// Uniforms: MCVCMatrix, VCDCMatrix, cameraParallel, slimRadiusScale (largest singular
+// value of MCVC's 3x3 times the pass's support factor), slimDepthRadiusScale (the same
+// for the depth bound), slimViewportSize, slimMaxPointSize.
 
 layout(points) in;
+#ifdef SLIM_BILLBOARD_QUADS
 layout(triangle_strip, max_vertices = 4) out;
+#else
+layout(points, max_vertices = 1) out;
+#endif
 
 uniform mat4 MCVCMatrix;
-uniform mat4 VCMCMatrix;
 uniform mat4 VCDCMatrix;
-uniform mat4 DCVCMatrix;
-uniform mat4 MCDCMatrix;
 uniform int cameraParallel;
 uniform float slimRadiusScale;
 uniform float slimDepthRadiusScale;
@@ -46,6 +53,8 @@ uniform int slimOriented;
 uniform int slimGeometry; // 0: quadrics; spheres and billboards are never culled here
 uniform vec3 slimEyeMC;
 uniform vec3 slimViewDirMC;
+uniform vec2 slimViewportSize;
+uniform float slimMaxPointSize;
 
 in vec4 centerMCVSOutput[];
 in vec4 coefAVSOutput[];
@@ -58,31 +67,19 @@ flat out vec4 coefAGSOutput;
 flat out vec4 coefBGSOutput;
 flat out vec2 coefCGSOutput;
 flat out vec2 nodeGSOutput;
-flat out vec4 centerVCGSOutput; // node centre in VC, w = R scaled to VC
-flat out vec4 centerDCGSOutput; // node centre in clip coordinates
-noperspective out vec3 rayOriginGSOutput; // eye ray, MC relative to the centre
-noperspective out vec3 rayDirGSOutput;    // eye ray direction, MC, unnormalized
-
-vec3 centerVC;
-float radiusVC;
 float frontDepthNDC;
 
-void emitCorner(vec2 ndc)
+void emitNode(vec2 ndc, float size)
 {
-  vec4 q = DCVCMatrix * vec4(ndc, -1.0, 1.0);
-  q /= q.w;
-  vec3 originVC = (cameraParallel != 0) ? q.xyz : vec3(0.0);
-  vec3 dirVC = (cameraParallel != 0) ? vec3(0.0, 0.0, -1.0) : q.xyz;
-  rayOriginGSOutput = (VCMCMatrix * vec4(originVC, 1.0)).xyz - centerMCVSOutput[0].xyz;
-  rayDirGSOutput = (VCMCMatrix * vec4(dirVC, 0.0)).xyz;
-  centerVCGSOutput = vec4(centerVC, radiusVC);
-  centerDCGSOutput = MCDCMatrix * vec4(centerMCVSOutput[0].xyz, 1.0);
   centerMCGSOutput = centerMCVSOutput[0];
   coefAGSOutput = coefAVSOutput[0];
   coefBGSOutput = coefBVSOutput[0];
   coefCGSOutput = coefCVSOutput[0];
   nodeGSOutput = nodeVSOutput[0];
   gl_Position = vec4(ndc, frontDepthNDC, 1.0);
+#ifndef SLIM_BILLBOARD_QUADS
+  gl_PointSize = size;
+#endif
   EmitVertex();
 }
 
@@ -127,8 +124,6 @@ void main()
   }
   vec3 c = (MCVCMatrix * vec4(centerMCVSOutput[0].xyz, 1.0)).xyz;
   float r = centerMCVSOutput[0].w * slimRadiusScale;
-  centerVC = c;
-  radiusVC = r;
   // Depth of the sphere's point nearest to the eye (the near plane if it reaches it).
   float zFront = c.z + centerMCVSOutput[0].w * slimDepthRadiusScale;
   vec4 front = VCDCMatrix * vec4(0.0, 0.0, zFront, 1.0);
@@ -175,9 +170,24 @@ void main()
   }
   lo = max(lo, vec2(-1.0));
   hi = min(hi, vec2(1.0));
-  emitCorner(vec2(lo.x, lo.y));
-  emitCorner(vec2(hi.x, lo.y));
-  emitCorner(vec2(lo.x, hi.y));
-  emitCorner(vec2(hi.x, hi.y));
+  // The square's side in pixels, with a pixel of margin for the rasterizer's snapping.
+  vec2 sides = 0.5 * (hi - lo) * slimViewportSize + 1.0;
+  float side = max(sides.x, sides.y);
+#ifdef SLIM_BILLBOARD_QUADS
+  if (side <= slimMaxPointSize)
+  {
+    return; // drawn as a point sprite
+  }
+  emitNode(vec2(lo.x, lo.y), 0.0);
+  emitNode(vec2(hi.x, lo.y), 0.0);
+  emitNode(vec2(lo.x, hi.y), 0.0);
+  emitNode(vec2(hi.x, hi.y), 0.0);
+#else
+  if (side > slimMaxPointSize)
+  {
+    return; // drawn as a quad
+  }
+  emitNode(0.5 * (lo + hi), side);
+#endif
   EndPrimitive();
 }

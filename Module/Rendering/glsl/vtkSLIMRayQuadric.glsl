@@ -1,130 +1,111 @@
 // vtkSLIMRayQuadric: shared by the nearest-hit and blend fragment shaders (inserted at
 // //SLIM::RayQuadric::Dec). Mirrors vtkSLIMQuadric.h: the quadric
 //   f = a0 x^2 + a1 y^2 + a2 z^2 + a3 xy + a4 yz + a5 zx + a6 x + a7 y + a8 z + a9
-// in coordinates local to the node centre, A = (a0..a3), B = (a4..a7), C = (a8, a9).
+// in coordinates local to the node centre, A = (a0..a3), B = (a4..a7), C = (a8, a9);
+// f(x) = x.Mx + g.x + a9 with M symmetric (diagonal a0 a1 a2, off-diagonal halves of
+// a3 a4 a5) and g = (a6, a7, a8), so grad f = 2Mx + g.
 //
-// The eye ray comes from vtkSLIMBillboardGS, interpolated, in node-local model
-// coordinates. Uniform: slimOriented (1: only hits where the ray enters the surface,
-// dot(d, grad f) < 0).
+// The eye ray of a pixel is O + t D in the tree's (shifted) model coordinates; O and D
+// are affine in the pixel position for perspective and parallel cameras, so the mapper
+// uploads them as 3x3 maps of (1, x, y) (slimRayOrigin, slimRayDirection) and every
+// pass, the resolve included, gets the same ray from gl_FragCoord. The parameter t of
+// the nearest hit is what pass 1 stores.
+//
+// These shaders are written for SIMD rasterizers too (Mesa's llvmpipe runs both sides of
+// every branch and all code after a discard): the common path has no loops and no
+// discards, and branches only select values. Uniform: slimOriented (1: only hits where
+// the ray enters the surface, dot(D, grad f) <= 0).
 
+uniform mat3 slimRayOrigin;
+uniform mat3 slimRayDirection;
 uniform int slimOriented;
 
-float slimValue(vec3 x, vec4 A, vec4 B, vec2 C)
+vec3 slimRayOriginAt(vec2 px)
 {
-  return A.x * x.x * x.x + A.y * x.y * x.y + A.z * x.z * x.z + A.w * x.x * x.y +
-    B.x * x.y * x.z + B.y * x.z * x.x + B.z * x.x + B.w * x.y + C.x * x.z + C.y;
+  return slimRayOrigin * vec3(1.0, px);
 }
 
-vec3 slimGradient(vec3 x, vec4 A, vec4 B, vec2 C)
+vec3 slimRayDirectionAt(vec2 px)
 {
-  return vec3(2.0 * A.x * x.x + A.w * x.y + B.y * x.z + B.z,
-    2.0 * A.y * x.y + A.w * x.x + B.x * x.z + B.w,
-    2.0 * A.z * x.z + B.x * x.y + B.y * x.x + C.x);
+  return slimRayDirection * vec3(1.0, px);
 }
 
-// Parameter interval [t0, t1] (t0 >= 0) of the ray o + t d inside the sphere |x| <= R.
-bool slimSphereInterval(vec3 o, vec3 d, float R, out float t0, out float t1)
+// M x for the symmetric quadratic part.
+vec3 slimQuadraticTimes(vec3 x, vec4 A, vec4 B)
+{
+  vec3 h = 0.5 * vec3(A.w, B.x, B.y); // xy, yz, zx
+  return vec3(A.x * x.x + h.x * x.y + h.z * x.z, h.x * x.x + A.y * x.y + h.y * x.z,
+    h.z * x.x + h.y * x.y + A.z * x.z);
+}
+
+// Roots ra, rb of qa s^2 + qb s + qc = 0 without cancellation (rb is the one of smaller
+// magnitude); linear when qa is negligible over the scale `span` of s (then ra = rb).
+// False when there is no real root.
+bool slimRoots(float qa, float qb, float qc, float span, out float ra, out float rb)
+{
+  float disc = qb * qb - 4.0 * qa * qc;
+  float sq = sqrt(max(disc, 0.0));
+  float q = -0.5 * (qb + (qb >= 0.0 ? sq : -sq));
+  bool linear = abs(qa) * span * span <= 1e-6 * (abs(qb) * span + abs(qc));
+  float lin = -qc / qb;
+  ra = linear ? lin : q / qa;
+  rb = linear ? lin : ((q != 0.0) ? qc / q : ra);
+  return linear ? qb != 0.0 : disc >= 0.0;
+}
+
+// Pass 1: the first root of the quadric along o + t d (o node-local) inside the sphere
+// |x| <= R, facing the viewer when oriented; returns its t. Solved from the sphere entry
+// point for precision.
+bool slimFirstHit(vec3 o, vec3 d, float R, vec4 A, vec4 B, vec2 C, out float tHit)
 {
   float a = dot(d, d);
   float b = dot(o, d);
   float c = dot(o, o) - R * R;
   float disc = b * b - a * c;
-  if (disc < 0.0)
-  {
-    return false;
-  }
-  float s = sqrt(disc);
-  // Cancellation-free pair of roots.
-  float q = -(b + (b >= 0.0 ? s : -s));
-  float r0 = q / a;
-  float r1 = (q != 0.0) ? c / q : r0;
-  t0 = min(r0, r1);
-  t1 = max(r0, r1);
-  if (t1 < 0.0)
-  {
-    return false;
-  }
-  t0 = max(t0, 0.0);
-  return true;
-}
-
-// Real roots of qa s^2 + qb s + qc = 0 (ascending), stable; linear when qa is negligible
-// over the span. Returns the count.
-int slimSolve(float qa, float qb, float qc, float span, out vec2 roots)
-{
-  roots = vec2(0.0);
-  if (abs(qa) * span * span <= 1e-6 * (abs(qb) * span + abs(qc)))
-  {
-    if (qb == 0.0)
-    {
-      return 0;
-    }
-    roots.x = -qc / qb;
-    return 1;
-  }
-  float disc = qb * qb - 4.0 * qa * qc;
-  if (disc < 0.0)
-  {
-    return 0;
-  }
-  float s = sqrt(disc);
-  float q = -0.5 * (qb + (qb >= 0.0 ? s : -s));
-  float r0 = q / qa;
-  float r1 = (q != 0.0) ? qc / q : r0;
-  roots = vec2(min(r0, r1), max(r0, r1));
-  return 2;
-}
-
-// Roots of the node's quadric along o + t d for t in [t0, t1], facing the viewer when
-// oriented. Finds the one nearest to tTarget (tTarget = -1e30: the first).
-bool slimIntersectInterval(vec3 o, vec3 d, float t0, float t1, vec4 A, vec4 B, vec2 C,
-  float tTarget, out float tHit, out vec3 xHit)
-{
-  // Solve from the entry point for precision.
+  float s = sqrt(max(disc, 0.0));
+  float ia = 1.0 / a;
+  float t0 = max((-b - s) * ia, 0.0);
+  float t1 = (-b + s) * ia;
   vec3 e = o + t0 * d;
   float span = t1 - t0;
-  float qa = A.x * d.x * d.x + A.y * d.y * d.y + A.z * d.z * d.z + A.w * d.x * d.y +
-    B.x * d.y * d.z + B.y * d.z * d.x;
-  float qb = dot(slimGradient(e, A, B, C), d);
-  float qc = slimValue(e, A, B, C);
-  vec2 roots;
-  int n = slimSolve(qa, qb, qc, span, roots);
-  bool found = false;
-  float best = 1e30;
-  for (int i = 0; i < n; ++i)
-  {
-    float s = (i == 0) ? roots.x : roots.y;
-    if (s < -1e-6 * span || s > span * (1.0 + 1e-6))
-    {
-      continue;
-    }
-    vec3 x = e + s * d;
-    if (slimOriented != 0 && dot(slimGradient(x, A, B, C), d) > 0.0)
-    {
-      continue;
-    }
-    float t = t0 + s;
-    float score = abs(t - tTarget);
-    if (!found || score < best)
-    {
-      found = true;
-      best = score;
-      tHit = t;
-      xHit = x;
-    }
-  }
-  return found;
+  vec3 Md = slimQuadraticTimes(d, A, B);
+  vec3 Me = slimQuadraticTimes(e, A, B);
+  vec3 g = vec3(B.z, B.w, C.x);
+  float qa = dot(d, Md);
+  float qb = 2.0 * dot(e, Md) + dot(g, d);
+  float qc = dot(e, Me) + dot(g, e) + C.y;
+  float ra;
+  float rb;
+  bool real = slimRoots(qa, qb, qc, span, ra, rb);
+  float r0 = min(ra, rb);
+  float r1 = max(ra, rb);
+  float lo = -1e-6 * span;
+  float hi = span * (1.0 + 1e-6);
+  // d . grad f at e + r d is the derivative qb + 2 qa r.
+  bool ok0 = r0 >= lo && r0 <= hi && (slimOriented == 0 || qb + 2.0 * qa * r0 <= 0.0);
+  bool ok1 = r1 >= lo && r1 <= hi && (slimOriented == 0 || qb + 2.0 * qa * r1 <= 0.0);
+  tHit = t0 + (ok0 ? r0 : r1);
+  return disc >= 0.0 && t1 >= 0.0 && real && (ok0 || ok1);
 }
 
-// The same inside the sphere |x| <= R.
-bool slimIntersect(vec3 o, vec3 d, float R, vec4 A, vec4 B, vec2 C, float tTarget,
-  out float tHit, out vec3 xHit)
+// Pass 2: the root of the quadric along P + s d (P node-local, on the pixel's ray) nearest
+// to P with |s| <= gate, facing the viewer when oriented; its s and the gradient there.
+bool slimRootNear(vec3 P, vec3 d, float gate, vec4 A, vec4 B, vec2 C, out float sHit,
+  out vec3 gradHit)
 {
-  float t0;
-  float t1;
-  if (!slimSphereInterval(o, d, R, t0, t1))
-  {
-    return false;
-  }
-  return slimIntersectInterval(o, d, t0, t1, A, B, C, tTarget, tHit, xHit);
+  vec3 Md = slimQuadraticTimes(d, A, B);
+  vec3 g = vec3(B.z, B.w, C.x);
+  vec3 gradP = 2.0 * slimQuadraticTimes(P, A, B) + g;
+  float qa = dot(d, Md);
+  float qb = dot(gradP, d);
+  float qc = 0.5 * dot(P, gradP + g) + C.y;
+  float ra;
+  float rb;
+  bool real = slimRoots(qa, qb, qc, gate, ra, rb);
+  float lim = gate * (1.0 + 1e-6);
+  bool okA = abs(ra) <= lim && (slimOriented == 0 || qb + 2.0 * qa * ra <= 0.0);
+  bool okB = abs(rb) <= lim && (slimOriented == 0 || qb + 2.0 * qa * rb <= 0.0);
+  sHit = (okA && (!okB || abs(ra) < abs(rb))) ? ra : rb;
+  gradHit = gradP + 2.0 * sHit * Md;
+  return real && (okA || okB);
 }

@@ -1,7 +1,11 @@
 // vtkSLIMResolveDec: declarations of the resolve pass (replaces the VTK PositionVC Dec tag).
-uniform sampler2D slimNearestHit;    // pass 1: hit in VC, w = node id + 1
-uniform sampler2D slimAccumPosition; // pass 2: (sum w (p - P), sum w)
-uniform sampler2D slimAccumGradient; // pass 2: (sum w grad f, sum w)
+uniform sampler2D slimNearestHit;    // pass 1: (t, node id + 1) of the nearest hit O + t D
+uniform sampler2D slimAccumGradient; // pass 2: (sum w grad f, sum w), model coordinates
+uniform sampler2D slimAccumOffset;   // pass 2: sum w s (blended point: O + (t + s) D)
+uniform mat3 slimRayOrigin;          // the pixel's eye ray, as in vtkSLIMRayQuadric
+uniform mat3 slimRayDirection;
+uniform mat4 slimMCVCMatrix;         // (shifted) model -> view coordinates
+uniform mat3 slimGradientMatrix;     // model gradients -> view normals (inverse transpose)
 uniform ivec2 slimViewportOrigin;    // texel = gl_FragCoord.xy - viewport origin
 uniform mat4 VCDCMatrix;
 uniform int slimDisplayMode;         // vtkSLIMMapper::DisplayModes

@@ -10,13 +10,13 @@
   }
   else if (slimDisplayMode == 5) // level of the node hit first, blue (0) to red (max)
   {
-    float slimL = texelFetch(slimLevels, int(slimHit.w - 1.0)).r / max(slimMaxLevel, 1.0);
+    float slimL = texelFetch(slimLevels, int(slimHit.y - 1.0)).r / max(slimMaxLevel, 1.0);
     vec3 slimRamp = clamp(vec3(2.0 * slimL - 0.5, 1.0 - abs(2.0 * slimL - 1.0), 1.5 - 2.0 * slimL), 0.0, 1.0);
     gl_FragData[0] = vec4(slimRamp * (0.35 + 0.65 * abs(normalVCVSOutput.z)), 1.0);
   }
   else if (slimDisplayMode == 3 || slimDisplayMode == 7) // node id, hashed to a colour
   {
-    uint slimId = uint(slimHit.w - 1.0);
+    uint slimId = uint(slimHit.y - 1.0);
     slimId = (slimId ^ 61u) ^ (slimId >> 16u);
     slimId *= 9u;
     slimId = slimId ^ (slimId >> 4u);
@@ -27,5 +27,5 @@
   }
   else if (slimDisplayMode == 4) // sum of weights
   {
-    gl_FragData[0] = vec4(vec3(clamp(slimPosition.w, 0.0, 1.0)), 1.0);
+    gl_FragData[0] = vec4(vec3(clamp(slimSums.w, 0.0, 1.0)), 1.0);
   }

@@ -3,6 +3,7 @@ slim_add_rendering_tests_cxx(vtkSLIMRenderingCxxTests tests
   TestSLIMBasicScene.cxx
   TestSLIMEGLRenderWindow.cxx,NO_VALID
   TestSLIMMapperAuthorsModels.cxx
+  TestSLIMMapperBillboardKinds.cxx,NO_VALID
   TestSLIMMapperCompositing.cxx
   TestSLIMMapperDisplayModes.cxx
   TestSLIMMapperFittedScans.cxx

@@ -1,0 +1,80 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkSLIMMapper draws a node as a point sprite when its billboard fits the largest point
+// size and as a quad otherwise (MaximumPointSpriteSize). The picture must not depend on
+// the kind: all quads, all points and a mix give the same image, at a distance and in a
+// close-up whose nodes exceed any point sprite.
+#include "vtkSLIMMapper.h"
+
+#include "slimTestRendering.h"
+#include "slimTestTrees.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+
+#include <iostream>
+
+namespace
+{
+int failures = 0;
+void Expect(bool ok, const std::string& what)
+{
+  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
+  failures += ok ? 0 : 1;
+}
+const unsigned char Background[3] = { 26, 26, 38 };
+} // namespace
+
+int TestSLIMMapperBillboardKinds(int, char*[])
+{
+  auto renWin = slimtest::MakeWindow(300, 300);
+  if (!renWin)
+  {
+    return EXIT_FAILURE;
+  }
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(Background[0] / 255.0, Background[1] / 255.0, Background[2] / 255.0);
+  renWin->AddRenderer(renderer);
+  vtkNew<vtkSLIMMapper> mapper;
+  mapper->SetInputData(slimtest::TorusPatchTree(1.0, 0.35, 48, 16, 1, 1));
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(0.9, 0.75, 0.45);
+  renderer->AddActor(actor);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Elevation(40);
+  renderer->ResetCameraClippingRange();
+
+  auto renderWith = [&](double maximumPointSize) {
+    mapper->SetMaximumPointSpriteSize(maximumPointSize);
+    renWin->Render();
+    return slimtest::Grab(renWin);
+  };
+  for (const char* view : { "whole torus", "close-up" })
+  {
+    if (std::string(view) == "close-up")
+    {
+      // Nodes several hundred pixels wide: quads even where point sprites are large.
+      renderer->GetActiveCamera()->Dolly(8.0);
+      renderer->ResetCameraClippingRange();
+    }
+    auto quads = renderWith(1.0);
+    auto points = renderWith(0.0);
+    auto mixed = renderWith(12.0);
+    const vtkIdType covered = slimtest::CountNot(quads, Background);
+    Expect(covered > 5000, std::string(view) + ": the surface covers " +
+        std::to_string(covered) + " pixels");
+    const int pointsDiff = slimtest::MaxDifference(quads, points);
+    Expect(pointsDiff == 0,
+      std::string(view) + ": point sprites (default) = quads (max difference " +
+        std::to_string(pointsDiff) + ")");
+    // Mixed kinds change the order of the additive blend: rounding only.
+    const int mixedDiff = slimtest::MaxDifference(quads, mixed);
+    Expect(mixedDiff >= 0 && mixedDiff <= 2,
+      std::string(view) + ": mixed point sprites and quads = quads (max difference " +
+        std::to_string(mixedDiff) + ")");
+  }
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
