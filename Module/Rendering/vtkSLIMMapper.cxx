@@ -156,6 +156,8 @@ struct vtkSLIMMapper::vtkInternals
   double Shift[3] = { 0.0, 0.0, 0.0 };
   double CenterBounds[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }; // of the shifted centres
   double MaxRadius = 0.0;
+  double DrawnBounds[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }; // the drawn spheres, shifted MC
+  float ResolveRect[4] = { -1.0f, -1.0f, 1.0f, 1.0f };     // their screen bound, NDC
   bool TreeOriented = true;
   vtkPolyData* BuiltInput = nullptr;
   vtkTimeStamp BuildTime;
@@ -370,6 +372,38 @@ struct vtkSLIMMapper::vtkInternals
       bound = scale * r * farthest / (nearest * nearest - r * r);
     }
     return bound + 1.0 > this->MaxPointSize;
+  }
+
+  // The NDC rectangle that holds the projection of DrawnBounds (the whole viewport when
+  // the box reaches behind the eye), a pixel of margin around it.
+  void ComputeResolveRect()
+  {
+    double lo[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+    double hi[2] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+    bool whole = false;
+    for (int corner = 0; corner < 8 && !whole; ++corner)
+    {
+      const double p[4] = { this->DrawnBounds[(corner & 1) ? 1 : 0],
+        this->DrawnBounds[(corner & 2) ? 3 : 2], this->DrawnBounds[(corner & 4) ? 5 : 4], 1.0 };
+      double clip[4];
+      this->MCDC->MultiplyPoint(p, clip);
+      if (clip[3] <= 1e-9 * std::abs(clip[2]) || clip[3] <= 0.0)
+      {
+        whole = true;
+        break;
+      }
+      for (int a = 0; a < 2; ++a)
+      {
+        lo[a] = std::min(lo[a], clip[a] / clip[3]);
+        hi[a] = std::max(hi[a], clip[a] / clip[3]);
+      }
+    }
+    for (int a = 0; a < 2; ++a)
+    {
+      const double margin = 2.0 / this->ViewportSize[a];
+      this->ResolveRect[a] = whole ? -1.0f : static_cast<float>(std::max(-1.0, lo[a] - margin));
+      this->ResolveRect[a + 2] = whole ? 1.0f : static_cast<float>(std::min(1.0, hi[a] + margin));
+    }
   }
 
   void ReleaseTargets(vtkWindow* win)
@@ -717,7 +751,7 @@ void vtkSLIMMapper::GetShaderTemplate(
     return;
   }
   // Resolve: VTK's polydata fragment template (its colour, lighting and picking code)
-  // over an attribute-less full-screen triangle.
+  // over an attribute-less rectangle (the screen bound of the drawn spheres).
   this->Superclass::GetShaderTemplate(shaders, ren, act);
   if (this->LastBoundBO == &in.ResolveBO)
   {
@@ -803,6 +837,7 @@ void vtkSLIMMapper::SetMapperShaderParameters(
     program->SetUniformi("slimDisplayMode", this->DisplayMode);
     program->SetUniformf("slimMaxLevel", in.MaxLevel);
     program->SetUniform2i("slimViewportOrigin", in.ViewportOrigin);
+    program->SetUniform4f("slimResolveRect", in.ResolveRect);
     const float range[2] = { static_cast<float>(in.DepthRange[0]),
       static_cast<float>(in.DepthRange[1]) };
     program->SetUniform2f("slimDepthRange", range);
@@ -922,6 +957,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     return;
   }
 
+  in.ComputeResolveRect();
   if (!in.PrepareTargets(renWin, w, h))
   {
     vtkErrorMacro("Could not allocate the float render targets.");
@@ -1060,7 +1096,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     ostate->PopFramebufferBindings();
     if (measureFrame)
     {
-      // Passes 1-2 dominate; the resolve is one full-screen triangle.
+      // Passes 1-2 dominate; the resolve is one rectangle.
       glEndQuery(GL_TIME_ELAPSED);
       in.FrameQueryPending[in.FrameQueryIndex] = true;
       in.FrameQueryIndex = 1 - in.FrameQueryIndex;
@@ -1119,7 +1155,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
       program->SetUniformi("slimNearestHit", in.HitTexture->GetTextureUnit());
       program->SetUniformi("slimAccumGradient", in.AccumGradient->GetTextureUnit());
       program->SetUniformi("slimAccumOffset", in.AccumOffset->GetTextureUnit());
-      glDrawArrays(GL_TRIANGLES, 0, 3);
+      glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     }
     if (in.LevelTexture)
     {
@@ -1270,6 +1306,20 @@ bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
   {
     in.Uploaded = *ids;
     in.IndexCount = ids->size();
+    // The box of the drawn spheres, for the resolve's rectangle.
+    double box[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+      VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+    for (unsigned int id : *ids)
+    {
+      const float* c = in.Centers->GetPointer(3 * static_cast<vtkIdType>(id));
+      const double r = in.Radii->GetValue(id);
+      for (int k = 0; k < 3; ++k)
+      {
+        box[2 * k] = std::min(box[2 * k], c[k] - r);
+        box[2 * k + 1] = std::max(box[2 * k + 1], c[k] + r);
+      }
+    }
+    std::copy(box, box + 6, in.DrawnBounds);
     if (!ids->empty())
     {
       in.NearestHitBO.IBO->Upload(*ids, vtkOpenGLBufferObject::ElementArrayBuffer);
@@ -1279,7 +1329,7 @@ bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
     in.NearestHitQuadBO.IBO->IndexCount = in.IndexCount;
     in.BlendBO.IBO->IndexCount = in.IndexCount;
     in.BlendQuadBO.IBO->IndexCount = in.IndexCount;
-    in.ResolveBO.IBO->IndexCount = 3;
+    in.ResolveBO.IBO->IndexCount = 4;
     in.UploadValid = true;
   }
   (void)ren;
