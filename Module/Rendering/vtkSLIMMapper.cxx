@@ -820,9 +820,11 @@ void vtkSLIMMapper::SetMapperShaderParameters(
       static_cast<float>(blend ? this->BlendRadiusFactor + this->ProximityFactor : 1.0));
     program->SetUniform3f("slimEyeMC", in.EyeMC);
     program->SetUniform3f("slimViewDirMC", in.ViewDirMC);
+    // The depth bound: pass 1's hits lie in the sphere R; a pass-2 fragment counts only
+    // where the pixel's pass-1 hit P (the depth it is tested against) lies in the blend
+    // sphere, so nothing nearer than that sphere's front can pass.
     program->SetUniformf("slimDepthRadiusScale",
-      static_cast<float>(
-        in.RadiusScale * (blend ? this->BlendRadiusFactor + this->ProximityFactor : 1.0)));
+      static_cast<float>(in.RadiusScale * (blend ? this->BlendRadiusFactor : 1.0)));
     SetMatrix(program, "slimRayOrigin", in.RayOrigin);
     SetMatrix(program, "slimRayDirection", in.RayDirection);
     if (blend)
@@ -1452,6 +1454,12 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
 double vtkSLIMMapper::GetPassTime(int pass) const
 {
   return (pass >= 0 && pass < 3) ? this->Internals->PassTime[pass] : 0.0;
+}
+
+//------------------------------------------------------------------------------
+double vtkSLIMMapper::GetEffectivePointSpriteSize() const
+{
+  return this->Internals->MaxPointSize;
 }
 
 //------------------------------------------------------------------------------

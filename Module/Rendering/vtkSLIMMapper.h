@@ -231,6 +231,8 @@ public:
    */
   vtkSetClampMacro(MaximumPointSpriteSize, double, 0.0, 8192.0);
   vtkGetMacro(MaximumPointSpriteSize, double);
+  /** The limit the last frame used: MaximumPointSpriteSize or the implementation's. */
+  double GetEffectivePointSpriteSize() const;
   ///@}
 
   enum Passes

@@ -919,11 +919,11 @@ void CoveredRange(double lo, double hi, long& first, long& count)
   count = std::max(0L, static_cast<long>(std::ceil(hi - 0.5)) - first);
 }
 
-/// What llvmpipe counts as fragment-shader invocations for one billboard: 16 for every
-/// 4x4 block that a triangle of the quad (a strip of two triangles split along the
-/// diagonal from (hi.x, lo.y) to (lo.x, hi.y)) covers at least one pixel centre of
-/// (Mesa's lp_rast.c adds 16 per shaded 4x4 block).
-double LlvmpipeBlockFragments(const double lo[2], const double hi[2])
+/// What llvmpipe counts as fragment-shader invocations for one billboard drawn as a quad:
+/// 16 for every 4x4 block that a triangle of the quad (a strip of two triangles split
+/// along the diagonal from (hi.x, lo.y) to (lo.x, hi.y)) covers at least one pixel centre
+/// of (Mesa's lp_rast.c adds 16 per shaded 4x4 block).
+double LlvmpipeQuadBlockFragments(const double lo[2], const double hi[2])
 {
   long i0, ni, j0, nj;
   CoveredRange(lo[0], hi[0], i0, ni);
@@ -946,6 +946,23 @@ double LlvmpipeBlockFragments(const double lo[2], const double hi[2])
     }
   }
   return 16.0 * blocks;
+}
+
+/// The same for a point sprite (one primitive): 16 per 4x4 block holding a covered pixel
+/// centre of the square [lo, hi).
+double LlvmpipePointBlockFragments(const double lo[2], const double hi[2], int width,
+  int height)
+{
+  long i0, ni, j0, nj;
+  CoveredRange(std::max(lo[0], 0.0), std::min(hi[0], double(width)), i0, ni);
+  CoveredRange(std::max(lo[1], 0.0), std::min(hi[1], double(height)), j0, nj);
+  if (ni == 0 || nj == 0)
+  {
+    return 0.0;
+  }
+  const long bx = (i0 + ni - 1) / 4 - i0 / 4 + 1;
+  const long by = (j0 + nj - 1) / 4 - j0 / 4 + 1;
+  return 16.0 * double(bx) * double(by);
 }
 
 struct Coverage
@@ -993,6 +1010,7 @@ Coverage ComputeCoverage(vtkPolyData* tree, vtkSLIMMapper* mapper, const View& v
   const double factors[2] = { 1.0, mapper->GetBlendRadiusFactor() };
   const double support[2] = { 1.0,
     mapper->GetBlendRadiusFactor() + mapper->GetProximityFactor() };
+  const double pointSize = mapper->GetEffectivePointSpriteSize();
   for (unsigned int id : ids)
   {
     double p[3];
@@ -1052,11 +1070,24 @@ Coverage ComputeCoverage(vtkPolyData* tree, vtkSLIMMapper* mapper, const View& v
       }
       ++cov.Emitted[pass];
       cov.Area[pass] += ProjectedArea(view, c, r);
+      // As vtkSLIMBillboardGS: a point sprite of the bound's larger side (plus 1/16 pixel),
+      // centred on the bound, unless that exceeds the largest point sprite.
+      const double side = std::max(hi[0] - lo[0], hi[1] - lo[1]) + 0.0625;
+      const bool point = side <= pointSize;
+      double slo[2], shi[2];
+      for (int a = 0; a < 2; ++a)
+      {
+        const double mid = 0.5 * (lo[a] + hi[a]);
+        slo[a] = point ? mid - 0.5 * side : lo[a];
+        shi[a] = point ? mid + 0.5 * side : hi[a];
+      }
       long i0, ni, j0, nj;
-      CoveredRange(lo[0], hi[0], i0, ni);
-      CoveredRange(lo[1], hi[1], j0, nj);
+      CoveredRange(std::max(slo[0], 0.0), std::min(shi[0], double(view.Size[0])), i0, ni);
+      CoveredRange(std::max(slo[1], 0.0), std::min(shi[1], double(view.Size[1])), j0, nj);
       cov.Rect[pass] += double(ni) * double(nj);
-      cov.Blocks[pass] += LlvmpipeBlockFragments(lo, hi);
+      cov.Blocks[pass] += point
+        ? LlvmpipePointBlockFragments(slo, shi, view.Size[0], view.Size[1])
+        : LlvmpipeQuadBlockFragments(lo, hi);
     }
   }
   return cov;
@@ -1312,10 +1343,11 @@ int RunRender(const BenchOptions& opt, const int size[2])
     << "\nsphere area: exact ellipse of each drawn node's projected sphere (R in pass 1, 1.5 R "
        "in pass 2), clipped to the viewport, summed; billboards: cut nodes less those the "
        "geometry shader skips as back-facing (oriented trees); fragments: "
-       "GL_FRAGMENT_SHADER_INVOCATIONS; billboard px: pixel centres inside the billboard "
-       "rectangles (what a per-pixel count would give with no early depth rejection); "
-       "llvmpipe 4x4 model: 16 per 4x4 block each triangle of a billboard touches, which is "
-       "how Mesa's llvmpipe counts invocations\n";
+       "GL_FRAGMENT_SHADER_INVOCATIONS; billboard px: pixel centres inside the billboards "
+       "(point-sprite squares, or quads for nodes beyond the largest point sprite: what a "
+       "per-pixel count would give with no early depth rejection); llvmpipe 4x4 model: 16 "
+       "per 4x4 block each billboard primitive (a point, or each triangle of a quad) "
+       "touches, which is how Mesa's llvmpipe counts invocations\n";
   std::cout << "\ngoals:\n";
   if (std::isfinite(moaiFps))
   {

@@ -170,8 +170,9 @@ void main()
   }
   lo = max(lo, vec2(-1.0));
   hi = min(hi, vec2(1.0));
-  // The square's side in pixels, with a pixel of margin for the rasterizer's snapping.
-  vec2 sides = 0.5 * (hi - lo) * slimViewportSize + 1.0;
+  // The square's side in pixels, with 1/16 pixel of margin for the rasterizer's
+  // sub-pixel snapping (8 bits on llvmpipe and current GPUs).
+  vec2 sides = 0.5 * (hi - lo) * slimViewportSize + 0.0625;
   float side = max(sides.x, sides.y);
 #ifdef SLIM_BILLBOARD_QUADS
   if (side <= slimMaxPointSize)
