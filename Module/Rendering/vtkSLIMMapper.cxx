@@ -7,6 +7,7 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkHardwareSelector.h"
 #include "vtkIdList.h"
 #include "vtkLODProp3D.h"
 #include "vtkProperty.h"
@@ -791,6 +792,38 @@ void vtkSLIMMapper::ReplaceShaderValues(
     shaders[vtkShader::Fragment]->SetSource(fs);
   }
   this->Superclass::ReplaceShaderValues(shaders, ren, act);
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMMapper::ReplaceShaderPicking(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+{
+  const int pass = this->LastSelectionState;
+  const bool idPass = pass == vtkHardwareSelector::POINT_ID_LOW24 ||
+    pass == vtkHardwareSelector::POINT_ID_HIGH24 || pass == vtkHardwareSelector::CELL_ID_LOW24 ||
+    pass == vtkHardwareSelector::CELL_ID_HIGH24;
+  if (this->LastBoundBO != &this->Internals->ResolveBO || !idPass)
+  {
+    this->Superclass::ReplaceShaderPicking(shaders, ren, act);
+    return;
+  }
+  // Point and cell ids are the id of the node hit first (pass 1 keeps it), encoded as
+  // vtkHardwareSelector reads them: the low 24 bits in RGB, then the high bits.
+  const bool low = pass == vtkHardwareSelector::POINT_ID_LOW24 ||
+    pass == vtkHardwareSelector::CELL_ID_LOW24;
+  std::string vs = shaders[vtkShader::Vertex]->GetSource();
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  vtkShaderProgram::Substitute(vs, "//VTK::Picking::Dec", "");
+  vtkShaderProgram::Substitute(vs, "//VTK::Picking::Impl", "");
+  vtkShaderProgram::Substitute(fs, "//VTK::Picking::Dec", "");
+  vtkShaderProgram::Substitute(fs, "//VTK::Picking::Impl",
+    low ? "  int slimNode = int(slimHit.y - 1.0);\n"
+          "  gl_FragData[0] = vec4(float(slimNode % 256) / 255.0, "
+          "float((slimNode / 256) % 256) / 255.0, float((slimNode / 65536) % 256) / 255.0, 1.0);\n"
+        : "  int slimNode = int(slimHit.y - 1.0);\n"
+          "  gl_FragData[0] = vec4(float((slimNode >> 24) & 255) / 255.0, 0.0, 0.0, 1.0);\n");
+  shaders[vtkShader::Vertex]->SetSource(vs);
+  shaders[vtkShader::Fragment]->SetSource(fs);
 }
 
 //------------------------------------------------------------------------------

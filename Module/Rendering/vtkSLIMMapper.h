@@ -43,6 +43,11 @@
  * Display modes for inspection: shaded, normal, depth, node id, weight sum, level, the
  * support spheres, the billboards.
  *
+ * Hardware selection (vtkHardwareSelector, vtkPropPicker...) sees the SLIM actor where
+ * its surface is; point and cell selections report the node whose quadric was hit first
+ * at each pixel (a tree has one point and one vertex cell per node, so both ids are node
+ * ids).
+ *
  * @warning The surface is opaque: property opacity is ignored (HasTranslucent... false).
  * @warning Node coordinates are uploaded as floats relative to the tree's centre.
  * @sa vtkSLIMTree vtkSLIMRayCaster
@@ -287,6 +292,8 @@ protected:
   void GetShaderTemplate(
     std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
   void ReplaceShaderValues(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
+  void ReplaceShaderPicking(
     std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
   void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   void SetCameraShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;

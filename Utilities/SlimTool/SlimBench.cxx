@@ -26,6 +26,7 @@
 #include "vtkSLIMRenderWindowFactory.h"
 #include "vtkSLIMTree.h"
 #include "vtkSLIMTreeCut.h"
+#include "vtkSLIMWriter.h"
 
 #include "vtkAbstractPolyDataReader.h"
 #include "vtkActor.h"
@@ -93,6 +94,7 @@ struct BenchOptions
   double DenseTolerance = 5e-5;
   double DenseDetail = 0.02;
   double PixelThreshold = 0.0; // 0: the mapper's default
+  std::string SaveTrees;       // folder for each model's tree (.vtp), empty: none
 };
 
 // ----------------------------------------------------------------------------------
@@ -468,7 +470,7 @@ const std::vector<std::string>& BuiltinNames()
 }
 
 /// A built-in model or a file; `available` false (no error) when shared data is missing.
-bool LoadModel(const BenchOptions& opt, const std::string& name, Model& model, bool& available,
+bool LoadModelTree(const BenchOptions& opt, const std::string& name, Model& model, bool& available,
   std::string& why)
 {
   available = true;
@@ -538,6 +540,29 @@ bool LoadModel(const BenchOptions& opt, const std::string& name, Model& model, b
   if (ReadMesh(name))
   {
     model.MeshPath = name;
+  }
+  return true;
+}
+
+/// LoadModelTree, then the tree written to --save-trees (so that slim render and other
+/// tools can look at exactly what was measured).
+bool LoadModel(const BenchOptions& opt, const std::string& name, Model& model, bool& available,
+  std::string& why)
+{
+  if (!LoadModelTree(opt, name, model, available, why))
+  {
+    return false;
+  }
+  if (!opt.SaveTrees.empty())
+  {
+    vtksys::SystemTools::MakeDirectory(opt.SaveTrees);
+    const std::string path = opt.SaveTrees + "/" + model.Name + ".vtp";
+    if (!slim::WriteTree(model.Tree, path, vtkSLIMWriter::FORMAT_VTP, why))
+    {
+      available = true;
+      return false;
+    }
+    std::cerr << "slim bench: " << model.Name << " tree written to " << path << "\n";
   }
   return true;
 }
@@ -1598,6 +1623,8 @@ slim::Command slim::AddBenchCommand(CLI::App& app)
   cmd->add_option("--generated-points", opt->GeneratedPoints, "Points of the generated torus")
     ->check(CLI::Range(100, 100000000))
     ->capture_default_str();
+  cmd->add_option("--save-trees", opt->SaveTrees,
+    "Write each model's tree (fitted or read) as NAME.vtp into this folder");
   cmd->add_option("--dense-points", opt->DensePoints, "Points of the dense (LOD) torus")
     ->check(CLI::Range(100, 100000000))
     ->capture_default_str();
