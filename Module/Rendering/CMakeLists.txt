@@ -6,6 +6,7 @@ set(classes
 
 # GLSL sources are embedded at build time as C strings (vtk_encode_string).
 set(shader_files
+  glsl/vtkSLIMBillboardBound.glsl
   glsl/vtkSLIMBillboardGS.glsl
   glsl/vtkSLIMBillboardVS.glsl
   glsl/vtkSLIMBlendFS.glsl

@@ -39,6 +39,7 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include "vtkSLIMBillboardBound.h"
 #include "vtkSLIMBillboardGS.h"
 #include "vtkSLIMBillboardVS.h"
 #include "vtkSLIMBlendFS.h"
@@ -740,13 +741,22 @@ void vtkSLIMMapper::GetShaderTemplate(
     std::string fs = in.IsBlendPass(this->LastBoundBO) ? vtkSLIMBlendFS : vtkSLIMNearestHitFS;
     vtkShaderProgram::Substitute(fs, "//VTK::System::Dec", defines);
     vtkShaderProgram::Substitute(fs, "//SLIM::RayQuadric::Dec", vtkSLIMRayQuadric);
-    std::string gs = vtkSLIMBillboardGS;
+    // Point sprites come from the vertex shader alone; large nodes from the quad
+    // geometry shader.
+    std::string vs = vtkSLIMBillboardVS;
+    std::string gs;
     if (in.IsQuadPass(this->LastBoundBO))
     {
       vtkShaderProgram::Substitute(
-        gs, "//VTK::System::Dec", "//VTK::System::Dec\n#define SLIM_BILLBOARD_QUADS");
+        vs, "//VTK::System::Dec", "//VTK::System::Dec\n#define SLIM_BILLBOARD_QUADS");
+      gs = vtkSLIMBillboardGS;
+      vtkShaderProgram::Substitute(gs, "//SLIM::BillboardBound::Dec", vtkSLIMBillboardBound);
     }
-    shaders[vtkShader::Vertex]->SetSource(vtkSLIMBillboardVS);
+    else
+    {
+      vtkShaderProgram::Substitute(vs, "//SLIM::BillboardBound::Dec", vtkSLIMBillboardBound);
+    }
+    shaders[vtkShader::Vertex]->SetSource(vs);
     shaders[vtkShader::Geometry]->SetSource(gs);
     shaders[vtkShader::Fragment]->SetSource(fs);
     return;

@@ -1,7 +1,14 @@
 //VTK::System::Dec
-// vtkSLIMBillboardVS: one vertex per SLIM node, drawn as GL_POINTS through an index list;
-// passes the node's data to vtkSLIMBillboardGS. gl_VertexID is the node id (the index
-// fetched from the element buffer).
+// vtkSLIMBillboardVS: one vertex per SLIM node, drawn as GL_POINTS through an index list.
+// gl_VertexID is the node id (the index fetched from the element buffer).
+//
+// Default: the node's billboard as a point sprite, with no geometry shader: the square
+// of side `side` pixels centred on the clamped bound of the projected sphere
+// (vtkSLIMBillboardBound), at the bound's depth. Nodes that are culled (outside the view,
+// back-facing) or too large for a point sprite (side > slimMaxPointSize: the quad draw
+// takes them) are put outside the clip volume, which discards a point whole. The centre
+// of a kept point lies inside the viewport, so no implementation clips it away.
+// With SLIM_BILLBOARD_QUADS: the node's data for vtkSLIMBillboardGS.
 //
 // Inputs (per node, vtkSLIMMapper::BuildBufferObjects):
 //   vertexMC  node centre in model coordinates minus the mapper's shift (xyz)
@@ -18,18 +25,49 @@ in vec4 coefB;
 in vec2 coefC;
 in float levelMC;
 
+#ifdef SLIM_BILLBOARD_QUADS
 out vec4 centerMCVSOutput; // xyz centre, w radius
 out vec4 coefAVSOutput;
 out vec4 coefBVSOutput;
 out vec2 coefCVSOutput;
 out vec2 nodeVSOutput; // node id, level
+#else
+//SLIM::BillboardBound::Dec
+
+uniform float slimMaxPointSize;
+
+// Named as the geometry shader's outputs: the fragment shaders are the same for both.
+flat out vec4 centerMCGSOutput;
+flat out vec4 coefAGSOutput;
+flat out vec4 coefBGSOutput;
+flat out vec2 coefCGSOutput;
+flat out vec2 nodeGSOutput;
+#endif
 
 void main()
 {
-  centerMCVSOutput = vec4(vertexMC.xyz, radiusMC);
+  vec4 center = vec4(vertexMC.xyz, radiusMC);
+  vec2 node = vec2(float(gl_VertexID), levelMC);
+#ifdef SLIM_BILLBOARD_QUADS
+  centerMCVSOutput = center;
   coefAVSOutput = coefA;
   coefBVSOutput = coefB;
   coefCVSOutput = coefC;
-  nodeVSOutput = vec2(float(gl_VertexID), levelMC);
+  nodeVSOutput = node;
   gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+#else
+  centerMCGSOutput = center;
+  coefAGSOutput = coefA;
+  coefBGSOutput = coefB;
+  coefCGSOutput = coefC;
+  nodeGSOutput = node;
+  vec2 lo;
+  vec2 hi;
+  float depthNDC;
+  float side;
+  bool drawn = !slimFacesAway(center, coefA, coefB, coefC) &&
+    slimBillboardBound(center, lo, hi, depthNDC, side) && side <= slimMaxPointSize;
+  gl_Position = drawn ? vec4(0.5 * (lo + hi), depthNDC, 1.0) : vec4(0.0, 0.0, 2.0, 1.0);
+  gl_PointSize = drawn ? side : 1.0;
+#endif
 }
