@@ -55,6 +55,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 vtkStandardNewMacro(vtkSLIMMapper);
 
@@ -87,6 +88,20 @@ void SetMatrix(vtkShaderProgram* program, const char* name, const double m[3][3]
     }
   }
   program->SetUniformMatrix(name, t);
+}
+
+// The root nearest 0 of a s^2 + b s + c (p = a, b, c): the function blend's offset along
+// the ray; the linear (Newton) step where there is no real root. As the resolve shader.
+double SummedPolynomialRoot(const float* p)
+{
+  const double a = p[0], b = p[1], c = p[2];
+  const double disc = b * b - 4.0 * a * c;
+  if (disc < 0.0)
+  {
+    return b != 0.0 ? -c / b : 0.0;
+  }
+  const double q = -0.5 * (b + (b >= 0.0 ? std::sqrt(disc) : -std::sqrt(disc)));
+  return q != 0.0 ? c / q : 0.0;
 }
 
 // A float render target of `components` (1, 2 or 4) channels.
@@ -145,7 +160,8 @@ struct vtkSLIMMapper::vtkInternals
   vtkSmartPointer<vtkTextureObject> HitTexture;    // RG32F (t, node id + 1)
   vtkSmartPointer<vtkTextureObject> DepthTexture;  // pass 1's depth
   vtkSmartPointer<vtkTextureObject> AccumGradient; // RGBA32F (sum w grad f, sum w)
-  vtkSmartPointer<vtkTextureObject> AccumOffset;   // R32F sum w s
+  vtkSmartPointer<vtkTextureObject> AccumOffset;   // R32F sum w s; function blend: RGBA32F
+  vtkSmartPointer<vtkTextureObject> AccumCurvature; // function blend: RGBA32F sum w M D
   int TargetSize[2] = { 0, 0 };
 
   // Node buffers (owned so that the VBO cache keys stay valid).
@@ -190,6 +206,8 @@ struct vtkSLIMMapper::vtkInternals
   float MaxPointSize = 1.0f;                   // largest point sprite drawn this frame
   vtkOpenGLRenderWindow* PointSizeWindow = nullptr;
   bool DrawQuads[2] = { true, true };          // this frame needs the quad draws
+  std::map<const vtkOpenGLHelper*, int> ShaderKeys; // variant each billboard program has
+  int OffsetComponents = 1;                    // of AccumOffset: 1, or 4 (function blend)
   double RadiusScale = 1.0;
   int ViewportSize[2] = { 1, 1 };
   int ViewportOrigin[2] = { 0, 0 };
@@ -418,7 +436,7 @@ struct vtkSLIMMapper::vtkInternals
       }
     }
     for (auto* t : { this->HitTexture.Get(), this->DepthTexture.Get(), this->AccumGradient.Get(),
-           this->AccumOffset.Get() })
+           this->AccumOffset.Get(), this->AccumCurvature.Get() })
     {
       if (t)
       {
@@ -431,22 +449,29 @@ struct vtkSLIMMapper::vtkInternals
     this->DepthTexture = nullptr;
     this->AccumGradient = nullptr;
     this->AccumOffset = nullptr;
+    this->AccumCurvature = nullptr;
     this->TargetSize[0] = this->TargetSize[1] = 0;
   }
 
   // Create the FBOs lazily, resize them with the viewport.
-  bool PrepareTargets(vtkOpenGLRenderWindow* win, int w, int h)
+  bool PrepareTargets(vtkOpenGLRenderWindow* win, int w, int h, int offsetComponents)
   {
-    if (this->HitFBO && this->HitFBO->GetContext() != win)
+    if (this->HitFBO &&
+      (this->HitFBO->GetContext() != win || offsetComponents != this->OffsetComponents))
     {
       this->ReleaseTargets(win);
     }
+    this->OffsetComponents = offsetComponents;
     vtkOpenGLState* ostate = win->GetState();
     if (!this->HitFBO)
     {
       this->HitTexture = MakeFloatTarget(win, w, h, 2);
       this->AccumGradient = MakeFloatTarget(win, w, h, 4);
-      this->AccumOffset = MakeFloatTarget(win, w, h, 1);
+      this->AccumOffset = MakeFloatTarget(win, w, h, this->OffsetComponents);
+      if (this->OffsetComponents == 4)
+      {
+        this->AccumCurvature = MakeFloatTarget(win, w, h, 4);
+      }
       this->DepthTexture = vtkSmartPointer<vtkTextureObject>::New();
       this->DepthTexture->SetContext(win);
       this->DepthTexture->AllocateDepth(w, h, vtkTextureObject::Float32);
@@ -462,6 +487,10 @@ struct vtkSLIMMapper::vtkInternals
       this->AccumFBO->Bind();
       this->AccumFBO->AddColorAttachment(0, this->AccumGradient);
       this->AccumFBO->AddColorAttachment(1, this->AccumOffset);
+      if (this->AccumCurvature)
+      {
+        this->AccumFBO->AddColorAttachment(2, this->AccumCurvature);
+      }
       // Pass 1's depth, tested (not written) by pass 2.
       this->AccumFBO->AddDepthAttachment(this->DepthTexture);
       ostate->PopFramebufferBindings();
@@ -472,6 +501,10 @@ struct vtkSLIMMapper::vtkInternals
       this->HitTexture->Resize(w, h);
       this->AccumGradient->Resize(w, h);
       this->AccumOffset->Resize(w, h);
+      if (this->AccumCurvature)
+      {
+        this->AccumCurvature->Resize(w, h);
+      }
       this->DepthTexture->Resize(w, h);
     }
     this->TargetSize[0] = w;
@@ -726,6 +759,41 @@ void vtkSLIMMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor*)
 }
 
 //------------------------------------------------------------------------------
+bool vtkSLIMMapper::UsesFunctionBlend()
+{
+  const auto& in = *this->Internals;
+  const bool oriented = this->Orientation >= 0 ? this->Orientation != 0 : in.TreeOriented;
+  return this->BlendMode == BLEND_FUNCTIONS && oriented && this->DisplayMode != SUPPORT_SPHERES &&
+    this->DisplayMode != BILLBOARDS;
+}
+
+//------------------------------------------------------------------------------
+int vtkSLIMMapper::ShaderKey()
+{
+  const int geometry = this->DisplayMode == SUPPORT_SPHERES ? 1
+    : this->DisplayMode == BILLBOARDS                       ? 2
+                                                            : 0;
+  return geometry + (this->UsesFunctionBlend() ? 4 : 0);
+}
+
+//------------------------------------------------------------------------------
+bool vtkSLIMMapper::GetNeedToRebuildShaders(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+{
+  // The compiled-in variant also depends on the tree (oriented or not).
+  auto& keys = this->Internals->ShaderKeys;
+  if (this->Internals->IsBillboardPass(&cellBO))
+  {
+    auto it = keys.find(&cellBO);
+    if (it == keys.end() || it->second != this->ShaderKey())
+    {
+      return true;
+    }
+  }
+  return this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
+}
+
+//------------------------------------------------------------------------------
 void vtkSLIMMapper::GetShaderTemplate(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
 {
@@ -737,7 +805,9 @@ void vtkSLIMMapper::GetShaderTemplate(
     const int geometry = this->DisplayMode == SUPPORT_SPHERES ? 1
       : this->DisplayMode == BILLBOARDS                       ? 2
                                                               : 0;
-    std::string defines = "//VTK::System::Dec\n#define SLIM_GEOMETRY " + std::to_string(geometry);
+    std::string defines = "//VTK::System::Dec\n#define SLIM_GEOMETRY " + std::to_string(geometry) +
+      "\n#define SLIM_BLEND_FUNCTIONS " + (this->UsesFunctionBlend() ? "1" : "0");
+    in.ShaderKeys[this->LastBoundBO] = this->ShaderKey();
     std::string fs = in.IsBlendPass(this->LastBoundBO) ? vtkSLIMBlendFS : vtkSLIMNearestHitFS;
     vtkShaderProgram::Substitute(fs, "//VTK::System::Dec", defines);
     vtkShaderProgram::Substitute(fs, "//SLIM::RayQuadric::Dec", vtkSLIMRayQuadric);
@@ -883,6 +953,7 @@ void vtkSLIMMapper::SetMapperShaderParameters(
     program->SetUniformf("slimMaxLevel", in.MaxLevel);
     program->SetUniform2i("slimViewportOrigin", in.ViewportOrigin);
     program->SetUniform4f("slimResolveRect", in.ResolveRect);
+    program->SetUniformi("slimBlendFunctions", in.OffsetComponents == 4 ? 1 : 0);
     const float range[2] = { static_cast<float>(in.DepthRange[0]),
       static_cast<float>(in.DepthRange[1]) };
     program->SetUniform2f("slimDepthRange", range);
@@ -1003,7 +1074,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
   }
 
   in.ComputeResolveRect();
-  if (!in.PrepareTargets(renWin, w, h))
+  if (!in.PrepareTargets(renWin, w, h, this->UsesFunctionBlend() ? 4 : 1))
   {
     vtkErrorMacro("Could not allocate the float render targets.");
     return;
@@ -1108,9 +1179,14 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     // Pass 2: blend.
     in.BeginPass(BLEND_PASS);
     in.AccumFBO->Bind();
-    in.AccumFBO->ActivateDrawBuffers(2);
+    const unsigned int accumTargets = in.AccumCurvature ? 3 : 2;
+    in.AccumFBO->ActivateDrawBuffers(accumTargets);
     glClearBufferfv(GL_COLOR, 0, zero);
     glClearBufferfv(GL_COLOR, 1, zero);
+    if (accumTargets == 3)
+    {
+      glClearBufferfv(GL_COLOR, 2, zero);
+    }
     // Nodes whose reach lies wholly behind the nearest hit fail this test early.
     ostate->vtkglEnable(GL_DEPTH_TEST);
     ostate->vtkglDepthFunc(GL_LEQUAL);
@@ -1181,6 +1257,8 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     in.HitTexture->Activate();
     in.AccumGradient->Activate();
     in.AccumOffset->Activate();
+    vtkTextureObject* curvature = in.AccumCurvature ? in.AccumCurvature.Get() : in.AccumOffset.Get();
+    curvature->Activate();
     if (in.LevelTexture)
     {
       in.LevelTexture->Activate();
@@ -1200,11 +1278,16 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
       program->SetUniformi("slimNearestHit", in.HitTexture->GetTextureUnit());
       program->SetUniformi("slimAccumGradient", in.AccumGradient->GetTextureUnit());
       program->SetUniformi("slimAccumOffset", in.AccumOffset->GetTextureUnit());
+      program->SetUniformi("slimAccumCurvature", curvature->GetTextureUnit());
       glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     }
     if (in.LevelTexture)
     {
       in.LevelTexture->Deactivate();
+    }
+    if (curvature != in.AccumOffset.Get())
+    {
+      curvature->Deactivate();
     }
     in.AccumOffset->Deactivate();
     in.AccumGradient->Deactivate();
@@ -1392,7 +1475,8 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
   const int w = in.TargetSize[0];
   const int h = in.TargetSize[1];
   const size_t n = static_cast<size_t>(w) * h;
-  std::vector<float> hit(2 * n), gradient(4 * n), offset(n);
+  const int oc = in.OffsetComponents;
+  std::vector<float> hit(2 * n), gradient(4 * n), offset(oc * n), curvature(oc == 4 ? 4 * n : 0);
   vtkOpenGLRenderWindow* win = in.LastWindow;
   win->MakeCurrent();
   vtkOpenGLState* ostate = win->GetState();
@@ -1408,7 +1492,12 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
   in.AccumFBO->ActivateReadBuffer(0);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, gradient.data());
   in.AccumFBO->ActivateReadBuffer(1);
-  glReadPixels(0, 0, w, h, GL_RED, GL_FLOAT, offset.data());
+  glReadPixels(0, 0, w, h, oc == 4 ? GL_RGBA : GL_RED, GL_FLOAT, offset.data());
+  if (oc == 4)
+  {
+    in.AccumFBO->ActivateReadBuffer(2);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, curvature.data());
+  }
   glPixelStorei(GL_PACK_ALIGNMENT, packAlignment);
   ostate->PopReadFramebufferBinding();
 
@@ -1433,7 +1522,10 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
   {
     const float* hp = &hit[2 * i];
     const float* gp = &gradient[4 * i];
-    const bool covered = hp[1] > 0.0f && gp[3] > 0.0f;
+    const float* pp = oc == 4 ? &offset[4 * i] : nullptr;
+    // Function blend: no real root means the ray passes the blended surface by near P.
+    const bool covered = hp[1] > 0.0f && gp[3] > 0.0f &&
+      (!pp || double(pp[1]) * pp[1] - 4.0 * double(pp[0]) * pp[2] >= 0.0);
     const vtkIdType id = static_cast<vtkIdType>(i);
     mask->SetValue(id, covered ? 1 : 0);
     if (!covered)
@@ -1446,7 +1538,8 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
     // The blended point on the pixel's ray, as the resolve pass computes it.
     const double x = static_cast<double>(i % static_cast<size_t>(w)) + 0.5;
     const double y = static_cast<double>(i / static_cast<size_t>(w)) + 0.5;
-    const double t = static_cast<double>(hp[0]) + offset[i] / gp[3];
+    const double shift = oc == 4 ? SummedPolynomialRoot(&offset[4 * i]) : offset[i] / gp[3];
+    const double t = static_cast<double>(hp[0]) + shift;
     double mc[4] = { 0.0, 0.0, 0.0, 1.0 };
     for (int k = 0; k < 3; ++k)
     {
@@ -1460,7 +1553,9 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
     {
       for (int c = 0; c < 3; ++c)
       {
-        g[r] += in.GradientToVC->GetElement(r, c) * gp[c];
+        // Function blend: the summed gradient moved from P to the blended point.
+        const double gc = gp[c] + (oc == 4 ? 2.0 * shift * curvature[4 * i + c] : 0.0);
+        g[r] += in.GradientToVC->GetElement(r, c) * gc;
       }
     }
     vtkMath::Normalize(g);
@@ -1521,6 +1616,8 @@ void vtkSLIMMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BlendRadiusFactor: " << this->BlendRadiusFactor << "\n";
   os << indent << "ProximityFactor: " << this->ProximityFactor << "\n";
   os << indent << "WeightExponent: " << this->WeightExponent << "\n";
+  os << indent << "BlendMode: " << (this->BlendMode == BLEND_FUNCTIONS ? "Functions" : "Hits")
+     << "\n";
   os << indent << "Orientation: " << this->Orientation << "\n";
   static const char* cuts[] = { "Leaves", "Level", "ErrorThreshold", "ScreenRadius", "NodeIds" };
   os << indent << "CutMode: " << cuts[this->CutMode] << "\n";

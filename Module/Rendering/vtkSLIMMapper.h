@@ -117,6 +117,29 @@ public:
   vtkGetMacro(WeightExponent, int);
   ///@}
 
+  enum BlendModes
+  {
+    /** The paper's blend: the weighted mean of each node's own hit near P (default). */
+    BLEND_HITS = 0,
+    /**
+     * The zero along the ray of the weighted sum of the node quadrics (weights taken at
+     * P), from the sums of their ray polynomials f_i(P + s D) = a_i s^2 + b_i s + c_i: the
+     * blended implicit of vtkSLIMImplicitFunction, which the CPU reference ray casts, so
+     * the two agree where neighbouring nodes disagree (creases, coarse patches). Oriented
+     * trees only (the signs of unoriented quadrics do not add up); unoriented trees are
+     * drawn with BLEND_HITS.
+     */
+    BLEND_FUNCTIONS = 1
+  };
+
+  ///@{
+  /** How pass 2 blends the nodes around the pass-1 hit P (BlendModes). */
+  vtkSetClampMacro(BlendMode, int, BLEND_HITS, BLEND_FUNCTIONS);
+  vtkGetMacro(BlendMode, int);
+  void SetBlendModeToHits() { this->SetBlendMode(BLEND_HITS); }
+  void SetBlendModeToFunctions() { this->SetBlendMode(BLEND_FUNCTIONS); }
+  ///@}
+
   ///@{
   /**
    * Orientation: -1 (default) from the tree's `SLIMOriented` field, 1 oriented (only hits
@@ -298,6 +321,12 @@ protected:
   void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   void SetCameraShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
 
+  bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  /** Whether pass 2 uses the function blend (BLEND_FUNCTIONS, oriented tree, surface modes). */
+  bool UsesFunctionBlend();
+  /** The compiled-in variant of the billboard programs: geometry + 4 x function blend. */
+  int ShaderKey();
+
   /** Choose this frame's nodes and upload their indices if they changed; false if none. */
   bool UpdateCut(vtkRenderer* ren, vtkActor* act);
 
@@ -305,6 +334,7 @@ protected:
   double BlendRadiusFactor = 1.5;
   double ProximityFactor = 1.0;
   int WeightExponent = 1;
+  int BlendMode = BLEND_HITS;
   int Orientation = -1;
   bool MeasurePasses = false;
   double MaximumPointSpriteSize = 0.0;

@@ -156,6 +156,18 @@ set_tests_properties(SLIM::Cli-RenderLOD PROPERTIES
   ENVIRONMENT "SLIM_GL_BACKEND=egl;DISPLAY="
   FIXTURES_REQUIRED slim_render_torus
   PASS_REGULAR_EXPRESSION "cut: lod, [0-9]+ culled[^\n]*threshold 8")
+add_test(NAME SLIM::Cli-RenderFunctionBlend
+  COMMAND "$<TARGET_FILE:slim>" render "${render_out}/torus.vtp" -o "${render_out}/torus-f.png"
+          --size 100x100 --blend functions --buffers "${render_out}/torus-f.vti")
+set_tests_properties(SLIM::Cli-RenderFunctionBlend PROPERTIES
+  LABELS "cli;egl"
+  ENVIRONMENT "SLIM_GL_BACKEND=egl;DISPLAY="
+  FIXTURES_REQUIRED slim_render_torus
+  PASS_REGULAR_EXPRESSION "wrote [^\n]*100x100, vtkSLIMMapper")
+add_test(NAME SLIM::Cli-RenderBadBlend
+  COMMAND "$<TARGET_FILE:slim>" render "${render_out}/torus.vtp" -o "${render_out}/x.png" --blend mean)
+set_tests_properties(SLIM::Cli-RenderBadBlend PROPERTIES
+  LABELS "cli" FIXTURES_REQUIRED slim_render_torus PASS_REGULAR_EXPRESSION "--blend: mean not in")
 add_test(NAME SLIM::Cli-RenderMissingFile
   COMMAND "$<TARGET_FILE:slim>" render "${render_out}/no-such-file.slim2t" -o "${render_out}/x.png")
 set_tests_properties(SLIM::Cli-RenderMissingFile PROPERTIES

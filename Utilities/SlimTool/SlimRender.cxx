@@ -56,6 +56,7 @@ struct RenderOptions
   int Level = 0;
   double BlendFactor = 1.5;
   double Proximity = 1.0;
+  std::string Blend = "hits";
   std::vector<double> Color = { 0.85, 0.75, 0.6 };
   std::vector<double> Background = { 0.1, 0.1, 0.15 };
 };
@@ -148,6 +149,8 @@ int Run(const RenderOptions& opt)
   mapper->SetLevel(opt.Level);
   mapper->SetBlendRadiusFactor(opt.BlendFactor);
   mapper->SetProximityFactor(opt.Proximity);
+  mapper->SetBlendMode(opt.Blend == "functions" ? vtkSLIMMapper::BLEND_FUNCTIONS
+                                                : vtkSLIMMapper::BLEND_HITS);
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(opt.Color[0], opt.Color[1], opt.Color[2]);
@@ -293,6 +296,11 @@ slim::Command slim::AddRenderCommand(CLI::App& app)
   cmd->add_option("--proximity", opt->Proximity,
        "Blend hits farther than this times R from the nearest hit are rejected")
     ->check(CLI::Range(0.0, 100.0))
+    ->capture_default_str();
+  cmd->add_option("--blend", opt->Blend,
+       "hits: the paper's mean of the nodes' hits; functions: the zero of the summed node "
+       "polynomials along the ray (the implicit the CPU reference casts; oriented trees)")
+    ->check(CLI::IsMember({ "hits", "functions" }))
     ->capture_default_str();
   cmd->add_option("--cut", opt->Cut,
        "Nodes to draw: leaves, lod (projected radius), error (stored error), level")

@@ -9,6 +9,12 @@
 // (GL_ONE, GL_ONE), in model coordinates:
 //   output 0 (RGBA32F): (sum w grad f, sum w)      output 1 (R32F): sum w s
 // Since every p lies on the pixel's ray, the blended point is P + (sum w s / sum w) D.
+// With SLIM_BLEND_FUNCTIONS (vtkSLIMMapper::BLEND_FUNCTIONS) every node whose blend
+// sphere holds P adds instead its ray polynomial f(P + s D) = qa s^2 + qb s + qc:
+//   output 0: (sum w grad f(P), sum w)             output 1 (RGBA32F): sum w (qa, qb, qc)
+//   output 2 (RGBA32F): sum w M D (grad f(P + s D) = grad f(P) + 2 s M D)
+// and the resolve takes the root s of the summed polynomial nearest P and the summed
+// gradient there.
 // Nodes that do not contribute add zeros (no discard: see vtkSLIMRayQuadric).
 // SLIM_GEOMETRY as in vtkSLIMNearestHitFS. Uniforms: slimNearestHit (pass-1 target),
 // slimBlendFactor, slimProximity, slimWeightExponent, MCVCMatrix and those of vtkSLIMRayQuadric.
@@ -44,7 +50,7 @@ void main()
   // Billboards: the pass-1 picture as it is, facing the viewer (a gradient whose VC
   // normal is +z: the third row of MCVC).
   vec4 sums = vec4(MCVCMatrix[0][2], MCVCMatrix[1][2], MCVCMatrix[2][2], 1.0);
-  float offset = 0.0;
+  vec4 polynomial = vec4(0.0);
   bool contributes = nearest.y > 0.0;
 #else
   float R = centerMCGSOutput.w;
@@ -62,14 +68,30 @@ void main()
   // not contain P do not count.
   float w = slimWeight(length(P), slimBlendFactor * R);
   w = slimWeightExponent == 2 ? w * w : w;
+#if SLIM_BLEND_FUNCTIONS
+  // The node's ray polynomial f(P + s D) = qa s^2 + qb s + qc and its gradient at P.
+  vec3 g = vec3(B.z, B.w, C.x);
+  vec3 gradientP = 2.0 * slimQuadraticTimes(P, A, B) + g;
+  float qa = dot(D, slimQuadraticTimes(D, A, B));
+  float qb = dot(gradientP, D);
+  float qc = 0.5 * dot(P, gradientP + g) + C.y;
+  bool contributes = nearest.y > 0.0 && w > 0.0;
+  vec4 sums = vec4(w * gradientP, w);
+  vec4 polynomial = w * vec4(qa, qb, qc, 0.0);
+  vec4 curvature = vec4(w * slimQuadraticTimes(D, A, B), 0.0);
+#else
   float s;
   vec3 gradient;
   bool root = slimRootNear(P, D, slimProximity * R * inversesqrt(dot(D, D)), A, B, C, s, gradient);
   bool contributes = nearest.y > 0.0 && w > 0.0 && root;
   vec4 sums = vec4(w * gradient, w);
-  float offset = w * s;
+  vec4 polynomial = vec4(w * s, 0.0, 0.0, 0.0);
+#endif
 #endif
   // Selected, not multiplied: a non-contributing node's values may be infinite.
   gl_FragData[0] = contributes ? sums : vec4(0.0);
-  gl_FragData[1] = vec4(contributes ? offset : 0.0, 0.0, 0.0, 0.0);
+  gl_FragData[1] = contributes ? polynomial : vec4(0.0);
+#if SLIM_BLEND_FUNCTIONS && SLIM_GEOMETRY == 0
+  gl_FragData[2] = contributes ? curvature : vec4(0.0);
+#endif
 }

@@ -1,7 +1,9 @@
 // vtkSLIMResolveDec: declarations of the resolve pass (replaces the VTK PositionVC Dec tag).
 uniform sampler2D slimNearestHit;    // pass 1: (t, node id + 1) of the nearest hit O + t D
 uniform sampler2D slimAccumGradient; // pass 2: (sum w grad f, sum w), model coordinates
-uniform sampler2D slimAccumOffset;   // pass 2: sum w s (blended point: O + (t + s) D)
+uniform sampler2D slimAccumOffset;   // pass 2: sum w s, or sum w (a, b, c) (function blend)
+uniform sampler2D slimAccumCurvature; // function blend: sum w M D
+uniform int slimBlendFunctions;      // 1: the function blend (vtkSLIMMapper::BLEND_FUNCTIONS)
 uniform mat3 slimRayOrigin;          // the pixel's eye ray, as in vtkSLIMRayQuadric
 uniform mat3 slimRayDirection;
 uniform mat4 slimMCVCMatrix;         // (shifted) model -> view coordinates

@@ -3,7 +3,8 @@
 // vtkSLIMMapper draws a node as a point sprite when its billboard fits the largest point
 // size and as a quad otherwise (MaximumPointSpriteSize). The picture must not depend on
 // the kind: all quads, all points and a mix give the same image, at a distance and in a
-// close-up whose nodes exceed any point sprite.
+// close-up whose nodes exceed any point sprite. Switching the blend mode and back gives
+// the same image again.
 #include "vtkSLIMMapper.h"
 
 #include "slimTestRendering.h"
@@ -76,5 +77,18 @@ int TestSLIMMapperBillboardKinds(int, char*[])
       std::string(view) + ": mixed point sprites and quads = quads (max difference " +
         std::to_string(mixedDiff) + ")");
   }
+
+  // Switching the blend mode rebuilds the programs and targets, and back again gives the
+  // same picture.
+  auto hits = renderWith(0.0);
+  mapper->SetBlendModeToFunctions();
+  auto functions = renderWith(0.0);
+  mapper->SetBlendModeToHits();
+  auto hitsAgain = renderWith(0.0);
+  const vtkIdType coveredFunctions = slimtest::CountNot(functions, Background);
+  Expect(coveredFunctions > 5000 && slimtest::MaxDifference(hits, functions) > 0,
+    "the function blend draws the surface (" + std::to_string(coveredFunctions) +
+      " pixels), not the same picture as the blend of hits");
+  Expect(slimtest::MaxDifference(hits, hitsAgain) == 0, "back to the blend of hits: same picture");
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

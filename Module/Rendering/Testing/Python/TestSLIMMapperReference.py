@@ -2,12 +2,18 @@
 
 Targets (issue: numerical agreement): depth within 0.2% of the bounding-box diagonal on
 >= 99% of the pixels both cover, normals within 3 degrees on >= 99%, coverage (hit vs
-no hit) differing on <= 0.5% of the pixels. They are asserted for one-node quadrics and
-the authors' moai (when ../shared is present). Two scenes fall short and are held to
-their measured figures so that a regression still fails: the generated torus (second-
-order patches, 98.6% / 98.9%: the blend of per-node hits differs from the blended zero
-where neighbouring patches disagree) and the authors' pai (one plane per triangle, normals
-within 3 degrees on ~85%, depth on ~96%: at its creases the blend of faceted planes over 1.5 R differs between blending per-node hits and locating the blended zero).
+no hit) differing on <= 0.5% of the pixels.
+
+The paper's blend of per-node hits (BLEND_HITS, the default) meets them for one-node
+quadrics and the authors' moai (when ../shared is present); the function blend
+(BLEND_FUNCTIONS: the zero of the summed node polynomials, the implicit the CPU reference
+casts) meets them on the generated torus of second-order patches and the moai too. The
+scenes that fall short are held to their measured figures so that a regression still
+fails: the torus with the blend of hits (98.6% / 98.9%: where neighbouring patches
+disagree, the mean of their hits is not the zero of their blend) and the authors' pai with
+either blend (one plane per triangle: at its creases the weights vary fast along the ray,
+and the GPU takes them at the pass-1 hit; normals within 3 degrees on ~85-88%, depth on
+~96-97%).
 """
 
 import math
@@ -119,10 +125,11 @@ def one_node(coeffs, radius):
     return out
 
 
-def compare(name, tree, elevation, azimuth, parallel=False, limits=SPEC):
+def compare(name, tree, elevation, azimuth, parallel=False, limits=SPEC, blend=0):
     win = vtkslim.create_render_window(size=SIZE)
     mapper = vtkSLIMMapper()
     mapper.SetInputData(tree)
+    mapper.SetBlendMode(blend)
     actor = vtkActor()
     actor.SetMapper(mapper)
     renderer = vtkRenderer()
@@ -160,7 +167,7 @@ def compare(name, tree, elevation, azimuth, parallel=False, limits=SPEC):
     angle = np.degrees(np.arccos(dots))
     depth_ok = (depth <= 0.002).mean()
     normal_ok = (angle <= 3.0).mean()
-    print("%-16s covered %6d px; coverage differs %.3f%%; depth within 0.2%% of diag on %.2f%% "
+    print("%-20s covered %6d px; coverage differs %.3f%%; depth within 0.2%% of diag on %.2f%% "
           "(median %.1e); normals within 3 deg on %.2f%% (median %.2f deg)"
           % (name, both.sum(), 100 * coverage, 100 * depth_ok, np.median(depth), 100 * normal_ok,
              np.median(angle)))
@@ -177,20 +184,28 @@ def main():
     ok = compare("sphere", one_node((s, s, s, 0, 0, 0, 0, 0, 0, -0.64 * s), 1.0), 20, 10)
     ok = compare("ellipsoid", one_node((1.0, 0.4, 0.7, 0.2, 0, 0, 0, 0, 0, -0.3), 1.0), 30, 40,
                  parallel=True) and ok
-    torus_limits = (0.98, 0.985, 0.007)
-    ok = compare("torus", torus_tree(), 50, 20, limits=torus_limits) and ok
-    ok = compare("torus parallel", torus_tree(), 50, 20, parallel=True,
-                 limits=torus_limits) and ok
+    hits_torus = (0.98, 0.985, 0.007)
+    ok = compare("torus", torus_tree(), 50, 20, limits=hits_torus) and ok
+    ok = compare("torus parallel", torus_tree(), 50, 20, parallel=True, limits=hits_torus) and ok
+    functions = vtkSLIMMapper.BLEND_FUNCTIONS
+    ok = compare("torus, f-blend", torus_tree(), 50, 20, blend=functions) and ok
+    ok = compare("torus par., f-blend", torus_tree(), 50, 20, parallel=True,
+                 blend=functions) and ok
     shared = slimtesting.shared_dir()
     if shared is None:
         print("SKIP part: ../shared absent, the authors' models are not compared")
     else:
-        for fname, elevation, azimuth, limits in (("moai_0.02.slim2", 10, 30, SPEC),
-                                                  ("pai.slim2t", 30, 40, (0.95, 0.82, 0.005))):
+        for fname, elevation, azimuth, limits, blend in (
+                ("moai_0.02.slim2", 10, 30, SPEC, vtkSLIMMapper.BLEND_HITS),
+                ("moai_0.02.slim2", 10, 30, SPEC, functions),
+                ("pai.slim2t", 30, 40, (0.95, 0.82, 0.005), vtkSLIMMapper.BLEND_HITS),
+                ("pai.slim2t", 30, 40, (0.96, 0.86, 0.005), functions)):
             reader = vtkSLIMReader()
             reader.SetFileName(os.path.join(shared, "data", "slim", fname))
             reader.Update()
-            ok = compare(fname, reader.GetOutput(), elevation, azimuth, limits=limits) and ok
+            name = fname.split("_")[0].split(".")[0] + (", f-blend" if blend == functions else "")
+            ok = compare(name, reader.GetOutput(), elevation, azimuth, limits=limits,
+                         blend=blend) and ok
     return 0 if ok else 1
 
 
