@@ -1219,8 +1219,20 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     {
       // Passes 1-2 dominate; the resolve is one rectangle.
       glEndQuery(GL_TIME_ELAPSED);
-      in.FrameQueryPending[in.FrameQueryIndex] = true;
-      in.FrameQueryIndex = 1 - in.FrameQueryIndex;
+      if (this->LastFrameTime <= 0.0)
+      {
+        // No earlier frame to report: wait for this one once, so that TimeToDraw (what
+        // vtkLODProp3D and the renderer's time allocation read) is never a placeholder.
+        GLuint64 ns = 0;
+        glGetQueryObjectui64v(in.FrameQueries[in.FrameQueryIndex], GL_QUERY_RESULT, &ns);
+        this->LastFrameTime = 1e-9 * static_cast<double>(ns);
+        this->TimeToDraw = std::max(this->LastFrameTime, 1e-6);
+      }
+      else
+      {
+        in.FrameQueryPending[in.FrameQueryIndex] = true;
+        in.FrameQueryIndex = 1 - in.FrameQueryIndex;
+      }
     }
     if (!ready)
     {

@@ -1095,9 +1095,9 @@ Coverage ComputeCoverage(vtkPolyData* tree, vtkSLIMMapper* mapper, const View& v
       }
       ++cov.Emitted[pass];
       cov.Area[pass] += ProjectedArea(view, c, r);
-      // As vtkSLIMBillboardGS: a point sprite of the bound's larger side (plus 1/16 pixel),
-      // centred on the bound, unless that exceeds the largest point sprite.
-      const double side = std::max(hi[0] - lo[0], hi[1] - lo[1]) + 0.0625;
+      // As vtkSLIMBillboardBound: a point sprite of the bound's larger side (plus 1/64
+      // pixel), centred on the bound, unless that exceeds the largest point sprite.
+      const double side = std::max(hi[0] - lo[0], hi[1] - lo[1]) + 0.015625;
       const bool point = side <= pointSize;
       double slo[2], shi[2];
       for (int a = 0; a < 2; ++a)

@@ -105,9 +105,9 @@ bool slimBillboardBound(vec4 center, out vec2 lo, out vec2 hi, out float depthND
   }
   lo = max(lo, vec2(-1.0));
   hi = min(hi, vec2(1.0));
-  // The square's side in pixels, with 1/16 pixel of margin for the rasterizer's
-  // sub-pixel snapping (8 bits on llvmpipe and current GPUs).
-  vec2 sides = 0.5 * (hi - lo) * slimViewportSize + 0.0625;
+  // The square's side in pixels, with 1/64 pixel of margin for the rasterizer's
+  // sub-pixel snapping (1/256 pixel on llvmpipe and current GPUs).
+  vec2 sides = 0.5 * (hi - lo) * slimViewportSize + 0.015625;
   side = max(sides.x, sides.y);
   return true;
 }

@@ -93,6 +93,11 @@ int TestSLIMMapperInteractiveLOD(int, char*[])
   lodRenderer->AddViewProp(lodProp);
   lodRenderer->ResetCamera();
   lodRenderer->GetActiveCamera()->Elevation(40);
+  // Far enough that the leaves are sub-pixel: each still costs the rasterizer a block of
+  // pixels (16 on llvmpipe), so the levels' times differ by far more than their noise.
+  // Close up, every level covers the surface with a similar number of fragments and a
+  // software rasterizer takes about the same time for each.
+  lodRenderer->GetActiveCamera()->Dolly(0.2);
   lodRenderer->ResetCameraClippingRange();
   lodProp->AutomaticLODSelectionOn();
   // Let it measure every level once (each selected in turn), then choose.
