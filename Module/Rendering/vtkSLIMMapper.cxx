@@ -780,17 +780,22 @@ int vtkSLIMMapper::ShaderKey()
 bool vtkSLIMMapper::GetNeedToRebuildShaders(
   vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {
-  // The compiled-in variant also depends on the tree (oriented or not).
+  // The base first, always: it also updates its light-complexity bookkeeping, which the
+  // resolve's lighting code is generated from.
+  const bool base = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
+  // The compiled-in variants also depend on the tree (oriented or not).
   auto& keys = this->Internals->ShaderKeys;
-  if (this->Internals->IsBillboardPass(&cellBO))
+  const bool billboards = this->Internals->IsBillboardPass(&cellBO);
+  if (billboards || &cellBO == &this->Internals->ResolveBO)
   {
+    const int key = billboards ? this->ShaderKey() : (this->UsesFunctionBlend() ? 1 : 0);
     auto it = keys.find(&cellBO);
-    if (it == keys.end() || it->second != this->ShaderKey())
+    if (it == keys.end() || it->second != key)
     {
       return true;
     }
   }
-  return this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
+  return base;
 }
 
 //------------------------------------------------------------------------------
@@ -857,7 +862,10 @@ void vtkSLIMMapper::ReplaceShaderValues(
     // Pre-empt the base replacements of these tags: the surface point, normal and depth
     // come from the accumulation targets.
     std::string fs = shaders[vtkShader::Fragment]->GetSource();
-    vtkShaderProgram::Substitute(fs, "//VTK::PositionVC::Dec", vtkSLIMResolveDec);
+    in.ShaderKeys[this->LastBoundBO] = this->UsesFunctionBlend() ? 1 : 0;
+    vtkShaderProgram::Substitute(fs, "//VTK::PositionVC::Dec",
+      std::string("#define SLIM_BLEND_FUNCTIONS ") + (this->UsesFunctionBlend() ? "1\n" : "0\n") +
+        vtkSLIMResolveDec);
     vtkShaderProgram::Substitute(fs, "//VTK::PositionVC::Impl", vtkSLIMResolvePositionImpl);
     vtkShaderProgram::Substitute(fs, "//VTK::Depth::Impl", vtkSLIMResolveDepthImpl);
     vtkShaderProgram::Substitute(fs, "//VTK::Normal::Dec", "");
@@ -953,7 +961,6 @@ void vtkSLIMMapper::SetMapperShaderParameters(
     program->SetUniformf("slimMaxLevel", in.MaxLevel);
     program->SetUniform2i("slimViewportOrigin", in.ViewportOrigin);
     program->SetUniform4f("slimResolveRect", in.ResolveRect);
-    program->SetUniformi("slimBlendFunctions", in.OffsetComponents == 4 ? 1 : 0);
     const float range[2] = { static_cast<float>(in.DepthRange[0]),
       static_cast<float>(in.DepthRange[1]) };
     program->SetUniform2f("slimDepthRange", range);

@@ -3,7 +3,7 @@ uniform sampler2D slimNearestHit;    // pass 1: (t, node id + 1) of the nearest 
 uniform sampler2D slimAccumGradient; // pass 2: (sum w grad f, sum w), model coordinates
 uniform sampler2D slimAccumOffset;   // pass 2: sum w s, or sum w (a, b, c) (function blend)
 uniform sampler2D slimAccumCurvature; // function blend: sum w M D
-uniform int slimBlendFunctions;      // 1: the function blend (vtkSLIMMapper::BLEND_FUNCTIONS)
+// SLIM_BLEND_FUNCTIONS (defined by the mapper): 1 for the function blend.
 uniform mat3 slimRayOrigin;          // the pixel's eye ray, as in vtkSLIMRayQuadric
 uniform mat3 slimRayDirection;
 uniform mat4 slimMCVCMatrix;         // (shifted) model -> view coordinates

@@ -5,15 +5,19 @@
   vec4 slimSums = texelFetch(slimAccumGradient, slimTexel, 0);
   vec4 slimOffsets = texelFetch(slimAccumOffset, slimTexel, 0);
   bool slimCovered = slimHit.y > 0.0 && slimSums.w > 0.0;
-  // The blend of hits: sum w s / sum w. The function blend: the root nearest P of the
-  // summed ray polynomial a s^2 + b s + c (its linear step where it has no real root).
+#if SLIM_BLEND_FUNCTIONS
+  // The function blend: the root nearest P of the summed ray polynomial a s^2 + b s + c
+  // (its linear step where it has no real root, but then the ray passes the blended
+  // surface by near P: not covered).
   float slimDisc = slimOffsets.y * slimOffsets.y - 4.0 * slimOffsets.x * slimOffsets.z;
   float slimQ = -0.5 * (slimOffsets.y + (slimOffsets.y >= 0.0 ? 1.0 : -1.0) * sqrt(max(slimDisc, 0.0)));
-  float slimRoot = slimDisc < 0.0 ? (slimOffsets.y != 0.0 ? -slimOffsets.z / slimOffsets.y : 0.0)
-                                  : (slimQ != 0.0 ? slimOffsets.z / slimQ : 0.0);
-  float slimShift = slimBlendFunctions != 0 ? slimRoot : slimOffsets.x / slimSums.w;
-  // Function blend: no real root means the ray passes the blended surface by near P.
-  slimCovered = slimCovered && (slimBlendFunctions == 0 || slimDisc >= 0.0);
+  float slimShift = slimDisc < 0.0 ? (slimOffsets.y != 0.0 ? -slimOffsets.z / slimOffsets.y : 0.0)
+                                   : (slimQ != 0.0 ? slimOffsets.z / slimQ : 0.0);
+  slimCovered = slimCovered && slimDisc >= 0.0;
+#else
+  // The blend of hits: sum w s / sum w.
+  float slimShift = slimOffsets.x / slimSums.w;
+#endif
   float slimT = slimHit.x + (slimCovered ? slimShift : 0.0);
   vec3 slimPointMC = slimRayOrigin * vec3(1.0, slimPx) + slimT * (slimRayDirection * vec3(1.0, slimPx));
   vec4 vertexVC = vec4((slimMCVCMatrix * vec4(slimPointMC, 1.0)).xyz, 1.0);
