@@ -9,10 +9,8 @@
 #include "vtkFloatArray.h"
 #include "vtkHardwareSelector.h"
 #include "vtkIdList.h"
-#include "vtkLODProp3D.h"
-#include "vtkProperty.h"
 #include "vtkImageData.h"
-#include "vtkUnsignedCharArray.h"
+#include "vtkLODProp3D.h"
 #include "vtkMath.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
@@ -29,14 +27,16 @@
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkSLIMTree.h"
 #include "vtkSLIMTreeCut.h"
-#include "vtkTimerLog.h"
 #include "vtkShader.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
+#include "vtkTimerLog.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtk_glew.h"
 
 #include "vtkSLIMBillboardBound.h"
@@ -105,8 +105,10 @@ double SummedPolynomialRoot(const float* p)
 }
 
 // A float render target of `components` (1, 2 or 4) channels.
-vtkSmartPointer<vtkTextureObject> MakeFloatTarget(
-  vtkOpenGLRenderWindow* win, int w, int h, int components)
+vtkSmartPointer<vtkTextureObject> MakeFloatTarget(vtkOpenGLRenderWindow* win,
+  int w,
+  int h,
+  int components)
 {
   static const GLenum internal[] = { GL_R32F, GL_RG32F, GL_RGBA32F, GL_RGBA32F };
   static const GLenum format[] = { GL_RED, GL_RG, GL_RGBA, GL_RGBA };
@@ -150,17 +152,20 @@ struct vtkSLIMMapper::vtkInternals
   }
   std::vector<vtkOpenGLHelper*> Helpers()
   {
-    return { &this->NearestHitBO, &this->NearestHitQuadBO, &this->BlendBO, &this->BlendQuadBO,
+    return { &this->NearestHitBO,
+      &this->NearestHitQuadBO,
+      &this->BlendBO,
+      &this->BlendQuadBO,
       &this->ResolveBO };
   }
 
   // Render targets, sized to the viewport.
   vtkSmartPointer<vtkOpenGLFramebufferObject> HitFBO;
   vtkSmartPointer<vtkOpenGLFramebufferObject> AccumFBO;
-  vtkSmartPointer<vtkTextureObject> HitTexture;    // RG32F (t, node id + 1)
-  vtkSmartPointer<vtkTextureObject> DepthTexture;  // pass 1's depth
-  vtkSmartPointer<vtkTextureObject> AccumGradient; // RGBA32F (sum w grad f, sum w)
-  vtkSmartPointer<vtkTextureObject> AccumOffset;   // R32F sum w s; function blend: RGBA32F
+  vtkSmartPointer<vtkTextureObject> HitTexture;     // RG32F (t, node id + 1)
+  vtkSmartPointer<vtkTextureObject> DepthTexture;   // pass 1's depth
+  vtkSmartPointer<vtkTextureObject> AccumGradient;  // RGBA32F (sum w grad f, sum w)
+  vtkSmartPointer<vtkTextureObject> AccumOffset;    // R32F sum w s; function blend: RGBA32F
   vtkSmartPointer<vtkTextureObject> AccumCurvature; // function blend: RGBA32F sum w M D
   int TargetSize[2] = { 0, 0 };
 
@@ -175,7 +180,7 @@ struct vtkSLIMMapper::vtkInternals
   double CenterBounds[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }; // of the shifted centres
   double MaxRadius = 0.0;
   double DrawnBounds[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }; // the drawn spheres, shifted MC
-  float ResolveRect[4] = { -1.0f, -1.0f, 1.0f, 1.0f };     // their screen bound, NDC
+  float ResolveRect[4] = { -1.0f, -1.0f, 1.0f, 1.0f };      // their screen bound, NDC
   bool TreeOriented = true;
   vtkPolyData* BuiltInput = nullptr;
   vtkTimeStamp BuildTime;
@@ -202,20 +207,20 @@ struct vtkSLIMMapper::vtkInternals
   // direction = M (1, x, y), in shifted model coordinates.
   double RayOrigin[3][3];
   double RayDirection[3][3];
-  float ImplementationPointSize = 1.0f;        // GL_POINT_SIZE_RANGE's maximum
-  float MaxPointSize = 1.0f;                   // largest point sprite drawn this frame
+  float ImplementationPointSize = 1.0f; // GL_POINT_SIZE_RANGE's maximum
+  float MaxPointSize = 1.0f;            // largest point sprite drawn this frame
   vtkOpenGLRenderWindow* PointSizeWindow = nullptr;
-  bool DrawQuads[2] = { true, true };          // this frame needs the quad draws
+  bool DrawQuads[2] = { true, true };               // this frame needs the quad draws
   std::map<const vtkOpenGLHelper*, int> ShaderKeys; // variant each billboard program has
-  int OffsetComponents = 1;                    // of AccumOffset: 1, or 4 (function blend)
+  int OffsetComponents = 1;                         // of AccumOffset: 1, or 4 (function blend)
   double RadiusScale = 1.0;
   int ViewportSize[2] = { 1, 1 };
   int ViewportOrigin[2] = { 0, 0 };
   int Parallel = 0;
   double DepthRange[2] = { 0.0, 1.0 };
-  vtkNew<vtkMatrix4x4> VCWC;                 // for GetSurfaceBuffers
-  float EyeMC[3] = { 0.0f, 0.0f, 0.0f };     // eye in (shifted) model coordinates
-  float ViewDirMC[3] = { 0.0f, 0.0f, -1.0f }; // parallel view direction in MC
+  vtkNew<vtkMatrix4x4> VCWC;                   // for GetSurfaceBuffers
+  float EyeMC[3] = { 0.0f, 0.0f, 0.0f };       // eye in (shifted) model coordinates
+  float ViewDirMC[3] = { 0.0f, 0.0f, -1.0f };  // parallel view direction in MC
   vtkOpenGLRenderWindow* LastWindow = nullptr; // the context of the last frame
 
   // GL queries of MeasurePasses: time elapsed and fragment-shader invocations per pass.
@@ -322,13 +327,19 @@ struct vtkSLIMMapper::vtkInternals
     for (int i = 0; i < 3; ++i)
     {
       const double ndc[4] = { 2.0 * px[i][0] / this->ViewportSize[0] - 1.0,
-        2.0 * px[i][1] / this->ViewportSize[1] - 1.0, -1.0, 1.0 };
+        2.0 * px[i][1] / this->ViewportSize[1] - 1.0,
+        -1.0,
+        1.0 };
       double q[4];
       this->DCVC->MultiplyPoint(ndc, q);
       const double originVC[4] = { this->Parallel ? q[0] / q[3] : 0.0,
-        this->Parallel ? q[1] / q[3] : 0.0, this->Parallel ? q[2] / q[3] : 0.0, 1.0 };
+        this->Parallel ? q[1] / q[3] : 0.0,
+        this->Parallel ? q[2] / q[3] : 0.0,
+        1.0 };
       const double dirVC[4] = { this->Parallel ? 0.0 : q[0] / q[3],
-        this->Parallel ? 0.0 : q[1] / q[3], this->Parallel ? -1.0 : q[2] / q[3], 0.0 };
+        this->Parallel ? 0.0 : q[1] / q[3],
+        this->Parallel ? -1.0 : q[2] / q[3],
+        0.0 };
       double o[4];
       double d[4];
       this->VCMC->MultiplyPoint(originVC, o);
@@ -358,7 +369,7 @@ struct vtkSLIMMapper::vtkInternals
   {
     const double width = this->ViewportSize[0];
     const double height = this->ViewportSize[1];
-    // The geometry shader's square is at most the viewport plus a pixel.
+    // The billboard square is at most the viewport plus a pixel.
     if (std::max(width, height) + 2.0 <= this->MaxPointSize)
     {
       return false;
@@ -378,7 +389,8 @@ struct vtkSLIMMapper::vtkInternals
       for (int corner = 0; corner < 8; ++corner)
       {
         const double p[4] = { this->CenterBounds[(corner & 1) ? 1 : 0],
-          this->CenterBounds[(corner & 2) ? 3 : 2], this->CenterBounds[(corner & 4) ? 5 : 4],
+          this->CenterBounds[(corner & 2) ? 3 : 2],
+          this->CenterBounds[(corner & 4) ? 5 : 4],
           1.0 };
         double v[4];
         this->MCVC->MultiplyPoint(p, v);
@@ -404,7 +416,9 @@ struct vtkSLIMMapper::vtkInternals
     for (int corner = 0; corner < 8 && !whole; ++corner)
     {
       const double p[4] = { this->DrawnBounds[(corner & 1) ? 1 : 0],
-        this->DrawnBounds[(corner & 2) ? 3 : 2], this->DrawnBounds[(corner & 4) ? 5 : 4], 1.0 };
+        this->DrawnBounds[(corner & 2) ? 3 : 2],
+        this->DrawnBounds[(corner & 4) ? 5 : 4],
+        1.0 };
       double clip[4];
       this->MCDC->MultiplyPoint(p, clip);
       if (clip[3] <= 1e-9 * std::abs(clip[2]) || clip[3] <= 0.0)
@@ -435,8 +449,11 @@ struct vtkSLIMMapper::vtkInternals
         fbo->ReleaseGraphicsResources(win);
       }
     }
-    for (auto* t : { this->HitTexture.Get(), this->DepthTexture.Get(), this->AccumGradient.Get(),
-           this->AccumOffset.Get(), this->AccumCurvature.Get() })
+    for (auto* t : { this->HitTexture.Get(),
+           this->DepthTexture.Get(),
+           this->AccumGradient.Get(),
+           this->AccumOffset.Get(),
+           this->AccumCurvature.Get() })
     {
       if (t)
       {
@@ -604,8 +621,9 @@ void vtkSLIMMapper::ComputeBounds()
     input->GetPoints()->GetBounds(this->Bounds);
     return;
   }
-  double b[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX,
-    VTK_DOUBLE_MIN };
+  double b[6] = {
+    VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN
+  };
   for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
   {
     if (children && children->GetNumberOfTuples() == input->GetNumberOfPoints() &&
@@ -701,7 +719,8 @@ void vtkSLIMMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor*)
     in.TreeOriented = flag->GetNumberOfTuples() > 0 && flag->GetComponent(0, 0) != 0;
   }
 
-  auto make = [n](int comps) {
+  auto make = [n](int comps)
+  {
     auto a = vtkSmartPointer<vtkFloatArray>::New();
     a->SetNumberOfComponents(comps);
     a->SetNumberOfTuples(n);
@@ -777,8 +796,9 @@ int vtkSLIMMapper::ShaderKey()
 }
 
 //------------------------------------------------------------------------------
-bool vtkSLIMMapper::GetNeedToRebuildShaders(
-  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+bool vtkSLIMMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO,
+  vtkRenderer* ren,
+  vtkActor* act)
 {
   // The base first, always: it also updates its light-complexity bookkeeping, which the
   // resolve's lighting code is generated from.
@@ -799,8 +819,9 @@ bool vtkSLIMMapper::GetNeedToRebuildShaders(
 }
 
 //------------------------------------------------------------------------------
-void vtkSLIMMapper::GetShaderTemplate(
-  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+void vtkSLIMMapper::GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shaders,
+  vtkRenderer* ren,
+  vtkActor* act)
 {
   auto& in = *this->Internals;
   if (in.IsBillboardPass(this->LastBoundBO))
@@ -847,8 +868,9 @@ void vtkSLIMMapper::GetShaderTemplate(
 }
 
 //------------------------------------------------------------------------------
-void vtkSLIMMapper::ReplaceShaderValues(
-  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+void vtkSLIMMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders,
+  vtkRenderer* ren,
+  vtkActor* act)
 {
   auto& in = *this->Internals;
   if (in.IsBillboardPass(this->LastBoundBO))
@@ -863,15 +885,16 @@ void vtkSLIMMapper::ReplaceShaderValues(
     // come from the accumulation targets.
     std::string fs = shaders[vtkShader::Fragment]->GetSource();
     in.ShaderKeys[this->LastBoundBO] = this->UsesFunctionBlend() ? 1 : 0;
-    vtkShaderProgram::Substitute(fs, "//VTK::PositionVC::Dec",
+    vtkShaderProgram::Substitute(fs,
+      "//VTK::PositionVC::Dec",
       std::string("#define SLIM_BLEND_FUNCTIONS ") + (this->UsesFunctionBlend() ? "1\n" : "0\n") +
         vtkSLIMResolveDec);
     vtkShaderProgram::Substitute(fs, "//VTK::PositionVC::Impl", vtkSLIMResolvePositionImpl);
     vtkShaderProgram::Substitute(fs, "//VTK::Depth::Impl", vtkSLIMResolveDepthImpl);
     vtkShaderProgram::Substitute(fs, "//VTK::Normal::Dec", "");
     vtkShaderProgram::Substitute(fs, "//VTK::Normal::Impl", vtkSLIMResolveNormalImpl);
-    vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
-      std::string("//VTK::Light::Impl\n") + vtkSLIMResolveModeImpl);
+    vtkShaderProgram::Substitute(
+      fs, "//VTK::Light::Impl", std::string("//VTK::Light::Impl\n") + vtkSLIMResolveModeImpl);
     vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Dec", "");
     vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Impl", "");
     // The coincident-topology offset would overwrite gl_FragDepth.
@@ -883,8 +906,9 @@ void vtkSLIMMapper::ReplaceShaderValues(
 }
 
 //------------------------------------------------------------------------------
-void vtkSLIMMapper::ReplaceShaderPicking(
-  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+void vtkSLIMMapper::ReplaceShaderPicking(std::map<vtkShader::Type, vtkShader*> shaders,
+  vtkRenderer* ren,
+  vtkActor* act)
 {
   const int pass = this->LastSelectionState;
   const bool idPass = pass == vtkHardwareSelector::POINT_ID_LOW24 ||
@@ -897,14 +921,15 @@ void vtkSLIMMapper::ReplaceShaderPicking(
   }
   // Point and cell ids are the id of the node hit first (pass 1 keeps it), encoded as
   // vtkHardwareSelector reads them: the low 24 bits in RGB, then the high bits.
-  const bool low = pass == vtkHardwareSelector::POINT_ID_LOW24 ||
-    pass == vtkHardwareSelector::CELL_ID_LOW24;
+  const bool low =
+    pass == vtkHardwareSelector::POINT_ID_LOW24 || pass == vtkHardwareSelector::CELL_ID_LOW24;
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
   vtkShaderProgram::Substitute(vs, "//VTK::Picking::Dec", "");
   vtkShaderProgram::Substitute(vs, "//VTK::Picking::Impl", "");
   vtkShaderProgram::Substitute(fs, "//VTK::Picking::Dec", "");
-  vtkShaderProgram::Substitute(fs, "//VTK::Picking::Impl",
+  vtkShaderProgram::Substitute(fs,
+    "//VTK::Picking::Impl",
     low ? "  int slimNode = int(slimHit.y - 1.0);\n"
           "  gl_FragData[0] = vec4(float(slimNode % 256) / 255.0, "
           "float((slimNode / 256) % 256) / 255.0, float((slimNode / 65536) % 256) / 255.0, 1.0);\n"
@@ -915,8 +940,9 @@ void vtkSLIMMapper::ReplaceShaderPicking(
 }
 
 //------------------------------------------------------------------------------
-void vtkSLIMMapper::SetMapperShaderParameters(
-  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+void vtkSLIMMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO,
+  vtkRenderer* ren,
+  vtkActor* act)
 {
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
   auto& in = *this->Internals;
@@ -926,15 +952,16 @@ void vtkSLIMMapper::SetMapperShaderParameters(
     const int oriented = this->Orientation >= 0 ? this->Orientation : (in.TreeOriented ? 1 : 0);
     program->SetUniformi("slimOriented", oriented);
     const bool blend = in.IsBlendPass(&cellBO);
-    program->SetUniformi("slimGeometry", this->DisplayMode == SUPPORT_SPHERES ? 1
-        : this->DisplayMode == BILLBOARDS                                    ? 2
-                                                                             : 0);
+    program->SetUniformi("slimGeometry",
+      this->DisplayMode == SUPPORT_SPHERES ? 1
+        : this->DisplayMode == BILLBOARDS  ? 2
+                                           : 0);
     const float size[2] = { static_cast<float>(in.ViewportSize[0]),
       static_cast<float>(in.ViewportSize[1]) };
     program->SetUniform2f("slimViewportSize", size);
     program->SetUniformf("slimMaxPointSize", in.MaxPointSize);
-    program->SetUniformf(
-      "slimRadiusScale", static_cast<float>(in.RadiusScale * (blend ? this->BlendRadiusFactor : 1.0)));
+    program->SetUniformf("slimRadiusScale",
+      static_cast<float>(in.RadiusScale * (blend ? this->BlendRadiusFactor : 1.0)));
     // Back-facing culling must bound every hit a pass can use: within R in pass 1, within
     // the proximity gate around a point of the blend sphere in pass 2.
     program->SetUniformf("slimSupportFactor",
@@ -972,8 +999,9 @@ void vtkSLIMMapper::SetMapperShaderParameters(
 }
 
 //------------------------------------------------------------------------------
-void vtkSLIMMapper::SetCameraShaderParameters(
-  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+void vtkSLIMMapper::SetCameraShaderParameters(vtkOpenGLHelper& cellBO,
+  vtkRenderer* ren,
+  vtkActor* act)
 {
   auto& in = *this->Internals;
   vtkShaderProgram* program = cellBO.Program;
@@ -1147,13 +1175,14 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
       glBeginQuery(GL_TIME_ELAPSED, in.FrameQueries[in.FrameQueryIndex]);
     }
 
-    // Point sprites take their size from the geometry shader (state not tracked by
+    // Point sprites take their size from the vertex shader (state not tracked by
     // vtkOpenGLState: restored below).
     const GLboolean programPointSize = glIsEnabled(GL_PROGRAM_POINT_SIZE);
     glEnable(GL_PROGRAM_POINT_SIZE);
     // One draw of the node indices with the helper's program; false if it did not build.
     bool ready = true;
-    auto drawNodes = [&](vtkOpenGLHelper& bo) {
+    auto drawNodes = [&](vtkOpenGLHelper& bo)
+    {
       this->UpdateShaders(bo, ren, act);
       if (!bo.Program)
       {
@@ -1267,7 +1296,8 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
       in.LevelBuffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
       in.LevelBuffer->SetType(vtkOpenGLBufferObject::TextureBuffer);
       in.LevelBuffer->Upload(in.Levels->GetPointer(0),
-        static_cast<size_t>(in.Levels->GetNumberOfTuples()), vtkOpenGLBufferObject::TextureBuffer);
+        static_cast<size_t>(in.Levels->GetNumberOfTuples()),
+        vtkOpenGLBufferObject::TextureBuffer);
       in.LevelTexture = vtkSmartPointer<vtkTextureObject>::New();
       in.LevelTexture->SetContext(renWin);
       in.LevelTexture->CreateTextureBuffer(
@@ -1276,7 +1306,8 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     in.HitTexture->Activate();
     in.AccumGradient->Activate();
     in.AccumOffset->Activate();
-    vtkTextureObject* curvature = in.AccumCurvature ? in.AccumCurvature.Get() : in.AccumOffset.Get();
+    vtkTextureObject* curvature =
+      in.AccumCurvature ? in.AccumCurvature.Get() : in.AccumOffset.Get();
     curvature->Activate();
     if (in.LevelTexture)
     {
@@ -1324,8 +1355,10 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
 }
 
 //------------------------------------------------------------------------------
-int vtkSLIMMapper::AddLevelsToLODProp3D(
-  vtkLODProp3D* prop, vtkPolyData* tree, vtkProperty* property, vtkIdList* lodIds)
+int vtkSLIMMapper::AddLevelsToLODProp3D(vtkLODProp3D* prop,
+  vtkPolyData* tree,
+  vtkProperty* property,
+  vtkIdList* lodIds)
 {
   if (lodIds)
   {
@@ -1415,8 +1448,10 @@ bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
     const double start = vtkTimerLog::GetUniversalTime();
     vtkSLIMTreeCut* cut = in.Cut;
     cut->SetTree(this->CurrentInput);
-    static const int modes[] = { vtkSLIMTreeCut::LEAVES, vtkSLIMTreeCut::LEVEL,
-      vtkSLIMTreeCut::ERROR_THRESHOLD, vtkSLIMTreeCut::SCREEN_RADIUS };
+    static const int modes[] = { vtkSLIMTreeCut::LEAVES,
+      vtkSLIMTreeCut::LEVEL,
+      vtkSLIMTreeCut::ERROR_THRESHOLD,
+      vtkSLIMTreeCut::SCREEN_RADIUS };
     cut->SetMode(modes[this->CutMode]);
     cut->SetLevel(this->Level);
     cut->SetErrorThreshold(this->ErrorThreshold);
@@ -1434,8 +1469,9 @@ bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
       }
       vtkNew<vtkMatrix4x4> modelToClip;
       vtkMatrix4x4::Multiply4x4(in.MCDC, unshift, modelToClip);
-      double eye[3] = { in.EyeMC[0] + in.Shift[0], in.EyeMC[1] + in.Shift[1],
-        in.EyeMC[2] + in.Shift[2] };
+      double eye[3] = {
+        in.EyeMC[0] + in.Shift[0], in.EyeMC[1] + in.Shift[1], in.EyeMC[2] + in.Shift[2]
+      };
       cut->SetView(modelToClip->GetData(), in.ViewportSize[1], eye, in.Parallel != 0);
     }
     else
@@ -1454,8 +1490,12 @@ bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
     in.Uploaded = *ids;
     in.IndexCount = ids->size();
     // The box of the drawn spheres, for the resolve's rectangle.
-    double box[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
-      VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+    double box[6] = { VTK_DOUBLE_MAX,
+      -VTK_DOUBLE_MAX,
+      VTK_DOUBLE_MAX,
+      -VTK_DOUBLE_MAX,
+      VTK_DOUBLE_MAX,
+      -VTK_DOUBLE_MAX };
     for (unsigned int id : *ids)
     {
       const float* c = in.Centers->GetPointer(3 * static_cast<vtkIdType>(id));
@@ -1522,7 +1562,8 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
 
   buffers->Initialize();
   buffers->SetDimensions(w, h, 1);
-  auto makeFloat = [n](const char* name, int comps) {
+  auto makeFloat = [n](const char* name, int comps)
+  {
     auto a = vtkSmartPointer<vtkFloatArray>::New();
     a->SetName(name);
     a->SetNumberOfComponents(comps);
@@ -1578,8 +1619,9 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
       }
     }
     vtkMath::Normalize(g);
-    const double view[3] = { in.Parallel ? 0.0 : vc[0], in.Parallel ? 0.0 : vc[1],
-      in.Parallel ? -1.0 : vc[2] };
+    const double view[3] = {
+      in.Parallel ? 0.0 : vc[0], in.Parallel ? 0.0 : vc[1], in.Parallel ? -1.0 : vc[2]
+    };
     if (vtkMath::Dot(g, view) > 0.0)
     {
       g[0] = -g[0];
@@ -1629,8 +1671,9 @@ vtkIdType vtkSLIMMapper::GetPassFragments(int pass) const
 void vtkSLIMMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  static const char* modes[] = { "Shaded", "Normal", "Depth", "NodeId", "WeightSum", "Level",
-    "SupportSpheres", "Billboards" };
+  static const char* modes[] = {
+    "Shaded", "Normal", "Depth", "NodeId", "WeightSum", "Level", "SupportSpheres", "Billboards"
+  };
   os << indent << "DisplayMode: " << modes[this->DisplayMode] << "\n";
   os << indent << "BlendRadiusFactor: " << this->BlendRadiusFactor << "\n";
   os << indent << "ProximityFactor: " << this->ProximityFactor << "\n";

@@ -8,11 +8,12 @@
  * `Coefficients`). Every node stays resident in GPU buffers (one vertex per node:
  * centre, radius, ten coefficients, level); a frame draws a subset, the leaves by default
  * or the ids given with SetNodeIds(), through an index list, so changing the subset
- * uploads only indices. Each node is one billboard, emitted by a geometry shader
- * directly in NDC and provably covering the projection of its sphere (the tight bound
- * under perspective, centre +- r under parallel projection): a point sprite whose square
- * holds that bound, or a quad of the bound for nodes larger than the largest point
- * sprite (see MaximumPointSpriteSize). Three passes, after Kanai,
+ * uploads only indices. Each node is one billboard, computed directly in NDC and
+ * provably covering the projection of its sphere (the tight bound under perspective,
+ * centre +- r under parallel projection): a point sprite whose square holds that bound,
+ * from the vertex shader, or, for nodes larger than the largest point sprite (see
+ * MaximumPointSpriteSize), a quad of the bound from a geometry shader in a second draw.
+ * Three passes, after Kanai,
  * Ohtake, Kawata and Kase, "Direct Rendering of Point-Based Implicit Surfaces on GPUs"
  * (2006):
  *
@@ -233,7 +234,9 @@ public:
    * added (0 for an invalid tree); `lodIds`, if given, receives the vtkLODProp3D ids,
    * coarsest first.
    */
-  static int AddLevelsToLODProp3D(vtkLODProp3D* prop, vtkPolyData* tree, vtkProperty* property,
+  static int AddLevelsToLODProp3D(vtkLODProp3D* prop,
+    vtkPolyData* tree,
+    vtkProperty* property,
     vtkIdList* lodIds = nullptr);
 
   ///@{
@@ -312,12 +315,15 @@ protected:
   bool GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
   void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
 
-  void GetShaderTemplate(
-    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
-  void ReplaceShaderValues(
-    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
-  void ReplaceShaderPicking(
-    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
+  void GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shaders,
+    vtkRenderer* ren,
+    vtkActor* act) override;
+  void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders,
+    vtkRenderer* ren,
+    vtkActor* act) override;
+  void ReplaceShaderPicking(std::map<vtkShader::Type, vtkShader*> shaders,
+    vtkRenderer* ren,
+    vtkActor* act) override;
   void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   void SetCameraShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
 

@@ -155,7 +155,8 @@ std::string Grouped(long long value)
 }
 
 /// A Markdown table printed with aligned columns (also valid Markdown).
-void PrintTable(std::ostream& os, const std::vector<std::string>& header,
+void PrintTable(std::ostream& os,
+  const std::vector<std::string>& header,
   const std::vector<std::vector<std::string>>& rows)
 {
   std::vector<size_t> width(header.size(), 3);
@@ -167,7 +168,8 @@ void PrintTable(std::ostream& os, const std::vector<std::string>& header,
       width[c] = std::max(width[c], c < row.size() ? row[c].size() : 0);
     }
   }
-  auto line = [&](const std::vector<std::string>& cells, bool left) {
+  auto line = [&](const std::vector<std::string>& cells, bool left)
+  {
     os << "|";
     for (size_t c = 0; c < header.size(); ++c)
     {
@@ -215,7 +217,8 @@ vtkSmartPointer<vtkPolyData> ReadOFF(const std::string& path)
 {
   std::ifstream in(path);
   std::string word;
-  auto next = [&](std::string& token) {
+  auto next = [&](std::string& token)
+  {
     while (in >> token)
     {
       if (token[0] == '#')
@@ -295,8 +298,8 @@ vtkSmartPointer<vtkPolyData> ReadOFF(const std::string& path)
 /// The polygons of a mesh file (ply, obj, off, stl), or nullptr.
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
 {
-  const std::string ext = vtksys::SystemTools::LowerCase(
-    vtksys::SystemTools::GetFilenameLastExtension(path));
+  const std::string ext =
+    vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(path));
   vtkSmartPointer<vtkPolyData> mesh;
   if (ext == ".off")
   {
@@ -358,11 +361,14 @@ vtkSmartPointer<vtkPolyData> Fit(vtkPolyData* points, double tolerance, const st
 vtkSmartPointer<vtkPolyData> GeneratedPoints(int n, double detail)
 {
   const double R = 1.0, r0 = 0.4;
-  auto radius = [&](double u, double v) {
+  auto radius = [&](double u, double v)
+  {
     return r0 *
-      (1.0 + 0.12 * std::sin(5 * u) * std::cos(3 * v) + detail * std::sin(48 * u) * std::sin(20 * v));
+      (1.0 + 0.12 * std::sin(5 * u) * std::cos(3 * v) +
+        detail * std::sin(48 * u) * std::sin(20 * v));
   };
-  auto point = [&](double u, double v, double p[3]) {
+  auto point = [&](double u, double v, double p[3])
+  {
     const double r = radius(u, v);
     const double rho = R + r * std::cos(v);
     p[0] = rho * std::cos(u);
@@ -464,13 +470,17 @@ bool LoadTreeOrFit(const std::string& path, double tolerance, Model& model, std:
 
 const std::vector<std::string>& BuiltinNames()
 {
-  static const std::vector<std::string> names = { "moai", "pai", "bunny", "armadillo",
-    "generated", "dense" };
+  static const std::vector<std::string> names = {
+    "moai", "pai", "bunny", "armadillo", "generated", "dense"
+  };
   return names;
 }
 
 /// A built-in model or a file; `available` false (no error) when shared data is missing.
-bool LoadModelTree(const BenchOptions& opt, const std::string& name, Model& model, bool& available,
+bool LoadModelTree(const BenchOptions& opt,
+  const std::string& name,
+  Model& model,
+  bool& available,
   std::string& why)
 {
   available = true;
@@ -483,7 +493,8 @@ bool LoadModelTree(const BenchOptions& opt, const std::string& name, Model& mode
     const char* Mesh;
   };
   static const Shared shared[] = { { "moai", "slim/moai_0.02.slim2", "models/moai.off" },
-    { "pai", "slim/pai.slim2t", "" }, { "bunny", "models/bunny_pts.xyz", "models/bunny.ply" },
+    { "pai", "slim/pai.slim2t", "" },
+    { "bunny", "models/bunny_pts.xyz", "models/bunny.ply" },
     { "armadillo", "models/armadillo_pts.xyz", "models/armadillo.obj" } };
   for (const Shared& s : shared)
   {
@@ -528,8 +539,8 @@ bool LoadModelTree(const BenchOptions& opt, const std::string& name, Model& mode
   }
   if (!vtksys::SystemTools::FileExists(name, true))
   {
-    why = "'" + name + "' is neither a model name (" + "moai, pai, bunny, armadillo, generated, dense" +
-      ") nor a file";
+    why = "'" + name + "' is neither a model name (" +
+      "moai, pai, bunny, armadillo, generated, dense" + ") nor a file";
     return false;
   }
   model.Name = vtksys::SystemTools::GetFilenameWithoutLastExtension(name);
@@ -546,7 +557,10 @@ bool LoadModelTree(const BenchOptions& opt, const std::string& name, Model& mode
 
 /// LoadModelTree, then the tree written to --save-trees (so that slim render and other
 /// tools can look at exactly what was measured).
-bool LoadModel(const BenchOptions& opt, const std::string& name, Model& model, bool& available,
+bool LoadModel(const BenchOptions& opt,
+  const std::string& name,
+  Model& model,
+  bool& available,
   std::string& why)
 {
   if (!LoadModelTree(opt, name, model, available, why))
@@ -587,7 +601,8 @@ struct FrameTimes
   std::vector<double> Seconds;
   double Best() const
   {
-    return this->Seconds.empty() ? NAN : *std::min_element(this->Seconds.begin(), this->Seconds.end());
+    return this->Seconds.empty() ? NAN
+                                 : *std::min_element(this->Seconds.begin(), this->Seconds.end());
   }
   double Median() const
   {
@@ -630,7 +645,9 @@ FrameTimes TimeFrames(vtkRenderWindow* win, int frames, int warmup, double maxSe
   return times;
 }
 
-vtkSmartPointer<vtkRenderWindow> MakeWindow(const BenchOptions& opt, const int size[2], std::string& why)
+vtkSmartPointer<vtkRenderWindow> MakeWindow(const BenchOptions& opt,
+  const int size[2],
+  std::string& why)
 {
   vtkSmartPointer<vtkRenderWindow> win;
   win.TakeReference(vtkSLIMRenderWindowFactory::CreateRenderWindow(opt.Backend, why));
@@ -694,8 +711,11 @@ GLDescription DescribeGL(vtkRenderWindow* win)
 }
 
 /// CPU reference fps for the renderer's camera (best of `frames` runs).
-double CpuReferenceSeconds(vtkPolyData* tree, vtkRenderer* renderer, vtkActor* actor,
-  const int size[2], int frames)
+double CpuReferenceSeconds(vtkPolyData* tree,
+  vtkRenderer* renderer,
+  vtkActor* actor,
+  const int size[2],
+  int frames)
 {
   vtkNew<vtkSLIMRayCaster> caster;
   caster->SetInputData(tree);
@@ -709,8 +729,8 @@ double CpuReferenceSeconds(vtkPolyData* tree, vtkRenderer* renderer, vtkActor* a
     caster->Modified();
     const auto start = std::chrono::steady_clock::now();
     caster->Update();
-    best = std::min(best,
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    best = std::min(
+      best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   return best;
 }
@@ -810,7 +830,11 @@ View GetView(vtkRenderer* renderer, const int size[2])
 /// the projected sphere (perspective), centre +- r (parallel), the whole viewport when the
 /// sphere reaches the eye plane. False when the shader emits nothing (outside the view,
 /// behind the eye).
-bool BillboardRect(const View& v, const double c[3], double r, double lo[2], double hi[2],
+bool BillboardRect(const View& v,
+  const double c[3],
+  double r,
+  double lo[2],
+  double hi[2],
   bool& whole)
 {
   const double* P = v.Projection;
@@ -975,8 +999,7 @@ double LlvmpipeQuadBlockFragments(const double lo[2], const double hi[2])
 
 /// The same for a point sprite (one primitive): 16 per 4x4 block holding a covered pixel
 /// centre of the square [lo, hi).
-double LlvmpipePointBlockFragments(const double lo[2], const double hi[2], int width,
-  int height)
+double LlvmpipePointBlockFragments(const double lo[2], const double hi[2], int width, int height)
 {
   long i0, ni, j0, nj;
   CoveredRange(std::max(lo[0], 0.0), std::min(hi[0], double(width)), i0, ni);
@@ -1008,8 +1031,10 @@ Coverage ComputeCoverage(vtkPolyData* tree, vtkSLIMMapper* mapper, const View& v
   Coverage cov;
   vtkNew<vtkSLIMTreeCut> cut;
   cut->SetTree(tree);
-  static const int modes[] = { vtkSLIMTreeCut::LEAVES, vtkSLIMTreeCut::LEVEL,
-    vtkSLIMTreeCut::ERROR_THRESHOLD, vtkSLIMTreeCut::SCREEN_RADIUS };
+  static const int modes[] = { vtkSLIMTreeCut::LEAVES,
+    vtkSLIMTreeCut::LEVEL,
+    vtkSLIMTreeCut::ERROR_THRESHOLD,
+    vtkSLIMTreeCut::SCREEN_RADIUS };
   const int mode = mapper->GetCutMode();
   if (mode > vtkSLIMMapper::CUT_SCREEN_RADIUS)
   {
@@ -1033,8 +1058,7 @@ Coverage ComputeCoverage(vtkPolyData* tree, vtkSLIMMapper* mapper, const View& v
   const double* M = view.WorldToView;
   const double viewDir[3] = { -M[8], -M[9], -M[10] }; // world direction of view -z
   const double factors[2] = { 1.0, mapper->GetBlendRadiusFactor() };
-  const double support[2] = { 1.0,
-    mapper->GetBlendRadiusFactor() + mapper->GetProximityFactor() };
+  const double support[2] = { 1.0, mapper->GetBlendRadiusFactor() + mapper->GetProximityFactor() };
   const double pointSize = mapper->GetEffectivePointSpriteSize();
   for (unsigned int id : ids)
   {
@@ -1110,9 +1134,8 @@ Coverage ComputeCoverage(vtkPolyData* tree, vtkSLIMMapper* mapper, const View& v
       CoveredRange(std::max(slo[0], 0.0), std::min(shi[0], double(view.Size[0])), i0, ni);
       CoveredRange(std::max(slo[1], 0.0), std::min(shi[1], double(view.Size[1])), j0, nj);
       cov.Rect[pass] += double(ni) * double(nj);
-      cov.Blocks[pass] += point
-        ? LlvmpipePointBlockFragments(slo, shi, view.Size[0], view.Size[1])
-        : LlvmpipeQuadBlockFragments(lo, hi);
+      cov.Blocks[pass] += point ? LlvmpipePointBlockFragments(slo, shi, view.Size[0], view.Size[1])
+                                : LlvmpipeQuadBlockFragments(lo, hi);
     }
   }
   return cov;
@@ -1131,8 +1154,13 @@ struct MapperFigures
   Coverage Cov;
 };
 
-MapperFigures MeasureMapper(const BenchOptions& opt, vtkRenderWindow* win, vtkRenderer* renderer,
-  vtkSLIMMapper* mapper, vtkPolyData* tree, const int size[2], bool coverage)
+MapperFigures MeasureMapper(const BenchOptions& opt,
+  vtkRenderWindow* win,
+  vtkRenderer* renderer,
+  vtkSLIMMapper* mapper,
+  vtkPolyData* tree,
+  const int size[2],
+  bool coverage)
 {
   MapperFigures fig;
   mapper->SetMeasurePasses(false);
@@ -1157,8 +1185,11 @@ MapperFigures MeasureMapper(const BenchOptions& opt, vtkRenderWindow* win, vtkRe
 }
 
 /// vtkPolyDataMapper on the source mesh (smooth normals), framed by its own ResetCamera.
-FrameTimes MeasurePolygons(const BenchOptions& opt, const std::string& meshPath,
-  const int size[2], vtkIdType& triangles, std::string& why)
+FrameTimes MeasurePolygons(const BenchOptions& opt,
+  const std::string& meshPath,
+  const int size[2],
+  vtkIdType& triangles,
+  std::string& why)
 {
   vtkSmartPointer<vtkPolyData> mesh = ReadMesh(meshPath);
   if (!mesh)
@@ -1200,8 +1231,8 @@ struct Machine
 
 void PrintMachine(std::ostream& os, const Machine& m, const std::string& prefix)
 {
-  os << prefix << "machine: " << m.Cpu << ", nproc " << m.Cores << " (CPU reference: "
-     << m.Threads << " threads, " << vtkSMPTools::GetBackend() << ")\n"
+  os << prefix << "machine: " << m.Cpu << ", nproc " << m.Cores << " (CPU reference: " << m.Threads
+     << " threads, " << vtkSMPTools::GetBackend() << ")\n"
      << prefix << "GL renderer: " << m.GL.Renderer << " (" << m.GL.Version << "; " << m.GL.Platform
      << ")\n";
 }
@@ -1314,22 +1345,32 @@ int RunRender(const BenchOptions& opt, const int size[2])
     }
     const double ratioCpu = fig.Times.BestFps() * cpu;
     cpuRatios.push_back(ratioCpu);
-    rows.push_back({ model.Name, Grouped(model.Tree->GetNumberOfPoints()), Grouped(fig.Drawn),
-      Fixed(fig.Times.BestFps(), 2), Fixed(fig.Times.MedianFps(), 2),
-      std::to_string(fig.Times.Seconds.size()), Fixed(1.0 / cpu, 3), Fixed(ratioCpu, 1),
+    rows.push_back({ model.Name,
+      Grouped(model.Tree->GetNumberOfPoints()),
+      Grouped(fig.Drawn),
+      Fixed(fig.Times.BestFps(), 2),
+      Fixed(fig.Times.MedianFps(), 2),
+      std::to_string(fig.Times.Seconds.size()),
+      Fixed(1.0 / cpu, 3),
+      Fixed(ratioCpu, 1),
       Fixed(fig.PassMs[0], 1) + " / " + Fixed(fig.PassMs[1], 1) + " / " + Fixed(fig.PassMs[2], 1),
-      mesh, polyFps });
+      mesh,
+      polyFps });
     const char* radii[2] = { "1 (R)", "2 (1.5 R)" };
     for (int p = 0; p < 2; ++p)
     {
       const double area = fig.Cov.Area[p];
       const double frag = fig.Fragments[p] >= 0 ? double(fig.Fragments[p]) : NAN;
       const double ratio = area > 0 ? frag / area : NAN;
-      tight.push_back({ model.Name, radii[p],
-        Grouped(fig.Cov.CutNodes) + (fig.Cov.CutNodes == fig.Drawn ? "" : " (mapper: " + Grouped(fig.Drawn) + ")"),
+      tight.push_back({ model.Name,
+        radii[p],
+        Grouped(fig.Cov.CutNodes) +
+          (fig.Cov.CutNodes == fig.Drawn ? "" : " (mapper: " + Grouped(fig.Drawn) + ")"),
         Grouped(fig.Cov.Emitted[p]),
-        fig.Fragments[p] >= 0 ? Grouped(fig.Fragments[p]) : "n/a", Grouped(std::llround(area)),
-        Fixed(ratio, 3), Fixed(area > 0 ? fig.Cov.Rect[p] / area : NAN, 3),
+        fig.Fragments[p] >= 0 ? Grouped(fig.Fragments[p]) : "n/a",
+        Grouped(std::llround(area)),
+        Fixed(ratio, 3),
+        Fixed(area > 0 ? fig.Cov.Rect[p] / area : NAN, 3),
         Fixed(fig.Cov.Blocks[p] > 0 ? frag / fig.Cov.Blocks[p] : NAN, 3) });
       if (std::isfinite(ratio))
       {
@@ -1338,7 +1379,8 @@ int RunRender(const BenchOptions& opt, const int size[2])
       const double geometric = area > 0 ? fig.Cov.Rect[p] / area : NAN;
       if (std::isfinite(geometric))
       {
-        worstGeometric = std::isfinite(worstGeometric) ? std::max(worstGeometric, geometric) : geometric;
+        worstGeometric =
+          std::isfinite(worstGeometric) ? std::max(worstGeometric, geometric) : geometric;
       }
     }
     if (name == "moai")
@@ -1354,20 +1396,36 @@ int RunRender(const BenchOptions& opt, const int size[2])
   }
   std::cout << "## Frame rates (" << size[0] << "x" << size[1] << ", leaves)\n\n";
   PrintTable(std::cout,
-    { "model", "nodes", "drawn", "mapper fps best", "median", "frames", "CPU fps",
-      "mapper/CPU", "GPU ms pass 1/2/3", "source mesh", "vtkPolyDataMapper fps best / median" },
+    { "model",
+      "nodes",
+      "drawn",
+      "mapper fps best",
+      "median",
+      "frames",
+      "CPU fps",
+      "mapper/CPU",
+      "GPU ms pass 1/2/3",
+      "source mesh",
+      "vtkPolyDataMapper fps best / median" },
     rows);
   std::cout << "\nvtkPolyDataMapper: the source mesh with smooth normals (vtkPolyDataNormals), "
                "same property and lights, framed by its own ResetCamera\n";
   std::cout << "\n## Billboard tightness (fragments shaded / projected sphere areas)\n\n";
   PrintTable(std::cout,
-    { "model", "pass", "cut nodes", "billboards", "fragments", "sphere area px", "fragments/area",
-      "billboard px/area", "fragments/llvmpipe 4x4 model" },
+    { "model",
+      "pass",
+      "cut nodes",
+      "billboards",
+      "fragments",
+      "sphere area px",
+      "fragments/area",
+      "billboard px/area",
+      "fragments/llvmpipe 4x4 model" },
     tight);
   std::cout
     << "\nsphere area: exact ellipse of each drawn node's projected sphere (R in pass 1, 1.5 R "
        "in pass 2), clipped to the viewport, summed; billboards: cut nodes less those the "
-       "geometry shader skips as back-facing (oriented trees); fragments: "
+       "billboard shaders skip as back-facing (oriented trees); fragments: "
        "GL_FRAGMENT_SHADER_INVOCATIONS; billboard px: pixel centres inside the billboards "
        "(point-sprite squares, or quads for nodes beyond the largest point sprite: what a "
        "per-pixel count would give with no early depth rejection); llvmpipe 4x4 model: 16 "
@@ -1376,8 +1434,9 @@ int RunRender(const BenchOptions& opt, const int size[2])
   std::cout << "\ngoals:\n";
   if (std::isfinite(moaiFps))
   {
-    std::cout << "  moai at " << size[0] << "x" << size[1] << " >= 21.5 fps: "
-              << (moaiFps >= 21.5 ? "met" : "NOT met") << " (" << Fixed(moaiFps, 2) << ")\n";
+    std::cout << "  moai at " << size[0] << "x" << size[1]
+              << " >= 21.5 fps: " << (moaiFps >= 21.5 ? "met" : "NOT met") << " ("
+              << Fixed(moaiFps, 2) << ")\n";
   }
   const double minRatio = *std::min_element(cpuRatios.begin(), cpuRatios.end());
   std::cout << "  mapper >= 5x CPU reference: " << (minRatio >= 5 ? "met" : "NOT met")
@@ -1483,20 +1542,46 @@ int RunTable(const BenchOptions& opt, const int size[2])
   }
   const std::string loadEnd = LoadAverage();
 
-  const std::vector<std::string> header = { "model", "total nodes", "leaf nodes", "CPU fps",
-    "mapper fps (leaves)", "mapper fps (LOD)", "LOD nodes", "mapper/CPU", "LOD speed-up",
-    "LOD pixels differing", "cut ms leaves / LOD" };
+  const std::vector<std::string> header = { "model",
+    "total nodes",
+    "leaf nodes",
+    "CPU fps",
+    "mapper fps (leaves)",
+    "mapper fps (LOD)",
+    "LOD nodes",
+    "mapper/CPU",
+    "LOD speed-up",
+    "LOD pixels differing",
+    "cut ms leaves / LOD" };
   std::vector<std::vector<std::string>> rows;
   for (const TableRow& r : table)
   {
-    rows.push_back({ r.Name, Grouped(r.Nodes), Grouped(r.Leaves), Fixed(r.Cpu, 3),
-      Fixed(r.Leaf, 2), Fixed(r.Lod, 2), Grouped(r.LodDrawn), Fixed(r.Leaf / r.Cpu, 1),
-      Fixed(r.Lod / r.Leaf, 2), Fixed(100.0 * r.LodDiff, 2) + "%",
+    rows.push_back({ r.Name,
+      Grouped(r.Nodes),
+      Grouped(r.Leaves),
+      Fixed(r.Cpu, 3),
+      Fixed(r.Leaf, 2),
+      Fixed(r.Lod, 2),
+      Grouped(r.LodDrawn),
+      Fixed(r.Leaf / r.Cpu, 1),
+      Fixed(r.Lod / r.Leaf, 2),
+      Fixed(100.0 * r.LodDiff, 2) + "%",
       Fixed(r.LeafCutMs, 1) + " / " + Fixed(r.LodCutMs, 1) });
   }
   // The paper's own figures for the moai (paper-summary.md, Table 1).
-  const std::vector<std::string> paperMoai = { "moai (paper, 512x512: Pentium D 840, GeForce 7900 GTX)",
-    "6,948", "5,421", "2.91", "21.53", "-", "-", Fixed(21.53 / 2.91, 1), "-", "-", "-" };
+  const std::vector<std::string> paperMoai = {
+    "moai (paper, 512x512: Pentium D 840, GeForce 7900 GTX)",
+    "6,948",
+    "5,421",
+    "2.91",
+    "21.53",
+    "-",
+    "-",
+    Fixed(21.53 / 2.91, 1),
+    "-",
+    "-",
+    "-"
+  };
   PrintTable(std::cout, header, rows);
   std::cout << "\nCPU: vtkSLIMRayCaster (perspective, " << machine.Threads
             << " threads); the paper's CPU column is Ohtake's orthographic renderer.\n"
@@ -1511,8 +1596,9 @@ int RunTable(const BenchOptions& opt, const int size[2])
   {
     if (r.Name == "moai")
     {
-      std::cout << "  moai at " << size[0] << "x" << size[1] << " >= 21.5 fps: "
-                << (r.Leaf >= 21.5 ? "met" : "NOT met") << " (" << Fixed(r.Leaf, 2) << ")\n";
+      std::cout << "  moai at " << size[0] << "x" << size[1]
+                << " >= 21.5 fps: " << (r.Leaf >= 21.5 ? "met" : "NOT met") << " ("
+                << Fixed(r.Leaf, 2) << ")\n";
     }
   }
   double lowest = 1e300;
@@ -1528,9 +1614,10 @@ int RunTable(const BenchOptions& opt, const int size[2])
     vtksys::SystemTools::MakeDirectory(opt.Csv);
     const std::string csvPath = opt.Csv + "/table1.csv";
     std::ofstream csv(csvPath);
-    csv << "model,total_nodes,leaf_nodes,cpu_fps,mapper_fps_leaves,mapper_fps_lod,lod_nodes,"
-           "leaves_drawn,mapper_over_cpu,lod_speedup,lod_differing_fraction,cut_ms_leaves,cut_ms_lod,"
-           "pixel_threshold,source\n";
+    csv
+      << "model,total_nodes,leaf_nodes,cpu_fps,mapper_fps_leaves,mapper_fps_lod,lod_nodes,"
+         "leaves_drawn,mapper_over_cpu,lod_speedup,lod_differing_fraction,cut_ms_leaves,cut_ms_lod,"
+         "pixel_threshold,source\n";
     for (const TableRow& r : table)
     {
       csv << r.Name << "," << r.Nodes << "," << r.Leaves << "," << Fixed(r.Cpu, 4) << ","
@@ -1551,7 +1638,8 @@ int RunTable(const BenchOptions& opt, const int size[2])
     md << "- CPU: vtkSLIMRayCaster (perspective); the paper's CPU column is Ohtake's "
           "orthographic renderer\n"
        << "- LOD: `CUT_SCREEN_RADIUS` at PixelThreshold " << pixelThreshold
-       << " px (the frame's cut is recomputed on the CPU every frame: \"cut ms\"); \"LOD pixels differing\": "
+       << " px (the frame's cut is recomputed on the CPU every frame: \"cut ms\"); \"LOD pixels "
+          "differing\": "
           "covered pixels with a channel differing by more than 16/255 from the leaves image\n\n";
     std::vector<std::vector<std::string>> withPaper = rows;
     withPaper.push_back(paperMoai);
@@ -1593,10 +1681,12 @@ slim::Command slim::AddBenchCommand(CLI::App& app)
   CLI::App* cmd = app.add_subcommand("bench",
     "Benchmark vtkSLIMMapper: Table 1 of Kanai et al. 2006 (default) or, with --render, "
     "mapper / CPU / polygon frame rates and billboard tightness");
-  cmd->add_option("MODEL", opt->Models,
+  cmd->add_option("MODEL",
+    opt->Models,
     "moai, pai, bunny, armadillo (from ../shared/data), generated, dense, or a file "
     "(default: every model available)");
-  cmd->add_flag("--render", opt->Render,
+  cmd->add_flag("--render",
+    opt->Render,
     "Frame rates of the mapper, the CPU reference and vtkPolyDataMapper, and fragments per "
     "pass against the projected sphere areas");
   cmd->add_option("--csv", opt->Csv, "Write table1.csv and table1.md into this folder");
@@ -1607,31 +1697,36 @@ slim::Command slim::AddBenchCommand(CLI::App& app)
   cmd->add_option("--warmup", opt->Warmup, "Untimed frames first")
     ->check(CLI::Range(0, 1000))
     ->capture_default_str();
-  cmd->add_option("--max-seconds", opt->MaxSeconds,
-       "Stop a measurement after this long (at least 3 frames)")
+  cmd
+    ->add_option(
+      "--max-seconds", opt->MaxSeconds, "Stop a measurement after this long (at least 3 frames)")
     ->capture_default_str();
   cmd->add_option("--cpu-frames", opt->CpuFrames, "Runs of the CPU reference (best taken)")
     ->check(CLI::Range(1, 1000))
     ->capture_default_str();
-  cmd->add_option("--pixel-threshold", opt->PixelThreshold,
+  cmd->add_option("--pixel-threshold",
+    opt->PixelThreshold,
     "LOD threshold in pixels (default: the mapper's default)");
   cmd->add_option("--backend", opt->Backend, "OpenGL backend: egl, x (default: auto)");
-  cmd->add_option("--data", opt->Data,
+  cmd->add_option("--data",
+    opt->Data,
     "Folder with slim/ and models/ (default: $SLIM_SHARED_DIR/data, else ../shared/data)");
   cmd->add_option("--tolerance", opt->Tolerance, "Fit tolerance of point and mesh models")
     ->capture_default_str();
   cmd->add_option("--generated-points", opt->GeneratedPoints, "Points of the generated torus")
     ->check(CLI::Range(100, 100000000))
     ->capture_default_str();
-  cmd->add_option("--save-trees", opt->SaveTrees,
+  cmd->add_option("--save-trees",
+    opt->SaveTrees,
     "Write each model's tree (fitted or read) as NAME.vtp into this folder");
   cmd->add_option("--dense-points", opt->DensePoints, "Points of the dense (LOD) torus")
     ->check(CLI::Range(100, 100000000))
     ->capture_default_str();
   cmd->add_option("--dense-tolerance", opt->DenseTolerance, "Fit tolerance of the dense torus")
     ->capture_default_str();
-  cmd->add_option("--dense-detail", opt->DenseDetail,
-       "Relative amplitude of the dense torus' fine bumps")
+  cmd
+    ->add_option(
+      "--dense-detail", opt->DenseDetail, "Relative amplitude of the dense torus' fine bumps")
     ->capture_default_str();
   // A later value of an option replaces an earlier one (run-gpu-bench.sh appends
   // $SLIM_BENCH_ARGS to its own).

@@ -101,9 +101,12 @@ int Run(const RenderOptions& opt)
     }
   }
   const std::map<std::string, int> modes = { { "shaded", vtkSLIMMapper::SHADED },
-    { "normal", vtkSLIMMapper::NORMAL }, { "depth", vtkSLIMMapper::DEPTH },
-    { "nodes", vtkSLIMMapper::NODE_ID }, { "weights", vtkSLIMMapper::WEIGHT_SUM },
-    { "level", vtkSLIMMapper::LEVEL }, { "spheres", vtkSLIMMapper::SUPPORT_SPHERES },
+    { "normal", vtkSLIMMapper::NORMAL },
+    { "depth", vtkSLIMMapper::DEPTH },
+    { "nodes", vtkSLIMMapper::NODE_ID },
+    { "weights", vtkSLIMMapper::WEIGHT_SUM },
+    { "level", vtkSLIMMapper::LEVEL },
+    { "spheres", vtkSLIMMapper::SUPPORT_SPHERES },
     { "billboards", vtkSLIMMapper::BILLBOARDS } };
   auto mode = modes.find(opt.Mode);
   if (mode == modes.end())
@@ -141,7 +144,8 @@ int Run(const RenderOptions& opt)
   mapper->SetDisplayMode(mode->second);
   mapper->SetWeightExponent(opt.WeightExponent);
   const std::map<std::string, int> cuts = { { "leaves", vtkSLIMMapper::CUT_LEAVES },
-    { "lod", vtkSLIMMapper::CUT_SCREEN_RADIUS }, { "error", vtkSLIMMapper::CUT_ERROR_THRESHOLD },
+    { "lod", vtkSLIMMapper::CUT_SCREEN_RADIUS },
+    { "error", vtkSLIMMapper::CUT_ERROR_THRESHOLD },
     { "level", vtkSLIMMapper::CUT_LEVEL } };
   mapper->SetCutMode(cuts.at(opt.Cut));
   mapper->SetPixelThreshold(opt.PixelThreshold);
@@ -149,8 +153,8 @@ int Run(const RenderOptions& opt)
   mapper->SetLevel(opt.Level);
   mapper->SetBlendRadiusFactor(opt.BlendFactor);
   mapper->SetProximityFactor(opt.Proximity);
-  mapper->SetBlendMode(opt.Blend == "functions" ? vtkSLIMMapper::BLEND_FUNCTIONS
-                                                : vtkSLIMMapper::BLEND_HITS);
+  mapper->SetBlendMode(
+    opt.Blend == "functions" ? vtkSLIMMapper::BLEND_FUNCTIONS : vtkSLIMMapper::BLEND_HITS);
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(opt.Color[0], opt.Color[1], opt.Color[2]);
@@ -241,13 +245,12 @@ int Run(const RenderOptions& opt)
   std::cout << "wrote " << opt.Output << " (" << size[0] << "x" << size[1] << ", "
             << (opt.Reference ? "CPU reference" : "vtkSLIMMapper") << ", "
             << tree->GetNumberOfPoints() << " nodes, " << vtkSLIMTree::GetNumberOfLeaves(tree)
-            << " leaves) in " << std::fixed << std::setprecision(1) << 1000.0 * seconds
-            << " ms\n";
+            << " leaves) in " << std::fixed << std::setprecision(1) << 1000.0 * seconds << " ms\n";
   if (opt.Stats && !opt.Reference)
   {
     const char* passes[] = { "nearest hit", "blend", "resolve" };
-    std::cout << "nodes drawn: " << mapper->GetNumberOfDrawnNodes() << " (cut: " << opt.Cut
-              << ", " << mapper->GetNumberOfCulledNodes() << " culled, "
+    std::cout << "nodes drawn: " << mapper->GetNumberOfDrawnNodes() << " (cut: " << opt.Cut << ", "
+              << mapper->GetNumberOfCulledNodes() << " culled, "
               << mapper->GetNumberOfVisitedNodes() << " visited, " << std::setprecision(2)
               << mapper->GetLastCutTime() << " ms";
     if (opt.Cut == "lod")
@@ -269,21 +272,25 @@ int Run(const RenderOptions& opt)
 slim::Command slim::AddRenderCommand(CLI::App& app)
 {
   auto opt = std::make_shared<RenderOptions>();
-  CLI::App* cmd = app.add_subcommand("render",
-    "Render a SLIM surface (or a mesh / point cloud, fitted first) to a PNG, headless");
+  CLI::App* cmd = app.add_subcommand(
+    "render", "Render a SLIM surface (or a mesh / point cloud, fitted first) to a PNG, headless");
   cmd->add_option("FILE", opt->Input, "SLIM tree (.slim2t, .slim2, .vtp) or mesh / points")
     ->required();
   cmd->add_option("-o,--output", opt->Output, "PNG file to write")->required();
   cmd->add_option("--size", opt->Size, "Image size WxH")->capture_default_str();
   cmd->add_option("--backend", opt->Backend, "OpenGL backend: egl, x (default: auto)");
-  cmd->add_option("--camera", opt->Camera,
-       "azimuth,elevation,zoom applied to the camera that frames the surface")
+  cmd
+    ->add_option("--camera",
+      opt->Camera,
+      "azimuth,elevation,zoom applied to the camera that frames the surface")
     ->capture_default_str();
-  cmd->add_option("--mode", opt->Mode, "shaded, normal, depth, nodes, weights, level, spheres or billboards")
+  cmd
+    ->add_option(
+      "--mode", opt->Mode, "shaded, normal, depth, nodes, weights, level, spheres or billboards")
     ->capture_default_str();
   cmd->add_flag("--reference", opt->Reference, "Use the CPU reference ray caster");
-  cmd->add_option("--buffers", opt->Buffers,
-    "Also write Depth, Normal, Position, Mask as a .vti image");
+  cmd->add_option(
+    "--buffers", opt->Buffers, "Also write Depth, Normal, Position, Mask as a .vti image");
   cmd->add_flag("--stats", opt->Stats, "Print nodes drawn and time/fragments per pass");
   cmd->add_option("--tolerance", opt->Tolerance, "Fit tolerance when FILE is not a tree")
     ->capture_default_str();
@@ -293,17 +300,23 @@ slim::Command slim::AddRenderCommand(CLI::App& app)
   cmd->add_option("--blend-factor", opt->BlendFactor, "Blend radius in units of R")
     ->check(CLI::Range(1.0, 4.0))
     ->capture_default_str();
-  cmd->add_option("--proximity", opt->Proximity,
-       "Blend hits farther than this times R from the nearest hit are rejected")
+  cmd
+    ->add_option("--proximity",
+      opt->Proximity,
+      "Blend hits farther than this times R from the nearest hit are rejected")
     ->check(CLI::Range(0.0, 100.0))
     ->capture_default_str();
-  cmd->add_option("--blend", opt->Blend,
-       "hits: the paper's mean of the nodes' hits; functions: the zero of the summed node "
-       "polynomials along the ray (the implicit the CPU reference casts; oriented trees)")
+  cmd
+    ->add_option("--blend",
+      opt->Blend,
+      "hits: the paper's mean of the nodes' hits; functions: the zero of the summed node "
+      "polynomials along the ray (the implicit the CPU reference casts; oriented trees)")
     ->check(CLI::IsMember({ "hits", "functions" }))
     ->capture_default_str();
-  cmd->add_option("--cut", opt->Cut,
-       "Nodes to draw: leaves, lod (projected radius), error (stored error), level")
+  cmd
+    ->add_option("--cut",
+      opt->Cut,
+      "Nodes to draw: leaves, lod (projected radius), error (stored error), level")
     ->capture_default_str();
   cmd->add_option("--pixel-threshold", opt->PixelThreshold, "lod: projected radius in pixels")
     ->capture_default_str();

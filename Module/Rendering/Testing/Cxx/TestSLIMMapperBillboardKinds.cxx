@@ -48,7 +48,8 @@ int TestSLIMMapperBillboardKinds(int, char*[])
   renderer->GetActiveCamera()->Elevation(40);
   renderer->ResetCameraClippingRange();
 
-  auto renderWith = [&](double maximumPointSize) {
+  auto renderWith = [&](double maximumPointSize)
+  {
     mapper->SetMaximumPointSpriteSize(maximumPointSize);
     renWin->Render();
     return slimtest::Grab(renWin);
@@ -65,8 +66,8 @@ int TestSLIMMapperBillboardKinds(int, char*[])
     auto points = renderWith(0.0);
     auto mixed = renderWith(12.0);
     const vtkIdType covered = slimtest::CountNot(quads, Background);
-    Expect(covered > 5000, std::string(view) + ": the surface covers " +
-        std::to_string(covered) + " pixels");
+    Expect(covered > 5000,
+      std::string(view) + ": the surface covers " + std::to_string(covered) + " pixels");
     const int pointsDiff = slimtest::MaxDifference(quads, points);
     Expect(pointsDiff == 0,
       std::string(view) + ": point sprites (default) = quads (max difference " +

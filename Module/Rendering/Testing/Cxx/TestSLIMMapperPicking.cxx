@@ -17,13 +17,13 @@
 #include "vtkHardwareSelector.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
-#include "vtkPointData.h"
-#include "vtkSelection.h"
-#include "vtkSelectionNode.h"
 #include "vtkMath.h"
+#include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkPropPicker.h"
 #include "vtkRenderer.h"
+#include "vtkSelection.h"
+#include "vtkSelectionNode.h"
 #include "vtkWorldPointPicker.h"
 
 #include <cmath>
@@ -164,8 +164,8 @@ int TestSLIMMapperPicking(int, char*[])
     selector->ClearBuffers();
     Expect(checked > 50 && inside == checked,
       kind + " ids: the surface point lies in the selected node's support at " +
-        std::to_string(inside) + " of " + std::to_string(checked) + " pixels (largest |p - c| / R " +
-        std::to_string(worst) + ")");
+        std::to_string(inside) + " of " + std::to_string(checked) +
+        " pixels (largest |p - c| / R " + std::to_string(worst) + ")");
   }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
