@@ -208,6 +208,7 @@ struct vtkSLIMMapper::vtkInternals
   double RayOrigin[3][3];
   double RayDirection[3][3];
   float ImplementationPointSize = 1.0f; // GL_POINT_SIZE_RANGE's maximum
+  float PointSizeMargin = 1.0f / 64.0f; // pixels added to every point sprite
   float MaxPointSize = 1.0f;            // largest point sprite drawn this frame
   vtkOpenGLRenderWindow* PointSizeWindow = nullptr;
   bool DrawQuads[2] = { true, true };               // this frame needs the quad draws
@@ -332,12 +333,21 @@ struct vtkSLIMMapper::vtkInternals
         1.0 };
       double q[4];
       this->DCVC->MultiplyPoint(ndc, q);
+      // Parallel: the direction from the near to the far plane (not always -z: view
+      // shear), scaled to -1 in z.
+      const double farNdc[4] = { ndc[0], ndc[1], 1.0, 1.0 };
+      double f[4];
+      this->DCVC->MultiplyPoint(farNdc, f);
+      const double along[3] = {
+        f[0] / f[3] - q[0] / q[3], f[1] / f[3] - q[1] / q[3], f[2] / f[3] - q[2] / q[3]
+      };
+      const double dz = along[2] != 0.0 ? -along[2] : 1.0;
       const double originVC[4] = { this->Parallel ? q[0] / q[3] : 0.0,
         this->Parallel ? q[1] / q[3] : 0.0,
         this->Parallel ? q[2] / q[3] : 0.0,
         1.0 };
-      const double dirVC[4] = { this->Parallel ? 0.0 : q[0] / q[3],
-        this->Parallel ? 0.0 : q[1] / q[3],
+      const double dirVC[4] = { this->Parallel ? along[0] / dz : q[0] / q[3],
+        this->Parallel ? along[1] / dz : q[1] / q[3],
         this->Parallel ? -1.0 : q[2] / q[3],
         0.0 };
       double o[4];
@@ -848,10 +858,8 @@ void vtkSLIMMapper::GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shad
       gs = vtkSLIMBillboardGS;
       vtkShaderProgram::Substitute(gs, "//SLIM::BillboardBound::Dec", vtkSLIMBillboardBound);
     }
-    else
-    {
-      vtkShaderProgram::Substitute(vs, "//SLIM::BillboardBound::Dec", vtkSLIMBillboardBound);
-    }
+    // Both vertex shaders decide which nodes are point sprites.
+    vtkShaderProgram::Substitute(vs, "//SLIM::BillboardBound::Dec", vtkSLIMBillboardBound);
     shaders[vtkShader::Vertex]->SetSource(vs);
     shaders[vtkShader::Geometry]->SetSource(gs);
     shaders[vtkShader::Fragment]->SetSource(fs);
@@ -949,9 +957,15 @@ void vtkSLIMMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO,
   vtkShaderProgram* program = cellBO.Program;
   if (in.IsBillboardPass(&cellBO))
   {
-    const int oriented = this->Orientation >= 0 ? this->Orientation : (in.TreeOriented ? 1 : 0);
-    program->SetUniformi("slimOriented", oriented);
     const bool blend = in.IsBlendPass(&cellBO);
+    // The function blend sums every node whose blend sphere holds P, facing or not: its
+    // billboards are not culled as back-facing (its fragment code ignores orientation).
+    int oriented = this->Orientation >= 0 ? this->Orientation : (in.TreeOriented ? 1 : 0);
+    if (blend && this->UsesFunctionBlend())
+    {
+      oriented = 0;
+    }
+    program->SetUniformi("slimOriented", oriented);
     program->SetUniformi("slimGeometry",
       this->DisplayMode == SUPPORT_SPHERES ? 1
         : this->DisplayMode == BILLBOARDS  ? 2
@@ -960,6 +974,7 @@ void vtkSLIMMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO,
       static_cast<float>(in.ViewportSize[1]) };
     program->SetUniform2f("slimViewportSize", size);
     program->SetUniformf("slimMaxPointSize", in.MaxPointSize);
+    program->SetUniformf("slimPointSizeMargin", in.PointSizeMargin);
     program->SetUniformf("slimRadiusScale",
       static_cast<float>(in.RadiusScale * (blend ? this->BlendRadiusFactor : 1.0)));
     // Back-facing culling must bound every hit a pass can use: within R in pass 1, within
@@ -1109,6 +1124,12 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
   }
 
   in.ComputeResolveRect();
+  if (this->DisplayMode == BILLBOARDS)
+  {
+    // The point-sprite squares reach beyond the spheres' bound.
+    std::fill(in.ResolveRect, in.ResolveRect + 2, -1.0f);
+    std::fill(in.ResolveRect + 2, in.ResolveRect + 4, 1.0f);
+  }
   if (!in.PrepareTargets(renWin, w, h, this->UsesFunctionBlend() ? 4 : 1))
   {
     vtkErrorMacro("Could not allocate the float render targets.");
@@ -1118,6 +1139,9 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
   {
     GLfloat range[2] = { 1.0f, 1.0f };
     glGetFloatv(GL_POINT_SIZE_RANGE, range);
+    GLfloat granularity = 0.0f;
+    glGetFloatv(GL_POINT_SIZE_GRANULARITY, &granularity);
+    in.PointSizeMargin = std::max(1.0f / 64.0f, 0.5f * std::min(granularity, 1.0f));
     in.ImplementationPointSize = std::max(1.0f, std::min(range[1], 8192.0f));
     in.PointSizeWindow = renWin;
   }
@@ -1129,6 +1153,11 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
 
   const float zero[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
   const float one = 1.0f;
+  // Billboards and the resolve rectangle are never to be culled by the actor's face
+  // culling (restored on return).
+  vtkOpenGLState::ScopedglEnableDisable cullSaver(ostate, GL_CULL_FACE);
+  ostate->vtkglDisable(GL_CULL_FACE);
+  bool measureFrame = false;
   {
     vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
     vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
@@ -1169,7 +1198,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
         in.FrameQueryPending[q] = false;
       }
     }
-    const bool measureFrame = !this->MeasurePasses;
+    measureFrame = !this->MeasurePasses;
     if (measureFrame)
     {
       glBeginQuery(GL_TIME_ELAPSED, in.FrameQueries[in.FrameQueryIndex]);
@@ -1188,6 +1217,10 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
       {
         ready = false;
         return false;
+      }
+      if (in.IsBlendPass(&bo))
+      {
+        bo.Program->SetUniformi("slimNearestHit", in.HitTexture->GetTextureUnit());
       }
       in.NearestHitBO.IBO->Bind();
       glDrawElements(GL_POINTS, static_cast<GLsizei>(in.IndexCount), GL_UNSIGNED_INT, nullptr);
@@ -1234,11 +1267,6 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     {
       if (ready && (bo == &in.BlendBO || in.DrawQuads[1]))
       {
-        this->UpdateShaders(*bo, ren, act);
-        if (bo->Program)
-        {
-          bo->Program->SetUniformi("slimNearestHit", in.HitTexture->GetTextureUnit());
-        }
         drawNodes(*bo);
       }
     }
@@ -1251,27 +1279,12 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
 
     in.AccumFBO->DeactivateDrawBuffers();
     ostate->PopFramebufferBindings();
-    if (measureFrame)
-    {
-      // Passes 1-2 dominate; the resolve is one rectangle.
-      glEndQuery(GL_TIME_ELAPSED);
-      if (this->LastFrameTime <= 0.0)
-      {
-        // No earlier frame to report: wait for this one once, so that TimeToDraw (what
-        // vtkLODProp3D and the renderer's time allocation read) is never a placeholder.
-        GLuint64 ns = 0;
-        glGetQueryObjectui64v(in.FrameQueries[in.FrameQueryIndex], GL_QUERY_RESULT, &ns);
-        this->LastFrameTime = 1e-9 * static_cast<double>(ns);
-        this->TimeToDraw = std::max(this->LastFrameTime, 1e-6);
-      }
-      else
-      {
-        in.FrameQueryPending[in.FrameQueryIndex] = true;
-        in.FrameQueryIndex = 1 - in.FrameQueryIndex;
-      }
-    }
     if (!ready)
     {
+      if (measureFrame)
+      {
+        glEndQuery(GL_TIME_ELAPSED);
+      }
       vtkErrorMacro("The ray-casting shaders did not build; nothing drawn.");
       in.Measuring = false;
       return;
@@ -1344,6 +1357,24 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     in.HitTexture->Deactivate();
     in.EndPass();
   }
+  if (measureFrame)
+  {
+    glEndQuery(GL_TIME_ELAPSED);
+    if (this->LastFrameTime <= 0.0)
+    {
+      // No earlier frame to report: wait for this one once, so that TimeToDraw (what
+      // vtkLODProp3D and the renderer's time allocation read) is never a placeholder.
+      GLuint64 ns = 0;
+      glGetQueryObjectui64v(in.FrameQueries[in.FrameQueryIndex], GL_QUERY_RESULT, &ns);
+      this->LastFrameTime = 1e-9 * static_cast<double>(ns);
+      this->TimeToDraw = std::max(this->LastFrameTime, 1e-6);
+    }
+    else
+    {
+      in.FrameQueryPending[in.FrameQueryIndex] = true;
+      in.FrameQueryIndex = 1 - in.FrameQueryIndex;
+    }
+  }
   in.CollectPasses();
   if (this->MeasurePasses)
   {
@@ -1352,6 +1383,16 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
   }
   in.LastWindow = renWin;
   this->NumberOfDrawnNodes = static_cast<vtkIdType>(in.IndexCount);
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* act)
+{
+  // The base times its own draw on the CPU now and then (by cell count) and would replace
+  // the GPU frame time this mapper measures.
+  const double timeToDraw = this->TimeToDraw;
+  this->Superclass::RenderPieceFinish(ren, act);
+  this->TimeToDraw = timeToDraw;
 }
 
 //------------------------------------------------------------------------------
@@ -1659,6 +1700,12 @@ double vtkSLIMMapper::GetPassTime(int pass) const
 double vtkSLIMMapper::GetEffectivePointSpriteSize() const
 {
   return this->Internals->MaxPointSize;
+}
+
+//------------------------------------------------------------------------------
+double vtkSLIMMapper::GetPointSpriteMargin() const
+{
+  return this->Internals->PointSizeMargin;
 }
 
 //------------------------------------------------------------------------------

@@ -51,6 +51,8 @@
  *
  * @warning The surface is opaque: property opacity is ignored (HasTranslucent... false).
  * @warning Node coordinates are uploaded as floats relative to the tree's centre.
+ * @warning Parallel projections with a view shear (vtkCamera::SetViewShear): the rays
+ * follow the shear, but the billboards bound the spheres as if unsheared.
  * @sa vtkSLIMTree vtkSLIMRayCaster
  */
 #ifndef vtkSLIMMapper_h
@@ -248,7 +250,8 @@ public:
   vtkGetMacro(EffectivePixelThreshold, double);
   /** CPU time of the last cut, milliseconds. */
   vtkGetMacro(LastCutTime, double);
-  /** GPU time of the last measured frame (all three passes), seconds. */
+  /** GPU time of a recent frame (all three passes; read a frame late so that nothing
+   * waits, except a mapper's first frame), seconds. Also the mapper's TimeToDraw. */
   vtkGetMacro(LastFrameTime, double);
   ///@}
 
@@ -258,12 +261,15 @@ public:
    * two-triangle quads by a second draw of the same nodes (it runs only when the camera
    * and the tree's largest node make it possible). 0 (default): the OpenGL
    * implementation's limit (GL_POINT_SIZE_RANGE; 255 on Mesa's llvmpipe). The picture does
-   * not depend on it; it is here to test and profile both paths.
+   * not depend on it (except in the BILLBOARDS display mode, which shows the squares); it
+   * is here to test and profile both paths.
    */
   vtkSetClampMacro(MaximumPointSpriteSize, double, 0.0, 8192.0);
   vtkGetMacro(MaximumPointSpriteSize, double);
   /** The limit the last frame used: MaximumPointSpriteSize or the implementation's. */
   double GetEffectivePointSpriteSize() const;
+  /** Pixels added to each point sprite's side for the rasterizer's rounding of sizes. */
+  double GetPointSpriteMargin() const;
   ///@}
 
   enum Passes
@@ -311,6 +317,7 @@ protected:
   ~vtkSLIMMapper() override;
 
   void RenderPieceDraw(vtkRenderer* ren, vtkActor* act) override;
+  void RenderPieceFinish(vtkRenderer* ren, vtkActor* act) override;
   void ComputeBounds() override;
   bool GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
   void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;

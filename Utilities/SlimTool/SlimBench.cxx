@@ -1060,6 +1060,7 @@ Coverage ComputeCoverage(vtkPolyData* tree, vtkSLIMMapper* mapper, const View& v
   const double factors[2] = { 1.0, mapper->GetBlendRadiusFactor() };
   const double support[2] = { 1.0, mapper->GetBlendRadiusFactor() + mapper->GetProximityFactor() };
   const double pointSize = mapper->GetEffectivePointSpriteSize();
+  const double margin = mapper->GetPointSpriteMargin();
   for (unsigned int id : ids)
   {
     double p[3];
@@ -1119,9 +1120,9 @@ Coverage ComputeCoverage(vtkPolyData* tree, vtkSLIMMapper* mapper, const View& v
       }
       ++cov.Emitted[pass];
       cov.Area[pass] += ProjectedArea(view, c, r);
-      // As vtkSLIMBillboardBound: a point sprite of the bound's larger side (plus 1/64
-      // pixel), centred on the bound, unless that exceeds the largest point sprite.
-      const double side = std::max(hi[0] - lo[0], hi[1] - lo[1]) + 0.015625;
+      // As vtkSLIMBillboardBound: a point sprite of the bound's larger side (plus the margin
+      // for size rounding), centred on the bound, unless that exceeds the largest sprite.
+      const double side = std::max(hi[0] - lo[0], hi[1] - lo[1]) + margin;
       const bool point = side <= pointSize;
       double slo[2], shi[2];
       for (int a = 0; a < 2; ++a)

@@ -18,6 +18,7 @@ uniform int slimGeometry; // 0: quadrics; spheres and billboards are never culle
 uniform vec3 slimEyeMC;
 uniform vec3 slimViewDirMC;
 uniform vec2 slimViewportSize;
+uniform float slimPointSizeMargin; // pixels: the rasterizer's snapping of point sizes
 
 // True when every hit of the node inside its sphere (slimSupportFactor R) must face away
 // from the eye, so that the oriented passes would discard them all.
@@ -105,9 +106,9 @@ bool slimBillboardBound(vec4 center, out vec2 lo, out vec2 hi, out float depthND
   }
   lo = max(lo, vec2(-1.0));
   hi = min(hi, vec2(1.0));
-  // The square's side in pixels, with 1/64 pixel of margin for the rasterizer's
-  // sub-pixel snapping (1/256 pixel on llvmpipe and current GPUs).
-  vec2 sides = 0.5 * (hi - lo) * slimViewportSize + 0.015625;
+  // The square's side in pixels, with a margin for the rasterizer's rounding of point
+  // sizes (vtkSLIMMapper: half GL_POINT_SIZE_GRANULARITY, at least 1/64 pixel).
+  vec2 sides = 0.5 * (hi - lo) * slimViewportSize + slimPointSizeMargin;
   side = max(sides.x, sides.y);
   return true;
 }

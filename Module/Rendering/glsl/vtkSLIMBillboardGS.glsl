@@ -47,6 +47,7 @@ in vec4 coefAVSOutput[];
 in vec4 coefBVSOutput[];
 in vec2 coefCVSOutput[];
 in vec2 nodeVSOutput[];
+in float quadVSOutput[];
 
 flat out vec4 centerMCGSOutput;
 flat out vec4 coefAGSOutput;
@@ -71,10 +72,10 @@ void main()
   vec2 hi;
   float depthNDC;
   float side;
-  if (slimFacesAway(centerMCVSOutput[0], coefAVSOutput[0], coefBVSOutput[0], coefCVSOutput[0]) ||
-    !slimBillboardBound(centerMCVSOutput[0], lo, hi, depthNDC, side) || side <= slimMaxPointSize)
+  // The vertex shader decided (culled, point sprite or quad).
+  if (quadVSOutput[0] < 0.5 || !slimBillboardBound(centerMCVSOutput[0], lo, hi, depthNDC, side))
   {
-    return; // culled, or drawn as a point sprite
+    return;
   }
   emitCorner(vec2(lo.x, lo.y), depthNDC);
   emitCorner(vec2(hi.x, lo.y), depthNDC);

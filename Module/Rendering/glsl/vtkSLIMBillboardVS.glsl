@@ -25,16 +25,18 @@ in vec4 coefB;
 in vec2 coefC;
 in float levelMC;
 
+//SLIM::BillboardBound::Dec
+
+uniform float slimMaxPointSize;
+
 #ifdef SLIM_BILLBOARD_QUADS
 out vec4 centerMCVSOutput; // xyz centre, w radius
 out vec4 coefAVSOutput;
 out vec4 coefBVSOutput;
 out vec2 coefCVSOutput;
 out vec2 nodeVSOutput; // node id, level
+out float quadVSOutput;  // 1: drawn as a quad (decided here, as the point program does)
 #else
-//SLIM::BillboardBound::Dec
-
-uniform float slimMaxPointSize;
 
 // Named as the geometry shader's outputs: the fragment shaders are the same for both.
 flat out vec4 centerMCGSOutput;
@@ -48,7 +50,16 @@ void main()
 {
   vec4 center = vec4(vertexMC.xyz, radiusMC);
   vec2 node = vec2(float(gl_VertexID), levelMC);
+  // The same decision in the point and the quad programs, both in a vertex shader, so
+  // that no node is drawn twice (the blend is additive) or not at all.
+  vec2 lo;
+  vec2 hi;
+  float depthNDC;
+  float side;
+  bool visible = !slimFacesAway(center, coefA, coefB, coefC) &&
+    slimBillboardBound(center, lo, hi, depthNDC, side);
 #ifdef SLIM_BILLBOARD_QUADS
+  quadVSOutput = (visible && side > slimMaxPointSize) ? 1.0 : 0.0;
   centerMCVSOutput = center;
   coefAVSOutput = coefA;
   coefBVSOutput = coefB;
@@ -61,12 +72,7 @@ void main()
   coefBGSOutput = coefB;
   coefCGSOutput = coefC;
   nodeGSOutput = node;
-  vec2 lo;
-  vec2 hi;
-  float depthNDC;
-  float side;
-  bool drawn = !slimFacesAway(center, coefA, coefB, coefC) &&
-    slimBillboardBound(center, lo, hi, depthNDC, side) && side <= slimMaxPointSize;
+  bool drawn = visible && side <= slimMaxPointSize;
   gl_Position = drawn ? vec4(0.5 * (lo + hi), depthNDC, 1.0) : vec4(0.0, 0.0, 2.0, 1.0);
   gl_PointSize = drawn ? side : 1.0;
 #endif

@@ -36,8 +36,11 @@ bool CheckClearColor(vtkRenderWindow* win, int w, int h, const char* what)
     return false;
   }
   // Background is (0.2, 0.4, 0.6): check the corners and the centre.
-  const vtkIdType probes[] = { 0, w - 1, static_cast<vtkIdType>(w) * (h - 1),
-    static_cast<vtkIdType>(w) * h - 1, static_cast<vtkIdType>(w) * (h / 2) + w / 2 };
+  const vtkIdType probes[] = { 0,
+    w - 1,
+    static_cast<vtkIdType>(w) * (h - 1),
+    static_cast<vtkIdType>(w) * h - 1,
+    static_cast<vtkIdType>(w) * (h / 2) + w / 2 };
   for (vtkIdType p : probes)
   {
     unsigned char rgb[3];

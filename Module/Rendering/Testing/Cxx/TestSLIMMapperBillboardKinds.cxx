@@ -4,7 +4,7 @@
 // size and as a quad otherwise (MaximumPointSpriteSize). The picture must not depend on
 // the kind: all quads, all points and a mix give the same image, at a distance and in a
 // close-up whose nodes exceed any point sprite. Switching the blend mode and back gives
-// the same image again.
+// the same image again, and the actor's face culling changes nothing.
 #include "vtkSLIMMapper.h"
 
 #include "slimTestRendering.h"
@@ -91,5 +91,19 @@ int TestSLIMMapperBillboardKinds(int, char*[])
     "the function blend draws the surface (" + std::to_string(coveredFunctions) +
       " pixels), not the same picture as the blend of hits");
   Expect(slimtest::MaxDifference(hits, hitsAgain) == 0, "back to the blend of hits: same picture");
+
+  // The actor's face culling does not apply to billboards (quads included) or the resolve.
+  for (const bool front : { false, true })
+  {
+    actor->GetProperty()->SetFrontfaceCulling(front);
+    actor->GetProperty()->SetBackfaceCulling(!front);
+    auto culledQuads = renderWith(1.0);
+    auto culledPoints = renderWith(0.0);
+    Expect(slimtest::MaxDifference(hits, culledQuads) == 0 &&
+        slimtest::MaxDifference(hits, culledPoints) == 0,
+      std::string(front ? "front" : "back") + "-face culling on the actor: same picture");
+  }
+  actor->GetProperty()->SetFrontfaceCulling(false);
+  actor->GetProperty()->SetBackfaceCulling(false);
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

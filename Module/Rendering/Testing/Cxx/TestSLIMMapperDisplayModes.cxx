@@ -31,15 +31,20 @@ int TestSLIMMapperDisplayModes(int argc, char* argv[])
   vtkDataArray* parent = tree->GetPointData()->GetArray("Parent");
   for (vtkIdType i = 0; i < tree->GetNumberOfPoints(); ++i)
   {
-    const vtkIdType top = level->GetComponent(i, 0) == 0 ? i : static_cast<vtkIdType>(parent->GetComponent(i, 0));
+    const vtkIdType top =
+      level->GetComponent(i, 0) == 0 ? i : static_cast<vtkIdType>(parent->GetComponent(i, 0));
     const bool left = tree->GetPoint(top)[0] < 0.0;
     if ((left && level->GetComponent(i, 0) == 0) || (!left && level->GetComponent(i, 0) == 1))
     {
       mixed->InsertNextId(i);
     }
   }
-  const int modes[6] = { vtkSLIMMapper::SHADED, vtkSLIMMapper::NORMAL, vtkSLIMMapper::DEPTH,
-    vtkSLIMMapper::LEVEL, vtkSLIMMapper::SUPPORT_SPHERES, vtkSLIMMapper::BILLBOARDS };
+  const int modes[6] = { vtkSLIMMapper::SHADED,
+    vtkSLIMMapper::NORMAL,
+    vtkSLIMMapper::DEPTH,
+    vtkSLIMMapper::LEVEL,
+    vtkSLIMMapper::SUPPORT_SPHERES,
+    vtkSLIMMapper::BILLBOARDS };
   vtkNew<vtkCamera> camera;
   for (int i = 0; i < 6; ++i)
   {

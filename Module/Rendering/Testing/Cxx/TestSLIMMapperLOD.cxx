@@ -91,7 +91,8 @@ int TestSLIMMapperLOD(int, char*[])
   Expect(mapper->GetNumberOfCulledNodes() > 100,
     "culling removes off-screen nodes (" + std::to_string(mapper->GetNumberOfCulledNodes()) +
       " of " + std::to_string(drawnUnculled) + ")");
-  Expect(slimtest::MaxDifference(unculled, culled) == 0, "culling leaves the picture bit-identical");
+  Expect(
+    slimtest::MaxDifference(unculled, culled) == 0, "culling leaves the picture bit-identical");
 
   // 2. A large tree: 5 levels, 163,840 leaves, seen small enough that the leaves are under
   // a pixel. LOD at the default threshold vs leaves.
@@ -126,8 +127,9 @@ int TestSLIMMapperLOD(int, char*[])
   renderer->ResetCameraClippingRange();
   renWin->Render();
   const vtkIdType zoomedIn = mapper->GetNumberOfDrawnNodes();
-  Expect(zoomedIn > lodCount, "zooming in refines the cut (" + std::to_string(zoomedIn) +
-      " nodes vs " + std::to_string(lodCount) + ")");
+  Expect(zoomedIn > lodCount,
+    "zooming in refines the cut (" + std::to_string(zoomedIn) + " nodes vs " +
+      std::to_string(lodCount) + ")");
   camera->Zoom(1.0 / 1.6);
   renderer->ResetCameraClippingRange();
   renWin->Render();
@@ -154,7 +156,7 @@ int TestSLIMMapperLOD(int, char*[])
   renWin->Render();
   auto inside = slimtest::Grab(renWin);
   Expect(glGetError() == GL_NO_ERROR, "no GL error with the camera inside the supports");
-  Expect(slimtest::CountNot(inside, Background) > 1000,
-    "from within the supports, the surface is seen");
+  Expect(
+    slimtest::CountNot(inside, Background) > 1000, "from within the supports, the surface is seen");
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -17,6 +17,7 @@
 #include "vtkRenderer.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
 #include <iostream>
 
 namespace
@@ -74,7 +75,8 @@ int TestSLIMMapperLifecycle(int, char*[])
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawFbo);
     unsigned int cachedDraw = 0, cachedRead = 0;
     ogl->GetState()->GetCurrentDrawFramebufferState(cachedDraw, cachedRead);
-    Expect(static_cast<unsigned int>(drawFbo) == cachedDraw, "draw framebuffer matches the state cache");
+    Expect(
+      static_cast<unsigned int>(drawFbo) == cachedDraw, "draw framebuffer matches the state cache");
     GLboolean blend = glIsEnabled(GL_BLEND);
     Expect((blend == GL_TRUE) == ogl->GetState()->GetEnumState(GL_BLEND),
       "blend enable matches the state cache");
@@ -135,11 +137,16 @@ int TestSLIMMapperLifecycle(int, char*[])
   renWin->SetSize(100, 100);
   long rssAfterWarmup = 0;
   bool glError = false;
+  bool gpuTimes = true;
   for (int frame = 0; frame < 500; ++frame)
   {
     renderer->GetActiveCamera()->Azimuth(0.72);
     renWin->Render();
     glError = glError || glGetError() != GL_NO_ERROR;
+    // TimeToDraw is the GPU frame time every frame (the base class would put its own CPU
+    // timing there every 101st frame).
+    gpuTimes =
+      gpuTimes && torusMapper->GetTimeToDraw() == std::max(torusMapper->GetLastFrameTime(), 1e-6);
     if (frame == 49)
     {
       rssAfterWarmup = slimtest::ResidentBytes();
@@ -147,6 +154,7 @@ int TestSLIMMapperLifecycle(int, char*[])
   }
   const long growth = slimtest::ResidentBytes() - rssAfterWarmup;
   Expect(!glError, "no GL error in 500 frames");
+  Expect(gpuTimes, "TimeToDraw is the measured GPU frame time in every frame");
   Expect(growth < 16L * 1024 * 1024,
     "resident memory grew by " + std::to_string(growth / 1024) + " KiB over 450 frames");
   std::cout << "memory growth over 450 frames: " << growth / 1024 << " KiB\n";

@@ -26,7 +26,8 @@ int TestSLIMMapperNodes(int argc, char* argv[])
 
   const double normal[3] = { 0.3, 1.0, 0.6 };
   vtkSmartPointer<vtkPolyData> trees[3] = { slimtest::SphereTree(-2.2, 0, 0, 0.8, 1.0),
-    slimtest::EllipsoidTree(0, 0, 0, 0.5, 0.9, 0.6, 1.0), slimtest::PlaneTree(2.2, 0, 0, normal, 0.9) };
+    slimtest::EllipsoidTree(0, 0, 0, 0.5, 0.9, 0.6, 1.0),
+    slimtest::PlaneTree(2.2, 0, 0, normal, 0.9) };
   const double colors[3][3] = { { 0.9, 0.55, 0.3 }, { 0.4, 0.8, 0.4 }, { 0.35, 0.6, 0.9 } };
   for (int i = 0; i < 3; ++i)
   {

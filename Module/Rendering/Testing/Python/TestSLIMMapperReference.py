@@ -12,7 +12,7 @@ scenes that fall short are held to their measured figures so that a regression s
 fails: the torus with the blend of hits (98.6% / 98.9%: where neighbouring patches
 disagree, the mean of their hits is not the zero of their blend) and the authors' pai with
 either blend (one plane per triangle: at its creases the weights vary fast along the ray,
-and the GPU takes them at the pass-1 hit; normals within 3 degrees on ~85-88%, depth on
+and the GPU takes them at the pass-1 hit; normals within 3 degrees on ~85-90%, depth on
 ~96-97%).
 """
 
@@ -199,7 +199,7 @@ def main():
                 ("moai_0.02.slim2", 10, 30, SPEC, vtkSLIMMapper.BLEND_HITS),
                 ("moai_0.02.slim2", 10, 30, SPEC, functions),
                 ("pai.slim2t", 30, 40, (0.95, 0.82, 0.005), vtkSLIMMapper.BLEND_HITS),
-                ("pai.slim2t", 30, 40, (0.96, 0.86, 0.005), functions)):
+                ("pai.slim2t", 30, 40, (0.96, 0.88, 0.005), functions)):
             reader = vtkSLIMReader()
             reader.SetFileName(os.path.join(shared, "data", "slim", fname))
             reader.Update()
