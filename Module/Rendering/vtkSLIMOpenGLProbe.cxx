@@ -39,6 +39,8 @@ bool vtkSLIMOpenGLProbe::Probe(vtkRenderWindow* window)
   this->ShadingLanguageVersion.clear();
   this->MaxTextureSize = 0;
   this->MaxViewportDims[0] = this->MaxViewportDims[1] = 0;
+  this->PointSizeRange[0] = this->PointSizeRange[1] = 0.0;
+  this->PointSizeGranularity = 0.0;
   this->FloatBlending = false;
   this->FloatBlendingDetail.clear();
   if (!win)
@@ -59,6 +61,13 @@ bool vtkSLIMOpenGLProbe::Probe(vtkRenderWindow* window)
   this->ShadingLanguageVersion = GLString(GL_SHADING_LANGUAGE_VERSION);
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &this->MaxTextureSize);
   glGetIntegerv(GL_MAX_VIEWPORT_DIMS, this->MaxViewportDims);
+  GLfloat pointSizes[2] = { 0.0f, 0.0f };
+  GLfloat granularity = 0.0f;
+  glGetFloatv(GL_POINT_SIZE_RANGE, pointSizes);
+  glGetFloatv(GL_POINT_SIZE_GRANULARITY, &granularity);
+  this->PointSizeRange[0] = pointSizes[0];
+  this->PointSizeRange[1] = pointSizes[1];
+  this->PointSizeGranularity = granularity;
   this->FloatBlending = this->ProbeFloatBlending(win);
   this->Modified();
   return true;
@@ -180,6 +189,9 @@ void vtkSLIMOpenGLProbe::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Version: " << this->Version << "\n";
   os << indent << "ShadingLanguageVersion: " << this->ShadingLanguageVersion << "\n";
   os << indent << "MaxTextureSize: " << this->MaxTextureSize << "\n";
+  os << indent << "PointSizeRange: " << this->PointSizeRange[0] << " " << this->PointSizeRange[1]
+     << "\n";
+  os << indent << "PointSizeGranularity: " << this->PointSizeGranularity << "\n";
   os << indent << "MaxViewportDims: " << this->MaxViewportDims[0] << " x "
      << this->MaxViewportDims[1] << "\n";
   os << indent << "FloatBlending: " << (this->FloatBlending ? "yes" : "no") << " ("

@@ -43,6 +43,9 @@ public:
   std::string GetShadingLanguageVersion() const { return this->ShadingLanguageVersion; }
   vtkGetMacro(MaxTextureSize, int);
   vtkGetVector2Macro(MaxViewportDims, int);
+  /** GL_POINT_SIZE_RANGE and GL_POINT_SIZE_GRANULARITY (vtkSLIMMapper's point sprites). */
+  vtkGetVector2Macro(PointSizeRange, double);
+  vtkGetMacro(PointSizeGranularity, double);
   vtkGetMacro(FloatBlending, bool);
   std::string GetFloatBlendingDetail() const { return this->FloatBlendingDetail; }
   ///@}
@@ -57,6 +60,8 @@ protected:
   std::string ShadingLanguageVersion;
   int MaxTextureSize = 0;
   int MaxViewportDims[2] = { 0, 0 };
+  double PointSizeRange[2] = { 0.0, 0.0 };
+  double PointSizeGranularity = 0.0;
   bool FloatBlending = false;
   std::string FloatBlendingDetail;
 

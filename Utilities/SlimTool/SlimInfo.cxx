@@ -135,6 +135,8 @@ int ReportGL(const InfoOptions& opt)
               << "  max texture:     " << probe->GetMaxTextureSize() << "\n"
               << "  max viewport:    " << probe->GetMaxViewportDims()[0] << " x "
               << probe->GetMaxViewportDims()[1] << "\n"
+              << "  point sprites:   up to " << probe->GetPointSizeRange()[1]
+              << " px, granularity " << probe->GetPointSizeGranularity() << " px\n"
               << "  RGBA32F additive blending, 2 draw buffers: "
               << (probe->GetFloatBlending() ? "yes" : "NO") << " ("
               << probe->GetFloatBlendingDetail() << ")\n";
