@@ -12,6 +12,7 @@ set(shader_files
   glsl/vtkSLIMBlendFS.glsl
   glsl/vtkSLIMNearestHitFS.glsl
   glsl/vtkSLIMProbeBlendFS.glsl
+  glsl/vtkSLIMRefineFS.glsl
   glsl/vtkSLIMRayQuadric.glsl
   glsl/vtkSLIMResolveDec.glsl
   glsl/vtkSLIMResolveDepthImpl.glsl

@@ -20,8 +20,10 @@
 #include "vtkOpenGLCamera.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLIndexBufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
+#include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
@@ -45,6 +47,7 @@
 #include "vtkSLIMBlendFS.h"
 #include "vtkSLIMNearestHitFS.h"
 #include "vtkSLIMRayQuadric.h"
+#include "vtkSLIMRefineFS.h"
 #include "vtkSLIMResolveDec.h"
 #include "vtkSLIMResolveDepthImpl.h"
 #include "vtkSLIMResolveModeImpl.h"
@@ -167,6 +170,10 @@ struct vtkSLIMMapper::vtkInternals
   vtkSmartPointer<vtkTextureObject> AccumGradient;  // RGBA32F (sum w grad f, sum w)
   vtkSmartPointer<vtkTextureObject> AccumOffset;    // R32F sum w s; function blend: RGBA32F
   vtkSmartPointer<vtkTextureObject> AccumCurvature; // function blend: RGBA32F sum w M D
+  vtkSmartPointer<vtkTextureObject> RefinedHit;     // function blend, refined: RG32F
+  vtkSmartPointer<vtkOpenGLFramebufferObject> RefineFBO;
+  std::unique_ptr<vtkOpenGLQuadHelper> RefineQuad;
+  vtkTextureObject* ResolveHit = nullptr; // what the resolve reads: HitTexture or RefinedHit
   int TargetSize[2] = { 0, 0 };
 
   // Node buffers (owned so that the VBO cache keys stay valid).
@@ -470,6 +477,19 @@ struct vtkSLIMMapper::vtkInternals
         t->ReleaseGraphicsResources(win);
       }
     }
+    if (this->RefineFBO)
+    {
+      this->RefineFBO->ReleaseGraphicsResources(win);
+      this->RefinedHit->ReleaseGraphicsResources(win);
+    }
+    if (this->RefineQuad)
+    {
+      this->RefineQuad->ReleaseGraphicsResources(win);
+    }
+    this->RefineQuad.reset();
+    this->RefineFBO = nullptr;
+    this->RefinedHit = nullptr;
+    this->ResolveHit = nullptr;
     this->HitFBO = nullptr;
     this->AccumFBO = nullptr;
     this->HitTexture = nullptr;
@@ -1210,6 +1230,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     glEnable(GL_PROGRAM_POINT_SIZE);
     // One draw of the node indices with the helper's program; false if it did not build.
     bool ready = true;
+    vtkTextureObject* blendSource = in.HitTexture; // the hits pass 2 blends around
     auto drawNodes = [&](vtkOpenGLHelper& bo)
     {
       this->UpdateShaders(bo, ren, act);
@@ -1220,7 +1241,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
       }
       if (in.IsBlendPass(&bo))
       {
-        bo.Program->SetUniformi("slimNearestHit", in.HitTexture->GetTextureUnit());
+        bo.Program->SetUniformi("slimNearestHit", blendSource->GetTextureUnit());
       }
       in.NearestHitBO.IBO->Bind();
       glDrawElements(GL_POINTS, static_cast<GLsizei>(in.IndexCount), GL_UNSIGNED_INT, nullptr);
@@ -1271,6 +1292,70 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
       }
     }
     in.HitTexture->Deactivate();
+    in.ResolveHit = in.HitTexture;
+    if (ready && this->UsesFunctionBlend() && this->FunctionBlendRefinement)
+    {
+      // Refinement: move the hits to the roots of their summed polynomials, blend again.
+      if (!in.RefinedHit || in.RefinedHit->GetContext() != renWin)
+      {
+        in.RefinedHit = MakeFloatTarget(renWin, w, h, 2);
+        in.RefineFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+        in.RefineFBO->SetContext(renWin);
+        in.RefineFBO->Bind();
+        in.RefineFBO->AddColorAttachment(0, in.RefinedHit);
+      }
+      else if (static_cast<int>(in.RefinedHit->GetWidth()) != w ||
+        static_cast<int>(in.RefinedHit->GetHeight()) != h)
+      {
+        in.RefinedHit->Resize(w, h);
+      }
+      if (!in.RefineQuad)
+      {
+        in.RefineQuad.reset(new vtkOpenGLQuadHelper(renWin, nullptr, vtkSLIMRefineFS, ""));
+      }
+      else
+      {
+        renWin->GetShaderCache()->ReadyShaderProgram(in.RefineQuad->Program);
+      }
+      vtkShaderProgram* refine = in.RefineQuad->Program;
+      if (refine)
+      {
+        in.RefineFBO->Bind();
+        in.RefineFBO->ActivateDrawBuffers(1);
+        ostate->vtkglDisable(GL_BLEND);
+        ostate->vtkglDisable(GL_DEPTH_TEST);
+        in.HitTexture->Activate();
+        in.AccumGradient->Activate();
+        in.AccumOffset->Activate();
+        refine->SetUniformi("slimNearestHit", in.HitTexture->GetTextureUnit());
+        refine->SetUniformi("slimAccumGradient", in.AccumGradient->GetTextureUnit());
+        refine->SetUniformi("slimAccumOffset", in.AccumOffset->GetTextureUnit());
+        in.RefineQuad->Render();
+        in.AccumOffset->Deactivate();
+        in.AccumGradient->Deactivate();
+        in.HitTexture->Deactivate();
+        // The second blend: around the refined hits, with no depth test (a refined hit
+        // may lie in front of pass 1's depth).
+        in.AccumFBO->Bind();
+        in.AccumFBO->ActivateDrawBuffers(accumTargets);
+        for (unsigned int k = 0; k < accumTargets; ++k)
+        {
+          glClearBufferfv(GL_COLOR, static_cast<GLint>(k), zero);
+        }
+        ostate->vtkglEnable(GL_BLEND);
+        in.RefinedHit->Activate();
+        blendSource = in.RefinedHit;
+        for (vtkOpenGLHelper* bo : { &in.BlendBO, &in.BlendQuadBO })
+        {
+          if (ready && (bo == &in.BlendBO || in.DrawQuads[1]))
+          {
+            drawNodes(*bo);
+          }
+        }
+        in.RefinedHit->Deactivate();
+        in.ResolveHit = in.RefinedHit;
+      }
+    }
     in.EndPass();
     if (!programPointSize)
     {
@@ -1316,7 +1401,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
       in.LevelTexture->CreateTextureBuffer(
         static_cast<unsigned int>(in.Levels->GetNumberOfTuples()), 1, VTK_FLOAT, in.LevelBuffer);
     }
-    in.HitTexture->Activate();
+    in.ResolveHit->Activate();
     in.AccumGradient->Activate();
     in.AccumOffset->Activate();
     vtkTextureObject* curvature =
@@ -1338,7 +1423,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     }
     if (program)
     {
-      program->SetUniformi("slimNearestHit", in.HitTexture->GetTextureUnit());
+      program->SetUniformi("slimNearestHit", in.ResolveHit->GetTextureUnit());
       program->SetUniformi("slimAccumGradient", in.AccumGradient->GetTextureUnit());
       program->SetUniformi("slimAccumOffset", in.AccumOffset->GetTextureUnit());
       program->SetUniformi("slimAccumCurvature", curvature->GetTextureUnit());
@@ -1354,7 +1439,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     }
     in.AccumOffset->Deactivate();
     in.AccumGradient->Deactivate();
-    in.HitTexture->Deactivate();
+    in.ResolveHit->Deactivate();
     in.EndPass();
   }
   if (measureFrame)
@@ -1581,8 +1666,10 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
   win->MakeCurrent();
   vtkOpenGLState* ostate = win->GetState();
   ostate->PushReadFramebufferBinding();
-  in.HitFBO->Bind(GL_READ_FRAMEBUFFER);
-  in.HitFBO->ActivateReadBuffer(0);
+  vtkOpenGLFramebufferObject* hitFBO =
+    in.ResolveHit == in.RefinedHit.Get() ? in.RefineFBO.Get() : in.HitFBO.Get();
+  hitFBO->Bind(GL_READ_FRAMEBUFFER);
+  hitFBO->ActivateReadBuffer(0);
   // Tightly packed rows whatever the widths.
   GLint packAlignment = 4;
   glGetIntegerv(GL_PACK_ALIGNMENT, &packAlignment);
@@ -1725,6 +1812,8 @@ void vtkSLIMMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BlendRadiusFactor: " << this->BlendRadiusFactor << "\n";
   os << indent << "ProximityFactor: " << this->ProximityFactor << "\n";
   os << indent << "WeightExponent: " << this->WeightExponent << "\n";
+  os << indent << "FunctionBlendRefinement: " << (this->FunctionBlendRefinement ? "On" : "Off")
+     << "\n";
   os << indent << "BlendMode: " << (this->BlendMode == BLEND_FUNCTIONS ? "Functions" : "Hits")
      << "\n";
   os << indent << "Orientation: " << this->Orientation << "\n";

@@ -145,6 +145,17 @@ public:
 
   ///@{
   /**
+   * BLEND_FUNCTIONS only: blend a second time around the first estimate (the roots of the
+   * summed polynomials), so that the weights and polynomials are taken there rather than
+   * at the nearest node's hit; one more blend pass and a full-screen pass (default off).
+   */
+  vtkSetMacro(FunctionBlendRefinement, bool);
+  vtkGetMacro(FunctionBlendRefinement, bool);
+  vtkBooleanMacro(FunctionBlendRefinement, bool);
+  ///@}
+
+  ///@{
+  /**
    * Orientation: -1 (default) from the tree's `SLIMOriented` field, 1 oriented (only hits
    * where the ray enters the surface), 0 unoriented (any hit).
    */
@@ -348,6 +359,7 @@ protected:
   double ProximityFactor = 1.0;
   int WeightExponent = 1;
   int BlendMode = BLEND_HITS;
+  bool FunctionBlendRefinement = false;
   int Orientation = -1;
   bool MeasurePasses = false;
   double MaximumPointSpriteSize = 0.0;

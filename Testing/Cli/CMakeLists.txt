@@ -164,6 +164,14 @@ set_tests_properties(SLIM::Cli-RenderFunctionBlend PROPERTIES
   ENVIRONMENT "SLIM_GL_BACKEND=egl;DISPLAY="
   FIXTURES_REQUIRED slim_render_torus
   PASS_REGULAR_EXPRESSION "wrote [^\n]*100x100, vtkSLIMMapper")
+add_test(NAME SLIM::Cli-RenderRefinedBlend
+  COMMAND "$<TARGET_FILE:slim>" render "${render_out}/torus.vtp" -o "${render_out}/torus-r.png"
+          --size 100x100 --blend refined --buffers "${render_out}/torus-r.vti")
+set_tests_properties(SLIM::Cli-RenderRefinedBlend PROPERTIES
+  LABELS "cli;egl"
+  ENVIRONMENT "SLIM_GL_BACKEND=egl;DISPLAY="
+  FIXTURES_REQUIRED slim_render_torus
+  PASS_REGULAR_EXPRESSION "wrote [^\n]*100x100, vtkSLIMMapper")
 add_test(NAME SLIM::Cli-RenderBadBlend
   COMMAND "$<TARGET_FILE:slim>" render "${render_out}/torus.vtp" -o "${render_out}/x.png" --blend mean)
 set_tests_properties(SLIM::Cli-RenderBadBlend PROPERTIES

@@ -6,10 +6,10 @@
 #include "SlimTreeFile.h"
 
 #include "vtkSLIMEGLRenderWindow.h"
-#include "vtkSLIMReader.h"
-#include "vtkSLIMTree.h"
 #include "vtkSLIMOpenGLProbe.h"
+#include "vtkSLIMReader.h"
 #include "vtkSLIMRenderWindowFactory.h"
+#include "vtkSLIMTree.h"
 
 #include "vtkDataArray.h"
 #include "vtkNew.h"
@@ -135,8 +135,8 @@ int ReportGL(const InfoOptions& opt)
               << "  max texture:     " << probe->GetMaxTextureSize() << "\n"
               << "  max viewport:    " << probe->GetMaxViewportDims()[0] << " x "
               << probe->GetMaxViewportDims()[1] << "\n"
-              << "  point sprites:   up to " << probe->GetPointSizeRange()[1]
-              << " px, granularity " << probe->GetPointSizeGranularity() << " px\n"
+              << "  point sprites:   up to " << probe->GetPointSizeRange()[1] << " px, granularity "
+              << probe->GetPointSizeGranularity() << " px\n"
               << "  RGBA32F additive blending, 2 draw buffers: "
               << (probe->GetFloatBlending() ? "yes" : "NO") << " ("
               << probe->GetFloatBlendingDetail() << ")\n";
@@ -148,16 +148,18 @@ int ReportGL(const InfoOptions& opt)
 slim::Command slim::AddInfoCommand(CLI::App& app)
 {
   auto opt = std::make_shared<InfoOptions>();
-  CLI::App* cmd =
-    app.add_subcommand("info",
-      "Versions; with FILE, a summary of a SLIM tree file; with --gl, what each OpenGL "
-      "backend offers here");
+  CLI::App* cmd = app.add_subcommand("info",
+    "Versions; with FILE, a summary of a SLIM tree file; with --gl, what each OpenGL "
+    "backend offers here");
   cmd->add_flag("--gl", opt->GL, "Probe the OpenGL backends (context, limits, float blending)");
   cmd->add_option("--backend", opt->Backend, "Probe only this backend (egl, x, osmesa)");
   cmd->add_option("FILE", opt->File, "A SLIM tree file (.slim2t, .slim2, .vtp) to summarise");
-  cmd->add_option("--format", opt->Format, "Format of FILE: auto (from the extension), slim2t, "
-                                           "slim2 or vtp");
-  return [opt]() {
+  cmd->add_option("--format",
+    opt->Format,
+    "Format of FILE: auto (from the extension), slim2t, "
+    "slim2 or vtp");
+  return [opt]()
+  {
     std::cout << "SLIM-VTK " << SLIM_VERSION << "\n"
               << "VTK " << vtkVersion::GetVTKVersion() << "\n";
     if (!opt->File.empty())

@@ -154,7 +154,8 @@ int Run(const RenderOptions& opt)
   mapper->SetBlendRadiusFactor(opt.BlendFactor);
   mapper->SetProximityFactor(opt.Proximity);
   mapper->SetBlendMode(
-    opt.Blend == "functions" ? vtkSLIMMapper::BLEND_FUNCTIONS : vtkSLIMMapper::BLEND_HITS);
+    opt.Blend == "hits" ? vtkSLIMMapper::BLEND_HITS : vtkSLIMMapper::BLEND_FUNCTIONS);
+  mapper->SetFunctionBlendRefinement(opt.Blend == "refined");
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(opt.Color[0], opt.Color[1], opt.Color[2]);
@@ -310,8 +311,9 @@ slim::Command slim::AddRenderCommand(CLI::App& app)
     ->add_option("--blend",
       opt->Blend,
       "hits: the paper's mean of the nodes' hits; functions: the zero of the summed node "
-      "polynomials along the ray (the implicit the CPU reference casts; oriented trees)")
-    ->check(CLI::IsMember({ "hits", "functions" }))
+      "polynomials along the ray (the implicit the CPU reference casts; oriented trees); "
+      "refined: functions, blended again around that zero (one more blend pass)")
+    ->check(CLI::IsMember({ "hits", "functions", "refined" }))
     ->capture_default_str();
   cmd
     ->add_option("--cut",

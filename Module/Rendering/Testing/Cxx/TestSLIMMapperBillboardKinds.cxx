@@ -84,6 +84,18 @@ int TestSLIMMapperBillboardKinds(int, char*[])
   auto hits = renderWith(0.0);
   mapper->SetBlendModeToFunctions();
   auto functions = renderWith(0.0);
+  mapper->FunctionBlendRefinementOn();
+  auto refined = renderWith(0.0);
+  auto refinedQuads = renderWith(1.0);
+  renWin->SetSize(200, 150); // targets resized, refinement target included
+  renderWith(0.0);
+  renWin->SetSize(300, 300);
+  auto refinedAgain = renderWith(0.0);
+  Expect(slimtest::CountNot(refined, Background) > 5000 &&
+      slimtest::MaxDifference(refined, refinedQuads) == 0 &&
+      slimtest::MaxDifference(refined, refinedAgain) == 0,
+    "the refined function blend: the same picture with quads and after a resize");
+  mapper->FunctionBlendRefinementOff();
   mapper->SetBlendModeToHits();
   auto hitsAgain = renderWith(0.0);
   const vtkIdType coveredFunctions = slimtest::CountNot(functions, Background);

@@ -7,13 +7,14 @@ no hit) differing on <= 0.5% of the pixels.
 The paper's blend of per-node hits (BLEND_HITS, the default) meets them for one-node
 quadrics and the authors' moai (when ../shared is present); the function blend
 (BLEND_FUNCTIONS: the zero of the summed node polynomials, the implicit the CPU reference
-casts) meets them on the generated torus of second-order patches and the moai too. The
-scenes that fall short are held to their measured figures so that a regression still
-fails: the torus with the blend of hits (98.6% / 98.9%: where neighbouring patches
-disagree, the mean of their hits is not the zero of their blend) and the authors' pai with
-either blend (one plane per triangle: at its creases the weights vary fast along the ray,
-and the GPU takes them at the pass-1 hit; normals within 3 degrees on ~85-90%, depth on
-~96-97%).
+casts) meets them on the generated torus of second-order patches and the moai too, and
+with its refinement (a second blend around the first estimate) agrees to within rounding
+on both (99.96% / 99.98% and 100% / 100%). The scenes that fall short are held to their
+measured figures so that a regression still fails: the torus with the blend of hits
+(98.6% / 98.9%: where neighbouring patches disagree, the mean of their hits is not the zero
+of their blend) and the authors' pai (one plane per triangle: at its creases the weights
+vary fast along the ray; normals within 3 degrees on ~85% with the blend of hits, ~90%
+with the function blend, ~96% refined; depth on ~96-98%).
 """
 
 import math
@@ -125,11 +126,12 @@ def one_node(coeffs, radius):
     return out
 
 
-def compare(name, tree, elevation, azimuth, parallel=False, limits=SPEC, blend=0):
+def compare(name, tree, elevation, azimuth, parallel=False, limits=SPEC, blend=0, refine=False):
     win = vtkslim.create_render_window(size=SIZE)
     mapper = vtkSLIMMapper()
     mapper.SetInputData(tree)
     mapper.SetBlendMode(blend)
+    mapper.SetFunctionBlendRefinement(refine)
     actor = vtkActor()
     actor.SetMapper(mapper)
     renderer = vtkRenderer()
@@ -191,21 +193,25 @@ def main():
     ok = compare("torus, f-blend", torus_tree(), 50, 20, blend=functions) and ok
     ok = compare("torus par., f-blend", torus_tree(), 50, 20, parallel=True,
                  blend=functions) and ok
+    ok = compare("torus, refined", torus_tree(), 50, 20, blend=functions, refine=True) and ok
     shared = slimtesting.shared_dir()
     if shared is None:
         print("SKIP part: ../shared absent, the authors' models are not compared")
     else:
-        for fname, elevation, azimuth, limits, blend in (
-                ("moai_0.02.slim2", 10, 30, SPEC, vtkSLIMMapper.BLEND_HITS),
-                ("moai_0.02.slim2", 10, 30, SPEC, functions),
-                ("pai.slim2t", 30, 40, (0.95, 0.82, 0.005), vtkSLIMMapper.BLEND_HITS),
-                ("pai.slim2t", 30, 40, (0.96, 0.88, 0.005), functions)):
+        for fname, elevation, azimuth, limits, blend, refine in (
+                ("moai_0.02.slim2", 10, 30, SPEC, vtkSLIMMapper.BLEND_HITS, False),
+                ("moai_0.02.slim2", 10, 30, SPEC, functions, False),
+                ("moai_0.02.slim2", 10, 30, SPEC, functions, True),
+                ("pai.slim2t", 30, 40, (0.95, 0.82, 0.005), vtkSLIMMapper.BLEND_HITS, False),
+                ("pai.slim2t", 30, 40, (0.96, 0.88, 0.005), functions, False),
+                ("pai.slim2t", 30, 40, (0.975, 0.96, 0.005), functions, True)):
             reader = vtkSLIMReader()
             reader.SetFileName(os.path.join(shared, "data", "slim", fname))
             reader.Update()
-            name = fname.split("_")[0].split(".")[0] + (", f-blend" if blend == functions else "")
+            name = fname.split("_")[0].split(".")[0] + (
+                ", refined" if refine else (", f-blend" if blend == functions else ""))
             ok = compare(name, reader.GetOutput(), elevation, azimuth, limits=limits,
-                         blend=blend) and ok
+                         blend=blend, refine=refine) and ok
     return 0 if ok else 1
 
 
