@@ -91,10 +91,14 @@ int TestSLIMMapperBillboardKinds(int, char*[])
   renderWith(0.0);
   renWin->SetSize(300, 300);
   auto refinedAgain = renderWith(0.0);
+  mapper->ReleaseGraphicsResources(renWin); // the refinement's target and program too
+  auto refinedReleased = renderWith(0.0);
   Expect(slimtest::CountNot(refined, Background) > 5000 &&
       slimtest::MaxDifference(refined, refinedQuads) == 0 &&
-      slimtest::MaxDifference(refined, refinedAgain) == 0,
-    "the refined function blend: the same picture with quads and after a resize");
+      slimtest::MaxDifference(refined, refinedAgain) == 0 &&
+      slimtest::MaxDifference(refined, refinedReleased) == 0,
+    "the refined function blend: the same picture with quads, after a resize and after "
+    "releasing the mapper's graphics resources");
   mapper->FunctionBlendRefinementOff();
   mapper->SetBlendModeToHits();
   auto hitsAgain = renderWith(0.0);
