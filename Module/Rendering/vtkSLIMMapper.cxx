@@ -33,6 +33,7 @@
 #include "vtkRenderer.h"
 #include "vtkSLIMTree.h"
 #include "vtkSLIMTreeCut.h"
+#include "vtkScalarsToColors.h"
 #include "vtkShader.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
@@ -178,6 +179,16 @@ struct vtkSLIMMapper::vtkInternals
 
   // Node buffers (owned so that the VBO cache keys stay valid).
   vtkSmartPointer<vtkFloatArray> Centers, Radii, CoefA, CoefB, CoefC, Levels;
+  // Scalar colouring (ScalarVisibility): the value of each node, its source, and the
+  // lookup table sampled into a texture.
+  vtkSmartPointer<vtkFloatArray> NodeScalars;
+  vtkDataArray* ScalarSource = nullptr;
+  vtkMTimeType ScalarSourceTime = 0;
+  int ScalarComponent = -1; // -1: magnitude
+  bool BuiltWithScalars = false;
+  vtkSmartPointer<vtkTextureObject> ColorTable;
+  vtkMTimeType ColorTableTime = 0;
+  double ColorRange[2] = { 0.0, 1.0 };
   // Per-node levels for the LEVEL display mode (a buffer texture, no size limit of 2D).
   vtkSmartPointer<vtkOpenGLBufferObject> LevelBuffer;
   vtkSmartPointer<vtkTextureObject> LevelTexture;
@@ -220,7 +231,8 @@ struct vtkSLIMMapper::vtkInternals
   vtkOpenGLRenderWindow* PointSizeWindow = nullptr;
   bool DrawQuads[2] = { true, true };               // this frame needs the quad draws
   std::map<const vtkOpenGLHelper*, int> ShaderKeys; // variant each billboard program has
-  int OffsetComponents = 1;                         // of AccumOffset: 1, or 4 (function blend)
+  int OffsetComponents = 1; // 1: sum w s; 2: and sum w v (scalar colours); 4: function blend // of
+                            // AccumOffset: 1, or 4 (function blend)
   double RadiusScale = 1.0;
   int ViewportSize[2] = { 1, 1 };
   int ViewportOrigin[2] = { 0, 0 };
@@ -595,6 +607,12 @@ void vtkSLIMMapper::ReleaseGraphicsResources(vtkWindow* win)
   }
   in.PointSizeWindow = nullptr;
   in.ReleaseTargets(win);
+  if (in.ColorTable)
+  {
+    in.ColorTable->ReleaseGraphicsResources(win);
+    in.ColorTable = nullptr;
+    in.ColorTableTime = 0;
+  }
   if (in.LevelTexture)
   {
     in.LevelTexture->ReleaseGraphicsResources(win);
@@ -703,8 +721,17 @@ bool vtkSLIMMapper::GetNeedToRebuildBufferObjects(vtkRenderer*, vtkActor*)
 {
   // Only a new input (not a new node subset or option) means new node buffers.
   const auto& in = *this->Internals;
-  return in.BuiltInput != this->CurrentInput || in.BuildTime < this->CurrentInput->GetMTime() ||
-    in.NumberOfNodes == 0;
+  if (in.BuiltInput != this->CurrentInput || in.BuildTime < this->CurrentInput->GetMTime() ||
+    in.NumberOfNodes == 0)
+  {
+    return true;
+  }
+  // The per-node colouring values: another array, component, or the array changed.
+  int component = -1;
+  vtkDataArray* source = this->ColoringArray(component);
+  return source != in.ScalarSource || component != in.ScalarComponent ||
+    (source && source->GetMTime() != in.ScalarSourceTime) ||
+    (source != nullptr) != in.BuiltWithScalars;
 }
 
 //------------------------------------------------------------------------------
@@ -792,7 +819,34 @@ void vtkSLIMMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor*)
   this->VBOs->CacheDataArray("coefA", in.CoefA, ren, VTK_FLOAT);
   this->VBOs->CacheDataArray("coefB", in.CoefB, ren, VTK_FLOAT);
   this->VBOs->CacheDataArray("coefC", in.CoefC, ren, VTK_FLOAT);
-  this->VBOs->CacheDataArray("levelMC", in.Levels, ren, VTK_FLOAT);
+  // Per-node colouring values (zeros when not colouring by scalars).
+  in.NodeScalars = make(1);
+  in.ScalarSource = this->ColoringArray(in.ScalarComponent);
+  in.ScalarSourceTime = in.ScalarSource ? in.ScalarSource->GetMTime() : 0;
+  in.BuiltWithScalars = in.ScalarSource != nullptr;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double v = 0.0;
+    if (in.ScalarSource)
+    {
+      const int comps = in.ScalarSource->GetNumberOfComponents();
+      if (in.ScalarComponent >= 0 || comps == 1)
+      {
+        v = in.ScalarSource->GetComponent(i, std::max(in.ScalarComponent, 0));
+      }
+      else
+      {
+        for (int k = 0; k < comps; ++k)
+        {
+          const double c = in.ScalarSource->GetComponent(i, k);
+          v += c * c;
+        }
+        v = std::sqrt(v);
+      }
+    }
+    in.NodeScalars->SetValue(i, static_cast<float>(v));
+  }
+  this->VBOs->CacheDataArray("scalarMC", in.NodeScalars, ren, VTK_FLOAT);
   this->VBOs->BuildAllVBOs(ren);
   in.MaxLevel = static_cast<float>(in.Levels->GetRange(0)[1]);
   in.MaxRadius = in.Radii->GetRange(0)[1];
@@ -817,12 +871,50 @@ bool vtkSLIMMapper::UsesFunctionBlend()
 }
 
 //------------------------------------------------------------------------------
+vtkDataArray* vtkSLIMMapper::ColoringArray(int& component)
+{
+  component = -1;
+  vtkPolyData* input = this->GetInput();
+  if (!this->ScalarVisibility || !input)
+  {
+    return nullptr;
+  }
+  int cellFlag = 0;
+  vtkDataArray* array = vtkArrayDownCast<vtkDataArray>(vtkAbstractMapper::GetAbstractScalars(
+    input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag));
+  // One point and one vertex cell per node: either association gives a value per node.
+  const vtkIdType n = input->GetNumberOfPoints();
+  if (!array || cellFlag == 2 || array->GetNumberOfTuples() != n)
+  {
+    return nullptr;
+  }
+  vtkScalarsToColors* lut = this->GetLookupTable();
+  if (array->GetNumberOfComponents() == 1)
+  {
+    component = 0;
+  }
+  else if (lut->GetVectorMode() == vtkScalarsToColors::COMPONENT)
+  {
+    component =
+      std::min(std::max(lut->GetVectorComponent(), 0), array->GetNumberOfComponents() - 1);
+  }
+  return array;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSLIMMapper::UsesScalarColors()
+{
+  int component = -1;
+  return this->DisplayMode == SHADED && this->ColoringArray(component) != nullptr;
+}
+
+//------------------------------------------------------------------------------
 int vtkSLIMMapper::ShaderKey()
 {
   const int geometry = this->DisplayMode == SUPPORT_SPHERES ? 1
     : this->DisplayMode == BILLBOARDS                       ? 2
                                                             : 0;
-  return geometry + (this->UsesFunctionBlend() ? 4 : 0);
+  return geometry + (this->UsesFunctionBlend() ? 4 : 0) + (this->UsesScalarColors() ? 8 : 0);
 }
 
 //------------------------------------------------------------------------------
@@ -838,7 +930,9 @@ bool vtkSLIMMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO,
   const bool billboards = this->Internals->IsBillboardPass(&cellBO);
   if (billboards || &cellBO == &this->Internals->ResolveBO)
   {
-    const int key = billboards ? this->ShaderKey() : (this->UsesFunctionBlend() ? 1 : 0);
+    const int key = billboards
+      ? this->ShaderKey()
+      : (this->UsesFunctionBlend() ? 1 : 0) + (this->UsesScalarColors() ? 2 : 0);
     auto it = keys.find(&cellBO);
     if (it == keys.end() || it->second != key)
     {
@@ -862,7 +956,8 @@ void vtkSLIMMapper::GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shad
       : this->DisplayMode == BILLBOARDS                       ? 2
                                                               : 0;
     std::string defines = "//VTK::System::Dec\n#define SLIM_GEOMETRY " + std::to_string(geometry) +
-      "\n#define SLIM_BLEND_FUNCTIONS " + (this->UsesFunctionBlend() ? "1" : "0");
+      "\n#define SLIM_BLEND_FUNCTIONS " + (this->UsesFunctionBlend() ? "1" : "0") +
+      "\n#define SLIM_SCALAR_COLORS " + (this->UsesScalarColors() ? "1" : "0");
     in.ShaderKeys[this->LastBoundBO] = this->ShaderKey();
     std::string fs = in.IsBlendPass(this->LastBoundBO) ? vtkSLIMBlendFS : vtkSLIMNearestHitFS;
     vtkShaderProgram::Substitute(fs, "//VTK::System::Dec", defines);
@@ -912,10 +1007,22 @@ void vtkSLIMMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> sh
     // Pre-empt the base replacements of these tags: the surface point, normal and depth
     // come from the accumulation targets.
     std::string fs = shaders[vtkShader::Fragment]->GetSource();
-    in.ShaderKeys[this->LastBoundBO] = this->UsesFunctionBlend() ? 1 : 0;
+    in.ShaderKeys[this->LastBoundBO] =
+      (this->UsesFunctionBlend() ? 1 : 0) + (this->UsesScalarColors() ? 2 : 0);
+    // Scalar colouring: the surface colour from the lookup table at the blended value,
+    // after VTK's own colour code (which sets the property's colours).
+    if (this->UsesScalarColors())
+    {
+      vtkShaderProgram::Substitute(fs,
+        "//VTK::Color::Impl",
+        "//VTK::Color::Impl\n"
+        "  diffuseColor = diffuseIntensity * slimScalarColor.rgb;\n"
+        "  ambientColor = ambientIntensity * slimScalarColor.rgb;\n");
+    }
     vtkShaderProgram::Substitute(fs,
       "//VTK::PositionVC::Dec",
       std::string("#define SLIM_BLEND_FUNCTIONS ") + (this->UsesFunctionBlend() ? "1\n" : "0\n") +
+        "#define SLIM_SCALAR_COLORS " + (this->UsesScalarColors() ? "1\n" : "0\n") +
         vtkSLIMResolveDec);
     vtkShaderProgram::Substitute(fs, "//VTK::PositionVC::Impl", vtkSLIMResolvePositionImpl);
     vtkShaderProgram::Substitute(fs, "//VTK::Depth::Impl", vtkSLIMResolveDepthImpl);
@@ -1023,6 +1130,9 @@ void vtkSLIMMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO,
     program->SetUniformf("slimMaxLevel", in.MaxLevel);
     program->SetUniform2i("slimViewportOrigin", in.ViewportOrigin);
     program->SetUniform4f("slimResolveRect", in.ResolveRect);
+    const float colorRange[2] = { static_cast<float>(in.ColorRange[0]),
+      static_cast<float>(in.ColorRange[1]) };
+    program->SetUniform2f("slimScalarRange", colorRange);
     const float range[2] = { static_cast<float>(in.DepthRange[0]),
       static_cast<float>(in.DepthRange[1]) };
     program->SetUniform2f("slimDepthRange", range);
@@ -1150,7 +1260,8 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     std::fill(in.ResolveRect, in.ResolveRect + 2, -1.0f);
     std::fill(in.ResolveRect + 2, in.ResolveRect + 4, 1.0f);
   }
-  if (!in.PrepareTargets(renWin, w, h, this->UsesFunctionBlend() ? 4 : 1))
+  if (!in.PrepareTargets(
+        renWin, w, h, this->UsesFunctionBlend() ? 4 : (this->UsesScalarColors() ? 2 : 1)))
   {
     vtkErrorMacro("Could not allocate the float render targets.");
     return;
@@ -1411,8 +1522,18 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     {
       in.LevelTexture->Activate();
     }
+    const bool scalarColors = this->UsesScalarColors() && in.OffsetComponents != 1;
+    if (scalarColors)
+    {
+      this->UpdateColorTable(renWin);
+      in.ColorTable->Activate();
+    }
     this->UpdateShaders(in.ResolveBO, ren, act);
     vtkShaderProgram* program = in.ResolveBO.Program;
+    if (program && scalarColors)
+    {
+      program->SetUniformi("slimColorTable", in.ColorTable->GetTextureUnit());
+    }
     if (!program)
     {
       vtkErrorMacro("The resolve shader did not build; nothing drawn.");
@@ -1440,6 +1561,10 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     in.AccumOffset->Deactivate();
     in.AccumGradient->Deactivate();
     in.ResolveHit->Deactivate();
+    if (scalarColors)
+    {
+      in.ColorTable->Deactivate();
+    }
     in.EndPass();
   }
   if (measureFrame)
@@ -1468,6 +1593,47 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
   }
   in.LastWindow = renWin;
   this->NumberOfDrawnNodes = static_cast<vtkIdType>(in.IndexCount);
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMMapper::UpdateColorTable(vtkOpenGLRenderWindow* win)
+{
+  auto& in = *this->Internals;
+  vtkScalarsToColors* lut = this->GetLookupTable();
+  // As vtkMapper::MapScalars: the mapper's range unless the table's own is asked for.
+  if (!this->UseLookupTableScalarRange)
+  {
+    lut->SetRange(this->ScalarRange);
+  }
+  lut->Build(); // as vtkMapper::MapScalars: a default table is built on first use
+  const vtkMTimeType time = std::max(lut->GetMTime(), this->GetMTime());
+  if (in.ColorTable && in.ColorTable->GetContext() == win && in.ColorTableTime == time)
+  {
+    return;
+  }
+  const double* range = lut->GetRange();
+  in.ColorRange[0] = range[0];
+  in.ColorRange[1] = range[1];
+  // 256 samples from range[0] to range[1], interpolated linearly by the resolve.
+  const int samples = 256;
+  std::vector<unsigned char> rgba(4 * samples);
+  for (int k = 0; k < samples; ++k)
+  {
+    const double v = range[0] + (range[1] - range[0]) * k / (samples - 1.0);
+    const unsigned char* c = lut->MapValue(v);
+    std::copy(c, c + 4, &rgba[4 * k]);
+  }
+  if (!in.ColorTable || in.ColorTable->GetContext() != win)
+  {
+    in.ColorTable = vtkSmartPointer<vtkTextureObject>::New();
+    in.ColorTable->SetContext(win);
+  }
+  in.ColorTable->SetMinificationFilter(vtkTextureObject::Linear);
+  in.ColorTable->SetMagnificationFilter(vtkTextureObject::Linear);
+  in.ColorTable->SetWrapS(vtkTextureObject::ClampToEdge);
+  in.ColorTable->SetWrapT(vtkTextureObject::ClampToEdge);
+  in.ColorTable->Create2DFromRaw(samples, 1, 4, VTK_UNSIGNED_CHAR, rgba.data());
+  in.ColorTableTime = time;
 }
 
 //------------------------------------------------------------------------------
@@ -1679,7 +1845,7 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
   in.AccumFBO->ActivateReadBuffer(0);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, gradient.data());
   in.AccumFBO->ActivateReadBuffer(1);
-  glReadPixels(0, 0, w, h, oc == 4 ? GL_RGBA : GL_RED, GL_FLOAT, offset.data());
+  glReadPixels(0, 0, w, h, oc == 4 ? GL_RGBA : (oc == 2 ? GL_RG : GL_RED), GL_FLOAT, offset.data());
   if (oc == 4)
   {
     in.AccumFBO->ActivateReadBuffer(2);
@@ -1726,7 +1892,7 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
     // The blended point on the pixel's ray, as the resolve pass computes it.
     const double x = static_cast<double>(i % static_cast<size_t>(w)) + 0.5;
     const double y = static_cast<double>(i / static_cast<size_t>(w)) + 0.5;
-    const double shift = oc == 4 ? SummedPolynomialRoot(&offset[4 * i]) : offset[i] / gp[3];
+    const double shift = oc == 4 ? SummedPolynomialRoot(&offset[4 * i]) : offset[oc * i] / gp[3];
     const double t = static_cast<double>(hp[0]) + shift;
     double mc[4] = { 0.0, 0.0, 0.0, 1.0 };
     for (int k = 0; k < 3; ++k)

@@ -44,6 +44,13 @@
  * Display modes for inspection: shaded, normal, depth, node id, weight sum, level, the
  * support spheres, the billboards.
  *
+ * Colours: the actor's vtkProperty; or, with ScalarVisibility on, a per-node array (the
+ * usual selection: SetScalarModeToUsePointFieldData() and SelectColorArray(name), or the
+ * point scalars) blended like the surface (sum w v / sum w) and mapped through the lookup
+ * table over ScalarRange (or the table's range with UseLookupTableScalarRange), component
+ * or magnitude as the table's VectorMode says. Off by default: a tree's arrays (radius,
+ * error...) are not colours.
+ *
  * Hardware selection (vtkHardwareSelector, vtkPropPicker...) sees the SLIM actor where
  * its surface is; point and cell selections report the node whose quadric was hit first
  * at each pixel (a tree has one point and one vertex cell per node, so both ids are node
@@ -66,7 +73,9 @@
 
 class vtkIdList;
 class vtkImageData;
+class vtkDataArray;
 class vtkLODProp3D;
+class vtkOpenGLRenderWindow;
 class vtkProperty;
 
 class VTKSLIMRENDERING_EXPORT vtkSLIMMapper : public vtkOpenGLPolyDataMapper
@@ -348,8 +357,15 @@ protected:
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   /** Whether pass 2 uses the function blend (BLEND_FUNCTIONS, oriented tree, surface modes). */
   bool UsesFunctionBlend();
-  /** The compiled-in variant of the billboard programs: geometry + 4 x function blend. */
+  /** The compiled-in variant of the billboard programs (geometry, blend, colours). */
   int ShaderKey();
+  /** ScalarVisibility: the array that colours the nodes (one tuple per node), or nullptr;
+   * the component used (-1: the magnitude). */
+  vtkDataArray* ColoringArray(int& component);
+  /** Whether the shaded surface takes its colour from ColoringArray and the lookup table. */
+  bool UsesScalarColors();
+  /** Samples the lookup table over its range into the resolve's colour-table texture. */
+  void UpdateColorTable(vtkOpenGLRenderWindow* win);
 
   /** Choose this frame's nodes and upload their indices if they changed; false if none. */
   bool UpdateCut(vtkRenderer* ren, vtkActor* act);

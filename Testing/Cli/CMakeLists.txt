@@ -172,6 +172,19 @@ set_tests_properties(SLIM::Cli-RenderRefinedBlend PROPERTIES
   ENVIRONMENT "SLIM_GL_BACKEND=egl;DISPLAY="
   FIXTURES_REQUIRED slim_render_torus
   PASS_REGULAR_EXPRESSION "wrote [^\n]*100x100, vtkSLIMMapper")
+add_test(NAME SLIM::Cli-RenderColorBy
+  COMMAND "$<TARGET_FILE:slim>" render "${render_out}/torus.vtp" -o "${render_out}/torus-level.png"
+          --size 100x100 --color-by Level)
+set_tests_properties(SLIM::Cli-RenderColorBy PROPERTIES
+  LABELS "cli;egl"
+  ENVIRONMENT "SLIM_GL_BACKEND=egl;DISPLAY="
+  FIXTURES_REQUIRED slim_render_torus
+  PASS_REGULAR_EXPRESSION "wrote [^\n]*100x100, vtkSLIMMapper")
+add_test(NAME SLIM::Cli-RenderColorByMissing
+  COMMAND "$<TARGET_FILE:slim>" render "${render_out}/torus.vtp" -o "${render_out}/x.png" --color-by Nope)
+set_tests_properties(SLIM::Cli-RenderColorByMissing PROPERTIES
+  LABELS "cli" FIXTURES_REQUIRED slim_render_torus
+  PASS_REGULAR_EXPRESSION "no point array 'Nope' [(]it has: Radius")
 add_test(NAME SLIM::Cli-RenderBadBlend
   COMMAND "$<TARGET_FILE:slim>" render "${render_out}/torus.vtp" -o "${render_out}/x.png" --blend mean)
 set_tests_properties(SLIM::Cli-RenderBadBlend PROPERTIES

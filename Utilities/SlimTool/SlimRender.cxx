@@ -14,6 +14,7 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
@@ -22,6 +23,7 @@
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkScalarsToColors.h"
 #include "vtkSmartPointer.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtkXMLImageDataWriter.h"
@@ -57,6 +59,8 @@ struct RenderOptions
   double BlendFactor = 1.5;
   double Proximity = 1.0;
   std::string Blend = "hits";
+  std::string ColorBy;
+  std::vector<double> ColorRange;
   std::vector<double> Color = { 0.85, 0.75, 0.6 };
   std::vector<double> Background = { 0.1, 0.1, 0.15 };
 };
@@ -159,6 +163,40 @@ int Run(const RenderOptions& opt)
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(opt.Color[0], opt.Color[1], opt.Color[2]);
+  if (!opt.ColorBy.empty())
+  {
+    vtkDataArray* values = tree->GetPointData()->GetArray(opt.ColorBy.c_str());
+    if (!values)
+    {
+      std::string names;
+      for (int i = 0; i < tree->GetPointData()->GetNumberOfArrays(); ++i)
+      {
+        const char* name = tree->GetPointData()->GetArrayName(i);
+        names += std::string(i ? ", " : "") + (name ? name : "?");
+      }
+      return slim::Fail(
+        "--color-by: the tree has no point array '" + opt.ColorBy + "' (it has: " + names + ")");
+    }
+    if (opt.Reference)
+    {
+      return slim::Fail("--color-by colours the GPU rendering only (not --reference)");
+    }
+    mapper->ScalarVisibilityOn();
+    mapper->SetScalarModeToUsePointFieldData();
+    mapper->SelectColorArray(opt.ColorBy.c_str());
+    double range[2];
+    values->GetRange(range, values->GetNumberOfComponents() == 1 ? 0 : -1);
+    if (opt.ColorRange.size() == 2)
+    {
+      range[0] = opt.ColorRange[0];
+      range[1] = opt.ColorRange[1];
+    }
+    mapper->SetScalarRange(range);
+    if (values->GetNumberOfComponents() > 1)
+    {
+      mapper->GetLookupTable()->SetVectorModeToMagnitude();
+    }
+  }
   actor->GetProperty()->SetSpecular(0.25);
   actor->GetProperty()->SetSpecularPower(25);
   vtkNew<vtkRenderer> renderer;
@@ -326,6 +364,11 @@ slim::Command slim::AddRenderCommand(CLI::App& app)
     ->capture_default_str();
   cmd->add_option("--level", opt->Level, "level: depth of the cut")->capture_default_str();
   cmd->add_option("--color", opt->Color, "Surface colour r g b in [0,1]")->expected(3);
+  cmd->add_option("--color-by",
+    opt->ColorBy,
+    "Colour by a per-node point array of the tree (e.g. Level, Radius, Error) through VTK's "
+    "default lookup table, over the array's range");
+  cmd->add_option("--color-range", opt->ColorRange, "Range for --color-by: min max")->expected(2);
   cmd->add_option("--background", opt->Background, "Background r g b in [0,1]")->expected(3);
   return [opt]() { return Run(*opt); };
 }

@@ -16,14 +16,14 @@
 //   coefA     a0 a1 a2 a3   (x^2, y^2, z^2, xy)
 //   coefB     a4 a5 a6 a7   (yz, zx, x, y)
 //   coefC     a8 a9         (z, 1)
-//   levelMC   depth of the node in the tree
+//   scalarMC  the node's colouring value (0 when not colouring by scalars)
 
 in vec4 vertexMC;
 in float radiusMC;
 in vec4 coefA;
 in vec4 coefB;
 in vec2 coefC;
-in float levelMC;
+in float scalarMC; // the node's colouring value (vtkSLIMMapper, ScalarVisibility)
 
 //SLIM::BillboardBound::Dec
 
@@ -34,7 +34,7 @@ out vec4 centerMCVSOutput; // xyz centre, w radius
 out vec4 coefAVSOutput;
 out vec4 coefBVSOutput;
 out vec2 coefCVSOutput;
-out vec2 nodeVSOutput; // node id, level
+out vec2 nodeVSOutput; // node id, colouring value
 out float quadVSOutput;  // 1: drawn as a quad (decided here, as the point program does)
 #else
 
@@ -49,7 +49,7 @@ flat out vec2 nodeGSOutput;
 void main()
 {
   vec4 center = vec4(vertexMC.xyz, radiusMC);
-  vec2 node = vec2(float(gl_VertexID), levelMC);
+  vec2 node = vec2(float(gl_VertexID), scalarMC);
   // The same decision in the point and the quad programs, both in a vertex shader, so
   // that no node is drawn twice (the blend is additive) or not at all.
   vec2 lo;

@@ -14,7 +14,8 @@
 //   output 0: (sum w grad f(P), sum w)             output 1 (RGBA32F): sum w (qa, qb, qc)
 //   output 2 (RGBA32F): sum w M D (grad f(P + s D) = grad f(P) + 2 s M D)
 // and the resolve takes the root s of the summed polynomial nearest P and the summed
-// gradient there.
+// gradient there. SLIM_SCALAR_COLORS: each node's colouring value v is blended too, as
+// sum w v in output 1's y (blend of hits; the target is then RG32F) or w (functions).
 // Nodes that do not contribute add zeros (no discard: see vtkSLIMRayQuadric).
 // SLIM_GEOMETRY as in vtkSLIMNearestHitFS. Uniforms: slimNearestHit (pass-1 target),
 // slimBlendFactor, slimProximity, slimWeightExponent, MCVCMatrix and those of vtkSLIMRayQuadric.
@@ -31,6 +32,7 @@ flat in vec4 centerMCGSOutput;
 flat in vec4 coefAGSOutput;
 flat in vec4 coefBGSOutput;
 flat in vec2 coefCGSOutput;
+flat in vec2 nodeGSOutput; // node id, colouring value
 
 //VTK::Output::Dec
 
@@ -50,7 +52,7 @@ void main()
   // Billboards: the pass-1 picture as it is, facing the viewer (a gradient whose VC
   // normal is +z: the third row of MCVC).
   vec4 sums = vec4(MCVCMatrix[0][2], MCVCMatrix[1][2], MCVCMatrix[2][2], 1.0);
-  vec4 polynomial = vec4(0.0);
+  vec4 polynomial = vec4(0.0, SLIM_SCALAR_COLORS != 0 ? nodeGSOutput.y : 0.0, 0.0, 0.0);
   bool contributes = nearest.y > 0.0;
 #else
   float R = centerMCGSOutput.w;
@@ -77,7 +79,7 @@ void main()
   float qc = 0.5 * dot(P, gradientP + g) + C.y;
   bool contributes = nearest.y > 0.0 && w > 0.0;
   vec4 sums = vec4(w * gradientP, w);
-  vec4 polynomial = w * vec4(qa, qb, qc, 0.0);
+  vec4 polynomial = w * vec4(qa, qb, qc, SLIM_SCALAR_COLORS != 0 ? nodeGSOutput.y : 0.0);
   vec4 curvature = vec4(w * slimQuadraticTimes(D, A, B), 0.0);
 #else
   float s;
@@ -85,7 +87,7 @@ void main()
   bool root = slimRootNear(P, D, slimProximity * R * inversesqrt(dot(D, D)), A, B, C, s, gradient);
   bool contributes = nearest.y > 0.0 && w > 0.0 && root;
   vec4 sums = vec4(w * gradient, w);
-  vec4 polynomial = vec4(w * s, 0.0, 0.0, 0.0);
+  vec4 polynomial = w * vec4(s, SLIM_SCALAR_COLORS != 0 ? nodeGSOutput.y : 0.0, 0.0, 0.0);
 #endif
 #endif
   // Selected, not multiplied: a non-contributing node's values may be infinite.

@@ -4,6 +4,11 @@ uniform sampler2D slimAccumGradient; // pass 2: (sum w grad f, sum w), model coo
 uniform sampler2D slimAccumOffset;   // pass 2: sum w s, or sum w (a, b, c) (function blend)
 uniform sampler2D slimAccumCurvature; // function blend: sum w M D
 // SLIM_BLEND_FUNCTIONS (defined by the mapper): 1 for the function blend.
+// SLIM_SCALAR_COLORS: 1 when the surface is coloured by the blended node values.
+#if SLIM_SCALAR_COLORS
+uniform sampler2D slimColorTable;    // the lookup table, 256 samples over slimScalarRange
+uniform vec2 slimScalarRange;
+#endif
 uniform mat3 slimRayOrigin;          // the pixel's eye ray, as in vtkSLIMRayQuadric
 uniform mat3 slimRayDirection;
 uniform mat4 slimMCVCMatrix;         // (shifted) model -> view coordinates

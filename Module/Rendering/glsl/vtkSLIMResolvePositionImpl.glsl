@@ -19,5 +19,12 @@
   float slimShift = slimOffsets.x / slimSums.w;
 #endif
   float slimT = slimHit.x + (slimCovered ? slimShift : 0.0);
+#if SLIM_SCALAR_COLORS
+  // The blended colouring value through the lookup table (texel k holds the colour of
+  // range[0] + k / 255 of the range).
+  float slimValue = (SLIM_BLEND_FUNCTIONS != 0 ? slimOffsets.w : slimOffsets.y) / max(slimSums.w, 1e-30);
+  float slimU = clamp((slimValue - slimScalarRange.x) / max(slimScalarRange.y - slimScalarRange.x, 1e-30), 0.0, 1.0);
+  vec4 slimScalarColor = texture(slimColorTable, vec2((slimU * 255.0 + 0.5) / 256.0, 0.5));
+#endif
   vec3 slimPointMC = slimRayOrigin * vec3(1.0, slimPx) + slimT * (slimRayDirection * vec3(1.0, slimPx));
   vec4 vertexVC = vec4((slimMCVCMatrix * vec4(slimPointMC, 1.0)).xyz, 1.0);

@@ -12,5 +12,6 @@ slim_add_rendering_tests_cxx(vtkSLIMRenderingCxxTests tests
   TestSLIMMapperLOD.cxx,NO_VALID
   TestSLIMMapperNodes.cxx
   TestSLIMMapperPicking.cxx,NO_VALID
+  TestSLIMMapperScalarColors.cxx,NO_VALID
   TestSLIMMapperTorus.cxx)
 slim_test_cxx_executable(vtkSLIMRenderingCxxTests tests RENDERING)
