@@ -41,6 +41,10 @@ def main():
     parser.add_argument("--size", default="512x512", help="WxH")
     parser.add_argument("--backend", default="", help="egl, x (default: auto)")
     parser.add_argument("--lod", action="store_true", help="screen-radius level of detail")
+    parser.add_argument("--blend", choices=("hits", "functions", "refined"), default="hits",
+                        help="the paper's blend of hits, the function blend, or refined")
+    parser.add_argument("--color-by", default="",
+                        help="colour by a per-node array of the tree (Level, Radius, Error...)")
     parser.add_argument("--reference", action="store_true",
                         help="also render with the CPU reference and compare depths")
     args = parser.parse_args()
@@ -59,6 +63,18 @@ def main():
     mapper.SetInputData(tree)
     if args.lod:
         mapper.SetCutModeToScreenRadius()
+    if args.blend != "hits":
+        mapper.SetBlendModeToFunctions()
+        mapper.SetFunctionBlendRefinement(args.blend == "refined")
+    if args.color_by:
+        values = tree.GetPointData().GetArray(args.color_by)
+        if values is None:
+            print("the tree has no point array %r" % args.color_by, file=sys.stderr)
+            return 1
+        mapper.ScalarVisibilityOn()
+        mapper.SetScalarModeToUsePointFieldData()
+        mapper.SelectColorArray(args.color_by)
+        mapper.SetScalarRange(values.GetRange())
     actor = vtkActor()
     actor.SetMapper(mapper)
     actor.GetProperty().SetColor(0.85, 0.75, 0.6)

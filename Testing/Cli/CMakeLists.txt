@@ -250,3 +250,12 @@ set_tests_properties(SLIM::Python-ExampleRenderTree PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SLIM_PYTHON_DESTINATION};SLIM_GL_BACKEND=egl;DISPLAY="
   FIXTURES_REQUIRED slim_render_torus
   PASS_REGULAR_EXPRESSION "depths within 0.2% of the diagonal on (99|100)\\.[0-9]+%")
+add_test(NAME SLIM::Python-ExampleRenderTreeRefinedColors
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Examples/Python/render_tree.py"
+          "${render_out}/torus.vtp" -o "${render_out}/example-refined.png" --size 160x120
+          --blend refined --color-by Level --reference)
+set_tests_properties(SLIM::Python-ExampleRenderTreeRefinedColors PROPERTIES
+  LABELS "python;egl"
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SLIM_PYTHON_DESTINATION};SLIM_GL_BACKEND=egl;DISPLAY="
+  FIXTURES_REQUIRED slim_render_torus
+  PASS_REGULAR_EXPRESSION "depths within 0.2% of the diagonal on (99|100)\\.[0-9]+%")
