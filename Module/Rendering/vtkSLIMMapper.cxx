@@ -1130,6 +1130,7 @@ void vtkSLIMMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO,
     program->SetUniformf("slimMaxLevel", in.MaxLevel);
     program->SetUniform2i("slimViewportOrigin", in.ViewportOrigin);
     program->SetUniform4f("slimResolveRect", in.ResolveRect);
+    program->SetUniformf("slimReachFactor", static_cast<float>(this->ProximityFactor));
     const float colorRange[2] = { static_cast<float>(in.ColorRange[0]),
       static_cast<float>(in.ColorRange[1]) };
     program->SetUniform2f("slimScalarRange", colorRange);
@@ -1438,10 +1439,15 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
         in.HitTexture->Activate();
         in.AccumGradient->Activate();
         in.AccumOffset->Activate();
+        in.AccumCurvature->Activate();
         refine->SetUniformi("slimNearestHit", in.HitTexture->GetTextureUnit());
         refine->SetUniformi("slimAccumGradient", in.AccumGradient->GetTextureUnit());
         refine->SetUniformi("slimAccumOffset", in.AccumOffset->GetTextureUnit());
+        refine->SetUniformi("slimAccumCurvature", in.AccumCurvature->GetTextureUnit());
+        refine->SetUniformf("slimReachFactor", static_cast<float>(this->ProximityFactor));
+        SetMatrix(refine, "slimRayDirection", in.RayDirection);
         in.RefineQuad->Render();
+        in.AccumCurvature->Deactivate();
         in.AccumOffset->Deactivate();
         in.AccumGradient->Deactivate();
         in.HitTexture->Deactivate();
@@ -1876,10 +1882,32 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
   {
     const float* hp = &hit[2 * i];
     const float* gp = &gradient[4 * i];
-    const float* pp = oc == 4 ? &offset[4 * i] : nullptr;
-    // Function blend: no real root means the ray passes the blended surface by near P.
-    const bool covered = hp[1] > 0.0f && gp[3] > 0.0f &&
-      (!pp || double(pp[1]) * pp[1] - 4.0 * double(pp[0]) * pp[2] >= 0.0);
+    // The blended point on the pixel's ray, as the resolve pass computes it.
+    const double x = static_cast<double>(i % static_cast<size_t>(w)) + 0.5;
+    const double y = static_cast<double>(i / static_cast<size_t>(w)) + 0.5;
+    bool covered = hp[1] > 0.0f && gp[3] > 0.0f;
+    double shift = 0.0;
+    if (covered && oc == 4)
+    {
+      // Function blend: no real root means the ray passes the blended surface by near P;
+      // a root farther from P than the nodes' blend radius is not theirs.
+      const float* pp = &offset[4 * i];
+      shift = SummedPolynomialRoot(pp);
+      double dirLength = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        const double dk =
+          in.RayDirection[k][0] + x * in.RayDirection[k][1] + y * in.RayDirection[k][2];
+        dirLength += dk * dk;
+      }
+      const double reach = this->ProximityFactor * curvature[4 * i + 3] / gp[3];
+      covered = double(pp[1]) * pp[1] - 4.0 * double(pp[0]) * pp[2] >= 0.0 &&
+        std::abs(shift) * std::sqrt(dirLength) <= reach;
+    }
+    else if (covered)
+    {
+      shift = offset[oc * i] / gp[3];
+    }
     const vtkIdType id = static_cast<vtkIdType>(i);
     mask->SetValue(id, covered ? 1 : 0);
     if (!covered)
@@ -1889,10 +1917,6 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
       normal->SetTuple3(id, 0.0, 0.0, 0.0);
       continue;
     }
-    // The blended point on the pixel's ray, as the resolve pass computes it.
-    const double x = static_cast<double>(i % static_cast<size_t>(w)) + 0.5;
-    const double y = static_cast<double>(i / static_cast<size_t>(w)) + 0.5;
-    const double shift = oc == 4 ? SummedPolynomialRoot(&offset[4 * i]) : offset[oc * i] / gp[3];
     const double t = static_cast<double>(hp[0]) + shift;
     double mc[4] = { 0.0, 0.0, 0.0, 1.0 };
     for (int k = 0; k < 3; ++k)

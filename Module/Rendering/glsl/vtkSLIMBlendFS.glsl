@@ -12,7 +12,7 @@
 // With SLIM_BLEND_FUNCTIONS (vtkSLIMMapper::BLEND_FUNCTIONS) every node whose blend
 // sphere holds P adds instead its ray polynomial f(P + s D) = qa s^2 + qb s + qc:
 //   output 0: (sum w grad f(P), sum w)             output 1 (RGBA32F): sum w (qa, qb, qc)
-//   output 2 (RGBA32F): sum w M D (grad f(P + s D) = grad f(P) + 2 s M D)
+//   output 2 (RGBA32F): (sum w M D, sum w R)  (grad f(P + s D) = grad f(P) + 2 s M D)
 // and the resolve takes the root s of the summed polynomial nearest P and the summed
 // gradient there. SLIM_SCALAR_COLORS: each node's colouring value v is blended too, as
 // sum w v in output 1's y (blend of hits; the target is then RG32F) or w (functions).
@@ -80,7 +80,9 @@ void main()
   bool contributes = nearest.y > 0.0 && w > 0.0;
   vec4 sums = vec4(w * gradientP, w);
   vec4 polynomial = w * vec4(qa, qb, qc, SLIM_SCALAR_COLORS != 0 ? nodeGSOutput.y : 0.0);
-  vec4 curvature = vec4(w * slimQuadraticTimes(D, A, B), 0.0);
+  // w: the weighted support radius: the root of the summed polynomial counts only within
+  // ProximityFactor times it of P (as the blend of hits gates each node's own hit).
+  vec4 curvature = w * vec4(slimQuadraticTimes(D, A, B), R);
 #else
   float s;
   vec3 gradient;

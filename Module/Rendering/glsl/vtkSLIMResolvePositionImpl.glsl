@@ -13,7 +13,10 @@
   float slimQ = -0.5 * (slimOffsets.y + (slimOffsets.y >= 0.0 ? 1.0 : -1.0) * sqrt(max(slimDisc, 0.0)));
   float slimShift = slimDisc < 0.0 ? (slimOffsets.y != 0.0 ? -slimOffsets.z / slimOffsets.y : 0.0)
                                    : (slimQ != 0.0 ? slimOffsets.z / slimQ : 0.0);
-  slimCovered = slimCovered && slimDisc >= 0.0;
+  // A root farther from P than the blend radius of the nodes around P is not theirs.
+  float slimReach = slimReachFactor * texelFetch(slimAccumCurvature, slimTexel, 0).w / max(slimSums.w, 1e-30);
+  float slimAlong = abs(slimShift) * length(slimRayDirection * vec3(1.0, slimPx));
+  slimCovered = slimCovered && slimDisc >= 0.0 && slimAlong <= slimReach;
 #else
   // The blend of hits: sum w s / sum w.
   float slimShift = slimOffsets.x / slimSums.w;

@@ -13,8 +13,8 @@ on both (99.96% / 99.98% and 100% / 100%). The scenes that fall short are held t
 measured figures so that a regression still fails: the torus with the blend of hits
 (98.6% / 98.9%: where neighbouring patches disagree, the mean of their hits is not the zero
 of their blend) and the authors' pai (one plane per triangle: at its creases the weights
-vary fast along the ray; normals within 3 degrees on ~85% with the blend of hits, ~90%
-with the function blend, ~96% refined; depth on ~96-98%).
+vary fast along the ray; normals within 3 degrees on ~85% with the blend of hits, ~91%
+with the function blend, ~98% refined; depth on 96-99%, 99.06% refined).
 """
 
 import math
@@ -203,8 +203,8 @@ def main():
                 ("moai_0.02.slim2", 10, 30, SPEC, functions, False),
                 ("moai_0.02.slim2", 10, 30, SPEC, functions, True),
                 ("pai.slim2t", 30, 40, (0.95, 0.82, 0.005), vtkSLIMMapper.BLEND_HITS, False),
-                ("pai.slim2t", 30, 40, (0.96, 0.88, 0.005), functions, False),
-                ("pai.slim2t", 30, 40, (0.975, 0.96, 0.005), functions, True)):
+                ("pai.slim2t", 30, 40, (0.97, 0.89, 0.005), functions, False),
+                ("pai.slim2t", 30, 40, (0.985, 0.97, 0.005), functions, True)):
             reader = vtkSLIMReader()
             reader.SetFileName(os.path.join(shared, "data", "slim", fname))
             reader.Update()
