@@ -56,15 +56,10 @@ void main()
   bool contributes = nearest.y > 0.0;
 #else
   float R = centerMCGSOutput.w;
-#if SLIM_GEOMETRY == 1
-  vec4 A = vec4(1.0, 1.0, 1.0, 0.0);
-  vec4 B = vec4(0.0);
-  vec2 C = vec2(0.0, -0.998 * R * R);
-#else
-  vec4 A = coefAGSOutput;
-  vec4 B = coefBGSOutput;
-  vec2 C = coefCGSOutput;
-#endif
+  vec4 A;
+  vec4 B;
+  vec2 C;
+  slimDisplayedQuadric(R, coefAGSOutput, coefBGSOutput, coefCGSOutput, A, B, C);
   vec3 P = slimRayOriginAt(px) - centerMCGSOutput.xyz + nearest.x * D;
   // The weight is taken at P, where the blend is evaluated: nodes whose blend sphere does
   // not contain P do not count.

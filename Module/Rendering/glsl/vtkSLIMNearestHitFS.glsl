@@ -45,16 +45,10 @@ void main()
   gl_FragData[0] = vec4(dot(P - O, D) / dot(D, D), nodeGSOutput.x + 1.0, 0.0, 0.0);
 #else
   float R = centerMCGSOutput.w;
-#if SLIM_GEOMETRY == 1
-  // The support sphere (just inside, so that its roots are inside the support).
-  vec4 A = vec4(1.0, 1.0, 1.0, 0.0);
-  vec4 B = vec4(0.0);
-  vec2 C = vec2(0.0, -0.998 * R * R);
-#else
-  vec4 A = coefAGSOutput;
-  vec4 B = coefBGSOutput;
-  vec2 C = coefCGSOutput;
-#endif
+  vec4 A;
+  vec4 B;
+  vec2 C;
+  slimDisplayedQuadric(R, coefAGSOutput, coefBGSOutput, coefCGSOutput, A, B, C);
   float t;
   bool hit = slimFirstHit(O - centerMCGSOutput.xyz, D, R, A, B, C, t);
   vec4 clip = MCDCMatrix * vec4(O + t * D, 1.0);

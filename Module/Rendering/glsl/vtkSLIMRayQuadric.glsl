@@ -20,6 +20,22 @@ uniform mat3 slimRayOrigin;
 uniform mat3 slimRayDirection;
 uniform int slimOriented;
 
+// The quadric a fragment shader intersects: the node's own (coefficients A, B, C) or, in
+// the support-sphere display mode (SLIM_GEOMETRY 1), the sphere just inside its support R,
+// so that the sphere's roots count as inside the support.
+void slimDisplayedQuadric(float R, vec4 a, vec4 b, vec2 c, out vec4 A, out vec4 B, out vec2 C)
+{
+#if SLIM_GEOMETRY == 1
+  A = vec4(1.0, 1.0, 1.0, 0.0);
+  B = vec4(0.0);
+  C = vec2(0.0, -0.998 * R * R);
+#else
+  A = a;
+  B = b;
+  C = c;
+#endif
+}
+
 vec3 slimRayOriginAt(vec2 px)
 {
   return slimRayOrigin * vec3(1.0, px);
