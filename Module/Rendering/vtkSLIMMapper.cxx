@@ -918,6 +918,12 @@ int vtkSLIMMapper::ShaderKey()
 }
 
 //------------------------------------------------------------------------------
+int vtkSLIMMapper::ResolveShaderKey()
+{
+  return (this->UsesFunctionBlend() ? 1 : 0) + (this->UsesScalarColors() ? 2 : 0);
+}
+
+//------------------------------------------------------------------------------
 bool vtkSLIMMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO,
   vtkRenderer* ren,
   vtkActor* act)
@@ -930,9 +936,7 @@ bool vtkSLIMMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO,
   const bool billboards = this->Internals->IsBillboardPass(&cellBO);
   if (billboards || &cellBO == &this->Internals->ResolveBO)
   {
-    const int key = billboards
-      ? this->ShaderKey()
-      : (this->UsesFunctionBlend() ? 1 : 0) + (this->UsesScalarColors() ? 2 : 0);
+    const int key = billboards ? this->ShaderKey() : this->ResolveShaderKey();
     auto it = keys.find(&cellBO);
     if (it == keys.end() || it->second != key)
     {
@@ -1007,8 +1011,7 @@ void vtkSLIMMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> sh
     // Pre-empt the base replacements of these tags: the surface point, normal and depth
     // come from the accumulation targets.
     std::string fs = shaders[vtkShader::Fragment]->GetSource();
-    in.ShaderKeys[this->LastBoundBO] =
-      (this->UsesFunctionBlend() ? 1 : 0) + (this->UsesScalarColors() ? 2 : 0);
+    in.ShaderKeys[this->LastBoundBO] = this->ResolveShaderKey();
     // Scalar colouring: the surface colour from the lookup table at the blended value,
     // after VTK's own colour code (which sets the property's colours).
     if (this->UsesScalarColors())

@@ -359,6 +359,8 @@ protected:
   bool UsesFunctionBlend();
   /** The compiled-in variant of the billboard programs (geometry, blend, colours). */
   int ShaderKey();
+  /** The compiled-in variant of the resolve program (blend kind, colours). */
+  int ResolveShaderKey();
   /** ScalarVisibility: the array that colours the nodes (one tuple per node), or nullptr;
    * the component used (-1: the magnitude). */
   vtkDataArray* ColoringArray(int& component);
