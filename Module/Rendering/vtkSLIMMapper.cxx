@@ -1364,6 +1364,15 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
       return true;
     };
 
+    // The blend draws of pass 2 (points, then the quads of large nodes if any).
+    auto blendNodes = [&]()
+    {
+      if (ready && drawNodes(in.BlendBO) && in.DrawQuads[1])
+      {
+        drawNodes(in.BlendQuadBO);
+      }
+    };
+
     // Pass 1: nearest hit.
     in.Measuring = this->MeasurePasses;
     in.BeginPass(NEAREST_HIT_PASS);
@@ -1399,13 +1408,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     ostate->vtkglEnable(GL_BLEND);
     ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
     in.HitTexture->Activate();
-    for (vtkOpenGLHelper* bo : { &in.BlendBO, &in.BlendQuadBO })
-    {
-      if (ready && (bo == &in.BlendBO || in.DrawQuads[1]))
-      {
-        drawNodes(*bo);
-      }
-    }
+    blendNodes();
     in.HitTexture->Deactivate();
     in.ResolveHit = in.HitTexture;
     if (ready && this->UsesFunctionBlend() && this->FunctionBlendRefinement)
@@ -1465,13 +1468,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
         ostate->vtkglEnable(GL_BLEND);
         in.RefinedHit->Activate();
         blendSource = in.RefinedHit;
-        for (vtkOpenGLHelper* bo : { &in.BlendBO, &in.BlendQuadBO })
-        {
-          if (ready && (bo == &in.BlendBO || in.DrawQuads[1]))
-          {
-            drawNodes(*bo);
-          }
-        }
+        blendNodes();
         in.RefinedHit->Deactivate();
         in.ResolveHit = in.RefinedHit;
       }

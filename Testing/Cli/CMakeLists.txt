@@ -148,38 +148,25 @@ set_tests_properties(SLIM::Cli-RenderReference PROPERTIES
   LABELS "cli"
   FIXTURES_REQUIRED slim_render_torus
   PASS_REGULAR_EXPRESSION "wrote [^\n]*120x90, CPU reference")
-add_test(NAME SLIM::Cli-RenderLOD
-  COMMAND "$<TARGET_FILE:slim>" render "${render_out}/torus.vtp" -o "${render_out}/torus-lod.png"
-          --size 100x100 --cut lod --pixel-threshold 8 --stats)
-set_tests_properties(SLIM::Cli-RenderLOD PROPERTIES
-  LABELS "cli;egl"
-  ENVIRONMENT "SLIM_GL_BACKEND=egl;DISPLAY="
-  FIXTURES_REQUIRED slim_render_torus
-  PASS_REGULAR_EXPRESSION "cut: lod, [0-9]+ culled[^\n]*threshold 8")
-add_test(NAME SLIM::Cli-RenderFunctionBlend
-  COMMAND "$<TARGET_FILE:slim>" render "${render_out}/torus.vtp" -o "${render_out}/torus-f.png"
-          --size 100x100 --blend functions --buffers "${render_out}/torus-f.vti")
-set_tests_properties(SLIM::Cli-RenderFunctionBlend PROPERTIES
-  LABELS "cli;egl"
-  ENVIRONMENT "SLIM_GL_BACKEND=egl;DISPLAY="
-  FIXTURES_REQUIRED slim_render_torus
-  PASS_REGULAR_EXPRESSION "wrote [^\n]*100x100, vtkSLIMMapper")
-add_test(NAME SLIM::Cli-RenderRefinedBlend
-  COMMAND "$<TARGET_FILE:slim>" render "${render_out}/torus.vtp" -o "${render_out}/torus-r.png"
-          --size 100x100 --blend refined --buffers "${render_out}/torus-r.vti")
-set_tests_properties(SLIM::Cli-RenderRefinedBlend PROPERTIES
-  LABELS "cli;egl"
-  ENVIRONMENT "SLIM_GL_BACKEND=egl;DISPLAY="
-  FIXTURES_REQUIRED slim_render_torus
-  PASS_REGULAR_EXPRESSION "wrote [^\n]*100x100, vtkSLIMMapper")
-add_test(NAME SLIM::Cli-RenderColorBy
-  COMMAND "$<TARGET_FILE:slim>" render "${render_out}/torus.vtp" -o "${render_out}/torus-level.png"
-          --size 100x100 --color-by Level)
-set_tests_properties(SLIM::Cli-RenderColorBy PROPERTIES
-  LABELS "cli;egl"
-  ENVIRONMENT "SLIM_GL_BACKEND=egl;DISPLAY="
-  FIXTURES_REQUIRED slim_render_torus
-  PASS_REGULAR_EXPRESSION "wrote [^\n]*100x100, vtkSLIMMapper")
+# slim render of the generated torus on the egl backend, its output matched by REGEX.
+function (_slim_egl_render_test name png regex)
+  add_test(NAME SLIM::Cli-${name}
+    COMMAND "$<TARGET_FILE:slim>" render "${render_out}/torus.vtp" -o "${render_out}/${png}"
+            ${ARGN})
+  set_tests_properties(SLIM::Cli-${name} PROPERTIES
+    LABELS "cli;egl"
+    ENVIRONMENT "SLIM_GL_BACKEND=egl;DISPLAY="
+    FIXTURES_REQUIRED slim_render_torus
+    PASS_REGULAR_EXPRESSION "${regex}")
+endfunction ()
+_slim_egl_render_test(RenderLOD torus-lod.png "cut: lod, [0-9]+ culled[^\n]*threshold 8"
+  --size 100x100 --cut lod --pixel-threshold 8 --stats)
+_slim_egl_render_test(RenderFunctionBlend torus-f.png "wrote [^\n]*100x100, vtkSLIMMapper"
+  --size 100x100 --blend functions --buffers "${render_out}/torus-f.vti")
+_slim_egl_render_test(RenderRefinedBlend torus-r.png "wrote [^\n]*100x100, vtkSLIMMapper"
+  --size 100x100 --blend refined --buffers "${render_out}/torus-r.vti")
+_slim_egl_render_test(RenderColorBy torus-level.png "wrote [^\n]*100x100, vtkSLIMMapper"
+  --size 100x100 --color-by Level)
 add_test(NAME SLIM::Cli-RenderColorByMissing
   COMMAND "$<TARGET_FILE:slim>" render "${render_out}/torus.vtp" -o "${render_out}/x.png" --color-by Nope)
 set_tests_properties(SLIM::Cli-RenderColorByMissing PROPERTIES
