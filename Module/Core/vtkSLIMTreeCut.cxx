@@ -121,16 +121,21 @@ struct vtkSLIMTreeCut::vtkInternals
   }
 
   // Projected support radius in pixels (infinite when the sphere reaches the eye plane).
-  double ProjectedRadius(vtkIdType i) const
+  double ProjectedRadius(vtkIdType i) const { return this->ProjectedLength(i, this->Radius[i]); }
+
+  // A length at node i's centre in pixels, as the node's support radius is projected
+  // (infinite when its support sphere reaches the eye plane).
+  double ProjectedLength(vtkIdType i, double length) const
   {
     const double* c = &this->Center[3 * i];
     const double r = this->Radius[i];
-    const double w = this->Row3[0] * c[0] + this->Row3[1] * c[1] + this->Row3[2] * c[2] + this->Row3[3];
+    const double w =
+      this->Row3[0] * c[0] + this->Row3[1] * c[1] + this->Row3[2] * c[2] + this->Row3[3];
     if (!this->Parallel && w <= r * this->Row3Norm)
     {
       return std::numeric_limits<double>::infinity();
     }
-    return r * this->Row1Norm / (this->Parallel ? 1.0 : w) * this->HalfHeight;
+    return length * this->Row1Norm / (this->Parallel ? 1.0 : w) * this->HalfHeight;
   }
 };
 
@@ -161,8 +166,10 @@ vtkPolyData* vtkSLIMTreeCut::GetTree()
 }
 
 //------------------------------------------------------------------------------
-void vtkSLIMTreeCut::SetView(
-  const double m[16], int viewportHeight, const double* /*eye*/, bool parallel)
+void vtkSLIMTreeCut::SetView(const double m[16],
+  int viewportHeight,
+  const double* /*eye*/,
+  bool parallel)
 {
   auto& in = *this->Internals;
   in.HasView = true;
@@ -225,10 +232,12 @@ vtkIdType vtkSLIMTreeCut::Update()
     in.BuildTime = in.Tree->GetMTime();
   }
   const bool cull = this->FrustumCulling && in.HasView;
-  const int mode = (this->Mode == SCREEN_RADIUS && !in.HasView) ? LEAVES : this->Mode;
+  const bool screen = this->Mode == SCREEN_RADIUS || this->Mode == SCREEN_ERROR;
+  const int mode = (screen && !in.HasView) ? LEAVES : this->Mode;
 
   // The walk over one subtree; returns via the output vector and counters.
-  auto stops = [&](vtkIdType i) {
+  auto stops = [&](vtkIdType i)
+  {
     if (in.ChildCount[i] == 0)
     {
       return true;
@@ -241,6 +250,10 @@ vtkIdType vtkSLIMTreeCut::Update()
         return in.Error[i] < this->ErrorThreshold;
       case SCREEN_RADIUS:
         return in.ProjectedRadius(i) <= this->PixelThreshold;
+      case SCREEN_ERROR:
+        // Unknown errors (0 or less) leave the radius rule alone.
+        return in.ProjectedRadius(i) <= this->PixelThreshold &&
+          (in.Error[i] <= 0.0 || in.ProjectedLength(i, in.Error[i]) <= this->ErrorPixelThreshold);
       default:
         return false;
     }
@@ -251,7 +264,8 @@ vtkIdType vtkSLIMTreeCut::Update()
     vtkIdType Culled = 0;
     vtkIdType Visited = 0;
   };
-  auto walk = [&](vtkIdType start, Result& out) {
+  auto walk = [&](vtkIdType start, Result& out)
+  {
     std::vector<vtkIdType> stack(1, start);
     while (!stack.empty())
     {
@@ -327,12 +341,15 @@ vtkIdType vtkSLIMTreeCut::Update()
     }
   }
   std::vector<Result> results(frontier.size());
-  vtkSMPTools::For(0, static_cast<vtkIdType>(frontier.size()), [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType f = b; f < e; ++f)
+  vtkSMPTools::For(0,
+    static_cast<vtkIdType>(frontier.size()),
+    [&](vtkIdType b, vtkIdType e)
     {
-      walk(frontier[f], results[f]);
-    }
-  });
+      for (vtkIdType f = b; f < e; ++f)
+      {
+        walk(frontier[f], results[f]);
+      }
+    });
   size_t total = 0;
   for (const Result& r : results)
   {
@@ -362,11 +379,14 @@ void vtkSLIMTreeCut::GetCutIds(vtkIdList* ids) const
 void vtkSLIMTreeCut::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  static const char* modes[] = { "Leaves", "Level", "ErrorThreshold", "ScreenRadius" };
+  static const char* modes[] = {
+    "Leaves", "Level", "ErrorThreshold", "ScreenRadius", "ScreenError"
+  };
   os << indent << "Mode: " << modes[this->Mode] << "\n";
   os << indent << "Level: " << this->Level << "\n";
   os << indent << "ErrorThreshold: " << this->ErrorThreshold << "\n";
   os << indent << "PixelThreshold: " << this->PixelThreshold << "\n";
+  os << indent << "ErrorPixelThreshold: " << this->ErrorPixelThreshold << "\n";
   os << indent << "FrustumCulling: " << (this->FrustumCulling ? "On" : "Off") << "\n";
   os << indent << "CullRadiusFactor: " << this->CullRadiusFactor << "\n";
   os << indent << "View: " << (this->Internals->HasView ? "set" : "none") << "\n";

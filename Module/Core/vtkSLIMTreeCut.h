@@ -12,6 +12,13 @@
  *    ErrorThreshold (or a leaf), as the authors' viewer does;
  *  - SCREEN_RADIUS: top down, the first node of each path whose projected support radius
  *    is at most PixelThreshold pixels (or a leaf), the paper's LOD.
+ *  - SCREEN_ERROR: SCREEN_RADIUS guarded by the fit: a node stops the descent only if,
+ *    besides its radius, its `Error` projected at its centre is at most
+ *    ErrorPixelThreshold pixels, so poorly fitted coarse nodes (few points, sharp detail)
+ *    are refined. Never coarser than SCREEN_RADIUS at the same PixelThreshold. A node whose
+ *    Error is 0 or less (unknown, as in .slim2 files) stops by its radius alone. Errors
+ *    must be distances (vtkSLIMFitter's are); the authors' .slim2t user values are not
+ *    always, and pai.slim2t's do not guard its cut.
  *
  * With a view (SetView()), nodes whose sphere of radius CullRadiusFactor x R lies outside
  * the view frustum are culled: they are neither drawn nor descended into (a subtree is
@@ -48,7 +55,8 @@ public:
     LEAVES = 0,
     LEVEL = 1,
     ERROR_THRESHOLD = 2,
-    SCREEN_RADIUS = 3
+    SCREEN_RADIUS = 3,
+    SCREEN_ERROR = 4
   };
 
   /** The tree (vtkSLIMTree schema). Per-tree data is rebuilt when it changes. */
@@ -57,12 +65,13 @@ public:
 
   ///@{
   /** How to cut (default LEAVES). */
-  vtkSetClampMacro(Mode, int, LEAVES, SCREEN_RADIUS);
+  vtkSetClampMacro(Mode, int, LEAVES, SCREEN_ERROR);
   vtkGetMacro(Mode, int);
   void SetModeToLeaves() { this->SetMode(LEAVES); }
   void SetModeToLevel() { this->SetMode(LEVEL); }
   void SetModeToErrorThreshold() { this->SetMode(ERROR_THRESHOLD); }
   void SetModeToScreenRadius() { this->SetMode(SCREEN_RADIUS); }
+  void SetModeToScreenError() { this->SetMode(SCREEN_ERROR); }
   ///@}
 
   ///@{
@@ -78,9 +87,17 @@ public:
   ///@}
 
   ///@{
-  /** SCREEN_RADIUS: stop at nodes whose projected support radius is at most this (px). */
+  /** SCREEN_RADIUS, SCREEN_ERROR: stop at nodes whose projected support radius is at most
+   * this (px). */
   vtkSetClampMacro(PixelThreshold, double, 0.0, 1e6);
   vtkGetMacro(PixelThreshold, double);
+  ///@}
+
+  ///@{
+  /** SCREEN_ERROR: stop only at nodes whose projected Error is at most this (px, default
+   * 0.1). */
+  vtkSetClampMacro(ErrorPixelThreshold, double, 0.0, 1e6);
+  vtkGetMacro(ErrorPixelThreshold, double);
   ///@}
 
   ///@{
@@ -100,9 +117,11 @@ public:
    * The view: `modelToClip` maps the tree's coordinates to clip coordinates (row-major
    * 4x4, i.e. projection x view x model), `viewportHeight` in pixels, `eye` the eye in the
    * tree's coordinates (ignored for parallel projection). Without a view, no culling and
-   * SCREEN_RADIUS behaves as LEAVES.
+   * SCREEN_RADIUS and SCREEN_ERROR behave as LEAVES.
    */
-  void SetView(const double modelToClip[16], int viewportHeight, const double eye[3],
+  void SetView(const double modelToClip[16],
+    int viewportHeight,
+    const double eye[3],
     bool parallel);
   void ClearView();
 
@@ -125,6 +144,7 @@ protected:
   int Level = 0;
   double ErrorThreshold = 1e-5;
   double PixelThreshold = 3.0;
+  double ErrorPixelThreshold = 0.1;
   bool FrustumCulling = true;
   double CullRadiusFactor = 1.5;
   std::vector<unsigned int> Cut;

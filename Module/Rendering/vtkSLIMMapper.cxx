@@ -1725,7 +1725,8 @@ bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
   {
     // Level of detail: adapt the threshold to the time the renderer allots.
     double threshold = this->PixelThreshold;
-    if (this->CutMode == CUT_SCREEN_RADIUS && this->AdaptPixelThreshold)
+    const bool screen = this->CutMode == CUT_SCREEN_RADIUS || this->CutMode == CUT_SCREEN_ERROR;
+    if (screen && this->AdaptPixelThreshold)
     {
       const double allotted = act->GetAllocatedRenderTime();
       if (allotted < 1.0 && this->LastFrameTime > 0.0)
@@ -1749,15 +1750,19 @@ bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
     static const int modes[] = { vtkSLIMTreeCut::LEAVES,
       vtkSLIMTreeCut::LEVEL,
       vtkSLIMTreeCut::ERROR_THRESHOLD,
-      vtkSLIMTreeCut::SCREEN_RADIUS };
+      vtkSLIMTreeCut::SCREEN_RADIUS,
+      vtkSLIMTreeCut::LEAVES, // CUT_NODE_IDS: not cut here
+      vtkSLIMTreeCut::SCREEN_ERROR };
     cut->SetMode(modes[this->CutMode]);
     cut->SetLevel(this->Level);
     cut->SetErrorThreshold(this->ErrorThreshold);
     cut->SetPixelThreshold(threshold);
+    // While interacting, the error threshold coarsens in step with the radius threshold.
+    cut->SetErrorPixelThreshold(this->ErrorPixelThreshold * threshold / this->PixelThreshold);
     cut->SetFrustumCulling(this->FrustumCulling);
     // Culling must keep every node that can reach a pixel: the blend sphere in pass 2.
     cut->SetCullRadiusFactor(std::max(1.0, this->BlendRadiusFactor));
-    if (this->FrustumCulling || this->CutMode == CUT_SCREEN_RADIUS)
+    if (this->FrustumCulling || screen)
     {
       // The tree's coordinates to clip coordinates: MCDC of the shifted nodes, unshifted.
       vtkNew<vtkMatrix4x4> unshift;
@@ -2007,11 +2012,14 @@ void vtkSLIMMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BlendMode: " << (this->BlendMode == BLEND_FUNCTIONS ? "Functions" : "Hits")
      << "\n";
   os << indent << "Orientation: " << this->Orientation << "\n";
-  static const char* cuts[] = { "Leaves", "Level", "ErrorThreshold", "ScreenRadius", "NodeIds" };
+  static const char* cuts[] = {
+    "Leaves", "Level", "ErrorThreshold", "ScreenRadius", "NodeIds", "ScreenError"
+  };
   os << indent << "CutMode: " << cuts[this->CutMode] << "\n";
   os << indent << "Level: " << this->Level << "\n";
   os << indent << "ErrorThreshold: " << this->ErrorThreshold << "\n";
   os << indent << "PixelThreshold: " << this->PixelThreshold << "\n";
+  os << indent << "ErrorPixelThreshold: " << this->ErrorPixelThreshold << "\n";
   os << indent << "AdaptPixelThreshold: " << (this->AdaptPixelThreshold ? "On" : "Off") << "\n";
   os << indent << "MaximumPixelThreshold: " << this->MaximumPixelThreshold << "\n";
   os << indent << "FrustumCulling: " << (this->FrustumCulling ? "On" : "Off") << "\n";

@@ -179,7 +179,10 @@ public:
    *  - ERROR_THRESHOLD: the first node of each path with Error below ErrorThreshold;
    *  - SCREEN_RADIUS: level of detail, the first node of each path whose projected support
    *    radius is at most PixelThreshold pixels (recomputed every frame);
-   *  - NODE_IDS: the ids given to SetNodeIds().
+   *  - NODE_IDS: the ids given to SetNodeIds();
+   *  - SCREEN_ERROR: SCREEN_RADIUS guarded by the fit: a node is drawn instead of its
+   *    subtree only if its Error, projected at its centre, is also at most
+   *    ErrorPixelThreshold pixels (never coarser than SCREEN_RADIUS; see vtkSLIMTreeCut).
    * Only the index list of the cut is uploaded; the nodes stay resident.
    */
   enum CutModes
@@ -188,15 +191,17 @@ public:
     CUT_LEVEL = 1,
     CUT_ERROR_THRESHOLD = 2,
     CUT_SCREEN_RADIUS = 3,
-    CUT_NODE_IDS = 4
+    CUT_NODE_IDS = 4,
+    CUT_SCREEN_ERROR = 5
   };
   ///@{
-  vtkSetClampMacro(CutMode, int, CUT_LEAVES, CUT_NODE_IDS);
+  vtkSetClampMacro(CutMode, int, CUT_LEAVES, CUT_SCREEN_ERROR);
   vtkGetMacro(CutMode, int);
   void SetCutModeToLeaves() { this->SetCutMode(CUT_LEAVES); }
   void SetCutModeToLevel() { this->SetCutMode(CUT_LEVEL); }
   void SetCutModeToErrorThreshold() { this->SetCutMode(CUT_ERROR_THRESHOLD); }
   void SetCutModeToScreenRadius() { this->SetCutMode(CUT_SCREEN_RADIUS); }
+  void SetCutModeToScreenError() { this->SetCutMode(CUT_SCREEN_ERROR); }
   ///@}
 
   ///@{
@@ -216,6 +221,14 @@ public:
    * of its subtree for still renders (default 2). */
   vtkSetClampMacro(PixelThreshold, double, 0.1, 1e4);
   vtkGetMacro(PixelThreshold, double);
+  ///@}
+
+  ///@{
+  /** SCREEN_ERROR: only a node whose Error projects to at most this many pixels is drawn
+   * instead of its subtree (default 0.1; scaled with the adapted PixelThreshold while
+   * interacting). */
+  vtkSetClampMacro(ErrorPixelThreshold, double, 0.0, 1e4);
+  vtkGetMacro(ErrorPixelThreshold, double);
   ///@}
 
   ///@{
@@ -385,6 +398,7 @@ protected:
   int Level = 0;
   double ErrorThreshold = 1e-5;
   double PixelThreshold = 2.0;
+  double ErrorPixelThreshold = 0.1;
   bool AdaptPixelThreshold = true;
   double MaximumPixelThreshold = 64.0;
   bool FrustumCulling = true;

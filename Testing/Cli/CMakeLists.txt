@@ -161,6 +161,8 @@ function (_slim_egl_render_test name png regex)
 endfunction ()
 _slim_egl_render_test(RenderLOD torus-lod.png "cut: lod, [0-9]+ culled[^\n]*threshold 8"
   --size 100x100 --cut lod --pixel-threshold 8 --stats)
+_slim_egl_render_test(RenderLODError torus-lod-error.png "cut: lod-error, [0-9]+ culled[^\n]*threshold 8"
+  --size 100x100 --cut lod-error --pixel-threshold 8 --error-pixel-threshold 0.2 --stats)
 _slim_egl_render_test(RenderFunctionBlend torus-f.png "wrote [^\n]*100x100, vtkSLIMMapper"
   --size 100x100 --blend functions --buffers "${render_out}/torus-f.vti")
 _slim_egl_render_test(RenderRefinedBlend torus-r.png "wrote [^\n]*100x100, vtkSLIMMapper"
@@ -203,6 +205,23 @@ if ("egl" IN_LIST SLIM_TEST_BACKENDS)
     LABELS "cli"
     FIXTURES_REQUIRED slim_bench_csv
     PASS_REGULAR_EXPRESSION "^model,total_nodes,leaf_nodes,cpu_fps,mapper_fps_leaves,mapper_fps_lod,lod_nodes,[^\n]*\ngenerated,[0-9]+,[0-9]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9]+,")
+  # The LOD sweep with the error-guarded cut: one row per zoom and threshold, the worst
+  # case per threshold, and its CSV.
+  add_test(NAME SLIM::Cli-BenchLodSweep-egl
+    COMMAND "$<TARGET_FILE:slim>" bench generated --size 96x96 --frames 3 --warmup 1
+      --generated-points 8000 --lod-sweep 2,8 --lod-zooms 0.5,1 --lod-cut error
+      --csv "${bench_out}/sweep")
+  set_tests_properties(SLIM::Cli-BenchLodSweep-egl PROPERTIES
+    LABELS "cli;egl"
+    ENVIRONMENT "${env}"
+    PASS_REGULAR_EXPRESSION "CUT_SCREEN_ERROR at PixelThreshold 2 px, ErrorPixelThreshold 0.1 px[^\n]*\n.*\| generated +\| +0.50 \| +2.00 \|[^\n]*\n\| generated +\| +0.50 \| +8.00 \|[^\n]*\n\| generated +\| +1.00 \| +2.00 \|[^\n]*\n\| generated +\| +1.00 \| +8.00 \|.*  8.00 px: most pixels differing [0-9.]+%, speed-up [0-9.]+x to [0-9.]+x.*wrote [^\n]*lod_sweep.csv"
+    FAIL_REGULAR_EXPRESSION "ERROR: ")
+  add_test(NAME SLIM::Cli-BenchLodSweepBad
+    COMMAND "$<TARGET_FILE:slim>" bench generated --lod-sweep 2,0.01)
+  set_tests_properties(SLIM::Cli-BenchLodSweepBad PROPERTIES
+    LABELS "cli"
+    ENVIRONMENT "${env}"
+    PASS_REGULAR_EXPRESSION "--lod-sweep thresholds must lie in")
   add_test(NAME SLIM::Cli-BenchRender-egl
     COMMAND "$<TARGET_FILE:slim>" bench --render generated --size 96x96 --frames 3 --warmup 1
       --generated-points 8000)

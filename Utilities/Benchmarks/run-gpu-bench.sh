@@ -51,12 +51,21 @@ say "== machine"
 say "== slim info --gl"
 timeout 60 "$build/bin/slim" info --gl --backend egl 2>&1 | tee -a "$log"
 
-# Table 1 on every model available (moai, pai, bunny, armadillo with the shared data;
-# the generated torus and the dense LOD torus always).
+# Table 1 on every model available (the shared scans with the shared data; the generated
+# torus and the dense LOD torus always). The trees are kept for the LOD sweep below.
+trees=$build/bench-trees
 say "== slim bench --csv $out"
 # shellcheck disable=SC2086
 timeout 300 "$build/bin/slim" bench --csv "$out" --frames 50 --warmup 5 --max-seconds 5 \
-  --cpu-frames 2 ${SLIM_BENCH_ARGS:-} 2>&1 | tee -a "$log"
+  --cpu-frames 2 --save-trees "$trees" ${SLIM_BENCH_ARGS:-} 2>&1 | tee -a "$log"
+
+# LOD speed-up and fidelity on the dense torus per threshold and zoom, both cuts.
+for cut in radius error; do
+  say "== slim bench --lod-sweep ($cut cut, dense)"
+  timeout 120 "$build/bin/slim" bench "$trees/dense.vtp" --lod-sweep 1,2,3,4 \
+    --lod-zooms 0.5,1,1.6 --lod-cut "$cut" --frames 20 --warmup 3 --max-seconds 2 \
+    2>&1 | tee -a "$log" || say "(LOD sweep failed or timed out)"
+done
 
 say "== slim bench --render"
 # shellcheck disable=SC2086

@@ -5,10 +5,13 @@
 //
 //   slim bench [MODEL...] [--csv DIR]     Table 1 of Kanai et al. 2006 on every model
 //   slim bench --render [MODEL...]        mapper / CPU / polygon fps, billboard tightness
+//   slim bench --lod-sweep 2,3,4 [--lod-zooms 1,1.5] [MODEL...]
+//                                         LOD speed-up and fidelity per threshold and zoom
 //
-// MODEL is a built-in name (moai, pai, bunny, armadillo: from ../shared/data; generated,
-// dense: made here) or a file (SLIM tree, mesh or point cloud, fitted first). The scene is
-// that of `slim render` (same property, lights, background; camera from ResetCamera).
+// MODEL is a built-in name (moai, dino, feline, armadillo, dragon, lucy, pai, bunny, igea:
+// from ../shared/data; generated, dense: made here) or a file (SLIM tree, mesh or point cloud,
+// fitted first). The scene is that of `slim render` (same property, lights, background; camera from
+// ResetCamera).
 //
 // Timing: the wall clock of vtkRenderWindow::Render() followed by glFinish()
 // (vtkRenderWindow::WaitForCompletion()), per frame, best and median of N frames after
@@ -90,11 +93,16 @@ struct BenchOptions
   std::string Data;
   double Tolerance = 1e-3;
   int GeneratedPoints = 30000;
-  int DensePoints = 500000;
-  double DenseTolerance = 5e-5;
+  // About the paper's lucy (691,978 leaves): 739k leaves, 21 s and 1.3 GB to fit here.
+  int DensePoints = 4000000;
+  double DenseTolerance = 1e-5;
   double DenseDetail = 0.02;
-  double PixelThreshold = 0.0; // 0: the mapper's default
-  std::string SaveTrees;       // folder for each model's tree (.vtp), empty: none
+  double PixelThreshold = 0.0;      // 0: the mapper's default
+  std::string LodCut = "radius";    // radius: CUT_SCREEN_RADIUS, error: CUT_SCREEN_ERROR
+  double ErrorPixelThreshold = 0.0; // 0: the mapper's default
+  std::string SaveTrees;            // folder for each model's tree (.vtp), empty: none
+  std::vector<double> LodSweep;     // --lod-sweep thresholds (px); empty: Table 1
+  std::vector<double> LodZooms = { 1.0 };
 };
 
 // ----------------------------------------------------------------------------------
@@ -470,9 +478,18 @@ bool LoadTreeOrFit(const std::string& path, double tolerance, Model& model, std:
 
 const std::vector<std::string>& BuiltinNames()
 {
-  static const std::vector<std::string> names = {
-    "moai", "pai", "bunny", "armadillo", "generated", "dense"
-  };
+  // The paper's models first, in its Table 1 order, then the other shared scans.
+  static const std::vector<std::string> names = { "moai",
+    "dino",
+    "feline",
+    "armadillo",
+    "dragon",
+    "lucy",
+    "pai",
+    "bunny",
+    "igea",
+    "generated",
+    "dense" };
   return names;
 }
 
@@ -492,10 +509,18 @@ bool LoadModelTree(const BenchOptions& opt,
     const char* Tree;
     const char* Mesh;
   };
+  // Point sets with native normals where the data has them, else the mesh (fitted from
+  // its vertices and their area-weighted normals). igea.ply's triangles are strips, which
+  // vtkPLYReader does not read, so it has no polygon comparison.
   static const Shared shared[] = { { "moai", "slim/moai_0.02.slim2", "models/moai.off" },
+    { "dino", "models/dino.off", "models/dino.off" },
+    { "feline", "models/feline.off", "models/feline.off" },
+    { "armadillo", "models/armadillo_pts.xyz", "models/armadillo.obj" },
+    { "dragon", "models/xyzrgb_dragon.obj", "models/xyzrgb_dragon.obj" },
+    { "lucy", "models/lucy.obj", "models/lucy.obj" },
     { "pai", "slim/pai.slim2t", "" },
     { "bunny", "models/bunny_pts.xyz", "models/bunny.ply" },
-    { "armadillo", "models/armadillo_pts.xyz", "models/armadillo.obj" } };
+    { "igea", "models/igea_pts.ply", "" } };
   for (const Shared& s : shared)
   {
     if (name == s.Name)
@@ -539,8 +564,12 @@ bool LoadModelTree(const BenchOptions& opt,
   }
   if (!vtksys::SystemTools::FileExists(name, true))
   {
-    why = "'" + name + "' is neither a model name (" +
-      "moai, pai, bunny, armadillo, generated, dense" + ") nor a file";
+    std::string names;
+    for (const std::string& n : BuiltinNames())
+    {
+      names += (names.empty() ? "" : ", ") + n;
+    }
+    why = "'" + name + "' is neither a model name (" + names + ") nor a file";
     return false;
   }
   model.Name = vtksys::SystemTools::GetFilenameWithoutLastExtension(name);
@@ -1034,9 +1063,11 @@ Coverage ComputeCoverage(vtkPolyData* tree, vtkSLIMMapper* mapper, const View& v
   static const int modes[] = { vtkSLIMTreeCut::LEAVES,
     vtkSLIMTreeCut::LEVEL,
     vtkSLIMTreeCut::ERROR_THRESHOLD,
-    vtkSLIMTreeCut::SCREEN_RADIUS };
+    vtkSLIMTreeCut::SCREEN_RADIUS,
+    -1, // CUT_NODE_IDS
+    vtkSLIMTreeCut::SCREEN_ERROR };
   const int mode = mapper->GetCutMode();
-  if (mode > vtkSLIMMapper::CUT_SCREEN_RADIUS)
+  if (mode < 0 || mode > vtkSLIMMapper::CUT_SCREEN_ERROR || modes[mode] < 0)
   {
     return cov;
   }
@@ -1044,6 +1075,7 @@ Coverage ComputeCoverage(vtkPolyData* tree, vtkSLIMMapper* mapper, const View& v
   cut->SetLevel(mapper->GetLevel());
   cut->SetErrorThreshold(mapper->GetErrorThreshold());
   cut->SetPixelThreshold(mapper->GetPixelThreshold());
+  cut->SetErrorPixelThreshold(mapper->GetErrorPixelThreshold());
   cut->SetFrustumCulling(mapper->GetFrustumCulling());
   cut->SetCullRadiusFactor(std::max(1.0, mapper->GetBlendRadiusFactor()));
   cut->SetView(view.Composite, view.Size[1], view.Eye, view.Parallel);
@@ -1453,6 +1485,43 @@ int RunRender(const BenchOptions& opt, const int size[2])
 // ----------------------------------------------------------------------------------
 // slim bench [--csv DIR]: Table 1
 
+/// The LOD cut of the measurements (--lod-cut, --pixel-threshold, --error-pixel-threshold).
+void SetLodCut(const BenchOptions& opt, vtkSLIMMapper* mapper, double pixelThreshold)
+{
+  if (opt.LodCut == "error")
+  {
+    mapper->SetCutModeToScreenError();
+  }
+  else
+  {
+    mapper->SetCutModeToScreenRadius();
+  }
+  mapper->SetPixelThreshold(pixelThreshold);
+  if (opt.ErrorPixelThreshold > 0.0)
+  {
+    mapper->SetErrorPixelThreshold(opt.ErrorPixelThreshold);
+  }
+}
+
+/// One line that names the LOD cut, e.g. "CUT_SCREEN_RADIUS at PixelThreshold 2 px".
+std::string DescribeLodCut(const BenchOptions& opt, double pixelThreshold)
+{
+  std::ostringstream s;
+  if (opt.LodCut == "error")
+  {
+    const double e = opt.ErrorPixelThreshold > 0.0
+      ? opt.ErrorPixelThreshold
+      : vtkNew<vtkSLIMMapper>()->GetErrorPixelThreshold();
+    s << "CUT_SCREEN_ERROR at PixelThreshold " << pixelThreshold << " px, ErrorPixelThreshold " << e
+      << " px";
+  }
+  else
+  {
+    s << "CUT_SCREEN_RADIUS at PixelThreshold " << pixelThreshold << " px";
+  }
+  return s.str();
+}
+
 struct TableRow
 {
   std::string Name;
@@ -1523,8 +1592,7 @@ int RunTable(const BenchOptions& opt, const int size[2])
     row.LeafCutMs = leaves.CutMs;
     const Snapshot leafShot = Grab(win, mapper);
 
-    mapper->SetCutModeToScreenRadius();
-    mapper->SetPixelThreshold(pixelThreshold);
+    SetLodCut(opt, mapper, pixelThreshold);
     const MapperFigures lod = MeasureMapper(opt, win, renderer, mapper, model.Tree, size, false);
     row.Lod = lod.Times.BestFps();
     row.LodDrawn = lod.Drawn;
@@ -1586,8 +1654,8 @@ int RunTable(const BenchOptions& opt, const int size[2])
   PrintTable(std::cout, header, rows);
   std::cout << "\nCPU: vtkSLIMRayCaster (perspective, " << machine.Threads
             << " threads); the paper's CPU column is Ohtake's orthographic renderer.\n"
-            << "LOD: CUT_SCREEN_RADIUS at PixelThreshold " << Fixed(pixelThreshold, 1)
-            << " px; differing: covered pixels with a channel differing by > 16/255 between the "
+            << "LOD: " << DescribeLodCut(opt, pixelThreshold)
+            << "; differing: covered pixels with a channel differing by > 16/255 between the "
                "LOD and leaves images.\n"
             << "paper (moai, 512x512): " << paperMoai[3] << " fps CPU, " << paperMoai[4]
             << " fps GPU (" << paperMoai[7] << "x)\n"
@@ -1618,14 +1686,14 @@ int RunTable(const BenchOptions& opt, const int size[2])
     csv
       << "model,total_nodes,leaf_nodes,cpu_fps,mapper_fps_leaves,mapper_fps_lod,lod_nodes,"
          "leaves_drawn,mapper_over_cpu,lod_speedup,lod_differing_fraction,cut_ms_leaves,cut_ms_lod,"
-         "pixel_threshold,source\n";
+         "pixel_threshold,lod_cut,source\n";
     for (const TableRow& r : table)
     {
       csv << r.Name << "," << r.Nodes << "," << r.Leaves << "," << Fixed(r.Cpu, 4) << ","
           << Fixed(r.Leaf, 3) << "," << Fixed(r.Lod, 3) << "," << r.LodDrawn << "," << r.LeafDrawn
           << "," << Fixed(r.Leaf / r.Cpu, 2) << "," << Fixed(r.Lod / r.Leaf, 3) << ","
           << Fixed(r.LodDiff, 5) << "," << Fixed(r.LeafCutMs, 2) << "," << Fixed(r.LodCutMs, 2)
-          << "," << pixelThreshold << ",\"" << r.Source << "\"\n";
+          << "," << pixelThreshold << "," << opt.LodCut << ",\"" << r.Source << "\"\n";
     }
     const std::string mdPath = opt.Csv + "/table1.md";
     std::ofstream md(mdPath);
@@ -1638,8 +1706,8 @@ int RunTable(const BenchOptions& opt, const int size[2])
     PrintTiming(md, opt);
     md << "- CPU: vtkSLIMRayCaster (perspective); the paper's CPU column is Ohtake's "
           "orthographic renderer\n"
-       << "- LOD: `CUT_SCREEN_RADIUS` at PixelThreshold " << pixelThreshold
-       << " px (the frame's cut is recomputed on the CPU every frame: \"cut ms\"); \"LOD pixels "
+       << "- LOD: " << DescribeLodCut(opt, pixelThreshold)
+       << " (the frame's cut is recomputed on the CPU every frame: \"cut ms\"); \"LOD pixels "
           "differing\": "
           "covered pixels with a channel differing by more than 16/255 from the leaves image\n\n";
     std::vector<std::vector<std::string>> withPaper = rows;
@@ -1661,6 +1729,169 @@ int RunTable(const BenchOptions& opt, const int size[2])
   return 0;
 }
 
+// ----------------------------------------------------------------------------------
+// LOD sweep: speed-up and fidelity of the LOD cut over thresholds and camera zooms.
+
+struct SweepRow
+{
+  std::string Name;
+  double Zoom = 1.0;
+  double Threshold = 0.0;
+  vtkIdType LeavesDrawn = 0;
+  vtkIdType LodDrawn = 0;
+  double LeafFps = NAN;
+  double LodFps = NAN;
+  double Differing = NAN;
+};
+
+int RunLodSweep(const BenchOptions& opt, const int size[2])
+{
+  for (double t : opt.LodSweep)
+  {
+    if (!(t >= 0.1 && t <= 1e4))
+    {
+      return slim::Fail("--lod-sweep thresholds must lie in [0.1, 10000] pixels");
+    }
+  }
+  for (double z : opt.LodZooms)
+  {
+    if (!(z > 0.0 && z <= 1000.0))
+    {
+      return slim::Fail("--lod-zooms must lie in (0, 1000]");
+    }
+  }
+  std::string why;
+  Machine machine;
+  if (!SetUpMachine(opt, size, machine, why))
+  {
+    return slim::Fail(why);
+  }
+  std::cout << "slim bench --lod-sweep: " << DescribeLodCut(opt, opt.LodSweep.front())
+            << " and the other thresholds, against the leaves, " << size[0] << "x" << size[1]
+            << "\n";
+  PrintMachine(std::cout, machine, "");
+  std::cout << "load average (1/5/15 min) at start: " << LoadAverage() << "\n";
+  PrintTiming(std::cout, opt);
+  std::cout << "\n";
+
+  std::vector<SweepRow> rows;
+  for (const std::string& name : ModelNames(opt, true))
+  {
+    Model model;
+    bool available = true;
+    if (!LoadModel(opt, name, model, available, why))
+    {
+      if (!available)
+      {
+        std::cerr << "slim bench: skipping " << name << ": " << why << "\n";
+        continue;
+      }
+      return slim::Fail(why);
+    }
+    MapperScene scene;
+    if (!scene.Open(opt, model.Tree, size, why))
+    {
+      return slim::Fail(why);
+    }
+    vtkSLIMMapper* mapper = scene.Mapper;
+    for (double zoom : opt.LodZooms)
+    {
+      scene.Renderer->ResetCamera();
+      scene.Renderer->GetActiveCamera()->Dolly(zoom);
+      scene.Renderer->ResetCameraClippingRange();
+      mapper->SetCutModeToLeaves();
+      const MapperFigures leaves =
+        MeasureMapper(opt, scene.Window, scene.Renderer, mapper, model.Tree, size, false);
+      const Snapshot leafShot = Grab(scene.Window, mapper);
+      for (double threshold : opt.LodSweep)
+      {
+        SetLodCut(opt, mapper, threshold);
+        const MapperFigures lod =
+          MeasureMapper(opt, scene.Window, scene.Renderer, mapper, model.Tree, size, false);
+        SweepRow row;
+        row.Name = model.Name;
+        row.Zoom = zoom;
+        row.Threshold = threshold;
+        row.LeavesDrawn = leaves.Drawn;
+        row.LodDrawn = lod.Drawn;
+        row.LeafFps = leaves.Times.BestFps();
+        row.LodFps = lod.Times.BestFps();
+        row.Differing = DifferingFraction(leafShot, Grab(scene.Window, mapper));
+        rows.push_back(row);
+      }
+    }
+    std::cerr << "slim bench: " << model.Name << " done (" << model.Source << ")\n";
+  }
+  if (rows.empty())
+  {
+    return slim::Fail("no model to run");
+  }
+  const std::vector<std::string> header = { "model",
+    "zoom",
+    "threshold px",
+    "leaves drawn",
+    "LOD nodes",
+    "leaves fps",
+    "LOD fps",
+    "LOD speed-up",
+    "pixels differing" };
+  std::vector<std::vector<std::string>> cells;
+  for (const SweepRow& r : rows)
+  {
+    cells.push_back({ r.Name,
+      Fixed(r.Zoom, 2),
+      Fixed(r.Threshold, 2),
+      Grouped(r.LeavesDrawn),
+      Grouped(r.LodDrawn),
+      Fixed(r.LeafFps, 2),
+      Fixed(r.LodFps, 2),
+      Fixed(r.LodFps / r.LeafFps, 2),
+      Fixed(100.0 * r.Differing, 2) + "%" });
+  }
+  PrintTable(std::cout, header, cells);
+  // Per threshold, the worst case over models and zooms.
+  std::cout << "\nper threshold, over every model and zoom (zoom: vtkCamera::Dolly after "
+               "ResetCamera; differing: covered pixels with a channel differing by > 16/255):\n";
+  for (double threshold : opt.LodSweep)
+  {
+    double worstDiff = 0.0, lowest = 1e300, highest = 0.0;
+    for (const SweepRow& r : rows)
+    {
+      if (r.Threshold == threshold)
+      {
+        worstDiff = std::max(worstDiff, std::isnan(r.Differing) ? 1.0 : r.Differing);
+        lowest = std::min(lowest, r.LodFps / r.LeafFps);
+        highest = std::max(highest, r.LodFps / r.LeafFps);
+      }
+    }
+    std::cout << "  " << Fixed(threshold, 2) << " px: most pixels differing "
+              << Fixed(100.0 * worstDiff, 2) << "%, speed-up " << Fixed(lowest, 2) << "x to "
+              << Fixed(highest, 2) << "x\n";
+  }
+  std::cout << "load average at end: " << LoadAverage() << "\n";
+  if (!opt.Csv.empty())
+  {
+    vtksys::SystemTools::MakeDirectory(opt.Csv);
+    const std::string csvPath = opt.Csv + "/lod_sweep.csv";
+    std::ofstream csv(csvPath);
+    csv << "model,zoom,pixel_threshold,lod_cut,leaves_drawn,lod_nodes,leaves_fps,lod_fps,"
+           "lod_speedup,differing_fraction\n";
+    for (const SweepRow& r : rows)
+    {
+      csv << r.Name << "," << r.Zoom << "," << r.Threshold << "," << opt.LodCut << ","
+          << r.LeavesDrawn << "," << r.LodDrawn << "," << Fixed(r.LeafFps, 3) << ","
+          << Fixed(r.LodFps, 3) << "," << Fixed(r.LodFps / r.LeafFps, 3) << ","
+          << Fixed(r.Differing, 5) << "\n";
+    }
+    if (!csv)
+    {
+      return slim::Fail("cannot write '" + csvPath + "'");
+    }
+    std::cout << "wrote " << csvPath << "\n";
+  }
+  return 0;
+}
+
 int Run(const BenchOptions& opt)
 {
   int size[2];
@@ -1670,7 +1901,15 @@ int Run(const BenchOptions& opt)
   }
   if (opt.Render && !opt.Csv.empty())
   {
-    return slim::Fail("--csv writes Table 1; it does not go with --render");
+    return slim::Fail("--csv writes Table 1 or the LOD sweep; it does not go with --render");
+  }
+  if (opt.Render && !opt.LodSweep.empty())
+  {
+    return slim::Fail("--lod-sweep and --render are separate benchmarks; give one");
+  }
+  if (!opt.LodSweep.empty())
+  {
+    return RunLodSweep(opt, size);
   }
   return opt.Render ? RunRender(opt, size) : RunTable(opt, size);
 }
@@ -1684,13 +1923,15 @@ slim::Command slim::AddBenchCommand(CLI::App& app)
     "mapper / CPU / polygon frame rates and billboard tightness");
   cmd->add_option("MODEL",
     opt->Models,
-    "moai, pai, bunny, armadillo (from ../shared/data), generated, dense, or a file "
-    "(default: every model available)");
+    "moai, dino, feline, armadillo, dragon, lucy, pai, bunny, igea (from ../shared/data), "
+    "generated, dense, or a file (default: every model available)");
   cmd->add_flag("--render",
     opt->Render,
     "Frame rates of the mapper, the CPU reference and vtkPolyDataMapper, and fragments per "
     "pass against the projected sphere areas");
-  cmd->add_option("--csv", opt->Csv, "Write table1.csv and table1.md into this folder");
+  cmd->add_option("--csv",
+    opt->Csv,
+    "Write table1.csv and table1.md (with --lod-sweep: lod_sweep.csv) into this folder");
   cmd->add_option("--size", opt->Size, "Image size WxH")->capture_default_str();
   cmd->add_option("--frames", opt->Frames, "Timed frames per measurement")
     ->check(CLI::Range(1, 100000))
@@ -1708,6 +1949,28 @@ slim::Command slim::AddBenchCommand(CLI::App& app)
   cmd->add_option("--pixel-threshold",
     opt->PixelThreshold,
     "LOD threshold in pixels (default: the mapper's default)");
+  cmd
+    ->add_option("--lod-sweep",
+      opt->LodSweep,
+      "Instead of Table 1: LOD speed-up and pixels differing from the leaves at these "
+      "PixelThresholds (comma-separated), per model and zoom")
+    ->delimiter(',');
+  cmd
+    ->add_option("--lod-zooms",
+      opt->LodZooms,
+      "Camera zooms of --lod-sweep (vtkCamera::Dolly after ResetCamera, comma-separated)")
+    ->delimiter(',')
+    ->capture_default_str();
+  cmd
+    ->add_option("--lod-cut",
+      opt->LodCut,
+      "LOD cut: radius (CUT_SCREEN_RADIUS, the paper's) or error (CUT_SCREEN_ERROR: the "
+      "radius cut where the nodes' projected fit error is also small)")
+    ->check(CLI::IsMember({ "radius", "error" }))
+    ->capture_default_str();
+  cmd->add_option("--error-pixel-threshold",
+    opt->ErrorPixelThreshold,
+    "--lod-cut error: largest projected node error in pixels (default: the mapper's)");
   cmd->add_option("--backend", opt->Backend, "OpenGL backend: egl, x (default: auto)");
   cmd->add_option("--data",
     opt->Data,

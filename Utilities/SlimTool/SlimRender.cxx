@@ -55,6 +55,7 @@ struct RenderOptions
   std::string Cut = "leaves";
   double PixelThreshold = 2.0;
   double ErrorThreshold = 1e-5;
+  double ErrorPixelThreshold = 0.1;
   int Level = 0;
   double BlendFactor = 1.5;
   double Proximity = 1.0;
@@ -118,9 +119,10 @@ int Run(const RenderOptions& opt)
     return slim::Fail(
       "--mode is one of shaded, normal, depth, nodes, weights, level, spheres, billboards");
   }
-  if (opt.Cut != "leaves" && opt.Cut != "lod" && opt.Cut != "error" && opt.Cut != "level")
+  if (opt.Cut != "leaves" && opt.Cut != "lod" && opt.Cut != "lod-error" && opt.Cut != "error" &&
+    opt.Cut != "level")
   {
-    return slim::Fail("--cut is one of leaves, lod, error, level");
+    return slim::Fail("--cut is one of leaves, lod, lod-error, error, level");
   }
   if (opt.Reference && mode->second != vtkSLIMMapper::SHADED)
   {
@@ -149,11 +151,13 @@ int Run(const RenderOptions& opt)
   mapper->SetWeightExponent(opt.WeightExponent);
   const std::map<std::string, int> cuts = { { "leaves", vtkSLIMMapper::CUT_LEAVES },
     { "lod", vtkSLIMMapper::CUT_SCREEN_RADIUS },
+    { "lod-error", vtkSLIMMapper::CUT_SCREEN_ERROR },
     { "error", vtkSLIMMapper::CUT_ERROR_THRESHOLD },
     { "level", vtkSLIMMapper::CUT_LEVEL } };
   mapper->SetCutMode(cuts.at(opt.Cut));
   mapper->SetPixelThreshold(opt.PixelThreshold);
   mapper->SetErrorThreshold(opt.ErrorThreshold);
+  mapper->SetErrorPixelThreshold(opt.ErrorPixelThreshold);
   mapper->SetLevel(opt.Level);
   mapper->SetBlendRadiusFactor(opt.BlendFactor);
   mapper->SetProximityFactor(opt.Proximity);
@@ -292,7 +296,7 @@ int Run(const RenderOptions& opt)
               << mapper->GetNumberOfCulledNodes() << " culled, "
               << mapper->GetNumberOfVisitedNodes() << " visited, " << std::setprecision(2)
               << mapper->GetLastCutTime() << " ms";
-    if (opt.Cut == "lod")
+    if (opt.Cut == "lod" || opt.Cut == "lod-error")
     {
       std::cout << ", threshold " << mapper->GetEffectivePixelThreshold() << " px";
     }
@@ -356,9 +360,17 @@ slim::Command slim::AddRenderCommand(CLI::App& app)
   cmd
     ->add_option("--cut",
       opt->Cut,
-      "Nodes to draw: leaves, lod (projected radius), error (stored error), level")
+      "Nodes to draw: leaves, lod (projected radius), lod-error (projected radius where the "
+      "projected node error is small too), error (stored error), level")
     ->capture_default_str();
-  cmd->add_option("--pixel-threshold", opt->PixelThreshold, "lod: projected radius in pixels")
+  cmd
+    ->add_option(
+      "--pixel-threshold", opt->PixelThreshold, "lod, lod-error: projected radius in pixels")
+    ->capture_default_str();
+  cmd
+    ->add_option("--error-pixel-threshold",
+      opt->ErrorPixelThreshold,
+      "lod-error: largest projected node error in pixels")
     ->capture_default_str();
   cmd->add_option("--error-threshold", opt->ErrorThreshold, "error: stored-error threshold")
     ->capture_default_str();

@@ -4,7 +4,8 @@ slim_add_tests_cxx(vtkSLIMCoreCxxTests tests
   TestSLIMImplicitFunction.cxx
   TestSLIMImplicitFunctionSurfaces.cxx
   TestSLIMRayCaster.cxx
-  TestSLIMTree.cxx)
+  TestSLIMTree.cxx
+  TestSLIMTreeCut.cxx)
 slim_test_cxx_executable(vtkSLIMCoreCxxTests tests)
 
 # Normal estimation for fitting input (own executable, so other lists stay independent).

@@ -6,6 +6,8 @@
 //    at most 1% of the covered pixels for a large tree (163,840 leaves), with far fewer
 //    nodes drawn;
 //  - the cut follows the camera (zooming in draws more nodes);
+//  - the error-guarded cut (CUT_SCREEN_ERROR) is the radius cut without errors and refines
+//    nodes whose projected error is too large;
 //  - a camera close to, and inside, the support spheres renders without error.
 #include "vtkSLIMMapper.h"
 
@@ -14,8 +16,12 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkSLIMTree.h"
 #include "vtk_glew.h"
 
 #include <iostream>
@@ -134,6 +140,40 @@ int TestSLIMMapperLOD(int, char*[])
   renderer->ResetCameraClippingRange();
   renWin->Render();
   Expect(mapper->GetNumberOfDrawnNodes() == lodCount, "zooming back gives the same cut");
+
+  // 3b. The error-guarded cut: with unknown errors (0) it is the radius cut; with every
+  // internal node's error set to its radius, no internal node passes the guard and the
+  // leaves are drawn, with the leaves' picture.
+  {
+    vtkPolyData* tree = vtkPolyData::SafeDownCast(mapper->GetInput());
+    vtkDataArray* radius = tree->GetPointData()->GetArray(vtkSLIMTree::RadiusArrayName());
+    vtkDataArray* children = tree->GetPointData()->GetArray(vtkSLIMTree::ChildCountArrayName());
+    vtkDataArray* error = tree->GetPointData()->GetArray(vtkSLIMTree::ErrorArrayName());
+    auto setErrors = [&](bool known)
+    {
+      for (vtkIdType i = 0; i < tree->GetNumberOfPoints(); ++i)
+      {
+        const bool inner = children->GetComponent(i, 0) > 0;
+        error->SetComponent(i, 0, known && inner ? radius->GetComponent(i, 0) : 0.0);
+      }
+      error->Modified();
+      tree->Modified();
+    };
+    mapper->SetCutModeToScreenError();
+    setErrors(false);
+    renWin->Render();
+    Expect(mapper->GetNumberOfDrawnNodes() == lodCount,
+      "SCREEN_ERROR with unknown errors draws the radius cut (" +
+        std::to_string(mapper->GetNumberOfDrawnNodes()) + " nodes)");
+    setErrors(true);
+    renWin->Render();
+    Expect(mapper->GetNumberOfDrawnNodes() == leafCount,
+      "SCREEN_ERROR refines poorly fitted nodes down to the leaves (" +
+        std::to_string(mapper->GetNumberOfDrawnNodes()) + " nodes)");
+    Expect(slimtest::MaxDifference(leaves, slimtest::Grab(renWin)) == 0,
+      "SCREEN_ERROR with every internal node refined gives the leaves' picture");
+    mapper->SetCutModeToScreenRadius();
+  }
 
   // 4. A camera close to the surface, then within the support spheres of the nodes near it.
   while (glGetError() != GL_NO_ERROR)

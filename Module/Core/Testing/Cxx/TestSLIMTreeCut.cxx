@@ -1,0 +1,142 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkSLIMTreeCut: the screen-radius cut and the error-guarded screen cut on a tree whose
+// radii and errors are known in pixels (parallel view, 1 model unit = 100 pixels).
+#include "vtkSLIMTree.h"
+#include "vtkSLIMTreeCut.h"
+
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+int failures = 0;
+
+void Expect(bool condition, const std::string& what)
+{
+  if (!condition)
+  {
+    std::cerr << "FAILED: " << what << "\n";
+    ++failures;
+  }
+}
+
+// A root (R = 0.04: 4 px) with two children (R = 0.02: 2 px), each with two leaves
+// (R = 0.01: 1 px). Errors in model units; a second root far away has error 0 (unknown).
+vtkSmartPointer<vtkPolyData> MakeTree(double rootError, double childError0, double childError1)
+{
+  std::vector<vtkSLIMNode> nodes;
+  auto add = [&](double x, double r, vtkIdType parent, double error)
+  {
+    vtkSLIMNode n;
+    n.Center[0] = x;
+    n.Radius = r;
+    n.Coefficients[6] = 1.0;
+    n.Parent = parent;
+    n.Error = error;
+    nodes.push_back(n);
+    return static_cast<vtkIdType>(nodes.size() - 1);
+  };
+  const vtkIdType root = add(0.0, 0.04, -1, rootError);
+  const vtkIdType a = add(-0.02, 0.02, root, childError0);
+  const vtkIdType b = add(0.02, 0.02, root, childError1);
+  for (vtkIdType child : { a, b })
+  {
+    add(nodes[child].Center[0] - 0.01, 0.01, child, 0.0);
+    add(nodes[child].Center[0] + 0.01, 0.01, child, 0.0);
+  }
+  const vtkIdType unknown = add(0.5, 0.04, -1, 0.0);
+  add(0.49, 0.02, unknown, 0.0);
+  add(0.51, 0.02, unknown, 0.0);
+  std::string why;
+  auto tree = vtkSLIMTree::FromNodes(nodes, true, &why);
+  Expect(tree != nullptr, "FromNodes: " + why);
+  return tree;
+}
+
+// Parallel view: clip = model x 2 (so a viewport of height 100 px maps 1 unit to 100 px).
+void SetView(vtkSLIMTreeCut* cut)
+{
+  const double m[16] = { 2, 0, 0, 0, 0, 2, 0, 0, 0, 0, -0.1, 0, 0, 0, 0, 1 };
+  const double eye[3] = { 0, 0, 10 };
+  cut->SetView(m, 100, eye, true);
+  cut->FrustumCullingOff();
+}
+
+vtkIdType CutSize(vtkPolyData* tree, int mode, double pixels, double errorPixels)
+{
+  vtkNew<vtkSLIMTreeCut> cut;
+  cut->SetTree(tree);
+  SetView(cut);
+  cut->SetMode(mode);
+  cut->SetPixelThreshold(pixels);
+  cut->SetErrorPixelThreshold(errorPixels);
+  return cut->Update();
+}
+} // namespace
+
+int TestSLIMTreeCut(int, char*[])
+{
+  // Errors: root 0.002 (0.2 px), children 0.0005 (0.05 px) and 0.004 (0.4 px).
+  auto tree = MakeTree(0.002, 0.0005, 0.004);
+  if (!tree)
+  {
+    return 1;
+  }
+  const int radius = vtkSLIMTreeCut::SCREEN_RADIUS;
+  const int error = vtkSLIMTreeCut::SCREEN_ERROR;
+  // Radii: 4 px roots, 2 px children, 1 px leaves.
+  Expect(CutSize(tree, radius, 4.0, 0.1) == 2, "radius 4 px: the two roots");
+  Expect(CutSize(tree, radius, 2.0, 0.1) == 4, "radius 2 px: the four children");
+  Expect(CutSize(tree, radius, 1.0, 0.1) == 6, "radius 1 px: 4 leaves + the unknown's children");
+  // The guard: the root (0.2 px) stops at 0.25 px, not at 0.1 px; then child a (0.05 px)
+  // stops and child b (0.4 px) is refined to its leaves. The unknown root stops by radius.
+  Expect(CutSize(tree, error, 4.0, 0.25) == 2, "error 0.25 px: the root's error passes");
+  Expect(CutSize(tree, error, 4.0, 0.1) == 1 + 2 + 1, "error 0.1 px: a, b's leaves, unknown root");
+  Expect(CutSize(tree, error, 4.0, 0.01) == 4 + 1, "error 0.01 px: leaves and the unknown root");
+  // Never coarser than the radius cut at the same pixel threshold.
+  Expect(CutSize(tree, error, 2.0, 1e6) == CutSize(tree, radius, 2.0, 0.1),
+    "a huge error threshold gives the radius cut");
+  for (double px : { 0.5, 1.0, 2.0, 4.0, 8.0 })
+  {
+    for (double e : { 0.0, 0.01, 0.1, 1.0 })
+    {
+      Expect(CutSize(tree, error, px, e) >= CutSize(tree, radius, px, e),
+        "SCREEN_ERROR at least as fine as SCREEN_RADIUS (" + std::to_string(px) + " px, " +
+          std::to_string(e) + " px)");
+    }
+  }
+  // No view: both screen modes draw the leaves.
+  {
+    vtkNew<vtkSLIMTreeCut> cut;
+    cut->SetTree(tree);
+    cut->SetModeToScreenError();
+    Expect(cut->Update() == 6, "no view: leaves");
+  }
+  // A tree without errors (all 0): the guard never applies.
+  auto unknown = MakeTree(0.0, 0.0, 0.0);
+  Expect(CutSize(unknown, error, 4.0, 0.1) == CutSize(unknown, radius, 4.0, 0.1),
+    "unknown errors: the radius cut");
+  // Changing the mode or thresholds updates the cut of the same object.
+  {
+    vtkNew<vtkSLIMTreeCut> cut;
+    cut->SetTree(tree);
+    SetView(cut);
+    cut->SetModeToScreenRadius();
+    cut->SetPixelThreshold(4.0);
+    Expect(cut->Update() == 2, "same object: radius");
+    cut->SetModeToScreenError();
+    cut->SetErrorPixelThreshold(0.1);
+    Expect(cut->Update() == 4, "same object: error");
+  }
+  if (failures == 0)
+  {
+    std::cout << "vtkSLIMTreeCut: all checks passed\n";
+  }
+  return failures ? 1 : 0;
+}
