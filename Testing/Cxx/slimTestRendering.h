@@ -85,6 +85,42 @@ inline vtkIdType CountNot(vtkImageData* image, const unsigned char rgb[3], int t
   return count;
 }
 
+/// Number of background pixels (within `tol` of `rgb`) whose four neighbours are all
+/// covered: pinholes in a surface.
+inline vtkIdType CountPinholes(vtkImageData* image, const unsigned char rgb[3], int tol = 2)
+{
+  auto* p = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  int dims[3];
+  image->GetDimensions(dims);
+  if (!p || p->GetNumberOfComponents() < 3 ||
+    p->GetNumberOfTuples() != vtkIdType(dims[0]) * dims[1])
+  {
+    return -1;
+  }
+  auto background = [&](int x, int y)
+  {
+    const vtkIdType i = vtkIdType(y) * dims[0] + x;
+    for (int c = 0; c < 3; ++c)
+    {
+      if (std::abs(int(p->GetTypedComponent(i, c)) - int(rgb[c])) > tol)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  vtkIdType count = 0;
+  for (int y = 1; y + 1 < dims[1]; ++y)
+  {
+    for (int x = 1; x + 1 < dims[0]; ++x)
+    {
+      count += background(x, y) && !background(x - 1, y) && !background(x + 1, y) &&
+        !background(x, y - 1) && !background(x, y + 1);
+    }
+  }
+  return count;
+}
+
 /// Resident set size of this process in bytes (Linux), 0 if unknown.
 inline long ResidentBytes()
 {

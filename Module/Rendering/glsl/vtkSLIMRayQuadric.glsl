@@ -74,14 +74,17 @@ bool slimRoots(float qa, float qb, float qc, float span, out float ra, out float
 // point for precision.
 bool slimFirstHit(vec3 o, vec3 d, float R, vec4 A, vec4 B, vec2 C, out float tHit)
 {
+  // The sphere from the ray's point nearest to the centre: b^2 - a (|o|^2 - R^2) would
+  // cancel to noise in float for a node far smaller than its distance to the eye (holes in
+  // the leaves of large trees); a (R^2 - |p|^2) is the same discriminant without it.
   float a = dot(d, d);
-  float b = dot(o, d);
-  float c = dot(o, o) - R * R;
-  float disc = b * b - a * c;
-  float s = sqrt(max(disc, 0.0));
   float ia = 1.0 / a;
-  float t0 = max((-b - s) * ia, 0.0);
-  float t1 = (-b + s) * ia;
+  float tc = -dot(o, d) * ia;
+  vec3 p = o + tc * d;
+  float disc = R * R - dot(p, p);
+  float s = sqrt(max(disc, 0.0) * ia);
+  float t0 = max(tc - s, 0.0);
+  float t1 = tc + s;
   vec3 e = o + t0 * d;
   float span = t1 - t0;
   vec3 Md = slimQuadraticTimes(d, A, B);

@@ -124,6 +124,9 @@ int TestSLIMMapperLOD(int, char*[])
             << " px): " << lodCount << " nodes, " << mapper->GetLastCutTime() << " ms cut; "
             << 100.0 * differing << "% of " << covered << " covered pixels differ\n";
   Expect(leafCount == 163840, "all 163,840 leaves drawn in leaves mode");
+  Expect(slimtest::CountPinholes(leaves, Background) == 0,
+    "no pinholes among sub-pixel leaves (" +
+      std::to_string(slimtest::CountPinholes(leaves, Background)) + ")");
   Expect(lodCount <= leafCount / 3, "the LOD cut is at most a third of the leaves");
   Expect(covered > 5000, "the torus covers the picture");
   Expect(differing <= 0.01, "LOD differs from leaves on <= 1% of the covered pixels");
