@@ -1302,6 +1302,38 @@ std::vector<std::string> ModelNames(const BenchOptions& opt, bool withDense)
   return names;
 }
 
+/// Each model of the run (those whose shared data is missing are skipped with a message),
+/// loaded and shown in a scene of its own, handed to `visit`. False, with `why`, when a
+/// model cannot be loaded or its window cannot be opened.
+bool ForEachModel(const BenchOptions& opt,
+  bool withDense,
+  const int size[2],
+  const std::function<void(Model&, MapperScene&)>& visit,
+  std::string& why)
+{
+  for (const std::string& name : ModelNames(opt, withDense))
+  {
+    Model model;
+    bool available = true;
+    if (!LoadModel(opt, name, model, available, why))
+    {
+      if (!available)
+      {
+        std::cerr << "slim bench: skipping " << name << ": " << why << "\n";
+        continue;
+      }
+      return false;
+    }
+    MapperScene scene;
+    if (!scene.Open(opt, model.Tree, size, why))
+    {
+      return false;
+    }
+    visit(model, scene);
+  }
+  return true;
+}
+
 void PrintTiming(std::ostream& os, const BenchOptions& opt)
 {
   os << "timing: wall clock of Render() + glFinish() per frame, best and median of up to "
@@ -1333,95 +1365,88 @@ int RunRender(const BenchOptions& opt, const int size[2])
   double worstRatio = NAN;
   double worstGeometric = NAN;
   std::vector<double> cpuRatios;
-  for (const std::string& name : ModelNames(opt, false))
-  {
-    Model model;
-    bool available = true;
-    if (!LoadModel(opt, name, model, available, why))
+  const bool loaded = ForEachModel(
+    opt,
+    false,
+    size,
+    [&](Model& model, MapperScene& scene)
     {
-      if (!available)
-      {
-        std::cerr << "slim bench: skipping " << name << ": " << why << "\n";
-        continue;
-      }
-      return slim::Fail(why);
-    }
-    MapperScene scene;
-    if (!scene.Open(opt, model.Tree, size, why))
-    {
-      return slim::Fail(why);
-    }
-    vtkSLIMMapper* mapper = scene.Mapper;
-    vtkActor* actor = scene.Actor;
-    vtkRenderer* renderer = scene.Renderer;
-    vtkSmartPointer<vtkRenderWindow>& win = scene.Window;
-    const MapperFigures fig = MeasureMapper(opt, win, renderer, mapper, model.Tree, size, true);
-    const double cpu = CpuReferenceSeconds(model.Tree, renderer, actor, size, opt.CpuFrames);
-    renderer->RemoveAllViewProps();
-    win = nullptr;
+      vtkSLIMMapper* mapper = scene.Mapper;
+      vtkActor* actor = scene.Actor;
+      vtkRenderer* renderer = scene.Renderer;
+      vtkSmartPointer<vtkRenderWindow>& win = scene.Window;
+      const MapperFigures fig = MeasureMapper(opt, win, renderer, mapper, model.Tree, size, true);
+      const double cpu = CpuReferenceSeconds(model.Tree, renderer, actor, size, opt.CpuFrames);
+      renderer->RemoveAllViewProps();
+      win = nullptr;
 
-    std::string polyFps = "-", mesh = "-";
-    if (!model.MeshPath.empty())
-    {
-      vtkIdType triangles = 0;
-      const FrameTimes poly = MeasurePolygons(opt, model.MeshPath, size, triangles, why);
-      if (!poly.Seconds.empty())
+      std::string polyFps = "-", mesh = "-";
+      if (!model.MeshPath.empty())
       {
-        polyFps = Fixed(poly.BestFps(), 1) + " / " + Fixed(poly.MedianFps(), 1);
-        mesh = vtksys::SystemTools::GetFilenameName(model.MeshPath) + " (" + Grouped(triangles) +
-          " polys)";
+        vtkIdType triangles = 0;
+        const FrameTimes poly = MeasurePolygons(opt, model.MeshPath, size, triangles, why);
+        if (!poly.Seconds.empty())
+        {
+          polyFps = Fixed(poly.BestFps(), 1) + " / " + Fixed(poly.MedianFps(), 1);
+          mesh = vtksys::SystemTools::GetFilenameName(model.MeshPath) + " (" + Grouped(triangles) +
+            " polys)";
+        }
+        else
+        {
+          std::cerr << "slim bench: " << why << "\n";
+        }
       }
-      else
+      const double ratioCpu = fig.Times.BestFps() * cpu;
+      cpuRatios.push_back(ratioCpu);
+      rows.push_back({ model.Name,
+        Grouped(model.Tree->GetNumberOfPoints()),
+        Grouped(fig.Drawn),
+        Fixed(fig.Times.BestFps(), 2),
+        Fixed(fig.Times.MedianFps(), 2),
+        std::to_string(fig.Times.Seconds.size()),
+        Fixed(1.0 / cpu, 3),
+        Fixed(ratioCpu, 1),
+        Fixed(fig.PassMs[0], 1) + " / " + Fixed(fig.PassMs[1], 1) + " / " + Fixed(fig.PassMs[2], 1),
+        mesh,
+        polyFps });
+      const char* radii[2] = { "1 (R)", "2 (1.5 R)" };
+      for (int p = 0; p < 2; ++p)
       {
-        std::cerr << "slim bench: " << why << "\n";
+        const double area = fig.Cov.Area[p];
+        const double frag = fig.Fragments[p] >= 0 ? double(fig.Fragments[p]) : NAN;
+        const double ratio = area > 0 ? frag / area : NAN;
+        tight.push_back({ model.Name,
+          radii[p],
+          Grouped(fig.Cov.CutNodes) +
+            (fig.Cov.CutNodes == fig.Drawn ? "" : " (mapper: " + Grouped(fig.Drawn) + ")"),
+          Grouped(fig.Cov.Emitted[p]),
+          fig.Fragments[p] >= 0 ? Grouped(fig.Fragments[p]) : "n/a",
+          Grouped(std::llround(area)),
+          Fixed(ratio, 3),
+          Fixed(area > 0 ? fig.Cov.Rect[p] / area : NAN, 3),
+          Fixed(fig.Cov.Blocks[p] > 0 ? frag / fig.Cov.Blocks[p] : NAN, 3) });
+        if (std::isfinite(ratio))
+        {
+          worstRatio = std::isfinite(worstRatio) ? std::max(worstRatio, ratio) : ratio;
+        }
+        const double geometric = area > 0 ? fig.Cov.Rect[p] / area : NAN;
+        if (std::isfinite(geometric))
+        {
+          worstGeometric =
+            std::isfinite(worstGeometric) ? std::max(worstGeometric, geometric) : geometric;
+        }
       }
-    }
-    const double ratioCpu = fig.Times.BestFps() * cpu;
-    cpuRatios.push_back(ratioCpu);
-    rows.push_back({ model.Name,
-      Grouped(model.Tree->GetNumberOfPoints()),
-      Grouped(fig.Drawn),
-      Fixed(fig.Times.BestFps(), 2),
-      Fixed(fig.Times.MedianFps(), 2),
-      std::to_string(fig.Times.Seconds.size()),
-      Fixed(1.0 / cpu, 3),
-      Fixed(ratioCpu, 1),
-      Fixed(fig.PassMs[0], 1) + " / " + Fixed(fig.PassMs[1], 1) + " / " + Fixed(fig.PassMs[2], 1),
-      mesh,
-      polyFps });
-    const char* radii[2] = { "1 (R)", "2 (1.5 R)" };
-    for (int p = 0; p < 2; ++p)
-    {
-      const double area = fig.Cov.Area[p];
-      const double frag = fig.Fragments[p] >= 0 ? double(fig.Fragments[p]) : NAN;
-      const double ratio = area > 0 ? frag / area : NAN;
-      tight.push_back({ model.Name,
-        radii[p],
-        Grouped(fig.Cov.CutNodes) +
-          (fig.Cov.CutNodes == fig.Drawn ? "" : " (mapper: " + Grouped(fig.Drawn) + ")"),
-        Grouped(fig.Cov.Emitted[p]),
-        fig.Fragments[p] >= 0 ? Grouped(fig.Fragments[p]) : "n/a",
-        Grouped(std::llround(area)),
-        Fixed(ratio, 3),
-        Fixed(area > 0 ? fig.Cov.Rect[p] / area : NAN, 3),
-        Fixed(fig.Cov.Blocks[p] > 0 ? frag / fig.Cov.Blocks[p] : NAN, 3) });
-      if (std::isfinite(ratio))
+      if (model.Name == "moai")
       {
-        worstRatio = std::isfinite(worstRatio) ? std::max(worstRatio, ratio) : ratio;
+        moaiFps = fig.Times.BestFps();
       }
-      const double geometric = area > 0 ? fig.Cov.Rect[p] / area : NAN;
-      if (std::isfinite(geometric))
-      {
-        worstGeometric =
-          std::isfinite(worstGeometric) ? std::max(worstGeometric, geometric) : geometric;
-      }
-    }
-    if (name == "moai")
-    {
-      moaiFps = fig.Times.BestFps();
-    }
-    ++ran;
-    std::cerr << "slim bench: " << model.Name << " done (" << model.Source << ")\n";
+      ++ran;
+      std::cerr << "slim bench: " << model.Name << " done (" << model.Source << ")\n";
+    },
+    why);
+  if (!loaded)
+  {
+    return slim::Fail(why);
   }
   if (ran == 0)
   {
@@ -1556,54 +1581,48 @@ int RunTable(const BenchOptions& opt, const int size[2])
   std::vector<TableRow> table;
   const double pixelThreshold =
     opt.PixelThreshold > 0 ? opt.PixelThreshold : vtkNew<vtkSLIMMapper>()->GetPixelThreshold();
-  for (const std::string& name : ModelNames(opt, true))
+  const bool loaded = ForEachModel(
+    opt,
+    true,
+    size,
+    [&](Model& model, MapperScene& scene)
+    {
+      TableRow row;
+      row.Name = model.Name;
+      row.Source = model.Source;
+      row.Nodes = model.Tree->GetNumberOfPoints();
+      row.Leaves = vtkSLIMTree::GetNumberOfLeaves(model.Tree);
+
+      vtkSLIMMapper* mapper = scene.Mapper;
+      vtkActor* actor = scene.Actor;
+      vtkRenderer* renderer = scene.Renderer;
+      vtkSmartPointer<vtkRenderWindow>& win = scene.Window;
+
+      mapper->SetCutModeToLeaves();
+      const MapperFigures leaves =
+        MeasureMapper(opt, win, renderer, mapper, model.Tree, size, false);
+      row.Leaf = leaves.Times.BestFps();
+      row.LeafDrawn = leaves.Drawn;
+      row.LeafCutMs = leaves.CutMs;
+      const Snapshot leafShot = Grab(win, mapper);
+
+      SetLodCut(opt, mapper, pixelThreshold);
+      const MapperFigures lod = MeasureMapper(opt, win, renderer, mapper, model.Tree, size, false);
+      row.Lod = lod.Times.BestFps();
+      row.LodDrawn = lod.Drawn;
+      row.LodCutMs = lod.CutMs;
+      const Snapshot lodShot = Grab(win, mapper);
+      row.LodDiff = DifferingFraction(leafShot, lodShot);
+
+      row.Cpu = 1.0 / CpuReferenceSeconds(model.Tree, renderer, actor, size, opt.CpuFrames);
+      renderer->RemoveAllViewProps();
+      table.push_back(row);
+      std::cerr << "slim bench: " << model.Name << " done (" << model.Source << ")\n";
+    },
+    why);
+  if (!loaded)
   {
-    Model model;
-    bool available = true;
-    if (!LoadModel(opt, name, model, available, why))
-    {
-      if (!available)
-      {
-        std::cerr << "slim bench: skipping " << name << ": " << why << "\n";
-        continue;
-      }
-      return slim::Fail(why);
-    }
-    TableRow row;
-    row.Name = model.Name;
-    row.Source = model.Source;
-    row.Nodes = model.Tree->GetNumberOfPoints();
-    row.Leaves = vtkSLIMTree::GetNumberOfLeaves(model.Tree);
-
-    MapperScene scene;
-    if (!scene.Open(opt, model.Tree, size, why))
-    {
-      return slim::Fail(why);
-    }
-    vtkSLIMMapper* mapper = scene.Mapper;
-    vtkActor* actor = scene.Actor;
-    vtkRenderer* renderer = scene.Renderer;
-    vtkSmartPointer<vtkRenderWindow>& win = scene.Window;
-
-    mapper->SetCutModeToLeaves();
-    const MapperFigures leaves = MeasureMapper(opt, win, renderer, mapper, model.Tree, size, false);
-    row.Leaf = leaves.Times.BestFps();
-    row.LeafDrawn = leaves.Drawn;
-    row.LeafCutMs = leaves.CutMs;
-    const Snapshot leafShot = Grab(win, mapper);
-
-    SetLodCut(opt, mapper, pixelThreshold);
-    const MapperFigures lod = MeasureMapper(opt, win, renderer, mapper, model.Tree, size, false);
-    row.Lod = lod.Times.BestFps();
-    row.LodDrawn = lod.Drawn;
-    row.LodCutMs = lod.CutMs;
-    const Snapshot lodShot = Grab(win, mapper);
-    row.LodDiff = DifferingFraction(leafShot, lodShot);
-
-    row.Cpu = 1.0 / CpuReferenceSeconds(model.Tree, renderer, actor, size, opt.CpuFrames);
-    renderer->RemoveAllViewProps();
-    table.push_back(row);
-    std::cerr << "slim bench: " << model.Name << " done (" << model.Source << ")\n";
+    return slim::Fail(why);
   }
   if (table.empty())
   {
@@ -1775,52 +1794,45 @@ int RunLodSweep(const BenchOptions& opt, const int size[2])
   std::cout << "\n";
 
   std::vector<SweepRow> rows;
-  for (const std::string& name : ModelNames(opt, true))
-  {
-    Model model;
-    bool available = true;
-    if (!LoadModel(opt, name, model, available, why))
+  const bool loaded = ForEachModel(
+    opt,
+    true,
+    size,
+    [&](Model& model, MapperScene& scene)
     {
-      if (!available)
+      vtkSLIMMapper* mapper = scene.Mapper;
+      for (double zoom : opt.LodZooms)
       {
-        std::cerr << "slim bench: skipping " << name << ": " << why << "\n";
-        continue;
-      }
-      return slim::Fail(why);
-    }
-    MapperScene scene;
-    if (!scene.Open(opt, model.Tree, size, why))
-    {
-      return slim::Fail(why);
-    }
-    vtkSLIMMapper* mapper = scene.Mapper;
-    for (double zoom : opt.LodZooms)
-    {
-      scene.Renderer->ResetCamera();
-      scene.Renderer->GetActiveCamera()->Dolly(zoom);
-      scene.Renderer->ResetCameraClippingRange();
-      mapper->SetCutModeToLeaves();
-      const MapperFigures leaves =
-        MeasureMapper(opt, scene.Window, scene.Renderer, mapper, model.Tree, size, false);
-      const Snapshot leafShot = Grab(scene.Window, mapper);
-      for (double threshold : opt.LodSweep)
-      {
-        SetLodCut(opt, mapper, threshold);
-        const MapperFigures lod =
+        scene.Renderer->ResetCamera();
+        scene.Renderer->GetActiveCamera()->Dolly(zoom);
+        scene.Renderer->ResetCameraClippingRange();
+        mapper->SetCutModeToLeaves();
+        const MapperFigures leaves =
           MeasureMapper(opt, scene.Window, scene.Renderer, mapper, model.Tree, size, false);
-        SweepRow row;
-        row.Name = model.Name;
-        row.Zoom = zoom;
-        row.Threshold = threshold;
-        row.LeavesDrawn = leaves.Drawn;
-        row.LodDrawn = lod.Drawn;
-        row.LeafFps = leaves.Times.BestFps();
-        row.LodFps = lod.Times.BestFps();
-        row.Differing = DifferingFraction(leafShot, Grab(scene.Window, mapper));
-        rows.push_back(row);
+        const Snapshot leafShot = Grab(scene.Window, mapper);
+        for (double threshold : opt.LodSweep)
+        {
+          SetLodCut(opt, mapper, threshold);
+          const MapperFigures lod =
+            MeasureMapper(opt, scene.Window, scene.Renderer, mapper, model.Tree, size, false);
+          SweepRow row;
+          row.Name = model.Name;
+          row.Zoom = zoom;
+          row.Threshold = threshold;
+          row.LeavesDrawn = leaves.Drawn;
+          row.LodDrawn = lod.Drawn;
+          row.LeafFps = leaves.Times.BestFps();
+          row.LodFps = lod.Times.BestFps();
+          row.Differing = DifferingFraction(leafShot, Grab(scene.Window, mapper));
+          rows.push_back(row);
+        }
       }
-    }
-    std::cerr << "slim bench: " << model.Name << " done (" << model.Source << ")\n";
+      std::cerr << "slim bench: " << model.Name << " done (" << model.Source << ")\n";
+    },
+    why);
+  if (!loaded)
+  {
+    return slim::Fail(why);
   }
   if (rows.empty())
   {
