@@ -1747,13 +1747,7 @@ bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
     const double start = vtkTimerLog::GetUniversalTime();
     vtkSLIMTreeCut* cut = in.Cut;
     cut->SetTree(this->CurrentInput);
-    static const int modes[] = { vtkSLIMTreeCut::LEAVES,
-      vtkSLIMTreeCut::LEVEL,
-      vtkSLIMTreeCut::ERROR_THRESHOLD,
-      vtkSLIMTreeCut::SCREEN_RADIUS,
-      vtkSLIMTreeCut::LEAVES, // CUT_NODE_IDS: not cut here
-      vtkSLIMTreeCut::SCREEN_ERROR };
-    cut->SetMode(modes[this->CutMode]);
+    cut->SetMode(vtkSLIMMapper::GetTreeCutMode(this->CutMode));
     cut->SetLevel(this->Level);
     cut->SetErrorThreshold(this->ErrorThreshold);
     cut->SetPixelThreshold(threshold);
@@ -1994,6 +1988,26 @@ double vtkSLIMMapper::GetPointSpriteMargin() const
 vtkIdType vtkSLIMMapper::GetPassFragments(int pass) const
 {
   return (pass >= 0 && pass < 3) ? this->Internals->PassFragments[pass] : -1;
+}
+
+//------------------------------------------------------------------------------
+int vtkSLIMMapper::GetTreeCutMode(int cutMode)
+{
+  switch (cutMode)
+  {
+    case CUT_LEAVES:
+      return vtkSLIMTreeCut::LEAVES;
+    case CUT_LEVEL:
+      return vtkSLIMTreeCut::LEVEL;
+    case CUT_ERROR_THRESHOLD:
+      return vtkSLIMTreeCut::ERROR_THRESHOLD;
+    case CUT_SCREEN_RADIUS:
+      return vtkSLIMTreeCut::SCREEN_RADIUS;
+    case CUT_SCREEN_ERROR:
+      return vtkSLIMTreeCut::SCREEN_ERROR;
+    default:
+      return -1;
+  }
 }
 
 //------------------------------------------------------------------------------

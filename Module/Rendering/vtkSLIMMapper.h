@@ -204,6 +204,10 @@ public:
   void SetCutModeToScreenError() { this->SetCutMode(CUT_SCREEN_ERROR); }
   ///@}
 
+  /** The vtkSLIMTreeCut mode that computes a cut mode's nodes; -1 for CUT_NODE_IDS and
+   * values out of range. */
+  static int GetTreeCutMode(int cutMode);
+
   ///@{
   /** LEVEL: depth of the cut. */
   vtkSetClampMacro(Level, int, 0, VTK_INT_MAX);

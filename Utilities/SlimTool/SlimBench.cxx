@@ -1060,18 +1060,12 @@ Coverage ComputeCoverage(vtkPolyData* tree, vtkSLIMMapper* mapper, const View& v
   Coverage cov;
   vtkNew<vtkSLIMTreeCut> cut;
   cut->SetTree(tree);
-  static const int modes[] = { vtkSLIMTreeCut::LEAVES,
-    vtkSLIMTreeCut::LEVEL,
-    vtkSLIMTreeCut::ERROR_THRESHOLD,
-    vtkSLIMTreeCut::SCREEN_RADIUS,
-    -1, // CUT_NODE_IDS
-    vtkSLIMTreeCut::SCREEN_ERROR };
-  const int mode = mapper->GetCutMode();
-  if (mode < 0 || mode > vtkSLIMMapper::CUT_SCREEN_ERROR || modes[mode] < 0)
+  const int mode = vtkSLIMMapper::GetTreeCutMode(mapper->GetCutMode());
+  if (mode < 0)
   {
     return cov;
   }
-  cut->SetMode(modes[mode]);
+  cut->SetMode(mode);
   cut->SetLevel(mapper->GetLevel());
   cut->SetErrorThreshold(mapper->GetErrorThreshold());
   cut->SetPixelThreshold(mapper->GetPixelThreshold());
