@@ -195,7 +195,9 @@ struct vtkSLIMMapper::vtkInternals
   float MaxLevel = 0.0f;
   vtkIdType NumberOfNodes = 0;
   double Shift[3] = { 0.0, 0.0, 0.0 };
-  double CenterBounds[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }; // of the shifted centres
+  // Of the drawn nodes (set with the uploaded cut): their shifted centres' box and their
+  // largest radius, for MayNeedQuads.
+  double CenterBounds[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
   double MaxRadius = 0.0;
   double DrawnBounds[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }; // the drawn spheres, shifted MC
   float ResolveRect[4] = { -1.0f, -1.0f, 1.0f, 1.0f };      // their screen bound, NDC
@@ -390,10 +392,10 @@ struct vtkSLIMMapper::vtkInternals
     }
   }
 
-  // Whether some node of the tree, at `factor` times its radius, may project to a square
+  // Whether some drawn node, at `factor` times its radius, may project to a square
   // larger than the largest point sprite (then the quad draws run too). A bound over the
-  // whole tree: the largest radius r, the nearest depth D and the farthest distance |c|
-  // of the centres' bounding box; per axis the bound is P_aa W_a r |c| / (D^2 - r^2).
+  // drawn nodes (the uploaded cut): the largest radius r, the nearest depth D and the farthest
+  // distance |c| of the centres' bounding box; per axis the bound is P_aa W_a r |c| / (D^2 - r^2).
   bool MayNeedQuads(double factor) const
   {
     const double width = this->ViewportSize[0];
@@ -849,12 +851,6 @@ void vtkSLIMMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor*)
   this->VBOs->CacheDataArray("scalarMC", in.NodeScalars, ren, VTK_FLOAT);
   this->VBOs->BuildAllVBOs(ren);
   in.MaxLevel = static_cast<float>(in.Levels->GetRange(0)[1]);
-  in.MaxRadius = in.Radii->GetRange(0)[1];
-  for (int k = 0; k < 3; ++k)
-  {
-    in.CenterBounds[2 * k] = bounds[2 * k] - in.Shift[k];
-    in.CenterBounds[2 * k + 1] = bounds[2 * k + 1] - in.Shift[k];
-  }
   in.LevelTexture = nullptr;
   in.LevelBuffer = nullptr;
   in.NumberOfNodes = n;
@@ -1786,24 +1782,33 @@ bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
   {
     in.Uploaded = *ids;
     in.IndexCount = ids->size();
-    // The box of the drawn spheres, for the resolve's rectangle.
+    // The box of the drawn spheres, for the resolve's rectangle, and of their centres
+    // with their largest radius, for the quad draws' bound.
     double box[6] = { VTK_DOUBLE_MAX,
       -VTK_DOUBLE_MAX,
       VTK_DOUBLE_MAX,
       -VTK_DOUBLE_MAX,
       VTK_DOUBLE_MAX,
       -VTK_DOUBLE_MAX };
+    double centerBox[6];
+    std::copy(box, box + 6, centerBox);
+    double maxRadius = 0.0;
     for (unsigned int id : *ids)
     {
       const float* c = in.Centers->GetPointer(3 * static_cast<vtkIdType>(id));
       const double r = in.Radii->GetValue(id);
+      maxRadius = std::max(maxRadius, r);
       for (int k = 0; k < 3; ++k)
       {
         box[2 * k] = std::min(box[2 * k], c[k] - r);
         box[2 * k + 1] = std::max(box[2 * k + 1], c[k] + r);
+        centerBox[2 * k] = std::min(centerBox[2 * k], static_cast<double>(c[k]));
+        centerBox[2 * k + 1] = std::max(centerBox[2 * k + 1], static_cast<double>(c[k]));
       }
     }
     std::copy(box, box + 6, in.DrawnBounds);
+    std::copy(centerBox, centerBox + 6, in.CenterBounds);
+    in.MaxRadius = maxRadius;
     if (!ids->empty())
     {
       in.NearestHitBO.IBO->Upload(*ids, vtkOpenGLBufferObject::ElementArrayBuffer);

@@ -688,11 +688,15 @@ vtkSmartPointer<vtkRenderWindow> MakeWindow(const BenchOptions& opt,
   return win;
 }
 
-/// A vtkSLIMMapper of a tree in the `slim render` scene, in a window of its own.
+/// A vtkSLIMMapper of a tree in the `slim render` scene, in a window of its own, and a
+/// second mapper of the same tree for the LOD cut (its actor hidden until
+/// MeasureLeavesAndLod shows it), so that leaves and LOD frames can alternate.
 struct MapperScene
 {
   vtkNew<vtkSLIMMapper> Mapper;
   vtkNew<vtkActor> Actor;
+  vtkNew<vtkSLIMMapper> LodMapper;
+  vtkNew<vtkActor> LodActor;
   vtkNew<vtkRenderer> Renderer;
   vtkSmartPointer<vtkRenderWindow> Window;
 
@@ -702,6 +706,12 @@ struct MapperScene
     this->Mapper->AdaptPixelThresholdOff();
     this->Actor->SetMapper(this->Mapper);
     SetUpScene(this->Renderer, this->Actor);
+    this->LodMapper->SetInputData(tree);
+    this->LodMapper->AdaptPixelThresholdOff();
+    this->LodActor->SetMapper(this->LodMapper);
+    this->LodActor->SetProperty(this->Actor->GetProperty());
+    this->LodActor->VisibilityOff();
+    this->Renderer->AddActor(this->LodActor);
     this->Window = MakeWindow(opt, size, why);
     if (!this->Window)
     {
@@ -1211,6 +1221,79 @@ MapperFigures MeasureMapper(const BenchOptions& opt,
   return fig;
 }
 
+/// The leaves (scene.Mapper) and an LOD cut (scene.LodMapper, already set) of one view,
+/// timed in alternating frames so that both see the same machine: the VM's speed drifts
+/// by some 20% within minutes, which would otherwise bias their ratio. Then one frame of
+/// each with the GL queries on, and a snapshot of each. The scene's Actor is left visible.
+struct LeavesAndLod
+{
+  MapperFigures Leaves;
+  MapperFigures Lod;
+  Snapshot LeafShot;
+  Snapshot LodShot;
+  double SpeedUp() const { return this->Leaves.Times.Best() / this->Lod.Times.Best(); }
+};
+
+LeavesAndLod MeasureLeavesAndLod(const BenchOptions& opt, MapperScene& scene)
+{
+  LeavesAndLod m;
+  vtkRenderWindow* win = scene.Window;
+  scene.Mapper->SetCutModeToLeaves();
+  vtkActor* actors[2] = { scene.Actor, scene.LodActor };
+  vtkSLIMMapper* mappers[2] = { scene.Mapper, scene.LodMapper };
+  MapperFigures* figures[2] = { &m.Leaves, &m.Lod };
+  auto show = [&](int k)
+  {
+    actors[k]->SetVisibility(true);
+    actors[1 - k]->SetVisibility(false);
+  };
+  for (int k = 0; k < 2; ++k)
+  {
+    show(k);
+    mappers[k]->SetMeasurePasses(false);
+    TimeFrames(win, 0, opt.Warmup, 0.0);
+  }
+  const auto begin = std::chrono::steady_clock::now();
+  for (int i = 0; i < opt.Frames; ++i)
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      show(k);
+      const auto start = std::chrono::steady_clock::now();
+      win->Render();
+      win->WaitForCompletion();
+      const auto end = std::chrono::steady_clock::now();
+      figures[k]->Times.Seconds.push_back(std::chrono::duration<double>(end - start).count());
+    }
+    if (i >= 2 &&
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count() >
+        2.0 * opt.MaxSeconds)
+    {
+      break;
+    }
+  }
+  Snapshot* shots[2] = { &m.LeafShot, &m.LodShot };
+  for (int k = 0; k < 2; ++k)
+  {
+    show(k);
+    win->Render();
+    figures[k]->Drawn = mappers[k]->GetNumberOfDrawnNodes();
+    figures[k]->CutMs = mappers[k]->GetLastCutTime();
+    mappers[k]->SetMeasurePasses(true);
+    win->Render();
+    win->WaitForCompletion();
+    for (int p = 0; p < 3; ++p)
+    {
+      figures[k]->PassMs[p] = mappers[k]->GetPassTime(p);
+      figures[k]->Fragments[p] = mappers[k]->GetPassFragments(p);
+    }
+    mappers[k]->SetMeasurePasses(false);
+    *shots[k] = Grab(win, mappers[k]);
+  }
+  show(0);
+  return m;
+}
+
 /// vtkPolyDataMapper on the source mesh (smooth normals), framed by its own ResetCamera.
 FrameTimes MeasurePolygons(const BenchOptions& opt,
   const std::string& meshPath,
@@ -1592,21 +1675,15 @@ int RunTable(const BenchOptions& opt, const int size[2])
       vtkRenderer* renderer = scene.Renderer;
       vtkSmartPointer<vtkRenderWindow>& win = scene.Window;
 
-      mapper->SetCutModeToLeaves();
-      const MapperFigures leaves =
-        MeasureMapper(opt, win, renderer, mapper, model.Tree, size, false);
-      row.Leaf = leaves.Times.BestFps();
-      row.LeafDrawn = leaves.Drawn;
-      row.LeafCutMs = leaves.CutMs;
-      const Snapshot leafShot = Grab(win, mapper);
-
-      SetLodCut(opt, mapper, pixelThreshold);
-      const MapperFigures lod = MeasureMapper(opt, win, renderer, mapper, model.Tree, size, false);
-      row.Lod = lod.Times.BestFps();
-      row.LodDrawn = lod.Drawn;
-      row.LodCutMs = lod.CutMs;
-      const Snapshot lodShot = Grab(win, mapper);
-      row.LodDiff = DifferingFraction(leafShot, lodShot);
+      SetLodCut(opt, scene.LodMapper, pixelThreshold);
+      const LeavesAndLod both = MeasureLeavesAndLod(opt, scene);
+      row.Leaf = both.Leaves.Times.BestFps();
+      row.LeafDrawn = both.Leaves.Drawn;
+      row.LeafCutMs = both.Leaves.CutMs;
+      row.Lod = both.Lod.Times.BestFps();
+      row.LodDrawn = both.Lod.Drawn;
+      row.LodCutMs = both.Lod.CutMs;
+      row.LodDiff = DifferingFraction(both.LeafShot, both.LodShot);
 
       row.Cpu = 1.0 / CpuReferenceSeconds(model.Tree, renderer, actor, size, opt.CpuFrames);
       renderer->RemoveAllViewProps();
@@ -1800,24 +1877,19 @@ int RunLodSweep(const BenchOptions& opt, const int size[2])
         scene.Renderer->ResetCamera();
         scene.Renderer->GetActiveCamera()->Dolly(zoom);
         scene.Renderer->ResetCameraClippingRange();
-        mapper->SetCutModeToLeaves();
-        const MapperFigures leaves =
-          MeasureMapper(opt, scene.Window, scene.Renderer, mapper, model.Tree, size, false);
-        const Snapshot leafShot = Grab(scene.Window, mapper);
         for (double threshold : opt.LodSweep)
         {
-          SetLodCut(opt, mapper, threshold);
-          const MapperFigures lod =
-            MeasureMapper(opt, scene.Window, scene.Renderer, mapper, model.Tree, size, false);
+          SetLodCut(opt, scene.LodMapper, threshold);
+          const LeavesAndLod both = MeasureLeavesAndLod(opt, scene);
           SweepRow row;
           row.Name = model.Name;
           row.Zoom = zoom;
           row.Threshold = threshold;
-          row.LeavesDrawn = leaves.Drawn;
-          row.LodDrawn = lod.Drawn;
-          row.LeafFps = leaves.Times.BestFps();
-          row.LodFps = lod.Times.BestFps();
-          row.Differing = DifferingFraction(leafShot, Grab(scene.Window, mapper));
+          row.LeavesDrawn = both.Leaves.Drawn;
+          row.LodDrawn = both.Lod.Drawn;
+          row.LeafFps = both.Leaves.Times.BestFps();
+          row.LodFps = both.Lod.Times.BestFps();
+          row.Differing = DifferingFraction(both.LeafShot, both.LodShot);
           rows.push_back(row);
         }
       }
