@@ -216,6 +216,24 @@ if ("egl" IN_LIST SLIM_TEST_BACKENDS)
     ENVIRONMENT "${env}"
     PASS_REGULAR_EXPRESSION "CUT_SCREEN_ERROR at PixelThreshold 2 px, ErrorPixelThreshold 0.1 px[^\n]*\n.*\| generated +\| +0.50 \| +2.00 \|[^\n]*\n\| generated +\| +0.50 \| +8.00 \|[^\n]*\n\| generated +\| +1.00 \| +2.00 \|[^\n]*\n\| generated +\| +1.00 \| +8.00 \|.*  8.00 px: most pixels differing [0-9.]+%, speed-up [0-9.]+x to [0-9.]+x.*wrote [^\n]*lod_sweep.csv"
     FAIL_REGULAR_EXPRESSION "ERROR: ")
+  # The supersampled reference: at 2 px the cut draws about the leaves, so both images are
+  # as close to the reference (single-digit percentages: its silhouettes are antialiased);
+  # a broken downsampling would put them far from it.
+  add_test(NAME SLIM::Cli-BenchLodReference-egl
+    COMMAND "$<TARGET_FILE:slim>" bench generated --size 96x96 --frames 3 --warmup 1
+      --generated-points 8000 --lod-sweep 2 --lod-zooms 1 --lod-reference 2
+      --csv "${bench_out}/reference")
+  set_tests_properties(SLIM::Cli-BenchLodReference-egl PROPERTIES
+    LABELS "cli;egl"
+    ENVIRONMENT "${env}"
+    PASS_REGULAR_EXPRESSION "\\| leaves vs 2x2 reference \\| LOD vs 2x2 reference \\|[^\n]*\n[^\n]*\n\\| generated +\\| +1.00 \\| +2.00 \\|[^\n]*\\| +[0-9]\\.[0-9]+% \\| +[0-9]\\.[0-9]+% \\|\n.*2.00 px: most pixels differing [0-9.]+%, speed-up [0-9.]+x to [0-9.]+x; LOD farther from the reference than the leaves by at most -?0\\.[0-9]+ points.*wrote [^\n]*lod_sweep.csv"
+    FAIL_REGULAR_EXPRESSION "ERROR: ")
+  add_test(NAME SLIM::Cli-BenchLodReferenceBad
+    COMMAND "$<TARGET_FILE:slim>" bench generated --lod-sweep 2 --lod-reference 1)
+  set_tests_properties(SLIM::Cli-BenchLodReferenceBad PROPERTIES
+    LABELS "cli"
+    ENVIRONMENT "${env}"
+    PASS_REGULAR_EXPRESSION "--lod-reference must be 0 \\(none\\) or 2 or more")
   add_test(NAME SLIM::Cli-BenchLodSweepBad
     COMMAND "$<TARGET_FILE:slim>" bench generated --lod-sweep 2,0.01)
   set_tests_properties(SLIM::Cli-BenchLodSweepBad PROPERTIES

@@ -63,7 +63,7 @@ timeout 300 "$build/bin/slim" bench --csv "$out" --frames 50 --warmup 5 --max-se
 for cut in radius error; do
   say "== slim bench --lod-sweep ($cut cut, dense)"
   timeout 120 "$build/bin/slim" bench "$trees/dense.vtp" --lod-sweep 1,2,3,4 \
-    --lod-zooms 0.5,1,1.6 --lod-cut "$cut" --frames 20 --warmup 3 --max-seconds 2 \
+    --lod-zooms 0.5,1,1.6 --lod-cut "$cut" --lod-reference 4 --frames 20 --warmup 3 --max-seconds 2 \
     2>&1 | tee -a "$log" || say "(LOD sweep failed or timed out)"
 done
 

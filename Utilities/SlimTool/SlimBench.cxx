@@ -5,7 +5,7 @@
 //
 //   slim bench [MODEL...] [--csv DIR]     Table 1 of Kanai et al. 2006 on every model
 //   slim bench --render [MODEL...]        mapper / CPU / polygon fps, billboard tightness
-//   slim bench --lod-sweep 2,3,4 [--lod-zooms 1,1.5] [MODEL...]
+//   slim bench --lod-sweep 2,3,4 [--lod-zooms 1,1.5] [--lod-reference 4] [MODEL...]
 //                                         LOD speed-up and fidelity per threshold and zoom
 //
 // MODEL is a built-in name (moai, dino, feline, armadillo, dragon, lucy, pai, bunny, igea:
@@ -103,6 +103,7 @@ struct BenchOptions
   std::string SaveTrees;            // folder for each model's tree (.vtp), empty: none
   std::vector<double> LodSweep;     // --lod-sweep thresholds (px); empty: Table 1
   std::vector<double> LodZooms = { 1.0 };
+  int LodReference = 0; // --lod-reference: supersampling of the leaves reference, 0: none
 };
 
 // ----------------------------------------------------------------------------------
@@ -1294,6 +1295,61 @@ LeavesAndLod MeasureLeavesAndLod(const BenchOptions& opt, MapperScene& scene)
   return m;
 }
 
+/// The leaves rendered `factor` times larger each way and box-filtered down to the
+/// window's size: an antialiased reference that judges the leaves and LOD images alike
+/// (where the leaves' sub-pixel detail aliases, the leaves image is itself far from it).
+/// Mask: 1 where any subsample is covered. The window gets its size back.
+Snapshot SupersampledLeaves(MapperScene& scene, int factor)
+{
+  vtkRenderWindow* win = scene.Window;
+  const int w = win->GetSize()[0];
+  const int h = win->GetSize()[1];
+  scene.Actor->VisibilityOn();
+  scene.LodActor->VisibilityOff();
+  scene.Mapper->SetCutModeToLeaves();
+  win->SetSize(factor * w, factor * h);
+  const Snapshot big = Grab(win, scene.Mapper);
+  win->SetSize(w, h);
+  win->Render();
+  Snapshot shot;
+  const size_t W = static_cast<size_t>(factor) * w;
+  if (big.Mask.size() != W * factor * h || big.Rgb.size() != 3 * big.Mask.size())
+  {
+    return shot; // empty: DifferingFraction gives NaN
+  }
+  shot.Rgb.assign(3 * static_cast<size_t>(w) * h, 0);
+  shot.Mask.assign(static_cast<size_t>(w) * h, 0);
+  const int samples = factor * factor;
+  for (int y = 0; y < h; ++y)
+  {
+    for (int x = 0; x < w; ++x)
+    {
+      int sum[3] = { 0, 0, 0 };
+      unsigned char covered = 0;
+      for (int j = 0; j < factor; ++j)
+      {
+        for (int i = 0; i < factor; ++i)
+        {
+          const size_t k =
+            (static_cast<size_t>(y) * factor + j) * W + static_cast<size_t>(x) * factor + i;
+          covered |= big.Mask[k];
+          for (int c = 0; c < 3; ++c)
+          {
+            sum[c] += big.Rgb[3 * k + c];
+          }
+        }
+      }
+      const size_t o = static_cast<size_t>(y) * w + x;
+      shot.Mask[o] = covered ? 1 : 0;
+      for (int c = 0; c < 3; ++c)
+      {
+        shot.Rgb[3 * o + c] = static_cast<unsigned char>((sum[c] + samples / 2) / samples);
+      }
+    }
+  }
+  return shot;
+}
+
 /// vtkPolyDataMapper on the source mesh (smooth normals), framed by its own ResetCamera.
 FrameTimes MeasurePolygons(const BenchOptions& opt,
   const std::string& meshPath,
@@ -1832,6 +1888,8 @@ struct SweepRow
   double LeafFps = NAN;
   double LodFps = NAN;
   double Differing = NAN;
+  double LeavesVsReference = NAN; // --lod-reference: pixels differing from it
+  double LodVsReference = NAN;
 };
 
 int RunLodSweep(const BenchOptions& opt, const int size[2])
@@ -1849,6 +1907,13 @@ int RunLodSweep(const BenchOptions& opt, const int size[2])
     {
       return slim::Fail("--lod-zooms must lie in (0, 1000]");
     }
+  }
+  if (opt.LodReference != 0 &&
+    (opt.LodReference < 2 ||
+      static_cast<long>(opt.LodReference) * std::max(size[0], size[1]) > 8192))
+  {
+    return slim::Fail("--lod-reference must be 0 (none) or 2 or more, with at most 8192 pixels "
+                      "across the supersampled image");
   }
   std::string why;
   Machine machine;
@@ -1877,6 +1942,8 @@ int RunLodSweep(const BenchOptions& opt, const int size[2])
         scene.Renderer->ResetCamera();
         scene.Renderer->GetActiveCamera()->Dolly(zoom);
         scene.Renderer->ResetCameraClippingRange();
+        const Snapshot reference =
+          opt.LodReference ? SupersampledLeaves(scene, opt.LodReference) : Snapshot();
         for (double threshold : opt.LodSweep)
         {
           SetLodCut(opt, scene.LodMapper, threshold);
@@ -1890,6 +1957,11 @@ int RunLodSweep(const BenchOptions& opt, const int size[2])
           row.LeafFps = both.Leaves.Times.BestFps();
           row.LodFps = both.Lod.Times.BestFps();
           row.Differing = DifferingFraction(both.LeafShot, both.LodShot);
+          if (opt.LodReference)
+          {
+            row.LeavesVsReference = DifferingFraction(reference, both.LeafShot);
+            row.LodVsReference = DifferingFraction(reference, both.LodShot);
+          }
           rows.push_back(row);
         }
       }
@@ -1904,7 +1976,7 @@ int RunLodSweep(const BenchOptions& opt, const int size[2])
   {
     return slim::Fail("no model to run");
   }
-  const std::vector<std::string> header = { "model",
+  std::vector<std::string> header = { "model",
     "zoom",
     "threshold px",
     "leaves drawn",
@@ -1913,6 +1985,13 @@ int RunLodSweep(const BenchOptions& opt, const int size[2])
     "LOD fps",
     "LOD speed-up",
     "pixels differing" };
+  const std::string reference =
+    std::to_string(opt.LodReference) + "x" + std::to_string(opt.LodReference) + " reference";
+  if (opt.LodReference)
+  {
+    header.push_back("leaves vs " + reference);
+    header.push_back("LOD vs " + reference);
+  }
   std::vector<std::vector<std::string>> cells;
   for (const SweepRow& r : rows)
   {
@@ -1925,8 +2004,19 @@ int RunLodSweep(const BenchOptions& opt, const int size[2])
       Fixed(r.LodFps, 2),
       Fixed(r.LodFps / r.LeafFps, 2),
       Fixed(100.0 * r.Differing, 2) + "%" });
+    if (opt.LodReference)
+    {
+      cells.back().push_back(Fixed(100.0 * r.LeavesVsReference, 2) + "%");
+      cells.back().push_back(Fixed(100.0 * r.LodVsReference, 2) + "%");
+    }
   }
   PrintTable(std::cout, header, cells);
+  if (opt.LodReference)
+  {
+    std::cout << "\nreference: the leaves rendered at " << opt.LodReference
+              << " times the size each way, box-filtered down; 'vs': covered pixels with a "
+                 "channel differing from it by > 16/255\n";
+  }
   // Per threshold, the worst case over models and zooms.
   std::cout << "\nper threshold, over every model and zoom (zoom: vtkCamera::Dolly after "
                "ResetCamera; differing: covered pixels with a channel differing by > 16/255):\n";
@@ -1944,7 +2034,23 @@ int RunLodSweep(const BenchOptions& opt, const int size[2])
     }
     std::cout << "  " << Fixed(threshold, 2) << " px: most pixels differing "
               << Fixed(100.0 * worstDiff, 2) << "%, speed-up " << Fixed(lowest, 2) << "x to "
-              << Fixed(highest, 2) << "x\n";
+              << Fixed(highest, 2) << "x";
+    if (opt.LodReference)
+    {
+      // How much farther from the reference the LOD image is than the leaves image.
+      double worstExcess = -1.0;
+      for (const SweepRow& r : rows)
+      {
+        if (r.Threshold == threshold)
+        {
+          const double excess = r.LodVsReference - r.LeavesVsReference;
+          worstExcess = std::max(worstExcess, std::isnan(excess) ? 1.0 : excess);
+        }
+      }
+      std::cout << "; LOD farther from the reference than the leaves by at most "
+                << Fixed(100.0 * worstExcess, 2) << " points";
+    }
+    std::cout << "\n";
   }
   std::cout << "load average at end: " << LoadAverage() << "\n";
   if (!opt.Csv.empty())
@@ -1953,13 +2059,16 @@ int RunLodSweep(const BenchOptions& opt, const int size[2])
     const std::string csvPath = opt.Csv + "/lod_sweep.csv";
     std::ofstream csv(csvPath);
     csv << "model,zoom,pixel_threshold,lod_cut,leaves_drawn,lod_nodes,leaves_fps,lod_fps,"
-           "lod_speedup,differing_fraction\n";
+           "lod_speedup,differing_fraction,reference_supersampling,leaves_vs_reference,"
+           "lod_vs_reference\n";
     for (const SweepRow& r : rows)
     {
       csv << r.Name << "," << r.Zoom << "," << r.Threshold << "," << opt.LodCut << ","
           << r.LeavesDrawn << "," << r.LodDrawn << "," << Fixed(r.LeafFps, 3) << ","
           << Fixed(r.LodFps, 3) << "," << Fixed(r.LodFps / r.LeafFps, 3) << ","
-          << Fixed(r.Differing, 5) << "\n";
+          << Fixed(r.Differing, 5) << "," << opt.LodReference << ","
+          << (opt.LodReference ? Fixed(r.LeavesVsReference, 5) : std::string()) << ","
+          << (opt.LodReference ? Fixed(r.LodVsReference, 5) : std::string()) << "\n";
     }
     if (!csv)
     {
@@ -2045,6 +2154,13 @@ slim::Command slim::AddBenchCommand(CLI::App& app)
       "LOD cut: radius (CUT_SCREEN_RADIUS, the paper's) or error (CUT_SCREEN_ERROR: the "
       "radius cut where the nodes' projected fit error is also small)")
     ->check(CLI::IsMember({ "radius", "error" }))
+    ->capture_default_str();
+  cmd
+    ->add_option("--lod-reference",
+      opt->LodReference,
+      "--lod-sweep: also judge the leaves and LOD images against the leaves rendered this "
+      "many times larger each way and box-filtered down (antialiased; 0: off)")
+    ->check(CLI::Range(0, 16))
     ->capture_default_str();
   cmd->add_option("--error-pixel-threshold",
     opt->ErrorPixelThreshold,
