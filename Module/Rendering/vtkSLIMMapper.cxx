@@ -244,6 +244,7 @@ struct vtkSLIMMapper::vtkInternals
   float EyeMC[3] = { 0.0f, 0.0f, 0.0f };       // eye in (shifted) model coordinates
   float ViewDirMC[3] = { 0.0f, 0.0f, -1.0f };  // parallel view direction in MC
   vtkOpenGLRenderWindow* LastWindow = nullptr; // the context of the last frame
+  bool LastFrameEmpty = false; // the last frame drew no node (its targets are stale)
 
   // GL queries of MeasurePasses: time elapsed and fragment-shader invocations per pass.
   GLuint TimeQueries[3] = { 0, 0, 0 };
@@ -623,6 +624,7 @@ void vtkSLIMMapper::ReleaseGraphicsResources(vtkWindow* win)
     in.LevelBuffer = nullptr;
   }
   in.LastWindow = nullptr;
+  in.LastFrameEmpty = false;
   if ((in.TimeQueries[0] || in.FrameQueries[0]) && win)
   {
     static_cast<vtkOpenGLRenderWindow*>(win)->MakeCurrent();
@@ -1250,6 +1252,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
 
   if (!this->UpdateCut(ren, act))
   {
+    in.LastFrameEmpty = true;
     return;
   }
 
@@ -1594,6 +1597,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     this->TimeToDraw = this->LastFrameTime;
   }
   in.LastWindow = renWin;
+  in.LastFrameEmpty = false;
   this->NumberOfDrawnNodes = static_cast<vtkIdType>(in.IndexCount);
 }
 
@@ -1829,40 +1833,47 @@ bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
 bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
 {
   auto& in = *this->Internals;
-  if (!buffers || !in.LastWindow || !in.HitFBO || in.TargetSize[0] <= 0)
+  // A frame that drew no node left the targets as they were: its surface has no hit.
+  const bool empty = in.LastFrameEmpty;
+  if (!buffers || (!empty && (!in.LastWindow || !in.HitFBO || in.TargetSize[0] <= 0)) ||
+    (empty && in.ViewportSize[0] <= 0))
   {
     return false;
   }
-  const int w = in.TargetSize[0];
-  const int h = in.TargetSize[1];
+  const int w = empty ? in.ViewportSize[0] : in.TargetSize[0];
+  const int h = empty ? in.ViewportSize[1] : in.TargetSize[1];
   const size_t n = static_cast<size_t>(w) * h;
   const int oc = in.OffsetComponents;
   std::vector<float> hit(2 * n), gradient(4 * n), offset(oc * n), curvature(oc == 4 ? 4 * n : 0);
-  vtkOpenGLRenderWindow* win = in.LastWindow;
-  win->MakeCurrent();
-  vtkOpenGLState* ostate = win->GetState();
-  ostate->PushReadFramebufferBinding();
-  vtkOpenGLFramebufferObject* hitFBO =
-    in.ResolveHit == in.RefinedHit.Get() ? in.RefineFBO.Get() : in.HitFBO.Get();
-  hitFBO->Bind(GL_READ_FRAMEBUFFER);
-  hitFBO->ActivateReadBuffer(0);
-  // Tightly packed rows whatever the widths.
-  GLint packAlignment = 4;
-  glGetIntegerv(GL_PACK_ALIGNMENT, &packAlignment);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RG, GL_FLOAT, hit.data());
-  in.AccumFBO->Bind(GL_READ_FRAMEBUFFER);
-  in.AccumFBO->ActivateReadBuffer(0);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, gradient.data());
-  in.AccumFBO->ActivateReadBuffer(1);
-  glReadPixels(0, 0, w, h, oc == 4 ? GL_RGBA : (oc == 2 ? GL_RG : GL_RED), GL_FLOAT, offset.data());
-  if (oc == 4)
+  if (!empty)
   {
-    in.AccumFBO->ActivateReadBuffer(2);
-    glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, curvature.data());
+    vtkOpenGLRenderWindow* win = in.LastWindow;
+    win->MakeCurrent();
+    vtkOpenGLState* ostate = win->GetState();
+    ostate->PushReadFramebufferBinding();
+    vtkOpenGLFramebufferObject* hitFBO =
+      in.ResolveHit == in.RefinedHit.Get() ? in.RefineFBO.Get() : in.HitFBO.Get();
+    hitFBO->Bind(GL_READ_FRAMEBUFFER);
+    hitFBO->ActivateReadBuffer(0);
+    // Tightly packed rows whatever the widths.
+    GLint packAlignment = 4;
+    glGetIntegerv(GL_PACK_ALIGNMENT, &packAlignment);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_RG, GL_FLOAT, hit.data());
+    in.AccumFBO->Bind(GL_READ_FRAMEBUFFER);
+    in.AccumFBO->ActivateReadBuffer(0);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, gradient.data());
+    in.AccumFBO->ActivateReadBuffer(1);
+    glReadPixels(
+      0, 0, w, h, oc == 4 ? GL_RGBA : (oc == 2 ? GL_RG : GL_RED), GL_FLOAT, offset.data());
+    if (oc == 4)
+    {
+      in.AccumFBO->ActivateReadBuffer(2);
+      glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, curvature.data());
+    }
+    glPixelStorei(GL_PACK_ALIGNMENT, packAlignment);
+    ostate->PopReadFramebufferBinding();
   }
-  glPixelStorei(GL_PACK_ALIGNMENT, packAlignment);
-  ostate->PopReadFramebufferBinding();
 
   buffers->Initialize();
   buffers->SetDimensions(w, h, 1);

@@ -340,7 +340,8 @@ public:
    * the eye, or from the near-plane point under parallel projection; NaN where no hit),
    * `Position` (3 floats, world), `Normal` (3 floats, world, toward the viewer), `Mask`
    * (unsigned char, 1 where hit) — the layout of vtkSLIMRayCaster's output. Row 0 is the
-   * bottom. Returns false if nothing was rendered yet.
+   * bottom. After a frame that drew no node (all culled, an empty tree), an image with no
+   * hit. Returns false if nothing was rendered yet.
    */
   bool GetSurfaceBuffers(vtkImageData* buffers);
 

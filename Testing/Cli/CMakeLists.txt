@@ -234,6 +234,12 @@ if ("egl" IN_LIST SLIM_TEST_BACKENDS)
     LABELS "cli"
     ENVIRONMENT "${env}"
     PASS_REGULAR_EXPRESSION "--lod-reference must be 0 \\(none\\) or 2 or more")
+  add_test(NAME SLIM::Cli-BenchLodReferenceAlone
+    COMMAND "$<TARGET_FILE:slim>" bench generated --lod-reference 2)
+  set_tests_properties(SLIM::Cli-BenchLodReferenceAlone PROPERTIES
+    LABELS "cli"
+    ENVIRONMENT "${env}"
+    PASS_REGULAR_EXPRESSION "--lod-reference applies to --lod-sweep only")
   add_test(NAME SLIM::Cli-BenchLodSweepBad
     COMMAND "$<TARGET_FILE:slim>" bench generated --lod-sweep 2,0.01)
   set_tests_properties(SLIM::Cli-BenchLodSweepBad PROPERTIES

@@ -64,6 +64,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -808,7 +809,7 @@ Snapshot Grab(vtkRenderWindow* win, vtkSLIMMapper* mapper)
 }
 
 /// Fraction of the pixels covered in either image whose colours differ by more than
-/// 16/255 in a channel; NaN if the images cannot be compared.
+/// 16/255 in a channel (0 when neither covers any); NaN if the images cannot be compared.
 double DifferingFraction(const Snapshot& a, const Snapshot& b)
 {
   const size_t n = a.Mask.size();
@@ -833,7 +834,7 @@ double DifferingFraction(const Snapshot& a, const Snapshot& b)
       }
     }
   }
-  return covered ? double(differ) / double(covered) : NAN;
+  return covered ? double(differ) / double(covered) : 0.0;
 }
 
 // ----------------------------------------------------------------------------------
@@ -1232,7 +1233,6 @@ struct LeavesAndLod
   MapperFigures Lod;
   Snapshot LeafShot;
   Snapshot LodShot;
-  double SpeedUp() const { return this->Leaves.Times.Best() / this->Lod.Times.Best(); }
 };
 
 LeavesAndLod MeasureLeavesAndLod(const BenchOptions& opt, MapperScene& scene)
@@ -1315,6 +1315,9 @@ Snapshot SupersampledLeaves(MapperScene& scene, int factor)
   const size_t W = static_cast<size_t>(factor) * w;
   if (big.Mask.size() != W * factor * h || big.Rgb.size() != 3 * big.Mask.size())
   {
+    std::cerr << "slim bench: the " << factor << "x" << factor
+              << " supersampled reference could not be rendered at " << W << "x" << factor * h
+              << "; its columns are n/a\n";
     return shot; // empty: DifferingFraction gives NaN
   }
   shot.Rgb.assign(3 * static_cast<size_t>(w) * h, 0);
@@ -1726,10 +1729,8 @@ int RunTable(const BenchOptions& opt, const int size[2])
       row.Nodes = model.Tree->GetNumberOfPoints();
       row.Leaves = vtkSLIMTree::GetNumberOfLeaves(model.Tree);
 
-      vtkSLIMMapper* mapper = scene.Mapper;
       vtkActor* actor = scene.Actor;
       vtkRenderer* renderer = scene.Renderer;
-      vtkSmartPointer<vtkRenderWindow>& win = scene.Window;
 
       SetLodCut(opt, scene.LodMapper, pixelThreshold);
       const LeavesAndLod both = MeasureLeavesAndLod(opt, scene);
@@ -1910,9 +1911,9 @@ int RunLodSweep(const BenchOptions& opt, const int size[2])
   }
   if (opt.LodReference != 0 &&
     (opt.LodReference < 2 ||
-      static_cast<long>(opt.LodReference) * std::max(size[0], size[1]) > 8192))
+      static_cast<std::int64_t>(opt.LodReference) * std::max(size[0], size[1]) > 4096))
   {
-    return slim::Fail("--lod-reference must be 0 (none) or 2 or more, with at most 8192 pixels "
+    return slim::Fail("--lod-reference must be 0 (none) or 2 or more, with at most 4096 pixels "
                       "across the supersampled image");
   }
   std::string why;
@@ -1936,7 +1937,6 @@ int RunLodSweep(const BenchOptions& opt, const int size[2])
     size,
     [&](Model& model, MapperScene& scene)
     {
-      vtkSLIMMapper* mapper = scene.Mapper;
       for (double zoom : opt.LodZooms)
       {
         scene.Renderer->ResetCamera();
@@ -2043,6 +2043,7 @@ int RunLodSweep(const BenchOptions& opt, const int size[2])
       {
         if (r.Threshold == threshold)
         {
+          // NaN (no reference): counted as the worst, as for the leaves comparison.
           const double excess = r.LodVsReference - r.LeavesVsReference;
           worstExcess = std::max(worstExcess, std::isnan(excess) ? 1.0 : excess);
         }
@@ -2093,6 +2094,10 @@ int Run(const BenchOptions& opt)
   if (opt.Render && !opt.LodSweep.empty())
   {
     return slim::Fail("--lod-sweep and --render are separate benchmarks; give one");
+  }
+  if (opt.LodReference != 0 && opt.LodSweep.empty())
+  {
+    return slim::Fail("--lod-reference applies to --lod-sweep only");
   }
   if (!opt.LodSweep.empty())
   {

@@ -13,6 +13,7 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCubeSource.h"
+#include "vtkCullerCollection.h"
 #include "vtkDataObject.h"
 #include "vtkHardwareSelector.h"
 #include "vtkIdTypeArray.h"
@@ -167,5 +168,26 @@ int TestSLIMMapperPicking(int, char*[])
         std::to_string(inside) + " of " + std::to_string(checked) +
         " pixels (largest |p - c| / R " + std::to_string(worst) + ")");
   }
+
+  // A frame that draws no node (the camera looks away: the mapper culls every node; the
+  // renderer's own prop culling is off, or the mapper would not be called at all) gives
+  // surface buffers with no hit, not the previous frame's.
+  renderer->GetCullers()->RemoveAllItems();
+  renderer->GetActiveCamera()->SetPosition(0, 0, 6);
+  renderer->GetActiveCamera()->SetFocalPoint(0, 0, 12);
+  renderer->GetActiveCamera()->SetViewUp(0, 1, 0);
+  renderer->GetActiveCamera()->SetClippingRange(0.1, 10.0);
+  renWin->Render();
+  vtkNew<vtkImageData> away;
+  Expect(mapper->GetNumberOfDrawnNodes() == 0, "no node drawn looking away");
+  Expect(mapper->GetSurfaceBuffers(away), "surface buffers of an empty frame");
+  auto* awayMask = away->GetPointData()->GetArray("Mask");
+  double awayRange[2] = { -1.0, -1.0 };
+  if (awayMask && away->GetDimensions()[0] == 200 && away->GetDimensions()[1] == 200)
+  {
+    awayMask->GetRange(awayRange, 0);
+  }
+  Expect(awayRange[0] == 0.0 && awayRange[1] == 0.0,
+    "an empty frame's surface buffers have the viewport's size and no hit");
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
