@@ -46,6 +46,8 @@ struct vtkSLIMTreeCut::vtkInternals
   // View.
   bool HasView = false;
   bool Parallel = false;
+  double ViewMatrix[16]; // SetView's arguments, to tell a new view from the same one
+  int ViewHeight = 0;
   double Planes[6][4];
   double Row1Norm = 1.0; // |clip y / model length|
   double Row3[4] = { 0, 0, 0, 1 };
@@ -172,8 +174,16 @@ void vtkSLIMTreeCut::SetView(const double m[16],
   bool parallel)
 {
   auto& in = *this->Internals;
+  if (in.HasView && in.Parallel == parallel && in.ViewHeight == viewportHeight &&
+    std::equal(m, m + 16, in.ViewMatrix))
+  {
+    return; // the same view: the cut stays valid
+  }
   in.HasView = true;
   in.Parallel = parallel;
+  std::copy(m, m + 16, in.ViewMatrix);
+  in.ViewHeight = viewportHeight;
+  this->Modified();
   const double* row0 = m;
   const double* row1 = m + 4;
   const double* row2 = m + 8;
@@ -207,13 +217,22 @@ void vtkSLIMTreeCut::SetView(const double m[16],
 //------------------------------------------------------------------------------
 void vtkSLIMTreeCut::ClearView()
 {
-  this->Internals->HasView = false;
+  if (this->Internals->HasView)
+  {
+    this->Internals->HasView = false;
+    this->Modified();
+  }
 }
 
 //------------------------------------------------------------------------------
 vtkIdType vtkSLIMTreeCut::Update()
 {
   auto& in = *this->Internals;
+  // Nothing changed since the last cut (same settings, view and tree): it stands.
+  if (in.Tree && this->CutTime > this->GetMTime() && this->CutTime > in.Tree->GetMTime())
+  {
+    return static_cast<vtkIdType>(this->Cut.size());
+  }
   this->Cut.clear();
   this->NumberOfCulledNodes = 0;
   this->NumberOfVisitedNodes = 0;
@@ -308,6 +327,7 @@ vtkIdType vtkSLIMTreeCut::Update()
     this->Cut = std::move(all.Cut);
     this->NumberOfCulledNodes = all.Culled;
     this->NumberOfVisitedNodes = all.Visited;
+    this->CutTime.Modified();
     return static_cast<vtkIdType>(this->Cut.size());
   }
 
@@ -362,6 +382,7 @@ vtkIdType vtkSLIMTreeCut::Update()
     this->NumberOfCulledNodes += r.Culled;
     this->NumberOfVisitedNodes += r.Visited;
   }
+  this->CutTime.Modified();
   return static_cast<vtkIdType>(this->Cut.size());
 }
 

@@ -36,6 +36,7 @@
 
 #include "vtkObject.h"
 #include "vtkSLIMCoreModule.h" // For export macro
+#include "vtkTimeStamp.h"      // for vtkTimeStamp
 
 #include <memory> // for std::unique_ptr
 #include <vector> // for std::vector
@@ -125,8 +126,15 @@ public:
     bool parallel);
   void ClearView();
 
-  /** Compute the cut; returns the number of nodes in it. */
+  /**
+   * Compute the cut; returns the number of nodes in it. When neither the settings, the
+   * view (SetView() with the same arguments changes nothing) nor the tree changed since
+   * the last cut, that cut is kept and nothing is computed (see GetCutTime()).
+   */
   vtkIdType Update();
+
+  /** When the cut was last computed (not merely kept by Update()). */
+  vtkMTimeType GetCutTime() const { return this->CutTime.GetMTime(); }
 
   ///@{
   /** The last cut, in tree order. */
@@ -148,6 +156,7 @@ protected:
   bool FrustumCulling = true;
   double CullRadiusFactor = 1.5;
   std::vector<unsigned int> Cut;
+  vtkTimeStamp CutTime;
   vtkIdType NumberOfCulledNodes = 0;
   vtkIdType NumberOfVisitedNodes = 0;
 

@@ -213,6 +213,7 @@ struct vtkSLIMMapper::vtkInternals
   bool WarnedIds = false;
   std::vector<unsigned int> Uploaded; // what the index buffer holds
   bool UploadValid = false;
+  vtkMTimeType UploadedCut = 0; // the tree cut's CutTime of the uploaded indices (0: none)
   size_t IndexCount = 0;
 
   // Whole-frame GPU time, read one frame late so that nothing waits (ping-pong queries).
@@ -1700,9 +1701,7 @@ bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
   auto& in = *this->Internals;
   const std::vector<unsigned int>* ids = nullptr;
   std::vector<unsigned int> valid;
-  this->NumberOfCulledNodes = 0;
-  this->NumberOfVisitedNodes = 0;
-  this->LastCutTime = 0.0;
+  bool sameCut = false; // the tree cut kept its last result (and that was uploaded)
   if (this->CutMode == CUT_NODE_IDS)
   {
     valid.reserve(in.ExplicitIds.size());
@@ -1720,6 +1719,9 @@ bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
                       << " node ids are not in the tree and are ignored.");
     }
     ids = &valid;
+    this->NumberOfCulledNodes = 0;
+    this->NumberOfVisitedNodes = 0;
+    this->LastCutTime = 0.0;
   }
   else
   {
@@ -1775,14 +1777,20 @@ bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
     {
       cut->ClearView();
     }
+    const vtkMTimeType cutBefore = cut->GetCutTime();
     cut->Update();
-    this->LastCutTime = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
+    // A cut kept from the last frame (nothing changed) keeps its time and statistics.
+    if (cut->GetCutTime() != cutBefore)
+    {
+      this->LastCutTime = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
+    }
+    sameCut = cut->GetCutTime() == cutBefore && in.UploadedCut == cut->GetCutTime();
     this->NumberOfCulledNodes = cut->GetNumberOfCulledNodes();
     this->NumberOfVisitedNodes = cut->GetNumberOfVisitedNodes();
     ids = &cut->GetCut();
   }
   // Upload the indices only when the cut changed.
-  if (!in.UploadValid || *ids != in.Uploaded)
+  if (!in.UploadValid || (!sameCut && *ids != in.Uploaded))
   {
     in.Uploaded = *ids;
     in.IndexCount = ids->size();
@@ -1825,6 +1833,7 @@ bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
     in.ResolveBO.IBO->IndexCount = 4;
     in.UploadValid = true;
   }
+  in.UploadedCut = this->CutMode == CUT_NODE_IDS ? 0 : in.Cut->GetCutTime();
   (void)ren;
   return in.IndexCount > 0;
 }

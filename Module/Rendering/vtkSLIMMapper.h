@@ -285,7 +285,8 @@ public:
   vtkGetMacro(NumberOfVisitedNodes, vtkIdType);
   /** Threshold the last frame used (PixelThreshold, or raised while interacting). */
   vtkGetMacro(EffectivePixelThreshold, double);
-  /** CPU time of the last cut, milliseconds. */
+  /** CPU time of the last cut computed, milliseconds (a frame whose view, settings and
+   * tree are those of the frame before keeps its cut and computes nothing). */
   vtkGetMacro(LastCutTime, double);
   /** GPU time of a recent frame (all three passes; read a frame late so that nothing
    * waits, except a mapper's first frame), seconds. Also the mapper's TimeToDraw. */

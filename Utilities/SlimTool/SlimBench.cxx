@@ -1274,9 +1274,17 @@ LeavesAndLod MeasureLeavesAndLod(const BenchOptions& opt, MapperScene& scene)
     }
   }
   Snapshot* shots[2] = { &m.LeafShot, &m.LodShot };
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
   for (int k = 0; k < 2; ++k)
   {
     show(k);
+    // The timed frames kept their cut (the view did not change). The cut's cost when the
+    // camera moves: a frame at a view nudged by a thousandth of a degree, then one back
+    // at the measured view, whose cut time is reported (the tree's one-off set-up, in a
+    // mapper's first cut, is not in it).
+    camera->Azimuth(1e-3);
+    win->Render();
+    camera->Azimuth(-1e-3);
     win->Render();
     figures[k]->Drawn = mappers[k]->GetNumberOfDrawnNodes();
     figures[k]->CutMs = mappers[k]->GetLastCutTime();
@@ -1803,7 +1811,8 @@ int RunTable(const BenchOptions& opt, const int size[2])
             << " threads); the paper's CPU column is Ohtake's orthographic renderer.\n"
             << "LOD: " << DescribeLodCut(opt, pixelThreshold)
             << "; differing: covered pixels with a channel differing by > 16/255 between the "
-               "LOD and leaves images.\n"
+               "LOD and leaves images; cut ms: the cut's CPU time when the camera moves (the "
+               "timed frames of the still camera keep their cut).\n"
             << "paper (moai, 512x512): " << paperMoai[3] << " fps CPU, " << paperMoai[4]
             << " fps GPU (" << paperMoai[7] << "x)\n"
             << "load average at end: " << loadEnd << "\n";
@@ -1854,8 +1863,8 @@ int RunTable(const BenchOptions& opt, const int size[2])
     md << "- CPU: vtkSLIMRayCaster (perspective); the paper's CPU column is Ohtake's "
           "orthographic renderer\n"
        << "- LOD: " << DescribeLodCut(opt, pixelThreshold)
-       << " (the frame's cut is recomputed on the CPU every frame: \"cut ms\"); \"LOD pixels "
-          "differing\": "
+       << " (the timed frames of the still camera keep their cut; \"cut ms\": its CPU time "
+          "when the camera moves); \"LOD pixels differing\": "
           "covered pixels with a channel differing by more than 16/255 from the leaves image\n\n";
     std::vector<std::vector<std::string>> withPaper = rows;
     withPaper.push_back(paperMoai);

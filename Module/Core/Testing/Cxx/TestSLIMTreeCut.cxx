@@ -134,6 +134,45 @@ int TestSLIMTreeCut(int, char*[])
     cut->SetErrorPixelThreshold(0.1);
     Expect(cut->Update() == 4, "same object: error");
   }
+  // The cut is kept while nothing changes, and computed again when anything does: the
+  // settings, the view (the same arguments are no change) or the tree.
+  {
+    vtkNew<vtkSLIMTreeCut> cut;
+    cut->SetTree(tree);
+    SetView(cut);
+    cut->SetModeToScreenRadius();
+    cut->SetPixelThreshold(2.0);
+    Expect(cut->Update() == 4, "kept: first cut");
+    vtkMTimeType last = cut->GetCutTime();
+    SetView(cut);
+    cut->SetPixelThreshold(2.0);
+    Expect(
+      cut->Update() == 4 && cut->GetCutTime() == last, "the same view and settings keep the cut");
+    auto changed = [&](const std::string& what, vtkIdType expected)
+    {
+      const vtkIdType size = cut->Update();
+      Expect(cut->GetCutTime() != last && size == expected,
+        what + " computes the cut again (" + std::to_string(size) + " nodes)");
+      last = cut->GetCutTime();
+    };
+    cut->SetPixelThreshold(4.0);
+    changed("a new threshold", 2);
+    // Zoom by 2: every radius is 8 px, so the 4 px threshold reaches the leaves' parents.
+    const double zoomed[16] = { 4, 0, 0, 0, 0, 4, 0, 0, 0, 0, -0.1, 0, 0, 0, 0, 1 };
+    const double eye[3] = { 0, 0, 10 };
+    cut->SetView(zoomed, 100, eye, true);
+    changed("a new view", 4);
+    cut->SetView(zoomed, 200, eye, true);
+    changed("a new viewport height", 6);
+    cut->ClearView();
+    changed("no view", 6);
+    SetView(cut);
+    changed("the first view again", 2);
+    tree->Modified();
+    changed("a modified tree", 2);
+    cut->SetTree(nullptr);
+    Expect(cut->Update() == 0, "no tree: an empty cut");
+  }
   if (failures == 0)
   {
     std::cout << "vtkSLIMTreeCut: all checks passed\n";
