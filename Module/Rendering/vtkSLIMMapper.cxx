@@ -1436,17 +1436,28 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
         renWin->GetShaderCache()->ReadyShaderProgram(in.RefineQuad->Program);
       }
       vtkShaderProgram* refine = in.RefineQuad->Program;
-      if (refine)
+      for (int iteration = 0; refine && iteration < this->FunctionBlendRefinementIterations;
+           ++iteration)
       {
-        in.RefineFBO->Bind();
-        in.RefineFBO->ActivateDrawBuffers(1);
+        // Ping-pong: pass 1's hits into RefinedHit, those into HitTexture (pass 1's hits
+        // are no longer needed), and so on; the resolve reads the last.
+        vtkTextureObject* from = iteration % 2 ? in.RefinedHit.Get() : in.HitTexture.Get();
+        vtkTextureObject* to = iteration % 2 ? in.HitTexture.Get() : in.RefinedHit.Get();
+        vtkOpenGLFramebufferObject* toFBO = iteration % 2 ? in.HitFBO.Get() : in.RefineFBO.Get();
+        // The blend draws bound their own programs: bind the refinement's again.
+        if (iteration > 0)
+        {
+          renWin->GetShaderCache()->ReadyShaderProgram(refine);
+        }
+        toFBO->Bind();
+        toFBO->ActivateDrawBuffers(1);
         ostate->vtkglDisable(GL_BLEND);
         ostate->vtkglDisable(GL_DEPTH_TEST);
-        in.HitTexture->Activate();
+        from->Activate();
         in.AccumGradient->Activate();
         in.AccumOffset->Activate();
         in.AccumCurvature->Activate();
-        refine->SetUniformi("slimNearestHit", in.HitTexture->GetTextureUnit());
+        refine->SetUniformi("slimNearestHit", from->GetTextureUnit());
         refine->SetUniformi("slimAccumGradient", in.AccumGradient->GetTextureUnit());
         refine->SetUniformi("slimAccumOffset", in.AccumOffset->GetTextureUnit());
         refine->SetUniformi("slimAccumCurvature", in.AccumCurvature->GetTextureUnit());
@@ -1456,8 +1467,8 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
         in.AccumCurvature->Deactivate();
         in.AccumOffset->Deactivate();
         in.AccumGradient->Deactivate();
-        in.HitTexture->Deactivate();
-        // The second blend: around the refined hits, with no depth test (a refined hit
+        from->Deactivate();
+        // The next blend: around the refined hits, with no depth test (a refined hit
         // may lie in front of pass 1's depth).
         in.AccumFBO->Bind();
         in.AccumFBO->ActivateDrawBuffers(accumTargets);
@@ -1466,11 +1477,11 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
           glClearBufferfv(GL_COLOR, static_cast<GLint>(k), zero);
         }
         ostate->vtkglEnable(GL_BLEND);
-        in.RefinedHit->Activate();
-        blendSource = in.RefinedHit;
+        to->Activate();
+        blendSource = to;
         blendNodes();
-        in.RefinedHit->Deactivate();
-        in.ResolveHit = in.RefinedHit;
+        to->Deactivate();
+        in.ResolveHit = to;
       }
     }
     in.EndPass();
@@ -2047,6 +2058,8 @@ void vtkSLIMMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ProximityFactor: " << this->ProximityFactor << "\n";
   os << indent << "WeightExponent: " << this->WeightExponent << "\n";
   os << indent << "FunctionBlendRefinement: " << (this->FunctionBlendRefinement ? "On" : "Off")
+     << "\n";
+  os << indent << "FunctionBlendRefinementIterations: " << this->FunctionBlendRefinementIterations
      << "\n";
   os << indent << "BlendMode: " << (this->BlendMode == BLEND_FUNCTIONS ? "Functions" : "Hits")
      << "\n";

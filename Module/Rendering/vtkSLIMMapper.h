@@ -165,6 +165,19 @@ public:
 
   ///@{
   /**
+   * With FunctionBlendRefinement: how many times the hits are moved to the roots of the
+   * summed polynomials and the nodes blended again there (default 1). Each iteration
+   * costs a blend pass and a full-screen pass; where the weights change fast along the
+   * ray (creases), more iterations bring the surface closer to the blended implicit (the
+   * authors' pai: normals within 3 degrees of the CPU reference on 97.9% of the pixels
+   * after 1, 98.7% after 2, 99.1% after 4).
+   */
+  vtkSetClampMacro(FunctionBlendRefinementIterations, int, 1, 8);
+  vtkGetMacro(FunctionBlendRefinementIterations, int);
+  ///@}
+
+  ///@{
+  /**
    * Orientation: -1 (default) from the tree's `SLIMOriented` field, 1 oriented (only hits
    * where the ray enters the surface), 0 unoriented (any hit).
    */
@@ -397,6 +410,7 @@ protected:
   int WeightExponent = 1;
   int BlendMode = BLEND_HITS;
   bool FunctionBlendRefinement = false;
+  int FunctionBlendRefinementIterations = 1;
   int Orientation = -1;
   bool MeasurePasses = false;
   double MaximumPointSpriteSize = 0.0;

@@ -167,6 +167,14 @@ _slim_egl_render_test(RenderFunctionBlend torus-f.png "wrote [^\n]*100x100, vtkS
   --size 100x100 --blend functions --buffers "${render_out}/torus-f.vti")
 _slim_egl_render_test(RenderRefinedBlend torus-r.png "wrote [^\n]*100x100, vtkSLIMMapper"
   --size 100x100 --blend refined --buffers "${render_out}/torus-r.vti")
+_slim_egl_render_test(RenderRefinedTwice torus-r2.png "wrote [^\n]*100x100, vtkSLIMMapper"
+  --size 100x100 --blend refined --refine-iterations 2)
+add_test(NAME SLIM::Cli-RenderRefineWithoutRefined
+  COMMAND "$<TARGET_FILE:slim>" render "${render_out}/torus.vtp" -o "${render_out}/x.png"
+    --refine-iterations 2)
+set_tests_properties(SLIM::Cli-RenderRefineWithoutRefined PROPERTIES
+  LABELS "cli" FIXTURES_REQUIRED slim_render_torus
+  PASS_REGULAR_EXPRESSION "--refine-iterations applies to --blend refined")
 _slim_egl_render_test(RenderColorBy torus-level.png "wrote [^\n]*100x100, vtkSLIMMapper"
   --size 100x100 --color-by Level)
 add_test(NAME SLIM::Cli-RenderColorByMissing

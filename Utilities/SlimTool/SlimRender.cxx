@@ -60,6 +60,7 @@ struct RenderOptions
   double BlendFactor = 1.5;
   double Proximity = 1.0;
   std::string Blend = "hits";
+  int RefineIterations = 1;
   std::string ColorBy;
   std::vector<double> ColorRange;
   std::vector<double> Color = { 0.85, 0.75, 0.6 };
@@ -124,6 +125,10 @@ int Run(const RenderOptions& opt)
   {
     return slim::Fail("--cut is one of leaves, lod, lod-error, error, level");
   }
+  if (opt.RefineIterations != 1 && opt.Blend != "refined")
+  {
+    return slim::Fail("--refine-iterations applies to --blend refined");
+  }
   if (opt.Reference && mode->second != vtkSLIMMapper::SHADED)
   {
     return slim::Fail("--reference renders the shaded mode only");
@@ -164,6 +169,7 @@ int Run(const RenderOptions& opt)
   mapper->SetBlendMode(
     opt.Blend == "hits" ? vtkSLIMMapper::BLEND_HITS : vtkSLIMMapper::BLEND_FUNCTIONS);
   mapper->SetFunctionBlendRefinement(opt.Blend == "refined");
+  mapper->SetFunctionBlendRefinementIterations(opt.RefineIterations);
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(opt.Color[0], opt.Color[1], opt.Color[2]);
@@ -356,6 +362,13 @@ slim::Command slim::AddRenderCommand(CLI::App& app)
       "polynomials along the ray (the implicit the CPU reference casts; oriented trees); "
       "refined: functions, blended again around that zero (one more blend pass)")
     ->check(CLI::IsMember({ "hits", "functions", "refined" }))
+    ->capture_default_str();
+  cmd
+    ->add_option("--refine-iterations",
+      opt->RefineIterations,
+      "--blend refined: how many times the hits move to the zero and the nodes are blended "
+      "again (each one more blend pass; more converge closer at creases)")
+    ->check(CLI::Range(1, 8))
     ->capture_default_str();
   cmd
     ->add_option("--cut",

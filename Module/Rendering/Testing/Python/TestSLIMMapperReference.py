@@ -14,7 +14,8 @@ measured figures so that a regression still fails: the torus with the blend of h
 (98.6% / 98.9%: where neighbouring patches disagree, the mean of their hits is not the zero
 of their blend) and the authors' pai (one plane per triangle: at its creases the weights
 vary fast along the ray; normals within 3 degrees on ~85% with the blend of hits, ~91%
-with the function blend, ~98% refined; depth on 96-99%, 99.06% refined).
+with the function blend, ~98% refined; depth on 96-99%, 99.06% refined). Refined four
+times (FunctionBlendRefinementIterations 4), pai meets the targets too (99.4% / 99.1%).
 """
 
 import math
@@ -126,12 +127,14 @@ def one_node(coeffs, radius):
     return out
 
 
-def compare(name, tree, elevation, azimuth, parallel=False, limits=SPEC, blend=0, refine=False):
+def compare(name, tree, elevation, azimuth, parallel=False, limits=SPEC, blend=0, refine=0):
+    """refine: FunctionBlendRefinementIterations (0: no refinement)."""
     win = vtkslim.create_render_window(size=SIZE)
     mapper = vtkSLIMMapper()
     mapper.SetInputData(tree)
     mapper.SetBlendMode(blend)
-    mapper.SetFunctionBlendRefinement(refine)
+    mapper.SetFunctionBlendRefinement(refine > 0)
+    mapper.SetFunctionBlendRefinementIterations(max(refine, 1))
     actor = vtkActor()
     actor.SetMapper(mapper)
     renderer = vtkRenderer()
@@ -193,23 +196,28 @@ def main():
     ok = compare("torus, f-blend", torus_tree(), 50, 20, blend=functions) and ok
     ok = compare("torus par., f-blend", torus_tree(), 50, 20, parallel=True,
                  blend=functions) and ok
-    ok = compare("torus, refined", torus_tree(), 50, 20, blend=functions, refine=True) and ok
+    ok = compare("torus, refined", torus_tree(), 50, 20, blend=functions, refine=1) and ok
+    ok = compare("torus, refined x2", torus_tree(), 50, 20, blend=functions, refine=2) and ok
     shared = slimtesting.shared_dir()
     if shared is None:
         print("SKIP part: ../shared absent, the authors' models are not compared")
     else:
         for fname, elevation, azimuth, limits, blend, refine in (
-                ("moai_0.02.slim2", 10, 30, SPEC, vtkSLIMMapper.BLEND_HITS, False),
-                ("moai_0.02.slim2", 10, 30, SPEC, functions, False),
-                ("moai_0.02.slim2", 10, 30, SPEC, functions, True),
-                ("pai.slim2t", 30, 40, (0.95, 0.82, 0.005), vtkSLIMMapper.BLEND_HITS, False),
-                ("pai.slim2t", 30, 40, (0.97, 0.89, 0.005), functions, False),
-                ("pai.slim2t", 30, 40, (0.985, 0.97, 0.005), functions, True)):
+                ("moai_0.02.slim2", 10, 30, SPEC, vtkSLIMMapper.BLEND_HITS, 0),
+                ("moai_0.02.slim2", 10, 30, SPEC, functions, 0),
+                ("moai_0.02.slim2", 10, 30, SPEC, functions, 1),
+                ("pai.slim2t", 30, 40, (0.95, 0.82, 0.005), vtkSLIMMapper.BLEND_HITS, 0),
+                ("pai.slim2t", 30, 40, (0.97, 0.89, 0.005), functions, 0),
+                ("pai.slim2t", 30, 40, (0.985, 0.97, 0.005), functions, 1),
+                # Each iteration takes the weights nearer the blended implicit's zero.
+                ("pai.slim2t", 30, 40, (0.99, 0.985, 0.005), functions, 2),
+                ("pai.slim2t", 30, 40, SPEC, functions, 4)):
             reader = vtkSLIMReader()
             reader.SetFileName(os.path.join(shared, "data", "slim", fname))
             reader.Update()
             name = fname.split("_")[0].split(".")[0] + (
-                ", refined" if refine else (", f-blend" if blend == functions else ""))
+                (", refined" + (" x%d" % refine if refine > 1 else "")) if refine
+                else (", f-blend" if blend == functions else ""))
             ok = compare(name, reader.GetOutput(), elevation, azimuth, limits=limits,
                          blend=blend, refine=refine) and ok
     return 0 if ok else 1
