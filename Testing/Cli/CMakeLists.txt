@@ -44,6 +44,14 @@ if (EXISTS "${slim_moai}" AND EXISTS "${slim_pai}")
   add_test(NAME SLIM::Cli-InfoMoai COMMAND "$<TARGET_FILE:slim>" info "${slim_moai}")
   set_tests_properties(SLIM::Cli-InfoMoai PROPERTIES LABELS "cli"
     PASS_REGULAR_EXPRESSION "format: +slim2 \\(degree 2\\)\nnodes: +6948\nleaves: +5421\nroots: +410\nlevels: +5 ")
+  # Seeded damage to both files (truncation, overwritten bytes and counts, NaN floats...):
+  # every one is read or refused with a message, none crashes or hangs.
+  add_test(NAME SLIM::Cli-InfoDamagedFiles
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/fuzz_tree_files.py"
+      "$<TARGET_FILE:slim>" "${CMAKE_CURRENT_BINARY_DIR}/damaged" 20261214 600
+      "${slim_moai}" "${slim_pai}")
+  set_tests_properties(SLIM::Cli-InfoDamagedFiles PROPERTIES LABELS "cli"
+    PASS_REGULAR_EXPRESSION "600 damaged files, 0 failures")
   add_test(NAME SLIM::Cli-InfoPai COMMAND "$<TARGET_FILE:slim>" info "${slim_pai}")
   set_tests_properties(SLIM::Cli-InfoPai PROPERTIES LABELS "cli"
     PASS_REGULAR_EXPRESSION "nodes: +49367\nleaves: +24684\nroots: +1\nlevels: +19 \\(max depth 18\\)")
