@@ -47,8 +47,8 @@ if (EXISTS "${slim_moai}" AND EXISTS "${slim_pai}")
   # Seeded damage to both files (truncation, overwritten bytes and counts, NaN floats...):
   # every one is read or refused with a message, none crashes or hangs.
   add_test(NAME SLIM::Cli-InfoDamagedFiles
-    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/fuzz_tree_files.py"
-      "$<TARGET_FILE:slim>" "${CMAKE_CURRENT_BINARY_DIR}/damaged" 20261214 600
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/fuzz_inputs.py"
+      "$<TARGET_FILE:slim>" info "${CMAKE_CURRENT_BINARY_DIR}/damaged-trees" 20261214 600
       "${slim_moai}" "${slim_pai}")
   set_tests_properties(SLIM::Cli-InfoDamagedFiles PROPERTIES LABELS "cli"
     PASS_REGULAR_EXPRESSION "600 damaged files, 0 failures")
@@ -98,6 +98,23 @@ add_test(NAME SLIM::Cli-FitNotPointsReason
   COMMAND "$<TARGET_FILE:slim>" fit "${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt" -o "${fit_out}/never.vtp")
 set_tests_properties(SLIM::Cli-FitNotPointsReason PROPERTIES LABELS "cli"
   PASS_REGULAR_EXPRESSION "^slim: [^\n]*CMakeLists.txt: unknown point file type '.txt'[^\n]*\n$")
+
+# Seeded damage to small point clouds and meshes of each format slim fit reads: every
+# one is fitted or refused with a message, none crashes or hangs.
+set(slim_damage_inputs "")
+foreach (model IN ITEMS bunny_res4.ply oni_pts.xyz block.off spot.obj)
+  if (EXISTS "${SLIM_SHARED_DIR}/data/models/${model}")
+    list(APPEND slim_damage_inputs "${SLIM_SHARED_DIR}/data/models/${model}")
+  endif ()
+endforeach ()
+if (slim_damage_inputs)
+  add_test(NAME SLIM::Cli-FitDamagedFiles
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/fuzz_inputs.py"
+      "$<TARGET_FILE:slim>" fit "${CMAKE_CURRENT_BINARY_DIR}/damaged-points" 20261214 400
+      ${slim_damage_inputs})
+  set_tests_properties(SLIM::Cli-FitDamagedFiles PROPERTIES LABELS "cli"
+    PASS_REGULAR_EXPRESSION "400 damaged files, 0 failures")
+endif ()
 
 set(slim_bunny_pts "${SLIM_SHARED_DIR}/data/models/bunny_pts.xyz")
 if (EXISTS "${slim_bunny_pts}")

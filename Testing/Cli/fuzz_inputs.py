@@ -1,13 +1,14 @@
-"""Damaged SLIM tree files never crash `slim info`: seeded mutations of the authors' files.
+"""Damaged input files never crash `slim`: seeded mutations of real files.
 
-Usage: fuzz_tree_files.py SLIM OUTDIR SEED COUNT FILE...
+Usage: fuzz_inputs.py SLIM info|fit OUTDIR SEED COUNT FILE...
 
-Each case is one of the FILEs (.slim2 / .slim2t) with a random mutation: header bytes
-overwritten, bytes overwritten anywhere, truncation, an int32 field set to an extreme,
-floats set to NaN / infinity / huge, or a chunk duplicated. `slim info` must either read
-the file (exit 0) or refuse it with a line that starts with "slim: " (exit 1); a
-signal, another exit code or a hang (60 s) fails the test. The failing cases are kept in
-OUTDIR to reproduce; the others are removed.
+Each case is one of the FILEs (SLIM trees for `info`; point clouds and meshes for `fit`,
+fitted at tolerance 0.01) with a random mutation: header bytes overwritten, bytes
+overwritten anywhere, truncation, an int32 field set to an extreme, floats set to NaN /
+infinity / huge, or a chunk duplicated. `slim` must either take the file (exit 0) or
+refuse it with a line that starts with "slim: " (exit 1); a signal, another exit code or
+a hang (60 s) fails the test. The failing cases are kept in OUTDIR to reproduce; the
+others are removed.
 """
 
 import os
@@ -48,8 +49,11 @@ def mutate(rng, data):
 
 
 def main():
-    slim, outdir, seed, count = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4])
-    sources = sys.argv[5:]
+    slim, command, outdir = sys.argv[1], sys.argv[2], sys.argv[3]
+    seed, count, sources = int(sys.argv[4]), int(sys.argv[5]), sys.argv[6:]
+    if command not in ("info", "fit"):
+        print("usage: fuzz_inputs.py SLIM info|fit OUTDIR SEED COUNT FILE...")
+        return 2
     os.makedirs(outdir, exist_ok=True)
     rng = random.Random(seed)
     originals = [open(path, "rb").read() for path in sources]
@@ -62,8 +66,11 @@ def main():
         cases.append(path)
 
     def run(path):
+        args = [slim, command, path]
+        if command == "fit":
+            args += ["-o", path + ".vtp", "--tolerance", "0.01"]
         try:
-            p = subprocess.run([slim, "info", path], capture_output=True, timeout=60)
+            p = subprocess.run(args, capture_output=True, timeout=60)
         except subprocess.TimeoutExpired:
             return path, "hang (60 s)"
         if p.returncode == 0:
@@ -79,6 +86,8 @@ def main():
                 failures.append((path, problem))
             else:
                 os.remove(path)
+            if os.path.exists(path + ".vtp"):
+                os.remove(path + ".vtp")
     print("%d damaged files, %d failures" % (len(cases), len(failures)))
     for path, problem in failures[:20]:
         print("FAILED: %s: %s" % (path, problem))
