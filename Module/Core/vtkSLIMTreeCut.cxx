@@ -233,9 +233,12 @@ vtkIdType vtkSLIMTreeCut::Update()
   {
     return static_cast<vtkIdType>(this->Cut.size());
   }
+  // From here on the cut is computed (an empty one too): CutTime says so to callers that
+  // compare it, such as the mapper's upload.
   this->Cut.clear();
   this->NumberOfCulledNodes = 0;
   this->NumberOfVisitedNodes = 0;
+  this->CutTime.Modified();
   if (!in.Tree)
   {
     return 0;
@@ -327,7 +330,6 @@ vtkIdType vtkSLIMTreeCut::Update()
     this->Cut = std::move(all.Cut);
     this->NumberOfCulledNodes = all.Culled;
     this->NumberOfVisitedNodes = all.Visited;
-    this->CutTime.Modified();
     return static_cast<vtkIdType>(this->Cut.size());
   }
 
@@ -382,7 +384,6 @@ vtkIdType vtkSLIMTreeCut::Update()
     this->NumberOfCulledNodes += r.Culled;
     this->NumberOfVisitedNodes += r.Visited;
   }
-  this->CutTime.Modified();
   return static_cast<vtkIdType>(this->Cut.size());
 }
 

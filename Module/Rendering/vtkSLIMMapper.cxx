@@ -214,6 +214,7 @@ struct vtkSLIMMapper::vtkInternals
   std::vector<unsigned int> Uploaded; // what the index buffer holds
   bool UploadValid = false;
   vtkMTimeType UploadedCut = 0; // the tree cut's CutTime of the uploaded indices (0: none)
+  double TreeCutTime = 0.0;     // ms, the last computation of the tree cut
   size_t IndexCount = 0;
 
   // Whole-frame GPU time, read one frame late so that nothing waits (ping-pong queries).
@@ -1793,9 +1794,11 @@ bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
     // A cut kept from the last frame (nothing changed) keeps its time and statistics.
     if (cut->GetCutTime() != cutBefore)
     {
-      this->LastCutTime = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
+      in.TreeCutTime = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
     }
-    sameCut = cut->GetCutTime() == cutBefore && in.UploadedCut == cut->GetCutTime();
+    this->LastCutTime = in.TreeCutTime;
+    sameCut = cut->GetCutTime() != 0 && cut->GetCutTime() == cutBefore &&
+      in.UploadedCut == cut->GetCutTime();
     this->NumberOfCulledNodes = cut->GetNumberOfCulledNodes();
     this->NumberOfVisitedNodes = cut->GetNumberOfVisitedNodes();
     ids = &cut->GetCut();

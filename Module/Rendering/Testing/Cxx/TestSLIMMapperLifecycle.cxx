@@ -10,6 +10,7 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkIdList.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkPointData.h"
@@ -196,6 +197,42 @@ int TestSLIMMapperLifecycle(int, char*[])
     renWin->Render();
     Expect(bad->GetNumberOfDrawnNodes() == 0, "nothing drawn for a bogus input");
     renderer->RemoveActor(badActor);
+  }
+  // A tree without its hierarchy arrays: its tree cuts are empty (the cut cannot be built),
+  // explicit ids still draw, and a tree cut after them draws nothing again (not the
+  // explicit ids left in the index buffer).
+  {
+    vtkNew<vtkPolyData> flat;
+    flat->DeepCopy(slimtest::TorusPatchTree(1.0, 0.35, 24, 8, 1, 1));
+    for (const char* name : { "Parent", "FirstChild", "ChildCount" })
+    {
+      flat->GetPointData()->RemoveArray(name);
+    }
+    vtkNew<vtkSLIMMapper> flatMapper;
+    flatMapper->SetInputData(flat);
+    flatMapper->SetGlobalWarningDisplay(0);
+    vtkNew<vtkActor> flatActor;
+    flatActor->SetMapper(flatMapper);
+    renderer->AddActor(flatActor);
+    std::cout << "(errors about the missing hierarchy arrays are expected next)\n";
+    flatMapper->SetCutModeToLeaves();
+    renWin->Render();
+    const vtkIdType first = flatMapper->GetNumberOfDrawnNodes();
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType i = 0; i < 20; ++i)
+    {
+      ids->InsertNextId(i);
+    }
+    flatMapper->SetNodeIds(ids);
+    renWin->Render();
+    const vtkIdType explicitIds = flatMapper->GetNumberOfDrawnNodes();
+    flatMapper->SetCutModeToLeaves();
+    renWin->Render();
+    const vtkIdType again = flatMapper->GetNumberOfDrawnNodes();
+    Expect(first == 0 && explicitIds == 20 && again == 0,
+      "no hierarchy: leaves " + std::to_string(first) + ", 20 ids " + std::to_string(explicitIds) +
+        ", leaves again " + std::to_string(again) + " (expected 0, 20, 0)");
+    renderer->RemoveActor(flatActor);
   }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
