@@ -117,8 +117,9 @@ public:
   /**
    * The view: `modelToClip` maps the tree's coordinates to clip coordinates (row-major
    * 4x4, i.e. projection x view x model), `viewportHeight` in pixels, `eye` the eye in the
-   * tree's coordinates (ignored for parallel projection). Without a view, no culling and
-   * SCREEN_RADIUS and SCREEN_ERROR behave as LEAVES.
+   * tree's coordinates (not needed: the matrix determines it; kept for callers that have
+   * it). Without a view, no culling and SCREEN_RADIUS and SCREEN_ERROR behave as LEAVES.
+   * The same arguments as the last call change nothing (the cut is kept).
    */
   void SetView(const double modelToClip[16],
     int viewportHeight,

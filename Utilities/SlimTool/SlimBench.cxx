@@ -1482,7 +1482,8 @@ void PrintTiming(std::ostream& os, const BenchOptions& opt)
 {
   os << "timing: wall clock of Render() + glFinish() per frame, best and median of up to "
      << opt.Frames << " frames (stopping after " << opt.MaxSeconds << " s once 3 are done) after "
-     << opt.Warmup << " warm-up frame(s); CPU reference: best of " << opt.CpuFrames
+     << opt.Warmup << " warm-up frame(s) (leaves and LOD: in alternating frames, up to "
+     << 2 * opt.MaxSeconds << " s for both); CPU reference: best of " << opt.CpuFrames
      << " run(s); pass times and fragments: GL queries (MeasurePasses) in one extra frame\n";
 }
 
