@@ -10,10 +10,13 @@
 #include "vtkSLIMTree.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
+#include "vtkWeakPointer.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <mutex>
 
 vtkStandardNewMacro(vtkSLIMTreeCut);
 
@@ -23,16 +26,11 @@ namespace
 constexpr vtkIdType ParallelWalkThreshold = 20000;
 // The serial part of a parallel walk stops at a frontier of about this many subtrees.
 constexpr size_t FrontierSize = 256;
-} // namespace
 
-//------------------------------------------------------------------------------
-struct vtkSLIMTreeCut::vtkInternals
+// The per-node data a cut walks, read once from a tree. Cuts of one tree (the mappers of
+// vtkSLIMMapper::AddLevelsToLODProp3D, several views) share it (GetTreeData).
+struct TreeData
 {
-  vtkSmartPointer<vtkPolyData> Tree;
-  vtkMTimeType BuildTime = 0;
-  double BuiltCullFactor = 0.0;
-
-  // Per node.
   std::vector<double> Center; // 3 per node
   std::vector<double> Radius;
   std::vector<vtkIdType> FirstChild;
@@ -42,17 +40,7 @@ struct vtkSLIMTreeCut::vtkInternals
   std::vector<double> SubtreeCenter; // sphere bounding the node's subtree (culling radii)
   std::vector<double> SubtreeRadius;
   std::vector<vtkIdType> Roots;
-
-  // View.
-  bool HasView = false;
-  bool Parallel = false;
-  double ViewMatrix[16]; // SetView's arguments, to tell a new view from the same one
-  int ViewHeight = 0;
-  double Planes[6][4];
-  double Row1Norm = 1.0; // |clip y / model length|
-  double Row3[4] = { 0, 0, 0, 1 };
-  double Row3Norm = 0.0;
-  double HalfHeight = 1.0;
+  double CullFactor = 0.0;
 
   bool Build(vtkPolyData* tree, double cullFactor)
   {
@@ -106,9 +94,68 @@ struct vtkSLIMTreeCut::vtkInternals
       }
       this->SubtreeRadius[i] = r;
     }
-    this->BuiltCullFactor = cullFactor;
+    this->CullFactor = cullFactor;
     return true;
   }
+};
+
+// The data of `tree` as it is now (its MTime) for `cullFactor`: what another cut built,
+// while one still holds it, or a new build (nullptr when the tree lacks the arrays).
+std::shared_ptr<const TreeData> GetTreeData(vtkPolyData* tree, double cullFactor)
+{
+  struct Entry
+  {
+    vtkWeakPointer<vtkPolyData> Tree;
+    vtkMTimeType Time;
+    double CullFactor;
+    std::weak_ptr<const TreeData> Data;
+  };
+  static std::mutex mutex;
+  static std::vector<Entry> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  cache.erase(
+    std::remove_if(
+      cache.begin(), cache.end(), [](const Entry& e) { return !e.Tree || e.Data.expired(); }),
+    cache.end());
+  const vtkMTimeType time = tree->GetMTime();
+  for (const Entry& e : cache)
+  {
+    if (e.Tree == tree && e.Time == time && e.CullFactor == cullFactor)
+    {
+      if (auto data = e.Data.lock())
+      {
+        return data;
+      }
+    }
+  }
+  auto data = std::make_shared<TreeData>();
+  if (!data->Build(tree, cullFactor))
+  {
+    return nullptr;
+  }
+  cache.push_back({ tree, time, cullFactor, data });
+  return data;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+struct vtkSLIMTreeCut::vtkInternals
+{
+  vtkSmartPointer<vtkPolyData> Tree;
+  vtkMTimeType BuildTime = 0;
+  double BuiltCullFactor = 0.0;
+  std::shared_ptr<const TreeData> Data; // the tree's node data (shared, see GetTreeData)
+
+  // View.
+  bool HasView = false;
+  bool Parallel = false;
+  double ViewMatrix[16]; // SetView's arguments, to tell a new view from the same one
+  int ViewHeight = 0;
+  double Planes[6][4];
+  double Row1Norm = 1.0; // |clip y / model length|
+  double Row3[4] = { 0, 0, 0, 1 };
+  double Row3Norm = 0.0;
+  double HalfHeight = 1.0;
 
   bool Outside(const double* c, double r) const
   {
@@ -123,14 +170,17 @@ struct vtkSLIMTreeCut::vtkInternals
   }
 
   // Projected support radius in pixels (infinite when the sphere reaches the eye plane).
-  double ProjectedRadius(vtkIdType i) const { return this->ProjectedLength(i, this->Radius[i]); }
+  double ProjectedRadius(vtkIdType i) const
+  {
+    return this->ProjectedLength(i, this->Data->Radius[i]);
+  }
 
   // A length at node i's centre in pixels, as the node's support radius is projected
   // (infinite when its support sphere reaches the eye plane).
   double ProjectedLength(vtkIdType i, double length) const
   {
-    const double* c = &this->Center[3 * i];
-    const double r = this->Radius[i];
+    const double* c = &this->Data->Center[3 * i];
+    const double r = this->Data->Radius[i];
     const double w =
       this->Row3[0] * c[0] + this->Row3[1] * c[1] + this->Row3[2] * c[2] + this->Row3[3];
     if (!this->Parallel && w <= r * this->Row3Norm)
@@ -243,9 +293,12 @@ vtkIdType vtkSLIMTreeCut::Update()
   {
     return 0;
   }
-  if (in.BuildTime < in.Tree->GetMTime() || in.BuiltCullFactor != this->CullRadiusFactor)
+  if (!in.Data || in.BuildTime < in.Tree->GetMTime() ||
+    in.BuiltCullFactor != this->CullRadiusFactor)
   {
-    if (!in.Build(in.Tree, this->CullRadiusFactor))
+    in.Data = GetTreeData(in.Tree, this->CullRadiusFactor);
+    in.BuiltCullFactor = this->CullRadiusFactor;
+    if (!in.Data)
     {
       vtkErrorMacro("The tree lacks the vtkSLIMTree arrays (Radius, Parent, FirstChild, "
                     "ChildCount).");
@@ -253,6 +306,7 @@ vtkIdType vtkSLIMTreeCut::Update()
     }
     in.BuildTime = in.Tree->GetMTime();
   }
+  const TreeData& d = *in.Data;
   const bool cull = this->FrustumCulling && in.HasView;
   const bool screen = this->Mode == SCREEN_RADIUS || this->Mode == SCREEN_ERROR;
   const int mode = (screen && !in.HasView) ? LEAVES : this->Mode;
@@ -260,22 +314,22 @@ vtkIdType vtkSLIMTreeCut::Update()
   // The walk over one subtree; returns via the output vector and counters.
   auto stops = [&](vtkIdType i)
   {
-    if (in.ChildCount[i] == 0)
+    if (d.ChildCount[i] == 0)
     {
       return true;
     }
     switch (mode)
     {
       case LEVEL:
-        return in.Level[i] >= this->Level;
+        return d.Level[i] >= this->Level;
       case ERROR_THRESHOLD:
-        return in.Error[i] < this->ErrorThreshold;
+        return d.Error[i] < this->ErrorThreshold;
       case SCREEN_RADIUS:
         return in.ProjectedRadius(i) <= this->PixelThreshold;
       case SCREEN_ERROR:
         // Unknown errors (0 or less) leave the radius rule alone.
         return in.ProjectedRadius(i) <= this->PixelThreshold &&
-          (in.Error[i] <= 0.0 || in.ProjectedLength(i, in.Error[i]) <= this->ErrorPixelThreshold);
+          (d.Error[i] <= 0.0 || in.ProjectedLength(i, d.Error[i]) <= this->ErrorPixelThreshold);
       default:
         return false;
     }
@@ -294,14 +348,14 @@ vtkIdType vtkSLIMTreeCut::Update()
       const vtkIdType i = stack.back();
       stack.pop_back();
       ++out.Visited;
-      if (cull && in.Outside(&in.SubtreeCenter[3 * i], in.SubtreeRadius[i]))
+      if (cull && in.Outside(&d.SubtreeCenter[3 * i], d.SubtreeRadius[i]))
       {
         ++out.Culled;
         continue;
       }
       if (stops(i))
       {
-        if (cull && in.Outside(&in.Center[3 * i], this->CullRadiusFactor * in.Radius[i]))
+        if (cull && in.Outside(&d.Center[3 * i], this->CullRadiusFactor * d.Radius[i]))
         {
           ++out.Culled;
         }
@@ -312,18 +366,18 @@ vtkIdType vtkSLIMTreeCut::Update()
         continue;
       }
       // Reverse push: children are popped in id order.
-      for (vtkIdType k = in.ChildCount[i] - 1; k >= 0; --k)
+      for (vtkIdType k = d.ChildCount[i] - 1; k >= 0; --k)
       {
-        stack.push_back(in.FirstChild[i] + k);
+        stack.push_back(d.FirstChild[i] + k);
       }
     }
   };
 
-  const vtkIdType n = static_cast<vtkIdType>(in.Radius.size());
+  const vtkIdType n = static_cast<vtkIdType>(d.Radius.size());
   if (n < ParallelWalkThreshold)
   {
     Result all;
-    for (vtkIdType root : in.Roots)
+    for (vtkIdType root : d.Roots)
     {
       walk(root, all);
     }
@@ -336,14 +390,14 @@ vtkIdType vtkSLIMTreeCut::Update()
   // Parallel: expand breadth first to a frontier of subtrees (nodes that stop or are culled
   // on the way are handled as singleton subtrees, keeping the tree order), then walk the
   // frontier's subtrees on all threads and concatenate in frontier order.
-  std::vector<vtkIdType> frontier(in.Roots.begin(), in.Roots.end());
+  std::vector<vtkIdType> frontier(d.Roots.begin(), d.Roots.end());
   while (frontier.size() < FrontierSize)
   {
     std::vector<vtkIdType> next;
     bool expanded = false;
     for (vtkIdType i : frontier)
     {
-      const bool culled = cull && in.Outside(&in.SubtreeCenter[3 * i], in.SubtreeRadius[i]);
+      const bool culled = cull && in.Outside(&d.SubtreeCenter[3 * i], d.SubtreeRadius[i]);
       if (culled || stops(i))
       {
         next.push_back(i);
@@ -351,9 +405,9 @@ vtkIdType vtkSLIMTreeCut::Update()
       }
       expanded = true;
       ++this->NumberOfVisitedNodes;
-      for (vtkIdType k = 0; k < in.ChildCount[i]; ++k)
+      for (vtkIdType k = 0; k < d.ChildCount[i]; ++k)
       {
-        next.push_back(in.FirstChild[i] + k);
+        next.push_back(d.FirstChild[i] + k);
       }
     }
     frontier.swap(next);

@@ -40,6 +40,7 @@
 #include "vtkTextureObject.h"
 #include "vtkTimerLog.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkWeakPointer.h"
 #include "vtk_glew.h"
 
 #include "vtkSLIMBillboardBound.h"
@@ -60,6 +61,8 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
+#include <mutex>
 
 vtkStandardNewMacro(vtkSLIMMapper);
 
@@ -131,6 +134,97 @@ vtkSmartPointer<vtkTextureObject> MakeFloatTarget(vtkOpenGLRenderWindow* win,
 } // namespace
 
 //------------------------------------------------------------------------------
+namespace
+{
+// The float copies of a tree's node data that the mapper uploads, shifted to the tree's
+// centre. Mappers of one tree (the levels of AddLevelsToLODProp3D, several views) share
+// one set, and so also their GPU buffers: the render window's VBO cache is keyed by array.
+struct NodeArrays
+{
+  vtkSmartPointer<vtkFloatArray> Centers, Radii, CoefA, CoefB, CoefC, Levels;
+  vtkSmartPointer<vtkFloatArray> Zeros; // the colouring values when not colouring
+  double Shift[3] = { 0.0, 0.0, 0.0 };
+};
+
+// The arrays of `tree` as it is now (its MTime): those another mapper built, while one
+// still holds them, or new ones.
+std::shared_ptr<const NodeArrays> GetNodeArrays(vtkPolyData* tree,
+  vtkDataArray* radius,
+  vtkDataArray* coeffs,
+  vtkDataArray* levels)
+{
+  struct Entry
+  {
+    vtkWeakPointer<vtkPolyData> Tree;
+    vtkMTimeType Time;
+    std::weak_ptr<const NodeArrays> Arrays;
+  };
+  static std::mutex mutex;
+  static std::vector<Entry> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  cache.erase(
+    std::remove_if(
+      cache.begin(), cache.end(), [](const Entry& e) { return !e.Tree || e.Arrays.expired(); }),
+    cache.end());
+  const vtkMTimeType time = tree->GetMTime();
+  for (const Entry& e : cache)
+  {
+    if (e.Tree == tree && e.Time == time)
+    {
+      if (auto arrays = e.Arrays.lock())
+      {
+        return arrays;
+      }
+    }
+  }
+  const vtkIdType n = tree->GetNumberOfPoints();
+  auto arrays = std::make_shared<NodeArrays>();
+  double bounds[6];
+  tree->GetPoints()->GetBounds(bounds);
+  for (int k = 0; k < 3; ++k)
+  {
+    arrays->Shift[k] = 0.5 * (bounds[2 * k] + bounds[2 * k + 1]);
+  }
+  auto make = [n](int comps)
+  {
+    auto a = vtkSmartPointer<vtkFloatArray>::New();
+    a->SetNumberOfComponents(comps);
+    a->SetNumberOfTuples(n);
+    return a;
+  };
+  arrays->Centers = make(3);
+  arrays->Radii = make(1);
+  arrays->CoefA = make(4);
+  arrays->CoefB = make(4);
+  arrays->CoefC = make(2);
+  arrays->Levels = make(1);
+  arrays->Zeros = make(1);
+  arrays->Zeros->Fill(0.0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    tree->GetPoint(i, p);
+    for (int k = 0; k < 3; ++k)
+    {
+      arrays->Centers->SetTypedComponent(i, k, static_cast<float>(p[k] - arrays->Shift[k]));
+    }
+    arrays->Radii->SetValue(i, static_cast<float>(radius->GetComponent(i, 0)));
+    double a[10];
+    coeffs->GetTuple(i, a);
+    for (int k = 0; k < 4; ++k)
+    {
+      arrays->CoefA->SetTypedComponent(i, k, static_cast<float>(a[k]));
+      arrays->CoefB->SetTypedComponent(i, k, static_cast<float>(a[4 + k]));
+    }
+    arrays->CoefC->SetTypedComponent(i, 0, static_cast<float>(a[8]));
+    arrays->CoefC->SetTypedComponent(i, 1, static_cast<float>(a[9]));
+    arrays->Levels->SetValue(i, levels ? static_cast<float>(levels->GetComponent(i, 0)) : 0.0f);
+  }
+  cache.push_back({ tree, time, arrays });
+  return arrays;
+}
+} // namespace
+
 struct vtkSLIMMapper::vtkInternals
 {
   // Passes 1 and 2 draw each node as a point sprite (NearestHitBO, BlendBO) or, when its
@@ -177,7 +271,9 @@ struct vtkSLIMMapper::vtkInternals
   vtkTextureObject* ResolveHit = nullptr; // what the resolve reads: HitTexture or RefinedHit
   int TargetSize[2] = { 0, 0 };
 
-  // Node buffers (owned so that the VBO cache keys stay valid).
+  // Node buffers (owned so that the VBO cache keys stay valid; shared with the other
+  // mappers of the same tree, see GetNodeArrays).
+  std::shared_ptr<const NodeArrays> Nodes;
   vtkSmartPointer<vtkFloatArray> Centers, Radii, CoefA, CoefB, CoefC, Levels;
   // Scalar colouring (ScalarVisibility): the value of each node, its source, and the
   // lookup table sampled into a texture.
@@ -770,51 +866,20 @@ void vtkSLIMMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor*)
     return;
   }
 
-  double bounds[6];
-  poly->GetPoints()->GetBounds(bounds);
-  for (int k = 0; k < 3; ++k)
-  {
-    in.Shift[k] = 0.5 * (bounds[2 * k] + bounds[2 * k + 1]);
-  }
   in.TreeOriented = true;
   if (vtkDataArray* flag = poly->GetFieldData()->GetArray(vtkSLIMTree::OrientedArrayName()))
   {
     in.TreeOriented = flag->GetNumberOfTuples() > 0 && flag->GetComponent(0, 0) != 0;
   }
 
-  auto make = [n](int comps)
-  {
-    auto a = vtkSmartPointer<vtkFloatArray>::New();
-    a->SetNumberOfComponents(comps);
-    a->SetNumberOfTuples(n);
-    return a;
-  };
-  in.Centers = make(3);
-  in.Radii = make(1);
-  in.CoefA = make(4);
-  in.CoefB = make(4);
-  in.CoefC = make(2);
-  in.Levels = make(1);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double p[3];
-    poly->GetPoint(i, p);
-    for (int k = 0; k < 3; ++k)
-    {
-      in.Centers->SetTypedComponent(i, k, static_cast<float>(p[k] - in.Shift[k]));
-    }
-    in.Radii->SetValue(i, static_cast<float>(radius->GetComponent(i, 0)));
-    double a[10];
-    coeffs->GetTuple(i, a);
-    for (int k = 0; k < 4; ++k)
-    {
-      in.CoefA->SetTypedComponent(i, k, static_cast<float>(a[k]));
-      in.CoefB->SetTypedComponent(i, k, static_cast<float>(a[4 + k]));
-    }
-    in.CoefC->SetTypedComponent(i, 0, static_cast<float>(a[8]));
-    in.CoefC->SetTypedComponent(i, 1, static_cast<float>(a[9]));
-    in.Levels->SetValue(i, levels ? static_cast<float>(levels->GetComponent(i, 0)) : 0.0f);
-  }
+  in.Nodes = GetNodeArrays(poly, radius, coeffs, levels);
+  std::copy(in.Nodes->Shift, in.Nodes->Shift + 3, in.Shift);
+  in.Centers = in.Nodes->Centers;
+  in.Radii = in.Nodes->Radii;
+  in.CoefA = in.Nodes->CoefA;
+  in.CoefB = in.Nodes->CoefB;
+  in.CoefC = in.Nodes->CoefC;
+  in.Levels = in.Nodes->Levels;
   if (!children)
   {
     vtkWarningMacro("The tree has no '" << vtkSLIMTree::ChildCountArrayName()
@@ -825,30 +890,35 @@ void vtkSLIMMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor*)
   this->VBOs->CacheDataArray("coefA", in.CoefA, ren, VTK_FLOAT);
   this->VBOs->CacheDataArray("coefB", in.CoefB, ren, VTK_FLOAT);
   this->VBOs->CacheDataArray("coefC", in.CoefC, ren, VTK_FLOAT);
-  // Per-node colouring values (zeros when not colouring by scalars).
-  in.NodeScalars = make(1);
+  // Per-node colouring values (the shared zeros when not colouring by scalars).
   in.ScalarSource = this->ColoringArray(in.ScalarComponent);
   in.ScalarSourceTime = in.ScalarSource ? in.ScalarSource->GetMTime() : 0;
   in.BuiltWithScalars = in.ScalarSource != nullptr;
-  for (vtkIdType i = 0; i < n; ++i)
+  if (in.ScalarSource)
+  {
+    in.NodeScalars = vtkSmartPointer<vtkFloatArray>::New();
+    in.NodeScalars->SetNumberOfTuples(n);
+  }
+  else
+  {
+    in.NodeScalars = in.Nodes->Zeros;
+  }
+  for (vtkIdType i = 0; in.ScalarSource && i < n; ++i)
   {
     double v = 0.0;
-    if (in.ScalarSource)
+    const int comps = in.ScalarSource->GetNumberOfComponents();
+    if (in.ScalarComponent >= 0 || comps == 1)
     {
-      const int comps = in.ScalarSource->GetNumberOfComponents();
-      if (in.ScalarComponent >= 0 || comps == 1)
+      v = in.ScalarSource->GetComponent(i, std::max(in.ScalarComponent, 0));
+    }
+    else
+    {
+      for (int k = 0; k < comps; ++k)
       {
-        v = in.ScalarSource->GetComponent(i, std::max(in.ScalarComponent, 0));
+        const double c = in.ScalarSource->GetComponent(i, k);
+        v += c * c;
       }
-      else
-      {
-        for (int k = 0; k < comps; ++k)
-        {
-          const double c = in.ScalarSource->GetComponent(i, k);
-          v += c * c;
-        }
-        v = std::sqrt(v);
-      }
+      v = std::sqrt(v);
     }
     in.NodeScalars->SetValue(i, static_cast<float>(v));
   }

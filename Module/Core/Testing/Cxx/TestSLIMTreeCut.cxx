@@ -5,7 +5,9 @@
 #include "vtkSLIMTree.h"
 #include "vtkSLIMTreeCut.h"
 
+#include "vtkDataArray.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
@@ -172,6 +174,33 @@ int TestSLIMTreeCut(int, char*[])
     changed("a modified tree", 2);
     cut->SetTree(nullptr);
     Expect(cut->Update() == 0, "no tree: an empty cut");
+  }
+  // Cuts of one tree share its node data; each still sees the tree as it is now, with its
+  // own culling radius.
+  {
+    auto shared = MakeTree(0.002, 0.0005, 0.004);
+    vtkNew<vtkSLIMTreeCut> first;
+    vtkNew<vtkSLIMTreeCut> second;
+    for (vtkSLIMTreeCut* cut : { first.Get(), second.Get() })
+    {
+      cut->SetTree(shared);
+      SetView(cut);
+      cut->SetModeToScreenRadius();
+      cut->SetPixelThreshold(2.0);
+    }
+    second->SetCullRadiusFactor(3.0);
+    Expect(first->Update() == 4 && second->Update() == 4, "two cuts of one tree");
+    // Halve every radius: the 2 px threshold now stops at the roots (2 px).
+    auto* radius = shared->GetPointData()->GetArray(vtkSLIMTree::RadiusArrayName());
+    for (vtkIdType i = 0; i < radius->GetNumberOfTuples(); ++i)
+    {
+      radius->SetComponent(i, 0, 0.5 * radius->GetComponent(i, 0));
+    }
+    radius->Modified();
+    const vtkIdType a = first->Update();
+    const vtkIdType b = second->Update();
+    Expect(a == 2 && b == 2,
+      "both cuts see the modified tree (" + std::to_string(a) + ", " + std::to_string(b) + ")");
   }
   if (failures == 0)
   {

@@ -11,8 +11,11 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkIdList.h"
+#include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexBufferObject.h"
+#include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
@@ -34,6 +37,19 @@ void Expect(bool ok, const std::string& what)
 }
 
 const unsigned char Background[3] = { 26, 26, 38 };
+
+// A vtkSLIMMapper that shows which vertex buffer holds an attribute.
+class SharingProbe : public vtkSLIMMapper
+{
+public:
+  static SharingProbe* New();
+  vtkTypeMacro(SharingProbe, vtkSLIMMapper);
+  vtkOpenGLVertexBufferObject* Buffer(const char* attribute)
+  {
+    return this->VBOs->GetVBO(attribute);
+  }
+};
+vtkStandardNewMacro(SharingProbe);
 }
 
 int TestSLIMMapperLifecycle(int, char*[])
@@ -233,6 +249,71 @@ int TestSLIMMapperLifecycle(int, char*[])
       "no hierarchy: leaves " + std::to_string(first) + ", 20 ids " + std::to_string(explicitIds) +
         ", leaves again " + std::to_string(again) + " (expected 0, 20, 0)");
     renderer->RemoveActor(flatActor);
+  }
+  // Mappers of one tree share its node buffers (the levels of a vtkLODProp3D: one copy,
+  // not one per level), a mapper of another tree does not, the colouring values are each
+  // mapper's own while it colours, and a modified tree gets new buffers that show it.
+  {
+    vtkSmartPointer<vtkPolyData> tree = slimtest::TorusPatchTree(1.0, 0.35, 24, 8, 1, 1);
+    vtkNew<SharingProbe> a;
+    vtkNew<SharingProbe> b;
+    vtkNew<SharingProbe> other;
+    a->SetInputData(tree);
+    b->SetInputData(tree);
+    b->SetCutModeToLevel();
+    other->SetInputData(slimtest::TorusPatchTree(1.0, 0.35, 24, 8, 1, 1));
+    vtkNew<vtkRenderer> shared;
+    renWin->RemoveRenderer(renderer);
+    renWin->AddRenderer(shared);
+    vtkNew<vtkActor> actors[3];
+    SharingProbe* probes[3] = { a, b, other };
+    for (int k = 0; k < 3; ++k)
+    {
+      actors[k]->SetMapper(probes[k]);
+      shared->AddActor(actors[k]);
+    }
+    shared->ResetCamera();
+    auto renderOnly = [&](int k)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        actors[j]->SetVisibility(j == k);
+      }
+      renWin->Render();
+      return slimtest::Grab(renWin);
+    };
+    renderOnly(0);
+    renderOnly(1);
+    const auto before = renderOnly(2);
+    Expect(a->Buffer("vertexMC") && a->Buffer("vertexMC") == b->Buffer("vertexMC") &&
+        a->Buffer("coefA") == b->Buffer("coefA") && a->Buffer("scalarMC") == b->Buffer("scalarMC"),
+      "two mappers of one tree share its node buffers");
+    Expect(a->Buffer("vertexMC") != other->Buffer("vertexMC"),
+      "a mapper of another tree has buffers of its own");
+    a->SetScalarModeToUsePointFieldData();
+    a->SelectColorArray("Level");
+    a->ScalarVisibilityOn();
+    renderOnly(0);
+    Expect(a->Buffer("scalarMC") != b->Buffer("scalarMC") &&
+        a->Buffer("vertexMC") == b->Buffer("vertexMC"),
+      "colouring by an array: its own colouring values, the shared node buffers");
+    // Shrink every node's support: the surface changes, for both mappers.
+    const auto levelBefore = renderOnly(1);
+    auto* radius = tree->GetPointData()->GetArray("Radius");
+    for (vtkIdType i = 0; i < radius->GetNumberOfTuples(); ++i)
+    {
+      radius->SetComponent(i, 0, 0.5 * radius->GetComponent(i, 0));
+    }
+    radius->Modified();
+    const auto levelAfter = renderOnly(1);
+    Expect(slimtest::MaxDifference(levelBefore, levelAfter) > 0,
+      "a modified tree is drawn as modified (not from the shared buffers of before)");
+    renderOnly(0);
+    Expect(a->Buffer("vertexMC") == b->Buffer("vertexMC"),
+      "after the change both mappers share the new buffers");
+    (void)before;
+    renWin->RemoveRenderer(shared);
+    renWin->AddRenderer(renderer);
   }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
