@@ -112,27 +112,31 @@ std::shared_ptr<const TreeData> GetTreeData(vtkPolyData* tree, double cullFactor
   };
   static std::mutex mutex;
   static std::vector<Entry> cache;
-  std::lock_guard<std::mutex> lock(mutex);
-  cache.erase(
-    std::remove_if(
-      cache.begin(), cache.end(), [](const Entry& e) { return !e.Tree || e.Data.expired(); }),
-    cache.end());
   const vtkMTimeType time = tree->GetMTime();
-  for (const Entry& e : cache)
   {
-    if (e.Tree == tree && e.Time == time && e.CullFactor == cullFactor)
+    std::lock_guard<std::mutex> lock(mutex);
+    cache.erase(
+      std::remove_if(
+        cache.begin(), cache.end(), [](const Entry& e) { return !e.Tree || e.Data.expired(); }),
+      cache.end());
+    for (const Entry& e : cache)
     {
-      if (auto data = e.Data.lock())
+      if (e.Tree == tree && e.Time == time && e.CullFactor == cullFactor)
       {
-        return data;
+        if (auto data = e.Data.lock())
+        {
+          return data;
+        }
       }
     }
   }
+  // Built outside the lock (other trees need not wait); the entry is added after.
   auto data = std::make_shared<TreeData>();
   if (!data->Build(tree, cullFactor))
   {
     return nullptr;
   }
+  std::lock_guard<std::mutex> lock(mutex);
   cache.push_back({ tree, time, cullFactor, data });
   return data;
 }

@@ -144,6 +144,7 @@ struct NodeArrays
   vtkSmartPointer<vtkFloatArray> Centers, Radii, CoefA, CoefB, CoefC, Levels;
   vtkSmartPointer<vtkFloatArray> Zeros; // the colouring values when not colouring
   double Shift[3] = { 0.0, 0.0, 0.0 };
+  float MaxLevel = 0.0f;
 };
 
 // The arrays of `tree` as it is now (its MTime): those another mapper built, while one
@@ -161,22 +162,25 @@ std::shared_ptr<const NodeArrays> GetNodeArrays(vtkPolyData* tree,
   };
   static std::mutex mutex;
   static std::vector<Entry> cache;
-  std::lock_guard<std::mutex> lock(mutex);
-  cache.erase(
-    std::remove_if(
-      cache.begin(), cache.end(), [](const Entry& e) { return !e.Tree || e.Arrays.expired(); }),
-    cache.end());
   const vtkMTimeType time = tree->GetMTime();
-  for (const Entry& e : cache)
   {
-    if (e.Tree == tree && e.Time == time)
+    std::lock_guard<std::mutex> lock(mutex);
+    cache.erase(
+      std::remove_if(
+        cache.begin(), cache.end(), [](const Entry& e) { return !e.Tree || e.Arrays.expired(); }),
+      cache.end());
+    for (const Entry& e : cache)
     {
-      if (auto arrays = e.Arrays.lock())
+      if (e.Tree == tree && e.Time == time)
       {
-        return arrays;
+        if (auto arrays = e.Arrays.lock())
+        {
+          return arrays;
+        }
       }
     }
   }
+  // Built outside the lock (other trees need not wait); the entry is added after.
   const vtkIdType n = tree->GetNumberOfPoints();
   auto arrays = std::make_shared<NodeArrays>();
   double bounds[6];
@@ -220,6 +224,8 @@ std::shared_ptr<const NodeArrays> GetNodeArrays(vtkPolyData* tree,
     arrays->CoefC->SetTypedComponent(i, 1, static_cast<float>(a[9]));
     arrays->Levels->SetValue(i, levels ? static_cast<float>(levels->GetComponent(i, 0)) : 0.0f);
   }
+  arrays->MaxLevel = static_cast<float>(arrays->Levels->GetRange(0)[1]);
+  std::lock_guard<std::mutex> lock(mutex);
   cache.push_back({ tree, time, arrays });
   return arrays;
 }
@@ -924,7 +930,7 @@ void vtkSLIMMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor*)
   }
   this->VBOs->CacheDataArray("scalarMC", in.NodeScalars, ren, VTK_FLOAT);
   this->VBOs->BuildAllVBOs(ren);
-  in.MaxLevel = static_cast<float>(in.Levels->GetRange(0)[1]);
+  in.MaxLevel = in.Nodes->MaxLevel;
   in.LevelTexture = nullptr;
   in.LevelBuffer = nullptr;
   in.NumberOfNodes = n;
