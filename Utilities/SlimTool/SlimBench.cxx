@@ -751,7 +751,10 @@ GLDescription DescribeGL(vtkRenderWindow* win)
   return gl;
 }
 
-/// CPU reference fps for the renderer's camera (best of `frames` runs).
+/// CPU reference time for the renderer's camera: best of `frames` runs after one untimed
+/// run, which builds the implicit function's search structure over the tree (a one-off
+/// cost, as the mapper's upload is in its warm-up frames; 2 s of the first run on the
+/// dense torus).
 double CpuReferenceSeconds(vtkPolyData* tree,
   vtkRenderer* renderer,
   vtkActor* actor,
@@ -764,6 +767,7 @@ double CpuReferenceSeconds(vtkPolyData* tree,
   caster->SetRenderer(renderer);
   caster->SetCamera(renderer->GetActiveCamera());
   caster->SetProperty(actor->GetProperty());
+  caster->Update();
   double best = 1e300;
   for (int i = 0; i < std::max(1, frames); ++i)
   {
@@ -1484,7 +1488,7 @@ void PrintTiming(std::ostream& os, const BenchOptions& opt)
      << opt.Frames << " frames (stopping after " << opt.MaxSeconds << " s once 3 are done) after "
      << opt.Warmup << " warm-up frame(s) (leaves and LOD: in alternating frames, up to "
      << 2 * opt.MaxSeconds << " s for both); CPU reference: best of " << opt.CpuFrames
-     << " run(s); pass times and fragments: GL queries (MeasurePasses) in one extra frame\n";
+     << " run(s) after an untimed one; pass times and fragments: GL queries (MeasurePasses) in one extra frame\n";
 }
 
 // ----------------------------------------------------------------------------------
