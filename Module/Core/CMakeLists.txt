@@ -9,7 +9,8 @@ set(classes
 set(headers
   vtkSLIMDisjointSets.h
   vtkSLIMNode.h
-  vtkSLIMQuadric.h)
+  vtkSLIMQuadric.h
+  vtkSLIMTreeDataCache.h)
 
 vtk_module_add_module(SLIM::Core
   CLASSES ${classes}

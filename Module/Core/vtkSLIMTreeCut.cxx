@@ -8,15 +8,14 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSLIMTree.h"
+#include "vtkSLIMTreeDataCache.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
-#include "vtkWeakPointer.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <mutex>
 
 vtkStandardNewMacro(vtkSLIMTreeCut);
 
@@ -103,42 +102,14 @@ struct TreeData
 // while one still holds it, or a new build (nullptr when the tree lacks the arrays).
 std::shared_ptr<const TreeData> GetTreeData(vtkPolyData* tree, double cullFactor)
 {
-  struct Entry
-  {
-    vtkWeakPointer<vtkPolyData> Tree;
-    vtkMTimeType Time;
-    double CullFactor;
-    std::weak_ptr<const TreeData> Data;
-  };
-  static std::mutex mutex;
-  static std::vector<Entry> cache;
-  const vtkMTimeType time = tree->GetMTime();
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    cache.erase(
-      std::remove_if(
-        cache.begin(), cache.end(), [](const Entry& e) { return !e.Tree || e.Data.expired(); }),
-      cache.end());
-    for (const Entry& e : cache)
+  static vtkSLIMTreeDataCache<TreeData> cache;
+  return cache.Get(tree,
+    cullFactor,
+    [&]
     {
-      if (e.Tree == tree && e.Time == time && e.CullFactor == cullFactor)
-      {
-        if (auto data = e.Data.lock())
-        {
-          return data;
-        }
-      }
-    }
-  }
-  // Built outside the lock (other trees need not wait); the entry is added after.
-  auto data = std::make_shared<TreeData>();
-  if (!data->Build(tree, cullFactor))
-  {
-    return nullptr;
-  }
-  std::lock_guard<std::mutex> lock(mutex);
-  cache.push_back({ tree, time, cullFactor, data });
-  return data;
+      auto data = std::make_shared<TreeData>();
+      return data->Build(tree, cullFactor) ? data : nullptr;
+    });
 }
 } // namespace
 

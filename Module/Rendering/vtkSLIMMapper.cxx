@@ -33,6 +33,7 @@
 #include "vtkRenderer.h"
 #include "vtkSLIMTree.h"
 #include "vtkSLIMTreeCut.h"
+#include "vtkSLIMTreeDataCache.h"
 #include "vtkScalarsToColors.h"
 #include "vtkShader.h"
 #include "vtkShaderProgram.h"
@@ -40,7 +41,6 @@
 #include "vtkTextureObject.h"
 #include "vtkTimerLog.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtkWeakPointer.h"
 #include "vtk_glew.h"
 
 #include "vtkSLIMBillboardBound.h"
@@ -62,7 +62,6 @@
 #include <limits>
 #include <map>
 #include <memory>
-#include <mutex>
 
 vtkStandardNewMacro(vtkSLIMMapper);
 
@@ -147,40 +146,12 @@ struct NodeArrays
   float MaxLevel = 0.0f;
 };
 
-// The arrays of `tree` as it is now (its MTime): those another mapper built, while one
-// still holds them, or new ones.
-std::shared_ptr<const NodeArrays> GetNodeArrays(vtkPolyData* tree,
+// The node arrays of `tree`, built.
+std::shared_ptr<NodeArrays> BuildNodeArrays(vtkPolyData* tree,
   vtkDataArray* radius,
   vtkDataArray* coeffs,
   vtkDataArray* levels)
 {
-  struct Entry
-  {
-    vtkWeakPointer<vtkPolyData> Tree;
-    vtkMTimeType Time;
-    std::weak_ptr<const NodeArrays> Arrays;
-  };
-  static std::mutex mutex;
-  static std::vector<Entry> cache;
-  const vtkMTimeType time = tree->GetMTime();
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    cache.erase(
-      std::remove_if(
-        cache.begin(), cache.end(), [](const Entry& e) { return !e.Tree || e.Arrays.expired(); }),
-      cache.end());
-    for (const Entry& e : cache)
-    {
-      if (e.Tree == tree && e.Time == time)
-      {
-        if (auto arrays = e.Arrays.lock())
-        {
-          return arrays;
-        }
-      }
-    }
-  }
-  // Built outside the lock (other trees need not wait); the entry is added after.
   const vtkIdType n = tree->GetNumberOfPoints();
   auto arrays = std::make_shared<NodeArrays>();
   double bounds[6];
@@ -225,10 +196,20 @@ std::shared_ptr<const NodeArrays> GetNodeArrays(vtkPolyData* tree,
     arrays->Levels->SetValue(i, levels ? static_cast<float>(levels->GetComponent(i, 0)) : 0.0f);
   }
   arrays->MaxLevel = static_cast<float>(arrays->Levels->GetRange(0)[1]);
-  std::lock_guard<std::mutex> lock(mutex);
-  cache.push_back({ tree, time, arrays });
   return arrays;
 }
+
+// The arrays of `tree` as it is now (its MTime): those another mapper built, while one
+// still holds them, or new ones.
+std::shared_ptr<const NodeArrays> GetNodeArrays(vtkPolyData* tree,
+  vtkDataArray* radius,
+  vtkDataArray* coeffs,
+  vtkDataArray* levels)
+{
+  static vtkSLIMTreeDataCache<NodeArrays> cache;
+  return cache.Get(tree, 0.0, [&] { return BuildNodeArrays(tree, radius, coeffs, levels); });
+}
+
 } // namespace
 
 struct vtkSLIMMapper::vtkInternals
