@@ -261,7 +261,6 @@ struct vtkSLIMMapper::vtkInternals
   // Node buffers (owned so that the VBO cache keys stay valid; shared with the other
   // mappers of the same tree, see GetNodeArrays).
   std::shared_ptr<const NodeArrays> Nodes;
-  vtkSmartPointer<vtkFloatArray> Centers, Radii, CoefA, CoefB, CoefC, Levels;
   // Scalar colouring (ScalarVisibility): the value of each node, its source, and the
   // lookup table sampled into a texture.
   vtkSmartPointer<vtkFloatArray> NodeScalars;
@@ -861,22 +860,16 @@ void vtkSLIMMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor*)
 
   in.Nodes = GetNodeArrays(poly, radius, coeffs, levels);
   std::copy(in.Nodes->Shift, in.Nodes->Shift + 3, in.Shift);
-  in.Centers = in.Nodes->Centers;
-  in.Radii = in.Nodes->Radii;
-  in.CoefA = in.Nodes->CoefA;
-  in.CoefB = in.Nodes->CoefB;
-  in.CoefC = in.Nodes->CoefC;
-  in.Levels = in.Nodes->Levels;
   if (!children)
   {
     vtkWarningMacro("The tree has no '" << vtkSLIMTree::ChildCountArrayName()
                                         << "' array: every node is drawn as a leaf.");
   }
-  this->VBOs->CacheDataArray("vertexMC", in.Centers, ren, VTK_FLOAT);
-  this->VBOs->CacheDataArray("radiusMC", in.Radii, ren, VTK_FLOAT);
-  this->VBOs->CacheDataArray("coefA", in.CoefA, ren, VTK_FLOAT);
-  this->VBOs->CacheDataArray("coefB", in.CoefB, ren, VTK_FLOAT);
-  this->VBOs->CacheDataArray("coefC", in.CoefC, ren, VTK_FLOAT);
+  this->VBOs->CacheDataArray("vertexMC", in.Nodes->Centers, ren, VTK_FLOAT);
+  this->VBOs->CacheDataArray("radiusMC", in.Nodes->Radii, ren, VTK_FLOAT);
+  this->VBOs->CacheDataArray("coefA", in.Nodes->CoefA, ren, VTK_FLOAT);
+  this->VBOs->CacheDataArray("coefB", in.Nodes->CoefB, ren, VTK_FLOAT);
+  this->VBOs->CacheDataArray("coefC", in.Nodes->CoefC, ren, VTK_FLOAT);
   // Per-node colouring values (the shared zeros when not colouring by scalars).
   in.ScalarSource = this->ColoringArray(in.ScalarComponent);
   in.ScalarSourceTime = in.ScalarSource ? in.ScalarSource->GetMTime() : 0;
@@ -1579,13 +1572,16 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     {
       in.LevelBuffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
       in.LevelBuffer->SetType(vtkOpenGLBufferObject::TextureBuffer);
-      in.LevelBuffer->Upload(in.Levels->GetPointer(0),
-        static_cast<size_t>(in.Levels->GetNumberOfTuples()),
+      in.LevelBuffer->Upload(in.Nodes->Levels->GetPointer(0),
+        static_cast<size_t>(in.Nodes->Levels->GetNumberOfTuples()),
         vtkOpenGLBufferObject::TextureBuffer);
       in.LevelTexture = vtkSmartPointer<vtkTextureObject>::New();
       in.LevelTexture->SetContext(renWin);
       in.LevelTexture->CreateTextureBuffer(
-        static_cast<unsigned int>(in.Levels->GetNumberOfTuples()), 1, VTK_FLOAT, in.LevelBuffer);
+        static_cast<unsigned int>(in.Nodes->Levels->GetNumberOfTuples()),
+        1,
+        VTK_FLOAT,
+        in.LevelBuffer);
     }
     in.ResolveHit->Activate();
     in.AccumGradient->Activate();
@@ -1878,8 +1874,8 @@ bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
     double maxRadius = 0.0;
     for (unsigned int id : *ids)
     {
-      const float* c = in.Centers->GetPointer(3 * static_cast<vtkIdType>(id));
-      const double r = in.Radii->GetValue(id);
+      const float* c = in.Nodes->Centers->GetPointer(3 * static_cast<vtkIdType>(id));
+      const double r = in.Nodes->Radii->GetValue(id);
       maxRadius = std::max(maxRadius, r);
       for (int k = 0; k < 3; ++k)
       {
