@@ -118,7 +118,6 @@ struct vtkSLIMTreeCut::vtkInternals
 {
   vtkSmartPointer<vtkPolyData> Tree;
   vtkMTimeType BuildTime = 0;
-  double BuiltCullFactor = 0.0;
   std::shared_ptr<const TreeData> Data; // the tree's node data (shared, see GetTreeData)
 
   // View.
@@ -269,10 +268,9 @@ vtkIdType vtkSLIMTreeCut::Update()
     return 0;
   }
   if (!in.Data || in.BuildTime < in.Tree->GetMTime() ||
-    in.BuiltCullFactor != this->CullRadiusFactor)
+    in.Data->CullFactor != this->CullRadiusFactor)
   {
     in.Data = GetTreeData(in.Tree, this->CullRadiusFactor);
-    in.BuiltCullFactor = this->CullRadiusFactor;
     if (!in.Data)
     {
       vtkErrorMacro("The tree lacks the vtkSLIMTree arrays (Radius, Parent, FirstChild, "

@@ -1229,8 +1229,8 @@ MapperFigures MeasureMapper(const BenchOptions& opt,
 
 /// The leaves (scene.Mapper) and an LOD cut (scene.LodMapper, already set) of one view,
 /// timed in alternating frames so that both see the same machine: the VM's speed drifts
-/// by some 20% within minutes, which would otherwise bias their ratio. Then one frame of
-/// each with the GL queries on, and a snapshot of each. The scene's Actor is left visible.
+/// by some 20% within minutes, which would otherwise bias their ratio. Then the cut's cost
+/// and a snapshot of each. The scene's Actor is left visible.
 struct LeavesAndLod
 {
   MapperFigures Leaves;
@@ -1292,15 +1292,6 @@ LeavesAndLod MeasureLeavesAndLod(const BenchOptions& opt, MapperScene& scene)
     win->Render();
     figures[k]->Drawn = mappers[k]->GetNumberOfDrawnNodes();
     figures[k]->CutMs = mappers[k]->GetLastCutTime();
-    mappers[k]->SetMeasurePasses(true);
-    win->Render();
-    win->WaitForCompletion();
-    for (int p = 0; p < 3; ++p)
-    {
-      figures[k]->PassMs[p] = mappers[k]->GetPassTime(p);
-      figures[k]->Fragments[p] = mappers[k]->GetPassFragments(p);
-    }
-    mappers[k]->SetMeasurePasses(false);
     *shots[k] = Grab(win, mappers[k]);
   }
   show(0);
@@ -1488,7 +1479,8 @@ void PrintTiming(std::ostream& os, const BenchOptions& opt)
      << opt.Frames << " frames (stopping after " << opt.MaxSeconds << " s once 3 are done) after "
      << opt.Warmup << " warm-up frame(s) (leaves and LOD: in alternating frames, up to "
      << 2 * opt.MaxSeconds << " s for both); CPU reference: best of " << opt.CpuFrames
-     << " run(s) after an untimed one; pass times and fragments: GL queries (MeasurePasses) in one extra frame\n";
+     << " run(s) after an untimed one; pass times and fragments: GL queries (MeasurePasses) in one "
+        "extra frame\n";
 }
 
 // ----------------------------------------------------------------------------------
