@@ -62,7 +62,7 @@ def main():
     mapper = vtkSLIMMapper()
     mapper.SetInputData(tree)
     if args.lod:
-        mapper.SetCutModeToScreenRadius()
+        mapper.GetTreeCut().SetModeToScreenRadius()
     if args.blend != "hits":
         mapper.SetBlendModeToFunctions()
         mapper.SetFunctionBlendRefinement(args.blend == "refined")

@@ -120,7 +120,9 @@ struct vtkSLIMTreeCut::vtkInternals
   vtkMTimeType BuildTime = 0;
   std::shared_ptr<const TreeData> Data; // the tree's node data (shared, see GetTreeData)
 
-  // View.
+  // View (frame state, not settings: ViewTime, not the MTime).
+  vtkTimeStamp ViewTime;
+  double ThresholdScale = 1.0;
   bool HasView = false;
   bool Parallel = false;
   double ViewMatrix[16]; // SetView's arguments, to tell a new view from the same one
@@ -207,7 +209,7 @@ void vtkSLIMTreeCut::SetView(const double m[16],
   in.Parallel = parallel;
   std::copy(m, m + 16, in.ViewMatrix);
   in.ViewHeight = viewportHeight;
-  this->Modified();
+  in.ViewTime.Modified();
   const double* row0 = m;
   const double* row1 = m + 4;
   const double* row2 = m + 8;
@@ -244,8 +246,25 @@ void vtkSLIMTreeCut::ClearView()
   if (this->Internals->HasView)
   {
     this->Internals->HasView = false;
-    this->Modified();
+    this->Internals->ViewTime.Modified();
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMTreeCut::SetThresholdScale(double scale)
+{
+  scale = std::max(scale, 1.0);
+  if (scale != this->Internals->ThresholdScale)
+  {
+    this->Internals->ThresholdScale = scale;
+    this->Internals->ViewTime.Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+double vtkSLIMTreeCut::GetThresholdScale() const
+{
+  return this->Internals->ThresholdScale;
 }
 
 //------------------------------------------------------------------------------
@@ -253,7 +272,8 @@ vtkIdType vtkSLIMTreeCut::Update()
 {
   auto& in = *this->Internals;
   // Nothing changed since the last cut (same settings, view and tree): it stands.
-  if (in.Tree && this->CutTime > this->GetMTime() && this->CutTime > in.Tree->GetMTime())
+  if (in.Tree && this->CutTime > this->GetMTime() && this->CutTime > in.ViewTime &&
+    this->CutTime > in.Tree->GetMTime())
   {
     return static_cast<vtkIdType>(this->Cut.size());
   }
@@ -283,6 +303,8 @@ vtkIdType vtkSLIMTreeCut::Update()
   const bool cull = this->FrustumCulling && in.HasView;
   const bool screen = this->Mode == SCREEN_RADIUS || this->Mode == SCREEN_ERROR;
   const int mode = (screen && !in.HasView) ? LEAVES : this->Mode;
+  const double pixelThreshold = this->PixelThreshold * in.ThresholdScale;
+  const double errorPixelThreshold = this->ErrorPixelThreshold * in.ThresholdScale;
 
   // The walk over one subtree; returns via the output vector and counters.
   auto stops = [&](vtkIdType i)
@@ -298,11 +320,11 @@ vtkIdType vtkSLIMTreeCut::Update()
       case ERROR_THRESHOLD:
         return d.Error[i] < this->ErrorThreshold;
       case SCREEN_RADIUS:
-        return in.ProjectedRadius(i) <= this->PixelThreshold;
+        return in.ProjectedRadius(i) <= pixelThreshold;
       case SCREEN_ERROR:
         // Unknown errors (0 or less) leave the radius rule alone.
-        return in.ProjectedRadius(i) <= this->PixelThreshold &&
-          (d.Error[i] <= 0.0 || in.ProjectedLength(i, d.Error[i]) <= this->ErrorPixelThreshold);
+        return in.ProjectedRadius(i) <= pixelThreshold &&
+          (d.Error[i] <= 0.0 || in.ProjectedLength(i, d.Error[i]) <= errorPixelThreshold);
       default:
         return false;
     }
@@ -436,6 +458,7 @@ void vtkSLIMTreeCut::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ErrorThreshold: " << this->ErrorThreshold << "\n";
   os << indent << "PixelThreshold: " << this->PixelThreshold << "\n";
   os << indent << "ErrorPixelThreshold: " << this->ErrorPixelThreshold << "\n";
+  os << indent << "ThresholdScale: " << this->Internals->ThresholdScale << "\n";
   os << indent << "FrustumCulling: " << (this->FrustumCulling ? "On" : "Off") << "\n";
   os << indent << "CullRadiusFactor: " << this->CullRadiusFactor << "\n";
   os << indent << "View: " << (this->Internals->HasView ? "set" : "none") << "\n";

@@ -89,7 +89,7 @@ public:
 
   ///@{
   /** SCREEN_RADIUS, SCREEN_ERROR: stop at nodes whose projected support radius is at most
-   * this (px). */
+   * this (px, default 2). */
   vtkSetClampMacro(PixelThreshold, double, 0.0, 1e6);
   vtkGetMacro(PixelThreshold, double);
   ///@}
@@ -119,13 +119,26 @@ public:
    * 4x4, i.e. projection x view x model), `viewportHeight` in pixels, `eye` the eye in the
    * tree's coordinates (not needed: the matrix determines it; kept for callers that have
    * it). Without a view, no culling and SCREEN_RADIUS and SCREEN_ERROR behave as LEAVES.
-   * The same arguments as the last call change nothing (the cut is kept).
+   * The same arguments as the last call change nothing (the cut is kept). The view is
+   * not a setting: it does not change the MTime (a mapper's MTime includes its cut's).
    */
   void SetView(const double modelToClip[16],
     int viewportHeight,
     const double eye[3],
     bool parallel);
   void ClearView();
+
+  ///@{
+  /**
+   * SCREEN_RADIUS, SCREEN_ERROR: the factor (at least 1, default 1) by which an
+   * interactive frame coarsens both screen thresholds: the cut uses PixelThreshold x scale
+   * and ErrorPixelThreshold x scale. vtkSLIMMapper raises it while the renderer asks for
+   * speed (see vtkSLIMMapper::SetAdaptPixelThreshold). Like the view, it is frame state,
+   * not a setting: it does not change the MTime.
+   */
+  void SetThresholdScale(double scale);
+  double GetThresholdScale() const;
+  ///@}
 
   /**
    * Compute the cut; returns the number of nodes in it. When neither the settings, the
@@ -152,7 +165,7 @@ protected:
   int Mode = LEAVES;
   int Level = 0;
   double ErrorThreshold = 1e-5;
-  double PixelThreshold = 3.0;
+  double PixelThreshold = 2.0;
   double ErrorPixelThreshold = 0.1;
   bool FrustumCulling = true;
   double CullRadiusFactor = 1.5;

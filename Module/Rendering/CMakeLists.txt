@@ -32,6 +32,18 @@ foreach (file IN LISTS shader_files)
   list(APPEND private_headers "${header}")
 endforeach ()
 
+# The mapper's parts: plain C++ classes, not wrapped (see vtkSLIMMapper.cxx).
+set(mapper_parts
+  vtkSLIMFrameGeometry
+  vtkSLIMNodeBuffers
+  vtkSLIMPassTimers
+  vtkSLIMRenderTargets
+  vtkSLIMSurfaceBuffers)
+foreach (part IN LISTS mapper_parts)
+  list(APPEND sources "${part}.cxx")
+  list(APPEND private_headers "${part}.h")
+endforeach ()
+
 vtk_module_add_module(SLIM::Rendering
   CLASSES         ${classes}
   SOURCES         ${sources}

@@ -1,5 +1,16 @@
 // SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
 // SPDX-License-Identifier: BSD-3-Clause
+//
+// The mapper's frame, after Kanai et al. (2006): RenderPieceDraw computes the frame's
+// geometry (vtkSLIMFrameGeometry) and cut (vtkSLIMTreeCut), then runs the passes, each in
+// a method of its own and a fragment shader of its own:
+//   1. RenderNearestHitPass  glsl/vtkSLIMNearestHitFS.glsl   into HIT (vtkSLIMRenderTargets)
+//   2. RenderBlendPass       glsl/vtkSLIMBlendFS.glsl        into the ACCUM_* targets
+//      RenderRefinePass      glsl/vtkSLIMRefineFS.glsl       (function blend, optional)
+//   3. RenderResolvePass     glsl/vtkSLIMResolve*.glsl       into the bound framebuffer
+// Passes 1 and 2 draw every node of the cut as a billboard (glsl/vtkSLIMBillboardVS.glsl,
+// and glsl/vtkSLIMBillboardGS.glsl for nodes too large for a point sprite). The node
+// buffers are vtkSLIMNodeBuffers; GPU timing is vtkSLIMPassTimers.
 #include "vtkSLIMMapper.h"
 
 #include "vtkActor.h"
@@ -15,8 +26,6 @@
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpenGLActor.h"
-#include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLCamera.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLIndexBufferObject.h"
@@ -25,22 +34,24 @@
 #include "vtkOpenGLRenderer.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
-#include "vtkOpenGLVertexArrayObject.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkSLIMFrameGeometry.h"
+#include "vtkSLIMNodeBuffers.h"
+#include "vtkSLIMPassTimers.h"
+#include "vtkSLIMRenderTargets.h"
+#include "vtkSLIMSurfaceBuffers.h"
 #include "vtkSLIMTree.h"
 #include "vtkSLIMTreeCut.h"
-#include "vtkSLIMTreeDataCache.h"
 #include "vtkScalarsToColors.h"
 #include "vtkShader.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkTimerLog.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtk_glew.h"
 
 #include "vtkSLIMBillboardBound.h"
@@ -59,7 +70,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <map>
 #include <memory>
 
@@ -96,122 +106,10 @@ void SetMatrix(vtkShaderProgram* program, const char* name, const double m[3][3]
   program->SetUniformMatrix(name, t);
 }
 
-// The root nearest 0 of a s^2 + b s + c (p = a, b, c): the function blend's offset along
-// the ray; the linear (Newton) step where there is no real root. As the resolve shader.
-double SummedPolynomialRoot(const float* p)
-{
-  const double a = p[0], b = p[1], c = p[2];
-  const double disc = b * b - 4.0 * a * c;
-  if (disc < 0.0)
-  {
-    return b != 0.0 ? -c / b : 0.0;
-  }
-  const double q = -0.5 * (b + (b >= 0.0 ? std::sqrt(disc) : -std::sqrt(disc)));
-  return q != 0.0 ? c / q : 0.0;
-}
-
-// A float render target of `components` (1, 2 or 4) channels.
-vtkSmartPointer<vtkTextureObject> MakeFloatTarget(vtkOpenGLRenderWindow* win,
-  int w,
-  int h,
-  int components)
-{
-  static const GLenum internal[] = { GL_R32F, GL_RG32F, GL_RGBA32F, GL_RGBA32F };
-  static const GLenum format[] = { GL_RED, GL_RG, GL_RGBA, GL_RGBA };
-  auto t = vtkSmartPointer<vtkTextureObject>::New();
-  t->SetContext(win);
-  t->SetInternalFormat(internal[components - 1]);
-  t->SetFormat(format[components - 1]);
-  t->SetDataType(GL_FLOAT);
-  t->SetMinificationFilter(vtkTextureObject::Nearest);
-  t->SetMagnificationFilter(vtkTextureObject::Nearest);
-  t->SetWrapS(vtkTextureObject::ClampToEdge);
-  t->SetWrapT(vtkTextureObject::ClampToEdge);
-  t->Allocate2D(w, h, components, VTK_FLOAT);
-  return t;
-}
+const float Zero[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
 } // namespace
 
 //------------------------------------------------------------------------------
-namespace
-{
-// The float copies of a tree's node data that the mapper uploads, shifted to the tree's
-// centre. Mappers of one tree (the levels of AddLevelsToLODProp3D, several views) share
-// one set, and so also their GPU buffers: the render window's VBO cache is keyed by array.
-struct NodeArrays
-{
-  vtkSmartPointer<vtkFloatArray> Centers, Radii, CoefA, CoefB, CoefC, Levels;
-  vtkSmartPointer<vtkFloatArray> Zeros; // the colouring values when not colouring
-  double Shift[3] = { 0.0, 0.0, 0.0 };
-  float MaxLevel = 0.0f;
-};
-
-// The node arrays of `tree`, built.
-std::shared_ptr<NodeArrays> BuildNodeArrays(vtkPolyData* tree,
-  vtkDataArray* radius,
-  vtkDataArray* coeffs,
-  vtkDataArray* levels)
-{
-  const vtkIdType n = tree->GetNumberOfPoints();
-  auto arrays = std::make_shared<NodeArrays>();
-  double bounds[6];
-  tree->GetPoints()->GetBounds(bounds);
-  for (int k = 0; k < 3; ++k)
-  {
-    arrays->Shift[k] = 0.5 * (bounds[2 * k] + bounds[2 * k + 1]);
-  }
-  auto make = [n](int comps)
-  {
-    auto a = vtkSmartPointer<vtkFloatArray>::New();
-    a->SetNumberOfComponents(comps);
-    a->SetNumberOfTuples(n);
-    return a;
-  };
-  arrays->Centers = make(3);
-  arrays->Radii = make(1);
-  arrays->CoefA = make(4);
-  arrays->CoefB = make(4);
-  arrays->CoefC = make(2);
-  arrays->Levels = make(1);
-  arrays->Zeros = make(1);
-  arrays->Zeros->Fill(0.0);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double p[3];
-    tree->GetPoint(i, p);
-    for (int k = 0; k < 3; ++k)
-    {
-      arrays->Centers->SetTypedComponent(i, k, static_cast<float>(p[k] - arrays->Shift[k]));
-    }
-    arrays->Radii->SetValue(i, static_cast<float>(radius->GetComponent(i, 0)));
-    double a[10];
-    coeffs->GetTuple(i, a);
-    for (int k = 0; k < 4; ++k)
-    {
-      arrays->CoefA->SetTypedComponent(i, k, static_cast<float>(a[k]));
-      arrays->CoefB->SetTypedComponent(i, k, static_cast<float>(a[4 + k]));
-    }
-    arrays->CoefC->SetTypedComponent(i, 0, static_cast<float>(a[8]));
-    arrays->CoefC->SetTypedComponent(i, 1, static_cast<float>(a[9]));
-    arrays->Levels->SetValue(i, levels ? static_cast<float>(levels->GetComponent(i, 0)) : 0.0f);
-  }
-  arrays->MaxLevel = static_cast<float>(arrays->Levels->GetRange(0)[1]);
-  return arrays;
-}
-
-// The arrays of `tree` as it is now (its MTime): those another mapper built, while one
-// still holds them, or new ones.
-std::shared_ptr<const NodeArrays> GetNodeArrays(vtkPolyData* tree,
-  vtkDataArray* radius,
-  vtkDataArray* coeffs,
-  vtkDataArray* levels)
-{
-  static vtkSLIMTreeDataCache<NodeArrays> cache;
-  return cache.Get(tree, 0.0, [&] { return BuildNodeArrays(tree, radius, coeffs, levels); });
-}
-
-} // namespace
-
 struct vtkSLIMMapper::vtkInternals
 {
   // Passes 1 and 2 draw each node as a point sprite (NearestHitBO, BlendBO) or, when its
@@ -221,6 +119,7 @@ struct vtkSLIMMapper::vtkInternals
   vtkOpenGLHelper BlendBO;          // pass 2
   vtkOpenGLHelper BlendQuadBO;      // pass 2, large nodes
   vtkOpenGLHelper ResolveBO;        // pass 3
+  std::unique_ptr<vtkOpenGLQuadHelper> RefineQuad; // refinement (function blend)
 
   bool IsBillboardPass(const vtkOpenGLHelper* bo) const
   {
@@ -237,33 +136,18 @@ struct vtkSLIMMapper::vtkInternals
   }
   std::vector<vtkOpenGLHelper*> Helpers()
   {
-    return { &this->NearestHitBO,
-      &this->NearestHitQuadBO,
-      &this->BlendBO,
-      &this->BlendQuadBO,
+    return { &this->NearestHitBO, &this->NearestHitQuadBO, &this->BlendBO, &this->BlendQuadBO,
       &this->ResolveBO };
   }
 
-  // Render targets, sized to the viewport.
-  vtkSmartPointer<vtkOpenGLFramebufferObject> HitFBO;
-  vtkSmartPointer<vtkOpenGLFramebufferObject> AccumFBO;
-  vtkSmartPointer<vtkTextureObject> HitTexture;     // RG32F (t, node id + 1)
-  vtkSmartPointer<vtkTextureObject> DepthTexture;   // pass 1's depth
-  vtkSmartPointer<vtkTextureObject> AccumGradient;  // RGBA32F (sum w grad f, sum w)
-  vtkSmartPointer<vtkTextureObject> AccumOffset;    // R32F sum w s; function blend: RGBA32F
-  vtkSmartPointer<vtkTextureObject> AccumCurvature; // function blend: RGBA32F sum w M D
-  vtkSmartPointer<vtkTextureObject> RefinedHit;     // function blend, refined: RG32F
-  vtkSmartPointer<vtkOpenGLFramebufferObject> RefineFBO;
-  std::unique_ptr<vtkOpenGLQuadHelper> RefineQuad;
-  vtkTextureObject* ResolveHit = nullptr; // what the resolve reads: HitTexture or RefinedHit
-  int TargetSize[2] = { 0, 0 };
+  vtkSLIMRenderTargets Targets;
+  vtkTextureObject* ResolveHit = nullptr; // what the resolve reads: HIT or REFINED_HIT
+  vtkSLIMNodeBuffers Nodes;
+  vtkSLIMFrameGeometry Frame;
+  vtkSLIMPassTimers Timers;
 
-  // Node buffers (owned so that the VBO cache keys stay valid; shared with the other
-  // mappers of the same tree, see GetNodeArrays).
-  std::shared_ptr<const NodeArrays> Nodes;
-  // Scalar colouring (ScalarVisibility): the value of each node, its source, and the
-  // lookup table sampled into a texture.
-  vtkSmartPointer<vtkFloatArray> NodeScalars;
+  // Scalar colouring (ScalarVisibility): the source of the node values, and the lookup
+  // table sampled into a texture.
   vtkDataArray* ScalarSource = nullptr;
   vtkMTimeType ScalarSourceTime = 0;
   int ScalarComponent = -1; // -1: magnitude
@@ -271,18 +155,13 @@ struct vtkSLIMMapper::vtkInternals
   vtkSmartPointer<vtkTextureObject> ColorTable;
   vtkMTimeType ColorTableTime = 0;
   double ColorRange[2] = { 0.0, 1.0 };
-  // Per-node levels for the LEVEL display mode (a buffer texture, no size limit of 2D).
-  vtkSmartPointer<vtkOpenGLBufferObject> LevelBuffer;
-  vtkSmartPointer<vtkTextureObject> LevelTexture;
-  float MaxLevel = 0.0f;
-  vtkIdType NumberOfNodes = 0;
-  double Shift[3] = { 0.0, 0.0, 0.0 };
+
   // Of the drawn nodes (set with the uploaded cut): their shifted centres' box and their
-  // largest radius, for MayNeedQuads.
+  // largest radius, for the quad draws' bound, and the box of their spheres.
   double CenterBounds[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
   double MaxRadius = 0.0;
-  double DrawnBounds[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }; // the drawn spheres, shifted MC
-  float ResolveRect[4] = { -1.0f, -1.0f, 1.0f, 1.0f };      // their screen bound, NDC
+  double DrawnBounds[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+  float ResolveRect[4] = { -1.0f, -1.0f, 1.0f, 1.0f }; // their screen bound, NDC
   bool TreeOriented = true;
   vtkPolyData* BuiltInput = nullptr;
   vtkTimeStamp BuildTime;
@@ -290,7 +169,8 @@ struct vtkSLIMMapper::vtkInternals
   vtkTimeStamp BoundsTime;
 
   // The drawn subset: a cut of the tree, or explicit ids.
-  vtkNew<vtkSLIMTreeCut> Cut;
+  vtkSmartPointer<vtkSLIMTreeCut> Cut;
+  bool UseNodeIds = false;
   std::vector<unsigned int> ExplicitIds;
   bool WarnedIds = false;
   std::vector<unsigned int> Uploaded; // what the index buffer holds
@@ -299,363 +179,22 @@ struct vtkSLIMMapper::vtkInternals
   double TreeCutTime = 0.0;     // ms, the last computation of the tree cut
   size_t IndexCount = 0;
 
-  // Whole-frame GPU time, read one frame late so that nothing waits (ping-pong queries).
-  GLuint FrameQueries[2] = { 0, 0 };
-  int FrameQueryIndex = 0;
-  bool FrameQueryPending[2] = { false, false };
-
-  // Per-frame matrices (GLSL orientation, not VTK's transposed storage).
-  vtkNew<vtkMatrix4x4> MCVC, VCMC, VCDC, DCVC, MCDC;
-  vtkNew<vtkMatrix3x3> GradientToVC;
-  // The eye ray of pixel (x, y) of the viewport (gl_FragCoord convention): origin and
-  // direction = M (1, x, y), in shifted model coordinates.
-  double RayOrigin[3][3];
-  double RayDirection[3][3];
   float ImplementationPointSize = 1.0f; // GL_POINT_SIZE_RANGE's maximum
   float PointSizeMargin = 1.0f / 64.0f; // pixels added to every point sprite
   float MaxPointSize = 1.0f;            // largest point sprite drawn this frame
   vtkOpenGLRenderWindow* PointSizeWindow = nullptr;
   bool DrawQuads[2] = { true, true };               // this frame needs the quad draws
   std::map<const vtkOpenGLHelper*, int> ShaderKeys; // variant each billboard program has
-  int OffsetComponents = 1; // 1: sum w s; 2: and sum w v (scalar colours); 4: function blend // of
-                            // AccumOffset: 1, or 4 (function blend)
-  double RadiusScale = 1.0;
-  int ViewportSize[2] = { 1, 1 };
-  int ViewportOrigin[2] = { 0, 0 };
-  int Parallel = 0;
-  double DepthRange[2] = { 0.0, 1.0 };
-  vtkNew<vtkMatrix4x4> VCWC;                   // for GetSurfaceBuffers
-  float EyeMC[3] = { 0.0f, 0.0f, 0.0f };       // eye in (shifted) model coordinates
-  float ViewDirMC[3] = { 0.0f, 0.0f, -1.0f };  // parallel view direction in MC
-  vtkOpenGLRenderWindow* LastWindow = nullptr; // the context of the last frame
+  vtkOpenGLRenderWindow* LastWindow = nullptr;      // the context of the last frame
   bool LastFrameEmpty = false; // the last frame drew no node (its targets are stale)
 
-  // GL queries of MeasurePasses: time elapsed and fragment-shader invocations per pass.
-  GLuint TimeQueries[3] = { 0, 0, 0 };
-  GLuint FragmentQueries[3] = { 0, 0, 0 };
-  double PassTime[3] = { 0.0, 0.0, 0.0 };
-  vtkIdType PassFragments[3] = { -1, -1, -1 };
-  bool Measuring = false;
-
-  void BeginPass(int pass)
-  {
-    if (!this->Measuring)
-    {
-      return;
-    }
-    if (!this->TimeQueries[0])
-    {
-      glGenQueries(3, this->TimeQueries);
-      if (GLEW_ARB_pipeline_statistics_query)
-      {
-        glGenQueries(3, this->FragmentQueries);
-      }
-    }
-    glBeginQuery(GL_TIME_ELAPSED, this->TimeQueries[pass]);
-    if (this->FragmentQueries[0])
-    {
-      glBeginQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB, this->FragmentQueries[pass]);
-    }
-  }
-
-  void EndPass()
-  {
-    if (!this->Measuring)
-    {
-      return;
-    }
-    glEndQuery(GL_TIME_ELAPSED);
-    if (this->FragmentQueries[0])
-    {
-      glEndQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB);
-    }
-  }
-
-  void CollectPasses()
-  {
-    if (!this->Measuring)
-    {
-      return;
-    }
-    for (int pass = 0; pass < 3; ++pass)
-    {
-      GLuint64 ns = 0;
-      glGetQueryObjectui64v(this->TimeQueries[pass], GL_QUERY_RESULT, &ns);
-      this->PassTime[pass] = 1e-6 * static_cast<double>(ns);
-      this->PassFragments[pass] = -1;
-      if (this->FragmentQueries[0])
-      {
-        GLuint64 count = 0;
-        glGetQueryObjectui64v(this->FragmentQueries[pass], GL_QUERY_RESULT, &count);
-        this->PassFragments[pass] = static_cast<vtkIdType>(count);
-      }
-    }
-  }
-
-  void ReleaseQueries()
-  {
-    if (this->FrameQueries[0])
-    {
-      glDeleteQueries(2, this->FrameQueries);
-      this->FrameQueries[0] = this->FrameQueries[1] = 0;
-      this->FrameQueryPending[0] = this->FrameQueryPending[1] = false;
-    }
-    if (this->TimeQueries[0])
-    {
-      glDeleteQueries(3, this->TimeQueries);
-    }
-    if (this->FragmentQueries[0])
-    {
-      glDeleteQueries(3, this->FragmentQueries);
-    }
-    for (int i = 0; i < 3; ++i)
-    {
-      this->TimeQueries[i] = this->FragmentQueries[i] = 0;
-    }
-  }
-
   vtkInternals()
+    : Cut(vtkSmartPointer<vtkSLIMTreeCut>::New())
   {
     for (vtkOpenGLHelper* bo : this->Helpers())
     {
       bo->PrimitiveType = vtkOpenGLPolyDataMapper::PrimitiveTris;
     }
-  }
-
-  // The eye ray of the viewport's pixels as affine maps of (1, x, y): exact for
-  // perspective and parallel projections (VTK's DCVC keeps w fixed on a plane of constant
-  // NDC z). Perspective: origin at the eye, direction to the near-plane point; parallel:
-  // origin on the near plane, direction -z of VC.
-  void ComputeRays()
-  {
-    const double px[3][2] = { { 0.0, 0.0 }, { 1.0, 0.0 }, { 0.0, 1.0 } };
-    double origin[3][3];
-    double direction[3][3];
-    for (int i = 0; i < 3; ++i)
-    {
-      const double ndc[4] = { 2.0 * px[i][0] / this->ViewportSize[0] - 1.0,
-        2.0 * px[i][1] / this->ViewportSize[1] - 1.0,
-        -1.0,
-        1.0 };
-      double q[4];
-      this->DCVC->MultiplyPoint(ndc, q);
-      // Parallel: the direction from the near to the far plane (not always -z: view
-      // shear), scaled to -1 in z.
-      const double farNdc[4] = { ndc[0], ndc[1], 1.0, 1.0 };
-      double f[4];
-      this->DCVC->MultiplyPoint(farNdc, f);
-      const double along[3] = {
-        f[0] / f[3] - q[0] / q[3], f[1] / f[3] - q[1] / q[3], f[2] / f[3] - q[2] / q[3]
-      };
-      const double dz = along[2] != 0.0 ? -along[2] : 1.0;
-      const double originVC[4] = { this->Parallel ? q[0] / q[3] : 0.0,
-        this->Parallel ? q[1] / q[3] : 0.0,
-        this->Parallel ? q[2] / q[3] : 0.0,
-        1.0 };
-      const double dirVC[4] = { this->Parallel ? along[0] / dz : q[0] / q[3],
-        this->Parallel ? along[1] / dz : q[1] / q[3],
-        this->Parallel ? -1.0 : q[2] / q[3],
-        0.0 };
-      double o[4];
-      double d[4];
-      this->VCMC->MultiplyPoint(originVC, o);
-      this->VCMC->MultiplyPoint(dirVC, d);
-      for (int k = 0; k < 3; ++k)
-      {
-        origin[i][k] = o[k] / o[3];
-        direction[i][k] = d[k];
-      }
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      this->RayOrigin[k][0] = origin[0][k];
-      this->RayOrigin[k][1] = origin[1][k] - origin[0][k];
-      this->RayOrigin[k][2] = origin[2][k] - origin[0][k];
-      this->RayDirection[k][0] = direction[0][k];
-      this->RayDirection[k][1] = direction[1][k] - direction[0][k];
-      this->RayDirection[k][2] = direction[2][k] - direction[0][k];
-    }
-  }
-
-  // Whether some drawn node, at `factor` times its radius, may project to a square
-  // larger than the largest point sprite (then the quad draws run too). A bound over the
-  // drawn nodes (the uploaded cut): the largest radius r, the nearest depth D and the farthest
-  // distance |c| of the centres' bounding box; per axis the bound is P_aa W_a r |c| / (D^2 - r^2).
-  bool MayNeedQuads(double factor) const
-  {
-    const double width = this->ViewportSize[0];
-    const double height = this->ViewportSize[1];
-    // The billboard square is at most the viewport plus a pixel.
-    if (std::max(width, height) + 2.0 <= this->MaxPointSize)
-    {
-      return false;
-    }
-    const double r = this->MaxRadius * this->RadiusScale * factor;
-    const double scale = std::max(std::abs(this->VCDC->GetElement(0, 0)) * width,
-      std::abs(this->VCDC->GetElement(1, 1)) * height);
-    double bound = 0.0;
-    if (this->Parallel)
-    {
-      bound = scale * r;
-    }
-    else
-    {
-      double nearest = VTK_DOUBLE_MAX;
-      double farthest = 0.0;
-      for (int corner = 0; corner < 8; ++corner)
-      {
-        const double p[4] = { this->CenterBounds[(corner & 1) ? 1 : 0],
-          this->CenterBounds[(corner & 2) ? 3 : 2],
-          this->CenterBounds[(corner & 4) ? 5 : 4],
-          1.0 };
-        double v[4];
-        this->MCVC->MultiplyPoint(p, v);
-        nearest = std::min(nearest, -v[2]);
-        farthest = std::max(farthest, std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
-      }
-      if (nearest <= 1.001 * r)
-      {
-        return true;
-      }
-      bound = scale * r * farthest / (nearest * nearest - r * r);
-    }
-    return bound + 1.0 > this->MaxPointSize;
-  }
-
-  // The NDC rectangle that holds the projection of DrawnBounds (the whole viewport when
-  // the box reaches behind the eye), a pixel of margin around it.
-  void ComputeResolveRect()
-  {
-    double lo[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
-    double hi[2] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-    bool whole = false;
-    for (int corner = 0; corner < 8 && !whole; ++corner)
-    {
-      const double p[4] = { this->DrawnBounds[(corner & 1) ? 1 : 0],
-        this->DrawnBounds[(corner & 2) ? 3 : 2],
-        this->DrawnBounds[(corner & 4) ? 5 : 4],
-        1.0 };
-      double clip[4];
-      this->MCDC->MultiplyPoint(p, clip);
-      if (clip[3] <= 1e-9 * std::abs(clip[2]) || clip[3] <= 0.0)
-      {
-        whole = true;
-        break;
-      }
-      for (int a = 0; a < 2; ++a)
-      {
-        lo[a] = std::min(lo[a], clip[a] / clip[3]);
-        hi[a] = std::max(hi[a], clip[a] / clip[3]);
-      }
-    }
-    for (int a = 0; a < 2; ++a)
-    {
-      const double margin = 2.0 / this->ViewportSize[a];
-      this->ResolveRect[a] = whole ? -1.0f : static_cast<float>(std::max(-1.0, lo[a] - margin));
-      this->ResolveRect[a + 2] = whole ? 1.0f : static_cast<float>(std::min(1.0, hi[a] + margin));
-    }
-  }
-
-  void ReleaseTargets(vtkWindow* win)
-  {
-    for (auto* fbo : { this->HitFBO.Get(), this->AccumFBO.Get() })
-    {
-      if (fbo)
-      {
-        fbo->ReleaseGraphicsResources(win);
-      }
-    }
-    for (auto* t : { this->HitTexture.Get(),
-           this->DepthTexture.Get(),
-           this->AccumGradient.Get(),
-           this->AccumOffset.Get(),
-           this->AccumCurvature.Get() })
-    {
-      if (t)
-      {
-        t->ReleaseGraphicsResources(win);
-      }
-    }
-    if (this->RefineFBO)
-    {
-      this->RefineFBO->ReleaseGraphicsResources(win);
-      this->RefinedHit->ReleaseGraphicsResources(win);
-    }
-    if (this->RefineQuad)
-    {
-      this->RefineQuad->ReleaseGraphicsResources(win);
-    }
-    this->RefineQuad.reset();
-    this->RefineFBO = nullptr;
-    this->RefinedHit = nullptr;
-    this->ResolveHit = nullptr;
-    this->HitFBO = nullptr;
-    this->AccumFBO = nullptr;
-    this->HitTexture = nullptr;
-    this->DepthTexture = nullptr;
-    this->AccumGradient = nullptr;
-    this->AccumOffset = nullptr;
-    this->AccumCurvature = nullptr;
-    this->TargetSize[0] = this->TargetSize[1] = 0;
-  }
-
-  // Create the FBOs lazily, resize them with the viewport.
-  bool PrepareTargets(vtkOpenGLRenderWindow* win, int w, int h, int offsetComponents)
-  {
-    if (this->HitFBO &&
-      (this->HitFBO->GetContext() != win || offsetComponents != this->OffsetComponents))
-    {
-      this->ReleaseTargets(win);
-    }
-    this->OffsetComponents = offsetComponents;
-    vtkOpenGLState* ostate = win->GetState();
-    if (!this->HitFBO)
-    {
-      this->HitTexture = MakeFloatTarget(win, w, h, 2);
-      this->AccumGradient = MakeFloatTarget(win, w, h, 4);
-      this->AccumOffset = MakeFloatTarget(win, w, h, this->OffsetComponents);
-      if (this->OffsetComponents == 4)
-      {
-        this->AccumCurvature = MakeFloatTarget(win, w, h, 4);
-      }
-      this->DepthTexture = vtkSmartPointer<vtkTextureObject>::New();
-      this->DepthTexture->SetContext(win);
-      this->DepthTexture->AllocateDepth(w, h, vtkTextureObject::Float32);
-
-      ostate->PushFramebufferBindings();
-      this->HitFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-      this->HitFBO->SetContext(win);
-      this->HitFBO->Bind();
-      this->HitFBO->AddColorAttachment(0, this->HitTexture);
-      this->HitFBO->AddDepthAttachment(this->DepthTexture);
-      this->AccumFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-      this->AccumFBO->SetContext(win);
-      this->AccumFBO->Bind();
-      this->AccumFBO->AddColorAttachment(0, this->AccumGradient);
-      this->AccumFBO->AddColorAttachment(1, this->AccumOffset);
-      if (this->AccumCurvature)
-      {
-        this->AccumFBO->AddColorAttachment(2, this->AccumCurvature);
-      }
-      // Pass 1's depth, tested (not written) by pass 2.
-      this->AccumFBO->AddDepthAttachment(this->DepthTexture);
-      ostate->PopFramebufferBindings();
-    }
-    else if (this->TargetSize[0] != w || this->TargetSize[1] != h)
-    {
-      // Resize keeps the GL names, so the attachments stay valid.
-      this->HitTexture->Resize(w, h);
-      this->AccumGradient->Resize(w, h);
-      this->AccumOffset->Resize(w, h);
-      if (this->AccumCurvature)
-      {
-        this->AccumCurvature->Resize(w, h);
-      }
-      this->DepthTexture->Resize(w, h);
-    }
-    this->TargetSize[0] = w;
-    this->TargetSize[1] = h;
-    return this->HitTexture->GetHandle() != 0;
   }
 };
 
@@ -693,26 +232,26 @@ void vtkSLIMMapper::ReleaseGraphicsResources(vtkWindow* win)
     bo->ReleaseGraphicsResources(win);
   }
   in.PointSizeWindow = nullptr;
-  in.ReleaseTargets(win);
+  in.Targets.Release(win);
+  in.ResolveHit = nullptr;
+  if (in.RefineQuad)
+  {
+    in.RefineQuad->ReleaseGraphicsResources(win);
+  }
+  in.RefineQuad.reset();
   if (in.ColorTable)
   {
     in.ColorTable->ReleaseGraphicsResources(win);
     in.ColorTable = nullptr;
     in.ColorTableTime = 0;
   }
-  if (in.LevelTexture)
-  {
-    in.LevelTexture->ReleaseGraphicsResources(win);
-    in.LevelBuffer->ReleaseGraphicsResources();
-    in.LevelTexture = nullptr;
-    in.LevelBuffer = nullptr;
-  }
+  in.Nodes.ReleaseGraphicsResources(win);
   in.LastWindow = nullptr;
   in.LastFrameEmpty = false;
-  if ((in.TimeQueries[0] || in.FrameQueries[0]) && win)
+  if (win)
   {
     static_cast<vtkOpenGLRenderWindow*>(win)->MakeCurrent();
-    in.ReleaseQueries();
+    in.Timers.ReleaseGraphicsResources();
   }
   in.IndexCount = 0;
   in.UploadValid = false;
@@ -722,12 +261,44 @@ void vtkSLIMMapper::ReleaseGraphicsResources(vtkWindow* win)
 }
 
 //------------------------------------------------------------------------------
+void vtkSLIMMapper::SetTreeCut(vtkSLIMTreeCut* cut)
+{
+  if (!cut)
+  {
+    vtkErrorMacro("SetTreeCut(nullptr): a mapper needs a tree cut; it keeps its own.");
+    return;
+  }
+  if (cut != this->Internals->Cut)
+  {
+    this->Internals->Cut = cut;
+    this->Internals->UploadValid = false;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkSLIMTreeCut* vtkSLIMMapper::GetTreeCut()
+{
+  return this->Internals->Cut;
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkSLIMMapper::GetMTime()
+{
+  return std::max(this->Superclass::GetMTime(), this->Internals->Cut->GetMTime());
+}
+
+//------------------------------------------------------------------------------
 void vtkSLIMMapper::SetNodeIds(vtkIdList* ids)
 {
   auto& in = *this->Internals;
   if (!ids)
   {
-    this->UseLeaves();
+    if (in.UseNodeIds)
+    {
+      in.UseNodeIds = false;
+      this->Modified();
+    }
     return;
   }
   in.ExplicitIds.resize(static_cast<size_t>(ids->GetNumberOfIds()));
@@ -736,7 +307,14 @@ void vtkSLIMMapper::SetNodeIds(vtkIdList* ids)
     in.ExplicitIds[i] = static_cast<unsigned int>(ids->GetId(i));
   }
   in.WarnedIds = false;
-  this->SetCutMode(CUT_NODE_IDS);
+  in.UseNodeIds = true;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+bool vtkSLIMMapper::GetUsesNodeIds() const
+{
+  return this->Internals->UseNodeIds;
 }
 
 //------------------------------------------------------------------------------
@@ -810,7 +388,7 @@ bool vtkSLIMMapper::GetNeedToRebuildBufferObjects(vtkRenderer*, vtkActor*)
   // Only a new input (not a new node subset or option) means new node buffers.
   const auto& in = *this->Internals;
   if (in.BuiltInput != this->CurrentInput || in.BuildTime < this->CurrentInput->GetMTime() ||
-    in.NumberOfNodes == 0)
+    in.Nodes.GetNumberOfNodes() == 0)
   {
     return true;
   }
@@ -829,86 +407,53 @@ void vtkSLIMMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor*)
   vtkPolyData* poly = this->CurrentInput;
   in.BuiltInput = poly;
   in.BuildTime.Modified();
-  in.NumberOfNodes = 0;
   in.UploadValid = false;
-  const vtkIdType n = poly ? poly->GetNumberOfPoints() : 0;
-  vtkPointData* pd = poly ? poly->GetPointData() : nullptr;
-  vtkDataArray* radius = pd ? pd->GetArray(vtkSLIMTree::RadiusArrayName()) : nullptr;
-  vtkDataArray* coeffs = pd ? pd->GetArray(vtkSLIMTree::CoefficientsArrayName()) : nullptr;
-  vtkDataArray* levels = pd ? pd->GetArray(vtkSLIMTree::LevelArrayName()) : nullptr;
-  vtkDataArray* children = pd ? pd->GetArray(vtkSLIMTree::ChildCountArrayName()) : nullptr;
-  if (n == 0 || !radius || !coeffs || coeffs->GetNumberOfComponents() != 10 ||
-    radius->GetNumberOfTuples() != n || coeffs->GetNumberOfTuples() != n)
+  in.ScalarSource = this->ColoringArray(in.ScalarComponent);
+  in.ScalarSourceTime = in.ScalarSource ? in.ScalarSource->GetMTime() : 0;
+  in.BuiltWithScalars = in.ScalarSource != nullptr;
+  std::string error;
+  if (!in.Nodes.Build(poly, in.ScalarSource, in.ScalarComponent, this->VBOs, ren, error))
   {
-    vtkErrorMacro("The input is not a SLIM tree (needs point arrays '"
-      << vtkSLIMTree::RadiusArrayName() << "' and '" << vtkSLIMTree::CoefficientsArrayName()
-      << "' with 10 components; see vtkSLIMTree).");
+    vtkErrorMacro(<< error);
     return;
   }
-  if (n > (vtkIdType(1) << 24))
-  {
-    // Node ids travel as floats through pass 1.
-    vtkErrorMacro("Trees of more than 2^24 nodes are not supported (" << n << " nodes).");
-    return;
-  }
-
   in.TreeOriented = true;
   if (vtkDataArray* flag = poly->GetFieldData()->GetArray(vtkSLIMTree::OrientedArrayName()))
   {
     in.TreeOriented = flag->GetNumberOfTuples() > 0 && flag->GetComponent(0, 0) != 0;
   }
-
-  in.Nodes = GetNodeArrays(poly, radius, coeffs, levels);
-  std::copy(in.Nodes->Shift, in.Nodes->Shift + 3, in.Shift);
-  if (!children)
+  if (!poly->GetPointData()->GetArray(vtkSLIMTree::ChildCountArrayName()))
   {
     vtkWarningMacro("The tree has no '" << vtkSLIMTree::ChildCountArrayName()
                                         << "' array: every node is drawn as a leaf.");
   }
-  this->VBOs->CacheDataArray("vertexMC", in.Nodes->Centers, ren, VTK_FLOAT);
-  this->VBOs->CacheDataArray("radiusMC", in.Nodes->Radii, ren, VTK_FLOAT);
-  this->VBOs->CacheDataArray("coefA", in.Nodes->CoefA, ren, VTK_FLOAT);
-  this->VBOs->CacheDataArray("coefB", in.Nodes->CoefB, ren, VTK_FLOAT);
-  this->VBOs->CacheDataArray("coefC", in.Nodes->CoefC, ren, VTK_FLOAT);
-  // Per-node colouring values (the shared zeros when not colouring by scalars).
-  in.ScalarSource = this->ColoringArray(in.ScalarComponent);
-  in.ScalarSourceTime = in.ScalarSource ? in.ScalarSource->GetMTime() : 0;
-  in.BuiltWithScalars = in.ScalarSource != nullptr;
-  if (in.ScalarSource)
-  {
-    in.NodeScalars = vtkSmartPointer<vtkFloatArray>::New();
-    in.NodeScalars->SetNumberOfTuples(n);
-  }
-  else
-  {
-    in.NodeScalars = in.Nodes->Zeros;
-  }
-  for (vtkIdType i = 0; in.ScalarSource && i < n; ++i)
-  {
-    double v = 0.0;
-    const int comps = in.ScalarSource->GetNumberOfComponents();
-    if (in.ScalarComponent >= 0 || comps == 1)
-    {
-      v = in.ScalarSource->GetComponent(i, std::max(in.ScalarComponent, 0));
-    }
-    else
-    {
-      for (int k = 0; k < comps; ++k)
-      {
-        const double c = in.ScalarSource->GetComponent(i, k);
-        v += c * c;
-      }
-      v = std::sqrt(v);
-    }
-    in.NodeScalars->SetValue(i, static_cast<float>(v));
-  }
-  this->VBOs->CacheDataArray("scalarMC", in.NodeScalars, ren, VTK_FLOAT);
-  this->VBOs->BuildAllVBOs(ren);
-  in.MaxLevel = in.Nodes->MaxLevel;
-  in.LevelTexture = nullptr;
-  in.LevelBuffer = nullptr;
-  in.NumberOfNodes = n;
   this->VBOBuildTime.Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMMapper::UpdateFrameGeometry(vtkRenderer* ren, vtkActor* act, const int viewport[4])
+{
+  vtkMatrix4x4* wcvcT;
+  vtkMatrix3x3* normT;
+  vtkMatrix4x4* vcdcT;
+  vtkMatrix4x4* wcdcT;
+  vtkCamera* camera = ren->GetActiveCamera();
+  static_cast<vtkOpenGLCamera*>(camera)->GetKeyMatrices(ren, wcvcT, normT, vcdcT, wcdcT);
+  // The key matrices are stored transposed (for OpenGL).
+  vtkNew<vtkMatrix4x4> wcvc;
+  vtkNew<vtkMatrix4x4> vcdc;
+  vtkMatrix4x4::Transpose(wcvcT, wcvc);
+  vtkMatrix4x4::Transpose(vcdcT, vcdc);
+  vtkNew<vtkMatrix4x4> mcwc;
+  if (!act->GetIsIdentity())
+  {
+    act->GetMatrix(mcwc);
+  }
+  const int origin[2] = { viewport[0], viewport[1] };
+  const int size[2] = { viewport[2], viewport[3] };
+  this->Internals->Frame.Compute(wcvc, vcdc, act->GetIsIdentity() ? nullptr : mcwc.Get(),
+    this->Internals->Nodes.GetShift(), origin, size, camera->GetParallelProjection() != 0,
+    camera->GetClippingRange());
 }
 
 //------------------------------------------------------------------------------
@@ -1150,26 +695,26 @@ void vtkSLIMMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO,
       this->DisplayMode == SUPPORT_SPHERES ? 1
         : this->DisplayMode == BILLBOARDS  ? 2
                                            : 0);
-    const float size[2] = { static_cast<float>(in.ViewportSize[0]),
-      static_cast<float>(in.ViewportSize[1]) };
+    const float size[2] = { static_cast<float>(in.Frame.ViewportSize[0]),
+      static_cast<float>(in.Frame.ViewportSize[1]) };
     program->SetUniform2f("slimViewportSize", size);
     program->SetUniformf("slimMaxPointSize", in.MaxPointSize);
     program->SetUniformf("slimPointSizeMargin", in.PointSizeMargin);
     program->SetUniformf("slimRadiusScale",
-      static_cast<float>(in.RadiusScale * (blend ? this->BlendRadiusFactor : 1.0)));
+      static_cast<float>(in.Frame.RadiusScale * (blend ? this->BlendRadiusFactor : 1.0)));
     // Back-facing culling must bound every hit a pass can use: within R in pass 1, within
     // the proximity gate around a point of the blend sphere in pass 2.
     program->SetUniformf("slimSupportFactor",
       static_cast<float>(blend ? this->BlendRadiusFactor + this->ProximityFactor : 1.0));
-    program->SetUniform3f("slimEyeMC", in.EyeMC);
-    program->SetUniform3f("slimViewDirMC", in.ViewDirMC);
+    program->SetUniform3f("slimEyeMC", in.Frame.EyeMC);
+    program->SetUniform3f("slimViewDirMC", in.Frame.ViewDirMC);
     // The depth bound: pass 1's hits lie in the sphere R; a pass-2 fragment counts only
     // where the pixel's pass-1 hit P (the depth it is tested against) lies in the blend
     // sphere, so nothing nearer than that sphere's front can pass.
     program->SetUniformf("slimDepthRadiusScale",
-      static_cast<float>(in.RadiusScale * (blend ? this->BlendRadiusFactor : 1.0)));
-    SetMatrix(program, "slimRayOrigin", in.RayOrigin);
-    SetMatrix(program, "slimRayDirection", in.RayDirection);
+      static_cast<float>(in.Frame.RadiusScale * (blend ? this->BlendRadiusFactor : 1.0)));
+    SetMatrix(program, "slimRayOrigin", in.Frame.RayOrigin);
+    SetMatrix(program, "slimRayDirection", in.Frame.RayDirection);
     if (blend)
     {
       program->SetUniformf("slimBlendFactor", static_cast<float>(this->BlendRadiusFactor));
@@ -1180,20 +725,20 @@ void vtkSLIMMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO,
   else if (&cellBO == &in.ResolveBO)
   {
     program->SetUniformi("slimDisplayMode", this->DisplayMode);
-    program->SetUniformf("slimMaxLevel", in.MaxLevel);
-    program->SetUniform2i("slimViewportOrigin", in.ViewportOrigin);
+    program->SetUniformf("slimMaxLevel", in.Nodes.GetMaximumLevel());
+    program->SetUniform2i("slimViewportOrigin", in.Frame.ViewportOrigin);
     program->SetUniform4f("slimResolveRect", in.ResolveRect);
     program->SetUniformf("slimReachFactor", static_cast<float>(this->ProximityFactor));
     const float colorRange[2] = { static_cast<float>(in.ColorRange[0]),
       static_cast<float>(in.ColorRange[1]) };
     program->SetUniform2f("slimScalarRange", colorRange);
-    const float range[2] = { static_cast<float>(in.DepthRange[0]),
-      static_cast<float>(in.DepthRange[1]) };
+    const float range[2] = { static_cast<float>(in.Frame.DepthRange[0]),
+      static_cast<float>(in.Frame.DepthRange[1]) };
     program->SetUniform2f("slimDepthRange", range);
-    SetMatrix(program, "slimRayOrigin", in.RayOrigin);
-    SetMatrix(program, "slimRayDirection", in.RayDirection);
-    SetMatrix(program, "slimMCVCMatrix", in.MCVC);
-    SetMatrix(program, "slimGradientMatrix", in.GradientToVC);
+    SetMatrix(program, "slimRayOrigin", in.Frame.RayOrigin);
+    SetMatrix(program, "slimRayDirection", in.Frame.RayDirection);
+    SetMatrix(program, "slimMCVCMatrix", in.Frame.MCVC);
+    SetMatrix(program, "slimGradientMatrix", in.Frame.GradientToVC);
   }
 }
 
@@ -1208,7 +753,7 @@ void vtkSLIMMapper::SetCameraShaderParameters(vtkOpenGLHelper& cellBO,
   {
     // normalMatrix, cameraParallel, ... for VTK's lighting code.
     this->Superclass::SetCameraShaderParameters(cellBO, ren, act);
-    SetMatrix(program, "VCDCMatrix", in.VCDC);
+    SetMatrix(program, "VCDCMatrix", in.Frame.VCDC);
     return;
   }
   if (!in.IsBillboardPass(&cellBO))
@@ -1216,12 +761,12 @@ void vtkSLIMMapper::SetCameraShaderParameters(vtkOpenGLHelper& cellBO,
     this->Superclass::SetCameraShaderParameters(cellBO, ren, act);
     return;
   }
-  SetMatrix(program, "MCVCMatrix", in.MCVC);
-  SetMatrix(program, "VCMCMatrix", in.VCMC);
-  SetMatrix(program, "VCDCMatrix", in.VCDC);
-  SetMatrix(program, "DCVCMatrix", in.DCVC);
-  SetMatrix(program, "MCDCMatrix", in.MCDC);
-  program->SetUniformi("cameraParallel", in.Parallel);
+  SetMatrix(program, "MCVCMatrix", in.Frame.MCVC);
+  SetMatrix(program, "VCMCMatrix", in.Frame.VCMC);
+  SetMatrix(program, "VCDCMatrix", in.Frame.VCDC);
+  SetMatrix(program, "DCVCMatrix", in.Frame.DCVC);
+  SetMatrix(program, "MCDCMatrix", in.Frame.MCDC);
+  program->SetUniformi("cameraParallel", in.Frame.Parallel ? 1 : 0);
 }
 
 //------------------------------------------------------------------------------
@@ -1229,94 +774,33 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
 {
   auto& in = *this->Internals;
   this->NumberOfDrawnNodes = 0;
-  if (in.NumberOfNodes == 0)
+  if (in.Nodes.GetNumberOfNodes() == 0)
   {
     return;
   }
   auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   vtkOpenGLState* ostate = renWin->GetState();
 
-  // Viewport and matrices for this frame.
   int vp[4];
   ostate->vtkglGetIntegerv(GL_VIEWPORT, vp);
-  const int w = std::max(vp[2], 1);
-  const int h = std::max(vp[3], 1);
-  in.ViewportOrigin[0] = vp[0];
-  in.ViewportOrigin[1] = vp[1];
-  in.ViewportSize[0] = w;
-  in.ViewportSize[1] = h;
-  {
-    vtkMatrix4x4* wcvcT;
-    vtkMatrix3x3* normT;
-    vtkMatrix4x4* vcdcT;
-    vtkMatrix4x4* wcdcT;
-    static_cast<vtkOpenGLCamera*>(ren->GetActiveCamera())
-      ->GetKeyMatrices(ren, wcvcT, normT, vcdcT, wcdcT);
-    vtkNew<vtkMatrix4x4> wcvc;
-    vtkMatrix4x4::Transpose(wcvcT, wcvc);
-    vtkMatrix4x4::Invert(wcvc, in.VCWC);
-    vtkMatrix4x4::Transpose(vcdcT, in.VCDC);
-    vtkNew<vtkMatrix4x4> mcwc;
-    if (!act->GetIsIdentity())
-    {
-      act->GetMatrix(mcwc);
-    }
-    vtkNew<vtkMatrix4x4> shift;
-    for (int k = 0; k < 3; ++k)
-    {
-      shift->SetElement(k, 3, in.Shift[k]);
-    }
-    vtkMatrix4x4::Multiply4x4(mcwc, shift, mcwc);
-    vtkMatrix4x4::Multiply4x4(wcvc, mcwc, in.MCVC);
-    vtkMatrix4x4::Invert(in.MCVC, in.VCMC);
-    vtkMatrix4x4::Multiply4x4(in.VCDC, in.MCVC, in.MCDC);
-    const double eyeVC[4] = { 0.0, 0.0, 0.0, 1.0 };
-    const double viewVC[4] = { 0.0, 0.0, -1.0, 0.0 };
-    double eye[4], view[4];
-    in.VCMC->MultiplyPoint(eyeVC, eye);
-    in.VCMC->MultiplyPoint(viewVC, view);
-    vtkMath::Normalize(view);
-    for (int k = 0; k < 3; ++k)
-    {
-      in.EyeMC[k] = static_cast<float>(eye[k] / eye[3]);
-      in.ViewDirMC[k] = static_cast<float>(view[k]);
-    }
-    vtkMatrix4x4::Invert(in.VCDC, in.DCVC);
-    double m3[3][3];
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        m3[r][c] = in.MCVC->GetElement(r, c);
-        // Gradients are covectors: MC -> VC by the inverse transpose.
-        in.GradientToVC->SetElement(r, c, in.VCMC->GetElement(c, r));
-      }
-    }
-    double u[3][3], sigma[3], vt[3][3];
-    vtkMath::SingularValueDecomposition3x3(m3, u, sigma, vt);
-    in.RadiusScale = std::max({ std::abs(sigma[0]), std::abs(sigma[1]), std::abs(sigma[2]) });
-    in.Parallel = ren->GetActiveCamera()->GetParallelProjection() ? 1 : 0;
-    const double* range = ren->GetActiveCamera()->GetClippingRange();
-    in.DepthRange[0] = range[0];
-    in.DepthRange[1] = range[1];
-    in.ComputeRays();
-  }
-
-  if (!this->UpdateCut(ren, act))
+  vp[2] = std::max(vp[2], 1);
+  vp[3] = std::max(vp[3], 1);
+  this->UpdateFrameGeometry(ren, act, vp);
+  if (!this->UpdateCut(act))
   {
     in.LastFrameEmpty = true;
     return;
   }
 
-  in.ComputeResolveRect();
+  in.Frame.ResolveRect(in.DrawnBounds, in.ResolveRect);
   if (this->DisplayMode == BILLBOARDS)
   {
     // The point-sprite squares reach beyond the spheres' bound.
     std::fill(in.ResolveRect, in.ResolveRect + 2, -1.0f);
     std::fill(in.ResolveRect + 2, in.ResolveRect + 4, 1.0f);
   }
-  if (!in.PrepareTargets(
-        renWin, w, h, this->UsesFunctionBlend() ? 4 : (this->UsesScalarColors() ? 2 : 1)))
+  const int offsetComponents = this->UsesFunctionBlend() ? 4 : (this->UsesScalarColors() ? 2 : 1);
+  if (!in.Targets.Prepare(renWin, vp[2], vp[3], offsetComponents))
   {
     vtkErrorMacro("Could not allocate the float render targets.");
     return;
@@ -1334,17 +818,18 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
   in.MaxPointSize = this->MaximumPointSpriteSize > 0.0
     ? std::min(in.ImplementationPointSize, static_cast<float>(this->MaximumPointSpriteSize))
     : in.ImplementationPointSize;
-  in.DrawQuads[0] = in.MayNeedQuads(1.0);
-  in.DrawQuads[1] = in.MayNeedQuads(this->BlendRadiusFactor);
+  in.DrawQuads[0] = in.Frame.MayNeedQuads(1.0, in.MaxRadius, in.CenterBounds, in.MaxPointSize);
+  in.DrawQuads[1] =
+    in.Frame.MayNeedQuads(this->BlendRadiusFactor, in.MaxRadius, in.CenterBounds, in.MaxPointSize);
 
-  const float zero[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
-  const float one = 1.0f;
   // Billboards and the resolve rectangle are never to be culled by the actor's face
   // culling (restored on return).
   vtkOpenGLState::ScopedglEnableDisable cullSaver(ostate, GL_CULL_FACE);
   ostate->vtkglDisable(GL_CULL_FACE);
-  bool measureFrame = false;
+  in.Timers.BeginFrame(this->MeasurePasses);
+  bool ready = true;
   {
+    // Passes 1 and 2 draw into the mapper's own targets, over the whole target.
     vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
     vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
     vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
@@ -1354,317 +839,283 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     vtkOpenGLState::ScopedglDepthMask depthMaskSaver(ostate);
     vtkOpenGLState::ScopedglColorMask colorMaskSaver(ostate);
     ostate->PushFramebufferBindings();
-    ostate->vtkglViewport(0, 0, w, h);
+    ostate->vtkglViewport(0, 0, vp[2], vp[3]);
     ostate->vtkglDisable(GL_SCISSOR_TEST);
     ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-
-    // Whole-frame timer: the previous frame's query is read when its result is available
-    // (usually at once here); the one about to be reused is two frames old.
-    if (!in.FrameQueries[0])
-    {
-      glGenQueries(2, in.FrameQueries);
-    }
-    for (int q : { 1 - in.FrameQueryIndex, in.FrameQueryIndex })
-    {
-      if (!in.FrameQueryPending[q])
-      {
-        continue;
-      }
-      GLuint available = GL_TRUE;
-      if (q != in.FrameQueryIndex)
-      {
-        glGetQueryObjectuiv(in.FrameQueries[q], GL_QUERY_RESULT_AVAILABLE, &available);
-      }
-      if (available)
-      {
-        GLuint64 ns = 0;
-        glGetQueryObjectui64v(in.FrameQueries[q], GL_QUERY_RESULT, &ns);
-        this->LastFrameTime = 1e-9 * static_cast<double>(ns);
-        this->TimeToDraw = std::max(this->LastFrameTime, 1e-6);
-        in.FrameQueryPending[q] = false;
-      }
-    }
-    measureFrame = !this->MeasurePasses;
-    if (measureFrame)
-    {
-      glBeginQuery(GL_TIME_ELAPSED, in.FrameQueries[in.FrameQueryIndex]);
-    }
-
     // Point sprites take their size from the vertex shader (state not tracked by
     // vtkOpenGLState: restored below).
     const GLboolean programPointSize = glIsEnabled(GL_PROGRAM_POINT_SIZE);
     glEnable(GL_PROGRAM_POINT_SIZE);
-    // One draw of the node indices with the helper's program; false if it did not build.
-    bool ready = true;
-    vtkTextureObject* blendSource = in.HitTexture; // the hits pass 2 blends around
-    auto drawNodes = [&](vtkOpenGLHelper& bo)
-    {
-      this->UpdateShaders(bo, ren, act);
-      if (!bo.Program)
-      {
-        ready = false;
-        return false;
-      }
-      if (in.IsBlendPass(&bo))
-      {
-        bo.Program->SetUniformi("slimNearestHit", blendSource->GetTextureUnit());
-      }
-      in.NearestHitBO.IBO->Bind();
-      glDrawElements(GL_POINTS, static_cast<GLsizei>(in.IndexCount), GL_UNSIGNED_INT, nullptr);
-      in.NearestHitBO.IBO->Release();
-      return true;
-    };
 
-    // The blend draws of pass 2 (points, then the quads of large nodes if any).
-    auto blendNodes = [&]()
-    {
-      if (ready && drawNodes(in.BlendBO) && in.DrawQuads[1])
-      {
-        drawNodes(in.BlendQuadBO);
-      }
-    };
+    in.Timers.BeginPass(NEAREST_HIT_PASS);
+    ready = this->RenderNearestHitPass(ren, act);
+    in.Timers.EndPass(NEAREST_HIT_PASS);
 
-    // Pass 1: nearest hit.
-    in.Measuring = this->MeasurePasses;
-    in.BeginPass(NEAREST_HIT_PASS);
-    in.HitFBO->Bind();
-    in.HitFBO->ActivateDrawBuffers(1);
-    ostate->vtkglDepthMask(GL_TRUE);
-    glClearBufferfv(GL_COLOR, 0, zero);
-    glClearBufferfv(GL_DEPTH, 0, &one);
-    ostate->vtkglDisable(GL_BLEND);
-    ostate->vtkglEnable(GL_DEPTH_TEST);
-    ostate->vtkglDepthFunc(GL_LESS);
-    if (drawNodes(in.NearestHitBO) && in.DrawQuads[0])
-    {
-      drawNodes(in.NearestHitQuadBO);
-    }
-    in.EndPass();
-
-    // Pass 2: blend.
-    in.BeginPass(BLEND_PASS);
-    in.AccumFBO->Bind();
-    const unsigned int accumTargets = in.AccumCurvature ? 3 : 2;
-    in.AccumFBO->ActivateDrawBuffers(accumTargets);
-    glClearBufferfv(GL_COLOR, 0, zero);
-    glClearBufferfv(GL_COLOR, 1, zero);
-    if (accumTargets == 3)
-    {
-      glClearBufferfv(GL_COLOR, 2, zero);
-    }
-    // Nodes whose reach lies wholly behind the nearest hit fail this test early.
-    ostate->vtkglEnable(GL_DEPTH_TEST);
-    ostate->vtkglDepthFunc(GL_LEQUAL);
-    ostate->vtkglDepthMask(GL_FALSE);
-    ostate->vtkglEnable(GL_BLEND);
-    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
-    in.HitTexture->Activate();
-    blendNodes();
-    in.HitTexture->Deactivate();
-    in.ResolveHit = in.HitTexture;
+    in.Timers.BeginPass(BLEND_PASS);
+    in.ResolveHit = in.Targets.Get(vtkSLIMRenderTargets::HIT);
+    ready = ready && this->RenderBlendPass(ren, act, in.ResolveHit, true);
     if (ready && this->UsesFunctionBlend() && this->FunctionBlendRefinement)
     {
-      // Refinement: move the hits to the roots of their summed polynomials, blend again.
-      if (!in.RefinedHit || in.RefinedHit->GetContext() != renWin)
-      {
-        in.RefinedHit = MakeFloatTarget(renWin, w, h, 2);
-        in.RefineFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-        in.RefineFBO->SetContext(renWin);
-        in.RefineFBO->Bind();
-        in.RefineFBO->AddColorAttachment(0, in.RefinedHit);
-      }
-      else if (static_cast<int>(in.RefinedHit->GetWidth()) != w ||
-        static_cast<int>(in.RefinedHit->GetHeight()) != h)
-      {
-        in.RefinedHit->Resize(w, h);
-      }
-      if (!in.RefineQuad)
-      {
-        in.RefineQuad.reset(new vtkOpenGLQuadHelper(renWin, nullptr, vtkSLIMRefineFS, ""));
-      }
-      else
-      {
-        renWin->GetShaderCache()->ReadyShaderProgram(in.RefineQuad->Program);
-      }
-      vtkShaderProgram* refine = in.RefineQuad->Program;
-      for (int iteration = 0; refine && iteration < this->FunctionBlendRefinementIterations;
-           ++iteration)
-      {
-        // Ping-pong: pass 1's hits into RefinedHit, those into HitTexture (pass 1's hits
-        // are no longer needed), and so on; the resolve reads the last.
-        vtkTextureObject* from = iteration % 2 ? in.RefinedHit.Get() : in.HitTexture.Get();
-        vtkTextureObject* to = iteration % 2 ? in.HitTexture.Get() : in.RefinedHit.Get();
-        vtkOpenGLFramebufferObject* toFBO = iteration % 2 ? in.HitFBO.Get() : in.RefineFBO.Get();
-        // The blend draws bound their own programs: bind the refinement's again.
-        if (iteration > 0)
-        {
-          renWin->GetShaderCache()->ReadyShaderProgram(refine);
-        }
-        toFBO->Bind();
-        toFBO->ActivateDrawBuffers(1);
-        ostate->vtkglDisable(GL_BLEND);
-        ostate->vtkglDisable(GL_DEPTH_TEST);
-        from->Activate();
-        in.AccumGradient->Activate();
-        in.AccumOffset->Activate();
-        in.AccumCurvature->Activate();
-        refine->SetUniformi("slimNearestHit", from->GetTextureUnit());
-        refine->SetUniformi("slimAccumGradient", in.AccumGradient->GetTextureUnit());
-        refine->SetUniformi("slimAccumOffset", in.AccumOffset->GetTextureUnit());
-        refine->SetUniformi("slimAccumCurvature", in.AccumCurvature->GetTextureUnit());
-        refine->SetUniformf("slimReachFactor", static_cast<float>(this->ProximityFactor));
-        SetMatrix(refine, "slimRayDirection", in.RayDirection);
-        in.RefineQuad->Render();
-        in.AccumCurvature->Deactivate();
-        in.AccumOffset->Deactivate();
-        in.AccumGradient->Deactivate();
-        from->Deactivate();
-        // The next blend: around the refined hits, with no depth test (a refined hit
-        // may lie in front of pass 1's depth).
-        in.AccumFBO->Bind();
-        in.AccumFBO->ActivateDrawBuffers(accumTargets);
-        for (unsigned int k = 0; k < accumTargets; ++k)
-        {
-          glClearBufferfv(GL_COLOR, static_cast<GLint>(k), zero);
-        }
-        ostate->vtkglEnable(GL_BLEND);
-        to->Activate();
-        blendSource = to;
-        blendNodes();
-        to->Deactivate();
-        in.ResolveHit = to;
-      }
+      ready = this->RenderRefinePass(ren, act);
     }
-    in.EndPass();
+    in.Timers.EndPass(BLEND_PASS);
+
     if (!programPointSize)
     {
       glDisable(GL_PROGRAM_POINT_SIZE);
     }
-
-    in.AccumFBO->DeactivateDrawBuffers();
+    in.Targets.Get(vtkSLIMRenderTargets::ACCUM_FBO)->DeactivateDrawBuffers();
     ostate->PopFramebufferBindings();
-    if (!ready)
-    {
-      if (measureFrame)
-      {
-        glEndQuery(GL_TIME_ELAPSED);
-      }
-      vtkErrorMacro("The ray-casting shaders did not build; nothing drawn.");
-      in.Measuring = false;
-      return;
-    }
+  }
+  if (!ready)
+  {
+    in.Timers.AbandonFrame();
+    vtkErrorMacro("The ray-casting shaders did not build; nothing drawn.");
+    return;
   }
 
-  // Pass 3: resolve into whatever framebuffer the renderer (or a render pass) has bound.
-  {
-    vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
-    vtkOpenGLState::ScopedglEnableDisable depthTestSaver(ostate, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(ostate);
-    vtkOpenGLState::ScopedglDepthMask depthMaskSaver(ostate);
-    ostate->vtkglDisable(GL_BLEND);
-    ostate->vtkglEnable(GL_DEPTH_TEST);
-    ostate->vtkglDepthFunc(GL_LEQUAL);
-    ostate->vtkglDepthMask(GL_TRUE);
-    in.BeginPass(RESOLVE_PASS);
-    // Always bound: a sampler left on a unit that holds a texture of another type would
-    // make the draw invalid.
-    if (!in.LevelTexture)
-    {
-      in.LevelBuffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
-      in.LevelBuffer->SetType(vtkOpenGLBufferObject::TextureBuffer);
-      in.LevelBuffer->Upload(in.Nodes->Levels->GetPointer(0),
-        static_cast<size_t>(in.Nodes->Levels->GetNumberOfTuples()),
-        vtkOpenGLBufferObject::TextureBuffer);
-      in.LevelTexture = vtkSmartPointer<vtkTextureObject>::New();
-      in.LevelTexture->SetContext(renWin);
-      in.LevelTexture->CreateTextureBuffer(
-        static_cast<unsigned int>(in.Nodes->Levels->GetNumberOfTuples()),
-        1,
-        VTK_FLOAT,
-        in.LevelBuffer);
-    }
-    in.ResolveHit->Activate();
-    in.AccumGradient->Activate();
-    in.AccumOffset->Activate();
-    vtkTextureObject* curvature =
-      in.AccumCurvature ? in.AccumCurvature.Get() : in.AccumOffset.Get();
-    curvature->Activate();
-    if (in.LevelTexture)
-    {
-      in.LevelTexture->Activate();
-    }
-    const bool scalarColors = this->UsesScalarColors() && in.OffsetComponents != 1;
-    if (scalarColors)
-    {
-      this->UpdateColorTable(renWin);
-      in.ColorTable->Activate();
-    }
-    this->UpdateShaders(in.ResolveBO, ren, act);
-    vtkShaderProgram* program = in.ResolveBO.Program;
-    if (program && scalarColors)
-    {
-      program->SetUniformi("slimColorTable", in.ColorTable->GetTextureUnit());
-    }
-    if (!program)
-    {
-      vtkErrorMacro("The resolve shader did not build; nothing drawn.");
-    }
-    else if (in.LevelTexture)
-    {
-      program->SetUniformi("slimLevels", in.LevelTexture->GetTextureUnit());
-    }
-    if (program)
-    {
-      program->SetUniformi("slimNearestHit", in.ResolveHit->GetTextureUnit());
-      program->SetUniformi("slimAccumGradient", in.AccumGradient->GetTextureUnit());
-      program->SetUniformi("slimAccumOffset", in.AccumOffset->GetTextureUnit());
-      program->SetUniformi("slimAccumCurvature", curvature->GetTextureUnit());
-      glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-    }
-    if (in.LevelTexture)
-    {
-      in.LevelTexture->Deactivate();
-    }
-    if (curvature != in.AccumOffset.Get())
-    {
-      curvature->Deactivate();
-    }
-    in.AccumOffset->Deactivate();
-    in.AccumGradient->Deactivate();
-    in.ResolveHit->Deactivate();
-    if (scalarColors)
-    {
-      in.ColorTable->Deactivate();
-    }
-    in.EndPass();
-  }
-  if (measureFrame)
-  {
-    glEndQuery(GL_TIME_ELAPSED);
-    if (this->LastFrameTime <= 0.0)
-    {
-      // No earlier frame to report: wait for this one once, so that TimeToDraw (what
-      // vtkLODProp3D and the renderer's time allocation read) is never a placeholder.
-      GLuint64 ns = 0;
-      glGetQueryObjectui64v(in.FrameQueries[in.FrameQueryIndex], GL_QUERY_RESULT, &ns);
-      this->LastFrameTime = 1e-9 * static_cast<double>(ns);
-      this->TimeToDraw = std::max(this->LastFrameTime, 1e-6);
-    }
-    else
-    {
-      in.FrameQueryPending[in.FrameQueryIndex] = true;
-      in.FrameQueryIndex = 1 - in.FrameQueryIndex;
-    }
-  }
-  in.CollectPasses();
+  in.Timers.BeginPass(RESOLVE_PASS);
+  this->RenderResolvePass(ren, act);
+  in.Timers.EndPass(RESOLVE_PASS);
+  this->LastFrameTime = in.Timers.EndFrame();
   if (this->MeasurePasses)
   {
-    this->LastFrameTime = 1e-3 * (in.PassTime[0] + in.PassTime[1] + in.PassTime[2]);
-    this->TimeToDraw = this->LastFrameTime;
+    this->LastFrameTime = 1e-3 *
+      (in.Timers.GetPassTime(NEAREST_HIT_PASS) + in.Timers.GetPassTime(BLEND_PASS) +
+        in.Timers.GetPassTime(RESOLVE_PASS));
+  }
+  if (this->LastFrameTime > 0.0)
+  {
+    this->TimeToDraw = std::max(this->LastFrameTime, 1e-6);
   }
   in.LastWindow = renWin;
   in.LastFrameEmpty = false;
   this->NumberOfDrawnNodes = static_cast<vtkIdType>(in.IndexCount);
+}
+
+//------------------------------------------------------------------------------
+bool vtkSLIMMapper::DrawNodes(vtkOpenGLHelper& bo,
+  vtkRenderer* ren,
+  vtkActor* act,
+  vtkTextureObject* hits)
+{
+  auto& in = *this->Internals;
+  this->UpdateShaders(bo, ren, act);
+  if (!bo.Program)
+  {
+    return false;
+  }
+  if (in.IsBlendPass(&bo))
+  {
+    bo.Program->SetUniformi("slimNearestHit", hits->GetTextureUnit());
+  }
+  in.NearestHitBO.IBO->Bind();
+  glDrawElements(GL_POINTS, static_cast<GLsizei>(in.IndexCount), GL_UNSIGNED_INT, nullptr);
+  in.NearestHitBO.IBO->Release();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// Pass 1: per fragment, the nearest front-facing hit of the node's quadric inside its
+// support sphere wins the depth test; (t, node id + 1) into HIT.
+bool vtkSLIMMapper::RenderNearestHitPass(vtkRenderer* ren, vtkActor* act)
+{
+  auto& in = *this->Internals;
+  vtkOpenGLState* ostate = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow())->GetState();
+  const float one = 1.0f;
+  vtkOpenGLFramebufferObject* fbo = in.Targets.Get(vtkSLIMRenderTargets::HIT_FBO);
+  fbo->Bind();
+  fbo->ActivateDrawBuffers(1);
+  ostate->vtkglDepthMask(GL_TRUE);
+  glClearBufferfv(GL_COLOR, 0, Zero);
+  glClearBufferfv(GL_DEPTH, 0, &one);
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_LESS);
+  if (!this->DrawNodes(in.NearestHitBO, ren, act, nullptr))
+  {
+    return false;
+  }
+  return !in.DrawQuads[0] || this->DrawNodes(in.NearestHitQuadBO, ren, act, nullptr);
+}
+
+//------------------------------------------------------------------------------
+// Pass 2: additive blending, around the hits `hits`, of every node whose blend sphere
+// holds the hit, into the ACCUM_* targets. Around pass 1's hits, the depth test against
+// pass 1's depth (no writes) rejects nodes whose reach lies wholly behind the hit; around
+// refined hits, which may lie in front of that depth, there is none (`depthTest` false).
+bool vtkSLIMMapper::RenderBlendPass(vtkRenderer* ren,
+  vtkActor* act,
+  vtkTextureObject* hits,
+  bool depthTest)
+{
+  auto& in = *this->Internals;
+  vtkOpenGLState* ostate = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow())->GetState();
+  vtkOpenGLFramebufferObject* fbo = in.Targets.Get(vtkSLIMRenderTargets::ACCUM_FBO);
+  const unsigned int targets = in.Targets.GetNumberOfAccumulationTargets();
+  fbo->Bind();
+  fbo->ActivateDrawBuffers(targets);
+  for (unsigned int k = 0; k < targets; ++k)
+  {
+    glClearBufferfv(GL_COLOR, static_cast<GLint>(k), Zero);
+  }
+  if (depthTest)
+  {
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthFunc(GL_LEQUAL);
+    ostate->vtkglDepthMask(GL_FALSE);
+  }
+  else
+  {
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+  }
+  ostate->vtkglEnable(GL_BLEND);
+  ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+  hits->Activate();
+  const bool drawn = this->DrawNodes(in.BlendBO, ren, act, hits) &&
+    (!in.DrawQuads[1] || this->DrawNodes(in.BlendQuadBO, ren, act, hits));
+  hits->Deactivate();
+  return drawn;
+}
+
+//------------------------------------------------------------------------------
+// Function blend refinement: move the hits to the roots of their summed polynomials and
+// blend again there, FunctionBlendRefinementIterations times, ping-ponging between
+// REFINED_HIT and HIT (pass 1's hits are not needed after the first); the resolve reads
+// the last.
+bool vtkSLIMMapper::RenderRefinePass(vtkRenderer* ren, vtkActor* act)
+{
+  auto& in = *this->Internals;
+  auto* renWin = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow());
+  vtkOpenGLState* ostate = renWin->GetState();
+  in.Targets.PrepareRefinement(renWin);
+  if (!in.RefineQuad)
+  {
+    in.RefineQuad.reset(new vtkOpenGLQuadHelper(renWin, nullptr, vtkSLIMRefineFS, ""));
+  }
+  else
+  {
+    renWin->GetShaderCache()->ReadyShaderProgram(in.RefineQuad->Program);
+  }
+  vtkShaderProgram* refine = in.RefineQuad->Program;
+  if (!refine)
+  {
+    return true; // the refinement did not build: the unrefined blend stands
+  }
+  vtkTextureObject* gradient = in.Targets.Get(vtkSLIMRenderTargets::ACCUM_GRADIENT);
+  vtkTextureObject* offset = in.Targets.Get(vtkSLIMRenderTargets::ACCUM_OFFSET);
+  vtkTextureObject* curvature = in.Targets.Get(vtkSLIMRenderTargets::ACCUM_CURVATURE);
+  for (int iteration = 0; iteration < this->FunctionBlendRefinementIterations; ++iteration)
+  {
+    vtkTextureObject* hit = in.Targets.Get(vtkSLIMRenderTargets::HIT);
+    vtkTextureObject* refined = in.Targets.Get(vtkSLIMRenderTargets::REFINED_HIT);
+    vtkTextureObject* from = iteration % 2 ? refined : hit;
+    vtkTextureObject* to = iteration % 2 ? hit : refined;
+    vtkOpenGLFramebufferObject* toFBO = in.Targets.FramebufferOf(to);
+    // The blend draws bound their own programs: bind the refinement's again
+    // (vtkOpenGLQuadHelper::Render does not).
+    if (iteration > 0)
+    {
+      renWin->GetShaderCache()->ReadyShaderProgram(refine);
+    }
+    toFBO->Bind();
+    toFBO->ActivateDrawBuffers(1);
+    ostate->vtkglDisable(GL_BLEND);
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+    from->Activate();
+    gradient->Activate();
+    offset->Activate();
+    curvature->Activate();
+    refine->SetUniformi("slimNearestHit", from->GetTextureUnit());
+    refine->SetUniformi("slimAccumGradient", gradient->GetTextureUnit());
+    refine->SetUniformi("slimAccumOffset", offset->GetTextureUnit());
+    refine->SetUniformi("slimAccumCurvature", curvature->GetTextureUnit());
+    refine->SetUniformf("slimReachFactor", static_cast<float>(this->ProximityFactor));
+    SetMatrix(refine, "slimRayDirection", in.Frame.RayDirection);
+    in.RefineQuad->Render();
+    curvature->Deactivate();
+    offset->Deactivate();
+    gradient->Deactivate();
+    from->Deactivate();
+    if (!this->RenderBlendPass(ren, act, to, false))
+    {
+      return false;
+    }
+    in.ResolveHit = to;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// Pass 3: divide the sums, move each pixel's hit to the blended surface, shade it with
+// VTK's lighting code and write its depth, into whatever framebuffer the renderer (or a
+// render pass) has bound. Pixels with no hit keep what was there.
+bool vtkSLIMMapper::RenderResolvePass(vtkRenderer* ren, vtkActor* act)
+{
+  auto& in = *this->Internals;
+  auto* renWin = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow());
+  vtkOpenGLState* ostate = renWin->GetState();
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthTestSaver(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(ostate);
+  vtkOpenGLState::ScopedglDepthMask depthMaskSaver(ostate);
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_LEQUAL);
+  ostate->vtkglDepthMask(GL_TRUE);
+  vtkTextureObject* gradient = in.Targets.Get(vtkSLIMRenderTargets::ACCUM_GRADIENT);
+  vtkTextureObject* offset = in.Targets.Get(vtkSLIMRenderTargets::ACCUM_OFFSET);
+  vtkTextureObject* curvature = in.Targets.Get(vtkSLIMRenderTargets::ACCUM_CURVATURE);
+  // Every sampler is bound: one left on a unit that holds a texture of another type would
+  // make the draw invalid.
+  vtkTextureObject* curvatureOrOffset = curvature ? curvature : offset;
+  vtkTextureObject* levels = in.Nodes.GetLevelTexture(renWin);
+  const bool scalarColors = this->UsesScalarColors() && in.Targets.GetOffsetComponents() != 1;
+  std::vector<vtkTextureObject*> textures = { in.ResolveHit, gradient, offset };
+  if (curvature)
+  {
+    textures.push_back(curvature);
+  }
+  if (levels)
+  {
+    textures.push_back(levels);
+  }
+  if (scalarColors)
+  {
+    this->UpdateColorTable(renWin);
+    textures.push_back(in.ColorTable);
+  }
+  for (vtkTextureObject* t : textures)
+  {
+    t->Activate();
+  }
+  this->UpdateShaders(in.ResolveBO, ren, act);
+  vtkShaderProgram* program = in.ResolveBO.Program;
+  if (program)
+  {
+    if (scalarColors)
+    {
+      program->SetUniformi("slimColorTable", in.ColorTable->GetTextureUnit());
+    }
+    if (levels)
+    {
+      program->SetUniformi("slimLevels", levels->GetTextureUnit());
+    }
+    program->SetUniformi("slimNearestHit", in.ResolveHit->GetTextureUnit());
+    program->SetUniformi("slimAccumGradient", gradient->GetTextureUnit());
+    program->SetUniformi("slimAccumOffset", offset->GetTextureUnit());
+    program->SetUniformi("slimAccumCurvature", curvatureOrOffset->GetTextureUnit());
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  }
+  else
+  {
+    vtkErrorMacro("The resolve shader did not build; nothing drawn.");
+  }
+  for (auto t = textures.rbegin(); t != textures.rend(); ++t)
+  {
+    (*t)->Deactivate();
+  }
+  return program != nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -1741,12 +1192,12 @@ int vtkSLIMMapper::AddLevelsToLODProp3D(vtkLODProp3D* prop,
     mapper->SetInputData(tree);
     if (level + 1 == levels)
     {
-      mapper->SetCutModeToLeaves();
+      mapper->GetTreeCut()->SetModeToLeaves();
     }
     else
     {
-      mapper->SetCutModeToLevel();
-      mapper->SetLevel(level);
+      mapper->GetTreeCut()->SetModeToLevel();
+      mapper->GetTreeCut()->SetLevel(level);
     }
     // Unknown times: vtkLODProp3D measures each level when it first renders it.
     const int id = property ? prop->AddLOD(mapper, property, 0.0) : prop->AddLOD(mapper, 0.0);
@@ -1761,18 +1212,19 @@ int vtkSLIMMapper::AddLevelsToLODProp3D(vtkLODProp3D* prop,
 }
 
 //------------------------------------------------------------------------------
-bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
+bool vtkSLIMMapper::UpdateCut(vtkActor* act)
 {
   auto& in = *this->Internals;
   const std::vector<unsigned int>* ids = nullptr;
   std::vector<unsigned int> valid;
   bool sameCut = false; // the tree cut kept its last result (and that was uploaded)
-  if (this->CutMode == CUT_NODE_IDS)
+  vtkSLIMTreeCut* cut = in.Cut;
+  if (in.UseNodeIds)
   {
     valid.reserve(in.ExplicitIds.size());
     for (unsigned int id : in.ExplicitIds)
     {
-      if (static_cast<vtkIdType>(id) < in.NumberOfNodes)
+      if (static_cast<vtkIdType>(id) < in.Nodes.GetNumberOfNodes())
       {
         valid.push_back(id);
       }
@@ -1790,53 +1242,45 @@ bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
   }
   else
   {
-    // Level of detail: adapt the threshold to the time the renderer allots.
-    double threshold = this->PixelThreshold;
-    const bool screen = this->CutMode == CUT_SCREEN_RADIUS || this->CutMode == CUT_SCREEN_ERROR;
-    if (screen && this->AdaptPixelThreshold)
+    // Level of detail: adapt the thresholds to the time the renderer allots.
+    const int mode = cut->GetMode();
+    const bool screen = mode == vtkSLIMTreeCut::SCREEN_RADIUS || mode == vtkSLIMTreeCut::SCREEN_ERROR;
+    const double still = cut->GetPixelThreshold();
+    double scale = 1.0;
+    if (screen && this->AdaptPixelThreshold && still > 0.0)
     {
       const double allotted = act->GetAllocatedRenderTime();
       if (allotted < 1.0 && this->LastFrameTime > 0.0)
       {
-        threshold = std::max(this->EffectivePixelThreshold, this->PixelThreshold);
+        const double maximum = std::max(this->MaximumPixelThreshold / still, 1.0);
+        scale = std::max(this->EffectivePixelThreshold / still, 1.0);
         if (this->LastFrameTime > allotted)
         {
-          threshold = std::min(threshold * 1.5, this->MaximumPixelThreshold);
+          scale = std::min(scale * 1.5, maximum);
         }
         else if (this->LastFrameTime < 0.5 * allotted)
         {
-          threshold = std::max(threshold / 1.25, this->PixelThreshold);
+          scale = std::max(scale / 1.25, 1.0);
         }
       }
     }
-    this->EffectivePixelThreshold = threshold;
+    this->EffectivePixelThreshold = still * scale;
 
     const double start = vtkTimerLog::GetUniversalTime();
-    vtkSLIMTreeCut* cut = in.Cut;
     cut->SetTree(this->CurrentInput);
-    cut->SetMode(vtkSLIMMapper::GetTreeCutMode(this->CutMode));
-    cut->SetLevel(this->Level);
-    cut->SetErrorThreshold(this->ErrorThreshold);
-    cut->SetPixelThreshold(threshold);
-    // While interacting, the error threshold coarsens in step with the radius threshold.
-    cut->SetErrorPixelThreshold(this->ErrorPixelThreshold * threshold / this->PixelThreshold);
-    cut->SetFrustumCulling(this->FrustumCulling);
+    cut->SetThresholdScale(scale);
     // Culling must keep every node that can reach a pixel: the blend sphere in pass 2.
     cut->SetCullRadiusFactor(std::max(1.0, this->BlendRadiusFactor));
-    if (this->FrustumCulling || screen)
+    if (cut->GetFrustumCulling() || screen)
     {
-      // The tree's coordinates to clip coordinates: MCDC of the shifted nodes, unshifted.
-      vtkNew<vtkMatrix4x4> unshift;
+      double modelToClip[16];
+      in.Frame.ModelToClip(modelToClip);
+      double eye[3];
       for (int k = 0; k < 3; ++k)
       {
-        unshift->SetElement(k, 3, -in.Shift[k]);
+        eye[k] = in.Frame.EyeMC[k] + in.Frame.Shift[k];
       }
-      vtkNew<vtkMatrix4x4> modelToClip;
-      vtkMatrix4x4::Multiply4x4(in.MCDC, unshift, modelToClip);
-      double eye[3] = {
-        in.EyeMC[0] + in.Shift[0], in.EyeMC[1] + in.Shift[1], in.EyeMC[2] + in.Shift[2]
-      };
-      cut->SetView(modelToClip->GetData(), in.ViewportSize[1], eye, in.Parallel != 0);
+      cut->SetView(modelToClip, in.Frame.ViewportSize[1], eye, in.Frame.Parallel);
     }
     else
     {
@@ -1863,31 +1307,7 @@ bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
     in.IndexCount = ids->size();
     // The box of the drawn spheres, for the resolve's rectangle, and of their centres
     // with their largest radius, for the quad draws' bound.
-    double box[6] = { VTK_DOUBLE_MAX,
-      -VTK_DOUBLE_MAX,
-      VTK_DOUBLE_MAX,
-      -VTK_DOUBLE_MAX,
-      VTK_DOUBLE_MAX,
-      -VTK_DOUBLE_MAX };
-    double centerBox[6];
-    std::copy(box, box + 6, centerBox);
-    double maxRadius = 0.0;
-    for (unsigned int id : *ids)
-    {
-      const float* c = in.Nodes->Centers->GetPointer(3 * static_cast<vtkIdType>(id));
-      const double r = in.Nodes->Radii->GetValue(id);
-      maxRadius = std::max(maxRadius, r);
-      for (int k = 0; k < 3; ++k)
-      {
-        box[2 * k] = std::min(box[2 * k], c[k] - r);
-        box[2 * k + 1] = std::max(box[2 * k + 1], c[k] + r);
-        centerBox[2 * k] = std::min(centerBox[2 * k], static_cast<double>(c[k]));
-        centerBox[2 * k + 1] = std::max(centerBox[2 * k + 1], static_cast<double>(c[k]));
-      }
-    }
-    std::copy(box, box + 6, in.DrawnBounds);
-    std::copy(centerBox, centerBox + 6, in.CenterBounds);
-    in.MaxRadius = maxRadius;
+    in.Nodes.ComputeBounds(*ids, in.DrawnBounds, in.CenterBounds, in.MaxRadius);
     if (!ids->empty())
     {
       in.NearestHitBO.IBO->Upload(*ids, vtkOpenGLBufferObject::ElementArrayBuffer);
@@ -1900,8 +1320,7 @@ bool vtkSLIMMapper::UpdateCut(vtkRenderer* ren, vtkActor* act)
     in.ResolveBO.IBO->IndexCount = 4;
     in.UploadValid = true;
   }
-  in.UploadedCut = this->CutMode == CUT_NODE_IDS ? 0 : in.Cut->GetCutTime();
-  (void)ren;
+  in.UploadedCut = in.UseNodeIds ? 0 : cut->GetCutTime();
   return in.IndexCount > 0;
 }
 
@@ -1911,157 +1330,45 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
   auto& in = *this->Internals;
   // A frame that drew no node left the targets as they were: its surface has no hit.
   const bool empty = in.LastFrameEmpty;
-  if (!buffers || (!empty && (!in.LastWindow || !in.HitFBO || in.TargetSize[0] <= 0)) ||
-    (empty && in.ViewportSize[0] <= 0))
+  const vtkSLIMRenderTargets& targets = in.Targets;
+  if (!buffers || (!empty && (!in.LastWindow || !targets.Get(vtkSLIMRenderTargets::HIT_FBO) ||
+                               targets.GetWidth() <= 0)))
   {
     return false;
   }
-  const int w = empty ? in.ViewportSize[0] : in.TargetSize[0];
-  const int h = empty ? in.ViewportSize[1] : in.TargetSize[1];
+  const int w = empty ? in.Frame.ViewportSize[0] : targets.GetWidth();
+  const int h = empty ? in.Frame.ViewportSize[1] : targets.GetHeight();
   const size_t n = static_cast<size_t>(w) * h;
-  const int oc = in.OffsetComponents;
+  const int oc = targets.GetOffsetComponents();
   std::vector<float> hit(2 * n), gradient(4 * n), offset(oc * n), curvature(oc == 4 ? 4 * n : 0);
   if (!empty)
   {
     vtkOpenGLRenderWindow* win = in.LastWindow;
     win->MakeCurrent();
-    vtkOpenGLState* ostate = win->GetState();
-    ostate->PushReadFramebufferBinding();
-    vtkOpenGLFramebufferObject* hitFBO =
-      in.ResolveHit == in.RefinedHit.Get() ? in.RefineFBO.Get() : in.HitFBO.Get();
-    hitFBO->Bind(GL_READ_FRAMEBUFFER);
-    hitFBO->ActivateReadBuffer(0);
-    // Tightly packed rows whatever the widths.
-    GLint packAlignment = 4;
-    glGetIntegerv(GL_PACK_ALIGNMENT, &packAlignment);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, w, h, GL_RG, GL_FLOAT, hit.data());
-    in.AccumFBO->Bind(GL_READ_FRAMEBUFFER);
-    in.AccumFBO->ActivateReadBuffer(0);
-    glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, gradient.data());
-    in.AccumFBO->ActivateReadBuffer(1);
-    glReadPixels(
-      0, 0, w, h, oc == 4 ? GL_RGBA : (oc == 2 ? GL_RG : GL_RED), GL_FLOAT, offset.data());
+    vtkOpenGLFramebufferObject* accum = targets.Get(vtkSLIMRenderTargets::ACCUM_FBO);
+    targets.Read(win, targets.FramebufferOf(in.ResolveHit), 0, 2, hit.data());
+    targets.Read(win, accum, 0, 4, gradient.data());
+    targets.Read(win, accum, 1, oc, offset.data());
     if (oc == 4)
     {
-      in.AccumFBO->ActivateReadBuffer(2);
-      glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, curvature.data());
+      targets.Read(win, accum, 2, 4, curvature.data());
     }
-    glPixelStorei(GL_PACK_ALIGNMENT, packAlignment);
-    ostate->PopReadFramebufferBinding();
   }
-
-  buffers->Initialize();
-  buffers->SetDimensions(w, h, 1);
-  auto makeFloat = [n](const char* name, int comps)
-  {
-    auto a = vtkSmartPointer<vtkFloatArray>::New();
-    a->SetName(name);
-    a->SetNumberOfComponents(comps);
-    a->SetNumberOfTuples(static_cast<vtkIdType>(n));
-    return a;
-  };
-  auto depth = makeFloat("Depth", 1);
-  auto pos = makeFloat("Position", 3);
-  auto normal = makeFloat("Normal", 3);
-  vtkNew<vtkUnsignedCharArray> mask;
-  mask->SetName("Mask");
-  mask->SetNumberOfTuples(static_cast<vtkIdType>(n));
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  const double nearDistance = in.DepthRange[0];
-  for (size_t i = 0; i < n; ++i)
-  {
-    const float* hp = &hit[2 * i];
-    const float* gp = &gradient[4 * i];
-    // The blended point on the pixel's ray, as the resolve pass computes it.
-    const double x = static_cast<double>(i % static_cast<size_t>(w)) + 0.5;
-    const double y = static_cast<double>(i / static_cast<size_t>(w)) + 0.5;
-    bool covered = hp[1] > 0.0f && gp[3] > 0.0f;
-    double shift = 0.0;
-    if (covered && oc == 4)
-    {
-      // Function blend: no real root means the ray passes the blended surface by near P;
-      // a root farther from P than the nodes' blend radius is not theirs.
-      const float* pp = &offset[4 * i];
-      shift = SummedPolynomialRoot(pp);
-      double dirLength = 0.0;
-      for (int k = 0; k < 3; ++k)
-      {
-        const double dk =
-          in.RayDirection[k][0] + x * in.RayDirection[k][1] + y * in.RayDirection[k][2];
-        dirLength += dk * dk;
-      }
-      const double reach = this->ProximityFactor * curvature[4 * i + 3] / gp[3];
-      covered = double(pp[1]) * pp[1] - 4.0 * double(pp[0]) * pp[2] >= 0.0 &&
-        std::abs(shift) * std::sqrt(dirLength) <= reach;
-    }
-    else if (covered)
-    {
-      shift = offset[oc * i] / gp[3];
-    }
-    const vtkIdType id = static_cast<vtkIdType>(i);
-    mask->SetValue(id, covered ? 1 : 0);
-    if (!covered)
-    {
-      depth->SetValue(id, nan);
-      pos->SetTuple3(id, nan, nan, nan);
-      normal->SetTuple3(id, 0.0, 0.0, 0.0);
-      continue;
-    }
-    const double t = static_cast<double>(hp[0]) + shift;
-    double mc[4] = { 0.0, 0.0, 0.0, 1.0 };
-    for (int k = 0; k < 3; ++k)
-    {
-      mc[k] = in.RayOrigin[k][0] + x * in.RayOrigin[k][1] + y * in.RayOrigin[k][2] +
-        t * (in.RayDirection[k][0] + x * in.RayDirection[k][1] + y * in.RayDirection[k][2]);
-    }
-    double vc[4];
-    in.MCVC->MultiplyPoint(mc, vc);
-    double g[3] = { 0.0, 0.0, 0.0 };
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        // Function blend: the summed gradient moved from P to the blended point.
-        const double gc = gp[c] + (oc == 4 ? 2.0 * shift * curvature[4 * i + c] : 0.0);
-        g[r] += in.GradientToVC->GetElement(r, c) * gc;
-      }
-    }
-    vtkMath::Normalize(g);
-    const double view[3] = {
-      in.Parallel ? 0.0 : vc[0], in.Parallel ? 0.0 : vc[1], in.Parallel ? -1.0 : vc[2]
-    };
-    if (vtkMath::Dot(g, view) > 0.0)
-    {
-      g[0] = -g[0];
-      g[1] = -g[1];
-      g[2] = -g[2];
-    }
-    depth->SetValue(id,
-      static_cast<float>(in.Parallel ? -vc[2] - nearDistance : std::sqrt(vtkMath::Dot(vc, vc))));
-    double wc[4];
-    in.VCWC->MultiplyPoint(vc, wc);
-    pos->SetTuple3(id, wc[0] / wc[3], wc[1] / wc[3], wc[2] / wc[3]);
-    double gw[3];
-    for (int r = 0; r < 3; ++r)
-    {
-      gw[r] = in.VCWC->GetElement(r, 0) * g[0] + in.VCWC->GetElement(r, 1) * g[1] +
-        in.VCWC->GetElement(r, 2) * g[2];
-    }
-    vtkMath::Normalize(gw);
-    normal->SetTuple(id, gw);
-  }
-  buffers->GetPointData()->AddArray(depth);
-  buffers->GetPointData()->AddArray(pos);
-  buffers->GetPointData()->AddArray(normal);
-  buffers->GetPointData()->AddArray(mask);
+  vtkSLIMSurfaceBuffers::Reconstruct(in.Frame, w, h, hit.data(), gradient.data(), offset.data(),
+    oc, oc == 4 ? curvature.data() : nullptr, this->ProximityFactor, buffers);
   return true;
 }
 
 //------------------------------------------------------------------------------
 double vtkSLIMMapper::GetPassTime(int pass) const
 {
-  return (pass >= 0 && pass < 3) ? this->Internals->PassTime[pass] : 0.0;
+  return this->Internals->Timers.GetPassTime(pass);
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkSLIMMapper::GetPassFragments(int pass) const
+{
+  return this->Internals->Timers.GetPassFragments(pass);
 }
 
 //------------------------------------------------------------------------------
@@ -2077,38 +1384,11 @@ double vtkSLIMMapper::GetPointSpriteMargin() const
 }
 
 //------------------------------------------------------------------------------
-vtkIdType vtkSLIMMapper::GetPassFragments(int pass) const
-{
-  return (pass >= 0 && pass < 3) ? this->Internals->PassFragments[pass] : -1;
-}
-
-//------------------------------------------------------------------------------
-int vtkSLIMMapper::GetTreeCutMode(int cutMode)
-{
-  switch (cutMode)
-  {
-    case CUT_LEAVES:
-      return vtkSLIMTreeCut::LEAVES;
-    case CUT_LEVEL:
-      return vtkSLIMTreeCut::LEVEL;
-    case CUT_ERROR_THRESHOLD:
-      return vtkSLIMTreeCut::ERROR_THRESHOLD;
-    case CUT_SCREEN_RADIUS:
-      return vtkSLIMTreeCut::SCREEN_RADIUS;
-    case CUT_SCREEN_ERROR:
-      return vtkSLIMTreeCut::SCREEN_ERROR;
-    default:
-      return -1;
-  }
-}
-
-//------------------------------------------------------------------------------
 void vtkSLIMMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  static const char* modes[] = {
-    "Shaded", "Normal", "Depth", "NodeId", "WeightSum", "Level", "SupportSpheres", "Billboards"
-  };
+  static const char* modes[] = { "Shaded", "Normal", "Depth", "NodeId", "WeightSum", "Level",
+    "SupportSpheres", "Billboards" };
   os << indent << "DisplayMode: " << modes[this->DisplayMode] << "\n";
   os << indent << "BlendRadiusFactor: " << this->BlendRadiusFactor << "\n";
   os << indent << "ProximityFactor: " << this->ProximityFactor << "\n";
@@ -2120,18 +1400,12 @@ void vtkSLIMMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BlendMode: " << (this->BlendMode == BLEND_FUNCTIONS ? "Functions" : "Hits")
      << "\n";
   os << indent << "Orientation: " << this->Orientation << "\n";
-  static const char* cuts[] = {
-    "Leaves", "Level", "ErrorThreshold", "ScreenRadius", "NodeIds", "ScreenError"
-  };
-  os << indent << "CutMode: " << cuts[this->CutMode] << "\n";
-  os << indent << "Level: " << this->Level << "\n";
-  os << indent << "ErrorThreshold: " << this->ErrorThreshold << "\n";
-  os << indent << "PixelThreshold: " << this->PixelThreshold << "\n";
-  os << indent << "ErrorPixelThreshold: " << this->ErrorPixelThreshold << "\n";
+  os << indent << "TreeCut:\n";
+  this->Internals->Cut->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "UsesNodeIds: " << (this->Internals->UseNodeIds ? "On" : "Off") << " ("
+     << this->Internals->ExplicitIds.size() << " ids)\n";
   os << indent << "AdaptPixelThreshold: " << (this->AdaptPixelThreshold ? "On" : "Off") << "\n";
   os << indent << "MaximumPixelThreshold: " << this->MaximumPixelThreshold << "\n";
-  os << indent << "FrustumCulling: " << (this->FrustumCulling ? "On" : "Off") << "\n";
-  os << indent << "NodeIds: " << this->Internals->ExplicitIds.size() << "\n";
   os << indent << "NumberOfCulledNodes: " << this->NumberOfCulledNodes << "\n";
   os << indent << "EffectivePixelThreshold: " << this->EffectivePixelThreshold << "\n";
   os << indent << "LastCutTime: " << this->LastCutTime << " ms\n";

@@ -79,6 +79,8 @@ class vtkDataArray;
 class vtkLODProp3D;
 class vtkOpenGLRenderWindow;
 class vtkProperty;
+class vtkTextureObject;
+class vtkSLIMTreeCut;
 
 class VTKSLIMRENDERING_EXPORT vtkSLIMMapper : public vtkOpenGLPolyDataMapper
 {
@@ -187,76 +189,30 @@ public:
   vtkGetMacro(Orientation, int);
   ///@}
 
+  ///@{
   /**
-   * Which nodes a frame draws (a cut of the tree, see vtkSLIMTreeCut), default LEAVES:
-   *  - LEAVES: the leaves;
-   *  - LEVEL: the nodes of level Level and the leaves above it;
-   *  - ERROR_THRESHOLD: the first node of each path with Error below ErrorThreshold;
-   *  - SCREEN_RADIUS: level of detail, the first node of each path whose projected support
-   *    radius is at most PixelThreshold pixels (recomputed every frame);
-   *  - NODE_IDS: the ids given to SetNodeIds();
-   *  - SCREEN_ERROR: SCREEN_RADIUS guarded by the fit: a node is drawn instead of its
-   *    subtree only if its Error, projected at its centre, is also at most
-   *    ErrorPixelThreshold pixels (never coarser than SCREEN_RADIUS; see vtkSLIMTreeCut).
-   * Only the index list of the cut is uploaded; the nodes stay resident.
+   * Which nodes a frame draws: a cut of the tree (see vtkSLIMTreeCut for its modes and
+   * thresholds: leaves by default, a level, an error threshold, the paper's screen-radius
+   * LOD, or the error-guarded screen LOD; frustum culling), computed for the frame's view
+   * when a screen mode or culling needs it and kept while view, settings and tree stay.
+   * The mapper owns one by default; set another to share settings. The mapper sets the
+   * cut's tree (its input) and CullRadiusFactor (its BlendRadiusFactor: culling keeps every
+   * node that can reach a pixel), and, while interacting, its ThresholdScale. The mapper's
+   * MTime includes the cut's. Only the index list of the cut is uploaded; the nodes stay
+   * resident. nullptr is refused (the mapper keeps its cut).
    */
-  enum CutModes
-  {
-    CUT_LEAVES = 0,
-    CUT_LEVEL = 1,
-    CUT_ERROR_THRESHOLD = 2,
-    CUT_SCREEN_RADIUS = 3,
-    CUT_NODE_IDS = 4,
-    CUT_SCREEN_ERROR = 5
-  };
-  ///@{
-  vtkSetClampMacro(CutMode, int, CUT_LEAVES, CUT_SCREEN_ERROR);
-  vtkGetMacro(CutMode, int);
-  void SetCutModeToLeaves() { this->SetCutMode(CUT_LEAVES); }
-  void SetCutModeToLevel() { this->SetCutMode(CUT_LEVEL); }
-  void SetCutModeToErrorThreshold() { this->SetCutMode(CUT_ERROR_THRESHOLD); }
-  void SetCutModeToScreenRadius() { this->SetCutMode(CUT_SCREEN_RADIUS); }
-  void SetCutModeToScreenError() { this->SetCutMode(CUT_SCREEN_ERROR); }
-  ///@}
-
-  /** The vtkSLIMTreeCut mode that computes a cut mode's nodes; -1 for CUT_NODE_IDS and
-   * values out of range. */
-  static int GetTreeCutMode(int cutMode);
-
-  ///@{
-  /** LEVEL: depth of the cut. */
-  vtkSetClampMacro(Level, int, 0, VTK_INT_MAX);
-  vtkGetMacro(Level, int);
-  ///@}
-
-  ///@{
-  /** ERROR_THRESHOLD: stop at nodes whose Error is below this (default 1e-5). */
-  vtkSetMacro(ErrorThreshold, double);
-  vtkGetMacro(ErrorThreshold, double);
-  ///@}
-
-  ///@{
-  /** SCREEN_RADIUS: projected support radius, in pixels, at which a node is drawn instead
-   * of its subtree for still renders (default 2). */
-  vtkSetClampMacro(PixelThreshold, double, 0.1, 1e4);
-  vtkGetMacro(PixelThreshold, double);
-  ///@}
-
-  ///@{
-  /** SCREEN_ERROR: only a node whose Error projects to at most this many pixels is drawn
-   * instead of its subtree (default 0.1; scaled with the adapted PixelThreshold while
-   * interacting). */
-  vtkSetClampMacro(ErrorPixelThreshold, double, 0.0, 1e4);
-  vtkGetMacro(ErrorPixelThreshold, double);
+  void SetTreeCut(vtkSLIMTreeCut* cut);
+  vtkSLIMTreeCut* GetTreeCut();
   ///@}
 
   ///@{
   /**
-   * SCREEN_RADIUS: while the renderer gives the actor less than a second (interaction:
-   * vtkRenderWindowInteractor's DesiredUpdateRate), the threshold is raised, up to
-   * MaximumPixelThreshold, while the last frame took longer than the allocated time, and
-   * lowered back toward PixelThreshold when it took less than half of it. Still renders
-   * (StillUpdateRate) use PixelThreshold. Default on.
+   * SCREEN_RADIUS and SCREEN_ERROR cuts: while the renderer gives the actor less than a
+   * second (interaction: vtkRenderWindowInteractor's DesiredUpdateRate), the cut's
+   * thresholds are scaled up (vtkSLIMTreeCut::SetThresholdScale), to at most
+   * MaximumPixelThreshold for the radius, while the last frame took longer than the
+   * allocated time, and back toward 1 when it took less than half of it. Still renders
+   * (StillUpdateRate) use the cut's own thresholds. Default on.
    */
   vtkSetMacro(AdaptPixelThreshold, bool);
   vtkGetMacro(AdaptPixelThreshold, bool);
@@ -265,24 +221,16 @@ public:
   vtkGetMacro(MaximumPixelThreshold, double);
   ///@}
 
-  ///@{
-  /** Skip nodes whose blend sphere lies outside the view frustum (default on; the
-   * picture does not change). */
-  vtkSetMacro(FrustumCulling, bool);
-  vtkGetMacro(FrustumCulling, bool);
-  vtkBooleanMacro(FrustumCulling, bool);
-  ///@}
-
   /**
-   * Draw these node ids (sets CUT_NODE_IDS); nullptr goes back to the leaves. Ids outside
+   * Draw these node ids instead of the tree cut; nullptr goes back to the cut. Ids outside
    * the tree are ignored with a warning.
    */
   void SetNodeIds(vtkIdList* ids);
-  /** Same as SetCutMode(CUT_LEAVES). */
-  void UseLeaves() { this->SetCutMode(CUT_LEAVES); }
+  /** Whether the mapper draws the ids given to SetNodeIds() rather than its cut. */
+  bool GetUsesNodeIds() const;
 
   /**
-   * Fill a vtkLODProp3D with one vtkSLIMMapper per tree depth (CUT_LEVEL 0 .. max level;
+   * Fill a vtkLODProp3D with one vtkSLIMMapper per tree depth (a LEVEL cut, 0 .. max level;
    * the finest is the leaves) sharing `property`, so that its automatic selection picks
    * the finest level that fits the allocated render time. Returns the number of LODs
    * added (0 for an invalid tree); `lodIds`, if given, receives the vtkLODProp3D ids,
@@ -298,7 +246,8 @@ public:
   vtkGetMacro(NumberOfDrawnNodes, vtkIdType);
   vtkGetMacro(NumberOfCulledNodes, vtkIdType);
   vtkGetMacro(NumberOfVisitedNodes, vtkIdType);
-  /** Threshold the last frame used (PixelThreshold, or raised while interacting). */
+  /** Radius threshold the last frame used (the cut's PixelThreshold, or raised while
+   * interacting). */
   vtkGetMacro(EffectivePixelThreshold, double);
   /** CPU time of the last cut computed, milliseconds (a frame whose view, settings and
    * tree are those of the frame before keeps its cut and computes nothing). */
@@ -362,6 +311,8 @@ public:
   bool GetSurfaceBuffers(vtkImageData* buffers);
 
   void ReleaseGraphicsResources(vtkWindow* win) override;
+  /** Includes the tree cut's MTime. */
+  vtkMTimeType GetMTime() override;
   bool HasTranslucentPolygonalGeometry() override { return false; }
   using vtkOpenGLPolyDataMapper::GetBounds;
   double* GetBounds() override;
@@ -404,7 +355,23 @@ protected:
   void UpdateColorTable(vtkOpenGLRenderWindow* win);
 
   /** Choose this frame's nodes and upload their indices if they changed; false if none. */
-  bool UpdateCut(vtkRenderer* ren, vtkActor* act);
+  bool UpdateCut(vtkActor* act);
+  /** The frame's matrices and rays (vtkSLIMFrameGeometry) from the camera and the actor. */
+  void UpdateFrameGeometry(vtkRenderer* ren, vtkActor* act, const int viewport[4]);
+
+  ///@{
+  /**
+   * The passes of a frame, after the paper. Passes 1 and 2 (and the refinement) draw into
+   * the mapper's own targets; the resolve into whatever framebuffer is bound. Each returns
+   * false when its programs did not build.
+   */
+  bool RenderNearestHitPass(vtkRenderer* ren, vtkActor* act);
+  bool RenderBlendPass(vtkRenderer* ren, vtkActor* act, vtkTextureObject* hits, bool depthTest);
+  bool RenderRefinePass(vtkRenderer* ren, vtkActor* act);
+  bool RenderResolvePass(vtkRenderer* ren, vtkActor* act);
+  ///@}
+  /** One draw of the cut's nodes as billboards with `bo`'s program (points or quads). */
+  bool DrawNodes(vtkOpenGLHelper& bo, vtkRenderer* ren, vtkActor* act, vtkTextureObject* hits);
 
   int DisplayMode = SHADED;
   double BlendRadiusFactor = 1.5;
@@ -416,14 +383,8 @@ protected:
   int Orientation = -1;
   bool MeasurePasses = false;
   double MaximumPointSpriteSize = 0.0;
-  int CutMode = CUT_LEAVES;
-  int Level = 0;
-  double ErrorThreshold = 1e-5;
-  double PixelThreshold = 2.0;
-  double ErrorPixelThreshold = 0.1;
   bool AdaptPixelThreshold = true;
   double MaximumPixelThreshold = 64.0;
-  bool FrustumCulling = true;
   vtkIdType NumberOfDrawnNodes = 0;
   vtkIdType NumberOfCulledNodes = 0;
   vtkIdType NumberOfVisitedNodes = 0;

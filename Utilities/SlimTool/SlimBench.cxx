@@ -1074,19 +1074,19 @@ struct Coverage
 Coverage ComputeCoverage(vtkPolyData* tree, vtkSLIMMapper* mapper, const View& view)
 {
   Coverage cov;
-  vtkNew<vtkSLIMTreeCut> cut;
-  cut->SetTree(tree);
-  const int mode = vtkSLIMMapper::GetTreeCutMode(mapper->GetCutMode());
-  if (mode < 0)
+  if (mapper->GetUsesNodeIds())
   {
     return cov;
   }
-  cut->SetMode(mode);
-  cut->SetLevel(mapper->GetLevel());
-  cut->SetErrorThreshold(mapper->GetErrorThreshold());
-  cut->SetPixelThreshold(mapper->GetPixelThreshold());
-  cut->SetErrorPixelThreshold(mapper->GetErrorPixelThreshold());
-  cut->SetFrustumCulling(mapper->GetFrustumCulling());
+  vtkNew<vtkSLIMTreeCut> cut;
+  cut->SetTree(tree);
+  vtkSLIMTreeCut* settings = mapper->GetTreeCut();
+  cut->SetMode(settings->GetMode());
+  cut->SetLevel(settings->GetLevel());
+  cut->SetErrorThreshold(settings->GetErrorThreshold());
+  cut->SetPixelThreshold(settings->GetPixelThreshold());
+  cut->SetErrorPixelThreshold(settings->GetErrorPixelThreshold());
+  cut->SetFrustumCulling(settings->GetFrustumCulling());
   cut->SetCullRadiusFactor(std::max(1.0, mapper->GetBlendRadiusFactor()));
   cut->SetView(view.Composite, view.Size[1], view.Eye, view.Parallel);
   cut->Update();
@@ -1243,7 +1243,7 @@ LeavesAndLod MeasureLeavesAndLod(const BenchOptions& opt, MapperScene& scene)
 {
   LeavesAndLod m;
   vtkRenderWindow* win = scene.Window;
-  scene.Mapper->SetCutModeToLeaves();
+  scene.Mapper->GetTreeCut()->SetModeToLeaves();
   vtkActor* actors[2] = { scene.Actor, scene.LodActor };
   vtkSLIMMapper* mappers[2] = { scene.Mapper, scene.LodMapper };
   MapperFigures* figures[2] = { &m.Leaves, &m.Lod };
@@ -1309,7 +1309,7 @@ Snapshot SupersampledLeaves(MapperScene& scene, int factor)
   const int h = win->GetSize()[1];
   scene.Actor->VisibilityOn();
   scene.LodActor->VisibilityOff();
-  scene.Mapper->SetCutModeToLeaves();
+  scene.Mapper->GetTreeCut()->SetModeToLeaves();
   win->SetSize(factor * w, factor * h);
   const Snapshot big = Grab(win, scene.Mapper);
   win->SetSize(w, h);
@@ -1656,16 +1656,16 @@ void SetLodCut(const BenchOptions& opt, vtkSLIMMapper* mapper, double pixelThres
 {
   if (opt.LodCut == "error")
   {
-    mapper->SetCutModeToScreenError();
+    mapper->GetTreeCut()->SetModeToScreenError();
   }
   else
   {
-    mapper->SetCutModeToScreenRadius();
+    mapper->GetTreeCut()->SetModeToScreenRadius();
   }
-  mapper->SetPixelThreshold(pixelThreshold);
+  mapper->GetTreeCut()->SetPixelThreshold(pixelThreshold);
   if (opt.ErrorPixelThreshold > 0.0)
   {
-    mapper->SetErrorPixelThreshold(opt.ErrorPixelThreshold);
+    mapper->GetTreeCut()->SetErrorPixelThreshold(opt.ErrorPixelThreshold);
   }
 }
 
@@ -1677,7 +1677,7 @@ std::string DescribeLodCut(const BenchOptions& opt, double pixelThreshold)
   {
     const double e = opt.ErrorPixelThreshold > 0.0
       ? opt.ErrorPixelThreshold
-      : vtkNew<vtkSLIMMapper>()->GetErrorPixelThreshold();
+      : vtkNew<vtkSLIMTreeCut>()->GetErrorPixelThreshold();
     s << "CUT_SCREEN_ERROR at PixelThreshold " << pixelThreshold << " px, ErrorPixelThreshold " << e
       << " px";
   }
@@ -1721,7 +1721,7 @@ int RunTable(const BenchOptions& opt, const int size[2])
 
   std::vector<TableRow> table;
   const double pixelThreshold =
-    opt.PixelThreshold > 0 ? opt.PixelThreshold : vtkNew<vtkSLIMMapper>()->GetPixelThreshold();
+    opt.PixelThreshold > 0 ? opt.PixelThreshold : vtkNew<vtkSLIMTreeCut>()->GetPixelThreshold();
   const bool loaded = ForEachModel(
     opt,
     true,

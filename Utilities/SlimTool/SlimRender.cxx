@@ -7,6 +7,7 @@
 #include "SlimTreeFile.h"
 
 #include "vtkSLIMMapper.h"
+#include "vtkSLIMTreeCut.h"
 #include "vtkSLIMRayCaster.h"
 #include "vtkSLIMReader.h"
 #include "vtkSLIMRenderWindowFactory.h"
@@ -154,16 +155,15 @@ int Run(const RenderOptions& opt)
   mapper->SetInputData(tree);
   mapper->SetDisplayMode(mode->second);
   mapper->SetWeightExponent(opt.WeightExponent);
-  const std::map<std::string, int> cuts = { { "leaves", vtkSLIMMapper::CUT_LEAVES },
-    { "lod", vtkSLIMMapper::CUT_SCREEN_RADIUS },
-    { "lod-error", vtkSLIMMapper::CUT_SCREEN_ERROR },
-    { "error", vtkSLIMMapper::CUT_ERROR_THRESHOLD },
-    { "level", vtkSLIMMapper::CUT_LEVEL } };
-  mapper->SetCutMode(cuts.at(opt.Cut));
-  mapper->SetPixelThreshold(opt.PixelThreshold);
-  mapper->SetErrorThreshold(opt.ErrorThreshold);
-  mapper->SetErrorPixelThreshold(opt.ErrorPixelThreshold);
-  mapper->SetLevel(opt.Level);
+  const std::map<std::string, int> cuts = { { "leaves", vtkSLIMTreeCut::LEAVES },
+    { "lod", vtkSLIMTreeCut::SCREEN_RADIUS }, { "lod-error", vtkSLIMTreeCut::SCREEN_ERROR },
+    { "error", vtkSLIMTreeCut::ERROR_THRESHOLD }, { "level", vtkSLIMTreeCut::LEVEL } };
+  vtkSLIMTreeCut* cut = mapper->GetTreeCut();
+  cut->SetMode(cuts.at(opt.Cut));
+  cut->SetPixelThreshold(opt.PixelThreshold);
+  cut->SetErrorThreshold(opt.ErrorThreshold);
+  cut->SetErrorPixelThreshold(opt.ErrorPixelThreshold);
+  cut->SetLevel(opt.Level);
   mapper->SetBlendRadiusFactor(opt.BlendFactor);
   mapper->SetProximityFactor(opt.Proximity);
   mapper->SetBlendMode(

@@ -7,6 +7,7 @@
 //  - vtkLODProp3D filled with one mapper per tree depth picks a coarse level for a tiny
 //    time budget and the finest for a generous one.
 #include "vtkSLIMMapper.h"
+#include "vtkSLIMTreeCut.h"
 
 #include "slimTestRendering.h"
 #include "slimTestTrees.h"
@@ -42,7 +43,7 @@ int TestSLIMMapperInteractiveLOD(int, char*[])
   renWin->AddRenderer(renderer);
   vtkNew<vtkSLIMMapper> mapper;
   mapper->SetInputData(tree);
-  mapper->SetCutModeToScreenRadius();
+  mapper->GetTreeCut()->SetModeToScreenRadius();
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   renderer->AddActor(actor);
@@ -55,7 +56,7 @@ int TestSLIMMapperInteractiveLOD(int, char*[])
   renWin->Render();
   renWin->Render();
   const vtkIdType fine = mapper->GetNumberOfDrawnNodes();
-  Expect(mapper->GetEffectivePixelThreshold() == mapper->GetPixelThreshold(),
+  Expect(mapper->GetEffectivePixelThreshold() == mapper->GetTreeCut()->GetPixelThreshold(),
     "still render uses the fine threshold");
 
   // Interaction with an impossible budget (10000 fps): the threshold rises.
@@ -70,7 +71,7 @@ int TestSLIMMapperInteractiveLOD(int, char*[])
             << mapper->GetEffectivePixelThreshold() << " px (last frame "
             << 1000.0 * mapper->GetLastFrameTime() << " ms)\n";
   Expect(mapper->GetLastFrameTime() > 0.0, "the frame time is measured");
-  Expect(mapper->GetEffectivePixelThreshold() > mapper->GetPixelThreshold(),
+  Expect(mapper->GetEffectivePixelThreshold() > mapper->GetTreeCut()->GetPixelThreshold(),
     "interaction raises the threshold");
   Expect(coarse < fine, "interaction draws fewer nodes");
 

@@ -6,10 +6,11 @@
 //    at most 1% of the covered pixels for a large tree (163,840 leaves), with far fewer
 //    nodes drawn;
 //  - the cut follows the camera (zooming in draws more nodes);
-//  - the error-guarded cut (CUT_SCREEN_ERROR) is the radius cut without errors and refines
+//  - the error-guarded cut (vtkSLIMTreeCut::SCREEN_ERROR) is the radius cut without errors and refines
 //    nodes whose projected error is too large;
 //  - a camera close to, and inside, the support spheres renders without error.
 #include "vtkSLIMMapper.h"
+#include "vtkSLIMTreeCut.h"
 
 #include "slimTestRendering.h"
 #include "slimTestTrees.h"
@@ -87,11 +88,11 @@ int TestSLIMMapperLOD(int, char*[])
   camera->Zoom(2.2);
   camera->SetFocalPoint(1.0, 0.0, 0.0);
   renderer->ResetCameraClippingRange();
-  mapper->FrustumCullingOff();
+  mapper->GetTreeCut()->FrustumCullingOff();
   renWin->Render();
   auto unculled = slimtest::Grab(renWin);
   const vtkIdType drawnUnculled = mapper->GetNumberOfDrawnNodes();
-  mapper->FrustumCullingOn();
+  mapper->GetTreeCut()->FrustumCullingOn();
   renWin->Render();
   auto culled = slimtest::Grab(renWin);
   Expect(mapper->GetNumberOfCulledNodes() > 100,
@@ -110,17 +111,17 @@ int TestSLIMMapperLOD(int, char*[])
   camera->Elevation(50);
   camera->Zoom(0.6);
   renderer->ResetCameraClippingRange();
-  mapper->SetCutModeToLeaves();
+  mapper->GetTreeCut()->SetModeToLeaves();
   renWin->Render();
   auto leaves = slimtest::Grab(renWin);
   const vtkIdType leafCount = mapper->GetNumberOfDrawnNodes();
-  mapper->SetCutModeToScreenRadius();
+  mapper->GetTreeCut()->SetModeToScreenRadius();
   renWin->Render();
   auto lod = slimtest::Grab(renWin);
   const vtkIdType lodCount = mapper->GetNumberOfDrawnNodes();
   vtkIdType covered = 0;
   const double differing = DifferingFraction(leaves, lod, 16, covered);
-  std::cout << "leaves: " << leafCount << " nodes; LOD (" << mapper->GetPixelThreshold()
+  std::cout << "leaves: " << leafCount << " nodes; LOD (" << mapper->GetTreeCut()->GetPixelThreshold()
             << " px): " << lodCount << " nodes, " << mapper->GetLastCutTime() << " ms cut; "
             << 100.0 * differing << "% of " << covered << " covered pixels differ\n";
   Expect(leafCount == 163840, "all 163,840 leaves drawn in leaves mode");
@@ -162,7 +163,7 @@ int TestSLIMMapperLOD(int, char*[])
       error->Modified();
       tree->Modified();
     };
-    mapper->SetCutModeToScreenError();
+    mapper->GetTreeCut()->SetModeToScreenError();
     setErrors(false);
     renWin->Render();
     Expect(mapper->GetNumberOfDrawnNodes() == lodCount,
@@ -175,7 +176,7 @@ int TestSLIMMapperLOD(int, char*[])
         std::to_string(mapper->GetNumberOfDrawnNodes()) + " nodes)");
     Expect(slimtest::MaxDifference(leaves, slimtest::Grab(renWin)) == 0,
       "SCREEN_ERROR with every internal node refined gives the leaves' picture");
-    mapper->SetCutModeToScreenRadius();
+    mapper->GetTreeCut()->SetModeToScreenRadius();
   }
 
   // 4. A camera close to the surface, then within the support spheres of the nodes near it.
@@ -191,7 +192,7 @@ int TestSLIMMapperLOD(int, char*[])
   Expect(slimtest::CountNot(close, Background) > 1000, "a close camera sees the surface");
   // 0.012 outside the surface point (1.35, 0, 0), inside the supports of the leaves around
   // it (R = 0.021), looking at it.
-  mapper->SetCutModeToLeaves();
+  mapper->GetTreeCut()->SetModeToLeaves();
   camera->SetPosition(1.362, 0.0, 0.0);
   camera->SetFocalPoint(1.35, 0.0, 0.0);
   camera->SetViewUp(0, 0, 1);

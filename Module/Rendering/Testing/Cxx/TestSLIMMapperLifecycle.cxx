@@ -4,6 +4,7 @@
 // context, several SLIM actors, a multisampled window, 500 frames without GL errors or
 // memory growth, GL state left as found, bad input rejected without a crash.
 #include "vtkSLIMMapper.h"
+#include "vtkSLIMTreeCut.h"
 
 #include "slimTestRendering.h"
 #include "slimTestTrees.h"
@@ -189,7 +190,7 @@ int TestSLIMMapperLifecycle(int, char*[])
   torusMapper->SetNodeIds(roots);
   renWin->Render();
   Expect(torusMapper->GetNumberOfDrawnNodes() == 48, "48 roots drawn");
-  torusMapper->UseLeaves();
+  torusMapper->SetNodeIds(nullptr);
   renWin->Render();
   Expect(torusMapper->GetNumberOfDrawnNodes() == 768, "768 leaves drawn again");
 
@@ -231,7 +232,7 @@ int TestSLIMMapperLifecycle(int, char*[])
     flatActor->SetMapper(flatMapper);
     renderer->AddActor(flatActor);
     std::cout << "(errors about the missing hierarchy arrays are expected next)\n";
-    flatMapper->SetCutModeToLeaves();
+    flatMapper->GetTreeCut()->SetModeToLeaves();
     renWin->Render();
     const vtkIdType first = flatMapper->GetNumberOfDrawnNodes();
     vtkNew<vtkIdList> ids;
@@ -242,7 +243,7 @@ int TestSLIMMapperLifecycle(int, char*[])
     flatMapper->SetNodeIds(ids);
     renWin->Render();
     const vtkIdType explicitIds = flatMapper->GetNumberOfDrawnNodes();
-    flatMapper->SetCutModeToLeaves();
+    flatMapper->SetNodeIds(nullptr);
     renWin->Render();
     const vtkIdType again = flatMapper->GetNumberOfDrawnNodes();
     Expect(first == 0 && explicitIds == 20 && again == 0,
@@ -260,7 +261,7 @@ int TestSLIMMapperLifecycle(int, char*[])
     vtkNew<SharingProbe> other;
     a->SetInputData(tree);
     b->SetInputData(tree);
-    b->SetCutModeToLevel();
+    b->GetTreeCut()->SetModeToLevel();
     other->SetInputData(slimtest::TorusPatchTree(1.0, 0.35, 24, 8, 1, 1));
     vtkNew<vtkRenderer> shared;
     renWin->RemoveRenderer(renderer);

@@ -1,0 +1,254 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkSLIMNodeBuffers.h"
+
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLVertexBufferObjectGroup.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkRenderer.h"
+#include "vtkSLIMTree.h"
+#include "vtkSLIMTreeDataCache.h"
+#include "vtkTextureObject.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+// The float copies of a tree's node data that the mapper uploads, shifted to the tree's
+// centre. Mappers of one tree (the levels of AddLevelsToLODProp3D, several views) share
+// one set, and so also their GPU buffers: the render window's VBO cache is keyed by array.
+struct vtkSLIMNodeBuffers::NodeArrays
+{
+  vtkSmartPointer<vtkFloatArray> Centers, Radii, CoefA, CoefB, CoefC, Levels;
+  vtkSmartPointer<vtkFloatArray> Zeros; // the colouring values when not colouring
+  double Shift[3] = { 0.0, 0.0, 0.0 };
+  float MaxLevel = 0.0f;
+
+  static std::shared_ptr<NodeArrays> Build(vtkPolyData* tree,
+    vtkDataArray* radius,
+    vtkDataArray* coeffs,
+    vtkDataArray* levels)
+  {
+    const vtkIdType n = tree->GetNumberOfPoints();
+    auto arrays = std::make_shared<NodeArrays>();
+    double bounds[6];
+    tree->GetPoints()->GetBounds(bounds);
+    for (int k = 0; k < 3; ++k)
+    {
+      arrays->Shift[k] = 0.5 * (bounds[2 * k] + bounds[2 * k + 1]);
+    }
+    auto make = [n](int comps)
+    {
+      auto a = vtkSmartPointer<vtkFloatArray>::New();
+      a->SetNumberOfComponents(comps);
+      a->SetNumberOfTuples(n);
+      return a;
+    };
+    arrays->Centers = make(3);
+    arrays->Radii = make(1);
+    arrays->CoefA = make(4);
+    arrays->CoefB = make(4);
+    arrays->CoefC = make(2);
+    arrays->Levels = make(1);
+    arrays->Zeros = make(1);
+    arrays->Zeros->Fill(0.0);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double p[3];
+      tree->GetPoint(i, p);
+      for (int k = 0; k < 3; ++k)
+      {
+        arrays->Centers->SetTypedComponent(i, k, static_cast<float>(p[k] - arrays->Shift[k]));
+      }
+      arrays->Radii->SetValue(i, static_cast<float>(radius->GetComponent(i, 0)));
+      double a[10];
+      coeffs->GetTuple(i, a);
+      for (int k = 0; k < 4; ++k)
+      {
+        arrays->CoefA->SetTypedComponent(i, k, static_cast<float>(a[k]));
+        arrays->CoefB->SetTypedComponent(i, k, static_cast<float>(a[4 + k]));
+      }
+      arrays->CoefC->SetTypedComponent(i, 0, static_cast<float>(a[8]));
+      arrays->CoefC->SetTypedComponent(i, 1, static_cast<float>(a[9]));
+      arrays->Levels->SetValue(i, levels ? static_cast<float>(levels->GetComponent(i, 0)) : 0.0f);
+    }
+    arrays->MaxLevel = static_cast<float>(arrays->Levels->GetRange(0)[1]);
+    return arrays;
+  }
+
+  // The arrays of `tree` as it is now (its MTime): those another mapper built, while one
+  // still holds them, or new ones.
+  static std::shared_ptr<const NodeArrays> Get(vtkPolyData* tree,
+    vtkDataArray* radius,
+    vtkDataArray* coeffs,
+    vtkDataArray* levels)
+  {
+    static vtkSLIMTreeDataCache<NodeArrays> cache;
+    return cache.Get(tree, 0.0, [&] { return Build(tree, radius, coeffs, levels); });
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkSLIMNodeBuffers::vtkSLIMNodeBuffers() = default;
+
+//------------------------------------------------------------------------------
+vtkSLIMNodeBuffers::~vtkSLIMNodeBuffers() = default;
+
+//------------------------------------------------------------------------------
+bool vtkSLIMNodeBuffers::Build(vtkPolyData* tree,
+  vtkDataArray* scalars,
+  int component,
+  vtkOpenGLVertexBufferObjectGroup* vbos,
+  vtkRenderer* ren,
+  std::string& error)
+{
+  this->Reset();
+  const vtkIdType n = tree ? tree->GetNumberOfPoints() : 0;
+  vtkPointData* pd = tree ? tree->GetPointData() : nullptr;
+  vtkDataArray* radius = pd ? pd->GetArray(vtkSLIMTree::RadiusArrayName()) : nullptr;
+  vtkDataArray* coeffs = pd ? pd->GetArray(vtkSLIMTree::CoefficientsArrayName()) : nullptr;
+  vtkDataArray* levels = pd ? pd->GetArray(vtkSLIMTree::LevelArrayName()) : nullptr;
+  std::ostringstream why;
+  if (n == 0 || !radius || !coeffs || coeffs->GetNumberOfComponents() != 10 ||
+    radius->GetNumberOfTuples() != n || coeffs->GetNumberOfTuples() != n)
+  {
+    why << "The input is not a SLIM tree (needs point arrays '" << vtkSLIMTree::RadiusArrayName()
+        << "' and '" << vtkSLIMTree::CoefficientsArrayName()
+        << "' with 10 components; see vtkSLIMTree).";
+    error = why.str();
+    return false;
+  }
+  if (n > (vtkIdType(1) << 24))
+  {
+    // Node ids travel as floats through pass 1.
+    why << "Trees of more than 2^24 nodes are not supported (" << n << " nodes).";
+    error = why.str();
+    return false;
+  }
+
+  this->Nodes = NodeArrays::Get(tree, radius, coeffs, levels);
+  vbos->CacheDataArray("vertexMC", this->Nodes->Centers, ren, VTK_FLOAT);
+  vbos->CacheDataArray("radiusMC", this->Nodes->Radii, ren, VTK_FLOAT);
+  vbos->CacheDataArray("coefA", this->Nodes->CoefA, ren, VTK_FLOAT);
+  vbos->CacheDataArray("coefB", this->Nodes->CoefB, ren, VTK_FLOAT);
+  vbos->CacheDataArray("coefC", this->Nodes->CoefC, ren, VTK_FLOAT);
+  // Per-node colouring values (the shared zeros when not colouring by scalars).
+  if (scalars)
+  {
+    this->NodeScalars = vtkSmartPointer<vtkFloatArray>::New();
+    this->NodeScalars->SetNumberOfTuples(n);
+    const int comps = scalars->GetNumberOfComponents();
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double v = 0.0;
+      if (component >= 0 || comps == 1)
+      {
+        v = scalars->GetComponent(i, std::max(component, 0));
+      }
+      else
+      {
+        for (int k = 0; k < comps; ++k)
+        {
+          const double c = scalars->GetComponent(i, k);
+          v += c * c;
+        }
+        v = std::sqrt(v);
+      }
+      this->NodeScalars->SetValue(i, static_cast<float>(v));
+    }
+  }
+  else
+  {
+    this->NodeScalars = this->Nodes->Zeros;
+  }
+  vbos->CacheDataArray("scalarMC", this->NodeScalars, ren, VTK_FLOAT);
+  vbos->BuildAllVBOs(ren);
+  this->NumberOfNodes = n;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMNodeBuffers::Reset()
+{
+  this->NumberOfNodes = 0;
+  this->LevelTexture = nullptr;
+  this->LevelBuffer = nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMNodeBuffers::ReleaseGraphicsResources(vtkWindow* win)
+{
+  if (this->LevelTexture)
+  {
+    this->LevelTexture->ReleaseGraphicsResources(win);
+    this->LevelBuffer->ReleaseGraphicsResources();
+  }
+  this->LevelTexture = nullptr;
+  this->LevelBuffer = nullptr;
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkSLIMNodeBuffers::GetLevelTexture(vtkOpenGLRenderWindow* win)
+{
+  if (!this->LevelTexture && this->Nodes)
+  {
+    vtkFloatArray* levels = this->Nodes->Levels;
+    this->LevelBuffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    this->LevelBuffer->SetType(vtkOpenGLBufferObject::TextureBuffer);
+    this->LevelBuffer->Upload(levels->GetPointer(0),
+      static_cast<size_t>(levels->GetNumberOfTuples()), vtkOpenGLBufferObject::TextureBuffer);
+    this->LevelTexture = vtkSmartPointer<vtkTextureObject>::New();
+    this->LevelTexture->SetContext(win);
+    this->LevelTexture->CreateTextureBuffer(
+      static_cast<unsigned int>(levels->GetNumberOfTuples()), 1, VTK_FLOAT, this->LevelBuffer);
+  }
+  return this->LevelTexture;
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMNodeBuffers::ComputeBounds(const std::vector<unsigned int>& ids,
+  double sphereBounds[6],
+  double centerBounds[6],
+  double& maxRadius) const
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    sphereBounds[2 * k] = centerBounds[2 * k] = VTK_DOUBLE_MAX;
+    sphereBounds[2 * k + 1] = centerBounds[2 * k + 1] = -VTK_DOUBLE_MAX;
+  }
+  maxRadius = 0.0;
+  if (!this->Nodes)
+  {
+    return;
+  }
+  for (unsigned int id : ids)
+  {
+    const float* c = this->Nodes->Centers->GetPointer(3 * static_cast<vtkIdType>(id));
+    const double r = this->Nodes->Radii->GetValue(id);
+    maxRadius = std::max(maxRadius, r);
+    for (int k = 0; k < 3; ++k)
+    {
+      sphereBounds[2 * k] = std::min(sphereBounds[2 * k], c[k] - r);
+      sphereBounds[2 * k + 1] = std::max(sphereBounds[2 * k + 1], c[k] + r);
+      centerBounds[2 * k] = std::min(centerBounds[2 * k], static_cast<double>(c[k]));
+      centerBounds[2 * k + 1] = std::max(centerBounds[2 * k + 1], static_cast<double>(c[k]));
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+const double* vtkSLIMNodeBuffers::GetShift() const
+{
+  static const double zero[3] = { 0.0, 0.0, 0.0 };
+  return this->Nodes ? this->Nodes->Shift : zero;
+}
+
+//------------------------------------------------------------------------------
+float vtkSLIMNodeBuffers::GetMaximumLevel() const
+{
+  return this->Nodes ? this->Nodes->MaxLevel : 0.0f;
+}

@@ -1,0 +1,91 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkSLIMNodeBuffers
+ * @brief   vtkSLIMMapper's node data on the GPU: one vertex per node, the level texture.
+ *
+ * Every node of the tree stays resident: its centre (relative to the tree's centre, as
+ * floats), radius, ten coefficients and colouring value are vertex attributes (`vertexMC`,
+ * `radiusMC`, `coefA`, `coefB`, `coefC`, `scalarMC`) of the mapper's VBO group; a frame
+ * draws a subset through an index list. The float copies are shared by all the mappers of
+ * one tree object (vtkSLIMTreeDataCache, keyed by the tree and its MTime), and with them
+ * the GPU buffers (the render window's VBO cache is keyed by array). The per-node levels
+ * (the LEVEL display mode) are a buffer texture, created on first use.
+ *
+ * @sa vtkSLIMMapper vtkSLIMTreeDataCache
+ */
+#ifndef vtkSLIMNodeBuffers_h
+#define vtkSLIMNodeBuffers_h
+
+#include "vtkSLIMRenderingModule.h" // For export macro
+#include "vtkSmartPointer.h"        // for vtkSmartPointer
+#include "vtkType.h"                // for vtkIdType
+
+#include <memory> // for std::shared_ptr
+#include <string> // for std::string
+#include <vector> // for std::vector
+
+class vtkDataArray;
+class vtkFloatArray;
+class vtkOpenGLBufferObject;
+class vtkOpenGLRenderWindow;
+class vtkOpenGLVertexBufferObjectGroup;
+class vtkPolyData;
+class vtkRenderer;
+class vtkTextureObject;
+class vtkWindow;
+
+class VTKSLIMRENDERING_EXPORT vtkSLIMNodeBuffers
+{
+public:
+  vtkSLIMNodeBuffers();
+  ~vtkSLIMNodeBuffers();
+
+  /**
+   * Cache the node attributes of `tree` in `vbos` and build them. `scalars` (or nullptr)
+   * colours the nodes: component `component`, or its magnitude for -1. Returns false, with
+   * `error` set, when the tree lacks the SLIM arrays or is too large.
+   */
+  bool Build(vtkPolyData* tree,
+    vtkDataArray* scalars,
+    int component,
+    vtkOpenGLVertexBufferObjectGroup* vbos,
+    vtkRenderer* ren,
+    std::string& error);
+
+  /** Forget the built tree (the next frame builds again). */
+  void Reset();
+  /** Free the level texture. */
+  void ReleaseGraphicsResources(vtkWindow* win);
+
+  /** The level texture (a buffer texture of one float per node), created on first use. */
+  vtkTextureObject* GetLevelTexture(vtkOpenGLRenderWindow* win);
+
+  /**
+   * Of the nodes `ids`: the box of their spheres and of their centres (shifted
+   * coordinates), and their largest radius.
+   */
+  void ComputeBounds(const std::vector<unsigned int>& ids,
+    double sphereBounds[6],
+    double centerBounds[6],
+    double& maxRadius) const;
+
+  vtkIdType GetNumberOfNodes() const { return this->NumberOfNodes; }
+  /** The tree's centre: uploaded centres are relative to it. */
+  const double* GetShift() const;
+  /** The deepest level of the tree. */
+  float GetMaximumLevel() const;
+
+private:
+  vtkSLIMNodeBuffers(const vtkSLIMNodeBuffers&) = delete;
+  void operator=(const vtkSLIMNodeBuffers&) = delete;
+
+  struct NodeArrays;
+  std::shared_ptr<const NodeArrays> Nodes;
+  vtkSmartPointer<vtkFloatArray> NodeScalars;
+  vtkSmartPointer<vtkOpenGLBufferObject> LevelBuffer;
+  vtkSmartPointer<vtkTextureObject> LevelTexture;
+  vtkIdType NumberOfNodes = 0;
+};
+
+#endif

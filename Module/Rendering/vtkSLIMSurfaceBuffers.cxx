@@ -1,0 +1,147 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkSLIMSurfaceBuffers.h"
+
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMath.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkPointData.h"
+#include "vtkSLIMFrameGeometry.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <cmath>
+#include <limits>
+
+namespace
+{
+// The root nearest 0 of a s^2 + b s + c (p = a, b, c): the function blend's offset along
+// the ray; the linear (Newton) step where there is no real root. As the resolve shader.
+double SummedPolynomialRoot(const float* p)
+{
+  const double a = p[0], b = p[1], c = p[2];
+  const double disc = b * b - 4.0 * a * c;
+  if (disc < 0.0)
+  {
+    return b != 0.0 ? -c / b : 0.0;
+  }
+  const double q = -0.5 * (b + (b >= 0.0 ? std::sqrt(disc) : -std::sqrt(disc)));
+  return q != 0.0 ? c / q : 0.0;
+}
+
+vtkSmartPointer<vtkFloatArray> MakeFloatArray(const char* name, int comps, vtkIdType n)
+{
+  auto a = vtkSmartPointer<vtkFloatArray>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(comps);
+  a->SetNumberOfTuples(n);
+  return a;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+void vtkSLIMSurfaceBuffers::Reconstruct(const vtkSLIMFrameGeometry& frame,
+  int w,
+  int h,
+  const float* hit,
+  const float* gradient,
+  const float* offset,
+  int oc,
+  const float* curvature,
+  double proximity,
+  vtkImageData* buffers)
+{
+  const size_t n = static_cast<size_t>(w) * h;
+  buffers->Initialize();
+  buffers->SetDimensions(w, h, 1);
+  auto depth = MakeFloatArray("Depth", 1, static_cast<vtkIdType>(n));
+  auto pos = MakeFloatArray("Position", 3, static_cast<vtkIdType>(n));
+  auto normal = MakeFloatArray("Normal", 3, static_cast<vtkIdType>(n));
+  vtkNew<vtkUnsignedCharArray> mask;
+  mask->SetName("Mask");
+  mask->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const double nearDistance = frame.DepthRange[0];
+  for (size_t i = 0; i < n; ++i)
+  {
+    const float noHit[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+    const float* hp = hit ? &hit[2 * i] : noHit;
+    const float* gp = hit ? &gradient[4 * i] : noHit;
+    // The blended point on the pixel's ray, as the resolve pass computes it.
+    const double x = static_cast<double>(i % static_cast<size_t>(w)) + 0.5;
+    const double y = static_cast<double>(i / static_cast<size_t>(w)) + 0.5;
+    double origin[3], direction[3];
+    frame.PixelRay(x, y, origin, direction);
+    bool covered = hp[1] > 0.0f && gp[3] > 0.0f;
+    double shift = 0.0;
+    if (covered && oc == 4)
+    {
+      // Function blend: no real root means the ray passes the blended surface by near P;
+      // a root farther from P than the nodes' blend radius is not theirs.
+      const float* pp = &offset[4 * i];
+      shift = SummedPolynomialRoot(pp);
+      const double reach = proximity * curvature[4 * i + 3] / gp[3];
+      covered = double(pp[1]) * pp[1] - 4.0 * double(pp[0]) * pp[2] >= 0.0 &&
+        std::abs(shift) * vtkMath::Norm(direction) <= reach;
+    }
+    else if (covered)
+    {
+      shift = offset[oc * i] / gp[3];
+    }
+    const vtkIdType id = static_cast<vtkIdType>(i);
+    mask->SetValue(id, covered ? 1 : 0);
+    if (!covered)
+    {
+      depth->SetValue(id, nan);
+      pos->SetTuple3(id, nan, nan, nan);
+      normal->SetTuple3(id, 0.0, 0.0, 0.0);
+      continue;
+    }
+    const double t = static_cast<double>(hp[0]) + shift;
+    double mc[4] = { 0.0, 0.0, 0.0, 1.0 };
+    for (int k = 0; k < 3; ++k)
+    {
+      mc[k] = origin[k] + t * direction[k];
+    }
+    double vc[4];
+    frame.MCVC->MultiplyPoint(mc, vc);
+    double g[3] = { 0.0, 0.0, 0.0 };
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        // Function blend: the summed gradient moved from P to the blended point.
+        const double gc = gp[c] + (oc == 4 ? 2.0 * shift * curvature[4 * i + c] : 0.0);
+        g[r] += frame.GradientToVC->GetElement(r, c) * gc;
+      }
+    }
+    vtkMath::Normalize(g);
+    const double view[3] = { frame.Parallel ? 0.0 : vc[0], frame.Parallel ? 0.0 : vc[1],
+      frame.Parallel ? -1.0 : vc[2] };
+    if (vtkMath::Dot(g, view) > 0.0)
+    {
+      g[0] = -g[0];
+      g[1] = -g[1];
+      g[2] = -g[2];
+    }
+    depth->SetValue(id,
+      static_cast<float>(frame.Parallel ? -vc[2] - nearDistance : std::sqrt(vtkMath::Dot(vc, vc))));
+    double wc[4];
+    frame.VCWC->MultiplyPoint(vc, wc);
+    pos->SetTuple3(id, wc[0] / wc[3], wc[1] / wc[3], wc[2] / wc[3]);
+    double gw[3];
+    for (int r = 0; r < 3; ++r)
+    {
+      gw[r] = frame.VCWC->GetElement(r, 0) * g[0] + frame.VCWC->GetElement(r, 1) * g[1] +
+        frame.VCWC->GetElement(r, 2) * g[2];
+    }
+    vtkMath::Normalize(gw);
+    normal->SetTuple(id, gw);
+  }
+  buffers->GetPointData()->AddArray(depth);
+  buffers->GetPointData()->AddArray(pos);
+  buffers->GetPointData()->AddArray(normal);
+  buffers->GetPointData()->AddArray(mask);
+}
