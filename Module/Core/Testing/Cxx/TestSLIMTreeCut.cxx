@@ -172,6 +172,23 @@ int TestSLIMTreeCut(int, char*[])
     changed("the first view again", 2);
     tree->Modified();
     changed("a modified tree", 2);
+    // The interactive scale coarsens both thresholds: 2 px x 2 stops at the 4 px roots; it
+    // and the view are frame state, not settings: the MTime stays.
+    cut->SetPixelThreshold(2.0);
+    changed("the 2 px threshold", 4);
+    const vtkMTimeType settingsTime = cut->GetMTime();
+    cut->SetThresholdScale(2.0);
+    changed("threshold scale 2", 2);
+    cut->SetThresholdScale(2.0);
+    Expect(cut->Update() == 2 && cut->GetCutTime() == last, "the same scale keeps the cut");
+    cut->SetThresholdScale(0.5);
+    Expect(cut->GetThresholdScale() == 1.0, "a scale below 1 is clamped to 1");
+    changed("threshold scale 1", 4);
+    const double zoomedAgain[16] = { 4, 0, 0, 0, 0, 4, 0, 0, 0, 0, -0.1, 0, 0, 0, 0, 1 };
+    cut->SetView(zoomedAgain, 100, eye, true);
+    changed("a view after the scale", 6);
+    Expect(cut->GetMTime() == settingsTime,
+      "SetView and SetThresholdScale do not modify the cut's settings (MTime)");
     cut->SetTree(nullptr);
     Expect(cut->Update() == 0, "no tree: an empty cut");
   }

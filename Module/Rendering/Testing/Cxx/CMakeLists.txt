@@ -20,5 +20,6 @@ slim_test_cxx_executable(vtkSLIMRenderingCxxTests tests RENDERING)
 set(math_tests)
 slim_add_tests_cxx(vtkSLIMRenderingMathCxxTests math_tests
   NO_DATA NO_VALID NO_OUTPUT
-  TestSLIMFrameGeometry.cxx)
+  TestSLIMFrameGeometry.cxx
+  TestSLIMMapperSettings.cxx)
 slim_test_cxx_executable(vtkSLIMRenderingMathCxxTests math_tests)
