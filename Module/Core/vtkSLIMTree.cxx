@@ -8,11 +8,13 @@
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkIntArray.h"
+#include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -264,6 +266,46 @@ void vtkSLIMTree::GetLeaves(vtkPolyData* tree, vtkIdList* ids)
       ids->InsertNextId(i);
     }
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMTree::GetSurfaceBounds(vtkPolyData* tree, double bounds[6])
+{
+  vtkMath::UninitializeBounds(bounds);
+  if (!tree || tree->GetNumberOfPoints() == 0)
+  {
+    return;
+  }
+  const vtkIdType n = tree->GetNumberOfPoints();
+  vtkDataArray* radius = tree->GetPointData()->GetArray(RadiusArrayName());
+  vtkDataArray* children = tree->GetPointData()->GetArray(ChildCountArrayName());
+  if (!radius || radius->GetNumberOfTuples() != n)
+  {
+    tree->GetPoints()->GetBounds(bounds);
+    return;
+  }
+  if (children && children->GetNumberOfTuples() != n)
+  {
+    children = nullptr;
+  }
+  double b[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MIN };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (children && children->GetComponent(i, 0) != 0)
+    {
+      continue;
+    }
+    double p[3];
+    tree->GetPoint(i, p);
+    const double r = radius->GetComponent(i, 0);
+    for (int k = 0; k < 3; ++k)
+    {
+      b[2 * k] = std::min(b[2 * k], p[k] - r);
+      b[2 * k + 1] = std::max(b[2 * k + 1], p[k] + r);
+    }
+  }
+  std::copy(b, b + 6, bounds);
 }
 
 //------------------------------------------------------------------------------

@@ -85,6 +85,14 @@ public:
   static void GetLeaves(vtkPolyData* tree, vtkIdList* ids);
 
   /**
+   * The bounds of the surface: the box of the leaves' support spheres (the surface lies
+   * in them; coarse nodes reach far beyond it, a root's support spans the whole model and
+   * more). Every node counts as a leaf without a ChildCount array; the points' bounds
+   * without a Radius array; uninitialized bounds for an empty or null tree.
+   */
+  static void GetSurfaceBounds(vtkPolyData* tree, double bounds[6]);
+
+  /**
    * Build a schema-conforming tree from nodes whose Parent fields index `nodes` (-1 for
    * roots), in any order. Nodes are reordered breadth first (roots in input order,
    * children in input order); `newIds`, if given, receives the output id of each input

@@ -34,6 +34,7 @@ endforeach ()
 
 # The mapper's parts: plain C++ classes, not wrapped (see vtkSLIMMapper.cxx).
 set(mapper_parts
+  vtkSLIMColorTable
   vtkSLIMFrameGeometry
   vtkSLIMNodeBuffers
   vtkSLIMPassTimers

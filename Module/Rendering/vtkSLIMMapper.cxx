@@ -39,6 +39,7 @@
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkSLIMColorTable.h"
 #include "vtkSLIMFrameGeometry.h"
 #include "vtkSLIMNodeBuffers.h"
 #include "vtkSLIMPassTimers.h"
@@ -152,9 +153,7 @@ struct vtkSLIMMapper::vtkInternals
   vtkMTimeType ScalarSourceTime = 0;
   int ScalarComponent = -1; // -1: magnitude
   bool BuiltWithScalars = false;
-  vtkSmartPointer<vtkTextureObject> ColorTable;
-  vtkMTimeType ColorTableTime = 0;
-  double ColorRange[2] = { 0.0, 1.0 };
+  vtkSLIMColorTable ColorTable;
 
   // Of the drawn nodes (set with the uploaded cut): their shifted centres' box and their
   // largest radius, for the quad draws' bound, and the box of their spheres.
@@ -239,12 +238,7 @@ void vtkSLIMMapper::ReleaseGraphicsResources(vtkWindow* win)
     in.RefineQuad->ReleaseGraphicsResources(win);
   }
   in.RefineQuad.reset();
-  if (in.ColorTable)
-  {
-    in.ColorTable->ReleaseGraphicsResources(win);
-    in.ColorTable = nullptr;
-    in.ColorTableTime = 0;
-  }
+  in.ColorTable.ReleaseGraphicsResources(win);
   in.Nodes.ReleaseGraphicsResources(win);
   in.LastWindow = nullptr;
   in.LastFrameEmpty = false;
@@ -320,41 +314,8 @@ bool vtkSLIMMapper::GetUsesNodeIds() const
 //------------------------------------------------------------------------------
 void vtkSLIMMapper::ComputeBounds()
 {
-  // The surface lies in the supports of the leaves; coarse nodes (a root's support spans
-  // the whole model and more) would make the camera frame far too much.
-  vtkPolyData* input = this->GetInput();
-  vtkMath::UninitializeBounds(this->Bounds);
-  if (!input || input->GetNumberOfPoints() == 0)
-  {
-    return;
-  }
-  vtkDataArray* radius = input->GetPointData()->GetArray(vtkSLIMTree::RadiusArrayName());
-  vtkDataArray* children = input->GetPointData()->GetArray(vtkSLIMTree::ChildCountArrayName());
-  if (!radius || radius->GetNumberOfTuples() != input->GetNumberOfPoints())
-  {
-    input->GetPoints()->GetBounds(this->Bounds);
-    return;
-  }
-  double b[6] = {
-    VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN
-  };
-  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
-  {
-    if (children && children->GetNumberOfTuples() == input->GetNumberOfPoints() &&
-      children->GetComponent(i, 0) != 0)
-    {
-      continue;
-    }
-    double p[3];
-    input->GetPoint(i, p);
-    const double r = radius->GetComponent(i, 0);
-    for (int k = 0; k < 3; ++k)
-    {
-      b[2 * k] = std::min(b[2 * k], p[k] - r);
-      b[2 * k + 1] = std::max(b[2 * k + 1], p[k] + r);
-    }
-  }
-  std::copy(b, b + 6, this->Bounds);
+  // The leaves' supports, not the nodes' centres or coarse supports.
+  vtkSLIMTree::GetSurfaceBounds(this->GetInput(), this->Bounds);
 }
 
 //------------------------------------------------------------------------------
@@ -729,8 +690,9 @@ void vtkSLIMMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO,
     program->SetUniform2i("slimViewportOrigin", in.Frame.ViewportOrigin);
     program->SetUniform4f("slimResolveRect", in.ResolveRect);
     program->SetUniformf("slimReachFactor", static_cast<float>(this->ProximityFactor));
-    const float colorRange[2] = { static_cast<float>(in.ColorRange[0]),
-      static_cast<float>(in.ColorRange[1]) };
+    const double* scalarRange = in.ColorTable.GetRange();
+    const float colorRange[2] = { static_cast<float>(scalarRange[0]),
+      static_cast<float>(scalarRange[1]) };
     program->SetUniform2f("slimScalarRange", colorRange);
     const float range[2] = { static_cast<float>(in.Frame.DepthRange[0]),
       static_cast<float>(in.Frame.DepthRange[1]) };
@@ -1080,10 +1042,10 @@ bool vtkSLIMMapper::RenderResolvePass(vtkRenderer* ren, vtkActor* act)
   {
     textures.push_back(levels);
   }
-  if (scalarColors)
+  vtkTextureObject* colorTable = scalarColors ? this->UpdateColorTable(renWin) : nullptr;
+  if (colorTable)
   {
-    this->UpdateColorTable(renWin);
-    textures.push_back(in.ColorTable);
+    textures.push_back(colorTable);
   }
   for (vtkTextureObject* t : textures)
   {
@@ -1095,7 +1057,7 @@ bool vtkSLIMMapper::RenderResolvePass(vtkRenderer* ren, vtkActor* act)
   {
     if (scalarColors)
     {
-      program->SetUniformi("slimColorTable", in.ColorTable->GetTextureUnit());
+      program->SetUniformi("slimColorTable", colorTable->GetTextureUnit());
     }
     if (levels)
     {
@@ -1119,44 +1081,18 @@ bool vtkSLIMMapper::RenderResolvePass(vtkRenderer* ren, vtkActor* act)
 }
 
 //------------------------------------------------------------------------------
-void vtkSLIMMapper::UpdateColorTable(vtkOpenGLRenderWindow* win)
+vtkTextureObject* vtkSLIMMapper::UpdateColorTable(vtkOpenGLRenderWindow* win)
 {
-  auto& in = *this->Internals;
   vtkScalarsToColors* lut = this->GetLookupTable();
-  // As vtkMapper::MapScalars: the mapper's range unless the table's own is asked for.
+  // As vtkMapper::MapScalars: the mapper's range unless the table's own is asked for, and
+  // a default table built on first use.
   if (!this->UseLookupTableScalarRange)
   {
     lut->SetRange(this->ScalarRange);
   }
-  lut->Build(); // as vtkMapper::MapScalars: a default table is built on first use
-  const vtkMTimeType time = std::max(lut->GetMTime(), this->GetMTime());
-  if (in.ColorTable && in.ColorTable->GetContext() == win && in.ColorTableTime == time)
-  {
-    return;
-  }
-  const double* range = lut->GetRange();
-  in.ColorRange[0] = range[0];
-  in.ColorRange[1] = range[1];
-  // 256 samples from range[0] to range[1], interpolated linearly by the resolve.
-  const int samples = 256;
-  std::vector<unsigned char> rgba(4 * samples);
-  for (int k = 0; k < samples; ++k)
-  {
-    const double v = range[0] + (range[1] - range[0]) * k / (samples - 1.0);
-    const unsigned char* c = lut->MapValue(v);
-    std::copy(c, c + 4, &rgba[4 * k]);
-  }
-  if (!in.ColorTable || in.ColorTable->GetContext() != win)
-  {
-    in.ColorTable = vtkSmartPointer<vtkTextureObject>::New();
-    in.ColorTable->SetContext(win);
-  }
-  in.ColorTable->SetMinificationFilter(vtkTextureObject::Linear);
-  in.ColorTable->SetMagnificationFilter(vtkTextureObject::Linear);
-  in.ColorTable->SetWrapS(vtkTextureObject::ClampToEdge);
-  in.ColorTable->SetWrapT(vtkTextureObject::ClampToEdge);
-  in.ColorTable->Create2DFromRaw(samples, 1, 4, VTK_UNSIGNED_CHAR, rgba.data());
-  in.ColorTableTime = time;
+  lut->Build();
+  return this->Internals->ColorTable.Update(
+    win, lut, std::max(lut->GetMTime(), this->GetMTime()));
 }
 
 //------------------------------------------------------------------------------

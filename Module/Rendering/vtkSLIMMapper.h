@@ -351,8 +351,8 @@ protected:
   vtkDataArray* ColoringArray(int& component);
   /** Whether the shaded surface takes its colour from ColoringArray and the lookup table. */
   bool UsesScalarColors();
-  /** Samples the lookup table over its range into the resolve's colour-table texture. */
-  void UpdateColorTable(vtkOpenGLRenderWindow* win);
+  /** The lookup table over its range, sampled into the resolve's colour-table texture. */
+  vtkTextureObject* UpdateColorTable(vtkOpenGLRenderWindow* win);
 
   /** Choose this frame's nodes and upload their indices if they changed; false if none. */
   bool UpdateCut(vtkActor* act);

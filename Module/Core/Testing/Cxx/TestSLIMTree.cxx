@@ -5,6 +5,7 @@
 
 #include "vtkDataArray.h"
 #include "vtkIdList.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -87,6 +88,21 @@ int TestSLIMTree(int, char*[])
   vtkNew<vtkIdList> leaves;
   vtkSLIMTree::GetLeaves(tree, leaves);
   Expect(leaves->GetNumberOfIds() == 4 && leaves->GetId(0) == 1, "leaf ids");
+
+  // The surface bounds are the leaves' supports: a huge root does not count.
+  {
+    auto big = MakeNodes();
+    big[5].Radius = 100.0;
+    auto bigTree = vtkSLIMTree::FromNodes(big, true, &why);
+    double bounds[6];
+    vtkSLIMTree::GetSurfaceBounds(bigTree, bounds);
+    // Leaves: x 0 (R 1), 1 (R 2), 2 (R 3), 6 (R 7).
+    Expect(bounds[0] == -1.0 && bounds[1] == 13.0 && bounds[2] == -7.0 && bounds[3] == 7.0 &&
+        bounds[4] == -7.0 && bounds[5] == 7.0,
+      "surface bounds are the leaves' supports");
+    vtkSLIMTree::GetSurfaceBounds(nullptr, bounds);
+    Expect(!vtkMath::AreBoundsInitialized(bounds), "no tree: uninitialized bounds");
+  }
 
   // Cycles and bad parents are refused with the node named.
   auto cyclic = MakeNodes();
