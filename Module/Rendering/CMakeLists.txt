@@ -35,6 +35,7 @@ endforeach ()
 # The mapper's parts: plain C++ classes, not wrapped (see vtkSLIMMapper.cxx).
 set(mapper_parts
   vtkSLIMColorTable
+  vtkSLIMDrawnNodes
   vtkSLIMFrameGeometry
   vtkSLIMNodeBuffers
   vtkSLIMPassTimers

@@ -40,6 +40,7 @@
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkSLIMColorTable.h"
+#include "vtkSLIMDrawnNodes.h"
 #include "vtkSLIMFrameGeometry.h"
 #include "vtkSLIMNodeBuffers.h"
 #include "vtkSLIMPassTimers.h"
@@ -52,7 +53,6 @@
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
-#include "vtkTimerLog.h"
 #include "vtk_glew.h"
 
 #include "vtkSLIMBillboardBound.h"
@@ -155,11 +155,6 @@ struct vtkSLIMMapper::vtkInternals
   bool BuiltWithScalars = false;
   vtkSLIMColorTable ColorTable;
 
-  // Of the drawn nodes (set with the uploaded cut): their shifted centres' box and their
-  // largest radius, for the quad draws' bound, and the box of their spheres.
-  double CenterBounds[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
-  double MaxRadius = 0.0;
-  double DrawnBounds[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
   float ResolveRect[4] = { -1.0f, -1.0f, 1.0f, 1.0f }; // their screen bound, NDC
   bool TreeOriented = true;
   vtkPolyData* BuiltInput = nullptr;
@@ -169,14 +164,8 @@ struct vtkSLIMMapper::vtkInternals
 
   // The drawn subset: a cut of the tree, or explicit ids.
   vtkSmartPointer<vtkSLIMTreeCut> Cut;
-  bool UseNodeIds = false;
-  std::vector<unsigned int> ExplicitIds;
+  vtkSLIMDrawnNodes Drawn;
   bool WarnedIds = false;
-  std::vector<unsigned int> Uploaded; // what the index buffer holds
-  bool UploadValid = false;
-  vtkMTimeType UploadedCut = 0; // the tree cut's CutTime of the uploaded indices (0: none)
-  double TreeCutTime = 0.0;     // ms, the last computation of the tree cut
-  size_t IndexCount = 0;
 
   float ImplementationPointSize = 1.0f; // GL_POINT_SIZE_RANGE's maximum
   float PointSizeMargin = 1.0f / 64.0f; // pixels added to every point sprite
@@ -247,8 +236,7 @@ void vtkSLIMMapper::ReleaseGraphicsResources(vtkWindow* win)
     static_cast<vtkOpenGLRenderWindow*>(win)->MakeCurrent();
     in.Timers.ReleaseGraphicsResources();
   }
-  in.IndexCount = 0;
-  in.UploadValid = false;
+  in.Drawn.Invalidate();
   in.BuildTime = vtkTimeStamp();
   in.BuiltInput = nullptr;
   this->Superclass::ReleaseGraphicsResources(win);
@@ -265,7 +253,7 @@ void vtkSLIMMapper::SetTreeCut(vtkSLIMTreeCut* cut)
   if (cut != this->Internals->Cut)
   {
     this->Internals->Cut = cut;
-    this->Internals->UploadValid = false;
+    this->Internals->Drawn.Invalidate();
     this->Modified();
   }
 }
@@ -286,29 +274,19 @@ vtkMTimeType vtkSLIMMapper::GetMTime()
 void vtkSLIMMapper::SetNodeIds(vtkIdList* ids)
 {
   auto& in = *this->Internals;
-  if (!ids)
+  if (!ids && !in.Drawn.GetUsesNodeIds())
   {
-    if (in.UseNodeIds)
-    {
-      in.UseNodeIds = false;
-      this->Modified();
-    }
     return;
   }
-  in.ExplicitIds.resize(static_cast<size_t>(ids->GetNumberOfIds()));
-  for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
-  {
-    in.ExplicitIds[i] = static_cast<unsigned int>(ids->GetId(i));
-  }
+  in.Drawn.SetNodeIds(ids);
   in.WarnedIds = false;
-  in.UseNodeIds = true;
   this->Modified();
 }
 
 //------------------------------------------------------------------------------
 bool vtkSLIMMapper::GetUsesNodeIds() const
 {
-  return this->Internals->UseNodeIds;
+  return this->Internals->Drawn.GetUsesNodeIds();
 }
 
 //------------------------------------------------------------------------------
@@ -368,7 +346,7 @@ void vtkSLIMMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor*)
   vtkPolyData* poly = this->CurrentInput;
   in.BuiltInput = poly;
   in.BuildTime.Modified();
-  in.UploadValid = false;
+  in.Drawn.Invalidate();
   in.ScalarSource = this->ColoringArray(in.ScalarComponent);
   in.ScalarSourceTime = in.ScalarSource ? in.ScalarSource->GetMTime() : 0;
   in.BuiltWithScalars = in.ScalarSource != nullptr;
@@ -754,7 +732,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     return;
   }
 
-  in.Frame.ResolveRect(in.DrawnBounds, in.ResolveRect);
+  in.Frame.ResolveRect(in.Drawn.SphereBounds, in.ResolveRect);
   if (this->DisplayMode == BILLBOARDS)
   {
     // The point-sprite squares reach beyond the spheres' bound.
@@ -780,9 +758,11 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
   in.MaxPointSize = this->MaximumPointSpriteSize > 0.0
     ? std::min(in.ImplementationPointSize, static_cast<float>(this->MaximumPointSpriteSize))
     : in.ImplementationPointSize;
-  in.DrawQuads[0] = in.Frame.MayNeedQuads(1.0, in.MaxRadius, in.CenterBounds, in.MaxPointSize);
-  in.DrawQuads[1] =
-    in.Frame.MayNeedQuads(this->BlendRadiusFactor, in.MaxRadius, in.CenterBounds, in.MaxPointSize);
+  const vtkSLIMDrawnNodes& drawn = in.Drawn;
+  in.DrawQuads[0] =
+    in.Frame.MayNeedQuads(1.0, drawn.MaxRadius, drawn.CenterBounds, in.MaxPointSize);
+  in.DrawQuads[1] = in.Frame.MayNeedQuads(
+    this->BlendRadiusFactor, drawn.MaxRadius, drawn.CenterBounds, in.MaxPointSize);
 
   // Billboards and the resolve rectangle are never to be culled by the actor's face
   // culling (restored on return).
@@ -852,7 +832,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
   }
   in.LastWindow = renWin;
   in.LastFrameEmpty = false;
-  this->NumberOfDrawnNodes = static_cast<vtkIdType>(in.IndexCount);
+  this->NumberOfDrawnNodes = static_cast<vtkIdType>(in.Drawn.GetCount());
 }
 
 //------------------------------------------------------------------------------
@@ -872,7 +852,7 @@ bool vtkSLIMMapper::DrawNodes(vtkOpenGLHelper& bo,
     bo.Program->SetUniformi("slimNearestHit", hits->GetTextureUnit());
   }
   in.NearestHitBO.IBO->Bind();
-  glDrawElements(GL_POINTS, static_cast<GLsizei>(in.IndexCount), GL_UNSIGNED_INT, nullptr);
+  glDrawElements(GL_POINTS, static_cast<GLsizei>(in.Drawn.GetCount()), GL_UNSIGNED_INT, nullptr);
   in.NearestHitBO.IBO->Release();
   return true;
 }
@@ -1151,113 +1131,51 @@ int vtkSLIMMapper::AddLevelsToLODProp3D(vtkLODProp3D* prop,
 bool vtkSLIMMapper::UpdateCut(vtkActor* act)
 {
   auto& in = *this->Internals;
-  const std::vector<unsigned int>* ids = nullptr;
-  std::vector<unsigned int> valid;
-  bool sameCut = false; // the tree cut kept its last result (and that was uploaded)
   vtkSLIMTreeCut* cut = in.Cut;
-  if (in.UseNodeIds)
+  // Level of detail: adapt the thresholds to the time the renderer allots.
+  const int mode = cut->GetMode();
+  const bool screen = mode == vtkSLIMTreeCut::SCREEN_RADIUS || mode == vtkSLIMTreeCut::SCREEN_ERROR;
+  const double still = cut->GetPixelThreshold();
+  double scale = 1.0;
+  if (!in.Drawn.GetUsesNodeIds() && screen && this->AdaptPixelThreshold && still > 0.0)
   {
-    valid.reserve(in.ExplicitIds.size());
-    for (unsigned int id : in.ExplicitIds)
+    const double allotted = act->GetAllocatedRenderTime();
+    if (allotted < 1.0 && this->LastFrameTime > 0.0)
     {
-      if (static_cast<vtkIdType>(id) < in.Nodes.GetNumberOfNodes())
+      const double maximum = std::max(this->MaximumPixelThreshold / still, 1.0);
+      scale = std::max(this->EffectivePixelThreshold / still, 1.0);
+      if (this->LastFrameTime > allotted)
       {
-        valid.push_back(id);
+        scale = std::min(scale * 1.5, maximum);
+      }
+      else if (this->LastFrameTime < 0.5 * allotted)
+      {
+        scale = std::max(scale / 1.25, 1.0);
       }
     }
-    if (valid.size() != in.ExplicitIds.size() && !in.WarnedIds)
-    {
-      in.WarnedIds = true;
-      vtkWarningMacro(<< in.ExplicitIds.size() - valid.size()
-                      << " node ids are not in the tree and are ignored.");
-    }
-    ids = &valid;
-    this->NumberOfCulledNodes = 0;
-    this->NumberOfVisitedNodes = 0;
-    this->LastCutTime = 0.0;
   }
-  else
-  {
-    // Level of detail: adapt the thresholds to the time the renderer allots.
-    const int mode = cut->GetMode();
-    const bool screen = mode == vtkSLIMTreeCut::SCREEN_RADIUS || mode == vtkSLIMTreeCut::SCREEN_ERROR;
-    const double still = cut->GetPixelThreshold();
-    double scale = 1.0;
-    if (screen && this->AdaptPixelThreshold && still > 0.0)
-    {
-      const double allotted = act->GetAllocatedRenderTime();
-      if (allotted < 1.0 && this->LastFrameTime > 0.0)
-      {
-        const double maximum = std::max(this->MaximumPixelThreshold / still, 1.0);
-        scale = std::max(this->EffectivePixelThreshold / still, 1.0);
-        if (this->LastFrameTime > allotted)
-        {
-          scale = std::min(scale * 1.5, maximum);
-        }
-        else if (this->LastFrameTime < 0.5 * allotted)
-        {
-          scale = std::max(scale / 1.25, 1.0);
-        }
-      }
-    }
-    this->EffectivePixelThreshold = still * scale;
+  this->EffectivePixelThreshold = still * scale;
+  cut->SetThresholdScale(scale);
+  // Culling must keep every node that can reach a pixel: the blend sphere in pass 2.
+  cut->SetCullRadiusFactor(std::max(1.0, this->BlendRadiusFactor));
 
-    const double start = vtkTimerLog::GetUniversalTime();
-    cut->SetTree(this->CurrentInput);
-    cut->SetThresholdScale(scale);
-    // Culling must keep every node that can reach a pixel: the blend sphere in pass 2.
-    cut->SetCullRadiusFactor(std::max(1.0, this->BlendRadiusFactor));
-    if (cut->GetFrustumCulling() || screen)
-    {
-      double modelToClip[16];
-      in.Frame.ModelToClip(modelToClip);
-      double eye[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        eye[k] = in.Frame.EyeMC[k] + in.Frame.Shift[k];
-      }
-      cut->SetView(modelToClip, in.Frame.ViewportSize[1], eye, in.Frame.Parallel);
-    }
-    else
-    {
-      cut->ClearView();
-    }
-    const vtkMTimeType cutBefore = cut->GetCutTime();
-    cut->Update();
-    // A cut kept from the last frame (nothing changed) keeps its time and statistics.
-    if (cut->GetCutTime() != cutBefore)
-    {
-      in.TreeCutTime = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
-    }
-    this->LastCutTime = in.TreeCutTime;
-    sameCut = cut->GetCutTime() != 0 && cut->GetCutTime() == cutBefore &&
-      in.UploadedCut == cut->GetCutTime();
-    this->NumberOfCulledNodes = cut->GetNumberOfCulledNodes();
-    this->NumberOfVisitedNodes = cut->GetNumberOfVisitedNodes();
-    ids = &cut->GetCut();
-  }
-  // Upload the indices only when the cut changed.
-  if (!in.UploadValid || (!sameCut && *ids != in.Uploaded))
+  const size_t ignored = in.Drawn.Select(cut, cut->GetFrustumCulling() || screen,
+    this->CurrentInput, in.Nodes, in.Frame, in.NearestHitBO.IBO);
+  if (ignored && !in.WarnedIds)
   {
-    in.Uploaded = *ids;
-    in.IndexCount = ids->size();
-    // The box of the drawn spheres, for the resolve's rectangle, and of their centres
-    // with their largest radius, for the quad draws' bound.
-    in.Nodes.ComputeBounds(*ids, in.DrawnBounds, in.CenterBounds, in.MaxRadius);
-    if (!ids->empty())
-    {
-      in.NearestHitBO.IBO->Upload(*ids, vtkOpenGLBufferObject::ElementArrayBuffer);
-    }
-    in.NearestHitBO.IBO->IndexCount = in.IndexCount;
-    // Non-zero counts make the base bind the VAO of every pass (and attributes).
-    in.NearestHitQuadBO.IBO->IndexCount = in.IndexCount;
-    in.BlendBO.IBO->IndexCount = in.IndexCount;
-    in.BlendQuadBO.IBO->IndexCount = in.IndexCount;
-    in.ResolveBO.IBO->IndexCount = 4;
-    in.UploadValid = true;
+    in.WarnedIds = true;
+    vtkWarningMacro(<< ignored << " node ids are not in the tree and are ignored.");
   }
-  in.UploadedCut = in.UseNodeIds ? 0 : cut->GetCutTime();
-  return in.IndexCount > 0;
+  this->LastCutTime = in.Drawn.GetCutTime();
+  this->NumberOfCulledNodes = in.Drawn.GetNumberOfCulledNodes();
+  this->NumberOfVisitedNodes = in.Drawn.GetNumberOfVisitedNodes();
+  // Non-zero counts make the base bind the VAO of every pass (and attributes).
+  const size_t count = in.Drawn.GetCount();
+  in.NearestHitQuadBO.IBO->IndexCount = count;
+  in.BlendBO.IBO->IndexCount = count;
+  in.BlendQuadBO.IBO->IndexCount = count;
+  in.ResolveBO.IBO->IndexCount = 4;
+  return count > 0;
 }
 
 //------------------------------------------------------------------------------
@@ -1338,8 +1256,8 @@ void vtkSLIMMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Orientation: " << this->Orientation << "\n";
   os << indent << "TreeCut:\n";
   this->Internals->Cut->PrintSelf(os, indent.GetNextIndent());
-  os << indent << "UsesNodeIds: " << (this->Internals->UseNodeIds ? "On" : "Off") << " ("
-     << this->Internals->ExplicitIds.size() << " ids)\n";
+  os << indent << "UsesNodeIds: " << (this->Internals->Drawn.GetUsesNodeIds() ? "On" : "Off")
+     << " (" << this->Internals->Drawn.GetNumberOfNodeIds() << " ids)\n";
   os << indent << "AdaptPixelThreshold: " << (this->AdaptPixelThreshold ? "On" : "Off") << "\n";
   os << indent << "MaximumPixelThreshold: " << this->MaximumPixelThreshold << "\n";
   os << indent << "NumberOfCulledNodes: " << this->NumberOfCulledNodes << "\n";
