@@ -225,7 +225,7 @@ if ("egl" IN_LIST SLIM_TEST_BACKENDS)
   set(bench_out "${CMAKE_CURRENT_BINARY_DIR}/bench")
   _slim_backend_environment(egl env)
   add_test(NAME SLIM::Cli-BenchTable-egl
-    COMMAND "$<TARGET_FILE:slim>" bench generated --size 96x96 --frames 3 --warmup 1
+    COMMAND "$<TARGET_FILE:slim>" bench table generated --size 96x96 --frames 3 --warmup 1
       --generated-points 8000 --csv "${bench_out}")
   set_tests_properties(SLIM::Cli-BenchTable-egl PROPERTIES
     LABELS "cli;egl"
@@ -241,8 +241,8 @@ if ("egl" IN_LIST SLIM_TEST_BACKENDS)
   # The LOD sweep with the error-guarded cut: one row per zoom and threshold, the worst
   # case per threshold, and its CSV.
   add_test(NAME SLIM::Cli-BenchLodSweep-egl
-    COMMAND "$<TARGET_FILE:slim>" bench generated --size 96x96 --frames 3 --warmup 1
-      --generated-points 8000 --lod-sweep 2,8 --lod-zooms 0.5,1 --lod-cut error
+    COMMAND "$<TARGET_FILE:slim>" bench lod generated --size 96x96 --frames 3 --warmup 1
+      --generated-points 8000 --thresholds 2,8 --zooms 0.5,1 --lod-cut error
       --csv "${bench_out}/sweep")
   set_tests_properties(SLIM::Cli-BenchLodSweep-egl PROPERTIES
     LABELS "cli;egl"
@@ -253,8 +253,8 @@ if ("egl" IN_LIST SLIM_TEST_BACKENDS)
   # as close to the reference (single-digit percentages: its silhouettes are antialiased);
   # a broken downsampling would put them far from it.
   add_test(NAME SLIM::Cli-BenchLodReference-egl
-    COMMAND "$<TARGET_FILE:slim>" bench generated --size 96x96 --frames 3 --warmup 1
-      --generated-points 8000 --lod-sweep 2 --lod-zooms 1 --lod-reference 2
+    COMMAND "$<TARGET_FILE:slim>" bench lod generated --size 96x96 --frames 3 --warmup 1
+      --generated-points 8000 --thresholds 2 --zooms 1 --reference 2
       --csv "${bench_out}/reference")
   set_tests_properties(SLIM::Cli-BenchLodReference-egl PROPERTIES
     LABELS "cli;egl"
@@ -262,25 +262,33 @@ if ("egl" IN_LIST SLIM_TEST_BACKENDS)
     PASS_REGULAR_EXPRESSION "\\| leaves vs 2x2 reference \\| LOD vs 2x2 reference \\|[^\n]*\n[^\n]*\n\\| generated +\\| +1.00 \\| +2.00 \\|[^\n]*\\| +[0-9]\\.[0-9]+% \\| +[0-9]\\.[0-9]+% \\|\n.*2.00 px: most pixels differing [0-9.]+%, speed-up [0-9.]+x to [0-9.]+x; LOD farther from the reference than the leaves by at most -?0\\.[0-9]+ points.*wrote [^\n]*lod_sweep.csv"
     FAIL_REGULAR_EXPRESSION "ERROR: ")
   add_test(NAME SLIM::Cli-BenchLodReferenceBad
-    COMMAND "$<TARGET_FILE:slim>" bench generated --lod-sweep 2 --lod-reference 1)
+    COMMAND "$<TARGET_FILE:slim>" bench lod generated --thresholds 2 --reference 1)
   set_tests_properties(SLIM::Cli-BenchLodReferenceBad PROPERTIES
     LABELS "cli"
     ENVIRONMENT "${env}"
-    PASS_REGULAR_EXPRESSION "--lod-reference must be 0 \\(none\\) or 2 or more")
+    PASS_REGULAR_EXPRESSION "^slim: --reference must be 0 \\(none\\) or 2 or more")
+  # The supersampled reference belongs to `bench lod` alone: `bench table` refuses it.
   add_test(NAME SLIM::Cli-BenchLodReferenceAlone
-    COMMAND "$<TARGET_FILE:slim>" bench generated --lod-reference 2)
+    COMMAND "$<TARGET_FILE:slim>" bench table generated --reference 2)
   set_tests_properties(SLIM::Cli-BenchLodReferenceAlone PROPERTIES
     LABELS "cli"
     ENVIRONMENT "${env}"
-    PASS_REGULAR_EXPRESSION "--lod-reference applies to --lod-sweep only")
+    PASS_REGULAR_EXPRESSION "^The following argument was not expected: --reference")
+  # The spellings before the subcommands fail, naming the new one.
+  add_test(NAME SLIM::Cli-BenchRemovedSpelling
+    COMMAND "$<TARGET_FILE:slim>" bench --render generated)
+  set_tests_properties(SLIM::Cli-BenchRemovedSpelling PROPERTIES
+    LABELS "cli"
+    ENVIRONMENT "${env}"
+    PASS_REGULAR_EXPRESSION "^--render: is now `slim bench render`")
   add_test(NAME SLIM::Cli-BenchLodSweepBad
-    COMMAND "$<TARGET_FILE:slim>" bench generated --lod-sweep 2,0.01)
+    COMMAND "$<TARGET_FILE:slim>" bench lod generated --thresholds 2,0.01)
   set_tests_properties(SLIM::Cli-BenchLodSweepBad PROPERTIES
     LABELS "cli"
     ENVIRONMENT "${env}"
-    PASS_REGULAR_EXPRESSION "--lod-sweep thresholds must lie in")
+    PASS_REGULAR_EXPRESSION "^slim: --thresholds must lie in")
   add_test(NAME SLIM::Cli-BenchRender-egl
-    COMMAND "$<TARGET_FILE:slim>" bench --render generated --size 96x96 --frames 3 --warmup 1
+    COMMAND "$<TARGET_FILE:slim>" bench render generated --size 96x96 --frames 3 --warmup 1
       --generated-points 8000)
   set_tests_properties(SLIM::Cli-BenchRender-egl PROPERTIES
     LABELS "cli;egl"

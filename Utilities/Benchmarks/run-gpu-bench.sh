@@ -1,14 +1,15 @@
 #!/bin/sh
 # One short benchmark run for a machine with an NVIDIA GPU, headless through an EGL device
 # (no X server): builds `slim` if needed, probes the context (`slim info --gl`), then runs
-# Table 1 (`slim bench --csv OUT`) and the frame-rate / billboard figures
-# (`slim bench --render`) and prints them. A few minutes at most.
+# Table 1 (`slim bench table --csv OUT`), the LOD sweeps (`slim bench lod`) and the
+# frame-rate / billboard figures (`slim bench render`) and prints them. A few minutes at most.
 #
 #   Utilities/Benchmarks/run-gpu-bench.sh [OUT]       (default OUT: $OUT/slim-bench, else
 #                                                      build-gpu/bench)
 # Environment: SLIM_BENCH_BUILD (build folder, default build-gpu), SLIM_SHARED_DIR (folder
 # with data/slim and data/models; default ../shared beside the repository, if present;
-# without it only the generated models run), SLIM_BENCH_ARGS (extra `slim bench` options).
+# without it only the generated models run), SLIM_BENCH_ARGS (extra options of `slim bench
+# table` and `slim bench render`: those they share, e.g. --size, --backend, models).
 set -eu
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -54,22 +55,22 @@ timeout 60 "$build/bin/slim" info --gl --backend egl 2>&1 | tee -a "$log"
 # Table 1 on every model available (the shared scans with the shared data; the generated
 # torus and the dense LOD torus always). The trees are kept for the LOD sweep below.
 trees=$build/bench-trees
-say "== slim bench --csv $out"
+say "== slim bench table --csv $out"
 # shellcheck disable=SC2086
-timeout 300 "$build/bin/slim" bench --csv "$out" --frames 50 --warmup 5 --max-seconds 5 \
+timeout 300 "$build/bin/slim" bench table --csv "$out" --frames 50 --warmup 5 --max-seconds 5 \
   --cpu-frames 2 --save-trees "$trees" ${SLIM_BENCH_ARGS:-} 2>&1 | tee -a "$log"
 
 # LOD speed-up and fidelity on the dense torus per threshold and zoom, both cuts.
 for cut in radius error; do
-  say "== slim bench --lod-sweep ($cut cut, dense)"
-  timeout 120 "$build/bin/slim" bench "$trees/dense.vtp" --lod-sweep 1,2,3,4 \
-    --lod-zooms 0.5,1,1.6 --lod-cut "$cut" --lod-reference 4 --frames 20 --warmup 3 --max-seconds 2 \
+  say "== slim bench lod ($cut cut, dense)"
+  timeout 120 "$build/bin/slim" bench lod "$trees/dense.vtp" --thresholds 1,2,3,4 \
+    --zooms 0.5,1,1.6 --lod-cut "$cut" --reference 4 --frames 20 --warmup 3 --max-seconds 2 \
     2>&1 | tee -a "$log" || say "(LOD sweep failed or timed out)"
 done
 
-say "== slim bench --render"
+say "== slim bench render"
 # shellcheck disable=SC2086
-timeout 240 "$build/bin/slim" bench --render --frames 50 --warmup 5 --max-seconds 5 \
+timeout 240 "$build/bin/slim" bench render --frames 50 --warmup 5 --max-seconds 5 \
   --cpu-frames 2 ${SLIM_BENCH_ARGS:-} 2>&1 | tee "$out/render.md" | tee -a "$log"
 
 say "== $out/table1.md"

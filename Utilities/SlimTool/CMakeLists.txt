@@ -13,7 +13,18 @@ add_executable(slim
   SlimConvert.cxx
   SlimFit.cxx
   SlimRender.cxx
+  SlimBench.h
   SlimBench.cxx
+  SlimBenchBillboards.h
+  SlimBenchBillboards.cxx
+  SlimBenchCut.h
+  SlimBenchCut.cxx
+  SlimBenchFormat.cxx
+  SlimBenchLod.cxx
+  SlimBenchModels.cxx
+  SlimBenchRender.cxx
+  SlimBenchTable.cxx
+  SlimBenchTiming.cxx
   SlimTreeFile.h
   SlimTreeFile.cxx)
 target_link_libraries(slim PRIVATE

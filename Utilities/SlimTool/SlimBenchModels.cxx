@@ -1,0 +1,453 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+// `slim bench`: the models. MODEL is a built-in name (moai, dino, feline, armadillo, dragon,
+// lucy, pai, bunny, igea: from ../shared/data; generated, dense: made here) or a file (SLIM
+// tree, mesh or point cloud, fitted first).
+//
+// ReadOFF is the bench's own parser of the meshes' OFF files (for the vtkPolyDataMapper
+// comparison); it is to give way to vtkSLIMPointCloudReader's, and nothing else here uses it.
+#include "SlimBench.h"
+#include "SlimTreeFile.h"
+
+#include "vtkSLIMFitter.h"
+#include "vtkSLIMTree.h"
+#include "vtkSLIMWriter.h"
+
+#include "vtkAbstractPolyDataReader.h"
+#include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkNew.h"
+#include "vtkOBJReader.h"
+#include "vtkPLYReader.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSTLReader.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace slim
+{
+namespace bench
+{
+namespace
+{
+/// ASCII OFF / COFF / NOFF (vertex positions and polygonal faces only).
+vtkSmartPointer<vtkPolyData> ReadOFF(const std::string& path)
+{
+  std::ifstream in(path);
+  std::string word;
+  auto next = [&](std::string& token)
+  {
+    while (in >> token)
+    {
+      if (token[0] == '#')
+      {
+        std::string rest;
+        std::getline(in, rest);
+        continue;
+      }
+      return true;
+    }
+    return false;
+  };
+  if (!next(word) || word.find("OFF") == std::string::npos)
+  {
+    return nullptr;
+  }
+  std::string t;
+  long long nv = 0, nf = 0, ne = 0;
+  if (!next(t))
+  {
+    return nullptr;
+  }
+  nv = std::atoll(t.c_str());
+  if (!(in >> nf >> ne) || nv <= 0)
+  {
+    return nullptr;
+  }
+  vtkNew<vtkPoints> points;
+  points->SetNumberOfPoints(nv);
+  std::string rest;
+  std::getline(in, rest);
+  for (long long i = 0; i < nv; ++i)
+  {
+    std::string lineText;
+    do
+    {
+      if (!std::getline(in, lineText))
+      {
+        return nullptr;
+      }
+    } while (lineText.find_first_not_of(" \t\r") == std::string::npos || lineText[0] == '#');
+    std::istringstream ls(lineText);
+    double x[3];
+    if (!(ls >> x[0] >> x[1] >> x[2]))
+    {
+      return nullptr;
+    }
+    points->SetPoint(i, x);
+  }
+  vtkNew<vtkCellArray> polys;
+  for (long long f = 0; f < nf; ++f)
+  {
+    long long n = 0;
+    if (!(in >> n) || n < 3)
+    {
+      return nullptr;
+    }
+    std::vector<vtkIdType> ids(static_cast<size_t>(n));
+    for (auto& id : ids)
+    {
+      long long v = 0;
+      if (!(in >> v) || v < 0 || v >= nv)
+      {
+        return nullptr;
+      }
+      id = static_cast<vtkIdType>(v);
+    }
+    std::getline(in, rest); // face colours
+    polys->InsertNextCell(static_cast<vtkIdType>(n), ids.data());
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  return mesh;
+}
+
+} // namespace
+
+/// The polygons of a mesh file (ply, obj, off, stl), or nullptr.
+vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
+{
+  const std::string ext =
+    vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(path));
+  vtkSmartPointer<vtkPolyData> mesh;
+  if (ext == ".off")
+  {
+    mesh = ReadOFF(path);
+  }
+  else if (ext == ".ply" || ext == ".obj" || ext == ".stl")
+  {
+    vtkSmartPointer<vtkAbstractPolyDataReader> reader;
+    if (ext == ".ply")
+    {
+      reader = vtkSmartPointer<vtkPLYReader>::New();
+    }
+    else if (ext == ".obj")
+    {
+      reader = vtkSmartPointer<vtkOBJReader>::New();
+    }
+    else
+    {
+      reader = vtkSmartPointer<vtkSTLReader>::New();
+    }
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    mesh = reader->GetOutput();
+  }
+  if (!mesh || mesh->GetNumberOfPolys() == 0)
+  {
+    return nullptr;
+  }
+  return mesh;
+}
+
+namespace
+{
+/// Fits oriented points (default options but the tolerance); prints what it did.
+vtkSmartPointer<vtkPolyData> Fit(vtkPolyData* points, double tolerance, const std::string& what)
+{
+  vtkNew<vtkSLIMFitter> fitter;
+  fitter->SetInputData(points);
+  fitter->SetTolerance(tolerance);
+  fitter->ComputeBlendedErrorOff();
+  const auto start = std::chrono::steady_clock::now();
+  fitter->Update();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  vtkSmartPointer<vtkPolyData> tree = fitter->GetOutput();
+  if (!tree || tree->GetNumberOfPoints() == 0)
+  {
+    return nullptr;
+  }
+  std::cerr << "slim bench: fitted " << what << ": " << Grouped(points->GetNumberOfPoints())
+            << " points, tolerance " << tolerance << " -> " << Grouped(tree->GetNumberOfPoints())
+            << " nodes (" << Grouped(vtkSLIMTree::GetNumberOfLeaves(tree)) << " leaves) in "
+            << Fixed(seconds, 1) << " s\n";
+  return tree;
+}
+
+/// The generated shape: a torus (R = 1, r = 0.4) whose tube radius varies with a few
+/// bumps, r(u, v) = 0.4 (1 + 0.12 sin(5u) cos(3v) + detail sin(48u) sin(20v)), sampled on
+/// a staggered (u, v) grid of about `n` points with exact outward normals (cross product
+/// of the partial derivatives).
+vtkSmartPointer<vtkPolyData> GeneratedPoints(int n, double detail)
+{
+  const double R = 1.0, r0 = 0.4;
+  auto radius = [&](double u, double v)
+  {
+    return r0 *
+      (1.0 + 0.12 * std::sin(5 * u) * std::cos(3 * v) +
+        detail * std::sin(48 * u) * std::sin(20 * v));
+  };
+  auto point = [&](double u, double v, double p[3])
+  {
+    const double r = radius(u, v);
+    const double rho = R + r * std::cos(v);
+    p[0] = rho * std::cos(u);
+    p[1] = rho * std::sin(u);
+    p[2] = r * std::sin(v);
+  };
+  const int nv = std::max(8, static_cast<int>(std::lround(std::sqrt(n * r0 / R))));
+  const int nu = std::max(8, n / nv);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkDoubleArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  vtkNew<vtkCellArray> verts;
+  const double h = 1e-6;
+  for (int i = 0; i < nu; ++i)
+  {
+    for (int j = 0; j < nv; ++j)
+    {
+      // Rows offset by half a step: a staggered grid.
+      const double u = 2 * Pi * (i + 0.5 * (j % 2)) / nu, v = 2 * Pi * (j + 0.5) / nv;
+      double p[3], pu0[3], pu1[3], pv0[3], pv1[3];
+      point(u, v, p);
+      point(u - h, v, pu0);
+      point(u + h, v, pu1);
+      point(u, v - h, pv0);
+      point(u, v + h, pv1);
+      double du[3], dv[3], nrm[3];
+      for (int d = 0; d < 3; ++d)
+      {
+        du[d] = pu1[d] - pu0[d];
+        dv[d] = pv1[d] - pv0[d];
+      }
+      nrm[0] = du[1] * dv[2] - du[2] * dv[1];
+      nrm[1] = du[2] * dv[0] - du[0] * dv[2];
+      nrm[2] = du[0] * dv[1] - du[1] * dv[0];
+      const double len = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+      // Outward: away from the tube's core circle.
+      const double core[3] = { R * std::cos(u), R * std::sin(u), 0.0 };
+      const double out = (p[0] - core[0]) * nrm[0] + (p[1] - core[1]) * nrm[1] + p[2] * nrm[2];
+      const double sign = out < 0 ? -1.0 : 1.0;
+      for (double& c : nrm)
+      {
+        c *= sign / len;
+      }
+      const vtkIdType id = points->InsertNextPoint(p);
+      normals->InsertNextTuple(nrm);
+      verts->InsertNextCell(1, &id);
+    }
+  }
+  auto cloud = vtkSmartPointer<vtkPolyData>::New();
+  cloud->SetPoints(points);
+  cloud->SetVerts(verts);
+  cloud->GetPointData()->SetNormals(normals);
+  return cloud;
+}
+
+/// ../shared/data (or --data, or $SLIM_SHARED_DIR/data).
+std::string DataDirectory(const BenchOptions& opt)
+{
+  if (!opt.Data.empty())
+  {
+    return opt.Data;
+  }
+  if (const char* env = std::getenv("SLIM_SHARED_DIR"))
+  {
+    if (*env)
+    {
+      return std::string(env) + "/data";
+    }
+  }
+  return "../shared/data";
+}
+
+bool LoadTreeOrFit(const std::string& path, double tolerance, Model& model, std::string& why)
+{
+  slim::LoadedSurface surface;
+  if (!slim::LoadTreeOrFit(path, tolerance, surface, why))
+  {
+    return false;
+  }
+  model.Tree = surface.Tree;
+  const std::string file = vtksys::SystemTools::GetFilenameName(path);
+  if (surface.FittedPoints == 0)
+  {
+    model.Source = file;
+    return true;
+  }
+  std::cerr << "slim bench: fitted " << file << ": " << Grouped(surface.FittedPoints)
+            << " points, tolerance " << tolerance << " -> "
+            << Grouped(model.Tree->GetNumberOfPoints()) << " nodes ("
+            << Grouped(vtkSLIMTree::GetNumberOfLeaves(model.Tree)) << " leaves) in "
+            << Fixed(surface.FitSeconds, 1) << " s\n";
+  std::ostringstream s;
+  s << file << " fitted, tolerance " << tolerance;
+  model.Source = s.str();
+  return true;
+}
+
+const std::vector<std::string>& BuiltinNames()
+{
+  // The paper's models first, in its Table 1 order, then the other shared scans.
+  static const std::vector<std::string> names = { "moai",
+    "dino",
+    "feline",
+    "armadillo",
+    "dragon",
+    "lucy",
+    "pai",
+    "bunny",
+    "igea",
+    "generated",
+    "dense" };
+  return names;
+}
+
+/// A built-in model or a file; `available` false (no error) when shared data is missing.
+bool LoadModelTree(const BenchOptions& opt,
+  const std::string& name,
+  Model& model,
+  bool& available,
+  std::string& why)
+{
+  available = true;
+  model.Name = name;
+  const std::string data = DataDirectory(opt);
+  struct Shared
+  {
+    const char* Name;
+    const char* Tree;
+    const char* Mesh;
+  };
+  // Point sets with native normals where the data has them, else the mesh (fitted from
+  // its vertices and their area-weighted normals). igea.ply's triangles are strips, which
+  // vtkPLYReader does not read, so it has no polygon comparison.
+  static const Shared shared[] = { { "moai", "slim/moai_0.02.slim2", "models/moai.off" },
+    { "dino", "models/dino.off", "models/dino.off" },
+    { "feline", "models/feline.off", "models/feline.off" },
+    { "armadillo", "models/armadillo_pts.xyz", "models/armadillo.obj" },
+    { "dragon", "models/xyzrgb_dragon.obj", "models/xyzrgb_dragon.obj" },
+    { "lucy", "models/lucy.obj", "models/lucy.obj" },
+    { "pai", "slim/pai.slim2t", "" },
+    { "bunny", "models/bunny_pts.xyz", "models/bunny.ply" },
+    { "igea", "models/igea_pts.ply", "" } };
+  for (const Shared& s : shared)
+  {
+    if (name == s.Name)
+    {
+      const std::string path = data + "/" + s.Tree;
+      if (!vtksys::SystemTools::FileExists(path, true))
+      {
+        available = false;
+        why = path + " is not there";
+        return false;
+      }
+      if (!LoadTreeOrFit(path, opt.Tolerance, model, why))
+      {
+        return false;
+      }
+      const std::string mesh = data + "/" + s.Mesh;
+      if (*s.Mesh && vtksys::SystemTools::FileExists(mesh, true))
+      {
+        model.MeshPath = mesh;
+      }
+      return true;
+    }
+  }
+  if (name == "generated" || name == "dense")
+  {
+    const bool dense = name == "dense";
+    const int n = dense ? opt.DensePoints : opt.GeneratedPoints;
+    const double tolerance = dense ? opt.DenseTolerance : opt.Tolerance;
+    vtkSmartPointer<vtkPolyData> cloud = GeneratedPoints(n, dense ? opt.DenseDetail : 0.0);
+    model.Tree = Fit(cloud, tolerance, "bumpy torus");
+    if (!model.Tree)
+    {
+      why = "fitting the generated torus gave no tree";
+      return false;
+    }
+    std::ostringstream s;
+    s << "bumpy torus, " << Grouped(cloud->GetNumberOfPoints()) << " points fitted, tolerance "
+      << tolerance;
+    model.Source = s.str();
+    return true;
+  }
+  if (!vtksys::SystemTools::FileExists(name, true))
+  {
+    std::string names;
+    for (const std::string& n : BuiltinNames())
+    {
+      names += (names.empty() ? "" : ", ") + n;
+    }
+    why = "'" + name + "' is neither a model name (" + names + ") nor a file";
+    return false;
+  }
+  model.Name = vtksys::SystemTools::GetFilenameWithoutLastExtension(name);
+  if (!LoadTreeOrFit(name, opt.Tolerance, model, why))
+  {
+    return false;
+  }
+  if (ReadMesh(name))
+  {
+    model.MeshPath = name;
+  }
+  return true;
+}
+
+} // namespace
+
+bool LoadModel(const BenchOptions& opt,
+  const std::string& name,
+  Model& model,
+  bool& available,
+  std::string& why)
+{
+  if (!LoadModelTree(opt, name, model, available, why))
+  {
+    return false;
+  }
+  if (!opt.SaveTrees.empty())
+  {
+    vtksys::SystemTools::MakeDirectory(opt.SaveTrees);
+    const std::string path = opt.SaveTrees + "/" + model.Name + ".vtp";
+    if (!slim::WriteTree(model.Tree, path, vtkSLIMWriter::FORMAT_VTP, why))
+    {
+      available = true;
+      return false;
+    }
+    std::cerr << "slim bench: " << model.Name << " tree written to " << path << "\n";
+  }
+  return true;
+}
+
+std::vector<std::string> ModelNames(const BenchOptions& opt, bool withDense)
+{
+  if (!opt.Models.empty())
+  {
+    return opt.Models;
+  }
+  std::vector<std::string> names;
+  for (const std::string& n : BuiltinNames())
+  {
+    if (n != "dense" || withDense)
+    {
+      names.push_back(n);
+    }
+  }
+  return names;
+}
+}
+}
