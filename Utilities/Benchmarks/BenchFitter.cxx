@@ -23,6 +23,8 @@
 #include "vtkSmartPointer.h"
 #include "vtkTimerLog.h"
 
+#include <CLI/CLI.hpp>
+
 #include <sys/resource.h>
 
 #include <cmath>
@@ -172,51 +174,31 @@ int main(int argc, char* argv[])
 {
   vtkIdType n = 1000000;
   double tolerance = 1e-3;
-  bool torus = false;
+  std::string shape = "bumpy";
   double noise = 1e-4; // relative to the bounding-box diagonal
   std::vector<int> threads = { 1, 2 };
-  for (int i = 1; i < argc; ++i)
+  CLI::App app{ "Speed of vtkSLIMFitter on generated oriented points, 1 and 2 threads side by "
+                "side" };
+  app.add_option("--points", n, "Points generated")
+    ->check(CLI::Range(vtkIdType(100), vtkIdType(1) << 40))
+    ->capture_default_str();
+  app.add_option("--tolerance", tolerance, "Fit tolerance")->capture_default_str();
+  app.add_option("--shape", shape, "Generated shape")
+    ->check(CLI::IsMember({ "bumpy", "torus" }))
+    ->capture_default_str();
+  app.add_option("--noise", noise, "Gaussian noise along the normals, times the diagonal")
+    ->capture_default_str();
+  app.add_option("--threads", threads, "Thread counts, comma-separated")
+    ->delimiter(',')
+    ->check(CLI::Range(1, 4096))
+    ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  if (threads.empty())
   {
-    const std::string arg = argv[i];
-    const bool more = i + 1 < argc;
-    if (arg == "--points" && more)
-    {
-      n = std::atoll(argv[++i]);
-    }
-    else if (arg == "--tolerance" && more)
-    {
-      tolerance = std::atof(argv[++i]);
-    }
-    else if (arg == "--shape" && more)
-    {
-      torus = std::string(argv[++i]) == "torus";
-    }
-    else if (arg == "--noise" && more)
-    {
-      noise = std::atof(argv[++i]);
-    }
-    else if (arg == "--threads" && more)
-    {
-      threads.clear();
-      std::stringstream list(argv[++i]);
-      std::string item;
-      while (std::getline(list, item, ','))
-      {
-        threads.push_back(std::max(1, std::atoi(item.c_str())));
-      }
-    }
-    else
-    {
-      std::cerr << "usage: BenchFitter [--points N] [--tolerance E] [--shape bumpy|torus] "
-                   "[--noise S] [--threads 1,2]\n";
-      return 2;
-    }
-  }
-  if (n < 100 || threads.empty())
-  {
-    std::cerr << "BenchFitter: need at least 100 points and one thread count\n";
+    std::cerr << "BenchFitter: --threads wants at least one thread count\n";
     return 2;
   }
+  const bool torus = shape == "torus";
 
   const double diagonal = torus ? std::sqrt(2.7 * 2.7 * 2 + 0.7 * 0.7) : 2.2 * std::sqrt(3.0);
   vtkNew<vtkTimerLog> timer;

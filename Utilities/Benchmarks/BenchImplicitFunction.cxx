@@ -12,6 +12,8 @@
 
 #include "slimSyntheticTrees.h"
 
+#include <CLI/CLI.hpp>
+
 #include "vtkCamera.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
@@ -93,33 +95,21 @@ int main(int argc, char* argv[])
   int leaves = 100000;
   int points = 2000000;
   int image = 512;
-  bool raycast = true;
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string a = argv[i];
-    if (a == "--leaves" && i + 1 < argc)
-    {
-      leaves = std::max(2, std::atoi(argv[++i]));
-    }
-    else if (a == "--points" && i + 1 < argc)
-    {
-      points = std::max(1000, std::atoi(argv[++i]));
-    }
-    else if (a == "--image" && i + 1 < argc)
-    {
-      image = std::max(16, std::atoi(argv[++i]));
-    }
-    else if (a == "--no-raycast")
-    {
-      raycast = false;
-    }
-    else
-    {
-      std::cerr << "usage: " << argv[0]
-                << " [--leaves N] [--points M] [--image W] [--no-raycast]\n";
-      return 2;
-    }
-  }
+  bool noRaycast = false;
+  CLI::App app{ "Speed of vtkSLIMImplicitFunction and vtkSLIMRayCaster on a generated sphere "
+                "tree" };
+  app.add_option("--leaves", leaves, "Leaves of the sphere tree")
+    ->check(CLI::Range(2, 100000000))
+    ->capture_default_str();
+  app.add_option("--points", points, "Evaluation points")
+    ->check(CLI::Range(1000, 1000000000))
+    ->capture_default_str();
+  app.add_option("--image", image, "Ray-cast image width and height")
+    ->check(CLI::Range(16, 16384))
+    ->capture_default_str();
+  app.add_flag("--no-raycast", noRaycast, "Skip the vtkSLIMRayCaster timing");
+  CLI11_PARSE(app, argc, argv);
+  const bool raycast = !noRaycast;
   const int maxThreads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
   std::cout << "machine: " << CpuModel() << ", nproc " << std::thread::hardware_concurrency()
             << ", vtkSMPTools backend " << vtkSMPTools::GetBackend() << " (" << maxThreads

@@ -5,6 +5,8 @@ if (NOT TARGET CLI11::CLI11)
   add_library(CLI11::CLI11 INTERFACE IMPORTED)
   target_include_directories(CLI11::CLI11 INTERFACE "${SLIM_CLI11_INCLUDE_DIR}")
 endif ()
+# Also for the executables of Utilities/Benchmarks, which parse their options with it.
+set_target_properties(CLI11::CLI11 PROPERTIES IMPORTED_GLOBAL TRUE)
 
 add_executable(slim
   SlimMain.cxx
