@@ -178,16 +178,11 @@ int RunLod(const BenchOptions& opt, const LodOptions& lod, const int size[2])
           rows.push_back(row);
         }
       }
-      std::cerr << "slim bench: " << model.Name << " done (" << model.Source << ")\n";
     },
     why);
   if (!loaded)
   {
     return slim::Fail(why);
-  }
-  if (rows.empty())
-  {
-    return slim::Fail("no model to run");
   }
   std::vector<std::string> header = { "model",
     "zoom",

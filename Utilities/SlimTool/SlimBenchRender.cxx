@@ -101,7 +101,6 @@ int RunRender(const BenchOptions& opt, const int size[2])
   }
 
   std::vector<std::vector<std::string>> rows, tight;
-  int ran = 0;
   double moaiFps = NAN;
   double worstRatio = NAN;
   double worstGeometric = NAN;
@@ -182,17 +181,11 @@ int RunRender(const BenchOptions& opt, const int size[2])
       {
         moaiFps = fig.Times.BestFps();
       }
-      ++ran;
-      std::cerr << "slim bench: " << model.Name << " done (" << model.Source << ")\n";
     },
     why);
   if (!loaded)
   {
     return slim::Fail(why);
-  }
-  if (ran == 0)
-  {
-    return slim::Fail("no model to run");
   }
   std::cout << "## Frame rates (" << size[0] << "x" << size[1] << ", leaves)\n\n";
   PrintTable(std::cout,

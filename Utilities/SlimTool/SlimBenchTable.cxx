@@ -88,16 +88,11 @@ int RunTable(const BenchOptions& opt, const TableOptions& tableOpt, const int si
       row.Cpu = 1.0 / CpuReferenceSeconds(model.Tree, renderer, actor, size, opt.CpuFrames);
       renderer->RemoveAllViewProps();
       table.push_back(row);
-      std::cerr << "slim bench: " << model.Name << " done (" << model.Source << ")\n";
     },
     why);
   if (!loaded)
   {
     return slim::Fail(why);
-  }
-  if (table.empty())
-  {
-    return slim::Fail("no model to run");
   }
   const std::string loadEnd = LoadAverage();
 

@@ -341,6 +341,7 @@ bool ForEachModel(const BenchOptions& opt,
   const std::function<void(Model&, MapperScene&)>& visit,
   std::string& why)
 {
+  int visited = 0;
   for (const std::string& name : ModelNames(opt, withDense))
   {
     Model model;
@@ -360,6 +361,13 @@ bool ForEachModel(const BenchOptions& opt,
       return false;
     }
     visit(model, scene);
+    std::cerr << "slim bench: " << model.Name << " done (" << model.Source << ")\n";
+    ++visited;
+  }
+  if (visited == 0)
+  {
+    why = "no model to run";
+    return false;
   }
   return true;
 }
