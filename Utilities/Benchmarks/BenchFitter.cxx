@@ -13,6 +13,8 @@
 #include "vtkSLIMFitter.h"
 #include "vtkSLIMTree.h"
 
+#include "SlimBenchFormat.h"
+
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
@@ -41,21 +43,6 @@
 
 namespace
 {
-std::string CpuModel()
-{
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line))
-  {
-    if (line.rfind("model name", 0) == 0)
-    {
-      const size_t colon = line.find(':');
-      return colon == std::string::npos ? line : line.substr(colon + 2);
-    }
-  }
-  return "unknown";
-}
-
 double PeakMemoryMiB()
 {
   rusage usage;
@@ -207,7 +194,8 @@ int main(int argc, char* argv[])
   timer->StopTimer();
   std::cout << "BenchFitter: vtkSLIMFitter on a generated " << (torus ? "torus" : "bumpy sphere")
             << ", " << n << " points with normals, noise " << noise << " x diagonal\n"
-            << "CPU: " << CpuModel() << ", SMP backend " << vtkSMPTools::GetBackend() << "\n"
+            << "CPU: " << slim::bench::CpuModel() << ", SMP backend "
+            << vtkSMPTools::GetBackend() << "\n"
             << "generated in " << std::fixed << std::setprecision(2) << timer->GetElapsedTime()
             << " s, peak memory so far " << std::setprecision(0) << PeakMemoryMiB()
             << " MiB\n\n";

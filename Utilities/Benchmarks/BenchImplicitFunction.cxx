@@ -12,6 +12,8 @@
 
 #include "slimSyntheticTrees.h"
 
+#include "SlimBenchFormat.h"
+
 #include <CLI/CLI.hpp>
 
 #include "vtkCamera.h"
@@ -39,21 +41,6 @@
 
 namespace
 {
-std::string CpuModel()
-{
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line))
-  {
-    if (line.rfind("model name", 0) == 0)
-    {
-      const size_t colon = line.find(':');
-      return colon == std::string::npos ? line : line.substr(colon + 2);
-    }
-  }
-  return "unknown";
-}
-
 double Seconds(const std::function<void()>& fn)
 {
   vtkNew<vtkTimerLog> timer;
@@ -111,7 +98,8 @@ int main(int argc, char* argv[])
   CLI11_PARSE(app, argc, argv);
   const bool raycast = !noRaycast;
   const int maxThreads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
-  std::cout << "machine: " << CpuModel() << ", nproc " << std::thread::hardware_concurrency()
+  std::cout << "machine: " << slim::bench::CpuModel() << ", nproc "
+            << std::thread::hardware_concurrency()
             << ", vtkSMPTools backend " << vtkSMPTools::GetBackend() << " (" << maxThreads
             << " threads), VTK " << vtkVersion::GetVTKVersion() << "\n";
 

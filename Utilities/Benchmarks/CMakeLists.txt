@@ -1,13 +1,14 @@
 # Benchmark executables: built always, never registered as tests (they print figures;
 # the speed targets are checked by reading them, not by timed tests). Their options are
-# parsed with CLI11, as in `slim` (its target comes from Utilities/SlimTool).
+# parsed with CLI11, as in `slim`; the CLI11 target and slimBenchFormat (the CPU's name)
+# come from Utilities/SlimTool.
 add_executable(BenchImplicitFunction BenchImplicitFunction.cxx)
 target_link_libraries(BenchImplicitFunction PRIVATE
-  CLI11::CLI11 SLIM::Core VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
+  CLI11::CLI11 slimBenchFormat SLIM::Core VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   VTK::RenderingCore)
 target_include_directories(BenchImplicitFunction PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Cxx")
 
 # vtkSLIMFitter: 1 million generated oriented points, 1 vs 2 threads.
 add_executable(BenchFitter BenchFitter.cxx)
 target_link_libraries(BenchFitter PRIVATE
-  CLI11::CLI11 SLIM::Core VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem)
+  CLI11::CLI11 slimBenchFormat SLIM::Core VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem)

@@ -8,6 +8,10 @@ endif ()
 # Also for the executables of Utilities/Benchmarks, which parse their options with it.
 set_target_properties(CLI11::CLI11 PROPERTIES IMPORTED_GLOBAL TRUE)
 
+# The bench's machine description and number formatting, shared with Utilities/Benchmarks.
+add_library(slimBenchFormat STATIC SlimBenchFormat.h SlimBenchFormat.cxx)
+target_include_directories(slimBenchFormat PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+
 add_executable(slim
   SlimMain.cxx
   SlimCommands.h
@@ -21,7 +25,6 @@ add_executable(slim
   SlimBenchBillboards.cxx
   SlimBenchCut.h
   SlimBenchCut.cxx
-  SlimBenchFormat.cxx
   SlimBenchLod.cxx
   SlimBenchModels.cxx
   SlimBenchRender.cxx
@@ -31,6 +34,7 @@ add_executable(slim
   SlimTreeFile.cxx)
 target_link_libraries(slim PRIVATE
   CLI11::CLI11
+  slimBenchFormat
   SLIM::Core
   SLIM::IO
   SLIM::Rendering

@@ -3,7 +3,8 @@
 // What the `slim bench` subcommands share (namespace slim::bench):
 //
 //   SlimBench.cxx            `slim bench` and its subcommands' common options
-//   SlimBenchFormat.cxx      machine description, number formatting, Markdown tables
+//   SlimBenchFormat.cxx      machine description, number formatting, Markdown tables (also
+//                            used by Utilities/Benchmarks)
 //   SlimBenchModels.cxx      the models: built-in names, files, the generated tori
 //   SlimBenchTiming.cxx      scenes, frame timing, snapshots, ForEachModel
 //   SlimBenchCut.cxx         every cut/LOD setting the bench gives a mapper (SlimBenchCut.h)
@@ -21,6 +22,8 @@
 // one separate frame that gives the per-pass GPU times and fragment counts.
 #ifndef SlimBench_h
 #define SlimBench_h
+
+#include "SlimBenchFormat.h"
 
 #include "vtkActor.h"          // for MapperScene
 #include "vtkNew.h"            // for MapperScene
@@ -78,22 +81,6 @@ using Runner = std::function<int(const int size[2])>;
 Runner AddTableCommand(CLI::App* cmd, const BenchOptions& opt);
 Runner AddRenderCommand(CLI::App* cmd, const BenchOptions& opt);
 Runner AddLodCommand(CLI::App* cmd, const BenchOptions& opt);
-
-// ----------------------------------------------------------------------------------
-// Machine, load, formatting (SlimBenchFormat.cxx).
-
-std::string CpuModel();
-std::string LoadAverage();
-/// `value` with `digits` decimals, "-" when not finite.
-std::string Fixed(double value, int digits);
-/// 1234567 -> "1,234,567".
-std::string Grouped(long long value);
-/// A Markdown table printed with aligned columns (also valid Markdown).
-void PrintTable(std::ostream& os,
-  const std::vector<std::string>& header,
-  const std::vector<std::vector<std::string>>& rows);
-/// "WxH" -> out, false unless both are positive.
-bool ParseSize(const std::string& text, int out[2]);
 
 // ----------------------------------------------------------------------------------
 // Models (SlimBenchModels.cxx).
@@ -237,8 +224,9 @@ bool BeginRun(const BenchOptions& opt,
   std::string& why);
 
 /// Each model of the run (those whose shared data is missing are skipped with a message),
-/// loaded and shown in a scene of its own, handed to `visit`. False, with `why`, when a
-/// model cannot be loaded or its window cannot be opened.
+/// loaded and shown in a scene of its own, handed to `visit`, then said done on stderr.
+/// False, with `why`, when a model cannot be loaded or its window cannot be opened, or
+/// when no model was there to run.
 bool ForEachModel(const BenchOptions& opt,
   bool withDense,
   const int size[2],

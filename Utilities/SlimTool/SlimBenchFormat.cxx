@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
 // SPDX-License-Identifier: BSD-3-Clause
-// `slim bench`: the machine's description and the figures' formatting.
-#include "SlimBench.h"
+// `slim bench`: the machine's description and the figures' formatting (see SlimBenchFormat.h).
+#include "SlimBenchFormat.h"
 
 #include <algorithm>
 #include <cmath>
