@@ -13,6 +13,8 @@
 #include "vtkSLIMFitter.h"
 #include "vtkSLIMTree.h"
 
+#include "SlimBenchFormat.h"
+
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
@@ -22,6 +24,8 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkTimerLog.h"
+
+#include <CLI/CLI.hpp>
 
 #include <sys/resource.h>
 
@@ -39,21 +43,6 @@
 
 namespace
 {
-std::string CpuModel()
-{
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line))
-  {
-    if (line.rfind("model name", 0) == 0)
-    {
-      const size_t colon = line.find(':');
-      return colon == std::string::npos ? line : line.substr(colon + 2);
-    }
-  }
-  return "unknown";
-}
-
 double PeakMemoryMiB()
 {
   rusage usage;
@@ -172,51 +161,31 @@ int main(int argc, char* argv[])
 {
   vtkIdType n = 1000000;
   double tolerance = 1e-3;
-  bool torus = false;
+  std::string shape = "bumpy";
   double noise = 1e-4; // relative to the bounding-box diagonal
   std::vector<int> threads = { 1, 2 };
-  for (int i = 1; i < argc; ++i)
+  CLI::App app{ "Speed of vtkSLIMFitter on generated oriented points, 1 and 2 threads side by "
+                "side" };
+  app.add_option("--points", n, "Points generated")
+    ->check(CLI::Range(vtkIdType(100), vtkIdType(1) << 40))
+    ->capture_default_str();
+  app.add_option("--tolerance", tolerance, "Fit tolerance")->capture_default_str();
+  app.add_option("--shape", shape, "Generated shape")
+    ->check(CLI::IsMember({ "bumpy", "torus" }))
+    ->capture_default_str();
+  app.add_option("--noise", noise, "Gaussian noise along the normals, times the diagonal")
+    ->capture_default_str();
+  app.add_option("--threads", threads, "Thread counts, comma-separated")
+    ->delimiter(',')
+    ->check(CLI::Range(1, 4096))
+    ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  if (threads.empty())
   {
-    const std::string arg = argv[i];
-    const bool more = i + 1 < argc;
-    if (arg == "--points" && more)
-    {
-      n = std::atoll(argv[++i]);
-    }
-    else if (arg == "--tolerance" && more)
-    {
-      tolerance = std::atof(argv[++i]);
-    }
-    else if (arg == "--shape" && more)
-    {
-      torus = std::string(argv[++i]) == "torus";
-    }
-    else if (arg == "--noise" && more)
-    {
-      noise = std::atof(argv[++i]);
-    }
-    else if (arg == "--threads" && more)
-    {
-      threads.clear();
-      std::stringstream list(argv[++i]);
-      std::string item;
-      while (std::getline(list, item, ','))
-      {
-        threads.push_back(std::max(1, std::atoi(item.c_str())));
-      }
-    }
-    else
-    {
-      std::cerr << "usage: BenchFitter [--points N] [--tolerance E] [--shape bumpy|torus] "
-                   "[--noise S] [--threads 1,2]\n";
-      return 2;
-    }
-  }
-  if (n < 100 || threads.empty())
-  {
-    std::cerr << "BenchFitter: need at least 100 points and one thread count\n";
+    std::cerr << "BenchFitter: --threads wants at least one thread count\n";
     return 2;
   }
+  const bool torus = shape == "torus";
 
   const double diagonal = torus ? std::sqrt(2.7 * 2.7 * 2 + 0.7 * 0.7) : 2.2 * std::sqrt(3.0);
   vtkNew<vtkTimerLog> timer;
@@ -225,7 +194,8 @@ int main(int argc, char* argv[])
   timer->StopTimer();
   std::cout << "BenchFitter: vtkSLIMFitter on a generated " << (torus ? "torus" : "bumpy sphere")
             << ", " << n << " points with normals, noise " << noise << " x diagonal\n"
-            << "CPU: " << CpuModel() << ", SMP backend " << vtkSMPTools::GetBackend() << "\n"
+            << "CPU: " << slim::bench::CpuModel() << ", SMP backend "
+            << vtkSMPTools::GetBackend() << "\n"
             << "generated in " << std::fixed << std::setprecision(2) << timer->GetElapsedTime()
             << " s, peak memory so far " << std::setprecision(0) << PeakMemoryMiB()
             << " MiB\n\n";

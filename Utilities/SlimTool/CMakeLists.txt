@@ -5,6 +5,12 @@ if (NOT TARGET CLI11::CLI11)
   add_library(CLI11::CLI11 INTERFACE IMPORTED)
   target_include_directories(CLI11::CLI11 INTERFACE "${SLIM_CLI11_INCLUDE_DIR}")
 endif ()
+# Also for the executables of Utilities/Benchmarks, which parse their options with it.
+set_target_properties(CLI11::CLI11 PROPERTIES IMPORTED_GLOBAL TRUE)
+
+# The bench's machine description and number formatting, shared with Utilities/Benchmarks.
+add_library(slimBenchFormat STATIC SlimBenchFormat.h SlimBenchFormat.cxx)
+target_include_directories(slimBenchFormat PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(slim
   SlimMain.cxx
@@ -13,11 +19,22 @@ add_executable(slim
   SlimConvert.cxx
   SlimFit.cxx
   SlimRender.cxx
+  SlimBench.h
   SlimBench.cxx
+  SlimBenchBillboards.h
+  SlimBenchBillboards.cxx
+  SlimBenchCut.h
+  SlimBenchCut.cxx
+  SlimBenchLod.cxx
+  SlimBenchModels.cxx
+  SlimBenchRender.cxx
+  SlimBenchTable.cxx
+  SlimBenchTiming.cxx
   SlimTreeFile.h
   SlimTreeFile.cxx)
 target_link_libraries(slim PRIVATE
   CLI11::CLI11
+  slimBenchFormat
   SLIM::Core
   SLIM::IO
   SLIM::Rendering
