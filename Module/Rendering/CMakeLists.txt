@@ -8,12 +8,16 @@ set(classes
 set(shader_files
   glsl/vtkSLIMBillboardBound.glsl
   glsl/vtkSLIMBillboardGS.glsl
+  glsl/vtkSLIMBillboardMath.glsl
   glsl/vtkSLIMBillboardVS.glsl
   glsl/vtkSLIMBlendFS.glsl
+  glsl/vtkSLIMBlendMath.glsl
+  glsl/vtkSLIMMathMacros.glsl
   glsl/vtkSLIMNearestHitFS.glsl
   glsl/vtkSLIMProbeBlendFS.glsl
   glsl/vtkSLIMRefineFS.glsl
   glsl/vtkSLIMRayQuadric.glsl
+  glsl/vtkSLIMRayQuadricMath.glsl
   glsl/vtkSLIMResolveDec.glsl
   glsl/vtkSLIMResolveDepthImpl.glsl
   glsl/vtkSLIMResolveModeImpl.glsl

@@ -45,10 +45,14 @@
 
 #include "vtkSLIMBillboardBound.h"
 #include "vtkSLIMBillboardGS.h"
+#include "vtkSLIMBillboardMath.h"
 #include "vtkSLIMBillboardVS.h"
 #include "vtkSLIMBlendFS.h"
+#include "vtkSLIMBlendMath.h"
+#include "vtkSLIMMathMacros.h"
 #include "vtkSLIMNearestHitFS.h"
 #include "vtkSLIMRayQuadric.h"
+#include "vtkSLIMRayQuadricMath.h"
 #include "vtkSLIMRefineFS.h"
 #include "vtkSLIMResolveDec.h"
 #include "vtkSLIMResolveDepthImpl.h"
@@ -94,6 +98,30 @@ void SetMatrix(vtkShaderProgram* program, const char* name, const double m[3][3]
     }
   }
   program->SetUniformMatrix(name, t);
+}
+
+// `source` with each //SLIM::<Name>::Dec tag replaced by the embedded glsl/vtkSLIM<Name>.glsl,
+// the tags of the inserted files too (vtkSLIMShaderMath.h: the math files shared with C++).
+std::string ExpandSLIMIncludes(std::string source)
+{
+  static const std::pair<const char*, const char*> files[] = {
+    { "//SLIM::BillboardBound::Dec", vtkSLIMBillboardBound },
+    { "//SLIM::BillboardMath::Dec", vtkSLIMBillboardMath },
+    { "//SLIM::BlendMath::Dec", vtkSLIMBlendMath },
+    { "//SLIM::MathMacros::Dec", vtkSLIMMathMacros },
+    { "//SLIM::RayQuadric::Dec", vtkSLIMRayQuadric },
+    { "//SLIM::RayQuadricMath::Dec", vtkSLIMRayQuadricMath },
+  };
+  // Files include one another at most a few levels deep.
+  for (int depth = 0, expanded = 1; expanded && depth < 8; ++depth)
+  {
+    expanded = 0;
+    for (const auto& file : files)
+    {
+      expanded += vtkShaderProgram::Substitute(source, file.first, file.second) ? 1 : 0;
+    }
+  }
+  return source;
 }
 
 // The root nearest 0 of a s^2 + b s + c (p = a, b, c): the function blend's offset along
@@ -1015,7 +1043,7 @@ void vtkSLIMMapper::GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shad
     in.ShaderKeys[this->LastBoundBO] = this->ShaderKey();
     std::string fs = in.IsBlendPass(this->LastBoundBO) ? vtkSLIMBlendFS : vtkSLIMNearestHitFS;
     vtkShaderProgram::Substitute(fs, "//VTK::System::Dec", defines);
-    vtkShaderProgram::Substitute(fs, "//SLIM::RayQuadric::Dec", vtkSLIMRayQuadric);
+    fs = ExpandSLIMIncludes(fs);
     // Point sprites come from the vertex shader alone; large nodes from the quad
     // geometry shader.
     std::string vs = vtkSLIMBillboardVS;
@@ -1024,11 +1052,10 @@ void vtkSLIMMapper::GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shad
     {
       vtkShaderProgram::Substitute(
         vs, "//VTK::System::Dec", "//VTK::System::Dec\n#define SLIM_BILLBOARD_QUADS");
-      gs = vtkSLIMBillboardGS;
-      vtkShaderProgram::Substitute(gs, "//SLIM::BillboardBound::Dec", vtkSLIMBillboardBound);
+      gs = ExpandSLIMIncludes(vtkSLIMBillboardGS);
     }
     // Both vertex shaders decide which nodes are point sprites.
-    vtkShaderProgram::Substitute(vs, "//SLIM::BillboardBound::Dec", vtkSLIMBillboardBound);
+    vs = ExpandSLIMIncludes(vs);
     shaders[vtkShader::Vertex]->SetSource(vs);
     shaders[vtkShader::Geometry]->SetSource(gs);
     shaders[vtkShader::Fragment]->SetSource(fs);
@@ -1088,7 +1115,7 @@ void vtkSLIMMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> sh
     // The coincident-topology offset would overwrite gl_FragDepth.
     vtkShaderProgram::Substitute(fs, "//VTK::Coincident::Dec", "");
     vtkShaderProgram::Substitute(fs, "//VTK::Coincident::Impl", "");
-    shaders[vtkShader::Fragment]->SetSource(fs);
+    shaders[vtkShader::Fragment]->SetSource(ExpandSLIMIncludes(fs));
   }
   this->Superclass::ReplaceShaderValues(shaders, ren, act);
 }
@@ -1480,7 +1507,8 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
       }
       if (!in.RefineQuad)
       {
-        in.RefineQuad.reset(new vtkOpenGLQuadHelper(renWin, nullptr, vtkSLIMRefineFS, ""));
+        in.RefineQuad.reset(new vtkOpenGLQuadHelper(
+          renWin, nullptr, ExpandSLIMIncludes(vtkSLIMRefineFS).c_str(), ""));
       }
       else
       {

@@ -3,7 +3,7 @@
 // contains the pixel's pass-1 hit P contributes its own hit p = P + s D nearest to P
 // along the ray (none farther than slimProximity * R from P) and its gradient there,
 // weighted by the quadratic B-spline of |P - c| over the blend radius (zero continuously
-// at the rim; vtkSLIMQuadric::BSplineWeight), raised to slimWeightExponent. Taking the
+// at the rim; slimWeight in vtkSLIMBlendMath), raised to slimWeightExponent. Taking the
 // weight at P, where the blend is evaluated, rather than at each p matched the CPU
 // reference best (Utilities/Benchmarks figures in the README). Additive blending
 // (GL_ONE, GL_ONE), in model coordinates:
@@ -21,6 +21,7 @@
 // slimBlendFactor, slimProximity, slimWeightExponent, MCVCMatrix and those of vtkSLIMRayQuadric.
 
 //SLIM::RayQuadric::Dec
+//SLIM::BlendMath::Dec
 
 uniform sampler2D slimNearestHit;
 uniform float slimBlendFactor;
@@ -35,13 +36,6 @@ flat in vec2 coefCGSOutput;
 flat in vec2 nodeGSOutput; // node id, colouring value
 
 //VTK::Output::Dec
-
-float slimWeight(float dist, float support)
-{
-  float u = 1.5 * dist / support;
-  float v = 1.5 - u;
-  return u < 0.5 ? 0.75 - u * u : (u < 1.5 ? 0.5 * v * v : 0.0);
-}
 
 void main()
 {
@@ -81,7 +75,8 @@ void main()
 #else
   float s;
   vec3 gradient;
-  bool root = slimRootNear(P, D, slimProximity * R * inversesqrt(dot(D, D)), A, B, C, s, gradient);
+  bool root = slimRootNear(
+    P, D, slimProximity * R * inversesqrt(dot(D, D)), slimOriented != 0, A, B, C, s, gradient);
   bool contributes = nearest.y > 0.0 && w > 0.0 && root;
   vec4 sums = vec4(w * gradient, w);
   vec4 polynomial = w * vec4(s, SLIM_SCALAR_COLORS != 0 ? nodeGSOutput.y : 0.0, 0.0, 0.0);

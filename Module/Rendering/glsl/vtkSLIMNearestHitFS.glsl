@@ -50,7 +50,7 @@ void main()
   vec2 C;
   slimDisplayedQuadric(R, coefAGSOutput, coefBGSOutput, coefCGSOutput, A, B, C);
   float t;
-  bool hit = slimFirstHit(O - centerMCGSOutput.xyz, D, R, A, B, C, t);
+  bool hit = slimFirstHit(O - centerMCGSOutput.xyz, D, R, slimOriented != 0, A, B, C, t);
   vec4 clip = MCDCMatrix * vec4(O + t * D, 1.0);
   float z = clip.z / clip.w;
   hit = hit && z >= -1.0 && z <= 1.0;

@@ -1,9 +1,6 @@
 // vtkSLIMRayQuadric: shared by the nearest-hit and blend fragment shaders (inserted at
-// //SLIM::RayQuadric::Dec). Mirrors vtkSLIMQuadric.h: the quadric
-//   f = a0 x^2 + a1 y^2 + a2 z^2 + a3 xy + a4 yz + a5 zx + a6 x + a7 y + a8 z + a9
-// in coordinates local to the node centre, A = (a0..a3), B = (a4..a7), C = (a8, a9);
-// f(x) = x.Mx + g.x + a9 with M symmetric (diagonal a0 a1 a2, off-diagonal halves of
-// a3 a4 a5) and g = (a6, a7, a8), so grad f = 2Mx + g.
+// their SLIM::RayQuadric::Dec tag): the pixel's eye ray, the displayed quadric, and the
+// ray-quadric roots of vtkSLIMRayQuadricMath (the same code the CPU tests run).
 //
 // The eye ray of a pixel is O + t D in the tree's (shifted) model coordinates; O and D
 // are affine in the pixel position for perspective and parallel cameras, so the mapper
@@ -14,11 +11,14 @@
 // These shaders are written for SIMD rasterizers too (Mesa's llvmpipe runs both sides of
 // every branch and all code after a discard): the common path has no loops and no
 // discards, and branches only select values. Uniform: slimOriented (1: only hits where
-// the ray enters the surface, dot(D, grad f) <= 0).
+// the ray enters the surface, dot(D, grad f) <= 0), passed to slimFirstHit and
+// slimRootNear.
 
 uniform mat3 slimRayOrigin;
 uniform mat3 slimRayDirection;
 uniform int slimOriented;
+
+//SLIM::RayQuadricMath::Dec
 
 // The quadric a fragment shader intersects: the node's own (coefficients A, B, C) or, in
 // the support-sphere display mode (SLIM_GEOMETRY 1), the sphere just inside its support R,
@@ -44,87 +44,4 @@ vec3 slimRayOriginAt(vec2 px)
 vec3 slimRayDirectionAt(vec2 px)
 {
   return slimRayDirection * vec3(1.0, px);
-}
-
-// M x for the symmetric quadratic part.
-vec3 slimQuadraticTimes(vec3 x, vec4 A, vec4 B)
-{
-  vec3 h = 0.5 * vec3(A.w, B.x, B.y); // xy, yz, zx
-  return vec3(A.x * x.x + h.x * x.y + h.z * x.z, h.x * x.x + A.y * x.y + h.y * x.z,
-    h.z * x.x + h.y * x.y + A.z * x.z);
-}
-
-// Roots ra, rb of qa s^2 + qb s + qc = 0 without cancellation (rb is the one of smaller
-// magnitude); linear when qa is negligible over the scale `span` of s (then ra = rb).
-// False when there is no real root.
-bool slimRoots(float qa, float qb, float qc, float span, out float ra, out float rb)
-{
-  float disc = qb * qb - 4.0 * qa * qc;
-  float sq = sqrt(max(disc, 0.0));
-  float q = -0.5 * (qb + (qb >= 0.0 ? sq : -sq));
-  bool linear = abs(qa) * span * span <= 1e-6 * (abs(qb) * span + abs(qc));
-  float lin = -qc / qb;
-  ra = linear ? lin : q / qa;
-  rb = linear ? lin : ((q != 0.0) ? qc / q : ra);
-  return linear ? qb != 0.0 : disc >= 0.0;
-}
-
-// Pass 1: the first root of the quadric along o + t d (o node-local) inside the sphere
-// |x| <= R, facing the viewer when oriented; returns its t. Solved from the sphere entry
-// point for precision.
-bool slimFirstHit(vec3 o, vec3 d, float R, vec4 A, vec4 B, vec2 C, out float tHit)
-{
-  // The sphere from the ray's point nearest to the centre: b^2 - a (|o|^2 - R^2) would
-  // cancel to noise in float for a node far smaller than its distance to the eye (holes in
-  // the leaves of large trees); a (R^2 - |p|^2) is the same discriminant without it.
-  float a = dot(d, d);
-  float ia = 1.0 / a;
-  float tc = -dot(o, d) * ia;
-  vec3 p = o + tc * d;
-  float disc = R * R - dot(p, p);
-  float s = sqrt(max(disc, 0.0) * ia);
-  float t0 = max(tc - s, 0.0);
-  float t1 = tc + s;
-  vec3 e = o + t0 * d;
-  float span = t1 - t0;
-  vec3 Md = slimQuadraticTimes(d, A, B);
-  vec3 Me = slimQuadraticTimes(e, A, B);
-  vec3 g = vec3(B.z, B.w, C.x);
-  float qa = dot(d, Md);
-  float qb = 2.0 * dot(e, Md) + dot(g, d);
-  float qc = dot(e, Me) + dot(g, e) + C.y;
-  float ra;
-  float rb;
-  bool real = slimRoots(qa, qb, qc, span, ra, rb);
-  float r0 = min(ra, rb);
-  float r1 = max(ra, rb);
-  float lo = -1e-6 * span;
-  float hi = span * (1.0 + 1e-6);
-  // d . grad f at e + r d is the derivative qb + 2 qa r.
-  bool ok0 = r0 >= lo && r0 <= hi && (slimOriented == 0 || qb + 2.0 * qa * r0 <= 0.0);
-  bool ok1 = r1 >= lo && r1 <= hi && (slimOriented == 0 || qb + 2.0 * qa * r1 <= 0.0);
-  tHit = t0 + (ok0 ? r0 : r1);
-  return disc >= 0.0 && t1 >= 0.0 && real && (ok0 || ok1);
-}
-
-// Pass 2: the root of the quadric along P + s d (P node-local, on the pixel's ray) nearest
-// to P with |s| <= gate, facing the viewer when oriented; its s and the gradient there.
-bool slimRootNear(vec3 P, vec3 d, float gate, vec4 A, vec4 B, vec2 C, out float sHit,
-  out vec3 gradHit)
-{
-  vec3 Md = slimQuadraticTimes(d, A, B);
-  vec3 g = vec3(B.z, B.w, C.x);
-  vec3 gradP = 2.0 * slimQuadraticTimes(P, A, B) + g;
-  float qa = dot(d, Md);
-  float qb = dot(gradP, d);
-  float qc = 0.5 * dot(P, gradP + g) + C.y;
-  float ra;
-  float rb;
-  bool real = slimRoots(qa, qb, qc, gate, ra, rb);
-  float lim = gate * (1.0 + 1e-6);
-  bool okA = abs(ra) <= lim && (slimOriented == 0 || qb + 2.0 * qa * ra <= 0.0);
-  bool okB = abs(rb) <= lim && (slimOriented == 0 || qb + 2.0 * qa * rb <= 0.0);
-  sHit = (okA && (!okB || abs(ra) < abs(rb))) ? ra : rb;
-  gradHit = gradP + 2.0 * sHit * Md;
-  return real && (okA || okB);
 }

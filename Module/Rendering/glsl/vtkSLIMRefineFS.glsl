@@ -10,6 +10,7 @@ uniform sampler2D slimAccumOffset;
 uniform sampler2D slimAccumCurvature; // (sum w M D, sum w R)
 uniform mat3 slimRayDirection;
 uniform float slimReachFactor; // x the weighted support radius: how far the blend may move P
+//SLIM::BlendMath::Dec
 //VTK::Output::Dec
 void main()
 {
@@ -17,12 +18,10 @@ void main()
   vec4 hit = texelFetch(slimNearestHit, texel, 0);
   vec4 sums = texelFetch(slimAccumGradient, texel, 0);
   vec4 p = texelFetch(slimAccumOffset, texel, 0);
-  float disc = p.y * p.y - 4.0 * p.x * p.z;
-  float q = -0.5 * (p.y + (p.y >= 0.0 ? 1.0 : -1.0) * sqrt(max(disc, 0.0)));
-  float shift = q != 0.0 ? p.z / q : 0.0;
-  // A root farther from P than the blend radius of the nodes around P is not theirs.
-  float reach = slimReachFactor * texelFetch(slimAccumCurvature, texel, 0).w / max(sums.w, 1e-30);
-  float along = abs(shift) * length(slimRayDirection * vec3(1.0, gl_FragCoord.xy));
-  bool covered = hit.y > 0.0 && sums.w > 0.0 && disc >= 0.0 && along <= reach;
+  float weightedRadius = texelFetch(slimAccumCurvature, texel, 0).w;
+  vec3 D = slimRayDirection * vec3(1.0, gl_FragCoord.xy);
+  float shift;
+  bool root = slimSummedRoot(p.xyz, sums.w, weightedRadius, slimReachFactor, D, shift);
+  bool covered = hit.y > 0.0 && sums.w > 0.0 && root;
   gl_FragData[0] = vec4(covered ? hit.x + shift : hit.x, covered ? hit.y : 0.0, 0.0, 0.0);
 }

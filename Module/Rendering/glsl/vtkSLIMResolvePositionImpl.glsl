@@ -6,17 +6,13 @@
   vec4 slimOffsets = texelFetch(slimAccumOffset, slimTexel, 0);
   bool slimCovered = slimHit.y > 0.0 && slimSums.w > 0.0;
 #if SLIM_BLEND_FUNCTIONS
-  // The function blend: the root nearest P of the summed ray polynomial a s^2 + b s + c
-  // (its linear step where it has no real root, but then the ray passes the blended
-  // surface by near P: not covered).
-  float slimDisc = slimOffsets.y * slimOffsets.y - 4.0 * slimOffsets.x * slimOffsets.z;
-  float slimQ = -0.5 * (slimOffsets.y + (slimOffsets.y >= 0.0 ? 1.0 : -1.0) * sqrt(max(slimDisc, 0.0)));
-  float slimShift = slimDisc < 0.0 ? (slimOffsets.y != 0.0 ? -slimOffsets.z / slimOffsets.y : 0.0)
-                                   : (slimQ != 0.0 ? slimOffsets.z / slimQ : 0.0);
-  // A root farther from P than the blend radius of the nodes around P is not theirs.
-  float slimReach = slimReachFactor * texelFetch(slimAccumCurvature, slimTexel, 0).w / max(slimSums.w, 1e-30);
-  float slimAlong = abs(slimShift) * length(slimRayDirection * vec3(1.0, slimPx));
-  slimCovered = slimCovered && slimDisc >= 0.0 && slimAlong <= slimReach;
+  // The function blend: the root nearest P of the summed ray polynomial a s^2 + b s + c,
+  // within reach of the nodes around P (vtkSLIMBlendMath).
+  float slimShift;
+  bool slimRoot = slimSummedRoot(slimOffsets.xyz, slimSums.w,
+    texelFetch(slimAccumCurvature, slimTexel, 0).w, slimReachFactor,
+    slimRayDirection * vec3(1.0, slimPx), slimShift);
+  slimCovered = slimCovered && slimRoot;
 #else
   // The blend of hits: sum w s / sum w.
   float slimShift = slimOffsets.x / slimSums.w;
