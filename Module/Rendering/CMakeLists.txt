@@ -39,7 +39,12 @@ endforeach ()
 vtk_module_add_module(SLIM::Rendering
   CLASSES         ${classes}
   SOURCES         ${sources}
-  PRIVATE_HEADERS ${private_headers})
+  PRIVATE_HEADERS ${private_headers} vtkSLIMShaderMath.h)
+
+# GLM (Debian: libglm-dev, header only) compiles the shared GLSL math as C++
+# (vtkSLIMShaderMath.h: tests and tools of the build tree; the header is not installed).
+vtk_module_find_package(PRIVATE PACKAGE glm)
+vtk_module_link(SLIM::Rendering PUBLIC $<BUILD_INTERFACE:glm::glm>)
 
 # The EGL window talks to libEGL directly; the factory checks the X connection itself.
 vtk_module_find_package(PACKAGE OpenGL COMPONENTS EGL)

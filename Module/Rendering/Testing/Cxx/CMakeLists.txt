@@ -15,3 +15,10 @@ slim_add_rendering_tests_cxx(vtkSLIMRenderingCxxTests tests
   TestSLIMMapperScalarColors.cxx,NO_VALID
   TestSLIMMapperTorus.cxx)
 slim_test_cxx_executable(vtkSLIMRenderingCxxTests tests RENDERING)
+
+# The shaders' math through GLM (vtkSLIMShaderMath.h): no GL, own executable.
+set(math_tests)
+slim_add_tests_cxx(vtkSLIMRenderingMathCxxTests math_tests
+  NO_DATA NO_VALID NO_OUTPUT
+  TestSLIMShaderMath.cxx)
+slim_test_cxx_executable(vtkSLIMRenderingMathCxxTests math_tests)
