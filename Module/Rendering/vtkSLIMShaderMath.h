@@ -26,8 +26,9 @@
  * - float literals with the f suffix (1.0f: a bare 1.0 is a double in C++, which changes
  *   the precision and defeats GLM's templates);
  * - no swizzles: vec2(c.x, c.y) for c.xy, vec3(v) for v.xyz;
- * - no text "//SLIM::<Name>::Dec" other than the first line's (the mapper replaces such
- *   tags by the files they name; in C++ they are comments).
+ * - the first line is the tag of vtkSLIMMathMacros.glsl (a comment in C++), and no other
+ *   "//SLIM::<Name>::Dec" text, not even in a comment: the mapper replaces such tags by the
+ *   files they name, in the inserted text too.
  */
 #ifndef vtkSLIMShaderMath_h
 #define vtkSLIMShaderMath_h
