@@ -260,7 +260,8 @@ void TestRootNear(std::mt19937& rng)
     float sf = 0.0f;
     vec3 grad(0.0f);
     const bool hit = slimglsl::slimRootNear(
-      vec3(P[0], P[1], P[2]), vec3(d[0], d[1], d[2]), float(gate), false, q.A(), q.B(), q.C(), sf, grad);
+      vec3(P[0], P[1], P[2]), vec3(d[0], d[1], d[2]), float(gate), false, q.A(), q.B(), q.C(), sf,
+      grad);
     ++compared;
     Expect(hit == ref, "root near P agrees with the double reference, case " + std::to_string(i));
     if (hit && ref)
@@ -495,7 +496,8 @@ void TestBillboardBound(bool parallel, std::mt19937& rng)
              v.VCDC, false, 1.0f, 1.0f, v.Viewport, margin, lo, hi, depth, side) &&
         lo == vec2(-1.0f) && hi == vec2(1.0f) && depth == -1.0f,
       "a sphere around the eye covers the viewport at the near plane");
-    Expect(slimglsl::slimSphereCoversView(1.0f, 1.0f) && !slimglsl::slimSphereCoversView(2.0f, 1.0f),
+    Expect(slimglsl::slimSphereCoversView(1.0f, 1.0f) &&
+        !slimglsl::slimSphereCoversView(2.0f, 1.0f),
       "slimSphereCoversView");
   }
 }
