@@ -8,12 +8,16 @@ set(classes
 set(shader_files
   glsl/vtkSLIMBillboardBound.glsl
   glsl/vtkSLIMBillboardGS.glsl
+  glsl/vtkSLIMBillboardMath.glsl
   glsl/vtkSLIMBillboardVS.glsl
   glsl/vtkSLIMBlendFS.glsl
+  glsl/vtkSLIMBlendMath.glsl
+  glsl/vtkSLIMMathMacros.glsl
   glsl/vtkSLIMNearestHitFS.glsl
   glsl/vtkSLIMProbeBlendFS.glsl
   glsl/vtkSLIMRefineFS.glsl
   glsl/vtkSLIMRayQuadric.glsl
+  glsl/vtkSLIMRayQuadricMath.glsl
   glsl/vtkSLIMResolveDec.glsl
   glsl/vtkSLIMResolveDepthImpl.glsl
   glsl/vtkSLIMResolveModeImpl.glsl
@@ -49,7 +53,12 @@ endforeach ()
 vtk_module_add_module(SLIM::Rendering
   CLASSES         ${classes}
   SOURCES         ${sources}
-  PRIVATE_HEADERS ${private_headers})
+  PRIVATE_HEADERS ${private_headers} vtkSLIMShaderMath.h)
+
+# GLM (Debian: libglm-dev, header only) compiles the shared GLSL math as C++
+# (vtkSLIMShaderMath.h: tests and tools of the build tree; the header is not installed).
+vtk_module_find_package(PRIVATE PACKAGE glm)
+vtk_module_link(SLIM::Rendering PUBLIC $<BUILD_INTERFACE:glm::glm>)
 
 # The EGL window talks to libEGL directly; the factory checks the X connection itself.
 vtk_module_find_package(PACKAGE OpenGL COMPONENTS EGL)

@@ -9,6 +9,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkPointData.h"
 #include "vtkSLIMFrameGeometry.h"
+#include "vtkSLIMShaderMath.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -17,20 +18,6 @@
 
 namespace
 {
-// The root nearest 0 of a s^2 + b s + c (p = a, b, c): the function blend's offset along
-// the ray; the linear (Newton) step where there is no real root. As the resolve shader.
-double SummedPolynomialRoot(const float* p)
-{
-  const double a = p[0], b = p[1], c = p[2];
-  const double disc = b * b - 4.0 * a * c;
-  if (disc < 0.0)
-  {
-    return b != 0.0 ? -c / b : 0.0;
-  }
-  const double q = -0.5 * (b + (b >= 0.0 ? std::sqrt(disc) : -std::sqrt(disc)));
-  return q != 0.0 ? c / q : 0.0;
-}
-
 vtkSmartPointer<vtkFloatArray> MakeFloatArray(const char* name, int comps, vtkIdType n)
 {
   auto a = vtkSmartPointer<vtkFloatArray>::New();
@@ -78,13 +65,16 @@ void vtkSLIMSurfaceBuffers::Reconstruct(const vtkSLIMFrameGeometry& frame,
     double shift = 0.0;
     if (covered && oc == 4)
     {
-      // Function blend: no real root means the ray passes the blended surface by near P;
-      // a root farther from P than the nodes' blend radius is not theirs.
+      // Function blend: the resolve shader's root and reach gate (slimSummedRoot of
+      // vtkSLIMBlendMath.glsl), in float as on the GPU: no real root means the ray passes
+      // the blended surface by near P; a root farther from P than the nodes' blend radius
+      // is not theirs.
       const float* pp = &offset[4 * i];
-      shift = SummedPolynomialRoot(pp);
-      const double reach = proximity * curvature[4 * i + 3] / gp[3];
-      covered = double(pp[1]) * pp[1] - 4.0 * double(pp[0]) * pp[2] >= 0.0 &&
-        std::abs(shift) * vtkMath::Norm(direction) <= reach;
+      float root = 0.0f;
+      covered = slimglsl::slimSummedRoot(slimglsl::vec3(pp[0], pp[1], pp[2]), gp[3],
+        curvature[4 * i + 3], static_cast<float>(proximity),
+        slimglsl::vec3(direction[0], direction[1], direction[2]), root);
+      shift = root;
     }
     else if (covered)
     {

@@ -9,6 +9,7 @@
 #include "SlimBenchCut.h"
 
 #include "vtkSLIMMapper.h"
+#include "vtkSLIMShaderMath.h"
 #include "vtkSLIMTree.h"
 
 #include "vtkCamera.h"
@@ -66,58 +67,20 @@ bool BillboardRect(const View& v,
   double hi[2],
   bool& whole)
 {
-  const double* P = v.Projection;
-  const double size[2] = { double(v.Size[0]), double(v.Size[1]) };
-  whole = false;
-  double nlo[2], nhi[2];
-  if (v.Parallel)
-  {
-    for (int a = 0; a < 2; ++a)
-    {
-      const double Paa = P[a * 5], Pa3 = P[a * 4 + 3];
-      const double n0 = Paa * (c[a] - r) + Pa3, n1 = Paa * (c[a] + r) + Pa3;
-      nlo[a] = std::min(n0, n1);
-      nhi[a] = std::max(n0, n1);
-    }
-  }
-  else
-  {
-    const double D = -c[2];
-    if (D <= -r)
-    {
-      return false;
-    }
-    const double den = D * D - r * r;
-    if (D <= r || den <= 1e-6 * D * D)
-    {
-      whole = true;
-      nlo[0] = nlo[1] = -1.0;
-      nhi[0] = nhi[1] = 1.0;
-    }
-    else
-    {
-      // NDC = P_aa u - P_a2 with u = x / -z; the tangent planes give u.
-      for (int a = 0; a < 2; ++a)
-      {
-        const double s = r * std::sqrt(c[a] * c[a] + den);
-        const double u0 = (c[a] * D - s) / den, u1 = (c[a] * D + s) / den;
-        const double Paa = P[a * 5], Pa2 = P[a * 4 + 2];
-        const double n0 = Paa * u0 - Pa2, n1 = Paa * u1 - Pa2;
-        nlo[a] = std::min(n0, n1);
-        nhi[a] = std::max(n0, n1);
-      }
-    }
-  }
-  if (nlo[0] > 1.0 || nlo[1] > 1.0 || nhi[0] < -1.0 || nhi[1] < -1.0)
-  {
-    return false;
-  }
+  // As the shaders: slimBillboardBound of vtkSLIMBillboardMath.glsl, in float through GLM;
+  // c is in view coordinates already (the identity for MCVC), radius r, no margin.
+  slimglsl::vec2 ndcLo, ndcHi;
+  float depth = 0.0f, side = 0.0f;
+  const bool kept = slimglsl::slimBillboardBound(slimglsl::vec4(c[0], c[1], c[2], r),
+    slimglsl::mat4(1.0f), slimglsl::FromRowMajor(v.Projection), v.Parallel, 1.0f, 1.0f,
+    slimglsl::vec2(v.Size[0], v.Size[1]), 0.0f, ndcLo, ndcHi, depth, side);
+  whole = !v.Parallel && slimglsl::slimSphereCoversView(float(-c[2]), float(r));
   for (int a = 0; a < 2; ++a)
   {
-    lo[a] = (std::max(nlo[a], -1.0) + 1) * 0.5 * size[a];
-    hi[a] = (std::min(nhi[a], 1.0) + 1) * 0.5 * size[a];
+    lo[a] = (ndcLo[a] + 1.0) * 0.5 * v.Size[a];
+    hi[a] = (ndcHi[a] + 1.0) * 0.5 * v.Size[a];
   }
-  return true;
+  return kept;
 }
 
 /// Area in pixels of the projection of the sphere (centre c in view coordinates, radius
@@ -280,41 +243,15 @@ Coverage CoverageOfView(vtkPolyData* tree, vtkSLIMMapper* mapper, const View& vi
     coefs->GetTuple(id, a);
     for (int pass = 0; pass < 2; ++pass)
     {
-      if (oriented)
+      // As the billboard shaders: slimFacesAway of vtkSLIMBillboardMath.glsl.
+      if (oriented &&
+        slimglsl::slimFacesAway(slimglsl::vec4(p[0], p[1], p[2], R),
+          slimglsl::vec4(a[0], a[1], a[2], a[3]), slimglsl::vec4(a[4], a[5], a[6], a[7]),
+          slimglsl::vec2(a[8], a[9]), float(support[pass]), view.Parallel,
+          slimglsl::vec3(view.Eye[0], view.Eye[1], view.Eye[2]),
+          slimglsl::vec3(viewDir[0], viewDir[1], viewDir[2])))
       {
-        const double g0[3] = { a[6], a[7], a[8] };
-        const double q = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2] +
-          0.5 * (a[3] * a[3] + a[4] * a[4] + a[5] * a[5]));
-        const double Rs = R * support[pass];
-        double dir[3];
-        double spread = 0.0;
-        bool test = true;
-        if (view.Parallel)
-        {
-          std::copy(viewDir, viewDir + 3, dir);
-        }
-        else
-        {
-          double d = 0.0;
-          for (int k = 0; k < 3; ++k)
-          {
-            dir[k] = p[k] - view.Eye[k];
-            d += dir[k] * dir[k];
-          }
-          d = std::sqrt(d);
-          test = d > Rs;
-          for (double& x : dir)
-          {
-            x /= d;
-          }
-          spread = 0.5 * Pi * Rs / d;
-        }
-        const double g0len = std::sqrt(g0[0] * g0[0] + g0[1] * g0[1] + g0[2] * g0[2]);
-        if (test &&
-          dir[0] * g0[0] + dir[1] * g0[1] + dir[2] * g0[2] - g0len * spread - 2 * q * Rs > 0)
-        {
-          continue; // faces away: no billboard
-        }
+        continue; // faces away: no billboard
       }
       const double r = R * factors[pass];
       double lo[2], hi[2];

@@ -16,10 +16,12 @@ slim_add_rendering_tests_cxx(vtkSLIMRenderingCxxTests tests
   TestSLIMMapperTorus.cxx)
 slim_test_cxx_executable(vtkSLIMRenderingCxxTests tests RENDERING)
 
-# The mapper's math without OpenGL (own executable: no render window, no backend).
+# The mapper's math without OpenGL (own executable: no render window, no backend): the
+# frame geometry, the settings, and the shaders' math through GLM (vtkSLIMShaderMath.h).
 set(math_tests)
 slim_add_tests_cxx(vtkSLIMRenderingMathCxxTests math_tests
   NO_DATA NO_VALID NO_OUTPUT
   TestSLIMFrameGeometry.cxx
-  TestSLIMMapperSettings.cxx)
+  TestSLIMMapperSettings.cxx
+  TestSLIMShaderMath.cxx)
 slim_test_cxx_executable(vtkSLIMRenderingMathCxxTests math_tests)
