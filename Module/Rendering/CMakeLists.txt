@@ -44,6 +44,7 @@ set(mapper_parts
   vtkSLIMNodeBuffers
   vtkSLIMPassTimers
   vtkSLIMRenderTargets
+  vtkSLIMShaderSources
   vtkSLIMSurfaceBuffers)
 foreach (part IN LISTS mapper_parts)
   list(APPEND sources "${part}.cxx")

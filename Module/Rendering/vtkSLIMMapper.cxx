@@ -45,6 +45,7 @@
 #include "vtkSLIMNodeBuffers.h"
 #include "vtkSLIMPassTimers.h"
 #include "vtkSLIMRenderTargets.h"
+#include "vtkSLIMShaderSources.h"
 #include "vtkSLIMSurfaceBuffers.h"
 #include "vtkSLIMTree.h"
 #include "vtkSLIMTreeCut.h"
@@ -55,23 +56,6 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
-#include "vtkSLIMBillboardBound.h"
-#include "vtkSLIMBillboardGS.h"
-#include "vtkSLIMBillboardMath.h"
-#include "vtkSLIMBillboardVS.h"
-#include "vtkSLIMBlendFS.h"
-#include "vtkSLIMBlendMath.h"
-#include "vtkSLIMMathMacros.h"
-#include "vtkSLIMNearestHitFS.h"
-#include "vtkSLIMRayQuadric.h"
-#include "vtkSLIMRayQuadricMath.h"
-#include "vtkSLIMRefineFS.h"
-#include "vtkSLIMResolveDec.h"
-#include "vtkSLIMResolveDepthImpl.h"
-#include "vtkSLIMResolveModeImpl.h"
-#include "vtkSLIMResolveNormalImpl.h"
-#include "vtkSLIMResolvePositionImpl.h"
-#include "vtkSLIMResolveVS.h"
 
 #include <algorithm>
 #include <cmath>
@@ -112,30 +96,6 @@ void SetMatrix(vtkShaderProgram* program, const char* name, const double m[3][3]
 }
 
 const float Zero[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
-
-// `source` with each //SLIM::<Name>::Dec tag replaced by the embedded glsl/vtkSLIM<Name>.glsl,
-// the tags of the inserted files too (vtkSLIMShaderMath.h: the math files shared with C++).
-std::string ExpandSLIMIncludes(std::string source)
-{
-  static const std::pair<const char*, const char*> files[] = {
-    { "//SLIM::BillboardBound::Dec", vtkSLIMBillboardBound },
-    { "//SLIM::BillboardMath::Dec", vtkSLIMBillboardMath },
-    { "//SLIM::BlendMath::Dec", vtkSLIMBlendMath },
-    { "//SLIM::MathMacros::Dec", vtkSLIMMathMacros },
-    { "//SLIM::RayQuadric::Dec", vtkSLIMRayQuadric },
-    { "//SLIM::RayQuadricMath::Dec", vtkSLIMRayQuadricMath },
-  };
-  // Files include one another at most a few levels deep.
-  for (int depth = 0, expanded = 1; expanded && depth < 8; ++depth)
-  {
-    expanded = 0;
-    for (const auto& file : files)
-    {
-      expanded += vtkShaderProgram::Substitute(source, file.first, file.second) ? 1 : 0;
-    }
-  }
-  return source;
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -473,10 +433,14 @@ bool vtkSLIMMapper::UsesScalarColors()
 //------------------------------------------------------------------------------
 int vtkSLIMMapper::ShaderKey()
 {
-  const int geometry = this->DisplayMode == SUPPORT_SPHERES ? 1
-    : this->DisplayMode == BILLBOARDS                       ? 2
-                                                            : 0;
-  return geometry + (this->UsesFunctionBlend() ? 4 : 0) + (this->UsesScalarColors() ? 8 : 0);
+  return this->BillboardGeometry() + (this->UsesFunctionBlend() ? 4 : 0) +
+    (this->UsesScalarColors() ? 8 : 0);
+}
+
+//------------------------------------------------------------------------------
+int vtkSLIMMapper::BillboardGeometry() const
+{
+  return this->DisplayMode == SUPPORT_SPHERES ? 1 : (this->DisplayMode == BILLBOARDS ? 2 : 0);
 }
 
 //------------------------------------------------------------------------------
@@ -516,30 +480,11 @@ void vtkSLIMMapper::GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shad
   auto& in = *this->Internals;
   if (in.IsBillboardPass(this->LastBoundBO))
   {
-    // The display mode's geometry and the billboard kind are compiled in, not branched on:
-    // SIMD rasterizers run every side of a branch.
-    const int geometry = this->DisplayMode == SUPPORT_SPHERES ? 1
-      : this->DisplayMode == BILLBOARDS                       ? 2
-                                                              : 0;
-    std::string defines = "//VTK::System::Dec\n#define SLIM_GEOMETRY " + std::to_string(geometry) +
-      "\n#define SLIM_BLEND_FUNCTIONS " + (this->UsesFunctionBlend() ? "1" : "0") +
-      "\n#define SLIM_SCALAR_COLORS " + (this->UsesScalarColors() ? "1" : "0");
     in.ShaderKeys[this->LastBoundBO] = this->ShaderKey();
-    std::string fs = in.IsBlendPass(this->LastBoundBO) ? vtkSLIMBlendFS : vtkSLIMNearestHitFS;
-    vtkShaderProgram::Substitute(fs, "//VTK::System::Dec", defines);
-    fs = ExpandSLIMIncludes(fs);
-    // Point sprites come from the vertex shader alone; large nodes from the quad
-    // geometry shader.
-    std::string vs = vtkSLIMBillboardVS;
-    std::string gs;
-    if (in.IsQuadPass(this->LastBoundBO))
-    {
-      vtkShaderProgram::Substitute(
-        vs, "//VTK::System::Dec", "//VTK::System::Dec\n#define SLIM_BILLBOARD_QUADS");
-      gs = ExpandSLIMIncludes(vtkSLIMBillboardGS);
-    }
-    // Both vertex shaders decide which nodes are point sprites.
-    vs = ExpandSLIMIncludes(vs);
+    std::string vs, gs, fs;
+    vtkSLIMShaderSources::Billboard(in.IsBlendPass(this->LastBoundBO),
+      in.IsQuadPass(this->LastBoundBO), this->BillboardGeometry(), this->UsesFunctionBlend(),
+      this->UsesScalarColors(), vs, gs, fs);
     shaders[vtkShader::Vertex]->SetSource(vs);
     shaders[vtkShader::Geometry]->SetSource(gs);
     shaders[vtkShader::Fragment]->SetSource(fs);
@@ -550,7 +495,7 @@ void vtkSLIMMapper::GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shad
   this->Superclass::GetShaderTemplate(shaders, ren, act);
   if (this->LastBoundBO == &in.ResolveBO)
   {
-    shaders[vtkShader::Vertex]->SetSource(vtkSLIMResolveVS);
+    shaders[vtkShader::Vertex]->SetSource(vtkSLIMShaderSources::ResolveVertex());
     shaders[vtkShader::Geometry]->SetSource("");
   }
 }
@@ -571,35 +516,10 @@ void vtkSLIMMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> sh
   {
     // Pre-empt the base replacements of these tags: the surface point, normal and depth
     // come from the accumulation targets.
-    std::string fs = shaders[vtkShader::Fragment]->GetSource();
     in.ShaderKeys[this->LastBoundBO] = this->ResolveShaderKey();
-    // Scalar colouring: the surface colour from the lookup table at the blended value,
-    // after VTK's own colour code (which sets the property's colours).
-    if (this->UsesScalarColors())
-    {
-      vtkShaderProgram::Substitute(fs,
-        "//VTK::Color::Impl",
-        "//VTK::Color::Impl\n"
-        "  diffuseColor = diffuseIntensity * slimScalarColor.rgb;\n"
-        "  ambientColor = ambientIntensity * slimScalarColor.rgb;\n");
-    }
-    vtkShaderProgram::Substitute(fs,
-      "//VTK::PositionVC::Dec",
-      std::string("#define SLIM_BLEND_FUNCTIONS ") + (this->UsesFunctionBlend() ? "1\n" : "0\n") +
-        "#define SLIM_SCALAR_COLORS " + (this->UsesScalarColors() ? "1\n" : "0\n") +
-        vtkSLIMResolveDec);
-    vtkShaderProgram::Substitute(fs, "//VTK::PositionVC::Impl", vtkSLIMResolvePositionImpl);
-    vtkShaderProgram::Substitute(fs, "//VTK::Depth::Impl", vtkSLIMResolveDepthImpl);
-    vtkShaderProgram::Substitute(fs, "//VTK::Normal::Dec", "");
-    vtkShaderProgram::Substitute(fs, "//VTK::Normal::Impl", vtkSLIMResolveNormalImpl);
-    vtkShaderProgram::Substitute(
-      fs, "//VTK::Light::Impl", std::string("//VTK::Light::Impl\n") + vtkSLIMResolveModeImpl);
-    vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Dec", "");
-    vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Impl", "");
-    // The coincident-topology offset would overwrite gl_FragDepth.
-    vtkShaderProgram::Substitute(fs, "//VTK::Coincident::Dec", "");
-    vtkShaderProgram::Substitute(fs, "//VTK::Coincident::Impl", "");
-    shaders[vtkShader::Fragment]->SetSource(ExpandSLIMIncludes(fs));
+    std::string fs = shaders[vtkShader::Fragment]->GetSource();
+    vtkSLIMShaderSources::ResolveFragment(fs, this->UsesFunctionBlend(), this->UsesScalarColors());
+    shaders[vtkShader::Fragment]->SetSource(fs);
   }
   this->Superclass::ReplaceShaderValues(shaders, ren, act);
 }
@@ -624,16 +544,7 @@ void vtkSLIMMapper::ReplaceShaderPicking(std::map<vtkShader::Type, vtkShader*> s
     pass == vtkHardwareSelector::POINT_ID_LOW24 || pass == vtkHardwareSelector::CELL_ID_LOW24;
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
-  vtkShaderProgram::Substitute(vs, "//VTK::Picking::Dec", "");
-  vtkShaderProgram::Substitute(vs, "//VTK::Picking::Impl", "");
-  vtkShaderProgram::Substitute(fs, "//VTK::Picking::Dec", "");
-  vtkShaderProgram::Substitute(fs,
-    "//VTK::Picking::Impl",
-    low ? "  int slimNode = int(slimHit.y - 1.0);\n"
-          "  gl_FragData[0] = vec4(float(slimNode % 256) / 255.0, "
-          "float((slimNode / 256) % 256) / 255.0, float((slimNode / 65536) % 256) / 255.0, 1.0);\n"
-        : "  int slimNode = int(slimHit.y - 1.0);\n"
-          "  gl_FragData[0] = vec4(float((slimNode >> 24) & 255) / 255.0, 0.0, 0.0, 1.0);\n");
+  vtkSLIMShaderSources::PickingIds(vs, fs, low);
   shaders[vtkShader::Vertex]->SetSource(vs);
   shaders[vtkShader::Fragment]->SetSource(fs);
 }
@@ -657,10 +568,7 @@ void vtkSLIMMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO,
       oriented = 0;
     }
     program->SetUniformi("slimOriented", oriented);
-    program->SetUniformi("slimGeometry",
-      this->DisplayMode == SUPPORT_SPHERES ? 1
-        : this->DisplayMode == BILLBOARDS  ? 2
-                                           : 0);
+    program->SetUniformi("slimGeometry", this->BillboardGeometry());
     const float size[2] = { static_cast<float>(in.Frame.ViewportSize[0]),
       static_cast<float>(in.Frame.ViewportSize[1]) };
     program->SetUniform2f("slimViewportSize", size);
@@ -961,7 +869,7 @@ bool vtkSLIMMapper::RenderRefinePass(vtkRenderer* ren, vtkActor* act)
   if (!in.RefineQuad)
   {
     in.RefineQuad.reset(
-      new vtkOpenGLQuadHelper(renWin, nullptr, ExpandSLIMIncludes(vtkSLIMRefineFS).c_str(), ""));
+      new vtkOpenGLQuadHelper(renWin, nullptr, vtkSLIMShaderSources::Refine().c_str(), ""));
   }
   else
   {

@@ -344,6 +344,9 @@ protected:
   bool UsesFunctionBlend();
   /** The compiled-in variant of the billboard programs (geometry, blend, colours). */
   int ShaderKey();
+  /** What the billboard passes draw: 0 the quadrics, 1 the support spheres, 2 the
+   * billboards (the display mode's geometry). */
+  int BillboardGeometry() const;
   /** The compiled-in variant of the resolve program (blend kind, colours). */
   int ResolveShaderKey();
   /** ScalarVisibility: the array that colours the nodes (one tuple per node), or nullptr;
