@@ -2,6 +2,7 @@ set(classes
   vtkSLIMFitter
   vtkSLIMImplicitFunction
   vtkSLIMNormalEstimation
+  vtkSLIMOrientMesh
   vtkSLIMRayCaster
   vtkSLIMTree
   vtkSLIMTreeCut)
@@ -12,9 +13,17 @@ set(headers
   vtkSLIMQuadric.h
   vtkSLIMTreeDataCache.h)
 
+# Private: the estimation passes behind vtkSLIMNormalEstimation (not installed, not wrapped).
+set(sources
+  vtkSLIMNormalEstimationPasses.cxx)
+set(private_headers
+  vtkSLIMNormalEstimationPasses.h)
+
 vtk_module_add_module(SLIM::Core
   CLASSES ${classes}
-  NOWRAP_HEADERS ${headers})
+  SOURCES ${sources}
+  NOWRAP_HEADERS ${headers}
+  PRIVATE_HEADERS ${private_headers})
 
 # Header-only third-party libraries (Debian: libeigen3-dev, libnanoflann-dev), private.
 vtk_module_find_package(PRIVATE PACKAGE Eigen3)

@@ -2,12 +2,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSLIMNormalEstimation.h"
 
-#include "vtkSLIMDisjointSets.h"
+#include "vtkSLIMNormalEstimationPasses.h"
+#include "vtkSLIMOrientMesh.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
-#include "vtkIdTypeArray.h"
+#include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
@@ -16,306 +19,398 @@
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
-
-#include <Eigen/Eigenvalues> // for SelfAdjointEigenSolver (PCA)
-#include <nanoflann.hpp>     // for the k-d tree
+#include "vtkStaticPointLocator.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <functional>
 #include <limits>
 #include <numeric>
-#include <queue>
-#include <tuple>
 #include <vector>
 
 vtkStandardNewMacro(vtkSLIMNormalEstimation);
 
 namespace
 {
-// nanoflann's view of an interleaved xyz array.
-struct CloudAdaptor
-{
-  const std::vector<double>& X;
-  size_t kdtree_get_point_count() const { return this->X.size() / 3; }
-  double kdtree_get_pt(size_t i, size_t d) const { return this->X[3 * i + d]; }
-  template<class BBox>
-  bool kdtree_get_bbox(BBox&) const
-  {
-    return false;
-  }
-};
-using KdTree =
-  nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, CloudAdaptor>,
-    CloudAdaptor,
-    3,
-    uint32_t>;
+namespace passes = vtkSLIMNormalEstimationPasses;
+using passes::Dot;
 
-double Dot(const double* a, const double* b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-// Unit copy of v into out; false (out untouched) for a zero or non-finite vector.
-bool Normalized(const double v[3], double out[3])
+bool UnitInPlace(double* v)
 {
   const double len = std::sqrt(Dot(v, v));
   if (!(len > 0.0) || !std::isfinite(len))
   {
+    v[0] = v[1] = v[2] = 0.0;
     return false;
   }
-  for (int c = 0; c < 3; ++c)
-  {
-    out[c] = v[c] / len;
-  }
+  v[0] /= len;
+  v[1] /= len;
+  v[2] /= len;
   return true;
 }
 
-// The k nearest neighbours of every point (the point itself excluded), nearest first,
-// and the squared distance to the farthest of them.
-struct Neighbourhoods
+// The estimation passes on x, with given normals to orient (KeepExistingNormals) or none;
+// the normals are zero where they gave none.
+passes::Result EstimateOn(
+  const std::vector<double>& x, const std::vector<double>* given, const passes::Options& options)
 {
-  int K = 0;
-  std::vector<uint32_t> Ids; // N * K
-  std::vector<double> Radius2;
+  if (!given)
+  {
+    return passes::Estimate(x, nullptr, nullptr, options);
+  }
+  const size_t n = x.size() / 3;
+  std::vector<double> unit(3 * n, 0.0);
+  std::vector<char> valid(n, 0);
+  for (size_t i = 0; i < n; ++i)
+  {
+    valid[i] = passes::Normalized(&(*given)[3 * i], &unit[3 * i]) ? 1 : 0;
+  }
+  return passes::Estimate(x, &unit, &valid, options);
+}
 
-  const uint32_t* Of(vtkIdType i) const { return this->Ids.data() + i * this->K; }
+// Fraction of (point, one of its 8 nearest neighbours) pairs whose normals are nearly
+// opposite, for each normal field: a measure of local sign consistency. Thin sheets add
+// the same share to every correctly oriented field.
+std::vector<double> LocalFlipRates(const std::vector<double>& x,
+  const std::vector<const std::vector<double>*>& fields)
+{
+  const vtkIdType np = static_cast<vtkIdType>(x.size() / 3);
+  const int k = static_cast<int>(std::min<vtkIdType>(8, np - 1));
+  std::vector<double> rates(fields.size(), 0.0);
+  if (k < 1)
+  {
+    return rates;
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    points->SetPoint(i, &x[3 * i]);
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(points);
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(cloud);
+  locator->BuildLocator();
+  std::vector<std::vector<vtkIdType>> flips(fields.size(), std::vector<vtkIdType>(np, 0));
+  // FindClosestNPoints is thread safe once the locator is built.
+  vtkSMPThreadLocalObject<vtkIdList> localIds;
+  vtkSMPTools::For(0,
+    np,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      vtkIdList* ids = localIds.Local();
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        locator->FindClosestNPoints(k + 1, &x[3 * i], ids);
+        for (size_t f = 0; f < fields.size(); ++f)
+        {
+          const double* ni = &(*fields[f])[3 * i];
+          for (vtkIdType m = 0; m < ids->GetNumberOfIds(); ++m)
+          {
+            const vtkIdType j = ids->GetId(m);
+            flips[f][i] += (j != i && Dot(ni, &(*fields[f])[3 * j]) < -0.5) ? 1 : 0;
+          }
+        }
+      }
+    });
+  for (size_t f = 0; f < fields.size(); ++f)
+  {
+    rates[f] =
+      static_cast<double>(std::accumulate(flips[f].begin(), flips[f].end(), vtkIdType(0))) /
+      (static_cast<double>(np) * k);
+  }
+  return rates;
+}
+
+// The normal policy for the sources FromInput and FromMesh (and Estimate when the mesh
+// cannot serve); its figures go to the filter's.
+class NormalPolicy
+{
+public:
+  NormalPolicy(vtkSLIMNormalEstimation* self, const passes::Options& options)
+    : Self(self)
+    , Options(options)
+  {
+  }
+
+  // Normals indexed like x (zero where there is none).
+  std::vector<double> Run(int source,
+    int reorient,
+    const std::vector<double>& x,
+    const std::vector<double>& given,
+    vtkCellArray* polys);
+
+  int UsedSource = vtkSLIMNormalEstimation::NORMALS_ESTIMATE;
+  bool InputNormalsReoriented = false;
+  bool NormalsFlippedOutward = false;
+  double InputNormalsDisagreement = -1.0;
+  vtkIdType EstimatedPoints = 0;
+  vtkIdType FlippedNormals = 0;
+  vtkIdType BoundaryEdges = 0;
+  vtkIdType NonManifoldEdges = 0;
+  vtkIdType InconsistentEdges = 0;
+  passes::Result Estimation; // when the normals were estimated
+
+private:
+  struct MeshNormals
+  {
+    bool Usable = false; // the faces could be oriented
+    bool Closed = false; // and every component is closed
+    std::vector<double> Normals;
+  };
+  MeshNormals OrientMesh(const std::vector<double>& x, vtkCellArray* polys, bool forMesh);
+  std::vector<double> OrientInput(
+    const std::vector<double>& x, const std::vector<double>& given, int reorient, const MeshNormals&);
+
+  vtkSLIMNormalEstimation* Self;
+  passes::Options Options;
 };
 
-Neighbourhoods FindNeighbours(const std::vector<double>& x, int k)
+//------------------------------------------------------------------------------
+std::vector<double> NormalPolicy::Run(int source,
+  int reorient,
+  const std::vector<double>& x,
+  const std::vector<double>& given,
+  vtkCellArray* polys)
 {
-  const vtkIdType n = static_cast<vtkIdType>(x.size() / 3);
-  CloudAdaptor cloud{ x };
-  KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10)); // builds the index
-  Neighbourhoods nb;
-  nb.K = k;
-  nb.Ids.resize(static_cast<size_t>(n) * k);
-  nb.Radius2.resize(n);
-  // Queries are const on the tree, hence safe from several threads.
-  vtkSMPTools::For(0,
-    n,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      std::vector<uint32_t> ids(k + 1);
-      std::vector<double> d2(k + 1);
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        const size_t found = tree.knnSearch(&x[3 * i], k + 1, ids.data(), d2.data());
-        // Drop the point itself; among more than k coincident points it may not be
-        // returned, then the farthest hit goes.
-        size_t self = found - 1;
-        for (size_t m = 0; m < found; ++m)
-        {
-          if (ids[m] == static_cast<uint32_t>(i))
-          {
-            self = m;
-            break;
-          }
-        }
-        uint32_t* out = nb.Ids.data() + i * k;
-        int c = 0;
-        for (size_t m = 0; m < found && c < k; ++m)
-        {
-          if (m != self)
-          {
-            out[c++] = ids[m];
-          }
-        }
-        for (; c < k; ++c) // fewer hits than asked (cannot happen for n > k)
-        {
-          out[c] = static_cast<uint32_t>(i);
-        }
-        nb.Radius2[i] = d2[found - 1];
-      }
-    });
-  return nb;
+  // Mesh normals: needed for the mesh source, and as the reference for input normals.
+  MeshNormals mesh;
+  if (polys->GetNumberOfCells() > 0 &&
+    !(source == vtkSLIMNormalEstimation::NORMALS_FROM_INPUT &&
+      reorient == vtkSLIMNormalEstimation::REORIENT_NEVER))
+  {
+    mesh = this->OrientMesh(x, polys, source == vtkSLIMNormalEstimation::NORMALS_FROM_MESH);
+  }
+  if (source == vtkSLIMNormalEstimation::NORMALS_FROM_MESH && mesh.Usable)
+  {
+    this->UsedSource = source;
+    return std::move(mesh.Normals);
+  }
+  if (source == vtkSLIMNormalEstimation::NORMALS_FROM_INPUT)
+  {
+    this->UsedSource = source;
+    return this->OrientInput(x, given, reorient, mesh);
+  }
+  vtkWarningWithObjectMacro(this->Self,
+    << (source == vtkSLIMNormalEstimation::NORMALS_FROM_MESH ? "No usable mesh normals"
+                                                              : "No normals in the input")
+    << "; estimating them from the points (k = " << this->Options.NumberOfNeighbors << ").");
+  this->Estimation = EstimateOn(x, nullptr, this->Options);
+  return std::move(this->Estimation.Normals);
 }
 
-// Tangent-plane normals by PCA; planar[i] = 0 where the neighbourhood spans no plane.
-void EstimatePlaneNormals(const std::vector<double>& x,
-  const Neighbourhoods& nb,
-  std::vector<double>& normals,
-  std::vector<char>& planar)
+//------------------------------------------------------------------------------
+NormalPolicy::MeshNormals NormalPolicy::OrientMesh(
+  const std::vector<double>& x, vtkCellArray* polys, bool forMesh)
 {
-  const vtkIdType n = static_cast<vtkIdType>(x.size() / 3);
-  normals.assign(3 * n, 0.0);
-  planar.assign(n, 0);
-  vtkSMPTools::For(0,
-    n,
-    [&](vtkIdType begin, vtkIdType end)
+  const vtkIdType np = static_cast<vtkIdType>(x.size() / 3);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    points->SetPoint(i, &x[3 * i]);
+  }
+  vtkNew<vtkPolyData> input;
+  input->SetPoints(points);
+  input->SetPolys(polys);
+  vtkNew<vtkSLIMOrientMesh> orient;
+  orient->SetOutwardCheck(this->Options.OutwardCheck);
+  vtkNew<vtkCallbackCommand> quiet; // its warning is this policy's
+  orient->AddObserver(vtkCommand::WarningEvent, quiet);
+  orient->SetInputData(input);
+  orient->Update();
+  vtkPolyData* oriented = orient->GetOutput();
+  this->BoundaryEdges = orient->GetNumberOfBoundaryEdges();
+  this->NonManifoldEdges = orient->GetNumberOfNonManifoldEdges();
+  this->InconsistentEdges = orient->GetNumberOfInconsistentEdges();
+  MeshNormals mesh;
+  if (!orient->GetOrientable())
+  {
+    vtkWarningWithObjectMacro(this->Self,
+      "The faces cannot be oriented consistently ("
+        << orient->GetNumberOfInconsistentEdges()
+        << " inconsistent edges, a non-orientable surface); estimating the normals from the "
+           "points instead.");
+    return mesh;
+  }
+  mesh.Usable = true;
+  mesh.Closed = orient->GetNumberOfClosedComponents() == orient->GetNumberOfComponents();
+  if (orient->GetNumberOfReorientedFaces() > 0)
+  {
+    vtkWarningWithObjectMacro(this->Self,
+      << orient->GetNumberOfInconsistentEdges()
+      << " edges had inconsistently oriented faces; reversed "
+      << orient->GetNumberOfReorientedFaces() << " faces.");
+  }
+  if (orient->GetNumberOfComponentsFlippedOutward() > 0)
+  {
+    this->NormalsFlippedOutward = forMesh;
+    vtkDebugWithObjectMacro(this->Self,
+      "turned " << orient->GetNumberOfComponentsFlippedOutward() << " closed components outward");
+  }
+  mesh.Normals.resize(3 * np);
+  vtkDataArray* vertexNormals = oriented->GetPointData()->GetNormals();
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    vertexNormals->GetTuple(i, &mesh.Normals[3 * i]);
+  }
+  const vtkIdType numUnreliable = orient->GetNumberOfUnreliableVertices();
+  if (numUnreliable == 0)
+  {
+    return mesh;
+  }
+  // Vertices without a reliable normal (zero): PCA normals, signed like the reliable
+  // normals of the same faces.
+  passes::Options outward = this->Options;
+  outward.OutwardCheck = true;
+  const std::vector<double> estimate = EstimateOn(x, nullptr, outward).Normals;
+  std::vector<double> vote(3 * np, 0.0);
+  vtkCellArray* faces = oriented->GetPolys();
+  vtkIdType n;
+  const vtkIdType* ids;
+  for (faces->InitTraversal(); faces->GetNextCell(n, ids);)
+  {
+    double sum[3] = { 0.0, 0.0, 0.0 };
+    for (vtkIdType c = 0; c < n; ++c)
     {
-      for (vtkIdType i = begin; i < end; ++i)
+      for (int d = 0; d < 3; ++d)
       {
-        // Coordinates relative to the point itself, to keep precision far from the origin.
-        const Eigen::Vector3d origin(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
-        const uint32_t* ids = nb.Of(i);
-        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-        for (int m = 0; m < nb.K; ++m)
-        {
-          mean += Eigen::Vector3d(x[3 * ids[m]], x[3 * ids[m] + 1], x[3 * ids[m] + 2]) - origin;
-        }
-        mean /= (nb.K + 1); // the point itself contributes 0
-        Eigen::Matrix3d cov = mean * mean.transpose();
-        for (int m = 0; m < nb.K; ++m)
-        {
-          const Eigen::Vector3d d =
-            Eigen::Vector3d(x[3 * ids[m]], x[3 * ids[m] + 1], x[3 * ids[m] + 2]) - origin - mean;
-          cov += d * d.transpose();
-        }
-        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
-        const Eigen::Vector3d lambda = solver.eigenvalues(); // ascending
-        if (solver.info() != Eigen::Success || !(lambda(2) > 0.0) ||
-          !(lambda(1) > 1e-10 * lambda(2)))
-        {
-          continue; // coincident or collinear neighbours: no tangent plane
-        }
-        const Eigen::Vector3d v = solver.eigenvectors().col(0).normalized();
-        normals[3 * i] = v(0);
-        normals[3 * i + 1] = v(1);
-        normals[3 * i + 2] = v(2);
-        planar[i] = 1;
+        sum[d] += mesh.Normals[3 * ids[c] + d];
       }
-    });
+    }
+    for (vtkIdType c = 0; c < n; ++c)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        vote[3 * ids[c] + d] += sum[d];
+      }
+    }
+  }
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    double* normal = &mesh.Normals[3 * i];
+    if (normal[0] == 0.0 && normal[1] == 0.0 && normal[2] == 0.0)
+    {
+      const double s = Dot(&estimate[3 * i], &vote[3 * i]) < 0.0 ? -1.0 : 1.0;
+      for (int d = 0; d < 3; ++d)
+      {
+        normal[d] = s * estimate[3 * i + d];
+      }
+    }
+  }
+  if (forMesh)
+  {
+    this->EstimatedPoints = numUnreliable;
+    vtkWarningWithObjectMacro(this->Self,
+      << numUnreliable << " vertices (" << orient->GetNumberOfNonManifoldEdges()
+      << " non-manifold edges, or zero area) got estimated normals.");
+  }
+  return mesh;
 }
 
-
-// Signs (+1/-1) making the PCA normals of planar points consistent: passes 4 and 5.
-// Returns the component label of every planar point (-1 elsewhere) in `component` and
-// the number of components.
-vtkIdType OrientByPropagation(const std::vector<double>& x,
-  const Neighbourhoods& nb,
-  const std::vector<double>& normals,
-  const std::vector<char>& planar,
-  std::vector<signed char>& sign,
-  std::vector<vtkIdType>& component,
-  bool reflect)
+//------------------------------------------------------------------------------
+std::vector<double> NormalPolicy::OrientInput(const std::vector<double>& x,
+  const std::vector<double>& given,
+  int reorient,
+  const MeshNormals& mesh)
 {
-  const vtkIdType n = static_cast<vtkIdType>(planar.size());
-
-  // PASS 4a: the symmetric kNN graph over planar points, as adjacency lists (CSR). The
-  // serial count / prefix sum / fill is a small part of the cost.
-  std::vector<vtkIdType> offsets(n + 1, 0);
-  for (vtkIdType i = 0; i < n; ++i)
+  const vtkIdType np = static_cast<vtkIdType>(x.size() / 3);
+  std::vector<double> normals = given;
+  std::vector<char> valid(np, 0);
+  for (vtkIdType i = 0; i < np; ++i)
   {
-    if (!planar[i])
+    valid[i] = UnitInPlace(&normals[3 * i]) ? 1 : 0;
+  }
+  if (reorient == vtkSLIMNormalEstimation::REORIENT_NEVER)
+  {
+    return normals;
+  }
+  // The reference: the mesh's orientation, or the estimator's for the given normals.
+  std::vector<double> reference;
+  bool referenceOutward = false; // whether "outward" was decided, not guessed
+  if (mesh.Usable)
+  {
+    reference = mesh.Normals;
+    referenceOutward = mesh.Closed && this->Options.OutwardCheck;
+  }
+  else
+  {
+    passes::Result estimate = EstimateOn(x, &normals, this->Options);
+    reference = std::move(estimate.Normals);
+    referenceOutward = estimate.ClosedComponents > 0;
+  }
+  vtkIdType compared = 0, disagree = 0;
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    const double d = Dot(&normals[3 * i], &reference[3 * i]);
+    if (valid[i] && d != 0.0)
     {
-      continue;
+      ++compared;
+      disagree += d < 0.0 ? 1 : 0;
     }
-    const uint32_t* ids = nb.Of(i);
-    for (int m = 0; m < nb.K; ++m)
+  }
+  const double f = compared ? static_cast<double>(disagree) / compared : 0.0;
+  this->InputNormalsDisagreement = f;
+  const bool always = reorient == vtkSLIMNormalEstimation::REORIENT_ALWAYS;
+  if (!always && f >= 0.9 && referenceOutward)
+  {
+    for (double& v : normals)
     {
-      if (planar[ids[m]] && ids[m] != static_cast<uint32_t>(i))
+      v = -v;
+    }
+    this->NormalsFlippedOutward = true;
+    this->FlippedNormals = std::accumulate(valid.begin(), valid.end(), vtkIdType(0));
+    vtkWarningWithObjectMacro(this->Self,
+      "The input normals point inward (" << disagree << " of " << compared
+                                         << "); flipped all of them.");
+    return normals;
+  }
+  if (!always && !(f > 0.1 && f < 0.9))
+  {
+    return normals;
+  }
+  std::vector<double> reoriented = normals;
+  vtkIdType flipped = 0;
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    if (Dot(&normals[3 * i], &reference[3 * i]) < 0.0)
+    {
+      ++flipped;
+      for (int d = 0; d < 3; ++d)
       {
-        ++offsets[i + 1];
-        ++offsets[ids[m] + 1];
+        reoriented[3 * i + d] = -normals[3 * i + d];
       }
     }
   }
-  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
-  std::vector<uint32_t> adjacent(offsets[n]);
-  std::vector<vtkIdType> fill(offsets.begin(), offsets.end() - 1);
-  vtkSLIMDisjointSets sets(n);
-  for (vtkIdType i = 0; i < n; ++i)
+  // Unoriented normals flip sign between neighbours; a reference that went wrong in some
+  // region (thin parts, sparse sampling) makes things worse instead. Re-orient only when
+  // that improves the local consistency.
+  const std::vector<double> rates =
+    always ? std::vector<double>{ 1.0, 0.0 } : LocalFlipRates(x, { &normals, &reoriented });
+  if (!(rates[1] < rates[0]))
   {
-    if (!planar[i])
-    {
-      continue;
-    }
-    const uint32_t* ids = nb.Of(i);
-    for (int m = 0; m < nb.K; ++m)
-    {
-      const uint32_t j = ids[m];
-      if (planar[j] && j != static_cast<uint32_t>(i))
-      {
-        adjacent[fill[i]++] = j;
-        adjacent[fill[j]++] = static_cast<uint32_t>(i);
-        sets.Union(i, j);
-      }
-    }
+    vtkWarningWithObjectMacro(this->Self,
+      << disagree << " of " << compared
+      << " input normals disagree with the estimated orientation, but they are locally more "
+         "consistent ("
+      << rates[0] << " vs " << rates[1] << " opposite neighbour pairs); kept them as they are.");
+    return normals;
   }
-
-  // PASS 4b: component labels in order of their smallest point id, and their seeds
-  // (largest z, smallest id on ties).
-  component.assign(n, -1);
-  std::vector<vtkIdType> label(n, -1);
-  std::vector<vtkIdType> seeds;
-  for (vtkIdType i = 0; i < n; ++i)
+  this->InputNormalsReoriented = true;
+  this->FlippedNormals = flipped;
+  if (!always)
   {
-    if (!planar[i])
-    {
-      continue;
-    }
-    const vtkIdType root = sets.Find(i);
-    if (label[root] < 0)
-    {
-      label[root] = static_cast<vtkIdType>(seeds.size());
-      seeds.push_back(i);
-    }
-    const vtkIdType c = label[root];
-    component[i] = c;
-    if (x[3 * i + 2] > x[3 * seeds[c] + 2])
-    {
-      seeds[c] = i;
-    }
+    vtkWarningWithObjectMacro(this->Self,
+      "The input normals are not consistently oriented ("
+        << disagree << " of " << compared
+        << " disagree with a consistent outward orientation); re-oriented them.");
   }
-
-  // PASS 5: Prim's algorithm from each seed; a point takes the sign that agrees with the
-  // tree neighbour it is reached from. Ties in the heap resolve by ids (deterministic).
-  sign.assign(n, 0);
-  using Edge = std::tuple<double, uint32_t, uint32_t>; // weight, to, from
-  std::priority_queue<Edge, std::vector<Edge>, std::greater<Edge>> heap;
-  auto agreement = [&](vtkIdType a, vtkIdType b)
-  {
-    const double* na = &normals[3 * a];
-    const double* nb = &normals[3 * b];
-    if (!reflect)
-    {
-      return Dot(na, nb);
-    }
-    // Mirror n_a in the plane bisecting the segment a-b: on a circular arc, and across a
-    // symmetric crease, the mirror image of a normal is the other normal.
-    double e[3] = { x[3 * b] - x[3 * a], x[3 * b + 1] - x[3 * a + 1], x[3 * b + 2] - x[3 * a + 2] };
-    const double len2 = Dot(e, e);
-    if (!(len2 > 0.0))
-    {
-      return Dot(na, nb);
-    }
-    const double k = 2.0 * Dot(na, e) / len2;
-    const double r[3] = { na[0] - k * e[0], na[1] - k * e[1], na[2] - k * e[2] };
-    return Dot(r, nb);
-  };
-  auto pushEdges = [&](vtkIdType from)
-  {
-    for (vtkIdType e = offsets[from]; e < offsets[from + 1]; ++e)
-    {
-      const uint32_t to = adjacent[e];
-      if (!sign[to])
-      {
-        heap.emplace(1.0 - std::fabs(agreement(from, to)), to, static_cast<uint32_t>(from));
-      }
-    }
-  };
-  for (const vtkIdType seed : seeds)
-  {
-    sign[seed] = normals[3 * seed + 2] >= 0.0 ? 1 : -1;
-    pushEdges(seed);
-    while (!heap.empty())
-    {
-      const uint32_t to = std::get<1>(heap.top());
-      const uint32_t from = std::get<2>(heap.top());
-      heap.pop();
-      if (sign[to])
-      {
-        continue;
-      }
-      const double d = agreement(from, to);
-      sign[to] = static_cast<signed char>(d >= 0.0 ? sign[from] : -sign[from]);
-      pushEdges(to);
-    }
-  }
-  return static_cast<vtkIdType>(seeds.size());
+  return reoriented;
 }
 } // namespace
 
@@ -324,6 +419,24 @@ int vtkSLIMNormalEstimation::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
   return 1;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkSLIMNormalEstimation::GetNormalSourceAsString(int source)
+{
+  switch (source)
+  {
+    case NORMALS_AUTO:
+      return "Auto";
+    case NORMALS_FROM_INPUT:
+      return "FromInput";
+    case NORMALS_FROM_MESH:
+      return "FromMesh";
+    case NORMALS_ESTIMATE:
+      return "Estimate";
+    default:
+      return "Unknown";
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -338,28 +451,50 @@ int vtkSLIMNormalEstimation::RequestData(vtkInformation*,
   this->NumberOfComponents = 0;
   this->NumberOfClosedComponents = 0;
   this->NumberOfComponentsFlippedOutward = 0;
+  this->UsedNormalSource = NORMALS_ESTIMATE;
+  this->InputNormalsReoriented = false;
+  this->NormalsFlippedOutward = false;
+  this->InputNormalsDisagreement = -1.0;
+  this->NumberOfEstimatedPoints = 0;
+  this->NumberOfBoundaryEdges = 0;
+  this->NumberOfNonManifoldEdges = 0;
+  this->NumberOfInconsistentEdges = 0;
   output->Initialize();
   if (!input || input->GetNumberOfPoints() == 0)
   {
     vtkErrorMacro("The input has no points.");
     return 1;
   }
+
+  // The source, and what it needs.
   vtkPointData* inPD = input->GetPointData();
-  vtkDataArray* given = nullptr;
-  if (this->KeepExistingNormals)
+  vtkDataArray* given = inPD->GetNormals() ? inPD->GetNormals() : inPD->GetArray("Normals");
+  given = given && given->GetNumberOfComponents() == 3 ? given : nullptr;
+  vtkPolyData* inputMesh = vtkPolyData::SafeDownCast(input);
+  const bool hasPolys = inputMesh && inputMesh->GetNumberOfPolys() > 0;
+  int source = this->NormalSource;
+  if (source == NORMALS_AUTO)
   {
-    given = inPD->GetNormals() ? inPD->GetNormals() : inPD->GetArray("Normals");
-    if (!given || given->GetNumberOfComponents() != 3)
-    {
-      vtkErrorMacro("KeepExistingNormals is on but the input has no 3-component point normals "
-                    "(active normals or an array named 'Normals').");
-      return 1;
-    }
+    source = given ? NORMALS_FROM_INPUT : hasPolys ? NORMALS_FROM_MESH : NORMALS_ESTIMATE;
+  }
+  const bool keepGiven = this->NormalSource == NORMALS_ESTIMATE && this->KeepExistingNormals;
+  if ((keepGiven || source == NORMALS_FROM_INPUT) && !given)
+  {
+    vtkErrorMacro(<< (keepGiven ? "KeepExistingNormals is on" : "NormalSource is FromInput")
+                  << " but the input has no 3-component point normals (active normals or an "
+                     "array named 'Normals').");
+    return 1;
+  }
+  if (source == NORMALS_FROM_MESH && !hasPolys)
+  {
+    vtkErrorMacro("NormalSource is FromMesh but the input has no polygons.");
+    return 1;
   }
 
-  // PASS 1: points with finite coordinates.
+  // PASS 1: points with finite coordinates (and the polygons on them).
   const vtkIdType numInput = input->GetNumberOfPoints();
   std::vector<vtkIdType> inputId;
+  std::vector<vtkIdType> finiteId(numInput, -1);
   std::vector<double> x;
   inputId.reserve(numInput);
   x.reserve(3 * numInput);
@@ -369,12 +504,13 @@ int vtkSLIMNormalEstimation::RequestData(vtkInformation*,
     input->GetPoint(i, p);
     if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
     {
+      finiteId[i] = static_cast<vtkIdType>(inputId.size());
       inputId.push_back(i);
       x.insert(x.end(), p, p + 3);
     }
   }
   const vtkIdType n = static_cast<vtkIdType>(inputId.size());
-  if (n < 3)
+  if (n < 3 && source == NORMALS_ESTIMATE)
   {
     vtkErrorMacro("Normal estimation needs at least 3 points with finite coordinates; the input "
                   "has "
@@ -386,182 +522,108 @@ int vtkSLIMNormalEstimation::RequestData(vtkInformation*,
     vtkErrorMacro("Too many points (" << n << "); at most 2^32 - 1 are supported.");
     return 1;
   }
-
-  // Given normals (unit, or zero where unusable).
-  std::vector<double> givenUnit;
-  std::vector<char> givenValid;
+  std::vector<double> givenTuples;
   if (given)
   {
-    givenUnit.assign(3 * n, 0.0);
-    givenValid.assign(n, 0);
+    givenTuples.resize(3 * n);
     for (vtkIdType i = 0; i < n; ++i)
     {
-      double g[3];
-      given->GetTuple(inputId[i], g);
-      givenValid[i] = Normalized(g, &givenUnit[3 * i]) ? 1 : 0;
+      given->GetTuple(inputId[i], &givenTuples[3 * i]);
     }
   }
-
-  // PASS 2 and 3: neighbourhoods and tangent planes.
-  const int k = static_cast<int>(std::min<vtkIdType>(this->NumberOfNeighbors, n - 1));
-  const Neighbourhoods nb = FindNeighbours(x, k);
-  std::vector<double> pca;
-  std::vector<char> planar;
-  EstimatePlaneNormals(x, nb, pca, planar);
-
-  // PASS 4 and 5: consistent signs of the PCA normals.
-  std::vector<signed char> sign(n, 1);
-  std::vector<vtkIdType> component;
-  if (this->ConsistentOrientation)
+  vtkNew<vtkCellArray> polys;
+  if (hasPolys)
   {
-    this->NumberOfComponents = OrientByPropagation(
-      x, nb, pca, planar, sign, component, this->PropagationCriterion == PROPAGATE_MIRRORED_DOT);
-
-    // PASS 6: outward check (closed components) or the given normals' majority vote.
-    const vtkIdType nc = this->NumberOfComponents;
-    std::vector<double> area(nc, 0.0), normalSum(3 * nc, 0.0), centroid(3 * nc, 0.0);
-    std::vector<vtkIdType> agree(nc, 0), disagree(nc, 0);
-    for (vtkIdType i = 0; i < n; ++i)
+    std::vector<vtkIdType> ids;
+    vtkIdType npts;
+    const vtkIdType* pts;
+    vtkCellArray* inPolys = inputMesh->GetPolys();
+    for (inPolys->InitTraversal(); inPolys->GetNextCell(npts, pts);)
     {
-      const vtkIdType c = component[i];
-      if (c < 0)
+      ids.resize(npts);
+      bool finite = true;
+      for (vtkIdType c = 0; c < npts && finite; ++c)
       {
-        continue;
+        ids[c] = finiteId[pts[c]];
+        finite = ids[c] >= 0;
       }
-      const double a = nb.Radius2[i];
-      area[c] += a;
-      for (int d = 0; d < 3; ++d)
+      if (finite)
       {
-        normalSum[3 * c + d] += a * sign[i] * pca[3 * i + d];
-        centroid[3 * c + d] += a * x[3 * i + d];
-      }
-      if (given && givenValid[i])
-      {
-        const double d = sign[i] * Dot(&pca[3 * i], &givenUnit[3 * i]);
-        agree[c] += d > 0.0 ? 1 : 0;
-        disagree[c] += d < 0.0 ? 1 : 0;
-      }
-    }
-    std::vector<double> flux(nc, 0.0);
-    for (vtkIdType c = 0; c < nc; ++c)
-    {
-      for (int d = 0; d < 3; ++d)
-      {
-        centroid[3 * c + d] = area[c] > 0.0 ? centroid[3 * c + d] / area[c] : 0.0;
-      }
-    }
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      const vtkIdType c = component[i];
-      if (c >= 0)
-      {
-        const double r[3] = { x[3 * i] - centroid[3 * c],
-          x[3 * i + 1] - centroid[3 * c + 1],
-          x[3 * i + 2] - centroid[3 * c + 2] };
-        flux[c] += nb.Radius2[i] * sign[i] * Dot(r, &pca[3 * i]);
-      }
-    }
-    std::vector<char> flip(nc, 0);
-    for (vtkIdType c = 0; c < nc; ++c)
-    {
-      const double closure =
-        area[c] > 0.0 ? std::sqrt(Dot(&normalSum[3 * c], &normalSum[3 * c])) / area[c] : 1.0;
-      if (this->OutwardCheck && closure <= this->ClosureTolerance)
-      {
-        ++this->NumberOfClosedComponents;
-        flip[c] = flux[c] < 0.0 ? 1 : 0;
-        this->NumberOfComponentsFlippedOutward += flip[c];
-      }
-      else if (given)
-      {
-        flip[c] = disagree[c] > agree[c] ? 1 : 0;
-      }
-      vtkDebugMacro("component " << c << ": closure " << closure << ", flux " << flux[c]
-                                 << (flip[c] ? ", flipped" : ""));
-    }
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      if (component[i] >= 0 && flip[component[i]])
-      {
-        sign[i] = static_cast<signed char>(-sign[i]);
+        polys->InsertNextCell(npts, ids.data());
       }
     }
   }
 
-  // PASS 7: output normals. A point without a tangent plane takes the oriented normal of
-  // its nearest neighbour that has one.
-  std::vector<double> out(3 * n, 0.0);
-  std::vector<char> keep(n, 0);
+  // The normals, by source.
+  passes::Options options;
+  options.NumberOfNeighbors = this->NumberOfNeighbors;
+  options.ConsistentOrientation = this->ConsistentOrientation;
+  options.OutwardCheck = this->OutwardCheck;
+  options.MirroredDot = this->PropagationCriterion == PROPAGATE_MIRRORED_DOT;
+  options.ClosureTolerance = this->ClosureTolerance;
+  options.Owner = this;
+  NormalPolicy policy(this, options);
+  std::vector<double> normals;
+  if (this->NormalSource == NORMALS_ESTIMATE)
+  {
+    policy.Estimation = EstimateOn(x, keepGiven ? &givenTuples : nullptr, options);
+    normals = std::move(policy.Estimation.Normals);
+  }
+  else
+  {
+    normals = policy.Run(source, this->ReorientInputNormals, x, givenTuples, polys);
+  }
+  this->UsedNormalSource = policy.UsedSource;
+  this->InputNormalsReoriented = policy.InputNormalsReoriented;
+  this->NormalsFlippedOutward = policy.NormalsFlippedOutward;
+  this->InputNormalsDisagreement = policy.InputNormalsDisagreement;
+  this->NumberOfEstimatedPoints = policy.EstimatedPoints;
+  this->NumberOfBoundaryEdges = policy.BoundaryEdges;
+  this->NumberOfNonManifoldEdges = policy.NonManifoldEdges;
+  this->NumberOfInconsistentEdges = policy.InconsistentEdges;
+  const bool estimated = this->UsedNormalSource == NORMALS_ESTIMATE;
+  this->NumberOfFlippedNormals =
+    estimated ? policy.Estimation.FlippedNormals : policy.FlippedNormals;
+  this->NumberOfComponents = estimated ? policy.Estimation.Components : 0;
+  this->NumberOfClosedComponents = estimated ? policy.Estimation.ClosedComponents : 0;
+  this->NumberOfComponentsFlippedOutward =
+    estimated ? policy.Estimation.ComponentsFlippedOutward : 0;
+
+  // Assemble the output: the points with a usable normal.
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->Allocate(n);
+  vtkNew<vtkDoubleArray> outNormals;
+  outNormals->SetName("Normals");
+  outNormals->SetNumberOfComponents(3);
+  outNormals->Allocate(3 * n);
+  vtkPointData* outPD = output->GetPointData();
+  outPD->CopyNormalsOff();
+  outPD->CopyFieldOff("Normals");
+  outPD->CopyAllocate(inPD, n);
   for (vtkIdType i = 0; i < n; ++i)
   {
-    vtkIdType ref = planar[i] ? i : -1;
-    for (int m = 0; ref < 0 && m < k; ++m)
+    double* normal = &normals[3 * i];
+    if (UnitInPlace(normal))
     {
-      if (planar[nb.Of(i)[m]])
-      {
-        ref = nb.Of(i)[m];
-      }
-    }
-    double o[3] = { 0.0, 0.0, 0.0 };
-    if (ref >= 0)
-    {
-      for (int d = 0; d < 3; ++d)
-      {
-        o[d] = sign[ref] * pca[3 * ref + d];
-      }
-    }
-    double* result = &out[3 * i];
-    if (given && givenValid[i])
-    {
-      const double* g = &givenUnit[3 * i];
-      const double s = (this->ConsistentOrientation && Dot(g, o) < 0.0) ? -1.0 : 1.0;
-      for (int d = 0; d < 3; ++d)
-      {
-        result[d] = s * g[d];
-      }
-      this->NumberOfFlippedNormals += s < 0.0 ? 1 : 0;
-      keep[i] = 1;
-    }
-    else if (ref >= 0)
-    {
-      std::copy(o, o + 3, result);
-      this->NumberOfFlippedNormals += (!given && sign[ref] < 0) ? 1 : 0;
-      keep[i] = 1;
+      outPD->CopyData(inPD, inputId[i], points->InsertNextPoint(&x[3 * i]));
+      outNormals->InsertNextTypedTuple(normal);
     }
   }
-
-  // Assemble the output.
-  const vtkIdType numKept = std::accumulate(keep.begin(), keep.end(), vtkIdType(0));
+  const vtkIdType numKept = points->GetNumberOfPoints();
   this->NumberOfRemovedPoints = numInput - numKept;
   if (this->NumberOfRemovedPoints > 0)
   {
     vtkWarningMacro("Removed " << this->NumberOfRemovedPoints << " of " << numInput
                                << " points: " << (numInput - n) << " with non-finite coordinates, "
-                               << (n - numKept) << " whose neighbourhood gave no normal.");
+                               << (n - numKept) << " without a usable normal.");
   }
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(numKept);
-  vtkNew<vtkDoubleArray> normals;
-  normals->SetName("Normals");
-  normals->SetNumberOfComponents(3);
-  normals->SetNumberOfTuples(numKept);
-  vtkPointData* outPD = output->GetPointData();
-  outPD->CopyNormalsOff();
-  outPD->CopyFieldOff("Normals");
-  outPD->CopyAllocate(inPD, numKept);
-  vtkIdType o = 0;
-  for (vtkIdType i = 0; i < n; ++i)
+  if (numKept == 0)
   {
-    if (keep[i])
-    {
-      points->SetPoint(o, &x[3 * i]);
-      normals->SetTypedTuple(o, &out[3 * i]);
-      outPD->CopyData(inPD, inputId[i], o);
-      ++o;
-    }
+    vtkErrorMacro("No point has a usable normal.");
+    return 1;
   }
-  outPD->SetNormals(normals);
+  outPD->SetNormals(outNormals);
   vtkNew<vtkCellArray> verts;
   verts->AllocateExact(numKept, numKept);
   for (vtkIdType i = 0; i < numKept; ++i)
@@ -577,6 +639,12 @@ int vtkSLIMNormalEstimation::RequestData(vtkInformation*,
 void vtkSLIMNormalEstimation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "NormalSource: " << GetNormalSourceAsString(this->NormalSource) << "\n";
+  os << indent << "ReorientInputNormals: "
+     << (this->ReorientInputNormals == REORIENT_DETECT
+            ? "Detect"
+            : (this->ReorientInputNormals == REORIENT_NEVER ? "Never" : "Always"))
+     << "\n";
   os << indent << "NumberOfNeighbors: " << this->NumberOfNeighbors << "\n";
   os << indent << "KeepExistingNormals: " << (this->KeepExistingNormals ? "On" : "Off") << "\n";
   os << indent << "ConsistentOrientation: " << (this->ConsistentOrientation ? "On" : "Off") << "\n";
@@ -590,4 +658,13 @@ void vtkSLIMNormalEstimation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfClosedComponents: " << this->NumberOfClosedComponents << "\n";
   os << indent << "NumberOfComponentsFlippedOutward: " << this->NumberOfComponentsFlippedOutward
      << "\n";
+  os << indent << "UsedNormalSource: " << GetNormalSourceAsString(this->UsedNormalSource) << "\n";
+  os << indent << "InputNormalsReoriented: " << (this->InputNormalsReoriented ? "On" : "Off")
+     << "\n";
+  os << indent << "NormalsFlippedOutward: " << (this->NormalsFlippedOutward ? "On" : "Off") << "\n";
+  os << indent << "InputNormalsDisagreement: " << this->InputNormalsDisagreement << "\n";
+  os << indent << "NumberOfEstimatedPoints: " << this->NumberOfEstimatedPoints << "\n";
+  os << indent << "NumberOfBoundaryEdges: " << this->NumberOfBoundaryEdges << "\n";
+  os << indent << "NumberOfNonManifoldEdges: " << this->NumberOfNonManifoldEdges << "\n";
+  os << indent << "NumberOfInconsistentEdges: " << this->NumberOfInconsistentEdges << "\n";
 }

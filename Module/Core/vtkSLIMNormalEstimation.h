@@ -42,9 +42,33 @@
  * sharp edges, where given normals may jump by 90 degrees and carry no sign
  * information). A given normal that is zero or not finite is replaced by the estimate.
  *
+ * Normal policy (NormalSource), where the normals come from:
+ * - Estimate (the default): the passes above.
+ * - FromInput: the input's point normals (active normals, else an array named `Normals`;
+ *   an error without them), normalised, their signs checked per ReorientInputNormals
+ *   against a consistent outward orientation: the mesh's (below) when the input has
+ *   polygons that can be oriented, else the passes above with KeepExistingNormals. With
+ *   Detect, when at most 10% disagree the input is trusted; when at least 90% disagree
+ *   and the reference is known to point outward (a closed mesh, or a component the outward
+ *   check decided) they are consistently inward and all flipped; in between they count as
+ *   unoriented (e.g. from PCA) and are re-oriented, with a warning, provided that lowers
+ *   the share of nearly opposite normals among each point's 8 nearest neighbours;
+ *   otherwise the reference is what went wrong (thin or sparse parts) and they are kept,
+ *   with a warning. Always re-orients, Never takes them as they are.
+ * - FromMesh: the area-weighted vertex normals of the input's polygons after
+ *   vtkSLIMOrientMesh (consistent faces, closed components turned outward with
+ *   OutwardCheck; an error without polygons). Vertices on non-manifold edges, or whose
+ *   area vector vanishes, get the PCA normal, signed like the normals of their faces'
+ *   other vertices. When the faces cannot be oriented (a non-orientable surface) the
+ *   normals are estimated, with a warning.
+ * - Auto: FromInput when the input has normals, else FromMesh when it has polygons, else
+ *   Estimate (with a warning).
+ * KeepExistingNormals applies to Estimate only.
+ *
  * Output: a vtkPolyData with the kept points (double precision), their point data
  * passed, a unit, double `Normals` array set as the active normals, and one vertex cell
- * per point. The result does not depend on the number of threads.
+ * per point. Points with a non-finite coordinate or without a usable normal are removed,
+ * with a warning. The result does not depend on the number of threads.
  *
  * @warning The orientation is a heuristic. Thin sheets closer together than the
  * neighbourhood size, and samplings too sparse for k neighbours to lie on one sheet,
@@ -55,7 +79,8 @@
  * @warning Thread safety: RequestData uses vtkSMPTools for passes 2 and 3; the filter
  * itself is not meant to be shared between threads.
  *
- * @sa vtkSLIMTree, VTK:Filters/Points/vtkPCANormalEstimation (PCA, no consistent orientation)
+ * @sa vtkSLIMOrientMesh, vtkSLIMPointCloudReader, vtkSLIMTree,
+ * VTK:Filters/Points/vtkPCANormalEstimation (PCA, no consistent orientation)
  */
 #ifndef vtkSLIMNormalEstimation_h
 #define vtkSLIMNormalEstimation_h
@@ -69,6 +94,43 @@ public:
   static vtkSLIMNormalEstimation* New();
   vtkTypeMacro(vtkSLIMNormalEstimation, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** Where the normals come from (see the class description). */
+  enum NormalSources
+  {
+    NORMALS_AUTO = 0,
+    NORMALS_FROM_INPUT = 1,
+    NORMALS_FROM_MESH = 2,
+    NORMALS_ESTIMATE = 3
+  };
+
+  /** What to do with the signs of the input's normals (NormalSource FromInput). */
+  enum InputNormalsOrientations
+  {
+    REORIENT_DETECT = 0,
+    REORIENT_NEVER = 1,
+    REORIENT_ALWAYS = 2
+  };
+
+  ///@{
+  /** Normal policy. Default Estimate. */
+  vtkSetClampMacro(NormalSource, int, NORMALS_AUTO, NORMALS_ESTIMATE);
+  vtkGetMacro(NormalSource, int);
+  void SetNormalSourceToAuto() { this->SetNormalSource(NORMALS_AUTO); }
+  void SetNormalSourceToFromInput() { this->SetNormalSource(NORMALS_FROM_INPUT); }
+  void SetNormalSourceToFromMesh() { this->SetNormalSource(NORMALS_FROM_MESH); }
+  void SetNormalSourceToEstimate() { this->SetNormalSource(NORMALS_ESTIMATE); }
+  static const char* GetNormalSourceAsString(int source);
+  ///@}
+
+  ///@{
+  /** Sign handling of the input's normals. Default Detect. */
+  vtkSetClampMacro(ReorientInputNormals, int, REORIENT_DETECT, REORIENT_ALWAYS);
+  vtkGetMacro(ReorientInputNormals, int);
+  void SetReorientInputNormalsToDetect() { this->SetReorientInputNormals(REORIENT_DETECT); }
+  void SetReorientInputNormalsToNever() { this->SetReorientInputNormals(REORIENT_NEVER); }
+  void SetReorientInputNormalsToAlways() { this->SetReorientInputNormals(REORIENT_ALWAYS); }
+  ///@}
 
   ///@{
   /**
@@ -154,6 +216,26 @@ public:
   vtkGetMacro(NumberOfComponentsFlippedOutward, vtkIdType);
   ///@}
 
+  ///@{
+  /**
+   * Figures of the normal policy's last execution: the source used (FromInput, FromMesh or
+   * Estimate), whether the input's normals were re-oriented, whether normals were turned
+   * outward (input normals flipped, or mesh components reversed for FromMesh), the
+   * fraction of input normals whose sign disagreed with the reference (-1 when not
+   * checked), mesh vertices that got an estimated normal, and the edge counts of the
+   * input's polygons before repairs (0 when they were not analysed: Estimate, or input
+   * normals with ReorientInputNormals Never).
+   */
+  vtkGetMacro(UsedNormalSource, int);
+  vtkGetMacro(InputNormalsReoriented, bool);
+  vtkGetMacro(NormalsFlippedOutward, bool);
+  vtkGetMacro(InputNormalsDisagreement, double);
+  vtkGetMacro(NumberOfEstimatedPoints, vtkIdType);
+  vtkGetMacro(NumberOfBoundaryEdges, vtkIdType);
+  vtkGetMacro(NumberOfNonManifoldEdges, vtkIdType);
+  vtkGetMacro(NumberOfInconsistentEdges, vtkIdType);
+  ///@}
+
 protected:
   vtkSLIMNormalEstimation() = default;
   ~vtkSLIMNormalEstimation() override = default;
@@ -169,12 +251,22 @@ protected:
   bool OutwardCheck = true;
   int PropagationCriterion = PROPAGATE_MIRRORED_DOT;
   double ClosureTolerance = 0.25;
+  int NormalSource = NORMALS_ESTIMATE;
+  int ReorientInputNormals = REORIENT_DETECT;
 
   vtkIdType NumberOfRemovedPoints = 0;
   vtkIdType NumberOfFlippedNormals = 0;
   vtkIdType NumberOfComponents = 0;
   vtkIdType NumberOfClosedComponents = 0;
   vtkIdType NumberOfComponentsFlippedOutward = 0;
+  int UsedNormalSource = NORMALS_ESTIMATE;
+  bool InputNormalsReoriented = false;
+  bool NormalsFlippedOutward = false;
+  double InputNormalsDisagreement = -1.0;
+  vtkIdType NumberOfEstimatedPoints = 0;
+  vtkIdType NumberOfBoundaryEdges = 0;
+  vtkIdType NumberOfNonManifoldEdges = 0;
+  vtkIdType NumberOfInconsistentEdges = 0;
 
 private:
   vtkSLIMNormalEstimation(const vtkSLIMNormalEstimation&) = delete;

@@ -18,20 +18,22 @@
  * - `.xyz`, `.npts`, `.pwn`: text, one point a line, `x y z nx ny nz` or `x y z`; `#`
  *   starts a comment.
  *
- * Normals policy (NormalSource):
+ * Normals policy (NormalSource), carried out by vtkSLIMNormalEstimation (whose class
+ * description has the details; its FromInput is File here):
  * - Auto: from the file when it has them, else the mesh's vertex normals when it has
- *   faces, else estimated (vtkSLIMNormalEstimation, with a warning).
- * - File: the file's normals (an error if there are none).
- * - MeshVertexNormals: area-weighted vertex normals of the faces (an error without faces).
+ *   faces, else estimated (with a warning).
+ * - File: the file's normals (an error if there are none), their signs checked per
+ *   ReorientFileNormals.
+ * - MeshVertexNormals: area-weighted vertex normals of the faces after vtkSLIMOrientMesh
+ *   (an error without faces).
  * - Estimate: vtkSLIMNormalEstimation on the points, whatever the file holds.
  *
- * Meshes: exactly coincident vertices are merged and vertices used by no face dropped.
- * The edges are classified (boundary, manifold, non-manifold; inconsistent when both
- * faces of a manifold edge run it the same way). Inconsistent faces are re-oriented by
- * a traversal across manifold edges; when that fails (a non-orientable mesh) the normals
- * are estimated for all points. A face-connected component that is closed (no boundary
- * edge, or |sum of area vectors| / area below 0.05) and has a negative signed volume is
- * turned outward (FlipInwardNormals). Vertices on non-manifold edges, or whose area
+ * Meshes: exactly coincident vertices are merged and vertices used by no face dropped
+ * before that. vtkSLIMOrientMesh classifies the edges (boundary, manifold, non-manifold;
+ * inconsistent when both faces of a manifold edge run it the same way), re-orients
+ * inconsistent faces and turns closed components with a negative signed volume outward
+ * (FlipInwardNormals); when the faces cannot be oriented (a non-orientable mesh) the
+ * normals are estimated for all points. Vertices on non-manifold edges, or whose area
  * vector vanishes, get an estimated normal oriented like their faces' other vertices.
  *
  * File normals: normalised; the signs are checked against a consistent outward
@@ -45,23 +47,25 @@
  * re-orients, Never takes them as they are.
  *
  * Output: a vtkPolyData with double points, a unit double `Normals` point array (the
- * active normals), one vertex cell per point, and a field-data string `SLIMNormalSource`
- * ("file", "file (re-oriented)", "file (flipped outward)", "mesh", "mesh (partly
- * estimated)", "estimated"). Points with a non-finite coordinate or a zero / non-finite
- * normal are removed, with their count in a warning.
+ * active normals), one vertex cell per point (with KeepFaces, the file's faces instead),
+ * and a field-data string `SLIMNormalSource` ("file", "file (re-oriented)", "file
+ * (flipped outward)", "mesh", "mesh (partly estimated)", "estimated"). Points with a
+ * non-finite coordinate or a zero / non-finite normal are removed, with their count in a
+ * warning. The policy's warnings and errors are the reader's, prefixed by the file name.
  *
  * Bad input (missing or unreadable file, unknown extension, truncated data, garbage,
  * indices out of range, no points) gives a vtkErrorMacro, an error code
  * (vtkErrorCode) and an empty output, never a crash.
  *
- * @warning vtkPLYReader is not used: in VTK 9.1 it aborts the process on a truncated
- * ascii file and ignores `tristrips`. vtkOBJReader is not used either: it accepts
- * garbage silently and splits vertices at texture seams.
+ * @warning PLY, OBJ, OFF and the text formats have their own parsers (private to the
+ * module): VTK 9.1's vtkPLYReader and vtkOBJReader and OpenMesh 9.0's readers crashed,
+ * hung or silently took damaged files of the project's fuzz corpus; the measured failure
+ * of each is stated at the top of its parser.
  * @warning Normal estimation and the orientation check are heuristics (see
  * vtkSLIMNormalEstimation); files with good normals and NormalSource File and
  * ReorientFileNormals Never bypass them.
  *
- * @sa vtkSLIMNormalEstimation
+ * @sa vtkSLIMNormalEstimation, vtkSLIMOrientMesh
  */
 #ifndef vtkSLIMPointCloudReader_h
 #define vtkSLIMPointCloudReader_h
@@ -129,6 +133,17 @@ public:
   vtkGetMacro(NumberOfNeighbors, int);
   ///@}
 
+  ///@{
+  /**
+   * Output the file's faces (after the clean-up, on the output's points, in the file's
+   * orientation; faces using a removed point dropped) instead of the vertex cells: a mesh
+   * with oriented vertex normals, e.g. to render it. Point files have no faces. Default off.
+   */
+  vtkSetMacro(KeepFaces, bool);
+  vtkGetMacro(KeepFaces, bool);
+  vtkBooleanMacro(KeepFaces, bool);
+  ///@}
+
   /** Whether the extension of `fileName` is one this reader handles. */
   static bool CanReadFile(VTK_FILEPATH const char* fileName);
 
@@ -169,6 +184,7 @@ protected:
   int ReorientFileNormals = REORIENT_DETECT;
   bool FlipInwardNormals = true;
   int NumberOfNeighbors = 16;
+  bool KeepFaces = false;
 
   int UsedNormalSource = NORMALS_AUTO;
   bool FileNormalsReoriented = false;
@@ -184,6 +200,8 @@ protected:
   vtkIdType NumberOfInconsistentEdges = 0;
 
 private:
+  void ResetFigures();
+
   vtkSLIMPointCloudReader(const vtkSLIMPointCloudReader&) = delete;
   void operator=(const vtkSLIMPointCloudReader&) = delete;
 };
