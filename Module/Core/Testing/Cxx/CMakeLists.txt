@@ -8,11 +8,14 @@ slim_add_tests_cxx(vtkSLIMCoreCxxTests tests
   TestSLIMTreeCut.cxx)
 slim_test_cxx_executable(vtkSLIMCoreCxxTests tests)
 
-# Normal estimation for fitting input (own executable, so other lists stay independent).
+# Normal estimation and mesh orientation for fitting input (own executable, so other lists
+# stay independent).
 set(normals_tests)
 slim_add_tests_cxx(vtkSLIMCoreNormalsCxxTests normals_tests
   NO_DATA NO_VALID NO_OUTPUT
-  TestSLIMNormalEstimation.cxx)
+  TestSLIMNormalEstimation.cxx
+  TestSLIMNormalEstimationSources.cxx
+  TestSLIMOrientMesh.cxx)
 slim_test_cxx_executable(vtkSLIMCoreNormalsCxxTests normals_tests)
 
 # vtkSLIMFitter (own executable).
