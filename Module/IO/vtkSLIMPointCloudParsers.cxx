@@ -6,6 +6,7 @@
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkSTLReader.h"
@@ -668,24 +669,6 @@ RawData ReadSTL(const std::string& path, const std::string& data)
   return raw;
 }
 //------------------------------------------------------------------------------
-namespace
-{
-bool UnitInPlace(double* v)
-{
-  const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  if (!(len > 0.0) || !std::isfinite(len))
-  {
-    v[0] = v[1] = v[2] = 0.0;
-    return false;
-  }
-  v[0] /= len;
-  v[1] /= len;
-  v[2] /= len;
-  return true;
-}
-} // namespace
-
-//------------------------------------------------------------------------------
 CleanUpReport CleanUp(RawData& raw)
 {
   CleanUpReport report;
@@ -777,7 +760,8 @@ CleanUpReport CleanUp(RawData& raw)
     if (raw.HasNormals() && representative[i] >= 0 && newId[representative[i]] >= 0)
     {
       double n[3] = { raw.Normals[3 * i], raw.Normals[3 * i + 1], raw.Normals[3 * i + 2] };
-      if (UnitInPlace(n))
+      const double length = vtkMath::Normalize(n);
+      if (length > 0.0 && std::isfinite(length))
       {
         for (int d = 0; d < 3; ++d)
         {

@@ -288,6 +288,32 @@ void TestOFF(const std::string& dir)
   Expect(n[0] * TorusNormal(0)[0] + n[1] * TorusNormal(0)[1] + n[2] * TorusNormal(0)[2] < -0.99,
     "OFF, FlipInwardNormals off: the winding is kept");
 
+  // KeepFaces: the same points and normals, the file's triangles instead of vertex cells.
+  vtkNew<vtkSLIMPointCloudReader> faces;
+  faces->SetFileName((dir + "/torus_inward.off").c_str());
+  faces->KeepFacesOn();
+  faces->Update();
+  vtkPolyData* mesh = faces->GetOutput();
+  bool same = mesh->GetNumberOfPoints() == r.Size();
+  for (vtkIdType i = 0; same && i < r.Size(); ++i)
+  {
+    double p[3], q[3];
+    mesh->GetPoint(i, p);
+    mesh->GetPointData()->GetNormals()->GetTuple(i, q);
+    same = std::array<double, 3>{ p[0], p[1], p[2] } == r.Point(i) &&
+      std::array<double, 3>{ q[0], q[1], q[2] } == r.Normal(i);
+  }
+  Expect(same, "OFF, KeepFaces: the same points and normals");
+  Expect(mesh->GetNumberOfPolys() == 2 * NumVertices && mesh->GetNumberOfVerts() == 0 &&
+      mesh->GetPointData()->GetNumberOfArrays() == 1,
+    "OFF, KeepFaces: the triangles, no vertex cells, only the normals");
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  mesh->GetPolys()->GetCellAtId(0, npts, pts);
+  const std::array<int, 3> first = TorusTriangles(true)[0];
+  Expect(npts == 3 && pts[0] == first[0] && pts[1] == first[1] && pts[2] == first[2],
+    "OFF, KeepFaces: the file's first triangle, as written");
+
   // NOFF: normals per vertex.
   std::string noff = "NOFF\n" + std::to_string(NumVertices) + " 0 0\n";
   for (int v = 0; v < NumVertices; ++v)
