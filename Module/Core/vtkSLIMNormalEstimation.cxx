@@ -53,8 +53,9 @@ bool UnitInPlace(double* v)
 
 // The estimation passes on x, with given normals to orient (KeepExistingNormals) or none;
 // the normals are zero where they gave none.
-passes::Result EstimateOn(
-  const std::vector<double>& x, const std::vector<double>* given, const passes::Options& options)
+passes::Result EstimateOn(const std::vector<double>& x,
+  const std::vector<double>* given,
+  const passes::Options& options)
 {
   if (!given)
   {
@@ -126,6 +127,113 @@ std::vector<double> LocalFlipRates(const std::vector<double>& x,
   return rates;
 }
 
+// PASS 1: the input's points with finite coordinates, their given normals (raw tuples, or
+// none) and the polygons on them (renumbered; those using another point dropped).
+struct FiniteInput
+{
+  std::vector<double> X;
+  std::vector<vtkIdType> InputId;
+  std::vector<double> Given;
+  vtkNew<vtkCellArray> Polys;
+
+  void Read(vtkPointSet* input, vtkDataArray* given, vtkCellArray* polys)
+  {
+    const vtkIdType numInput = input->GetNumberOfPoints();
+    std::vector<vtkIdType> finiteId(numInput, -1);
+    this->InputId.reserve(numInput);
+    this->X.reserve(3 * numInput);
+    for (vtkIdType i = 0; i < numInput; ++i)
+    {
+      double p[3];
+      input->GetPoint(i, p);
+      if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
+      {
+        finiteId[i] = static_cast<vtkIdType>(this->InputId.size());
+        this->InputId.push_back(i);
+        this->X.insert(this->X.end(), p, p + 3);
+      }
+    }
+    const vtkIdType n = static_cast<vtkIdType>(this->InputId.size());
+    if (given)
+    {
+      this->Given.resize(3 * n);
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        given->GetTuple(this->InputId[i], &this->Given[3 * i]);
+      }
+    }
+    if (!polys)
+    {
+      return;
+    }
+    std::vector<vtkIdType> ids;
+    vtkIdType npts;
+    const vtkIdType* pts;
+    for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
+    {
+      ids.resize(npts);
+      bool finite = true;
+      for (vtkIdType c = 0; c < npts && finite; ++c)
+      {
+        ids[c] = finiteId[pts[c]];
+        finite = ids[c] >= 0;
+      }
+      if (finite)
+      {
+        this->Polys->InsertNextCell(npts, ids.data());
+      }
+    }
+  }
+};
+
+// The output: the points whose normal can be made unit, with their point data (but
+// normals), the unit normals as the active `Normals` and a vertex cell each. Returns the
+// number of points kept.
+vtkIdType AssembleOutput(vtkPointSet* input,
+  const FiniteInput& finite,
+  std::vector<double>& normals,
+  vtkPolyData* output)
+{
+  const vtkIdType n = static_cast<vtkIdType>(finite.InputId.size());
+  vtkPointData* inPD = input->GetPointData();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->Allocate(n);
+  vtkNew<vtkDoubleArray> outNormals;
+  outNormals->SetName("Normals");
+  outNormals->SetNumberOfComponents(3);
+  outNormals->Allocate(3 * n);
+  vtkPointData* outPD = output->GetPointData();
+  outPD->CopyNormalsOff();
+  outPD->CopyFieldOff("Normals");
+  outPD->CopyAllocate(inPD, n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double* normal = &normals[3 * i];
+    if (UnitInPlace(normal))
+    {
+      outPD->CopyData(inPD, finite.InputId[i], points->InsertNextPoint(&finite.X[3 * i]));
+      outNormals->InsertNextTypedTuple(normal);
+    }
+  }
+  const vtkIdType numKept = points->GetNumberOfPoints();
+  if (numKept == 0)
+  {
+    output->Initialize();
+    return 0;
+  }
+  outPD->SetNormals(outNormals);
+  vtkNew<vtkCellArray> verts;
+  verts->AllocateExact(numKept, numKept);
+  for (vtkIdType i = 0; i < numKept; ++i)
+  {
+    verts->InsertNextCell(1, &i);
+  }
+  output->SetPoints(points);
+  output->SetVerts(verts);
+  return numKept;
+}
+
 // The normal policy for the sources FromInput and FromMesh (and Estimate when the mesh
 // cannot serve); its figures go to the filter's.
 class NormalPolicy
@@ -163,8 +271,10 @@ private:
     std::vector<double> Normals;
   };
   MeshNormals OrientMesh(const std::vector<double>& x, vtkCellArray* polys, bool forMesh);
-  std::vector<double> OrientInput(
-    const std::vector<double>& x, const std::vector<double>& given, int reorient, const MeshNormals&);
+  std::vector<double> OrientInput(const std::vector<double>& x,
+    const std::vector<double>& given,
+    int reorient,
+    const MeshNormals& mesh);
 
   vtkSLIMNormalEstimation* Self;
   passes::Options Options;
@@ -197,15 +307,16 @@ std::vector<double> NormalPolicy::Run(int source,
   }
   vtkWarningWithObjectMacro(this->Self,
     << (source == vtkSLIMNormalEstimation::NORMALS_FROM_MESH ? "No usable mesh normals"
-                                                              : "No normals in the input")
+                                                             : "No normals in the input")
     << "; estimating them from the points (k = " << this->Options.NumberOfNeighbors << ").");
   this->Estimation = EstimateOn(x, nullptr, this->Options);
   return std::move(this->Estimation.Normals);
 }
 
 //------------------------------------------------------------------------------
-NormalPolicy::MeshNormals NormalPolicy::OrientMesh(
-  const std::vector<double>& x, vtkCellArray* polys, bool forMesh)
+NormalPolicy::MeshNormals NormalPolicy::OrientMesh(const std::vector<double>& x,
+  vtkCellArray* polys,
+  bool forMesh)
 {
   const vtkIdType np = static_cast<vtkIdType>(x.size() / 3);
   vtkNew<vtkPoints> points;
@@ -491,25 +602,11 @@ int vtkSLIMNormalEstimation::RequestData(vtkInformation*,
     return 1;
   }
 
-  // PASS 1: points with finite coordinates (and the polygons on them).
+  // PASS 1: points with finite coordinates (and their given normals and polygons).
   const vtkIdType numInput = input->GetNumberOfPoints();
-  std::vector<vtkIdType> inputId;
-  std::vector<vtkIdType> finiteId(numInput, -1);
-  std::vector<double> x;
-  inputId.reserve(numInput);
-  x.reserve(3 * numInput);
-  for (vtkIdType i = 0; i < numInput; ++i)
-  {
-    double p[3];
-    input->GetPoint(i, p);
-    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
-    {
-      finiteId[i] = static_cast<vtkIdType>(inputId.size());
-      inputId.push_back(i);
-      x.insert(x.end(), p, p + 3);
-    }
-  }
-  const vtkIdType n = static_cast<vtkIdType>(inputId.size());
+  FiniteInput finite;
+  finite.Read(input, given, hasPolys ? inputMesh->GetPolys() : nullptr);
+  const vtkIdType n = static_cast<vtkIdType>(finite.InputId.size());
   if (n < 3 && source == NORMALS_ESTIMATE)
   {
     vtkErrorMacro("Normal estimation needs at least 3 points with finite coordinates; the input "
@@ -522,37 +619,7 @@ int vtkSLIMNormalEstimation::RequestData(vtkInformation*,
     vtkErrorMacro("Too many points (" << n << "); at most 2^32 - 1 are supported.");
     return 1;
   }
-  std::vector<double> givenTuples;
-  if (given)
-  {
-    givenTuples.resize(3 * n);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      given->GetTuple(inputId[i], &givenTuples[3 * i]);
-    }
-  }
-  vtkNew<vtkCellArray> polys;
-  if (hasPolys)
-  {
-    std::vector<vtkIdType> ids;
-    vtkIdType npts;
-    const vtkIdType* pts;
-    vtkCellArray* inPolys = inputMesh->GetPolys();
-    for (inPolys->InitTraversal(); inPolys->GetNextCell(npts, pts);)
-    {
-      ids.resize(npts);
-      bool finite = true;
-      for (vtkIdType c = 0; c < npts && finite; ++c)
-      {
-        ids[c] = finiteId[pts[c]];
-        finite = ids[c] >= 0;
-      }
-      if (finite)
-      {
-        polys->InsertNextCell(npts, ids.data());
-      }
-    }
-  }
+  const std::vector<double>& x = finite.X;
 
   // The normals, by source.
   passes::Options options;
@@ -566,12 +633,12 @@ int vtkSLIMNormalEstimation::RequestData(vtkInformation*,
   std::vector<double> normals;
   if (this->NormalSource == NORMALS_ESTIMATE)
   {
-    policy.Estimation = EstimateOn(x, keepGiven ? &givenTuples : nullptr, options);
+    policy.Estimation = EstimateOn(x, keepGiven ? &finite.Given : nullptr, options);
     normals = std::move(policy.Estimation.Normals);
   }
   else
   {
-    normals = policy.Run(source, this->ReorientInputNormals, x, givenTuples, polys);
+    normals = policy.Run(source, this->ReorientInputNormals, x, finite.Given, finite.Polys);
   }
   this->UsedNormalSource = policy.UsedSource;
   this->InputNormalsReoriented = policy.InputNormalsReoriented;
@@ -589,28 +656,8 @@ int vtkSLIMNormalEstimation::RequestData(vtkInformation*,
   this->NumberOfComponentsFlippedOutward =
     estimated ? policy.Estimation.ComponentsFlippedOutward : 0;
 
-  // Assemble the output: the points with a usable normal.
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->Allocate(n);
-  vtkNew<vtkDoubleArray> outNormals;
-  outNormals->SetName("Normals");
-  outNormals->SetNumberOfComponents(3);
-  outNormals->Allocate(3 * n);
-  vtkPointData* outPD = output->GetPointData();
-  outPD->CopyNormalsOff();
-  outPD->CopyFieldOff("Normals");
-  outPD->CopyAllocate(inPD, n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double* normal = &normals[3 * i];
-    if (UnitInPlace(normal))
-    {
-      outPD->CopyData(inPD, inputId[i], points->InsertNextPoint(&x[3 * i]));
-      outNormals->InsertNextTypedTuple(normal);
-    }
-  }
-  const vtkIdType numKept = points->GetNumberOfPoints();
+  // Output: the points with a usable normal.
+  const vtkIdType numKept = AssembleOutput(input, finite, normals, output);
   this->NumberOfRemovedPoints = numInput - numKept;
   if (this->NumberOfRemovedPoints > 0)
   {
@@ -621,17 +668,7 @@ int vtkSLIMNormalEstimation::RequestData(vtkInformation*,
   if (numKept == 0)
   {
     vtkErrorMacro("No point has a usable normal.");
-    return 1;
   }
-  outPD->SetNormals(outNormals);
-  vtkNew<vtkCellArray> verts;
-  verts->AllocateExact(numKept, numKept);
-  for (vtkIdType i = 0; i < numKept; ++i)
-  {
-    verts->InsertNextCell(1, &i);
-  }
-  output->SetPoints(points);
-  output->SetVerts(verts);
   return 1;
 }
 

@@ -169,7 +169,6 @@ void EstimatePlaneNormals(const std::vector<double>& x,
     });
 }
 
-
 // Signs (+1/-1) making the PCA normals of planar points consistent: passes 4 and 5.
 // Returns the component label of every planar point (-1 elsewhere) in `component` and
 // the number of components.
@@ -404,7 +403,7 @@ Result Estimate(const std::vector<double>& x,
       }
       vtkDebugWithObjectMacro(options.Owner,
         "component " << c << ": closure " << closure << ", flux " << flux[c]
-                                 << (flip[c] ? ", flipped" : ""));
+                     << (flip[c] ? ", flipped" : ""));
     }
     for (vtkIdType i = 0; i < n; ++i)
     {

@@ -69,7 +69,6 @@ void AreaVector(const std::vector<double>& x, const vtkIdType* ids, vtkIdType n,
   }
 }
 
-
 // Analyse and repair the faces in place; vertexNormals (unit or zero) and the vertices
 
 // Passes 1 to 4 in place on the faces; vertexNormals (unit or zero) and the vertices
@@ -194,8 +193,8 @@ MeshReport Orient(Mesh& mesh,
     {
       if (flip[f] == 1)
       {
-        std::reverse(
-          mesh.FaceIds.begin() + mesh.FaceOffsets[f], mesh.FaceIds.begin() + mesh.FaceOffsets[f + 1]);
+        std::reverse(mesh.FaceIds.begin() + mesh.FaceOffsets[f],
+          mesh.FaceIds.begin() + mesh.FaceOffsets[f + 1]);
         ++report.ReorientedFaces;
       }
     }

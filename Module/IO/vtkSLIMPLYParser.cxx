@@ -22,7 +22,7 @@ namespace
 using namespace vtkSLIMPointCloudParsers::Text;
 
 // A scalar of type T from bytes already in host order (no alignment needed).
-template <typename T>
+template<typename T>
 double LoadAs(const unsigned char* bytes)
 {
   T x;

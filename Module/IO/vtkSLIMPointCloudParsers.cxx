@@ -1,5 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
 // SPDX-License-Identifier: BSD-3-Clause
+// The parsers of the text formats, the STL front end and the clean-up of what they read
+// (PLY: vtkSLIMPLYParser.cxx). Private to SLIM::IO.
 #include "vtkSLIMPointCloudParsers.h"
 
 #include "vtkCallbackCommand.h"
@@ -692,8 +694,9 @@ CleanUpReport CleanUp(RawData& raw)
   for (vtkIdType f = 0; f < raw.NumberOfFaces(); ++f)
   {
     const vtkIdType b = raw.FaceOffsets[f], e = raw.FaceOffsets[f + 1];
-    if (std::all_of(
-          raw.FaceIds.begin() + b, raw.FaceIds.begin() + e, [&](vtkIdType id) { return finite[id]; }))
+    if (std::all_of(raw.FaceIds.begin() + b,
+          raw.FaceIds.begin() + e,
+          [&](vtkIdType id) { return finite[id]; }))
     {
       kept.AddFace(raw.FaceIds.data() + b, static_cast<size_t>(e - b));
     }

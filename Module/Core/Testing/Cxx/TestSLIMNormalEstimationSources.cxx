@@ -106,8 +106,9 @@ int TestSLIMNormalEstimationSources(int, char*[])
       points->InsertNextPoint(i & 1, (i >> 1) & 1, (i >> 2) & 1);
     }
     vtkNew<vtkCellArray> polys;
-    const vtkIdType faces[6][4] = { { 1, 3, 2, 0 }, { 6, 7, 5, 4 }, { 4, 5, 1, 0 },
-      { 3, 7, 6, 2 }, { 2, 6, 4, 0 }, { 5, 7, 3, 1 } }; // all clockwise from outside
+    const vtkIdType faces[6][4] = {
+      { 1, 3, 2, 0 }, { 6, 7, 5, 4 }, { 4, 5, 1, 0 }, { 3, 7, 6, 2 }, { 2, 6, 4, 0 }, { 5, 7, 3, 1 }
+    }; // all clockwise from outside
     for (const auto& face : faces)
     {
       polys->InsertNextCell(4, face);

@@ -32,8 +32,8 @@ void Expect(bool condition, const std::string& what)
   }
 }
 
-vtkSmartPointer<vtkPolyData> MakeMesh(
-  const std::vector<double>& xyz, const std::vector<std::vector<vtkIdType>>& faces)
+vtkSmartPointer<vtkPolyData> MakeMesh(const std::vector<double>& xyz,
+  const std::vector<std::vector<vtkIdType>>& faces)
 {
   vtkNew<vtkPoints> points;
   for (size_t i = 0; i + 2 < xyz.size(); i += 3)
@@ -59,8 +59,9 @@ vtkSmartPointer<vtkPolyData> Cube(const std::vector<int>& reversed = {})
   {
     xyz.insert(xyz.end(), { double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1) });
   }
-  std::vector<std::vector<vtkIdType>> faces = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 },
-    { 2, 6, 7, 3 }, { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+  std::vector<std::vector<vtkIdType>> faces = {
+    { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 }, { 0, 4, 6, 2 }, { 1, 3, 7, 5 }
+  };
   for (const int f : reversed)
   {
     faces[f] = { faces[f][3], faces[f][2], faces[f][1], faces[f][0] };
@@ -113,14 +114,16 @@ void TestCube()
     Expect(r.Filter->GetNumberOfComponents() == 1 && r.Filter->GetNumberOfClosedComponents() == 1 &&
         r.Filter->GetNumberOfBoundaryEdges() == 0,
       "cube: one closed component");
-    Expect(r.Output->GetNumberOfPolys() == 6 && r.Output->GetNumberOfPoints() == 8, "cube: 6 faces");
+    Expect(
+      r.Output->GetNumberOfPolys() == 6 && r.Output->GetNumberOfPoints() == 8, "cube: 6 faces");
     Expect(r.Normals() && std::fabs(r.MinAway(CubeCentre) - 1.0) < 1e-12,
       "cube: vertex normals point away from the centre");
     Expect(!r.Observer->GetWarning(), "cube: no warning");
   }
   {
     Run r(Cube({ 1, 3 })); // top and +y faces reversed: they share an edge
-    Expect(r.Filter->GetNumberOfInconsistentEdges() == 6, "two reversed faces: 6 inconsistent edges");
+    Expect(
+      r.Filter->GetNumberOfInconsistentEdges() == 6, "two reversed faces: 6 inconsistent edges");
     Expect(r.Filter->GetNumberOfReorientedFaces() == 2, "two reversed faces: reversed back");
     Expect(r.MinAway(CubeCentre) > 0.99, "two reversed faces: outward");
   }
@@ -129,8 +132,8 @@ void TestCube()
     Expect(r.Filter->GetNumberOfComponentsFlippedOutward() == 1, "inside out: flipped outward");
     Expect(r.MinAway(CubeCentre) > 0.99, "inside out: outward");
     Run kept(Cube({ 0, 1, 2, 3, 4, 5 }), false);
-    Expect(kept.Filter->GetNumberOfComponentsFlippedOutward() == 0 &&
-        kept.MinAway(CubeCentre) < -0.99,
+    Expect(
+      kept.Filter->GetNumberOfComponentsFlippedOutward() == 0 && kept.MinAway(CubeCentre) < -0.99,
       "inside out, OutwardCheck off: left inward");
   }
 }
@@ -173,7 +176,8 @@ void TestSheetAndMoebius()
     for (const double v : { 0.3, -0.3 })
     {
       xyz.insert(xyz.end(),
-        { (1 + v * std::cos(u / 2)) * std::cos(u), (1 + v * std::cos(u / 2)) * std::sin(u),
+        { (1 + v * std::cos(u / 2)) * std::cos(u),
+          (1 + v * std::cos(u / 2)) * std::sin(u),
           v * std::sin(u / 2) });
     }
   }
