@@ -247,7 +247,7 @@ if ("egl" IN_LIST SLIM_TEST_BACKENDS)
   set_tests_properties(SLIM::Cli-BenchLodSweep-egl PROPERTIES
     LABELS "cli;egl"
     ENVIRONMENT "${env}"
-    PASS_REGULAR_EXPRESSION "CUT_SCREEN_ERROR at PixelThreshold 2 px, ErrorPixelThreshold 0.1 px[^\n]*\n.*\| generated +\| +0.50 \| +2.00 \|[^\n]*\n\| generated +\| +0.50 \| +8.00 \|[^\n]*\n\| generated +\| +1.00 \| +2.00 \|[^\n]*\n\| generated +\| +1.00 \| +8.00 \|.*  8.00 px: most pixels differing [0-9.]+%, speed-up [0-9.]+x to [0-9.]+x.*wrote [^\n]*lod_sweep.csv"
+    PASS_REGULAR_EXPRESSION "SCREEN_ERROR at PixelThreshold 2 px, ErrorPixelThreshold 0.1 px[^\n]*\n.*\| generated +\| +0.50 \| +2.00 \|[^\n]*\n\| generated +\| +0.50 \| +8.00 \|[^\n]*\n\| generated +\| +1.00 \| +2.00 \|[^\n]*\n\| generated +\| +1.00 \| +8.00 \|.*  8.00 px: most pixels differing [0-9.]+%, speed-up [0-9.]+x to [0-9.]+x.*wrote [^\n]*lod_sweep.csv"
     FAIL_REGULAR_EXPRESSION "ERROR: ")
   # The supersampled reference: at 2 px the cut draws about the leaves, so both images are
   # as close to the reference (single-digit percentages: its silhouettes are antialiased);

@@ -28,7 +28,7 @@ void AddCutOptions(CLI::App* cmd, CutOptions& cut, bool pixelThreshold)
   cmd
     ->add_option("--lod-cut",
       cut.LodCut,
-      "LOD cut: radius (CUT_SCREEN_RADIUS, the paper's) or error (CUT_SCREEN_ERROR: the "
+      "LOD cut: radius (SCREEN_RADIUS, the paper's) or error (SCREEN_ERROR: the "
       "radius cut where the nodes' projected fit error is also small)")
     ->check(CLI::IsMember({ "radius", "error" }))
     ->capture_default_str();
@@ -75,12 +75,12 @@ std::string DescribeCut(const CutOptions& lod)
     const double e = lod.ErrorPixelThreshold > 0.0
       ? lod.ErrorPixelThreshold
       : vtkNew<vtkSLIMTreeCut>()->GetErrorPixelThreshold();
-    s << "CUT_SCREEN_ERROR at PixelThreshold " << pixelThreshold << " px, ErrorPixelThreshold " << e
+    s << "SCREEN_ERROR at PixelThreshold " << pixelThreshold << " px, ErrorPixelThreshold " << e
       << " px";
   }
   else
   {
-    s << "CUT_SCREEN_RADIUS at PixelThreshold " << pixelThreshold << " px";
+    s << "SCREEN_RADIUS at PixelThreshold " << pixelThreshold << " px";
   }
   return s.str();
 }

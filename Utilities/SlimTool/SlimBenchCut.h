@@ -25,7 +25,7 @@ namespace bench
 /// The LOD cut that `table` and `lod` measure against the leaves.
 struct CutOptions
 {
-  std::string LodCut = "radius";    // radius: CUT_SCREEN_RADIUS, error: CUT_SCREEN_ERROR
+  std::string LodCut = "radius";    // radius: SCREEN_RADIUS, error: SCREEN_ERROR
   double PixelThreshold = 0.0;      // 0: the mapper's default
   double ErrorPixelThreshold = 0.0; // 0: the mapper's default
 };
@@ -48,7 +48,7 @@ void ConfigureCut(vtkSLIMMapper* mapper, Cut which, const CutOptions& lod = CutO
 /// The PixelThreshold of the LOD cut of `lod`: its own, else the mapper's default.
 double LodPixelThreshold(const CutOptions& lod);
 
-/// One line that names the LOD cut, e.g. "CUT_SCREEN_RADIUS at PixelThreshold 2 px".
+/// One line that names the LOD cut, e.g. "SCREEN_RADIUS at PixelThreshold 2 px".
 std::string DescribeCut(const CutOptions& lod);
 
 /// The nodes that `mapper`'s cut draws for a view (the arguments of

@@ -3,18 +3,18 @@
 // `slim bench`: the models. MODEL is a built-in name (moai, dino, feline, armadillo, dragon,
 // lucy, pai, bunny, igea: from ../shared/data; generated, dense: made here) or a file (SLIM
 // tree, mesh or point cloud, fitted first).
-//
-// ReadOFF is the bench's own parser of the meshes' OFF files (for the vtkPolyDataMapper
-// comparison); it is to give way to vtkSLIMPointCloudReader's, and nothing else here uses it.
 #include "SlimBench.h"
 #include "SlimTreeFile.h"
 
 #include "vtkSLIMFitter.h"
+#include "vtkSLIMPointCloudReader.h"
 #include "vtkSLIMTree.h"
 #include "vtkSLIMWriter.h"
 
 #include "vtkAbstractPolyDataReader.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
+#include "vtkCommand.h"
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
@@ -39,87 +39,23 @@ namespace bench
 {
 namespace
 {
-/// ASCII OFF / COFF / NOFF (vertex positions and polygonal faces only).
+/// An OFF mesh through vtkSLIMPointCloudReader, its faces kept (and its warnings, which
+/// are about fitting, not drawing, kept quiet), or nullptr.
 vtkSmartPointer<vtkPolyData> ReadOFF(const std::string& path)
 {
-  std::ifstream in(path);
-  std::string word;
-  auto next = [&](std::string& token)
-  {
-    while (in >> token)
-    {
-      if (token[0] == '#')
-      {
-        std::string rest;
-        std::getline(in, rest);
-        continue;
-      }
-      return true;
-    }
-    return false;
-  };
-  if (!next(word) || word.find("OFF") == std::string::npos)
+  vtkNew<vtkSLIMPointCloudReader> reader;
+  vtkNew<vtkCallbackCommand> quiet;
+  reader->AddObserver(vtkCommand::WarningEvent, quiet);
+  reader->AddObserver(vtkCommand::ErrorEvent, quiet);
+  reader->SetFileName(path.c_str());
+  reader->KeepFacesOn();
+  reader->SetNormalSourceToMeshVertexNormals();
+  reader->Update();
+  if (reader->GetErrorCode() != 0)
   {
     return nullptr;
   }
-  std::string t;
-  long long nv = 0, nf = 0, ne = 0;
-  if (!next(t))
-  {
-    return nullptr;
-  }
-  nv = std::atoll(t.c_str());
-  if (!(in >> nf >> ne) || nv <= 0)
-  {
-    return nullptr;
-  }
-  vtkNew<vtkPoints> points;
-  points->SetNumberOfPoints(nv);
-  std::string rest;
-  std::getline(in, rest);
-  for (long long i = 0; i < nv; ++i)
-  {
-    std::string lineText;
-    do
-    {
-      if (!std::getline(in, lineText))
-      {
-        return nullptr;
-      }
-    } while (lineText.find_first_not_of(" \t\r") == std::string::npos || lineText[0] == '#');
-    std::istringstream ls(lineText);
-    double x[3];
-    if (!(ls >> x[0] >> x[1] >> x[2]))
-    {
-      return nullptr;
-    }
-    points->SetPoint(i, x);
-  }
-  vtkNew<vtkCellArray> polys;
-  for (long long f = 0; f < nf; ++f)
-  {
-    long long n = 0;
-    if (!(in >> n) || n < 3)
-    {
-      return nullptr;
-    }
-    std::vector<vtkIdType> ids(static_cast<size_t>(n));
-    for (auto& id : ids)
-    {
-      long long v = 0;
-      if (!(in >> v) || v < 0 || v >= nv)
-      {
-        return nullptr;
-      }
-      id = static_cast<vtkIdType>(v);
-    }
-    std::getline(in, rest); // face colours
-    polys->InsertNextCell(static_cast<vtkIdType>(n), ids.data());
-  }
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->SetPoints(points);
-  mesh->SetPolys(polys);
-  return mesh;
+  return reader->GetOutput();
 }
 
 } // namespace
