@@ -9,8 +9,17 @@
 //      RenderRefinePass      glsl/vtkSLIMRefineFS.glsl       (function blend, optional)
 //   3. RenderResolvePass     glsl/vtkSLIMResolve*.glsl       into the bound framebuffer
 // Passes 1 and 2 draw every node of the cut as a billboard (glsl/vtkSLIMBillboardVS.glsl,
-// and glsl/vtkSLIMBillboardGS.glsl for nodes too large for a point sprite). The node
-// buffers are vtkSLIMNodeBuffers; GPU timing is vtkSLIMPassTimers.
+// and glsl/vtkSLIMBillboardGS.glsl for nodes too large for a point sprite).
+//
+// Why this file is longer than the project's 900 lines: it is one class, the
+// vtkOpenGLPolyDataMapper subclass, and holds only what must be its methods: the pipeline
+// and buffer overrides, the shader-variant and uniform overrides that the base calls back
+// (a program per pass: five helpers), the four passes and the frame that orders them.
+// Every part that stands alone is a class of its own: vtkSLIMFrameGeometry (matrices, rays,
+// bounds; pure math), vtkSLIMRenderTargets (textures and FBOs), vtkSLIMNodeBuffers (node
+// arrays, VBOs, level texture), vtkSLIMDrawnNodes (the cut or ids, index upload),
+// vtkSLIMShaderSources (the GLSL programs), vtkSLIMColorTable, vtkSLIMSurfaceBuffers (the
+// surface read back) and vtkSLIMPassTimers (GPU timing).
 #include "vtkSLIMMapper.h"
 
 #include "vtkActor.h"
