@@ -2,7 +2,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file slimTestUtilities.h
- * @brief Small helpers for SLIM's C++ tests (header only, tests only).
+ * @brief Small helpers for SLIM's C++ tests (header only, tests only): the one check and
+ * exit-code helper (Expect, ExitCode) and the paths of the data files tests read.
+ *
+ *   slimtest::Expect(tree != nullptr, "the reader gives a tree");
+ *   ...
+ *   return slimtest::ExitCode();
+ *
+ * Each test runs in its own process (ctest), so one failure count per process is one per
+ * test.
  */
 #ifndef slimTestUtilities_h
 #define slimTestUtilities_h
@@ -14,6 +22,47 @@
 
 namespace slimtest
 {
+/// Checks that failed so far in this process.
+inline int& Failures()
+{
+  static int failures = 0;
+  return failures;
+}
+
+/// With true, Expect also prints "ok: <what>" on stdout for every check that passes.
+inline bool& Verbose()
+{
+  static bool verbose = false;
+  return verbose;
+}
+
+/// Counts a failed check and prints "FAILED: <what>" on stderr. Returns `condition`.
+inline bool Expect(bool condition, const std::string& what)
+{
+  if (!condition)
+  {
+    std::cerr << "FAILED: " << what << std::endl;
+    ++Failures();
+  }
+  else if (Verbose())
+  {
+    std::cout << "ok: " << what << "\n";
+  }
+  return condition;
+}
+
+/// The test's exit status: 0 when every check passed, else 1 (after printing how many
+/// failed).
+inline int ExitCode()
+{
+  if (Failures() == 0)
+  {
+    return 0;
+  }
+  std::cerr << Failures() << " check(s) failed\n";
+  return 1;
+}
+
 /// Exit status ctest reports as "skipped" (VTK_SKIP_RETURN_CODE).
 constexpr int SkipReturnCode = 125;
 

@@ -5,6 +5,7 @@
 #include "vtkSLIMFitter.h"
 
 #include "slimFitTestShapes.h"
+#include "slimTestUtilities.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
@@ -19,16 +20,7 @@
 
 namespace
 {
-int failures = 0;
-
-void Expect(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using slimtest::Expect;
 
 void ExpectError(vtkPolyData* input, const std::string& fragment, const std::string& what)
 {
@@ -185,5 +177,5 @@ int TestSLIMFitterBadInput(int, char*[])
     fitter->Update();
     Expect(fitter->GetOutput()->GetNumberOfPoints() > 100, "after the abort: a full fit");
   }
-  return failures == 0 ? 0 : 1;
+  return slimtest::ExitCode();
 }

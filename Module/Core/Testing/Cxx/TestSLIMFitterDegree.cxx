@@ -8,6 +8,7 @@
 #include "vtkSLIMFitter.h"
 
 #include "slimFitTestShapes.h"
+#include "slimTestUtilities.h"
 
 #include "vtkMath.h"
 
@@ -16,16 +17,7 @@
 
 namespace
 {
-int failures = 0;
-
-void Expect(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using slimtest::Expect;
 
 struct Counts
 {
@@ -141,5 +133,5 @@ int TestSLIMFitterDegree(int, char*[])
       Expect(root.Error < 1e-9, "plane: zero error");
     }
   }
-  return failures == 0 ? 0 : 1;
+  return slimtest::ExitCode();
 }

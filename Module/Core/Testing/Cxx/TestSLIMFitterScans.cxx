@@ -18,16 +18,7 @@
 
 namespace
 {
-int failures = 0;
-
-void Expect(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using slimtest::Expect;
 
 void CheckScan(const std::string& path, double tolerance, double maxLeafShare)
 {
@@ -106,5 +97,5 @@ int TestSLIMFitterScans(int, char*[])
   // 12k points only: at 1e-3 most of the armadillo is fitted at the sampling resolution.
   CheckScan(armadillo, 1e-3, 0.8);
   CheckScan(armadillo, 5e-3, 0.4);
-  return failures == 0 ? 0 : 1;
+  return slimtest::ExitCode();
 }

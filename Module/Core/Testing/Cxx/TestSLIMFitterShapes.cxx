@@ -7,22 +7,14 @@
 #include "vtkSLIMFitter.h"
 
 #include "slimFitTestShapes.h"
+#include "slimTestUtilities.h"
 
 #include <iostream>
 #include <string>
 
 namespace
 {
-int failures = 0;
-
-void Expect(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using slimtest::Expect;
 
 void CheckShape(const std::string& name, const slimfittest::Shape& shape, int count,
   double tolerance, vtkIdType maxLeaves, double minGradient, double maxGradient)
@@ -104,5 +96,5 @@ int TestSLIMFitterShapes(int, char*[])
   CheckShape("ellipsoid", slimfittest::Shape::MakeEllipsoid(), 20000, 1e-4, 1, 0.5, 2.0);
   // A torus is quartic: adaptive quadrics.
   CheckShape("torus", slimfittest::Shape::MakeTorus(), 40000, 1e-4, 6000, 0.95, 1.05);
-  return failures == 0 ? 0 : 1;
+  return slimtest::ExitCode();
 }

@@ -5,6 +5,7 @@
 #include "vtkSLIMFitter.h"
 
 #include "slimFitTestShapes.h"
+#include "slimTestUtilities.h"
 
 #include "vtkDataArray.h"
 #include "vtkSMPTools.h"
@@ -15,16 +16,7 @@
 
 namespace
 {
-int failures = 0;
-
-void Expect(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using slimtest::Expect;
 
 bool SameBits(vtkDataArray* a, vtkDataArray* b)
 {
@@ -95,5 +87,5 @@ int TestSLIMFitterThreads(int, char*[])
   }
   vtkSMPTools::SetBackend(initial.c_str());
   vtkSMPTools::Initialize(0);
-  return failures == 0 ? 0 : 1;
+  return slimtest::ExitCode();
 }

@@ -5,6 +5,7 @@
 #include "vtkSLIMImplicitFunction.h"
 
 #include "slimSyntheticTrees.h"
+#include "slimTestUtilities.h"
 #include "vtkSLIMQuadric.h"
 #include "vtkSLIMTree.h"
 
@@ -28,16 +29,7 @@
 
 namespace
 {
-int failures = 0;
-
-void Expect(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using slimtest::Expect;
 
 bool Near(double a, double b, double tol)
 {
@@ -520,5 +512,5 @@ int TestSLIMImplicitFunction(int, char*[])
   TestSelectionModes();
   TestThreads();
   TestBadInput();
-  return failures == 0 ? 0 : 1;
+  return slimtest::ExitCode();
 }

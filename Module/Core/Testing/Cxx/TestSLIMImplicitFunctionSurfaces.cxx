@@ -6,6 +6,7 @@
 #include "vtkSLIMImplicitFunction.h"
 
 #include "slimSyntheticTrees.h"
+#include "slimTestUtilities.h"
 
 #include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
@@ -21,16 +22,7 @@
 
 namespace
 {
-int failures = 0;
-
-void Expect(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using slimtest::Expect;
 
 double Diagonal(const double b[6])
 {
@@ -215,5 +207,5 @@ int TestSLIMImplicitFunctionSurfaces(int, char*[])
 {
   TestSphere();
   TestTorus();
-  return failures == 0 ? 0 : 1;
+  return slimtest::ExitCode();
 }

@@ -5,6 +5,8 @@
 // random signs, determinism, degenerate points and bad input.
 #include "vtkSLIMNormalEstimation.h"
 
+#include "slimTestUtilities.h"
+
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -25,17 +27,8 @@
 
 namespace
 {
-int failures = 0;
+using slimtest::Expect;
 constexpr double Pi = 3.14159265358979323846;
-
-void Expect(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
 
 // Small deterministic generator (same numbers on every platform).
 struct Random
@@ -449,10 +442,5 @@ int TestSLIMNormalEstimation(int, char*[])
   TestOpenSurface();
   TestDegenerate();
   TestBadInput();
-  if (failures)
-  {
-    std::cerr << failures << " check(s) failed\n";
-    return 1;
-  }
-  return 0;
+  return slimtest::ExitCode();
 }

@@ -8,6 +8,7 @@
 #include "vtkSLIMRayCaster.h"
 
 #include "slimSyntheticTrees.h"
+#include "slimTestUtilities.h"
 #include "vtkSLIMImplicitFunction.h"
 #include "vtkSLIMTree.h"
 
@@ -37,16 +38,7 @@
 
 namespace
 {
-int failures = 0;
-
-void Expect(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using slimtest::Expect;
 
 /// One node, f = |y|^2 - r^2 around c, support radius R.
 vtkSmartPointer<vtkPolyData> OneNodeSphere(const double c[3], double r, double R, bool oriented = true)
@@ -713,5 +705,5 @@ int TestSLIMRayCaster(int, char*[])
   CheckOrientationAndSupports();
   CheckNoHitAndBadInput();
   CheckShading();
-  return failures == 0 ? 0 : 1;
+  return slimtest::ExitCode();
 }

@@ -3,6 +3,8 @@
 // vtkSLIMTree: breadth-first construction, the schema checks and the error messages.
 #include "vtkSLIMTree.h"
 
+#include "slimTestUtilities.h"
+
 #include "vtkDataArray.h"
 #include "vtkIdList.h"
 #include "vtkMath.h"
@@ -17,26 +19,13 @@
 
 namespace
 {
-int failures = 0;
-
-void Expect(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using slimtest::Expect;
 
 void ExpectProblem(vtkPolyData* tree, const std::string& fragment, const std::string& what)
 {
   const std::string problem = vtkSLIMTree::Check(tree);
-  if (problem.find(fragment) == std::string::npos)
-  {
-    std::cerr << "FAILED: " << what << ": expected a problem containing '" << fragment
-              << "', got '" << problem << "'\n";
-    ++failures;
-  }
+  Expect(problem.find(fragment) != std::string::npos,
+    what + ": expected a problem containing '" + fragment + "', got '" + problem + "'");
 }
 
 // Nodes given children-first: 0,1 children of 3; 2 child of 4; 3,4 children of root 5;
@@ -148,5 +137,5 @@ int TestSLIMTree(int, char*[])
     copy->GetPointData()->RemoveArray("Level");
     ExpectProblem(copy, "missing point-data array 'Level'", "missing array");
   }
-  return failures == 0 ? 0 : 1;
+  return slimtest::ExitCode();
 }

@@ -5,6 +5,8 @@
 #include "vtkSLIMTree.h"
 #include "vtkSLIMTreeCut.h"
 
+#include "slimTestUtilities.h"
+
 #include "vtkDataArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -17,16 +19,7 @@
 
 namespace
 {
-int failures = 0;
-
-void Expect(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using slimtest::Expect;
 
 // A root (R = 0.04: 4 px) with two children (R = 0.02: 2 px), each with two leaves
 // (R = 0.01: 1 px). Errors in model units; a second root far away has error 0 (unknown).
@@ -219,9 +212,9 @@ int TestSLIMTreeCut(int, char*[])
     Expect(a == 2 && b == 2,
       "both cuts see the modified tree (" + std::to_string(a) + ", " + std::to_string(b) + ")");
   }
-  if (failures == 0)
+  if (slimtest::Failures() == 0)
   {
     std::cout << "vtkSLIMTreeCut: all checks passed\n";
   }
-  return failures ? 1 : 0;
+  return slimtest::ExitCode();
 }

@@ -580,10 +580,5 @@ int TestSLIMPointCloudReader(int argc, char* argv[])
   TestOBJ(dir);
   TestSTL(dir);
   TestText(dir);
-  if (slimpc::Failures())
-  {
-    std::cerr << slimpc::Failures() << " check(s) failed\n";
-    return 1;
-  }
-  return 0;
+  return slimtest::ExitCode();
 }

@@ -168,10 +168,5 @@ int TestSLIMPointCloudReaderBadInput(int argc, char* argv[])
       "a good file after a bad one");
   }
 
-  if (slimpc::Failures())
-  {
-    std::cerr << slimpc::Failures() << " check(s) failed\n";
-    return 1;
-  }
-  return 0;
+  return slimtest::ExitCode();
 }

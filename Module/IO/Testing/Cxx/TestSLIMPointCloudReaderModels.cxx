@@ -325,10 +325,5 @@ int TestSLIMPointCloudReaderModels(int, char*[])
       "igea.ply: closed, consistent, outward as wound");
   }
 
-  if (slimpc::Failures())
-  {
-    std::cerr << slimpc::Failures() << " check(s) failed\n";
-    return 1;
-  }
-  return 0;
+  return slimtest::ExitCode();
 }

@@ -23,7 +23,7 @@
 
 namespace
 {
-using slimiotest::Checker;
+using slimtest::Expect;
 
 // Values printed with 7 significant digits in the formats note: equal to within half a
 // unit of the 7th digit.
@@ -34,8 +34,7 @@ bool Near7(double value, double printed)
 
 // Node `id` of `tree` holds exactly the floats of a record (centre, a0..a9, R) that
 // starts at byte `offset` of the file, and matches the note's printed values.
-void CheckRecord(Checker& check,
-  vtkPolyData* tree,
+void CheckRecord(vtkPolyData* tree,
   vtkIdType id,
   const std::string& bytes,
   size_t offset,
@@ -54,15 +53,15 @@ void CheckRecord(Checker& check,
   for (size_t k = 0; k < 14; ++k)
   {
     const float raw = slimiotest::ReadF32(bytes, offset + 4 * k);
-    check.Expect(values[k] == static_cast<double>(raw),
+    Expect(values[k] == static_cast<double>(raw),
       what + " value " + std::to_string(k) + " is the file's float exactly");
-    check.Expect(Near7(values[k], printed[k]),
+    Expect(Near7(values[k], printed[k]),
       what + " value " + std::to_string(k) + " = " + std::to_string(values[k]) +
         " matches the formats note's " + std::to_string(printed[k]));
   }
 }
 
-void TestPai(Checker& check, const std::string& path)
+void TestPai(const std::string& path)
 {
   vtkNew<slimiotest::Messages> messages;
   vtkNew<vtkSLIMReader> reader;
@@ -70,24 +69,23 @@ void TestPai(Checker& check, const std::string& path)
   reader->SetFileName(path.c_str());
   reader->Update();
   vtkPolyData* tree = reader->GetOutput();
-  check.Expect(messages->Errors.empty() && messages->Warnings.empty(),
+  Expect(messages->Errors.empty() && messages->Warnings.empty(),
     "pai: no errors or warnings: " + messages->All());
-  check.Expect(vtkSLIMTree::Check(tree).empty(), "pai: valid tree: " + vtkSLIMTree::Check(tree));
-  check.Expect(reader->GetFormatRead() == vtkSLIMReader::FORMAT_SLIM2T, "pai: format slim2t");
-  check.Expect(reader->GetNumberOfNodes() == 49367, "pai: 49,367 nodes");
-  check.Expect(reader->GetNumberOfLeaves() == 24684, "pai: 24,684 leaves");
-  check.Expect(reader->GetNumberOfRoots() == 1, "pai: 1 root");
-  check.Expect(reader->GetNumberOfLevels() == 19, "pai: max depth 18 (19 levels)");
-  check.Expect(vtkSLIMTree::GetMaximumLevel(tree) == 18, "pai: vtkSLIMTree max level 18");
-  check.Expect(reader->GetFileDegree() == -2, "pai: degree -2 in the header");
+  Expect(vtkSLIMTree::Check(tree).empty(), "pai: valid tree: " + vtkSLIMTree::Check(tree));
+  Expect(reader->GetFormatRead() == vtkSLIMReader::FORMAT_SLIM2T, "pai: format slim2t");
+  Expect(reader->GetNumberOfNodes() == 49367, "pai: 49,367 nodes");
+  Expect(reader->GetNumberOfLeaves() == 24684, "pai: 24,684 leaves");
+  Expect(reader->GetNumberOfRoots() == 1, "pai: 1 root");
+  Expect(reader->GetNumberOfLevels() == 19, "pai: max depth 18 (19 levels)");
+  Expect(vtkSLIMTree::GetMaximumLevel(tree) == 18, "pai: vtkSLIMTree max level 18");
+  Expect(reader->GetFileDegree() == -2, "pai: degree -2 in the header");
   vtkDataArray* degree = tree->GetFieldData()->GetArray(vtkSLIMReader::FileDegreeArrayName());
-  check.Expect(degree && degree->GetComponent(0, 0) == -2, "pai: SLIMFileDegree = -2");
-  check.Expect(vtkSLIMTree::IsOriented(tree), "pai: oriented by default despite -2");
+  Expect(degree && degree->GetComponent(0, 0) == -2, "pai: SLIMFileDegree = -2");
+  Expect(vtkSLIMTree::IsOriented(tree), "pai: oriented by default despite -2");
 
   const std::string bytes = slimiotest::ReadFile(path);
   // sec. 5.2: record 0 is the root (id 0), record 1 its first child (id 1).
-  CheckRecord(check,
-    tree,
+  CheckRecord(tree,
     0,
     bytes,
     12,
@@ -106,8 +104,7 @@ void TestPai(Checker& check, const std::string& path)
       -0.5510166,
       8.354589 },
     "pai record 0");
-  CheckRecord(check,
-    tree,
+  CheckRecord(tree,
     1,
     bytes,
     12 + 64,
@@ -131,12 +128,12 @@ void TestPai(Checker& check, const std::string& path)
   vtkDataArray* error = pd->GetArray("Error");
   vtkDataArray* coeffs = pd->GetArray("Coefficients");
   vtkDataArray* count = pd->GetArray("ChildCount");
-  check.Expect(parent->GetComponent(0, 0) == -1 && parent->GetComponent(1, 0) == 0,
+  Expect(parent->GetComponent(0, 0) == -1 && parent->GetComponent(1, 0) == 0,
     "pai: root has parent -1, record 1 has parent 0");
-  check.Expect(
+  Expect(
     error->GetComponent(0, 0) == static_cast<double>(slimiotest::ReadF32(bytes, 12 + 60)),
     "pai: Error of the root is user[0] exactly");
-  check.Expect(
+  Expect(
     Near7(error->GetComponent(0, 0), 20867.28) && Near7(error->GetComponent(1, 0), 6184.858),
     "pai: errors 20867.28 and 6184.858");
   // Leaves are planes with f(0) = 0 and error 0 (sec. 5.4); binary tree.
@@ -161,19 +158,19 @@ void TestPai(Checker& check, const std::string& path)
     }
     binary += (cc == 0 || cc == 2) ? 1 : 0;
   }
-  check.Expect(planes == 24684,
+  Expect(planes == 24684,
     "pai: every leaf is a unit-gradient plane through its centre (" + std::to_string(planes) + ")");
-  check.Expect(binary == 49367, "pai: every internal node has 2 children");
+  Expect(binary == 49367, "pai: every internal node has 2 children");
 
   reader->SetOrientationToFromFile();
   reader->Update();
-  check.Expect(!vtkSLIMTree::IsOriented(reader->GetOutput()), "pai: FromFile gives unoriented");
+  Expect(!vtkSLIMTree::IsOriented(reader->GetOutput()), "pai: FromFile gives unoriented");
   reader->SetOrientationToUnoriented();
   reader->Update();
-  check.Expect(!vtkSLIMTree::IsOriented(reader->GetOutput()), "pai: Unoriented override");
+  Expect(!vtkSLIMTree::IsOriented(reader->GetOutput()), "pai: Unoriented override");
 }
 
-void TestMoai(Checker& check, const std::string& path)
+void TestMoai(const std::string& path)
 {
   vtkNew<slimiotest::Messages> messages;
   vtkNew<vtkSLIMReader> reader;
@@ -181,28 +178,27 @@ void TestMoai(Checker& check, const std::string& path)
   reader->SetFileName(path.c_str());
   reader->Update();
   vtkPolyData* tree = reader->GetOutput();
-  check.Expect(messages->Errors.empty() && messages->Warnings.empty(),
+  Expect(messages->Errors.empty() && messages->Warnings.empty(),
     "moai: no errors or warnings: " + messages->All());
-  check.Expect(vtkSLIMTree::Check(tree).empty(), "moai: valid tree: " + vtkSLIMTree::Check(tree));
-  check.Expect(reader->GetFormatRead() == vtkSLIMReader::FORMAT_SLIM2, "moai: format slim2");
-  check.Expect(reader->GetNumberOfNodes() == 6948,
+  Expect(vtkSLIMTree::Check(tree).empty(), "moai: valid tree: " + vtkSLIMTree::Check(tree));
+  Expect(reader->GetFormatRead() == vtkSLIMReader::FORMAT_SLIM2, "moai: format slim2");
+  Expect(reader->GetNumberOfNodes() == 6948,
     "moai: 6,948 nodes, got " + std::to_string(reader->GetNumberOfNodes()));
-  check.Expect(reader->GetNumberOfLeaves() == 5421,
+  Expect(reader->GetNumberOfLeaves() == 5421,
     "moai: 5,421 leaves, got " + std::to_string(reader->GetNumberOfLeaves()));
-  check.Expect(
+  Expect(
     reader->GetNumberOfChildlessInternalNodes() == 0, "moai: no childless internal ball");
-  check.Expect(
+  Expect(
     reader->GetNumberOfUnparentedNodes() == 0, "moai: every ball of level >= 1 has a parent");
-  check.Expect(
+  Expect(
     reader->GetNumberOfRoots() == 51 + 359, "moai: the 410 balls of level 0 are the roots");
-  check.Expect(reader->GetNumberOfLevels() == 5, "moai: 5 levels");
-  check.Expect(reader->GetFileDegree() == 2, "moai: degree +2");
-  check.Expect(vtkSLIMTree::IsOriented(tree), "moai: oriented (from the file)");
+  Expect(reader->GetNumberOfLevels() == 5, "moai: 5 levels");
+  Expect(reader->GetFileDegree() == 2, "moai: degree +2");
+  Expect(vtkSLIMTree::IsOriented(tree), "moai: oriented (from the file)");
 
   const std::string bytes = slimiotest::ReadFile(path);
   // sec. 5.3: records 0 and 1 of block 0 (leaves of level 0) are roots 0 and 1.
-  CheckRecord(check,
-    tree,
+  CheckRecord(tree,
     0,
     bytes,
     12,
@@ -221,8 +217,7 @@ void TestMoai(Checker& check, const std::string& path)
       -0.0001010272,
       1.280519 },
     "moai record 0");
-  CheckRecord(check,
-    tree,
+  CheckRecord(tree,
     1,
     bytes,
     12 + 56,
@@ -245,7 +240,7 @@ void TestMoai(Checker& check, const std::string& path)
   // Block sizes of sec. 5.1, recovered from SLIM2Block.
   vtkPointData* pd = tree->GetPointData();
   vtkDataArray* block = pd->GetArray(vtkSLIMReader::Slim2BlockArrayName());
-  if (!check.Expect(block != nullptr, "moai: SLIM2Block array"))
+  if (!Expect(block != nullptr, "moai: SLIM2Block array"))
   {
     return;
   }
@@ -258,7 +253,7 @@ void TestMoai(Checker& check, const std::string& path)
   }
   for (int k = 0; k < 10; ++k)
   {
-    check.Expect(sizes[k] == expected[k],
+    Expect(sizes[k] == expected[k],
       "moai: block " + std::to_string(k) + " has " + std::to_string(expected[k]) + " balls, got " +
         std::to_string(sizes[k]));
   }
@@ -319,8 +314,8 @@ void TestMoai(Checker& check, const std::string& path)
       ? 0
       : 1;
   }
-  check.Expect(wrong == 0, "moai: " + std::to_string(wrong) + " balls break the parent rule");
-  check.Expect(leafBallsWithChildren == 0, "moai: leaf balls have no children");
+  Expect(wrong == 0, "moai: " + std::to_string(wrong) + " balls break the parent rule");
+  Expect(leafBallsWithChildren == 0, "moai: leaf balls have no children");
 }
 } // namespace
 
@@ -332,8 +327,7 @@ int TestSLIMReader(int, char*[])
   {
     return slimtest::SkipReturnCode;
   }
-  Checker check;
-  TestPai(check, pai);
-  TestMoai(check, moai);
-  return check.Failures == 0 ? 0 : 1;
+  TestPai(pai);
+  TestMoai(moai);
+  return slimtest::ExitCode();
 }

@@ -14,6 +14,7 @@
 #include "vtkPolyData.h"
 
 #include "slimIOTestHelpers.h"
+#include "slimTestUtilities.h"
 
 #include <chrono>
 #include <cmath>
@@ -24,7 +25,7 @@
 
 namespace
 {
-using slimiotest::Checker;
+using slimtest::Expect;
 using slimiotest::F32s;
 using slimiotest::I32;
 
@@ -84,7 +85,6 @@ std::vector<std::vector<Record>> GoodBlocks()
 
 struct Fixture
 {
-  Checker Check;
   std::string Dir;
   vtkNew<vtkSLIMReader> Reader;
   vtkNew<slimiotest::Messages> Messages;
@@ -118,23 +118,23 @@ struct Fixture
   {
     vtkPolyData* out = this->Read(path, format);
     const std::string what = path + " (" + fragment + ")";
-    this->Check.Expect(this->Messages->Errors.size() == 1,
+    Expect(this->Messages->Errors.size() == 1,
       what + ": exactly one error, got " + std::to_string(this->Messages->Errors.size()) + ": " +
         this->Messages->All());
-    this->Check.Expect(slimiotest::Messages::AnyContains(this->Messages->Errors, fragment),
+    Expect(slimiotest::Messages::AnyContains(this->Messages->Errors, fragment),
       what + ": the error names the problem: " + this->Messages->All());
-    this->Check.Expect(slimiotest::Messages::AnyContains(this->Messages->Errors, path),
+    Expect(slimiotest::Messages::AnyContains(this->Messages->Errors, path),
       what + ": the error names the file");
     const std::string message = this->Reader->GetErrorMessage();
-    this->Check.Expect(
+    Expect(
       message.find(fragment) != std::string::npos && message.compare(0, path.size(), path) == 0,
       what + ": GetErrorMessage() is 'file: problem', got '" + message + "'");
-    this->Check.Expect(
+    Expect(
       out->GetNumberOfPoints() == 0 && out->GetPointData()->GetNumberOfArrays() == 0,
       what + ": empty output");
-    this->Check.Expect(
+    Expect(
       this->Reader->GetErrorCode() != vtkErrorCode::NoError, what + ": error code");
-    this->Check.Expect(this->Reader->GetNumberOfNodes() == 0, what + ": no nodes reported");
+    Expect(this->Reader->GetNumberOfNodes() == 0, what + ": no nodes reported");
   }
 
   // `bytes` must be read into a valid tree of `nodes` nodes; warnings must contain each
@@ -148,19 +148,19 @@ struct Fixture
     const std::string path = this->Dir + "/" + name;
     slimiotest::WriteFile(path, bytes);
     vtkPolyData* out = this->Read(path, format);
-    this->Check.Expect(
+    Expect(
       this->Messages->Errors.empty(), name + ": no error: " + this->Messages->All());
-    this->Check.Expect(this->Reader->GetErrorMessage().empty(), name + ": empty GetErrorMessage()");
-    this->Check.Expect(
+    Expect(this->Reader->GetErrorMessage().empty(), name + ": empty GetErrorMessage()");
+    Expect(
       vtkSLIMTree::Check(out).empty(), name + ": valid tree: " + vtkSLIMTree::Check(out));
-    this->Check.Expect(out->GetNumberOfPoints() == nodes,
+    Expect(out->GetNumberOfPoints() == nodes,
       name + ": " + std::to_string(nodes) + " nodes, got " +
         std::to_string(out->GetNumberOfPoints()));
-    this->Check.Expect(this->Messages->Warnings.size() == warnings.size(),
+    Expect(this->Messages->Warnings.size() == warnings.size(),
       name + ": " + std::to_string(warnings.size()) + " warning(s): " + this->Messages->All());
     for (const std::string& w : warnings)
     {
-      this->Check.Expect(slimiotest::Messages::AnyContains(this->Messages->Warnings, w),
+      Expect(slimiotest::Messages::AnyContains(this->Messages->Warnings, w),
         name + ": a warning mentions '" + w + "': " + this->Messages->All());
     }
     return out;
@@ -197,7 +197,7 @@ void TestSlim2t(Fixture& f)
     f.ExpectBad("absurdU.slim2t", absurdU, "needs 12 + 4*N*(15+U)");
     const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    f.Check.Expect(
+    Expect(
       seconds < 0.5, "absurd counts are refused at once (" + std::to_string(seconds) + " s)");
   }
   auto with = [](size_t record, size_t field, float value)
@@ -232,7 +232,7 @@ void TestSlim2t(Fixture& f)
       rec.pop_back();
     }
     vtkPolyData* out = f.ExpectGood("noUser.slim2t", Slim2t(2, 3, 0, r), 3, { "U = 0" });
-    f.Check.Expect(out->GetPointData()->GetArray("Error")->GetRange()[1] == 0.0, "U = 0: errors 0");
+    Expect(out->GetPointData()->GetArray("Error")->GetRange()[1] == 0.0, "U = 0: errors 0");
   }
   {
     std::vector<Record> r = GoodRecords();
@@ -249,13 +249,13 @@ void TestSlim2t(Fixture& f)
     std::vector<Record> r = GoodRecords();
     r.push_back({ 9, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0.5f, -1, 0.25f });
     vtkPolyData* out = f.ExpectGood("twoRoots.slim2t", Slim2t(r), 4);
-    f.Check.Expect(vtkSLIMTree::GetNumberOfRoots(out) == 2, "two roots");
-    f.Check.Expect(out->GetPointData()->GetArray("Error")->GetComponent(1, 0) == 0.25,
+    Expect(vtkSLIMTree::GetNumberOfRoots(out) == 2, "two roots");
+    Expect(out->GetPointData()->GetArray("Error")->GetComponent(1, 0) == 0.25,
       "second root (id 1) keeps its error");
   }
   // A forced format reads any name; good after bad clears the error.
   f.ExpectGood("tree.bin", good, 3, {}, vtkSLIMReader::FORMAT_SLIM2T);
-  f.Check.Expect(f.Reader->GetErrorCode() == vtkErrorCode::NoError, "error code cleared");
+  Expect(f.Reader->GetErrorCode() == vtkErrorCode::NoError, "error code cleared");
 }
 
 void TestSlim2(Fixture& f)
@@ -297,17 +297,17 @@ void TestSlim2(Fixture& f)
   // Good files: hierarchy, orientation, unparented and childless balls, linear degree.
   {
     vtkPolyData* out = f.ExpectGood("good.slim2", good, 4);
-    f.Check.Expect(
+    Expect(
       vtkSLIMTree::GetNumberOfRoots(out) == 2 && vtkSLIMTree::GetNumberOfLeaves(out) == 3,
       "good.slim2: 2 roots, 3 leaves");
-    f.Check.Expect(vtkSLIMTree::IsOriented(out), "good.slim2: degree +2 is oriented");
+    Expect(vtkSLIMTree::IsOriented(out), "good.slim2: degree +2 is oriented");
   }
   {
     vtkPolyData* out = f.ExpectGood("unoriented.slim2", Slim2(-2, GoodBlocks()), 4);
-    f.Check.Expect(!vtkSLIMTree::IsOriented(out), "degree -2 .slim2 is unoriented");
+    Expect(!vtkSLIMTree::IsOriented(out), "degree -2 .slim2 is unoriented");
     f.Reader->SetOrientationToOriented();
     f.Reader->Update();
-    f.Check.Expect(vtkSLIMTree::IsOriented(f.Reader->GetOutput()), "orientation override");
+    Expect(vtkSLIMTree::IsOriented(f.Reader->GetOutput()), "orientation override");
     f.Reader->SetOrientationToDefault();
   }
   {
@@ -315,9 +315,9 @@ void TestSlim2(Fixture& f)
     blocks[2].push_back(Ball(30, 0.5f)); // outside every internal ball
     blocks[1].push_back(Ball(-20, 2));   // contains nothing
     f.ExpectGood("orphans.slim2", Slim2(2, blocks), 6, { "they are roots", "childless nodes" });
-    f.Check.Expect(f.Reader->GetNumberOfUnparentedNodes() == 1, "1 unparented ball");
-    f.Check.Expect(f.Reader->GetNumberOfChildlessInternalNodes() == 1, "1 childless internal ball");
-    f.Check.Expect(f.Reader->GetNumberOfRoots() == 4, "3 level-0 balls + 1 unparented root");
+    Expect(f.Reader->GetNumberOfUnparentedNodes() == 1, "1 unparented ball");
+    Expect(f.Reader->GetNumberOfChildlessInternalNodes() == 1, "1 childless internal ball");
+    Expect(f.Reader->GetNumberOfRoots() == 4, "3 level-0 balls + 1 unparented root");
   }
   {
     // Linear: centre, x y z 1, R -> a6..a9.
@@ -327,7 +327,7 @@ void TestSlim2(Fixture& f)
     vtkDataArray* c = out->GetPointData()->GetArray("Coefficients");
     double a[10];
     c->GetTuple(0, a);
-    f.Check.Expect(a[0] == 0 && a[5] == 0 && a[6] == 0.6f && a[7] == 0.8f && a[8] == 0 &&
+    Expect(a[0] == 0 && a[5] == 0 && a[6] == 0.6f && a[7] == 0.8f && a[8] == 0 &&
         a[9] == -0.5 && out->GetPointData()->GetArray("Radius")->GetComponent(0, 0) == 0.75,
       "linear .slim2 coefficients go to a6..a9");
   }
@@ -369,10 +369,10 @@ void TestOther(Fixture& f, int argc, char* argv[])
   vtkNew<vtkSLIMWriter> writer;
   writer->SetInputData(f.Reader->GetOutput());
   writer->SetFileName((f.Dir + "/tree.vtp").c_str());
-  f.Check.Expect(writer->Write() == 1, "write tree.vtp");
+  Expect(writer->Write() == 1, "write tree.vtp");
   {
     vtkPolyData* out = f.ExpectGood("tree2.vtp", slimiotest::ReadFile(f.Dir + "/tree.vtp"), 3);
-    f.Check.Expect(vtkSLIMTree::IsOriented(out), ".vtp keeps SLIMOriented");
+    Expect(vtkSLIMTree::IsOriented(out), ".vtp keeps SLIMOriented");
   }
   const std::string vtp = slimiotest::ReadFile(f.Dir + "/tree.vtp");
   f.ExpectBad("truncated.vtp", vtp.substr(0, vtp.size() / 2), "cannot be read as VTK XML PolyData");
@@ -388,8 +388,8 @@ int TestSLIMReaderBadInput(int argc, char* argv[])
   TestOther(f, argc, argv);
   std::ostringstream printed;
   f.Reader->Print(printed);
-  f.Check.Expect(printed.str().find("NumberOfChildlessInternalNodes") != std::string::npos &&
+  Expect(printed.str().find("NumberOfChildlessInternalNodes") != std::string::npos &&
       printed.str().find("Orientation: Default") != std::string::npos,
     "PrintSelf lists the settings and results");
-  return f.Check.Failures == 0 ? 0 : 1;
+  return slimtest::ExitCode();
 }

@@ -30,7 +30,7 @@
 
 namespace
 {
-using slimiotest::Checker;
+using slimtest::Expect;
 
 // A tree whose values are all float32 numbers (so .slim2t holds them exactly): two roots,
 // three levels, several children per node, non-trivial errors.
@@ -176,69 +176,69 @@ int CountFiles(const std::string& dir)
   return static_cast<int>(d.GetNumberOfFiles()) - 2; // . and ..
 }
 
-void TestRoundTrips(Checker& check, const std::string& dir)
+void TestRoundTrips(const std::string& dir)
 {
   vtkSmartPointer<vtkPolyData> tree = MakeTree(true);
-  check.Expect(vtkSLIMTree::Check(tree).empty(), "test tree is valid");
+  Expect(vtkSLIMTree::Check(tree).empty(), "test tree is valid");
 
   // .slim2t: read-write-read lossless, and a second write gives the same bytes.
-  check.Expect(Write(tree, dir + "/a.slim2t"), "write a.slim2t");
+  Expect(Write(tree, dir + "/a.slim2t"), "write a.slim2t");
   vtkSmartPointer<vtkPolyData> a = Read(dir + "/a.slim2t");
-  check.Expect(Difference(tree, a).empty(), ".slim2t round trip differs: " + Difference(tree, a));
-  check.Expect(Write(a, dir + "/b.slim2t"), "write b.slim2t");
-  check.Expect(slimiotest::ReadFile(dir + "/a.slim2t") == slimiotest::ReadFile(dir + "/b.slim2t"),
+  Expect(Difference(tree, a).empty(), ".slim2t round trip differs: " + Difference(tree, a));
+  Expect(Write(a, dir + "/b.slim2t"), "write b.slim2t");
+  Expect(slimiotest::ReadFile(dir + "/a.slim2t") == slimiotest::ReadFile(dir + "/b.slim2t"),
     ".slim2t write-read-write gives identical bytes");
-  check.Expect(slimiotest::ReadFile(dir + "/a.slim2t").size() == 12 + 64 * 15,
+  Expect(slimiotest::ReadFile(dir + "/a.slim2t").size() == 12 + 64 * 15,
     ".slim2t size 12 + 64 N (U = 1)");
-  check.Expect(HeaderDegree(dir + "/a.slim2t") == 2, "oriented tree -> degree +2");
+  Expect(HeaderDegree(dir + "/a.slim2t") == 2, "oriented tree -> degree +2");
 
   // .vtp: everything identical, extra arrays and field data kept.
-  check.Expect(Write(a, dir + "/a.vtp"), "write a.vtp");
+  Expect(Write(a, dir + "/a.vtp"), "write a.vtp");
   vtkSmartPointer<vtkPolyData> v = Read(dir + "/a.vtp");
-  check.Expect(Difference(a, v).empty(), ".vtp round trip differs: " + Difference(a, v));
+  Expect(Difference(a, v).empty(), ".vtp round trip differs: " + Difference(a, v));
   vtkDataArray* degree = v->GetFieldData()->GetArray(vtkSLIMReader::FileDegreeArrayName());
-  check.Expect(degree && degree->GetComponent(0, 0) == 2, ".vtp keeps SLIMFileDegree");
+  Expect(degree && degree->GetComponent(0, 0) == 2, ".vtp keeps SLIMFileDegree");
   const std::string vtpBytes = slimiotest::ReadFile(dir + "/a.vtp");
-  check.Expect(vtpBytes.find("format=\"appended\"") != std::string::npos &&
+  Expect(vtpBytes.find("format=\"appended\"") != std::string::npos &&
       vtpBytes.find("encoding=\"raw\"") != std::string::npos &&
       vtpBytes.find("compressor=\"vtkZLibDataCompressor\"") != std::string::npos,
     ".vtp is binary appended and zlib-compressed");
 
   // .slim2: the same node set (parents are rebuilt from the geometry).
-  check.Expect(Write(tree, dir + "/a.slim2"), "write a.slim2");
+  Expect(Write(tree, dir + "/a.slim2"), "write a.slim2");
   vtkSmartPointer<vtkPolyData> s = Read(dir + "/a.slim2");
-  check.Expect(vtkSLIMTree::Check(s).empty(), ".slim2 read back is a valid tree");
-  check.Expect(NodeSet(s) == NodeSet(tree), ".slim2 write-read gives the same node set");
-  check.Expect(vtkSLIMTree::GetNumberOfRoots(s) == 2 && vtkSLIMTree::GetNumberOfLeaves(s) == 10 &&
+  Expect(vtkSLIMTree::Check(s).empty(), ".slim2 read back is a valid tree");
+  Expect(NodeSet(s) == NodeSet(tree), ".slim2 write-read gives the same node set");
+  Expect(vtkSLIMTree::GetNumberOfRoots(s) == 2 && vtkSLIMTree::GetNumberOfLeaves(s) == 10 &&
       vtkSLIMTree::GetMaximumLevel(s) == 2,
     ".slim2: this tree's children lie in their parents, so the hierarchy comes back");
-  check.Expect(Difference(tree, s) == "Error of node 0",
+  Expect(Difference(tree, s) == "Error of node 0",
     ".slim2 keeps order and structure here and drops only the errors: " + Difference(tree, s));
-  check.Expect(Write(s, dir + "/b.slim2") &&
+  Expect(Write(s, dir + "/b.slim2") &&
       slimiotest::ReadFile(dir + "/b.slim2").size() ==
         slimiotest::ReadFile(dir + "/a.slim2").size(),
     ".slim2 written again has the same size");
-  check.Expect(NodeSet(Read(dir + "/b.slim2")) == NodeSet(tree), ".slim2 twice: same node set");
+  Expect(NodeSet(Read(dir + "/b.slim2")) == NodeSet(tree), ".slim2 twice: same node set");
 
   // Degree signs: unoriented -> -2 everywhere; oriented but from a -2 file -> -2 in .slim2t
   // and +2 in .slim2.
   vtkSmartPointer<vtkPolyData> u = MakeTree(false);
-  check.Expect(Write(u, dir + "/u.slim2t") && HeaderDegree(dir + "/u.slim2t") == -2,
+  Expect(Write(u, dir + "/u.slim2t") && HeaderDegree(dir + "/u.slim2t") == -2,
     "unoriented -> .slim2t degree -2");
-  check.Expect(Write(u, dir + "/u.slim2") && HeaderDegree(dir + "/u.slim2") == -2,
+  Expect(Write(u, dir + "/u.slim2") && HeaderDegree(dir + "/u.slim2") == -2,
     "unoriented -> .slim2 degree -2");
   vtkNew<vtkIntArray> fileDegree;
   fileDegree->SetName(vtkSLIMReader::FileDegreeArrayName());
   fileDegree->InsertNextValue(-2);
   tree->GetFieldData()->AddArray(fileDegree);
-  check.Expect(Write(tree, dir + "/n.slim2t") && HeaderDegree(dir + "/n.slim2t") == -2,
+  Expect(Write(tree, dir + "/n.slim2t") && HeaderDegree(dir + "/n.slim2t") == -2,
     "oriented tree from a -2 file -> .slim2t degree -2");
-  check.Expect(Write(tree, dir + "/n.slim2") && HeaderDegree(dir + "/n.slim2") == 2,
+  Expect(Write(tree, dir + "/n.slim2") && HeaderDegree(dir + "/n.slim2") == 2,
     "oriented tree -> .slim2 degree +2");
-  check.Expect(vtkSLIMTree::IsOriented(Read(dir + "/n.slim2t")), "-2 .slim2t read as oriented");
+  Expect(vtkSLIMTree::IsOriented(Read(dir + "/n.slim2t")), "-2 .slim2t read as oriented");
 }
 
-void TestAuthorsFiles(Checker& check, const std::string& dir)
+void TestAuthorsFiles(const std::string& dir)
 {
   const std::string pai = slimtest::SharedFile("data/slim/pai.slim2t");
   const std::string moai = slimtest::SharedFile("data/slim/moai_0.02.slim2");
@@ -249,33 +249,33 @@ void TestAuthorsFiles(Checker& check, const std::string& dir)
   // pai: the reader's breadth-first order is mesh2slim's, and the -2 is kept, so the
   // file is written back byte for byte.
   vtkSmartPointer<vtkPolyData> tree = Read(pai);
-  check.Expect(Write(tree, dir + "/pai.slim2t"), "write pai.slim2t");
-  check.Expect(slimiotest::ReadFile(dir + "/pai.slim2t") == slimiotest::ReadFile(pai),
+  Expect(Write(tree, dir + "/pai.slim2t"), "write pai.slim2t");
+  Expect(slimiotest::ReadFile(dir + "/pai.slim2t") == slimiotest::ReadFile(pai),
     "pai.slim2t read and written back is byte-identical");
   vtkSmartPointer<vtkPolyData> again = Read(dir + "/pai.slim2t");
-  check.Expect(Difference(tree, again).empty(), "pai read-write-read: " + Difference(tree, again));
+  Expect(Difference(tree, again).empty(), "pai read-write-read: " + Difference(tree, again));
 
   // moai: .slim2 -> .slim2 keeps the blocks, the node set and the tree counts.
   vtkSmartPointer<vtkPolyData> m = Read(moai);
-  check.Expect(Write(m, dir + "/moai.slim2"), "write moai.slim2");
-  check.Expect(
+  Expect(Write(m, dir + "/moai.slim2"), "write moai.slim2");
+  Expect(
     slimiotest::ReadFile(dir + "/moai.slim2").size() == 389136, "moai.slim2: 389,136 bytes");
   vtkSmartPointer<vtkPolyData> m2 = Read(dir + "/moai.slim2");
-  check.Expect(NodeSet(m2) == NodeSet(m), "moai .slim2 write-read: same node set");
-  check.Expect(
+  Expect(NodeSet(m2) == NodeSet(m), "moai .slim2 write-read: same node set");
+  Expect(
     vtkSLIMTree::GetNumberOfNodes(m2) == 6948 && vtkSLIMTree::GetNumberOfLeaves(m2) == 5421,
     "moai .slim2 write-read: 6,948 nodes, 5,421 leaves");
   // moai -> .slim2t -> read: the tree itself is kept.
-  check.Expect(Write(m, dir + "/moai.slim2t"), "write moai.slim2t");
+  Expect(Write(m, dir + "/moai.slim2t"), "write moai.slim2t");
   vtkSmartPointer<vtkPolyData> m3 = Read(dir + "/moai.slim2t");
-  check.Expect(Difference(m, m3).empty(), "moai via .slim2t: " + Difference(m, m3));
+  Expect(Difference(m, m3).empty(), "moai via .slim2t: " + Difference(m, m3));
 }
 
-void TestFailures(Checker& check, const std::string& dir)
+void TestFailures(const std::string& dir)
 {
   const std::string target = dir + "/keep.slim2t";
   vtkSmartPointer<vtkPolyData> tree = MakeTree(true);
-  check.Expect(Write(tree, target), "write keep.slim2t");
+  Expect(Write(tree, target), "write keep.slim2t");
   const std::string before = slimiotest::ReadFile(target);
   vtksys::SystemTools::MakeDirectory(dir + "/sub.vtp");
   const int files = CountFiles(dir);
@@ -289,15 +289,15 @@ void TestFailures(Checker& check, const std::string& dir)
     writer->SetInputData(input);
     writer->SetFileName(path.c_str());
     const bool ok = writer->Write() != 0;
-    check.Expect(!ok, path + ": Write() fails (" + fragment + ")");
-    check.Expect(messages->Errors.size() == 1 &&
+    Expect(!ok, path + ": Write() fails (" + fragment + ")");
+    Expect(messages->Errors.size() == 1 &&
         slimiotest::Messages::AnyContains(messages->Errors, fragment) &&
         slimiotest::Messages::AnyContains(messages->Errors, path),
       path + ": one error naming the file and '" + fragment + "': " + messages->All());
-    check.Expect(writer->GetErrorMessage().find(fragment) != std::string::npos,
+    Expect(writer->GetErrorMessage().find(fragment) != std::string::npos,
       path + ": GetErrorMessage(): " + writer->GetErrorMessage());
-    check.Expect(slimiotest::ReadFile(target) == before, path + ": the existing file is intact");
-    check.Expect(CountFiles(dir) == files, path + ": no temporary file left behind");
+    Expect(slimiotest::ReadFile(target) == before, path + ": the existing file is intact");
+    Expect(CountFiles(dir) == files, path + ": no temporary file left behind");
   };
 
   // An invalid tree is refused before anything is written.
@@ -329,7 +329,7 @@ void TestFailures(Checker& check, const std::string& dir)
   writer->SetFormatToVTP();
   std::ostringstream printed;
   writer->Print(printed);
-  check.Expect(printed.str().find("FileName: x.slim2") != std::string::npos &&
+  Expect(printed.str().find("FileName: x.slim2") != std::string::npos &&
       printed.str().find("Format: vtp") != std::string::npos,
     "PrintSelf lists the settings");
 }
@@ -337,10 +337,9 @@ void TestFailures(Checker& check, const std::string& dir)
 
 int TestSLIMWriter(int argc, char* argv[])
 {
-  Checker check;
-  const std::string dir = slimiotest::TempDir(argc, argv, "TestSLIMWriter");
-  TestRoundTrips(check, dir);
-  TestAuthorsFiles(check, dir);
-  TestFailures(check, dir);
-  return check.Failures == 0 ? 0 : 1;
+    const std::string dir = slimiotest::TempDir(argc, argv, "TestSLIMWriter");
+  TestRoundTrips(dir);
+  TestAuthorsFiles(dir);
+  TestFailures(dir);
+  return slimtest::ExitCode();
 }

@@ -2,9 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file slimIOTestHelpers.h
- * @brief Helpers of the SLIM::IO tests (header only, tests only): expectations, a
- * collector for VTK error and warning events, a per-test temporary folder and writers of
- * little-endian binary files.
+ * @brief Helpers of the SLIM::IO tests (header only, tests only): a collector for VTK
+ * error and warning events, a per-test temporary folder and writers of little-endian
+ * binary files. Checks: slimtest::Expect (slimTestUtilities.h).
  */
 #ifndef slimIOTestHelpers_h
 #define slimIOTestHelpers_h
@@ -26,21 +26,6 @@
 
 namespace slimiotest
 {
-/// Counts failed expectations and prints each one.
-struct Checker
-{
-  int Failures = 0;
-  bool Expect(bool condition, const std::string& what)
-  {
-    if (!condition)
-    {
-      std::cerr << "FAILED: " << what << "\n";
-      ++this->Failures;
-    }
-    return condition;
-  }
-};
-
 /// Collects the ErrorEvent / WarningEvent texts of the objects it observes, so that
 /// expected errors are checked instead of printed (the test harness fails on "ERROR: ").
 class Messages : public vtkCommand

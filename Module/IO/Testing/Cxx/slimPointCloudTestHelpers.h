@@ -9,6 +9,8 @@
 
 #include "vtkSLIMPointCloudReader.h"
 
+#include "slimTestUtilities.h"
+
 #include "vtkAbstractArray.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -32,20 +34,7 @@
 
 namespace slimpc
 {
-inline int& Failures()
-{
-  static int failures = 0;
-  return failures;
-}
-
-inline void Expect(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++Failures();
-  }
-}
+using slimtest::Expect;
 
 /// One read, with the reader's errors and warnings caught (and not printed).
 struct Read

@@ -9,6 +9,7 @@
 
 #include "slimTestRendering.h"
 #include "slimTestTrees.h"
+#include "slimTestUtilities.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -19,17 +20,13 @@
 
 namespace
 {
-int failures = 0;
-void Expect(bool ok, const std::string& what)
-{
-  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-  failures += ok ? 0 : 1;
-}
+using slimtest::Expect;
 const unsigned char Background[3] = { 26, 26, 38 };
 } // namespace
 
 int TestSLIMMapperBillboardKinds(int, char*[])
 {
+  slimtest::Verbose() = true; // "ok: ..." for every check
   auto renWin = slimtest::MakeWindow(300, 300);
   if (!renWin)
   {
@@ -121,5 +118,5 @@ int TestSLIMMapperBillboardKinds(int, char*[])
   }
   actor->GetProperty()->SetFrontfaceCulling(false);
   actor->GetProperty()->SetBackfaceCulling(false);
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return slimtest::ExitCode();
 }

@@ -11,6 +11,7 @@
 
 #include "slimTestRendering.h"
 #include "slimTestTrees.h"
+#include "slimTestUtilities.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -23,16 +24,12 @@
 
 namespace
 {
-int failures = 0;
-void Expect(bool ok, const std::string& what)
-{
-  std::cout << (ok ? "ok: " : "FAILED: ") << what << std::endl;
-  failures += ok ? 0 : 1;
-}
+using slimtest::Expect;
 } // namespace
 
 int TestSLIMMapperInteractiveLOD(int, char*[])
 {
+  slimtest::Verbose() = true; // "ok: ..." for every check
   auto renWin = slimtest::MakeWindow(300, 300);
   if (!renWin)
   {
@@ -126,5 +123,5 @@ int TestSLIMMapperInteractiveLOD(int, char*[])
   std::cout << "vtkLODProp3D picked LOD " << fastId << " for a tiny budget, " << stillId
             << " for a still render\n";
   Expect(fastId != stillId, "vtkLODProp3D picks different levels for different budgets");
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return slimtest::ExitCode();
 }

@@ -14,6 +14,7 @@
 
 #include "slimTestRendering.h"
 #include "slimTestTrees.h"
+#include "slimTestUtilities.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -29,12 +30,7 @@
 
 namespace
 {
-int failures = 0;
-void Expect(bool ok, const std::string& what)
-{
-  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-  failures += ok ? 0 : 1;
-}
+using slimtest::Expect;
 
 const unsigned char Background[3] = { 26, 26, 38 };
 
@@ -65,6 +61,7 @@ double DifferingFraction(vtkImageData* a, vtkImageData* b, int tol, vtkIdType& c
 
 int TestSLIMMapperLOD(int, char*[])
 {
+  slimtest::Verbose() = true; // "ok: ..." for every check
   auto renWin = slimtest::MakeWindow(300, 300);
   if (!renWin)
   {
@@ -202,5 +199,5 @@ int TestSLIMMapperLOD(int, char*[])
   Expect(glGetError() == GL_NO_ERROR, "no GL error with the camera inside the supports");
   Expect(
     slimtest::CountNot(inside, Background) > 1000, "from within the supports, the surface is seen");
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return slimtest::ExitCode();
 }

@@ -8,6 +8,7 @@
 
 #include "slimTestRendering.h"
 #include "slimTestTrees.h"
+#include "slimTestUtilities.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -27,15 +28,7 @@
 
 namespace
 {
-int failures = 0;
-void Expect(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using slimtest::Expect;
 
 const unsigned char Background[3] = { 26, 26, 38 };
 
@@ -316,5 +309,5 @@ int TestSLIMMapperLifecycle(int, char*[])
     renWin->RemoveRenderer(shared);
     renWin->AddRenderer(renderer);
   }
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return slimtest::ExitCode();
 }

@@ -9,6 +9,7 @@
 
 #include "slimTestRendering.h"
 #include "slimTestTrees.h"
+#include "slimTestUtilities.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -32,16 +33,12 @@
 
 namespace
 {
-int failures = 0;
-void Expect(bool ok, const std::string& what)
-{
-  std::cout << (ok ? "ok: " : "FAILED: ") << what << std::endl;
-  failures += ok ? 0 : 1;
-}
+using slimtest::Expect;
 } // namespace
 
 int TestSLIMMapperPicking(int, char*[])
 {
+  slimtest::Verbose() = true; // "ok: ..." for every check
   auto renWin = slimtest::MakeWindow(200, 200);
   if (!renWin)
   {
@@ -189,5 +186,5 @@ int TestSLIMMapperPicking(int, char*[])
   }
   Expect(awayRange[0] == 0.0 && awayRange[1] == 0.0,
     "an empty frame's surface buffers have the viewport's size and no hit");
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return slimtest::ExitCode();
 }

@@ -9,6 +9,7 @@
 
 #include "slimTestRendering.h"
 #include "slimTestTrees.h"
+#include "slimTestUtilities.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -22,12 +23,7 @@
 
 namespace
 {
-int failures = 0;
-void Expect(bool ok, const std::string& what)
-{
-  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-  failures += ok ? 0 : 1;
-}
+using slimtest::Expect;
 const unsigned char Background[3] = { 0, 0, 0 };
 
 // Mean red and blue of the covered pixels in the left and right thirds of the image.
@@ -69,6 +65,7 @@ void Sides(vtkImageData* image, double left[2], double right[2])
 
 int TestSLIMMapperScalarColors(int, char*[])
 {
+  slimtest::Verbose() = true; // "ok: ..." for every check
   auto renWin = slimtest::MakeWindow(300, 200);
   if (!renWin)
   {
@@ -167,5 +164,5 @@ int TestSLIMMapperScalarColors(int, char*[])
   renWin->Render();
   Sides(slimtest::Grab(renWin), left, right);
   Expect(left[0] > 0.6 && right[1] > 0.6, "the default lookup table: red (low) to blue (high)");
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return slimtest::ExitCode();
 }
