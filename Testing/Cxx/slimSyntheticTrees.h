@@ -3,17 +3,29 @@
 /**
  * @file slimSyntheticTrees.h
  * @brief SLIM trees built in code from analytic surfaces, for tests and benchmarks
- * (header only, not part of any library).
+ * (header only, not part of any library). The one place the tests' synthetic trees come
+ * from (the rendering tests, the CPU tests and BenchImplicitFunction).
  *
+ * All polynomials use the schema's order (x^2, y^2, z^2, xy, yz, zx, x, y, z, 1) in
+ * coordinates local to the node centre, f < 0 inside.
+ *
+ * Building blocks: SphereCoefficients / SphereNode (a sphere, |grad f| = 1 on it) and
+ * Torus::Quadric / TorusPatch (a second-order patch of the torus at (u, v)).
+ *
+ * Multi-node trees of the CPU tests (MakeSphereTree, MakeTorusTree):
  * - Sphere: every node, at any level, carries the exact sphere quadric in its own local
  *   coordinates, f(y) = (|y + c - o|^2 - r^2) / (2 r), so every cut of the tree has the
  *   sphere as its exact zero set and |grad f| = 1 on it.
  * - Torus: leaves at a (u, v) grid carry the second-order Taylor expansion of the torus'
  *   signed distance at their surface point, f(y) = n.y + (k_u (t_u.y)^2 + k_v (t_v.y)^2)/2.
  *
- * Hierarchies come from a recursive median split of the leaves (a binary tree); an inner
- * node sits at the mean of its children's centres with the smallest radius that contains
- * their supports, and its Error is its radius (so an error cut is a radius cut).
+ * Their hierarchies come from a recursive median split of the leaves (a binary tree); an
+ * inner node sits at the mean of its children's centres with the smallest radius that
+ * contains their supports, and its Error is its radius (so an error cut is a radius cut).
+ *
+ * Trees of the rendering tests (fixed node layouts, their baselines depend on them):
+ * SphereTree, EllipsoidTree, PlaneTree (one node each), TorusTree (osculating spheres under
+ * one root per ring sector) and TorusPatchTree (levels of torus patches on (u, v) grids).
  */
 #ifndef slimSyntheticTrees_h
 #define slimSyntheticTrees_h
@@ -34,19 +46,40 @@ namespace slimtest
 {
 constexpr double Pi = 3.14159265358979323846;
 
+/// Coefficients of the sphere of `radius` centred at `offset` from the node centre:
+/// |y - offset|^2 - radius^2, scaled by 1 / (2 radius) so that |grad f| = 1 on the sphere.
+inline void SphereCoefficients(const double offset[3], double radius, double a[10])
+{
+  const double s = 1.0 / (2.0 * radius);
+  a[0] = a[1] = a[2] = s;
+  a[3] = a[4] = a[5] = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    a[6 + k] = -2.0 * offset[k] * s;
+  }
+  a[9] =
+    (offset[0] * offset[0] + offset[1] * offset[1] + offset[2] * offset[2] - radius * radius) * s;
+}
+
 /// Exact quadric of the sphere (centre o, radius r) in coordinates local to c.
 inline void SphereQuadric(const double o[3], double r, const double c[3], double a[10])
 {
-  const double k = 0.5 / r;
-  double q = 0.0;
-  for (int d = 0; d < 3; ++d)
+  const double offset[3] = { o[0] - c[0], o[1] - c[1], o[2] - c[2] };
+  SphereCoefficients(offset, r, a);
+}
+
+/// A node at `centre` whose polynomial is the sphere of `radius` about centre + offset.
+inline vtkSLIMNode SphereNode(const double centre[3], const double offset[3], double radius,
+  double support)
+{
+  vtkSLIMNode node;
+  for (int k = 0; k < 3; ++k)
   {
-    a[d] = k;
-    a[d + 3] = 0.0;
-    a[d + 6] = (c[d] - o[d]) / r;
-    q += (c[d] - o[d]) * (c[d] - o[d]);
+    node.Center[k] = centre[k];
   }
-  a[9] = (q - r * r) * k;
+  node.Radius = support;
+  SphereCoefficients(offset, radius, node.Coefficients);
+  return node;
 }
 
 /// Torus around the z axis through `Center`: major radius R, minor radius r.
@@ -98,7 +131,7 @@ struct Torus
     a[2] = Q[2][2];
     a[3] = 2 * Q[0][1];
     a[4] = 2 * Q[1][2];
-    a[5] = 2 * Q[0][2];
+    a[5] = 2 * Q[2][0];
     a[6] = n[0];
     a[7] = n[1];
     a[8] = n[2];
@@ -258,6 +291,134 @@ inline vtkSmartPointer<vtkPolyData> MakeTorusTree(
       a[9] = f0;
     });
   }
+  return vtkSLIMTree::FromNodes(nodes, true);
+}
+
+/// One-node tree: the sphere of `radius` about the node centre, support `support`.
+inline vtkSmartPointer<vtkPolyData> SphereTree(
+  double cx, double cy, double cz, double radius, double support)
+{
+  const double c[3] = { cx, cy, cz };
+  const double zero[3] = { 0.0, 0.0, 0.0 };
+  return vtkSLIMTree::FromNodes({ SphereNode(c, zero, radius, support) }, true);
+}
+
+/// One-node tree: the ellipsoid x^2/a^2 + y^2/b^2 + z^2/c^2 = 1 (about the centre).
+inline vtkSmartPointer<vtkPolyData> EllipsoidTree(
+  double cx, double cy, double cz, double a, double b, double c, double support)
+{
+  vtkSLIMNode node;
+  node.Center[0] = cx;
+  node.Center[1] = cy;
+  node.Center[2] = cz;
+  node.Radius = support;
+  const double s = 0.5 * std::min({ a, b, c });
+  node.Coefficients[0] = s / (a * a);
+  node.Coefficients[1] = s / (b * b);
+  node.Coefficients[2] = s / (c * c);
+  node.Coefficients[9] = -s;
+  return vtkSLIMTree::FromNodes({ node }, true);
+}
+
+/// One-node tree: the plane n . x = 0 through the centre (a linear node), support R.
+inline vtkSmartPointer<vtkPolyData> PlaneTree(
+  double cx, double cy, double cz, const double n[3], double support)
+{
+  vtkSLIMNode node;
+  node.Center[0] = cx;
+  node.Center[1] = cy;
+  node.Center[2] = cz;
+  node.Radius = support;
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  for (int k = 0; k < 3; ++k)
+  {
+    node.Coefficients[6 + k] = n[k] / len;
+  }
+  return vtkSLIMTree::FromNodes({ node }, true);
+}
+
+/**
+ * A torus (tube radius r about a circle of radius R0 in the xy plane) tiled with
+ * `nu` x `nv` leaves, each the osculating sphere of the tube at its centre (exact along
+ * the tube's circle, approximate along the ring), under one root per ring sector (so the
+ * tree has two levels). Support radius `support`.
+ */
+inline vtkSmartPointer<vtkPolyData> TorusTree(
+  double R0, double r, int nu, int nv, double support)
+{
+  std::vector<vtkSLIMNode> nodes;
+  for (int i = 0; i < nu; ++i)
+  {
+    const double u = 2.0 * Pi * i / nu;
+    // Root: the whole tube around this sector, a sphere about the ring point.
+    const double ring[3] = { R0 * std::cos(u), R0 * std::sin(u), 0.0 };
+    const double zero[3] = { 0.0, 0.0, 0.0 };
+    vtkSLIMNode root = SphereNode(ring, zero, r, r + 2.0 * Pi * R0 / nu);
+    root.Error = 1.0;
+    const vtkIdType rootId = static_cast<vtkIdType>(nodes.size());
+    nodes.push_back(root);
+    for (int j = 0; j < nv; ++j)
+    {
+      const double v = 2.0 * Pi * j / nv;
+      const double n[3] = { std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v) };
+      const double p[3] = { ring[0] + r * n[0], ring[1] + r * n[1], r * n[2] };
+      const double offset[3] = { -r * n[0], -r * n[1], -r * n[2] };
+      vtkSLIMNode leaf = SphereNode(p, offset, r, support);
+      leaf.Parent = rootId;
+      nodes.push_back(leaf);
+    }
+  }
+  return vtkSLIMTree::FromNodes(nodes, true);
+}
+/// Second-order patch of the torus (ring radius R0, tube radius r) at angles (u, v): the
+/// quadric f(x) = n.x + (k1 (e1.x)^2 + k2 (e2.x)^2) / 2 in coordinates local to the point.
+inline vtkSLIMNode TorusPatch(double R0, double r, double u, double v, double support)
+{
+  Torus torus;
+  torus.R = R0;
+  torus.r = r;
+  vtkSLIMNode node;
+  double n[3];
+  torus.Point(u, v, node.Center, n);
+  node.Radius = support;
+  torus.Quadric(u, v, node.Coefficients);
+  return node;
+}
+
+/**
+ * A multi-level torus tree of second-order patches: level l has nu * f^l x nv * f^l nodes
+ * on a regular (u, v) grid, each the child of the level-(l-1) node whose grid cell holds
+ * it, with support 1.6 x the level's largest grid spacing. `levels` >= 1; the finest level
+ * holds the leaves. Error = the level's spacing (coarser = larger).
+ */
+inline vtkSmartPointer<vtkPolyData> TorusPatchTree(
+  double R0, double r, int nu, int nv, int factor, int levels)
+{
+  std::vector<vtkSLIMNode> nodes;
+  std::vector<vtkIdType> previous; // ids of the previous level, row-major (i, j)
+  int pu = 0, pv = 0;
+  for (int l = 0, lu = nu, lv = nv; l < levels; ++l, lu *= factor, lv *= factor)
+  {
+    const double spacing = std::max(2.0 * Pi * (R0 + r) / lu, 2.0 * Pi * r / lv);
+    std::vector<vtkIdType> current;
+    current.reserve(static_cast<size_t>(lu) * lv);
+    for (int i = 0; i < lu; ++i)
+    {
+      for (int j = 0; j < lv; ++j)
+      {
+        vtkSLIMNode node =
+          TorusPatch(R0, r, 2.0 * Pi * (i + 0.5) / lu, 2.0 * Pi * (j + 0.5) / lv, 1.6 * spacing);
+        node.Error = (l + 1 < levels) ? spacing : 0.0;
+        node.Parent = l == 0 ? -1 : previous[static_cast<size_t>(i / factor) * pv + j / factor];
+        current.push_back(static_cast<vtkIdType>(nodes.size()));
+        nodes.push_back(node);
+      }
+    }
+    previous.swap(current);
+    pu = lu;
+    pv = lv;
+  }
+  (void)pu;
   return vtkSLIMTree::FromNodes(nodes, true);
 }
 } // namespace slimtest

@@ -6,7 +6,7 @@
 #include "vtkSLIMMapper.h"
 
 #include "slimTestRendering.h"
-#include "slimTestTrees.h"
+#include "slimSyntheticTrees.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"

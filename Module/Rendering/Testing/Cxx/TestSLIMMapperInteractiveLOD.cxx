@@ -10,7 +10,7 @@
 #include "vtkSLIMTreeCut.h"
 
 #include "slimTestRendering.h"
-#include "slimTestTrees.h"
+#include "slimSyntheticTrees.h"
 #include "slimTestUtilities.h"
 
 #include "vtkActor.h"

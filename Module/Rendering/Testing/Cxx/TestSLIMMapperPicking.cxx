@@ -8,7 +8,7 @@
 #include "vtkSLIMMapper.h"
 
 #include "slimTestRendering.h"
-#include "slimTestTrees.h"
+#include "slimSyntheticTrees.h"
 #include "slimTestUtilities.h"
 
 #include "vtkActor.h"
