@@ -4,6 +4,7 @@ set(classes
   vtkSLIMNormalEstimation
   vtkSLIMOrientMesh
   vtkSLIMRayCaster
+  vtkSLIMTorusSource
   vtkSLIMTree
   vtkSLIMTreeCut)
 

@@ -4,6 +4,7 @@ slim_add_tests_cxx(vtkSLIMCoreCxxTests tests
   TestSLIMImplicitFunction.cxx
   TestSLIMImplicitFunctionSurfaces.cxx
   TestSLIMRayCaster.cxx
+  TestSLIMTorusSource.cxx
   TestSLIMTree.cxx
   TestSLIMTreeCut.cxx)
 slim_test_cxx_executable(vtkSLIMCoreCxxTests tests)
