@@ -5,46 +5,27 @@
     /usr/bin/python3 Examples/Python/fit_model.py -i ../shared/data/models/bunny_pts.xyz -o bunny.slim2t
 
 Without ``-i`` the input is a generated torus (major radius 1, minor 0.35) sampled with
-exact outward normals; with ``-i`` any point file vtkSLIMPointCloudReader reads (.ply,
+exact outward normals (vtkSLIMTorusSource); with ``-i`` any point file vtkSLIMPointCloudReader reads (.ply,
 .obj, .off, .stl, .xyz, ...). The tree is written by vtkSLIMWriter (.vtp, .slim2t or
 .slim2 by extension) and the fit's figures are printed.
 """
 
 import argparse
-import math
-import random
 import sys
 import time
 
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkPolyData
-
-from vtkslim.vtkSLIMCore import vtkSLIMFitter, vtkSLIMTree
+from vtkslim.vtkSLIMCore import vtkSLIMFitter, vtkSLIMTorusSource, vtkSLIMTree
 from vtkslim.vtkSLIMIO import vtkSLIMPointCloudReader, vtkSLIMWriter
 
 
-def torus_points(count, seed=1, major=1.0, minor=0.35):
-    """`count` points uniformly spread (in area) on a torus, with outward unit normals."""
-    rng = random.Random(seed)
-    points = vtkPoints()
-    points.SetDataTypeToDouble()
-    normals = vtkDoubleArray()
-    normals.SetName("Normals")
-    normals.SetNumberOfComponents(3)
-    while points.GetNumberOfPoints() < count:
-        theta = 2.0 * math.pi * rng.random()
-        phi = 2.0 * math.pi * rng.random()
-        # rejection sampling: the area element is proportional to major + minor cos(phi)
-        if rng.random() * (major + minor) > major + minor * math.cos(phi):
-            continue
-        n = (math.cos(phi) * math.cos(theta), math.cos(phi) * math.sin(theta), math.sin(phi))
-        ring = major + minor * math.cos(phi)
-        points.InsertNextPoint(ring * math.cos(theta), ring * math.sin(theta), minor * n[2])
-        normals.InsertNextTuple3(*n)
-    cloud = vtkPolyData()
-    cloud.SetPoints(points)
-    cloud.GetPointData().AddArray(normals)
-    return cloud
+def torus_points(count, seed=1):
+    """`count` points spread uniformly (in area) on a torus (major radius 1, minor 0.35),
+    with exact outward unit normals: vtkSLIMTorusSource, the project's one generator."""
+    source = vtkSLIMTorusSource()
+    source.SetNumberOfPoints(count)
+    source.SetSeed(seed)
+    source.Update()
+    return source.GetOutput()
 
 
 def read_points(path):

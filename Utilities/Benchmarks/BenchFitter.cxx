@@ -1,7 +1,8 @@
 // SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
 // SPDX-License-Identifier: BSD-3-Clause
 // Speed of vtkSLIMFitter on generated oriented points: a "bumpy sphere"
-// r = 1 + 0.1 sin(5x) sin(5y) sin(5z) (x, y, z on the unit sphere) or a torus (R 1, r 0.35),
+// r = 1 + 0.1 sin(5x) sin(5y) sin(5z) (x, y, z on the unit sphere) or a torus (R 1, r 0.35,
+// vtkSLIMTorusSource),
 // with Gaussian noise along the normals, fitted with 1 and 2 threads side by side.
 //
 //   BenchFitter [--points N] [--tolerance E] [--shape bumpy|torus] [--noise S]
@@ -11,6 +12,7 @@
 // peak resident memory (getrusage), and whether the trees are bit-identical.
 // Target: 1,000,000 points at tolerance 1e-3 in <= 60 s on 2 cores.
 #include "vtkSLIMFitter.h"
+#include "vtkSLIMTorusSource.h"
 #include "vtkSLIMTree.h"
 
 #include "SlimBenchFormat.h"
@@ -53,9 +55,17 @@ double PeakMemoryMiB()
 /// N oriented points of the shape, noise `sigma` (absolute) along the normals.
 vtkSmartPointer<vtkPolyData> Generate(vtkIdType n, bool torus, double sigma)
 {
+  if (torus)
+  {
+    vtkNew<vtkSLIMTorusSource> source;
+    source->SetNumberOfPoints(n);
+    source->SetSeed(12345);
+    source->SetNoise(sigma);
+    source->Update();
+    return source->GetOutput();
+  }
   std::mt19937_64 rng(12345);
   std::normal_distribution<double> gauss(0.0, 1.0);
-  std::uniform_real_distribution<double> uni(0.0, 1.0);
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(n);
@@ -66,56 +76,37 @@ vtkSmartPointer<vtkPolyData> Generate(vtkIdType n, bool torus, double sigma)
   for (vtkIdType i = 0; i < n; ++i)
   {
     double p[3], nn[3];
-    if (torus)
+    // Surface |x| = 1 + a h(x / |x|); normal = grad (|x| - a h(x / |x|)).
+    const double a = 0.1, k = 5.0;
+    double d[3], len;
+    do
     {
-      const double R = 1.0, r = 0.35;
-      double theta, phi;
-      do
-      {
-        theta = 2 * M_PI * uni(rng);
-        phi = 2 * M_PI * uni(rng);
-      } while (uni(rng) * (R + r) > R + r * std::cos(phi));
-      nn[0] = std::cos(phi) * std::cos(theta);
-      nn[1] = std::cos(phi) * std::sin(theta);
-      nn[2] = std::sin(phi);
-      p[0] = (R + r * std::cos(phi)) * std::cos(theta);
-      p[1] = (R + r * std::cos(phi)) * std::sin(theta);
-      p[2] = r * std::sin(phi);
+      d[0] = gauss(rng);
+      d[1] = gauss(rng);
+      d[2] = gauss(rng);
+      len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    } while (len < 1e-12);
+    for (double& x : d)
+    {
+      x /= len;
     }
-    else
+    const double s[3] = { std::sin(k * d[0]), std::sin(k * d[1]), std::sin(k * d[2]) };
+    const double c[3] = { std::cos(k * d[0]), std::cos(k * d[1]), std::cos(k * d[2]) };
+    const double gh[3] = { k * c[0] * s[1] * s[2], k * s[0] * c[1] * s[2],
+      k * s[0] * s[1] * c[2] };
+    const double radius = 1.0 + a * s[0] * s[1] * s[2];
+    const double dg = d[0] * gh[0] + d[1] * gh[1] + d[2] * gh[2];
+    double nl = 0;
+    for (int j = 0; j < 3; ++j)
     {
-      // Surface |x| = 1 + a h(x / |x|); normal = grad (|x| - a h(x / |x|)).
-      const double a = 0.1, k = 5.0;
-      double d[3], len;
-      do
-      {
-        d[0] = gauss(rng);
-        d[1] = gauss(rng);
-        d[2] = gauss(rng);
-        len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-      } while (len < 1e-12);
-      for (double& x : d)
-      {
-        x /= len;
-      }
-      const double s[3] = { std::sin(k * d[0]), std::sin(k * d[1]), std::sin(k * d[2]) };
-      const double c[3] = { std::cos(k * d[0]), std::cos(k * d[1]), std::cos(k * d[2]) };
-      const double gh[3] = { k * c[0] * s[1] * s[2], k * s[0] * c[1] * s[2],
-        k * s[0] * s[1] * c[2] };
-      const double radius = 1.0 + a * s[0] * s[1] * s[2];
-      const double dg = d[0] * gh[0] + d[1] * gh[1] + d[2] * gh[2];
-      double nl = 0;
-      for (int j = 0; j < 3; ++j)
-      {
-        nn[j] = d[j] - a * (gh[j] - dg * d[j]) / radius;
-        nl += nn[j] * nn[j];
-        p[j] = radius * d[j];
-      }
-      nl = std::sqrt(nl);
-      for (double& x : nn)
-      {
-        x /= nl;
-      }
+      nn[j] = d[j] - a * (gh[j] - dg * d[j]) / radius;
+      nl += nn[j] * nn[j];
+      p[j] = radius * d[j];
+    }
+    nl = std::sqrt(nl);
+    for (double& x : nn)
+    {
+      x /= nl;
     }
     const double e = sigma * gauss(rng);
     for (int j = 0; j < 3; ++j)

@@ -10,8 +10,12 @@
 
 #include "vtkSLIMNode.h"
 #include "vtkSLIMQuadric.h"
+#include "vtkSLIMTorusSource.h"
 #include "vtkSLIMTree.h"
 
+#include "slimSyntheticTrees.h"
+
+#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -107,29 +111,13 @@ struct Shape
     }
   }
 
-  /// One point and its outward unit normal; uniform in area for the sphere and the torus.
+  /// One point and its outward unit normal of a sphere, an ellipsoid or the rounded cube
+  /// (uniform in area for the sphere); the torus is sampled by Cloud().
   void Sample(std::mt19937& rng, double p[3], double n[3]) const
   {
-    std::uniform_real_distribution<double> uni(0.0, 1.0);
     std::normal_distribution<double> gauss(0.0, 1.0);
     double lp[3], ln[3];
-    if (this->Type == Torus)
-    {
-      const double R = this->MajorRadius, r = this->MinorRadius;
-      double theta, phi;
-      do
-      {
-        theta = 2 * M_PI * uni(rng);
-        phi = 2 * M_PI * uni(rng);
-      } while (uni(rng) * (R + r) > R + r * std::cos(phi));
-      ln[0] = std::cos(phi) * std::cos(theta);
-      ln[1] = std::cos(phi) * std::sin(theta);
-      ln[2] = std::sin(phi);
-      lp[0] = (R + r * std::cos(phi)) * std::cos(theta);
-      lp[1] = (R + r * std::cos(phi)) * std::sin(theta);
-      lp[2] = r * std::sin(phi);
-    }
-    else if (this->Type == RoundedCube)
+    if (this->Type == RoundedCube)
     {
       double d[3], len;
       do
@@ -198,8 +186,10 @@ struct Shape
     }
     if (this->Type == Torus)
     {
-      const double q = std::sqrt(l[0] * l[0] + l[1] * l[1]) - this->MajorRadius;
-      return std::sqrt(q * q + l[2] * l[2]) - this->MinorRadius;
+      slimtest::Torus torus;
+      torus.R = this->MajorRadius;
+      torus.r = this->MinorRadius;
+      return torus.Distance(l);
     }
     if (this->Type == RoundedCube)
     {
@@ -219,9 +209,32 @@ struct Shape
     return (std::sqrt(rho) - 1.0) * std::min(this->Axes[0], std::min(this->Axes[1], this->Axes[2]));
   }
 
-  /// An oriented point cloud (array "Normals").
+  /// An oriented point cloud (array "Normals"); the torus' comes from vtkSLIMTorusSource
+  /// (uniform in area), moved by Center and Rotation.
   vtkSmartPointer<vtkPolyData> Cloud(int count, unsigned int seed) const
   {
+    if (this->Type == Torus)
+    {
+      vtkNew<vtkSLIMTorusSource> source;
+      source->SetMajorRadius(this->MajorRadius);
+      source->SetMinorRadius(this->MinorRadius);
+      source->SetNumberOfPoints(count);
+      source->SetSeed(seed);
+      source->Update();
+      vtkPolyData* local = source->GetOutput();
+      vtkDataArray* localNormals = local->GetPointData()->GetNormals();
+      for (vtkIdType i = 0; i < local->GetNumberOfPoints(); ++i)
+      {
+        double lp[3], ln[3], p[3], n[3];
+        local->GetPoint(i, lp);
+        localNormals->GetTuple(i, ln);
+        this->ToWorld(lp, p, false);
+        this->ToWorld(ln, n, true);
+        local->GetPoints()->SetPoint(i, p);
+        localNormals->SetTuple(i, n);
+      }
+      return local;
+    }
     std::mt19937 rng(seed);
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
@@ -392,12 +405,14 @@ inline SurfaceReport MeasureSurface(
   const LeafBlend& blend, const Shape& shape, int count, unsigned int seed, double delta)
 {
   SurfaceReport r;
-  std::mt19937 rng(seed);
+  vtkSmartPointer<vtkPolyData> samples = shape.Cloud(count, seed);
+  vtkDataArray* normals = samples->GetPointData()->GetArray("Normals");
   double sum2 = 0;
   for (int i = 0; i < count; ++i)
   {
     double p[3], n[3], value, g[3], w;
-    shape.Sample(rng, p, n);
+    samples->GetPoint(i, p);
+    normals->GetTuple(i, n);
     if (!blend.Evaluate(p, value, g, w))
     {
       ++r.Uncovered;
