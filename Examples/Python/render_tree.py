@@ -3,8 +3,7 @@
 CPU reference picture and how far the two agree).
 
     . build/slim-env.sh
-    /usr/bin/python3 Examples/Python/fit_model.py -o torus.vtp
-    /usr/bin/python3 Examples/Python/render_tree.py torus.vtp -o torus.png --reference
+    /usr/bin/python3 Examples/Python/render_tree.py Data/torus.vtp -o torus.png --reference
 """
 
 import argparse

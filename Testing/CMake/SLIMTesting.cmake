@@ -34,7 +34,8 @@ endfunction ()
 slim_add_tests_cxx(<exename> <tests_var> <Test.cxx[,OPTIONS]>...)
 
 vtk_add_test_cxx for tests that do not render; they also get SLIM_SHARED_DIR in their
-environment (see slimTestUtilities.h). Follow with slim_test_cxx_executable().
+environment, and SLIM_DATA_DIR (the repository's Data/; see slimTestUtilities.h). Follow
+with slim_test_cxx_executable().
 #]==]
 function (slim_add_tests_cxx exename tests_var)
   set(names)
@@ -43,7 +44,7 @@ function (slim_add_tests_cxx exename tests_var)
   vtk_add_test_cxx("${exename}" local_tests ${ARGN})
   foreach (name IN LISTS names)
     set_property(TEST "${_vtk_build_test}Cxx-${name}" APPEND PROPERTY
-      ENVIRONMENT "SLIM_SHARED_DIR=${SLIM_SHARED_DIR}")
+      ENVIRONMENT "SLIM_SHARED_DIR=${SLIM_SHARED_DIR}" "SLIM_DATA_DIR=${CMAKE_SOURCE_DIR}/Data")
   endforeach ()
   set("${tests_var}" ${local_tests} PARENT_SCOPE)
 endfunction ()
@@ -103,7 +104,7 @@ function (slim_add_rendering_tests_cxx exename tests_var)
       set(test "${_vtk_build_test}Cxx-${backend}-${name}")
       set_property(TEST "${test}" APPEND PROPERTY LABELS "${backend}" "rendering")
       set_property(TEST "${test}" APPEND PROPERTY ENVIRONMENT ${env}
-        "SLIM_SHARED_DIR=${SLIM_SHARED_DIR}")
+        "SLIM_SHARED_DIR=${SLIM_SHARED_DIR}" "SLIM_DATA_DIR=${CMAKE_SOURCE_DIR}/Data")
     endforeach ()
   endforeach ()
   list(REMOVE_DUPLICATES all_tests)

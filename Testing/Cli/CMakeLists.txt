@@ -141,6 +141,29 @@ if (EXISTS "${slim_bunny_pts}")
     PASS_REGULAR_EXPRESSION "^slim: [^\n]*bunny-1.vtp: the points have no 'Normals' array\n$")
 endif ()
 
+# Data/: `slim fit Data/torus.xyz` writes Data/torus.vtp byte for byte, and the README's
+# first run renders that tree headless.
+set(data_out "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-data")
+file(MAKE_DIRECTORY "${data_out}")
+add_test(NAME SLIM::Cli-FitData
+  COMMAND "$<TARGET_FILE:slim>" fit "${CMAKE_SOURCE_DIR}/Data/torus.xyz"
+    -o "${data_out}/torus.vtp" -q)
+add_test(NAME SLIM::Cli-FitDataIdentical
+  COMMAND "${CMAKE_COMMAND}" -E compare_files "${CMAKE_SOURCE_DIR}/Data/torus.vtp"
+    "${data_out}/torus.vtp")
+set_tests_properties(SLIM::Cli-FitData PROPERTIES LABELS "cli" FIXTURES_SETUP slim_fit_data
+  PASS_REGULAR_EXPRESSION "nodes: +780\nleaves: +560 ")
+set_tests_properties(SLIM::Cli-FitDataIdentical PROPERTIES LABELS "cli"
+  FIXTURES_REQUIRED slim_fit_data)
+add_test(NAME SLIM::Cli-FirstRun
+  COMMAND "$<TARGET_FILE:slim>" render "${CMAKE_SOURCE_DIR}/Data/torus.vtp"
+    -o "${data_out}/torus.png" --camera 0,50,1 --stats)
+set_tests_properties(SLIM::Cli-FirstRun PROPERTIES
+  LABELS "cli;egl"
+  ENVIRONMENT "SLIM_GL_BACKEND=egl;DISPLAY="
+  PASS_REGULAR_EXPRESSION
+    "wrote [^\n]*512x512, vtkSLIMMapper, 780 nodes, 560 leaves[^\n]*\nnodes drawn: 560")
+
 # slim render: a generated torus (fitted by the Python example), every backend, GPU and
 # CPU reference, buffers; bad input fails with a reason.
 set(render_out "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-render")

@@ -3,7 +3,8 @@
 /**
  * @file slimTestUtilities.h
  * @brief Small helpers for SLIM's C++ tests (header only, tests only): the one check and
- * exit-code helper (Expect, ExitCode) and the paths of the data files tests read.
+ * exit-code helper (Expect, ExitCode) and the paths of the data files tests read
+ * (DataFile: the repository's Data/; SharedFile: ../shared).
  *
  *   slimtest::Expect(tree != nullptr, "the reader gives a tree");
  *   ...
@@ -65,6 +66,27 @@ inline int ExitCode()
 
 /// Exit status ctest reports as "skipped" (VTK_SKIP_RETURN_CODE).
 constexpr int SkipReturnCode = 125;
+
+/// Path of a file in the repository's Data/ folder (env SLIM_DATA_DIR, set by ctest), or ""
+/// after printing why when it is missing: Data/ is part of the repository, so a test that
+/// needs it fails rather than skips.
+inline std::string DataFile(const std::string& name)
+{
+  const char* dir = std::getenv("SLIM_DATA_DIR");
+  if (!dir || !*dir)
+  {
+    std::cerr << "FAILED: SLIM_DATA_DIR is not set (run the test through ctest)\n";
+    return std::string();
+  }
+  const std::string path = std::string(dir) + "/" + name;
+  std::ifstream probe(path, std::ios::binary);
+  if (!probe.good())
+  {
+    std::cerr << "FAILED: " << path << " is missing (Data/generate.py writes it)\n";
+    return std::string();
+  }
+  return path;
+}
 
 /// ../shared beside the checkout, as configured (env SLIM_SHARED_DIR); "" when absent.
 inline std::string SharedDir()

@@ -5,3 +5,6 @@ slim_add_python_test(SLIM::Python TestFitModelExample SCRIPT TestFitModelExample
 slim_add_python_test(SLIM::Python TestSLIMRayCasterVTKShading
   SCRIPT TestSLIMRayCasterVTKShading.py
   RENDERING)
+# Data/: the committed files are byte for byte what Data/generate.py writes today.
+slim_add_python_test(SLIM::Data UpToDate SCRIPT "${CMAKE_SOURCE_DIR}/Data/generate.py"
+  ARGS --check)

@@ -18,6 +18,13 @@ slim_add_tests_cxx(vtkSLIMIOPointCloudCxxTests point_cloud_tests
   TestSLIMPointCloudReaderModels.cxx)
 slim_test_cxx_executable(vtkSLIMIOPointCloudCxxTests point_cloud_tests)
 
+# The repository's Data/ torus (points and fitted tree), read as the examples read it.
+set(data_tests)
+slim_add_tests_cxx(vtkSLIMIODataCxxTests data_tests
+  NO_DATA NO_VALID NO_OUTPUT
+  TestSLIMDataTorus.cxx)
+slim_test_cxx_executable(vtkSLIMIODataCxxTests data_tests)
+
 # Figures on the big models (prints, not a test): bin/SLIMPointCloudBenchmark [file...].
 add_executable(SLIMPointCloudBenchmark SLIMPointCloudBenchmark.cxx)
 target_link_libraries(SLIMPointCloudBenchmark PRIVATE SLIM::IO VTK::CommonSystem)
