@@ -17,6 +17,8 @@
 #include "vtkSLIMFrameGeometry.h"
 #include "vtkTransform.h"
 
+#include "slimTestUtilities.h"
+
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -24,16 +26,7 @@
 
 namespace
 {
-int failures = 0;
-
-void Expect(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    std::cerr << "FAIL: " << what << "\n";
-    ++failures;
-  }
-}
+using slimtest::Expect;
 
 struct Setup
 {
@@ -223,11 +216,9 @@ int TestSLIMFrameGeometry(int, char*[])
       "box behind the eye: resolve rectangle is not the whole viewport");
   }
 
-  if (failures)
+  if (slimtest::Failures() == 0)
   {
-    std::cerr << failures << " check(s) failed\n";
-    return EXIT_FAILURE;
+    std::cout << "vtkSLIMFrameGeometry: all checks passed\n";
   }
-  std::cout << "vtkSLIMFrameGeometry: all checks passed\n";
-  return EXIT_SUCCESS;
+  return slimtest::ExitCode();
 }

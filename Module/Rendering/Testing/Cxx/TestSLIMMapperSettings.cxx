@@ -10,21 +10,14 @@
 #include "vtkSLIMMapper.h"
 #include "vtkSLIMTreeCut.h"
 
+#include "slimTestUtilities.h"
+
 #include <iostream>
 #include <string>
 
 namespace
 {
-int failures = 0;
-
-void Expect(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    std::cerr << "FAIL: " << what << "\n";
-    ++failures;
-  }
-}
+using slimtest::Expect;
 } // namespace
 
 int TestSLIMMapperSettings(int, char*[])
@@ -78,11 +71,9 @@ int TestSLIMMapperSettings(int, char*[])
   mapper->SetNodeIds(nullptr);
   Expect(!mapper->GetUsesNodeIds(), "nullptr brings the cut back");
 
-  if (failures)
+  if (slimtest::Failures() == 0)
   {
-    std::cerr << failures << " check(s) failed\n";
-    return EXIT_FAILURE;
+    std::cout << "vtkSLIMMapper settings: all checks passed\n";
   }
-  std::cout << "vtkSLIMMapper settings: all checks passed\n";
-  return EXIT_SUCCESS;
+  return slimtest::ExitCode();
 }
