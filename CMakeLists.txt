@@ -28,8 +28,7 @@ set(SLIM_VTK_COMPONENTS
   TestingCore TestingRendering
   WrappingPythonCore)
 find_package(VTK 9.1 REQUIRED
-  COMPONENTS ${SLIM_VTK_COMPONENTS}
-  OPTIONAL_COMPONENTS GUISupportQt)
+  COMPONENTS ${SLIM_VTK_COMPONENTS})
 message(STATUS "SLIM: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
 # Build-tree layout mirrors the install tree.

@@ -7,14 +7,26 @@
 set -eu
 cd "$(dirname "$0")/.."
 
+# What uses each package (nothing else is installed):
+#   build-essential cmake ninja-build pkg-config   the build (pkg-config: VTK's FindEXPAT)
+#   libvtk9-dev vtk9 python3-vtk9                   VTK 9.1, its wrapping tools and Python
+#   libeigen3-dev libnanoflann-dev                  SLIM::Core (fitter, normals), SLIM::IO
+#   libcli11-dev                                    the slim tool's command line
+#   libglm-dev libopenmesh-dev                      not used yet: kept for the shader-math
+#                                                   twins (GLM) and mesh IO (OpenMesh) under
+#                                                   evaluation (issue #11, items 3 and 4)
+#   libegl-dev libgl-dev libx11-dev                 SLIM::Rendering (EGL, OpenGL, X)
+#   libegl-mesa0 libgl1-mesa-dri                    Mesa's EGL and llvmpipe (headless tests)
+#   xvfb xauth                                      the x11 tests (xvfb-run)
+#   python3-numpy                                   the Python tests and examples
 packages="
   build-essential cmake ninja-build pkg-config
-  libvtk9-dev vtk9 python3-vtk9 libvtk9-qt-dev
-  libglm-dev libopenmesh-dev libeigen3-dev libcli11-dev libnanoflann-dev nlohmann-json3-dev
+  libvtk9-dev vtk9 python3-vtk9
+  libeigen3-dev libcli11-dev libnanoflann-dev
+  libglm-dev libopenmesh-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libx11-dev
   xvfb xauth
-  libgtest-dev libbenchmark-dev
-  python3-numpy python3-matplotlib python3-pytest python3-pyqt5
+  python3-numpy
 "
 
 missing=""
