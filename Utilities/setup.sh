@@ -12,9 +12,9 @@ cd "$(dirname "$0")/.."
 #   libvtk9-dev vtk9 python3-vtk9                   VTK 9.1, its wrapping tools and Python
 #   libeigen3-dev libnanoflann-dev                  SLIM::Core (fitter, normals), SLIM::IO
 #   libcli11-dev                                    the slim tool's command line
-#   libglm-dev libopenmesh-dev                      not used yet: kept for the shader-math
-#                                                   twins (GLM) and mesh IO (OpenMesh) under
-#                                                   evaluation (issue #11, items 3 and 4)
+#   libglm-dev                                      SLIM::Rendering (GLSL math as C++)
+#   libopenmesh-dev                                 not used yet: kept for the mesh IO under
+#                                                   evaluation (issue #11, item 4)
 #   libegl-dev libgl-dev libx11-dev                 SLIM::Rendering (EGL, OpenGL, X)
 #   libegl-mesa0 libgl1-mesa-dri                    Mesa's EGL and llvmpipe (headless tests)
 #   xvfb xauth                                      the x11 tests (xvfb-run)
@@ -23,7 +23,8 @@ packages="
   build-essential cmake ninja-build pkg-config
   libvtk9-dev vtk9 python3-vtk9
   libeigen3-dev libcli11-dev libnanoflann-dev
-  libglm-dev libopenmesh-dev
+  libglm-dev
+  libopenmesh-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libx11-dev
   xvfb xauth
   python3-numpy
