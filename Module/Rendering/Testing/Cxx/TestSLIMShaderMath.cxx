@@ -11,6 +11,8 @@
 
 #include "vtkSLIMQuadric.h"
 
+#include "slimTestUtilities.h"
+
 #include "vtkCamera.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
@@ -28,16 +30,7 @@ using slimglsl::vec2;
 using slimglsl::vec3;
 using slimglsl::vec4;
 
-int failures = 0;
-
-void Expect(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using slimtest::Expect;
 
 /// The ten coefficients of a node as the shaders take them (A = a0..a3, B = a4..a7,
 /// C = a8, a9).
@@ -566,11 +559,9 @@ int TestSLIMShaderMath(int, char*[])
   TestBillboardBound(false, rng);
   TestBillboardBound(true, rng);
   TestFacesAway(rng);
-  if (failures)
+  if (slimtest::Failures() == 0)
   {
-    std::cerr << failures << " failure(s)\n";
-    return EXIT_FAILURE;
+    std::cout << "shader math: all checks passed\n";
   }
-  std::cout << "shader math: all checks passed\n";
-  return EXIT_SUCCESS;
+  return slimtest::ExitCode();
 }
