@@ -5,6 +5,8 @@
 // points, and the errors of sources the input cannot serve.
 #include "vtkSLIMNormalEstimation.h"
 
+#include "slimTestUtilities.h"
+
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -22,16 +24,7 @@
 
 namespace
 {
-int failures = 0;
-
-void Expect(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using slimtest::Expect;
 
 // n points on the unit sphere (Fibonacci), with normals sign * p where the sign is +1,
 // -1, or random (signs = 0).
@@ -178,10 +171,5 @@ int TestSLIMNormalEstimationSources(int, char*[])
       "FromInput without normals: error");
   }
 
-  if (failures)
-  {
-    std::cerr << failures << " check(s) failed\n";
-    return 1;
-  }
-  return 0;
+  return slimtest::ExitCode();
 }

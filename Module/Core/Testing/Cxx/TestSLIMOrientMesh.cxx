@@ -5,6 +5,8 @@
 // orientable), three triangles on one edge (non-manifold) and an unused vertex.
 #include "vtkSLIMOrientMesh.h"
 
+#include "slimTestUtilities.h"
+
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkNew.h"
@@ -21,16 +23,7 @@
 
 namespace
 {
-int failures = 0;
-
-void Expect(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using slimtest::Expect;
 
 vtkSmartPointer<vtkPolyData> MakeMesh(const std::vector<double>& xyz,
   const std::vector<std::vector<vtkIdType>>& faces)
@@ -223,10 +216,5 @@ int TestSLIMOrientMesh(int, char*[])
   TestCube();
   TestSheetAndMoebius();
   TestNonManifold();
-  if (failures)
-  {
-    std::cerr << failures << " check(s) failed\n";
-    return 1;
-  }
-  return 0;
+  return slimtest::ExitCode();
 }
