@@ -8,19 +8,16 @@
 
 #include "vtkSLIMFitter.h"
 #include "vtkSLIMPointCloudReader.h"
+#include "vtkSLIMTorusSource.h"
 #include "vtkSLIMTree.h"
 #include "vtkSLIMWriter.h"
 
 #include "vtkAbstractPolyDataReader.h"
 #include "vtkCallbackCommand.h"
-#include "vtkCellArray.h"
 #include "vtkCommand.h"
-#include "vtkDoubleArray.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
 #include "vtkPLYReader.h"
-#include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSTLReader.h"
 #include "vtksys/SystemTools.hxx"
@@ -127,70 +124,15 @@ vtkSmartPointer<vtkPolyData> Fit(vtkPolyData* points, double tolerance, const st
 /// of the partial derivatives).
 vtkSmartPointer<vtkPolyData> GeneratedPoints(int n, double detail)
 {
-  const double R = 1.0, r0 = 0.4;
-  auto radius = [&](double u, double v)
-  {
-    return r0 *
-      (1.0 + 0.12 * std::sin(5 * u) * std::cos(3 * v) +
-        detail * std::sin(48 * u) * std::sin(20 * v));
-  };
-  auto point = [&](double u, double v, double p[3])
-  {
-    const double r = radius(u, v);
-    const double rho = R + r * std::cos(v);
-    p[0] = rho * std::cos(u);
-    p[1] = rho * std::sin(u);
-    p[2] = r * std::sin(v);
-  };
-  const int nv = std::max(8, static_cast<int>(std::lround(std::sqrt(n * r0 / R))));
-  const int nu = std::max(8, n / nv);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkDoubleArray> normals;
-  normals->SetName("Normals");
-  normals->SetNumberOfComponents(3);
-  vtkNew<vtkCellArray> verts;
-  const double h = 1e-6;
-  for (int i = 0; i < nu; ++i)
-  {
-    for (int j = 0; j < nv; ++j)
-    {
-      // Rows offset by half a step: a staggered grid.
-      const double u = 2 * Pi * (i + 0.5 * (j % 2)) / nu, v = 2 * Pi * (j + 0.5) / nv;
-      double p[3], pu0[3], pu1[3], pv0[3], pv1[3];
-      point(u, v, p);
-      point(u - h, v, pu0);
-      point(u + h, v, pu1);
-      point(u, v - h, pv0);
-      point(u, v + h, pv1);
-      double du[3], dv[3], nrm[3];
-      for (int d = 0; d < 3; ++d)
-      {
-        du[d] = pu1[d] - pu0[d];
-        dv[d] = pv1[d] - pv0[d];
-      }
-      nrm[0] = du[1] * dv[2] - du[2] * dv[1];
-      nrm[1] = du[2] * dv[0] - du[0] * dv[2];
-      nrm[2] = du[0] * dv[1] - du[1] * dv[0];
-      const double len = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
-      // Outward: away from the tube's core circle.
-      const double core[3] = { R * std::cos(u), R * std::sin(u), 0.0 };
-      const double out = (p[0] - core[0]) * nrm[0] + (p[1] - core[1]) * nrm[1] + p[2] * nrm[2];
-      const double sign = out < 0 ? -1.0 : 1.0;
-      for (double& c : nrm)
-      {
-        c *= sign / len;
-      }
-      const vtkIdType id = points->InsertNextPoint(p);
-      normals->InsertNextTuple(nrm);
-      verts->InsertNextCell(1, &id);
-    }
-  }
-  auto cloud = vtkSmartPointer<vtkPolyData>::New();
-  cloud->SetPoints(points);
-  cloud->SetVerts(verts);
-  cloud->GetPointData()->SetNormals(normals);
-  return cloud;
+  // The bumpy torus on a staggered grid: R 1, r 0.4, bumps 0.12, fine detail `detail`.
+  vtkNew<vtkSLIMTorusSource> torus;
+  torus->SetSamplingToGrid();
+  torus->SetMinorRadius(0.4);
+  torus->SetNumberOfPoints(n);
+  torus->SetBumpAmplitude(0.12);
+  torus->SetDetailAmplitude(detail);
+  torus->Update();
+  return torus->GetOutput();
 }
 
 /// ../shared/data (or --data, or $SLIM_SHARED_DIR/data).
