@@ -13,21 +13,21 @@ cd "$(dirname "$0")/.."
 #   libeigen3-dev libnanoflann-dev                  SLIM::Core (fitter, normals), SLIM::IO
 #   libcli11-dev                                    the slim tool's command line
 #   libglm-dev                                      SLIM::Rendering (GLSL math as C++)
-#   libopenmesh-dev                                 not used yet: kept for the mesh IO under
-#                                                   evaluation (issue #11, item 4)
 #   libegl-dev libgl-dev libx11-dev                 SLIM::Rendering (EGL, OpenGL, X)
 #   libegl-mesa0 libgl1-mesa-dri                    Mesa's EGL and llvmpipe (headless tests)
 #   xvfb xauth                                      the x11 tests (xvfb-run)
 #   python3-numpy                                   the Python tests and examples
+#   clang-format                                    the format check (SLIM::Format)
+# OpenMesh is not installed: its IO failed the fuzz corpus (docs/dependencies.md).
 packages="
   build-essential cmake ninja-build pkg-config
   libvtk9-dev vtk9 python3-vtk9
   libeigen3-dev libcli11-dev libnanoflann-dev
   libglm-dev
-  libopenmesh-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libx11-dev
   xvfb xauth
   python3-numpy
+  clang-format
 "
 
 missing=""
