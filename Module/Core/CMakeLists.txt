@@ -12,9 +12,19 @@ set(headers
   vtkSLIMQuadric.h
   vtkSLIMTreeDataCache.h)
 
+# Implementation classes shared inside the module: not installed, not wrapped.
+set(private_classes
+  vtkSLIMPhongShading
+  vtkSLIMSupportIndex)
+
+set(private_headers
+  vtkSLIMBlendAccumulator.h)
+
 vtk_module_add_module(SLIM::Core
   CLASSES ${classes}
-  NOWRAP_HEADERS ${headers})
+  NOWRAP_HEADERS ${headers}
+  PRIVATE_CLASSES ${private_classes}
+  PRIVATE_HEADERS ${private_headers})
 
 # Header-only third-party libraries (Debian: libeigen3-dev, libnanoflann-dev), private.
 vtk_module_find_package(PRIVATE PACKAGE Eigen3)

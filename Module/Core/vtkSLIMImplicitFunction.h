@@ -46,10 +46,11 @@
  * size is that class's largest blend radius), holding in each cell the nodes whose
  * support sphere meets the cell; nodes are stored in Z order. A point query looks up one
  * cell per class and tests only the nodes listed there. A bounding-volume hierarchy over
- * the same spheres serves ray queries (IntersectRay(), used by vtkSLIMRayCaster), and
- * the nearest-node map the outside value. Nothing is allocated per evaluation.
+ * the same spheres serves the ray queries of vtkSLIMRayCaster, and the nearest-node map
+ * the outside value. Nothing is allocated per evaluation. (The index is the private class
+ * vtkSLIMSupportIndex; docs/spatial-search.md says why it is an own one.)
  *
- * @warning Evaluate(), EvaluateWithGradient() and IntersectRay() are const and thread
+ * @warning Evaluate() and EvaluateWithGradient() are const and thread
  * safe once the index is built: call BuildIndex() (or any non-const Evaluate* method once
  * from a single thread) after changing the tree or the selection. The non-const
  * EvaluateFunction()/EvaluateGradient() check the modification time and rebuild the index
@@ -68,10 +69,11 @@
 #include "vtkSLIMCoreModule.h" // For export macro
 
 #include <memory> // for std::unique_ptr
-#include <vector> // for RayWorkspace
+#include <vector> // for std::vector
 
 class vtkIdList;
 class vtkPolyData;
+class vtkSLIMSupportIndex;
 
 class VTKSLIMCORE_EXPORT vtkSLIMImplicitFunction : public vtkImplicitFunction
 {
@@ -210,57 +212,6 @@ public:
   /** Includes the tree's and the NodeIds' modification times. */
   vtkMTimeType GetMTime() override;
 
-#if !defined(__VTK_WRAP__)
-  ///@{
-  /**
-   * Ray queries, for vtkSLIMRayCaster and other C++ callers. A RayWorkspace is per-thread
-   * scratch storage; reuse one per thread so that no ray allocates.
-   */
-  struct RaySupport
-  {
-    double T0;         ///< entry into the support sphere
-    double T1;         ///< exit
-    double Q[3];       ///< the node polynomial on the ray: Q0 t^2 + Q1 t + Q2
-    unsigned int Node; ///< internal node index
-  };
-  struct RayWorkspace
-  {
-    std::vector<RaySupport> Supports;
-    std::vector<unsigned int> Active;
-    std::vector<int> Stack;
-  };
-  struct RayHit
-  {
-    double T = 0.0;               ///< ray parameter of the hit
-    double Position[3] = { 0, 0, 0 };
-    double Gradient[3] = { 0, 0, 0 }; ///< blended gradient at the hit (not normalized)
-    double WeightSum = 0.0;
-    int NumberOfEvaluations = 0; ///< evaluations of F spent on this ray
-  };
-  ///@}
-
-  /**
-   * First zero crossing of F along origin + t * direction (direction of unit length) for
-   * t in [tMin, tMax]. The ray is clipped to the union of the support spheres; each
-   * interval of that union is marched with a step of stepFactor times the smallest
-   * support radius R among the supports containing the current point (never across the
-   * entry of a new support). On a step, F is a weighted mean of the node quadratics
-   * q_i(t) of the supports that meet it, so min q_i > 0 (or max q_i < 0) over the step,
-   * computed exactly, proves that F keeps its sign there and the step is skipped without
-   * evaluating F. Otherwise F is evaluated at the ends; a sign change is narrowed by
-   * bisection toward the first crossing, and a step without one is split (to 1/16 of a
-   * step) where the bounds allow a hidden pair of crossings, so grazing rays and thin
-   * features are not stepped over. The bracket is refined by the Illinois variant of
-   * regula falsi until it is shorter than tolerance. With plusToMinusOnly only crossings
-   * from F > 0 to F <= 0 (entering the solid) count. Samples never straddle a gap
-   * between supports, so there are no false hits where the weight sum is 0. Returns
-   * whether a hit was found. Thread safe after BuildIndex().
-   */
-  bool IntersectRay(const double origin[3], const double direction[3], double tMin, double tMax,
-    double stepFactor, double tolerance, bool plusToMinusOnly, RayWorkspace& workspace,
-    RayHit& hit) const;
-#endif
-
 protected:
   vtkSLIMImplicitFunction();
   ~vtkSLIMImplicitFunction() override;
@@ -280,6 +231,10 @@ private:
 
   void EnsureIndex();
   void SelectNodes(std::vector<vtkIdType>& ids);
+
+  // The ray caster marches rays through the index (built by BuildIndex()).
+  friend class vtkSLIMRayCaster;
+  const vtkSLIMSupportIndex& GetSupportIndex() const;
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

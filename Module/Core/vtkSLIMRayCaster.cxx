@@ -17,7 +17,11 @@
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkSLIMBlendAccumulator.h"
 #include "vtkSLIMImplicitFunction.h"
+#include "vtkSLIMPhongShading.h"
+#include "vtkSLIMQuadric.h"
+#include "vtkSLIMSupportIndex.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -36,133 +40,362 @@ vtkCxxSetObjectMacro(vtkSLIMRayCaster, Property, vtkProperty);
 
 namespace
 {
-/// One light in view coordinates, as vtkOpenGLRenderer::UpdateLightingUniforms sets it.
-struct LightVC
-{
-  double Color[3];     ///< diffuse colour * intensity
-  double Direction[3]; ///< normalized, from the light toward its focal point
-  double Position[3];
-  double Attenuation[3];
-  double ConeAngle;
-  double Exponent;
-  bool Positional;
-};
-
-/// Material terms of the fragment shader (ambientColor, diffuseColor, ...).
-struct Material
-{
-  double Ambient[3];
-  double Diffuse[3];
-  double Specular[3];
-  double Power;
-};
-
-inline double Dot(const double a[3], const double b[3])
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-/// GLSL reflect(i, n) = i - 2 dot(n, i) n.
-inline void Reflect(const double i[3], const double n[3], double r[3])
-{
-  const double k = 2.0 * Dot(n, i);
-  for (int c = 0; c < 3; ++c)
-  {
-    r[c] = i[c] - k * n[c];
-  }
-}
-
-inline double Sign(double x)
-{
-  return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
-}
-
-/**
- * vtkOpenGLPolyDataMapper::ReplaceShaderLight (VTK 9.1, non-PBR) for a view-coordinate
- * normal n (unit) and position p.
- */
-void Shade(int complexity, const std::vector<LightVC>& lights, const Material& m,
-  const double n[3], const double p[3], double rgb[3])
-{
-  if (complexity == 0)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      rgb[c] = m.Ambient[c] + m.Diffuse[c];
-    }
-    return;
-  }
-  double diffuse[3] = { 0, 0, 0 }, specular[3] = { 0, 0, 0 };
-  if (complexity == 1)
-  {
-    const double df = std::max(0.0, n[2]);
-    const double sf = std::pow(df, m.Power);
-    for (int c = 0; c < 3; ++c)
-    {
-      diffuse[c] = df * lights[0].Color[c];
-      specular[c] = sf * lights[0].Color[c];
-    }
-  }
-  else
-  {
-    double v[3] = { -p[0], -p[1], -p[2] };
-    vtkMath::Normalize(v);
-    for (const LightVC& l : lights)
-    {
-      double dir[3] = { l.Direction[0], l.Direction[1], l.Direction[2] };
-      double attenuation = 1.0;
-      if (complexity == 3 && l.Positional)
-      {
-        for (int c = 0; c < 3; ++c)
-        {
-          dir[c] = p[c] - l.Position[c];
-        }
-        const double distance = vtkMath::Norm(dir);
-        vtkMath::Normalize(dir);
-        attenuation =
-          1.0 / (l.Attenuation[0] + l.Attenuation[1] * distance + l.Attenuation[2] * distance * distance);
-        if (l.ConeAngle < 90.0)
-        {
-          const double coneDot = Dot(dir, l.Direction);
-          attenuation = coneDot >= std::cos(vtkMath::RadiansFromDegrees(l.ConeAngle))
-            ? attenuation * std::pow(coneDot, l.Exponent)
-            : 0.0;
-        }
-      }
-      const double minusDir[3] = { -dir[0], -dir[1], -dir[2] };
-      const double df = std::max(0.0, attenuation * Dot(n, minusDir));
-      double r[3];
-      Reflect(dir, n, r);
-      const double sf = Sign(df) * attenuation * std::pow(std::max(0.0, Dot(r, v)), m.Power);
-      for (int c = 0; c < 3; ++c)
-      {
-        diffuse[c] += df * l.Color[c];
-        specular[c] += sf * l.Color[c];
-      }
-    }
-  }
-  for (int c = 0; c < 3; ++c)
-  {
-    rgb[c] = m.Ambient[c] + diffuse[c] * m.Diffuse[c] + specular[c] * m.Specular[c];
-  }
-}
-
 inline unsigned char ToByte(double c)
 {
   // GL's conversion of a clamped float to an 8-bit normalized integer: round(c * 255).
   return static_cast<unsigned char>(std::floor(std::min(1.0, std::max(0.0, c)) * 255.0 + 0.5));
 }
 
-void TransformPoint(const vtkMatrix4x4* m, const double in[4], double out[4])
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+using Terms = vtkSLIMBlendAccumulator::Terms;
+using NodeIndex = vtkSLIMSupportIndex::Index;
+
+/// A support crossed by a ray, and its node polynomial on the ray: Q0 t^2 + Q1 t + Q2.
+struct RaySupport
 {
-  for (int r = 0; r < 4; ++r)
+  double T0; ///< entry into the blend sphere
+  double T1; ///< exit
+  double Q[3];
+  NodeIndex Node; ///< index in vtkSLIMSupportIndex::GetNodes()
+};
+
+/// Per-thread scratch storage of IntersectRay(): reused, so that no ray allocates.
+struct RayWorkspace
+{
+  std::vector<RaySupport> Supports;
+  std::vector<unsigned int> Active;
+  std::vector<int> Stack;
+};
+
+struct RayHit
+{
+  double T = 0.0; ///< ray parameter of the hit
+  double Position[3] = { 0, 0, 0 };
+  double Gradient[3] = { 0, 0, 0 }; ///< blended gradient at the hit (not normalized)
+  double WeightSum = 0.0;
+  int NumberOfEvaluations = 0; ///< evaluations of F spent on this ray
+};
+
+/**
+ * First zero crossing of F (the blend of the nodes in `index`) along origin + t direction
+ * (direction of unit length) for t in [tMin, tMax]. The ray is clipped to the union of the
+ * support spheres; each interval of that union is marched with a step of stepFactor times
+ * the smallest support radius R among the supports containing the current point (never
+ * across the entry of a new support). On a step, F is a weighted mean of the node
+ * quadratics q_i(t) of the supports that meet it, so min q_i > 0 (or max q_i < 0) over
+ * the step, computed exactly, proves that F keeps its sign there and the step is skipped
+ * without evaluating F. Otherwise F is evaluated at the ends; a sign change is narrowed by
+ * bisection toward the first crossing, and a step without one is split (to 1/16 of a
+ * step) where the bounds allow a hidden pair of crossings, so grazing rays and thin
+ * features are not stepped over. The bracket is refined by the Illinois variant of
+ * regula falsi until it is shorter than tolerance. With plusToMinusOnly only crossings
+ * from F > 0 to F <= 0 (entering the solid) count. Samples never straddle a gap between
+ * supports, so there are no false hits where the weight sum is 0. Returns whether a hit
+ * was found. Thread safe (the index is const).
+ */
+bool IntersectRay(const vtkSLIMSupportIndex& index, const double origin[3],
+  const double direction[3], double tMin, double tMax, double stepFactor, double tolerance,
+  bool plusToMinusOnly, RayWorkspace& ws, RayHit& hit)
+{
+  const std::vector<vtkSLIMBlendNode>& nodes = index.GetNodes();
+  hit.NumberOfEvaluations = 0;
+  if (nodes.empty() || !(tMax > tMin) || !(stepFactor > 0.0))
   {
-    out[r] = 0.0;
-    for (int c = 0; c < 4; ++c)
+    return false;
+  }
+  const double* o = origin;
+  const double* dir = direction;
+
+  // PASS 1: the supports the ray crosses, clipped to [tMin, tMax], in entry order, each
+  // with its node polynomial restricted to the ray.
+  ws.Supports.clear();
+  index.ForEachSphereOnRay(o, dir, tMin, tMax, ws.Stack,
+    [&](NodeIndex idx, double t0, double t1, const double oc[3]) {
+      RaySupport s;
+      s.T0 = t0;
+      s.T1 = t1;
+      s.Node = idx;
+      vtkSLIMQuadric::RayPolynomial(nodes[idx].A, oc, dir, s.Q[0], s.Q[1], s.Q[2]);
+      ws.Supports.push_back(s);
+    });
+  if (ws.Supports.empty())
+  {
+    return false;
+  }
+  std::sort(ws.Supports.begin(), ws.Supports.end(), [](const RaySupport& a, const RaySupport& b) {
+    return a.T0 < b.T0 || (a.T0 == b.T0 && a.Node < b.Node);
+  });
+
+  const std::vector<RaySupport>& S = ws.Supports;
+  std::vector<unsigned int>& active = ws.Active;
+  // F on the ray from the active supports, which include every support that meets the
+  // current step. NaN where no support contains the point (cannot happen inside an
+  // interval of the union, but keeps a rounding corner from faking a crossing).
+  auto eval = [&](double t, double& w, double* grad) -> double {
+    ++hit.NumberOfEvaluations;
+    const double x[3] = { o[0] + t * dir[0], o[1] + t * dir[1], o[2] + t * dir[2] };
+    vtkSLIMBlendAccumulator acc;
+    if (grad)
     {
-      out[r] += m->GetElement(r, c) * in[c];
+      for (unsigned int a : active)
+      {
+        acc.Add<Terms::Blended>(nodes[S[a].Node], x);
+      }
+      if (acc.Inside())
+      {
+        acc.BlendedGradient(grad);
+      }
+      else
+      {
+        grad[0] = grad[1] = grad[2] = 0.0;
+      }
+    }
+    else
+    {
+      for (unsigned int a : active)
+      {
+        acc.Add<Terms::Value>(nodes[S[a].Node], x);
+      }
+    }
+    w = acc.W;
+    return acc.Inside() ? acc.Value() : std::numeric_limits<double>::quiet_NaN();
+  };
+  auto value = [&](double t) {
+    double w;
+    return eval(t, w, nullptr);
+  };
+  // Range of the node quadratics over [a, b] (each over its part of it): F, their
+  // weighted mean, lies in [lo, hi].
+  auto bound = [&](double a, double b, double& lo, double& hi) {
+    lo = Infinity;
+    hi = -Infinity;
+    for (unsigned int k : active)
+    {
+      const RaySupport& s = S[k];
+      const double a1 = std::max(a, s.T0), b1 = std::min(b, s.T1);
+      if (!(b1 > a1))
+      {
+        continue;
+      }
+      auto q = [&s](double t) { return (s.Q[0] * t + s.Q[1]) * t + s.Q[2]; };
+      const double qa = q(a1), qb = q(b1);
+      lo = std::min(lo, std::min(qa, qb));
+      hi = std::max(hi, std::max(qa, qb));
+      if (s.Q[0] != 0.0)
+      {
+        const double tv = -0.5 * s.Q[1] / s.Q[0];
+        if (tv > a1 && tv < b1)
+        {
+          const double qv = q(tv);
+          lo = std::min(lo, qv);
+          hi = std::max(hi, qv);
+        }
+      }
+    }
+  };
+  auto crosses = [plusToMinusOnly](double f0, double f1) {
+    return (f0 > 0.0 && f1 <= 0.0) || (!plusToMinusOnly && f0 < 0.0 && f1 >= 0.0);
+  };
+  // Bracket of the first crossing in [a, b] with known end values, or false. A sign
+  // change is narrowed toward its first half; without one, both halves are searched
+  // where the bounds allow a hidden pair, down to `depth` levels.
+  struct Bracket
+  {
+    double A, FA, B, FB;
+  };
+  // (a generic lambda that receives itself: recursion without std::function's allocation)
+  auto search = [&](auto& self, double a, double fa, double b, double fb, int depth,
+                  Bracket& out) -> bool {
+    double lo, hi;
+    bound(a, b, lo, hi);
+    if (lo > 0.0 || hi < 0.0)
+    {
+      return false;
+    }
+    const bool change = crosses(fa, fb);
+    if (depth == 0 || b - a <= tolerance)
+    {
+      out = Bracket{ a, fa, b, fb };
+      return change;
+    }
+    const double m = 0.5 * (a + b);
+    const double fm = value(m);
+    if (change && crosses(fa, fm))
+    {
+      if (!self(self, a, fa, m, fm, depth - 1, out))
+      {
+        out = Bracket{ a, fa, m, fm };
+      }
+      return true;
+    }
+    if (self(self, a, fa, m, fm, depth - 1, out))
+    {
+      return true; // a pair of crossings hidden in the first half
+    }
+    if (self(self, m, fm, b, fb, depth - 1, out))
+    {
+      return true;
+    }
+    if (change)
+    {
+      out = Bracket{ m, fm, b, fb }; // F(m) has the sign of F(a): the change is in [m, b]
+      return true;
+    }
+    return false;
+  };
+  constexpr int SplitDepth = 4; // steps are split down to 1/16
+
+  const size_t n = S.size();
+  size_t next = 0;
+  double segEnd = -Infinity;
+  auto admit = [&](double t) {
+    while (next < n && S[next].T0 <= t)
+    {
+      active.push_back(static_cast<unsigned int>(next));
+      segEnd = std::max(segEnd, S[next].T1);
+      ++next;
+    }
+  };
+  // Drop the supports that end at or before t; return the smallest R of the others.
+  auto prune = [&](double t) {
+    double rMin = Infinity;
+    size_t keep = 0;
+    for (size_t k = 0; k < active.size(); ++k)
+    {
+      const RaySupport& s = S[active[k]];
+      if (s.T1 > t)
+      {
+        active[keep++] = active[k];
+        rMin = std::min(rMin, nodes[s.Node].R);
+      }
+    }
+    active.resize(keep);
+    return rMin;
+  };
+
+  while (next < n)
+  {
+    // A new interval of the union of supports starts at S[next].T0.
+    active.clear();
+    segEnd = -Infinity;
+    double tPrev = S[next].T0 + 1e-6 * (S[next].T1 - S[next].T0);
+    admit(tPrev);
+    double rPrev = prune(tPrev);
+    double fPrev = 0.0;
+    bool known = false; // whether fPrev holds F(tPrev)
+    while (tPrev < segEnd)
+    {
+      const double h = stepFactor * (rPrev < Infinity ? rPrev : (segEnd - tPrev));
+      double tNext = tPrev + h;
+      bool last = false;
+      if (next < n && S[next].T0 < std::min(tNext, segEnd))
+      {
+        tNext = std::max(S[next].T0, tPrev + 1e-9 * h); // do not step over a new support
+      }
+      else if (tNext >= segEnd)
+      {
+        tNext = segEnd - 1e-6 * (segEnd - tPrev); // the last sample of this interval
+        last = true;
+      }
+      if (!(tNext > tPrev))
+      {
+        break;
+      }
+      admit(tNext);
+      double lo, hi;
+      bound(tPrev, tNext, lo, hi);
+      if (lo > 0.0 || hi < 0.0)
+      {
+        // F keeps one sign on the step: nothing to find, nothing to evaluate.
+        known = false;
+        fPrev = lo > 0.0 ? 1.0 : -1.0;
+      }
+      else
+      {
+        if (!known)
+        {
+          fPrev = value(tPrev);
+        }
+        const double fNext = value(tNext);
+        Bracket br;
+        if (search(search, tPrev, fPrev, tNext, fNext, SplitDepth, br))
+        {
+          // Illinois regula falsi on the bracket; F is continuous there (every point lies
+          // inside an open support ball, so the weight sum is positive).
+          double a = br.A, fa = br.FA, b = br.B, fb = br.FB;
+          double t = b;
+          double ft = fb;
+          int side = 0;
+          for (int iter = 0; iter < 200 && ft != 0.0 && (b - a) > tolerance; ++iter)
+          {
+            double c = (fa * b - fb * a) / (fa - fb);
+            if (!(c > a && c < b))
+            {
+              c = 0.5 * (a + b);
+            }
+            const double fc = value(c);
+            if (std::isnan(fc))
+            {
+              break;
+            }
+            t = c;
+            ft = fc;
+            if (fc == 0.0)
+            {
+              break;
+            }
+            if ((fc > 0.0) == (fb > 0.0))
+            {
+              b = c;
+              fb = fc;
+              if (side == -1)
+              {
+                fa *= 0.5;
+              }
+              side = -1;
+            }
+            else
+            {
+              a = c;
+              fa = fc;
+              if (side == 1)
+              {
+                fb *= 0.5;
+              }
+              side = 1;
+            }
+          }
+          if (ft != 0.0 && (b - a) <= tolerance)
+          {
+            t = 0.5 * (a + b);
+          }
+          double w;
+          eval(t, w, hit.Gradient);
+          hit.T = t;
+          hit.WeightSum = w;
+          for (int k = 0; k < 3; ++k)
+          {
+            hit.Position[k] = o[k] + t * dir[k];
+          }
+          return true;
+        }
+        fPrev = fNext;
+        known = true;
+      }
+      if (last)
+      {
+        break;
+      }
+      tPrev = tNext;
+      rPrev = prune(tPrev);
+    }
+    // Continue with the next interval of the union.
+    while (next < n && S[next].T0 < segEnd)
+    {
+      ++next;
     }
   }
+  return false;
 }
 } // namespace
 
@@ -430,135 +663,17 @@ int vtkSLIMRayCaster::RequestData(
     vtkMath::Transpose3x3(inv, normalMatrix);
   }
 
-  // PASS 3: lights, with vtkOpenGLRenderer::UpdateLights' complexity rules.
-  std::vector<vtkSmartPointer<vtkLight>> on;
-  int complexity = 0;
-  if (this->Renderer)
-  {
-    vtkLightCollection* lc = this->Renderer->GetLights();
-    vtkCollectionSimpleIterator it;
-    lc->InitTraversal(it);
-    while (vtkLight* light = lc->GetNextLight(it))
-    {
-      if (light->GetSwitch() > 0)
-      {
-        on.emplace_back(light);
-        complexity = std::max(complexity, 1);
-      }
-      if (complexity == 1 &&
-        (on.size() > 1 || light->GetLightType() != VTK_LIGHT_TYPE_HEADLIGHT))
-      {
-        complexity = 2;
-      }
-      if (complexity < 3 && light->GetPositional())
-      {
-        complexity = 3;
-      }
-    }
-    if (on.empty())
-    {
-      complexity = 0;
-      if (this->Renderer->GetAutomaticLightCreation())
-      {
-        auto head = vtkSmartPointer<vtkLight>::New();
-        head->SetLightTypeToHeadlight();
-        on.push_back(head);
-        complexity = 1;
-      }
-    }
-  }
-  else
-  {
-    auto head = vtkSmartPointer<vtkLight>::New();
-    head->SetLightTypeToHeadlight();
-    on.push_back(head);
-    complexity = 1;
-  }
-  vtkProperty* prop = this->GetProperty();
-  if (!prop->GetLighting())
-  {
-    complexity = 0;
-  }
-  std::vector<LightVC> lights;
-  for (vtkLight* light : on)
-  {
-    LightVC l;
-    const double* color = light->GetDiffuseColor();
-    for (int c = 0; c < 3; ++c)
-    {
-      l.Color[c] = color[c] * light->GetIntensity();
-    }
-    // Headlights and camera lights follow the camera (vtkRenderer::
-    // UpdateLightsGeometryToFollowCamera); scene lights use their own transform.
-    double lp[3], lfp[3];
-    if (light->LightTypeIsHeadlight())
-    {
-      camera->GetPosition(lp);
-      camera->GetFocalPoint(lfp);
-    }
-    else if (light->LightTypeIsCameraLight())
-    {
-      vtkMatrix4x4* m = camera->GetCameraLightTransformMatrix();
-      double p4[4] = { 0, 0, 0, 1 }, q4[4];
-      light->GetPosition(p4);
-      p4[3] = 1.0;
-      TransformPoint(m, p4, q4);
-      for (int c = 0; c < 3; ++c)
-      {
-        lp[c] = q4[c] / q4[3];
-      }
-      light->GetFocalPoint(p4);
-      p4[3] = 1.0;
-      TransformPoint(m, p4, q4);
-      for (int c = 0; c < 3; ++c)
-      {
-        lfp[c] = q4[c] / q4[3];
-      }
-    }
-    else
-    {
-      light->GetTransformedPosition(lp);
-      light->GetTransformedFocalPoint(lfp);
-    }
-    double dir[3] = { lfp[0] - lp[0], lfp[1] - lp[1], lfp[2] - lp[2] };
-    vtkMath::Normalize(dir);
-    for (int r = 0; r < 3; ++r)
-    {
-      l.Direction[r] = Dot(normalMatrix[r], dir);
-    }
-    const double lp4[4] = { lp[0], lp[1], lp[2], 1.0 };
-    double lpv[4];
-    TransformPoint(mv, lp4, lpv);
-    for (int c = 0; c < 3; ++c)
-    {
-      l.Position[c] = lpv[c];
-    }
-    light->GetAttenuationValues(l.Attenuation);
-    l.ConeAngle = light->GetConeAngle();
-    l.Exponent = light->GetExponent();
-    l.Positional = light->GetPositional() != 0;
-    lights.push_back(l);
-  }
-  this->LastLightComplexity = complexity;
-  Material mat;
-  {
-    const double* a = prop->GetAmbientColor();
-    const double* d = prop->GetDiffuseColor();
-    const double* s = prop->GetSpecularColor();
-    for (int c = 0; c < 3; ++c)
-    {
-      mat.Ambient[c] = prop->GetAmbient() * a[c];
-      mat.Diffuse[c] = prop->GetDiffuse() * d[c];
-      mat.Specular[c] = prop->GetSpecular() * s[c];
-    }
-    mat.Power = prop->GetSpecularPower();
-  }
+  // PASS 3: lights and material.
+  vtkSLIMPhongShading shading;
+  shading.Configure(this->Renderer, this->GetProperty(), camera, normalMatrix, mv);
+  this->LastLightComplexity = shading.GetLightComplexity();
 
   // PASS 4: one ray per pixel, rows in parallel.
   const bool oriented = f->GetTreeOriented();
+  const vtkSLIMSupportIndex& index = f->GetSupportIndex();
   const double tolerance = this->RelativeTolerance * diag;
   const double stepFactor = this->StepFactor;
-  vtkSMPThreadLocal<vtkSLIMImplicitFunction::RayWorkspace> workspaces;
+  vtkSMPThreadLocal<RayWorkspace> workspaces;
   vtkSMPThreadLocal<vtkIdType> hits(0);
   vtkSMPThreadLocal<vtkIdType> evaluations(0);
   float* depthPtr = depth->GetPointer(0);
@@ -567,10 +682,10 @@ int vtkSLIMRayCaster::RequestData(
   unsigned char* maskPtr = mask->GetPointer(0);
   unsigned char* colorPtr = colors->GetPointer(0);
   vtkSMPTools::For(0, h, 1, [&](vtkIdType rowBegin, vtkIdType rowEnd) {
-    vtkSLIMImplicitFunction::RayWorkspace& ws = workspaces.Local();
+    RayWorkspace& ws = workspaces.Local();
     vtkIdType& localHits = hits.Local();
     vtkIdType& localEvals = evaluations.Local();
-    vtkSLIMImplicitFunction::RayHit hit;
+    RayHit hit;
     for (vtkIdType j = rowBegin; j < rowEnd; ++j)
     {
       for (int i = 0; i < w; ++i)
@@ -578,8 +693,8 @@ int vtkSLIMRayCaster::RequestData(
         const double ndc[2] = { (i + 0.5) / w * 2.0 - 1.0, (j + 0.5) / h * 2.0 - 1.0 };
         double p0[4] = { ndc[0], ndc[1], -1.0, 1.0 }, p1[4] = { ndc[0], ndc[1], 1.0, 1.0 };
         double n0[4], n1[4];
-        TransformPoint(inverse, p0, n0);
-        TransformPoint(inverse, p1, n1);
+        vtkSLIMPhongShading::TransformPoint(inverse, p0, n0);
+        vtkSLIMPhongShading::TransformPoint(inverse, p1, n1);
         double origin[3], dir[3];
         for (int c = 0; c < 3; ++c)
         {
@@ -591,8 +706,8 @@ int vtkSLIMRayCaster::RequestData(
         {
           continue;
         }
-        const bool found =
-          f->IntersectRay(origin, dir, 0.0, length, stepFactor, tolerance, oriented, ws, hit);
+        const bool found = IntersectRay(
+          index, origin, dir, 0.0, length, stepFactor, tolerance, oriented, ws, hit);
         localEvals += hit.NumberOfEvaluations;
         if (!found)
         {
@@ -617,7 +732,7 @@ int vtkSLIMRayCaster::RequestData(
         maskPtr[pixel] = 1;
         // Two-sided lighting: the shading normal faces the eye.
         double ns[3] = { nw[0], nw[1], nw[2] };
-        if (Dot(ns, dir) > 0.0)
+        if (vtkMath::Dot(ns, dir) > 0.0)
         {
           ns[0] = -ns[0];
           ns[1] = -ns[1];
@@ -626,14 +741,14 @@ int vtkSLIMRayCaster::RequestData(
         double nvc[3];
         for (int r = 0; r < 3; ++r)
         {
-          nvc[r] = Dot(normalMatrix[r], ns);
+          nvc[r] = vtkMath::Dot(normalMatrix[r], ns);
         }
         vtkMath::Normalize(nvc);
         const double hp[4] = { hit.Position[0], hit.Position[1], hit.Position[2], 1.0 };
         double pvc[4];
-        TransformPoint(mv, hp, pvc);
+        vtkSLIMPhongShading::TransformPoint(mv, hp, pvc);
         double rgb[3];
-        Shade(complexity, lights, mat, nvc, pvc, rgb);
+        shading.Shade(nvc, pvc, rgb);
         for (int c = 0; c < 3; ++c)
         {
           colorPtr[3 * pixel + c] = ToByte(rgb[c]);
