@@ -7,18 +7,14 @@
 #include "vtkSLIMTree.h"
 
 #include "vtkDataArray.h"
-#include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
-#include "vtkStaticPointLocator.h"
 
 #include <Eigen/Dense> // for the 10x10 and 4x4 normal equations
 
@@ -70,11 +66,12 @@ struct CellResult
 /// Per-thread scratch of the fit.
 struct Scratch
 {
-  vtkSmartPointer<vtkIdList> Ids;
   std::vector<vtkIdType> Ball;
-  std::vector<double> Local; ///< per point: u (3), rotated normal (3), weight
-  std::vector<double> X;     ///< design rows of the values (column major, 10 columns)
-  std::vector<double> T;     ///< design rows of the normal derivatives
+  std::vector<vtkIdType> Near;    ///< ball of the nearest-points search
+  std::vector<double> Distances2; ///< and its squared distances
+  std::vector<double> Local;      ///< per point: u (3), rotated normal (3), weight
+  std::vector<double> X;          ///< design rows of the values (column major, 10 columns)
+  std::vector<double> T;          ///< design rows of the normal derivatives
 };
 
 /// The points sorted along the Morton curve of their finest octree cells, so that every
@@ -102,6 +99,49 @@ struct MortonIndex
       }
     }
     return code;
+  }
+
+  /**
+   * Squared distance from c to its n-th nearest point (to the farthest point when there
+   * are fewer than n), or +infinity when that is beyond rMax. `ball` holds the points
+   * within rBall of c (FindPointsWithinRadius); the search widens it by factors of 2 up to
+   * rMax. Exact, so the result does not depend on how ties are broken; `ids` and `d2` are
+   * scratch storage.
+   */
+  double FindNthNearestDistance2(int n, const double c[3], double rBall,
+    const std::vector<vtkIdType>& ball, double rMax, std::vector<vtkIdType>& ids,
+    std::vector<double>& d2) const
+  {
+    const std::vector<vtkIdType>* found = &ball;
+    double r = rBall;
+    while (true)
+    {
+      const vtkIdType count = static_cast<vtkIdType>(found->size());
+      if (count >= n || count == this->NumberOfPoints)
+      {
+        d2.resize(found->size());
+        for (size_t k = 0; k < found->size(); ++k)
+        {
+          const double* p = this->Points + 3 * (*found)[k];
+          const double dx = p[0] - c[0], dy = p[1] - c[1], dz = p[2] - c[2];
+          d2[k] = dx * dx + dy * dy + dz * dz;
+        }
+        if (d2.empty())
+        {
+          return 0.0;
+        }
+        const size_t nth = static_cast<size_t>(std::min<vtkIdType>(n, count)) - 1;
+        std::nth_element(d2.begin(), d2.begin() + nth, d2.end());
+        return d2[nth];
+      }
+      if (!(r < rMax))
+      {
+        return std::numeric_limits<double>::infinity();
+      }
+      r = std::min(2.0 * r, rMax);
+      this->FindPointsWithinRadius(r, c, ids);
+      found = &ids;
+    }
   }
 
   /// Replaces `out` by the ids of the points p with |p - c| <= r.
@@ -175,8 +215,7 @@ struct FitContext
   const double* Normals = nullptr; ///< 3 per point, unit
   const uint32_t* Keys = nullptr;  ///< 3 per point: cell index at KeyLevel
   int KeyLevel = 0;
-  vtkStaticPointLocator* Locator = nullptr; ///< for the nearest points of small balls
-  const MortonIndex* Index = nullptr;       ///< for ball queries
+  const MortonIndex* Index = nullptr; ///< for ball and nearest-points queries
   double Origin[3] = { 0, 0, 0 };
   double Side = 1.0; ///< side of the root cube
   double SupportFactor = 0.75;
@@ -359,15 +398,8 @@ void FitContext::Fit(const Cell& cell, CellResult& out, Scratch& scratch) const
     if (inside < this->MinimumPoints)
     {
       grown = true;
-      vtkIdList* nearest = scratch.Ids;
-      this->Locator->FindClosestNPoints(this->MinimumPoints, c, nearest);
-      double farthest2 = 0;
-      for (vtkIdType k = 0, nk = nearest->GetNumberOfIds(); k < nk; ++k)
-      {
-        const double* p = this->Points + 3 * nearest->GetId(k);
-        const double dx = p[0] - c[0], dy = p[1] - c[1], dz = p[2] - c[2];
-        farthest2 = std::max(farthest2, dx * dx + dy * dy + dz * dz);
-      }
+      const double farthest2 = this->Index->FindNthNearestDistance2(this->MinimumPoints, c,
+        BlendFactor * radius, ball, MaximumGrowth * radius, scratch.Near, scratch.Distances2);
       radius =
         std::min(MaximumGrowth * radius, std::max(radius, std::sqrt(farthest2) * (1 + 1e-12)));
       this->Index->FindPointsWithinRadius(BlendFactor * radius, c, ball);
@@ -676,15 +708,6 @@ struct FitCells
   {
   }
 
-  void Initialize()
-  {
-    Scratch& scratch = this->Local.Local();
-    if (!scratch.Ids)
-    {
-      scratch.Ids = vtkSmartPointer<vtkIdList>::New();
-    }
-  }
-
   void operator()(vtkIdType begin, vtkIdType end)
   {
     Scratch& scratch = this->Local.Local();
@@ -956,23 +979,9 @@ int vtkSLIMFitter::RequestData(
   index.Side = ctx.Side;
   std::copy(ctx.Origin, ctx.Origin + 3, index.Origin);
 
-  vtkNew<vtkPolyData> cloud;
-  {
-    vtkNew<vtkPoints> pts;
-    pts->SetDataTypeToDouble();
-    pts->SetNumberOfPoints(numPoints);
-    std::copy(points.begin(), points.end(), static_cast<double*>(pts->GetVoidPointer(0)));
-    cloud->SetPoints(pts);
-  }
-  vtkNew<vtkStaticPointLocator> locator;
-  locator->SetDataSet(cloud);
-  locator->SetNumberOfPointsPerBucket(8);
-  locator->BuildLocator();
-
   ctx.Points = points.data();
   ctx.Normals = unitNormals.data();
   ctx.Keys = keys.data();
-  ctx.Locator = locator;
   ctx.Index = &index;
   ctx.SupportFactor = this->SupportFactor;
   ctx.MinimumPoints = this->MinimumPoints;
