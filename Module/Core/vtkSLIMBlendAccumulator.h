@@ -13,7 +13,8 @@
  *
  * f_i the node quadric in coordinates local to c_i. vtkSLIMImplicitFunction feeds it the
  * nodes of its spatial index (vtkSLIMSupportIndex), vtkSLIMRayCaster the supports active
- * on a ray step; both then read F and its gradients with the methods below.
+ * on a ray step, vtkSLIMFitter the leaves over each input point (its blended error); all
+ * then read F and its gradients with the methods below.
  *
  * @sa vtkSLIMImplicitFunction vtkSLIMRayCaster vtkSLIMSupportIndex
  */
@@ -55,32 +56,39 @@ struct vtkSLIMBlendAccumulator
   template <Terms terms>
   void Add(const vtkSLIMBlendNode& p, const double x[3])
   {
-    const double y[3] = { x[0] - p.C[0], x[1] - p.C[1], x[2] - p.C[2] };
+    this->Add<terms>(p.C, p.S, p.S2, p.A, x);
+  }
+
+  /// The same for a node of centre c, blend radius s (s2 = s * s) and quadric a.
+  template <Terms terms>
+  void Add(const double c[3], double s, double s2, const double a[10], const double x[3])
+  {
+    const double y[3] = { x[0] - c[0], x[1] - c[1], x[2] - c[2] };
     const double d2 = y[0] * y[0] + y[1] * y[1] + y[2] * y[2];
-    if (!(d2 < p.S2))
+    if (!(d2 < s2))
     {
       return;
     }
     const double d = std::sqrt(d2);
-    const double w = vtkSLIMQuadric::BSplineWeight(d, p.S);
+    const double w = vtkSLIMQuadric::BSplineWeight(d, s);
     if (!(w > 0.0))
     {
       return;
     }
-    const double f = vtkSLIMQuadric::Evaluate(p.A, y);
+    const double f = vtkSLIMQuadric::Evaluate(a, y);
     this->W += w;
     this->FW += w * f;
     if (terms != Terms::Value)
     {
       double g[3];
-      vtkSLIMQuadric::Gradient(p.A, y, g);
+      vtkSLIMQuadric::Gradient(a, y, g);
       this->G[0] += w * g[0];
       this->G[1] += w * g[1];
       this->G[2] += w * g[2];
     }
     if (terms == Terms::Exact)
     {
-      const double dw = vtkSLIMQuadric::BSplineWeightDerivativeOverD(d, p.S);
+      const double dw = vtkSLIMQuadric::BSplineWeightDerivativeOverD(d, s);
       for (int k = 0; k < 3; ++k)
       {
         this->DW[k] += dw * y[k];

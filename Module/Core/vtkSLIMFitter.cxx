@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSLIMFitter.h"
 
+#include "vtkSLIMBlendAccumulator.h"
 #include "vtkSLIMNode.h"
 #include "vtkSLIMQuadric.h"
 #include "vtkSLIMTree.h"
@@ -767,30 +768,20 @@ void BlendedDistances(const std::vector<vtkSLIMNode>& nodes, const std::vector<v
     for (vtkIdType p = begin; p < end; ++p)
     {
       const double* x = points + 3 * p;
-      double value = 0, grad[3] = { 0, 0, 0 }, weights = 0;
+      vtkSLIMBlendAccumulator acc;
       for (vtkIdType k = offsets[p]; k < offsets[p + 1]; ++k)
       {
         const vtkSLIMNode& node = nodes[leaves[byPoint[k]]];
-        const double xl[3] = { x[0] - node.Center[0], x[1] - node.Center[1],
-          x[2] - node.Center[2] };
-        const double d = std::sqrt(xl[0] * xl[0] + xl[1] * xl[1] + xl[2] * xl[2]);
-        const double w = vtkSLIMQuadric::BSplineWeight(d, BlendFactor * node.Radius);
-        if (!(w > 0.0))
-        {
-          continue;
-        }
-        double g[3];
-        vtkSLIMQuadric::Gradient(node.Coefficients, xl, g);
-        value += w * vtkSLIMQuadric::Evaluate(node.Coefficients, xl);
-        grad[0] += w * g[0];
-        grad[1] += w * g[1];
-        grad[2] += w * g[2];
-        weights += w;
+        const double s = BlendFactor * node.Radius;
+        acc.Add<vtkSLIMBlendAccumulator::Terms::Blended>(
+          node.Center, s, s * s, node.Coefficients, x);
       }
-      if (weights > 0)
+      if (acc.Inside())
       {
+        // |F| / |grad| = |sum w f| / |sum w grad f|: the weight sum cancels.
+        const double* grad = acc.G;
         const double gl = std::sqrt(grad[0] * grad[0] + grad[1] * grad[1] + grad[2] * grad[2]);
-        distance[p] = gl > 0 ? std::abs(value) / gl : std::numeric_limits<double>::infinity();
+        distance[p] = gl > 0 ? std::abs(acc.FW) / gl : std::numeric_limits<double>::infinity();
       }
     }
   });

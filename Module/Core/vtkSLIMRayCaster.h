@@ -22,9 +22,10 @@
  * `camera->GetCompositeProjectionTransformMatrix(w / h, -1, 1)`, so perspective and
  * parallel cameras work alike and the ray runs from the near to the far clipping plane.
  *
- * Along each ray (vtkSLIMImplicitFunction::IntersectRay()) the supports of the selected
- * nodes give the intervals where F is defined; in each, F is sampled with a step of
- * StepFactor times the local support radius R, and the first sign change is refined to
+ * Along each ray the supports of the selected nodes (found with the implicit function's
+ * bounding-volume hierarchy) give the intervals where F is defined; in each, F is sampled
+ * with a step of StepFactor times the local support radius R (steps where the node
+ * polynomials prove one sign are skipped), and the first sign change is refined to
  * RelativeTolerance times the diagonal of the support bounds. When the tree is oriented
  * (SLIMOriented), only crossings from outside (F > 0) to inside count; otherwise any.
  * Where the weight sum is 0 nothing is hit.

@@ -91,13 +91,18 @@ private:
     Index Count;
   };
 
-  /// A hashed uniform grid over the nodes of one radius class.
-  struct GridClass
+  /// Origin, cell size and cells per axis of a uniform grid.
+  struct GridGeometry
   {
     double Origin[3] = { 0, 0, 0 };
     double H = 1.0;
     double InvH = 1.0;
-    std::int64_t Dims[3] = { 1, 1, 1 };
+    std::int64_t Dims[3] = { 0, 0, 0 };
+  };
+
+  /// A hashed uniform grid over the nodes of one radius class.
+  struct GridClass : GridGeometry
+  {
     std::uint64_t Mask = 0;
     std::vector<Slot> Slots;
     std::vector<Index> Entries;
@@ -125,12 +130,8 @@ private:
    * the node with the centre nearest to the cell centre (seeded by the centres, then two
    * forward and backward raster passes of vector propagation over the 26 neighbours).
    */
-  struct NearestMap
+  struct NearestMap : GridGeometry
   {
-    double Origin[3] = { 0, 0, 0 };
-    double H = 1.0;
-    double InvH = 1.0;
-    std::int64_t Dims[3] = { 0, 0, 0 };
     std::vector<Index> Cells;
 
     Index Find(const double x[3]) const;
