@@ -18,6 +18,8 @@
 #ifndef vtkSLIMPhongShading_h
 #define vtkSLIMPhongShading_h
 
+#include "vtkSLIMCoreModule.h" // for VTKSLIMCORE_NO_EXPORT
+
 #include <vector> // for std::vector
 
 class vtkCamera;
@@ -25,7 +27,7 @@ class vtkMatrix4x4;
 class vtkProperty;
 class vtkRenderer;
 
-class vtkSLIMPhongShading
+class VTKSLIMCORE_NO_EXPORT vtkSLIMPhongShading
 {
 public:
   /**

@@ -29,7 +29,9 @@
 #define vtkSLIMSupportIndex_h
 
 #include "vtkSLIMBlendAccumulator.h"
-#include "vtkType.h" // for vtkIdType
+#include "vtkSLIMCoreModule.h" // for VTKSLIMCORE_NO_EXPORT
+#include "vtkSetGet.h"         // for VTK_ALWAYS_INLINE
+#include "vtkType.h"           // for vtkIdType
 
 #include <algorithm> // for std::min, std::max
 #include <cmath>     // for std::floor, std::sqrt, std::abs
@@ -39,7 +41,7 @@
 
 class vtkPolyData;
 
-class vtkSLIMSupportIndex
+class VTKSLIMCORE_NO_EXPORT vtkSLIMSupportIndex
 {
 public:
   /// Internal node index (position in GetNodes()).
@@ -62,7 +64,8 @@ public:
   size_t GetNumberOfRadiusClasses() const { return this->Classes.size(); }
   size_t GetNumberOfBVHNodes() const { return this->BVH.size(); }
 
-  /// Add to `acc` every node whose blend sphere contains x.
+  /// Add to `acc` every node whose blend sphere contains x (inlined: the hot path of an
+  /// evaluation).
   template <vtkSLIMBlendAccumulator::Terms terms>
   void Accumulate(const double x[3], vtkSLIMBlendAccumulator& acc) const;
 
@@ -224,7 +227,7 @@ inline vtkSLIMSupportIndex::Index vtkSLIMSupportIndex::NearestMap::Find(const do
 
 //------------------------------------------------------------------------------
 template <vtkSLIMBlendAccumulator::Terms terms>
-inline void vtkSLIMSupportIndex::Accumulate(
+VTK_ALWAYS_INLINE void vtkSLIMSupportIndex::Accumulate(
   const double x[3], vtkSLIMBlendAccumulator& acc) const
 {
   for (const GridClass& g : this->Classes)
