@@ -14,16 +14,21 @@ set(headers
   vtkSLIMQuadric.h
   vtkSLIMTreeDataCache.h)
 
-# Private: the estimation passes behind vtkSLIMNormalEstimation (not installed, not wrapped).
-set(sources
-  vtkSLIMNormalEstimationPasses.cxx)
+# Implementation classes shared inside the module: not installed, not wrapped. The
+# estimation passes behind vtkSLIMNormalEstimation, the ray caster's VTK lighting, the
+# implicit function's spatial index, and the blend sums (the CPU mirror of the blend pass).
+set(private_classes
+  vtkSLIMNormalEstimationPasses
+  vtkSLIMPhongShading
+  vtkSLIMSupportIndex)
+
 set(private_headers
-  vtkSLIMNormalEstimationPasses.h)
+  vtkSLIMBlendAccumulator.h)
 
 vtk_module_add_module(SLIM::Core
   CLASSES ${classes}
-  SOURCES ${sources}
   NOWRAP_HEADERS ${headers}
+  PRIVATE_CLASSES ${private_classes}
   PRIVATE_HEADERS ${private_headers})
 
 # Header-only third-party libraries (Debian: libeigen3-dev, libnanoflann-dev), private.
