@@ -53,14 +53,14 @@ struct vtkSLIMBlendAccumulator
   double DFW[3] = { 0.0, 0.0, 0.0 };
 
   /// Add node p at x; nothing when x is not inside its blend sphere.
-  template <Terms terms>
+  template<Terms terms>
   void Add(const vtkSLIMBlendNode& p, const double x[3])
   {
     this->Add<terms>(p.C, p.S, p.S2, p.A, x);
   }
 
   /// The same for a node of centre c, blend radius s (s2 = s * s) and quadric a.
-  template <Terms terms>
+  template<Terms terms>
   void Add(const double c[3], double s, double s2, const double a[10], const double x[3])
   {
     const double y[3] = { x[0] - c[0], x[1] - c[1], x[2] - c[2] };

@@ -82,7 +82,7 @@ struct Scratch
 /// order whatever the thread count.
 struct MortonIndex
 {
-  const double* Points = nullptr; ///< 3 per point, in Morton order
+  const double* Points = nullptr;  ///< 3 per point, in Morton order
   const uint64_t* Codes = nullptr; ///< sorted Morton codes at KeyLevel
   vtkIdType NumberOfPoints = 0;
   int KeyLevel = 0;
@@ -109,8 +109,12 @@ struct MortonIndex
    * rMax. Exact, so the result does not depend on how ties are broken; `ids` and `d2` are
    * scratch storage.
    */
-  double FindNthNearestDistance2(int n, const double c[3], double rBall,
-    const std::vector<vtkIdType>& ball, double rMax, std::vector<vtkIdType>& ids,
+  double FindNthNearestDistance2(int n,
+    const double c[3],
+    double rBall,
+    const std::vector<vtkIdType>& ball,
+    double rMax,
+    std::vector<vtkIdType>& ids,
     std::vector<double>& d2) const
   {
     const std::vector<vtkIdType>* found = &ball;
@@ -160,8 +164,8 @@ struct MortonIndex
     int64_t lo[3], hi[3];
     for (int k = 0; k < 3; ++k)
     {
-      lo[k] = std::max<int64_t>(
-        0, static_cast<int64_t>(std::floor((c[k] - r - this->Origin[k]) / side)));
+      lo[k] =
+        std::max<int64_t>(0, static_cast<int64_t>(std::floor((c[k] - r - this->Origin[k]) / side)));
       hi[k] = std::min<int64_t>(
         last, static_cast<int64_t>(std::floor((c[k] + r - this->Origin[k]) / side)));
     }
@@ -188,8 +192,9 @@ struct MortonIndex
           {
             continue;
           }
-          const uint32_t index[3] = { static_cast<uint32_t>(x), static_cast<uint32_t>(y),
-            static_cast<uint32_t>(z) };
+          const uint32_t index[3] = {
+            static_cast<uint32_t>(x), static_cast<uint32_t>(y), static_cast<uint32_t>(z)
+          };
           const uint64_t prefix = Interleave(index, level);
           const uint64_t* first = std::lower_bound(begin, end, prefix << shift);
           const uint64_t* stop = std::lower_bound(first, end, (prefix + 1) << shift);
@@ -270,7 +275,7 @@ void FrameFromNormal(const double n[3], double e[3][3])
 /// m += lambda sum_k w_k G(u_k)^T G(u_k), G the 3 x 10 gradient matrix of the
 /// monomials, from the moments `moments` = sum_k w_k m(u_k): every entry of G^T G is a
 /// monomial of degree <= 2. Rows of G: (column, coefficient, linear factor 1/x/y/z).
-template <typename Moments>
+template<typename Moments>
 void AddGradientGram(const Moments& moments, double lambda, Matrix10& m)
 {
   struct Entry
@@ -283,8 +288,9 @@ void AddGradientGram(const Moments& moments, double lambda, Matrix10& m)
     { { 1, 2, 2 }, { 3, 1, 1 }, { 4, 1, 3 }, { 7, 1, 0 } },
     { { 2, 2, 3 }, { 4, 1, 2 }, { 5, 1, 1 }, { 8, 1, 0 } } };
   // Index in the monomial order of the product of two linear factors.
-  static const int product[4][4] = { { 9, 6, 7, 8 }, { 6, 0, 3, 5 }, { 7, 3, 1, 4 },
-    { 8, 5, 4, 2 } };
+  static const int product[4][4] = {
+    { 9, 6, 7, 8 }, { 6, 0, 3, 5 }, { 7, 3, 1, 4 }, { 8, 5, 4, 2 }
+  };
   Matrix10 gram = Matrix10::Zero();
   for (const auto& row : rows)
   {
@@ -399,8 +405,13 @@ void FitContext::Fit(const Cell& cell, CellResult& out, Scratch& scratch) const
     if (inside < this->MinimumPoints)
     {
       grown = true;
-      const double farthest2 = this->Index->FindNthNearestDistance2(this->MinimumPoints, c,
-        BlendFactor * radius, ball, MaximumGrowth * radius, scratch.Near, scratch.Distances2);
+      const double farthest2 = this->Index->FindNthNearestDistance2(this->MinimumPoints,
+        c,
+        BlendFactor * radius,
+        ball,
+        MaximumGrowth * radius,
+        scratch.Near,
+        scratch.Distances2);
       radius =
         std::min(MaximumGrowth * radius, std::max(radius, std::sqrt(farthest2) * (1 + 1e-12)));
       this->Index->FindPointsWithinRadius(BlendFactor * radius, c, ball);
@@ -498,12 +509,27 @@ void FitContext::Fit(const Cell& cell, CellResult& out, Scratch& scratch) const
     const double* u = l;
     const double* nl = l + 3;
     const double w = l[6] * static_cast<double>(stride);
-    const double mono[10] = { u[0] * u[0], u[1] * u[1], u[2] * u[2], u[0] * u[1], u[1] * u[2],
-      u[2] * u[0], u[0], u[1], u[2], 1.0 };
+    const double mono[10] = { u[0] * u[0],
+      u[1] * u[1],
+      u[2] * u[2],
+      u[0] * u[1],
+      u[1] * u[2],
+      u[2] * u[0],
+      u[0],
+      u[1],
+      u[2],
+      1.0 };
     // t = n^T G with the gradient rows G: d/dx = (2x, 0, 0, y, 0, z, 1, 0, 0, 0), etc.
-    const double t[10] = { 2 * u[0] * nl[0], 2 * u[1] * nl[1], 2 * u[2] * nl[2],
-      u[1] * nl[0] + u[0] * nl[1], u[2] * nl[1] + u[1] * nl[2], u[2] * nl[0] + u[0] * nl[2],
-      nl[0], nl[1], nl[2], 0.0 };
+    const double t[10] = { 2 * u[0] * nl[0],
+      2 * u[1] * nl[1],
+      2 * u[2] * nl[2],
+      u[1] * nl[0] + u[0] * nl[1],
+      u[2] * nl[1] + u[1] * nl[2],
+      u[2] * nl[0] + u[0] * nl[2],
+      nl[0],
+      nl[1],
+      nl[2],
+      0.0 };
     const double sw = std::sqrt(w);
     const double swl = std::sqrt(w * lambda);
     for (int i = 0; i < 10; ++i)
@@ -522,7 +548,8 @@ void FitContext::Fit(const Cell& cell, CellResult& out, Scratch& scratch) const
   // polynomial fits exactly (a plane through coplanar points with their normals) make M
   // singular, the exact fit spanning its null space: a relative 1e-10 ridge keeps the
   // solve regular, and the normalisation then picks that null vector.
-  auto solve = [weightSum](const auto& mat, const auto& vec, auto& solution) {
+  auto solve = [weightSum](const auto& mat, const auto& vec, auto& solution)
+  {
     using Vec = typename std::decay<decltype(vec)>::type;
     using Mat = typename std::decay<decltype(mat)>::type;
     Mat regular = mat;
@@ -636,7 +663,8 @@ void FitContext::Fit(const Cell& cell, CellResult& out, Scratch& scratch) const
   std::fill(node.Coefficients, node.Coefficients + 10, 0.0);
   if (!useLinear)
   {
-    const double a[3][3] = { { q[0], 0.5 * q[3], 0.5 * q[5] }, { 0.5 * q[3], q[1], 0.5 * q[4] },
+    const double a[3][3] = { { q[0], 0.5 * q[3], 0.5 * q[5] },
+      { 0.5 * q[3], q[1], 0.5 * q[4] },
       { 0.5 * q[5], 0.5 * q[4], q[2] } };
     double world[3][3];
     for (int i = 0; i < 3; ++i)
@@ -701,7 +729,8 @@ struct FitCells
   std::vector<CellResult>& Results;
   vtkSMPThreadLocal<Scratch> Local;
 
-  FitCells(const FitContext& context, const std::vector<Cell>& cells,
+  FitCells(const FitContext& context,
+    const std::vector<Cell>& cells,
     std::vector<CellResult>& results)
     : Context(context)
     , Cells(cells)
@@ -725,20 +754,26 @@ struct FitCells
 /// definition: F = sum w_i f_i / sum w_i, grad = sum w_i grad f_i / sum w_i, with
 /// w_i = BSplineWeight(|p - c_i|, 1.5 R_i)); per point the Taubin distance |F|/|grad|.
 /// `distance` is -1 where no leaf covers the point.
-void BlendedDistances(const std::vector<vtkSLIMNode>& nodes, const std::vector<vtkIdType>& leaves,
-  const double* points, vtkIdType numPoints, const MortonIndex& index,
+void BlendedDistances(const std::vector<vtkSLIMNode>& nodes,
+  const std::vector<vtkIdType>& leaves,
+  const double* points,
+  vtkIdType numPoints,
+  const MortonIndex& index,
   std::vector<double>& distance)
 {
   // PASS 1: the points each leaf covers, in parallel.
   const vtkIdType numLeaves = static_cast<vtkIdType>(leaves.size());
   std::vector<std::vector<vtkIdType>> covered(leaves.size());
-  vtkSMPTools::For(0, numLeaves, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
+  vtkSMPTools::For(0,
+    numLeaves,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const vtkSLIMNode& node = nodes[leaves[i]];
-      index.FindPointsWithinRadius(BlendFactor * node.Radius, node.Center, covered[i]);
-    }
-  });
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const vtkSLIMNode& node = nodes[leaves[i]];
+        index.FindPointsWithinRadius(BlendFactor * node.Radius, node.Center, covered[i]);
+      }
+    });
   // PASS 2: invert to per-point leaf lists in leaf order (count, prefix sum, fill). The
   // serial fill keeps the order, hence the sums, independent of the thread count.
   std::vector<vtkIdType> offsets(static_cast<size_t>(numPoints) + 1, 0);
@@ -764,27 +799,30 @@ void BlendedDistances(const std::vector<vtkSLIMNode>& nodes, const std::vector<v
   }
   // PASS 3: blend per point, in parallel.
   distance.assign(static_cast<size_t>(numPoints), -1.0);
-  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType p = begin; p < end; ++p)
+  vtkSMPTools::For(0,
+    numPoints,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const double* x = points + 3 * p;
-      vtkSLIMBlendAccumulator acc;
-      for (vtkIdType k = offsets[p]; k < offsets[p + 1]; ++k)
+      for (vtkIdType p = begin; p < end; ++p)
       {
-        const vtkSLIMNode& node = nodes[leaves[byPoint[k]]];
-        const double s = BlendFactor * node.Radius;
-        acc.Add<vtkSLIMBlendAccumulator::Terms::Blended>(
-          node.Center, s, s * s, node.Coefficients, x);
+        const double* x = points + 3 * p;
+        vtkSLIMBlendAccumulator acc;
+        for (vtkIdType k = offsets[p]; k < offsets[p + 1]; ++k)
+        {
+          const vtkSLIMNode& node = nodes[leaves[byPoint[k]]];
+          const double s = BlendFactor * node.Radius;
+          acc.Add<vtkSLIMBlendAccumulator::Terms::Blended>(
+            node.Center, s, s * s, node.Coefficients, x);
+        }
+        if (acc.Inside())
+        {
+          // |F| / |grad| = |sum w f| / |sum w grad f|: the weight sum cancels.
+          const double* grad = acc.G;
+          const double gl = std::sqrt(grad[0] * grad[0] + grad[1] * grad[1] + grad[2] * grad[2]);
+          distance[p] = gl > 0 ? std::abs(acc.FW) / gl : std::numeric_limits<double>::infinity();
+        }
       }
-      if (acc.Inside())
-      {
-        // |F| / |grad| = |sum w f| / |sum w grad f|: the weight sum cancels.
-        const double* grad = acc.G;
-        const double gl = std::sqrt(grad[0] * grad[0] + grad[1] * grad[1] + grad[2] * grad[2]);
-        distance[p] = gl > 0 ? std::abs(acc.FW) / gl : std::numeric_limits<double>::infinity();
-      }
-    }
-  });
+    });
 }
 } // namespace
 
@@ -819,8 +857,9 @@ void vtkSLIMFitter::ResetResults()
 }
 
 //------------------------------------------------------------------------------
-int vtkSLIMFitter::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkSLIMFitter::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   this->ResetResults();
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
@@ -855,18 +894,22 @@ int vtkSLIMFitter::RequestData(
   }
   if (normals->GetNumberOfComponents() != 3 || normals->GetNumberOfTuples() != numPoints)
   {
-    vtkErrorMacro("The point array '" << (normals->GetName() ? normals->GetName() : "")
-                                      << "' has " << normals->GetNumberOfComponents()
-                                      << " components and " << normals->GetNumberOfTuples()
-                                      << " tuples; expected 3 and " << numPoints << ".");
+    vtkErrorMacro("The point array '" << (normals->GetName() ? normals->GetName() : "") << "' has "
+                                      << normals->GetNumberOfComponents() << " components and "
+                                      << normals->GetNumberOfTuples() << " tuples; expected 3 and "
+                                      << numPoints << ".");
     return 1;
   }
 
   // Copy to contiguous doubles, check finiteness, normalize the normals.
   std::vector<double> points(static_cast<size_t>(3 * numPoints));
   std::vector<double> unitNormals(static_cast<size_t>(3 * numPoints));
-  double bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
-    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  double bounds[6] = { VTK_DOUBLE_MAX,
+    -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX,
+    -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX,
+    -VTK_DOUBLE_MAX };
   for (vtkIdType i = 0; i < numPoints; ++i)
   {
     double* p = points.data() + 3 * i;
@@ -891,8 +934,7 @@ int vtkSLIMFitter::RequestData(
       bounds[2 * k + 1] = std::max(bounds[2 * k + 1], p[k]);
     }
   }
-  const double extent[3] = { bounds[1] - bounds[0], bounds[3] - bounds[2],
-    bounds[5] - bounds[4] };
+  const double extent[3] = { bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] };
   const double diagonal =
     std::sqrt(extent[0] * extent[0] + extent[1] * extent[1] + extent[2] * extent[2]);
   const double maxExtent = std::max(extent[0], std::max(extent[1], extent[2]));
@@ -915,44 +957,53 @@ int vtkSLIMFitter::RequestData(
   {
     const double divisions = std::ldexp(1.0, ctx.KeyLevel);
     const uint32_t last = (1u << ctx.KeyLevel) - 1u;
-    vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
+    vtkSMPTools::For(0,
+      numPoints,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        for (int k = 0; k < 3; ++k)
+        for (vtkIdType i = begin; i < end; ++i)
         {
-          const double t = std::floor((points[3 * i + k] - ctx.Origin[k]) / ctx.Side * divisions);
-          keys[3 * i + k] = t <= 0 ? 0u : std::min(last, static_cast<uint32_t>(t));
+          for (int k = 0; k < 3; ++k)
+          {
+            const double t = std::floor((points[3 * i + k] - ctx.Origin[k]) / ctx.Side * divisions);
+            keys[3 * i + k] = t <= 0 ? 0u : std::min(last, static_cast<uint32_t>(t));
+          }
         }
-      }
-    });
+      });
   }
   // Reorder the points along the Morton curve of their finest cells (ties by id, a
   // total order: deterministic), so that the points of a ball sit close in memory.
   std::vector<uint64_t> codes;
   {
     std::vector<std::pair<uint64_t, vtkIdType>> order(static_cast<size_t>(numPoints));
-    vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
+    vtkSMPTools::For(0,
+      numPoints,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        order[i] = std::make_pair(MortonIndex::Interleave(&keys[3 * i], ctx.KeyLevel), i);
-      }
-    });
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          order[i] = std::make_pair(MortonIndex::Interleave(&keys[3 * i], ctx.KeyLevel), i);
+        }
+      });
     vtkSMPTools::Sort(order.begin(), order.end());
     std::vector<double> sortedPoints(points.size());
     std::vector<double> sortedNormals(unitNormals.size());
     std::vector<uint32_t> sortedKeys(keys.size());
-    vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
+    vtkSMPTools::For(0,
+      numPoints,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        const vtkIdType from = order[i].second;
-        for (int k = 0; k < 3; ++k)
+        for (vtkIdType i = begin; i < end; ++i)
         {
-          sortedPoints[3 * i + k] = points[3 * from + k];
-          sortedNormals[3 * i + k] = unitNormals[3 * from + k];
-          sortedKeys[3 * i + k] = keys[3 * from + k];
+          const vtkIdType from = order[i].second;
+          for (int k = 0; k < 3; ++k)
+          {
+            sortedPoints[3 * i + k] = points[3 * from + k];
+            sortedNormals[3 * i + k] = unitNormals[3 * from + k];
+            sortedKeys[3 * i + k] = keys[3 * from + k];
+          }
         }
-      }
-    });
+      });
     points.swap(sortedPoints);
     unitNormals.swap(sortedNormals);
     keys.swap(sortedKeys);
@@ -1003,8 +1054,7 @@ int vtkSLIMFitter::RequestData(
       const vtkIdType end = std::min(numCells, begin + CellsPerChunk);
       vtkSMPTools::For(begin, end, functor);
       // Progress: half by level, half by the share of points finished.
-      const double levelDone =
-        (level + static_cast<double>(end) / static_cast<double>(numCells)) /
+      const double levelDone = (level + static_cast<double>(end) / static_cast<double>(numCells)) /
         (this->MaximumDepth + 1);
       this->UpdateProgress(fitShare * std::min(1.0, 0.5 * levelDone + 0.5 * (1.0 - remaining)));
       if (this->GetAbortExecute())
@@ -1103,8 +1153,7 @@ void vtkSLIMFitter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NormalWeight: " << this->NormalWeight << "\n";
   os << indent << "Regularization: " << this->Regularization << "\n";
   os << indent << "BoundingBoxPadding: " << this->BoundingBoxPadding << "\n";
-  os << indent << "StopAtDataResolution: " << (this->StopAtDataResolution ? "On" : "Off")
-     << "\n";
+  os << indent << "StopAtDataResolution: " << (this->StopAtDataResolution ? "On" : "Off") << "\n";
   os << indent << "ComputeBlendedError: " << (this->ComputeBlendedError ? "On" : "Off") << "\n";
   os << indent << "BlendedRMSError: " << this->BlendedRMSError << "\n";
   os << indent << "BlendedMaximumError: " << this->BlendedMaximumError << "\n";

@@ -100,9 +100,9 @@ public:
   /** Polynomial degrees the fitter may use for a node. */
   enum DegreePolicies
   {
-    ADAPTIVE = 0,  ///< linear where accurate enough, else quadratic (SLIM's "low degree")
-    LINEAR = 1,    ///< planes only
-    QUADRATIC = 2  ///< quadrics only
+    ADAPTIVE = 0, ///< linear where accurate enough, else quadratic (SLIM's "low degree")
+    LINEAR = 1,   ///< planes only
+    QUADRATIC = 2 ///< quadrics only
   };
 
   ///@{

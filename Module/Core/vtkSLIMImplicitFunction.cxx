@@ -148,7 +148,7 @@ void vtkSLIMImplicitFunction::SelectNodes(std::vector<vtkIdType>& ids)
     {
       vtkNew<vtkSLIMTreeCut> cut;
       cut->SetTree(this->Tree);
-      cut->SetMode(this->NodeSelection == LEVEL ? vtkSLIMTreeCut::LEVEL
+      cut->SetMode(this->NodeSelection == LEVEL    ? vtkSLIMTreeCut::LEVEL
           : this->NodeSelection == ERROR_THRESHOLD ? vtkSLIMTreeCut::ERROR_THRESHOLD
                                                    : vtkSLIMTreeCut::LEAVES);
       cut->SetLevel(std::max(this->Level, 0));
@@ -229,8 +229,10 @@ bool vtkSLIMImplicitFunction::GetTreeOriented()
 }
 
 //------------------------------------------------------------------------------
-bool vtkSLIMImplicitFunction::Evaluate(
-  const double x[3], double& value, double blendedGradient[3], double& weightSum) const
+bool vtkSLIMImplicitFunction::Evaluate(const double x[3],
+  double& value,
+  double blendedGradient[3],
+  double& weightSum) const
 {
   const vtkSLIMSupportIndex& index = this->Internals->Index;
   vtkSLIMBlendAccumulator acc;
@@ -242,9 +244,8 @@ bool vtkSLIMImplicitFunction::Evaluate(
     acc.BlendedGradient(blendedGradient);
     return true;
   }
-  const vtkSLIMSupportIndex::Index j = this->OutsideMode == OUTSIDE_NEAREST_NODE
-    ? index.FindNearest(x)
-    : vtkSLIMSupportIndex::NoNode;
+  const vtkSLIMSupportIndex::Index j =
+    this->OutsideMode == OUTSIDE_NEAREST_NODE ? index.FindNearest(x) : vtkSLIMSupportIndex::NoNode;
   if (j == vtkSLIMSupportIndex::NoNode)
   {
     value = this->OutsideValue;
@@ -259,8 +260,9 @@ bool vtkSLIMImplicitFunction::Evaluate(
 }
 
 //------------------------------------------------------------------------------
-void vtkSLIMImplicitFunction::EvaluateWithGradient(
-  const double x[3], double& value, double gradient[3]) const
+void vtkSLIMImplicitFunction::EvaluateWithGradient(const double x[3],
+  double& value,
+  double gradient[3]) const
 {
   vtkSLIMBlendAccumulator acc;
   this->Internals->Index.Accumulate<Terms::Exact>(x, acc);
@@ -301,23 +303,27 @@ namespace
 {
 struct BatchWorker
 {
-  template <typename InArray, typename OutArray>
+  template<typename InArray, typename OutArray>
   void operator()(InArray* input, OutArray* output, const vtkSLIMImplicitFunction* self) const
   {
     const vtkIdType n = input->GetNumberOfTuples();
-    vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-      const auto in = vtk::DataArrayTupleRange<3>(input, begin, end);
-      auto out = vtk::DataArrayValueRange<1>(output, begin, end);
-      auto o = out.begin();
-      for (const auto tuple : in)
+    vtkSMPTools::For(0,
+      n,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        const double x[3] = { static_cast<double>(tuple[0]), static_cast<double>(tuple[1]),
-          static_cast<double>(tuple[2]) };
-        double value, g[3], w;
-        self->Evaluate(x, value, g, w);
-        *o++ = value;
-      }
-    });
+        const auto in = vtk::DataArrayTupleRange<3>(input, begin, end);
+        auto out = vtk::DataArrayValueRange<1>(output, begin, end);
+        auto o = out.begin();
+        for (const auto tuple : in)
+        {
+          const double x[3] = { static_cast<double>(tuple[0]),
+            static_cast<double>(tuple[1]),
+            static_cast<double>(tuple[2]) };
+          double value, g[3], w;
+          self->Evaluate(x, value, g, w);
+          *o++ = value;
+        }
+      });
   }
 };
 } // namespace
@@ -369,12 +375,12 @@ void vtkSLIMImplicitFunction::PrintSelf(ostream& os, vtkIndent indent)
   }
   os << "\n";
   os << indent << "BlendRadiusFactor: " << this->BlendRadiusFactor << "\n";
-  os << indent << "OutsideMode: "
-     << (this->OutsideMode == OUTSIDE_CONSTANT ? "Constant" : "NearestNode") << "\n";
+  os << indent
+     << "OutsideMode: " << (this->OutsideMode == OUTSIDE_CONSTANT ? "Constant" : "NearestNode")
+     << "\n";
   os << indent << "OutsideValue: " << this->OutsideValue << "\n";
   const vtkInternals& I = *this->Internals;
   os << indent << "Index: " << I.Index.GetTreeIds().size() << " selected nodes, "
-     << I.Index.GetNumberOfRadiusClasses() << " radius classes, "
-     << I.Index.GetNumberOfBVHNodes() << " BVH nodes"
-     << (I.BuildTime.load() ? "" : " (not built)") << "\n";
+     << I.Index.GetNumberOfRadiusClasses() << " radius classes, " << I.Index.GetNumberOfBVHNodes()
+     << " BVH nodes" << (I.BuildTime.load() ? "" : " (not built)") << "\n";
 }

@@ -182,7 +182,10 @@ public:
    * when x lies in some support (weightSum > 0); otherwise value and gradient follow
    * OutsideMode and weightSum is 0. Thread safe after BuildIndex().
    */
-  bool Evaluate(const double x[3], double& value, double blendedGradient[3], double& weightSum) const;
+  bool Evaluate(const double x[3],
+    double& value,
+    double blendedGradient[3],
+    double& weightSum) const;
 
   /** F(x) and its exact gradient. Thread safe after BuildIndex(). */
   void EvaluateWithGradient(const double x[3], double& value, double gradient[3]) const;

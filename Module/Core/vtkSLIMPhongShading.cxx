@@ -38,8 +38,7 @@ inline double Sign(double x)
 } // namespace
 
 //------------------------------------------------------------------------------
-void vtkSLIMPhongShading::TransformPoint(
-  const vtkMatrix4x4* m, const double in[4], double out[4])
+void vtkSLIMPhongShading::TransformPoint(const vtkMatrix4x4* m, const double in[4], double out[4])
 {
   for (int r = 0; r < 4; ++r)
   {
@@ -93,8 +92,8 @@ void vtkSLIMPhongShading::Shade(const double n[3], const double p[3], double rgb
         }
         const double distance = vtkMath::Norm(dir);
         vtkMath::Normalize(dir);
-        attenuation =
-          1.0 / (l.Attenuation[0] + l.Attenuation[1] * distance + l.Attenuation[2] * distance * distance);
+        attenuation = 1.0 /
+          (l.Attenuation[0] + l.Attenuation[1] * distance + l.Attenuation[2] * distance * distance);
         if (l.ConeAngle < 90.0)
         {
           const double coneDot = Dot(dir, l.Direction);
@@ -122,8 +121,11 @@ void vtkSLIMPhongShading::Shade(const double n[3], const double p[3], double rgb
 }
 
 //------------------------------------------------------------------------------
-void vtkSLIMPhongShading::Configure(vtkRenderer* renderer, vtkProperty* prop,
-  vtkCamera* camera, const double normalMatrix[3][3], vtkMatrix4x4* mv)
+void vtkSLIMPhongShading::Configure(vtkRenderer* renderer,
+  vtkProperty* prop,
+  vtkCamera* camera,
+  const double normalMatrix[3][3],
+  vtkMatrix4x4* mv)
 {
   // Lights, with vtkOpenGLRenderer::UpdateLights' complexity rules.
   std::vector<vtkSmartPointer<vtkLight>> on;
@@ -140,8 +142,7 @@ void vtkSLIMPhongShading::Configure(vtkRenderer* renderer, vtkProperty* prop,
         on.emplace_back(light);
         complexity = std::max(complexity, 1);
       }
-      if (complexity == 1 &&
-        (on.size() > 1 || light->GetLightType() != VTK_LIGHT_TYPE_HEADLIGHT))
+      if (complexity == 1 && (on.size() > 1 || light->GetLightType() != VTK_LIGHT_TYPE_HEADLIGHT))
       {
         complexity = 2;
       }

@@ -34,8 +34,11 @@ public:
    * Lights and material for `renderer` (may be null), `prop` and `camera`;
    * normalMatrix is the inverse transpose of modelView's 3x3 (vtkOpenGLCamera).
    */
-  void Configure(vtkRenderer* renderer, vtkProperty* prop, vtkCamera* camera,
-    const double normalMatrix[3][3], vtkMatrix4x4* modelView);
+  void Configure(vtkRenderer* renderer,
+    vtkProperty* prop,
+    vtkCamera* camera,
+    const double normalMatrix[3][3],
+    vtkMatrix4x4* modelView);
 
   /// The light complexity of the fragment shader (0 to 3), once configured.
   int GetLightComplexity() const { return this->Complexity; }

@@ -24,7 +24,7 @@ namespace vtkSLIMQuadric
 constexpr int NumberOfCoefficients = 10;
 
 /// f(x) for local coordinates x.
-template <typename T, typename C>
+template<typename T, typename C>
 inline T Evaluate(const C* a, const T x[3])
 {
   return a[0] * x[0] * x[0] + a[1] * x[1] * x[1] + a[2] * x[2] * x[2] + a[3] * x[0] * x[1] +
@@ -32,7 +32,7 @@ inline T Evaluate(const C* a, const T x[3])
 }
 
 /// grad f(x) for local coordinates x.
-template <typename T, typename C>
+template<typename T, typename C>
 inline void Gradient(const C* a, const T x[3], T g[3])
 {
   g[0] = 2 * a[0] * x[0] + a[3] * x[1] + a[5] * x[2] + a[6];
@@ -41,7 +41,7 @@ inline void Gradient(const C* a, const T x[3], T g[3])
 }
 
 /// Polynomial degree actually used by the coefficients (0, 1 or 2).
-template <typename C>
+template<typename C>
 inline int Degree(const C* a)
 {
   for (int i = 0; i < 6; ++i)
@@ -58,7 +58,7 @@ inline int Degree(const C* a)
  * Coefficients of f(o + t d) = A t^2 + B t + C along a ray with local origin o and
  * direction d.
  */
-template <typename T, typename C>
+template<typename T, typename C>
 inline void RayPolynomial(const C* a, const T o[3], const T d[3], T& A, T& B, T& Cc)
 {
   A = a[0] * d[0] * d[0] + a[1] * d[1] * d[1] + a[2] * d[2] * d[2] + a[3] * d[0] * d[1] +
@@ -74,7 +74,7 @@ inline void RayPolynomial(const C* a, const T o[3], const T d[3], T& A, T& B, T&
  * cancellation (the q = -(B + sign(B) sqrt(disc))/2 form); the linear case when A is
  * negligible against the other terms over the ray span `scale`. Returns the count.
  */
-template <typename T>
+template<typename T>
 inline int SolveQuadratic(T A, T B, T C, T scale, T roots[2])
 {
   const T tiny = T(1e-12);
@@ -112,7 +112,7 @@ inline int SolveQuadratic(T A, T B, T C, T scale, T roots[2])
  * radius, e.g. 1.5 R): the quadratic B-spline of u = 1.5 d / s, which is C1 and
  * reaches 0 continuously at d = s. Value 0.75 at the centre.
  */
-template <typename T>
+template<typename T>
 inline T BSplineWeight(T d, T s)
 {
   const T u = T(1.5) * d / s;
@@ -132,7 +132,7 @@ inline T BSplineWeight(T d, T s)
  * d/dd of BSplineWeight(d, s) (for exact gradients of the blend), divided by d so that
  * grad w = BSplineWeightDerivativeOverD(d, s) * (x - c) stays finite at the centre.
  */
-template <typename T>
+template<typename T>
 inline T BSplineWeightDerivativeOverD(T d, T s)
 {
   const T k = T(1.5) / s;

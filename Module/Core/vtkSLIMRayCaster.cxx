@@ -93,9 +93,16 @@ struct RayHit
  * supports, so there are no false hits where the weight sum is 0. Returns whether a hit
  * was found. Thread safe (the index is const).
  */
-bool IntersectRay(const vtkSLIMSupportIndex& index, const double origin[3],
-  const double direction[3], double tMin, double tMax, double stepFactor, double tolerance,
-  bool plusToMinusOnly, RayWorkspace& ws, RayHit& hit)
+bool IntersectRay(const vtkSLIMSupportIndex& index,
+  const double origin[3],
+  const double direction[3],
+  double tMin,
+  double tMax,
+  double stepFactor,
+  double tolerance,
+  bool plusToMinusOnly,
+  RayWorkspace& ws,
+  RayHit& hit)
 {
   const std::vector<vtkSLIMBlendNode>& nodes = index.GetNodes();
   hit.NumberOfEvaluations = 0;
@@ -109,8 +116,13 @@ bool IntersectRay(const vtkSLIMSupportIndex& index, const double origin[3],
   // PASS 1: the supports the ray crosses, clipped to [tMin, tMax], in entry order, each
   // with its node polynomial restricted to the ray.
   ws.Supports.clear();
-  index.ForEachSphereOnRay(o, dir, tMin, tMax, ws.Stack,
-    [&](NodeIndex idx, double t0, double t1, const double oc[3]) {
+  index.ForEachSphereOnRay(o,
+    dir,
+    tMin,
+    tMax,
+    ws.Stack,
+    [&](NodeIndex idx, double t0, double t1, const double oc[3])
+    {
       RaySupport s;
       s.T0 = t0;
       s.T1 = t1;
@@ -122,16 +134,18 @@ bool IntersectRay(const vtkSLIMSupportIndex& index, const double origin[3],
   {
     return false;
   }
-  std::sort(ws.Supports.begin(), ws.Supports.end(), [](const RaySupport& a, const RaySupport& b) {
-    return a.T0 < b.T0 || (a.T0 == b.T0 && a.Node < b.Node);
-  });
+  std::sort(ws.Supports.begin(),
+    ws.Supports.end(),
+    [](const RaySupport& a, const RaySupport& b)
+    { return a.T0 < b.T0 || (a.T0 == b.T0 && a.Node < b.Node); });
 
   const std::vector<RaySupport>& S = ws.Supports;
   std::vector<unsigned int>& active = ws.Active;
   // F on the ray from the active supports, which include every support that meets the
   // current step. NaN where no support contains the point (cannot happen inside an
   // interval of the union, but keeps a rounding corner from faking a crossing).
-  auto eval = [&](double t, double& w, double* grad) -> double {
+  auto eval = [&](double t, double& w, double* grad) -> double
+  {
     ++hit.NumberOfEvaluations;
     const double x[3] = { o[0] + t * dir[0], o[1] + t * dir[1], o[2] + t * dir[2] };
     vtkSLIMBlendAccumulator acc;
@@ -160,13 +174,15 @@ bool IntersectRay(const vtkSLIMSupportIndex& index, const double origin[3],
     w = acc.W;
     return acc.Inside() ? acc.Value() : std::numeric_limits<double>::quiet_NaN();
   };
-  auto value = [&](double t) {
+  auto value = [&](double t)
+  {
     double w;
     return eval(t, w, nullptr);
   };
   // Range of the node quadratics over [a, b] (each over its part of it): F, their
   // weighted mean, lies in [lo, hi].
-  auto bound = [&](double a, double b, double& lo, double& hi) {
+  auto bound = [&](double a, double b, double& lo, double& hi)
+  {
     lo = Infinity;
     hi = -Infinity;
     for (unsigned int k : active)
@@ -193,9 +209,8 @@ bool IntersectRay(const vtkSLIMSupportIndex& index, const double origin[3],
       }
     }
   };
-  auto crosses = [plusToMinusOnly](double f0, double f1) {
-    return (f0 > 0.0 && f1 <= 0.0) || (!plusToMinusOnly && f0 < 0.0 && f1 >= 0.0);
-  };
+  auto crosses = [plusToMinusOnly](double f0, double f1)
+  { return (f0 > 0.0 && f1 <= 0.0) || (!plusToMinusOnly && f0 < 0.0 && f1 >= 0.0); };
   // Bracket of the first crossing in [a, b] with known end values, or false. A sign
   // change is narrowed toward its first half; without one, both halves are searched
   // where the bounds allow a hidden pair, down to `depth` levels.
@@ -204,8 +219,9 @@ bool IntersectRay(const vtkSLIMSupportIndex& index, const double origin[3],
     double A, FA, B, FB;
   };
   // (a generic lambda that receives itself: recursion without std::function's allocation)
-  auto search = [&](auto& self, double a, double fa, double b, double fb, int depth,
-                  Bracket& out) -> bool {
+  auto search =
+    [&](auto& self, double a, double fa, double b, double fb, int depth, Bracket& out) -> bool
+  {
     double lo, hi;
     bound(a, b, lo, hi);
     if (lo > 0.0 || hi < 0.0)
@@ -248,7 +264,8 @@ bool IntersectRay(const vtkSLIMSupportIndex& index, const double origin[3],
   const size_t n = S.size();
   size_t next = 0;
   double segEnd = -Infinity;
-  auto admit = [&](double t) {
+  auto admit = [&](double t)
+  {
     while (next < n && S[next].T0 <= t)
     {
       active.push_back(static_cast<unsigned int>(next));
@@ -257,7 +274,8 @@ bool IntersectRay(const vtkSLIMSupportIndex& index, const double origin[3],
     }
   };
   // Drop the supports that end at or before t; return the smallest R of the others.
-  auto prune = [&](double t) {
+  auto prune = [&](double t)
+  {
     double rMin = Infinity;
     size_t keep = 0;
     for (size_t k = 0; k < active.size(); ++k)
@@ -424,7 +442,8 @@ void vtkSLIMRayCaster::SetImplicitFunction(vtkSLIMImplicitFunction* f)
 {
   if (!f)
   {
-    vtkErrorMacro("SetImplicitFunction: the implicit function cannot be null; kept the current one");
+    vtkErrorMacro(
+      "SetImplicitFunction: the implicit function cannot be null; kept the current one");
     return;
   }
   if (f == this->ImplicitFunction)
@@ -490,7 +509,8 @@ vtkMTimeType vtkSLIMRayCaster::GetMTime()
 {
   vtkMTimeType t = std::max(this->Superclass::GetMTime(), this->ImplicitFunction->GetMTime());
   for (vtkObject* o : { static_cast<vtkObject*>(this->Camera),
-         static_cast<vtkObject*>(this->Property), static_cast<vtkObject*>(this->Renderer) })
+         static_cast<vtkObject*>(this->Property),
+         static_cast<vtkObject*>(this->Renderer) })
   {
     if (o)
     {
@@ -523,8 +543,9 @@ int vtkSLIMRayCaster::FillInputPortInformation(int, vtkInformation* info)
 }
 
 //------------------------------------------------------------------------------
-int vtkSLIMRayCaster::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkSLIMRayCaster::RequestInformation(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   const int w = std::max(1, this->ImageSize[0]);
@@ -539,8 +560,9 @@ int vtkSLIMRayCaster::RequestInformation(
 }
 
 //------------------------------------------------------------------------------
-int vtkSLIMRayCaster::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkSLIMRayCaster::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
@@ -584,7 +606,9 @@ int vtkSLIMRayCaster::RequestData(
   {
     this->Renderer->GetBackground(background);
   }
-  const unsigned char bg[3] = { ToByte(background[0]), ToByte(background[1]), ToByte(background[2]) };
+  const unsigned char bg[3] = {
+    ToByte(background[0]), ToByte(background[1]), ToByte(background[2])
+  };
   for (int c = 0; c < 3; ++c)
   {
     colors->FillComponent(c, bg[c]);
@@ -612,7 +636,8 @@ int vtkSLIMRayCaster::RequestData(
     return 1;
   }
   const double diag = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) + (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
 
   // PASS 2: camera matrices.
   vtkSmartPointer<vtkCamera> camera = this->Camera;
@@ -624,15 +649,17 @@ int vtkSLIMRayCaster::RequestData(
   {
     // Frame the supports from +z, as vtkRenderer::ResetCamera does with a 30 degree angle.
     camera = vtkSmartPointer<vtkCamera>::New();
-    const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
-      0.5 * (bounds[4] + bounds[5]) };
+    const double centre[3] = {
+      0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5])
+    };
     const double radius = 0.5 * diag;
     const double distance = radius / std::sin(vtkMath::RadiansFromDegrees(15.0));
     camera->SetFocalPoint(centre);
     camera->SetPosition(centre[0], centre[1], centre[2] + distance);
     camera->SetViewUp(0, 1, 0);
     camera->SetViewAngle(30.0);
-    camera->SetClippingRange(std::max(1e-3 * radius, distance - 1.01 * radius), distance + 1.01 * radius);
+    camera->SetClippingRange(
+      std::max(1e-3 * radius, distance - 1.01 * radius), distance + 1.01 * radius);
   }
   const double aspect = static_cast<double>(w) / h;
   vtkNew<vtkMatrix4x4> inverse;
@@ -681,81 +708,85 @@ int vtkSLIMRayCaster::RequestData(
   float* normalPtr = normal->GetPointer(0);
   unsigned char* maskPtr = mask->GetPointer(0);
   unsigned char* colorPtr = colors->GetPointer(0);
-  vtkSMPTools::For(0, h, 1, [&](vtkIdType rowBegin, vtkIdType rowEnd) {
-    RayWorkspace& ws = workspaces.Local();
-    vtkIdType& localHits = hits.Local();
-    vtkIdType& localEvals = evaluations.Local();
-    RayHit hit;
-    for (vtkIdType j = rowBegin; j < rowEnd; ++j)
+  vtkSMPTools::For(0,
+    h,
+    1,
+    [&](vtkIdType rowBegin, vtkIdType rowEnd)
     {
-      for (int i = 0; i < w; ++i)
+      RayWorkspace& ws = workspaces.Local();
+      vtkIdType& localHits = hits.Local();
+      vtkIdType& localEvals = evaluations.Local();
+      RayHit hit;
+      for (vtkIdType j = rowBegin; j < rowEnd; ++j)
       {
-        const double ndc[2] = { (i + 0.5) / w * 2.0 - 1.0, (j + 0.5) / h * 2.0 - 1.0 };
-        double p0[4] = { ndc[0], ndc[1], -1.0, 1.0 }, p1[4] = { ndc[0], ndc[1], 1.0, 1.0 };
-        double n0[4], n1[4];
-        vtkSLIMPhongShading::TransformPoint(inverse, p0, n0);
-        vtkSLIMPhongShading::TransformPoint(inverse, p1, n1);
-        double origin[3], dir[3];
-        for (int c = 0; c < 3; ++c)
+        for (int i = 0; i < w; ++i)
         {
-          origin[c] = n0[c] / n0[3];
-          dir[c] = n1[c] / n1[3] - origin[c];
-        }
-        const double length = vtkMath::Normalize(dir);
-        if (!(length > 0.0))
-        {
-          continue;
-        }
-        const bool found = IntersectRay(
-          index, origin, dir, 0.0, length, stepFactor, tolerance, oriented, ws, hit);
-        localEvals += hit.NumberOfEvaluations;
-        if (!found)
-        {
-          continue;
-        }
-        ++localHits;
-        const vtkIdType pixel = j * w + i;
-        double nw[3] = { hit.Gradient[0], hit.Gradient[1], hit.Gradient[2] };
-        if (!(vtkMath::Normalize(nw) > 0.0))
-        {
-          nw[0] = -dir[0];
-          nw[1] = -dir[1];
-          nw[2] = -dir[2];
-        }
-        depthPtr[pixel] = static_cast<float>(
-          parallel ? hit.T : std::sqrt(vtkMath::Distance2BetweenPoints(hit.Position, eye)));
-        for (int c = 0; c < 3; ++c)
-        {
-          positionPtr[3 * pixel + c] = static_cast<float>(hit.Position[c]);
-          normalPtr[3 * pixel + c] = static_cast<float>(nw[c]);
-        }
-        maskPtr[pixel] = 1;
-        // Two-sided lighting: the shading normal faces the eye.
-        double ns[3] = { nw[0], nw[1], nw[2] };
-        if (vtkMath::Dot(ns, dir) > 0.0)
-        {
-          ns[0] = -ns[0];
-          ns[1] = -ns[1];
-          ns[2] = -ns[2];
-        }
-        double nvc[3];
-        for (int r = 0; r < 3; ++r)
-        {
-          nvc[r] = vtkMath::Dot(normalMatrix[r], ns);
-        }
-        vtkMath::Normalize(nvc);
-        const double hp[4] = { hit.Position[0], hit.Position[1], hit.Position[2], 1.0 };
-        double pvc[4];
-        vtkSLIMPhongShading::TransformPoint(mv, hp, pvc);
-        double rgb[3];
-        shading.Shade(nvc, pvc, rgb);
-        for (int c = 0; c < 3; ++c)
-        {
-          colorPtr[3 * pixel + c] = ToByte(rgb[c]);
+          const double ndc[2] = { (i + 0.5) / w * 2.0 - 1.0, (j + 0.5) / h * 2.0 - 1.0 };
+          double p0[4] = { ndc[0], ndc[1], -1.0, 1.0 }, p1[4] = { ndc[0], ndc[1], 1.0, 1.0 };
+          double n0[4], n1[4];
+          vtkSLIMPhongShading::TransformPoint(inverse, p0, n0);
+          vtkSLIMPhongShading::TransformPoint(inverse, p1, n1);
+          double origin[3], dir[3];
+          for (int c = 0; c < 3; ++c)
+          {
+            origin[c] = n0[c] / n0[3];
+            dir[c] = n1[c] / n1[3] - origin[c];
+          }
+          const double length = vtkMath::Normalize(dir);
+          if (!(length > 0.0))
+          {
+            continue;
+          }
+          const bool found =
+            IntersectRay(index, origin, dir, 0.0, length, stepFactor, tolerance, oriented, ws, hit);
+          localEvals += hit.NumberOfEvaluations;
+          if (!found)
+          {
+            continue;
+          }
+          ++localHits;
+          const vtkIdType pixel = j * w + i;
+          double nw[3] = { hit.Gradient[0], hit.Gradient[1], hit.Gradient[2] };
+          if (!(vtkMath::Normalize(nw) > 0.0))
+          {
+            nw[0] = -dir[0];
+            nw[1] = -dir[1];
+            nw[2] = -dir[2];
+          }
+          depthPtr[pixel] = static_cast<float>(
+            parallel ? hit.T : std::sqrt(vtkMath::Distance2BetweenPoints(hit.Position, eye)));
+          for (int c = 0; c < 3; ++c)
+          {
+            positionPtr[3 * pixel + c] = static_cast<float>(hit.Position[c]);
+            normalPtr[3 * pixel + c] = static_cast<float>(nw[c]);
+          }
+          maskPtr[pixel] = 1;
+          // Two-sided lighting: the shading normal faces the eye.
+          double ns[3] = { nw[0], nw[1], nw[2] };
+          if (vtkMath::Dot(ns, dir) > 0.0)
+          {
+            ns[0] = -ns[0];
+            ns[1] = -ns[1];
+            ns[2] = -ns[2];
+          }
+          double nvc[3];
+          for (int r = 0; r < 3; ++r)
+          {
+            nvc[r] = vtkMath::Dot(normalMatrix[r], ns);
+          }
+          vtkMath::Normalize(nvc);
+          const double hp[4] = { hit.Position[0], hit.Position[1], hit.Position[2], 1.0 };
+          double pvc[4];
+          vtkSLIMPhongShading::TransformPoint(mv, hp, pvc);
+          double rgb[3];
+          shading.Shade(nvc, pvc, rgb);
+          for (int c = 0; c < 3; ++c)
+          {
+            colorPtr[3 * pixel + c] = ToByte(rgb[c]);
+          }
         }
       }
-    }
-  });
+    });
   for (vtkIdType n : hits)
   {
     this->LastNumberOfHits += n;

@@ -10,11 +10,12 @@
  *
  * | array      | type              | meaning                                                  |
  * |------------|-------------------|----------------------------------------------------------|
- * | `Depth`    | float             | distance along the ray: from the eye (perspective) or from the near-plane point (parallel); NaN where no hit |
- * | `Position` | float, 3          | hit point, world coordinates (NaN where no hit)          |
- * | `Normal`   | float, 3          | normalized blended gradient sum w grad f / sum w, world (0 where no hit) |
- * | `Mask`     | unsigned char     | 1 where a ray hit the surface                             |
- * | `Colors`   | unsigned char, 3  | shaded colour, Background where no hit (active scalars)  |
+ * | `Depth`    | float             | distance along the ray: from the eye (perspective) or from the
+ * near-plane point (parallel); NaN where no hit | | `Position` | float, 3          | hit point,
+ * world coordinates (NaN where no hit)          | | `Normal`   | float, 3          | normalized
+ * blended gradient sum w grad f / sum w, world (0 where no hit) | | `Mask`     | unsigned char | 1
+ * where a ray hit the surface                             | | `Colors`   | unsigned char, 3  |
+ * shaded colour, Background where no hit (active scalars)  |
  *
  * Pixel (i, j) (row 0 at the bottom, as vtkWindowToImageFilter) shoots the ray through
  * its centre exactly as OpenGL rasterizes: NDC ((i + 0.5) / w * 2 - 1, (j + 0.5) / h * 2 - 1)
@@ -156,9 +157,11 @@ protected:
   ~vtkSLIMRayCaster() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+  int RequestInformation(vtkInformation* request,
+    vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
-  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+  int RequestData(vtkInformation* request,
+    vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
   vtkCamera* Camera = nullptr;

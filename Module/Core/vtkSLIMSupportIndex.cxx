@@ -70,8 +70,7 @@ void vtkSLIMSupportIndex::Clear()
 }
 
 //------------------------------------------------------------------------------
-void vtkSLIMSupportIndex::Build(
-  const std::vector<vtkIdType>& ids, vtkPolyData* tree, double factor)
+void vtkSLIMSupportIndex::Build(const std::vector<vtkIdType>& ids, vtkPolyData* tree, double factor)
 {
   this->Clear();
   if (ids.empty())
@@ -152,8 +151,9 @@ void vtkSLIMSupportIndex::Build(
 }
 
 //------------------------------------------------------------------------------
-void vtkSLIMSupportIndex::NearestMap::Build(
-  const std::vector<Node>& nodes, const double lo[3], const double hi[3])
+void vtkSLIMSupportIndex::NearestMap::Build(const std::vector<Node>& nodes,
+  const double lo[3],
+  const double hi[3])
 {
   const std::int64_t target = std::min(MaxNearestCells,
     std::max(MinNearestCells, NearestCellsPerNode * static_cast<std::int64_t>(nodes.size())));
@@ -170,18 +170,21 @@ void vtkSLIMSupportIndex::NearestMap::Build(
   for (int d = 0; d < 3; ++d)
   {
     this->Origin[d] = lo[d];
-    this->Dims[d] = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(extent[d] * this->InvH)));
+    this->Dims[d] =
+      std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(extent[d] * this->InvH)));
     total *= this->Dims[d];
   }
   const std::int64_t nx = this->Dims[0], ny = this->Dims[1], nz = this->Dims[2];
   this->Cells.assign(static_cast<size_t>(total), NoNode);
   std::vector<double> best(static_cast<size_t>(total), Infinity);
-  auto centre = [this](std::int64_t i, std::int64_t j, std::int64_t k, double c[3]) {
+  auto centre = [this](std::int64_t i, std::int64_t j, std::int64_t k, double c[3])
+  {
     c[0] = this->Origin[0] + (i + 0.5) * this->H;
     c[1] = this->Origin[1] + (j + 0.5) * this->H;
     c[2] = this->Origin[2] + (k + 0.5) * this->H;
   };
-  auto dist2 = [&nodes](Index n, const double c[3]) {
+  auto dist2 = [&nodes](Index n, const double c[3])
+  {
     const double* p = nodes[n].C;
     return (p[0] - c[0]) * (p[0] - c[0]) + (p[1] - c[1]) * (p[1] - c[1]) +
       (p[2] - c[2]) * (p[2] - c[2]);
@@ -193,7 +196,8 @@ void vtkSLIMSupportIndex::NearestMap::Build(
     for (int d = 0; d < 3; ++d)
     {
       ijk[d] = std::min<std::int64_t>(this->Dims[d] - 1,
-        std::max<std::int64_t>(0, static_cast<std::int64_t>((nodes[n].C[d] - this->Origin[d]) * this->InvH)));
+        std::max<std::int64_t>(
+          0, static_cast<std::int64_t>((nodes[n].C[d] - this->Origin[d]) * this->InvH)));
     }
     double c[3];
     centre(ijk[0], ijk[1], ijk[2], c);
@@ -349,8 +353,8 @@ void vtkSLIMSupportIndex::BuildGrid(GridClass& g, Index begin, Index end)
     {
       a[d] = std::max<std::int64_t>(
         0, static_cast<std::int64_t>(std::floor((sp.C[d] - sk - g.Origin[d]) * g.InvH)));
-      b[d] = std::min<std::int64_t>(
-        g.Dims[d] - 1, static_cast<std::int64_t>(std::floor((sp.C[d] + sk - g.Origin[d]) * g.InvH)));
+      b[d] = std::min<std::int64_t>(g.Dims[d] - 1,
+        static_cast<std::int64_t>(std::floor((sp.C[d] + sk - g.Origin[d]) * g.InvH)));
     }
     std::int64_t ijk[3];
     for (ijk[2] = a[2]; ijk[2] <= b[2]; ++ijk[2])
@@ -470,7 +474,8 @@ void vtkSLIMSupportIndex::SubdivideBVH(int node, int begin, int end)
   }
   const int mid = begin + (end - begin) / 2;
   const std::vector<Node>& spheres = this->Nodes;
-  std::nth_element(this->BVHItems.begin() + begin, this->BVHItems.begin() + mid,
+  std::nth_element(this->BVHItems.begin() + begin,
+    this->BVHItems.begin() + mid,
     this->BVHItems.begin() + end,
     [&spheres, axis](Index a, Index b) { return spheres[a].C[axis] < spheres[b].C[axis]; });
   const int left = static_cast<int>(this->BVH.size());

@@ -66,7 +66,7 @@ public:
 
   /// Add to `acc` every node whose blend sphere contains x (inlined: the hot path of an
   /// evaluation).
-  template <vtkSLIMBlendAccumulator::Terms terms>
+  template<vtkSLIMBlendAccumulator::Terms terms>
   void Accumulate(const double x[3], vtkSLIMBlendAccumulator& acc) const;
 
   /// The node for the value outside every support (see the class description), or NoNode
@@ -78,9 +78,13 @@ public:
    * crosses on an interval [t0, t1] of positive length within [tMin, tMax]; oc is
    * origin - centre. Spheres come in no particular order. `stack` is scratch storage.
    */
-  template <typename Visit>
-  void ForEachSphereOnRay(const double origin[3], const double direction[3], double tMin,
-    double tMax, std::vector<int>& stack, Visit&& visit) const;
+  template<typename Visit>
+  void ForEachSphereOnRay(const double origin[3],
+    const double direction[3],
+    double tMin,
+    double tMax,
+    std::vector<int>& stack,
+    Visit&& visit) const;
 
 private:
   /// Key of an empty hash slot.
@@ -149,8 +153,12 @@ private:
     return k;
   }
 
-  static bool RayBox(const BVHNode& n, const double o[3], const double inv[3],
-    const bool zero[3], double tMin, double tMax);
+  static bool RayBox(const BVHNode& n,
+    const double o[3],
+    const double inv[3],
+    const bool zero[3],
+    double tMin,
+    double tMax);
 
   void BuildGrid(GridClass& grid, Index begin, Index end);
   void BuildBVH();
@@ -226,9 +234,9 @@ inline vtkSLIMSupportIndex::Index vtkSLIMSupportIndex::NearestMap::Find(const do
 }
 
 //------------------------------------------------------------------------------
-template <vtkSLIMBlendAccumulator::Terms terms>
-VTK_ALWAYS_INLINE void vtkSLIMSupportIndex::Accumulate(
-  const double x[3], vtkSLIMBlendAccumulator& acc) const
+template<vtkSLIMBlendAccumulator::Terms terms>
+VTK_ALWAYS_INLINE void vtkSLIMSupportIndex::Accumulate(const double x[3],
+  vtkSLIMBlendAccumulator& acc) const
 {
   for (const GridClass& g : this->Classes)
   {
@@ -256,8 +264,12 @@ VTK_ALWAYS_INLINE void vtkSLIMSupportIndex::Accumulate(
 }
 
 //------------------------------------------------------------------------------
-inline bool vtkSLIMSupportIndex::RayBox(const BVHNode& n, const double o[3], const double inv[3],
-  const bool zero[3], double tMin, double tMax)
+inline bool vtkSLIMSupportIndex::RayBox(const BVHNode& n,
+  const double o[3],
+  const double inv[3],
+  const bool zero[3],
+  double tMin,
+  double tMax)
 {
   // Slab test on [tMin, tMax]; a zero direction component needs the origin in the slab.
   for (int d = 0; d < 3; ++d)
@@ -287,9 +299,13 @@ inline bool vtkSLIMSupportIndex::RayBox(const BVHNode& n, const double o[3], con
 }
 
 //------------------------------------------------------------------------------
-template <typename Visit>
-inline void vtkSLIMSupportIndex::ForEachSphereOnRay(const double o[3], const double dir[3],
-  double tMin, double tMax, std::vector<int>& stack, Visit&& visit) const
+template<typename Visit>
+inline void vtkSLIMSupportIndex::ForEachSphereOnRay(const double o[3],
+  const double dir[3],
+  double tMin,
+  double tMax,
+  std::vector<int>& stack,
+  Visit&& visit) const
 {
   if (this->BVH.empty())
   {

@@ -26,15 +26,17 @@ vtkSLIMTorusSource::vtkSLIMTorusSource()
 }
 
 //------------------------------------------------------------------------------
-void vtkSLIMTorusSource::EvaluateSurface(
-  double u, double v, double point[3], double normal[3]) const
+void vtkSLIMTorusSource::EvaluateSurface(double u,
+  double v,
+  double point[3],
+  double normal[3]) const
 {
   const double cu = std::cos(u), su = std::sin(u), cv = std::cos(v), sv = std::sin(v);
   const double r0 = this->MinorRadius, b = this->BumpAmplitude, d = this->DetailAmplitude;
-  const double r = r0 * (1.0 + b * std::sin(5 * u) * std::cos(3 * v) +
-                     d * std::sin(48 * u) * std::sin(20 * v));
-  const double ru = r0 *
-    (5 * b * std::cos(5 * u) * std::cos(3 * v) + 48 * d * std::cos(48 * u) * std::sin(20 * v));
+  const double r =
+    r0 * (1.0 + b * std::sin(5 * u) * std::cos(3 * v) + d * std::sin(48 * u) * std::sin(20 * v));
+  const double ru =
+    r0 * (5 * b * std::cos(5 * u) * std::cos(3 * v) + 48 * d * std::cos(48 * u) * std::sin(20 * v));
   const double rv = r0 *
     (-3 * b * std::sin(5 * u) * std::sin(3 * v) + 20 * d * std::sin(48 * u) * std::cos(20 * v));
   const double rho = this->MajorRadius + r * cv;
@@ -54,8 +56,9 @@ void vtkSLIMTorusSource::EvaluateSurface(
 }
 
 //------------------------------------------------------------------------------
-int vtkSLIMTorusSource::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkSLIMTorusSource::RequestData(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   if (!(this->MinorRadius < this->MajorRadius))

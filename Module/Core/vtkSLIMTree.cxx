@@ -62,8 +62,12 @@ std::string vtkSLIMTree::Check(vtkPolyData* tree)
   {
     return "the tree has no nodes";
   }
-  for (const char* name : { RadiusArrayName(), ParentArrayName(), LevelArrayName(),
-         FirstChildArrayName(), ChildCountArrayName(), ErrorArrayName() })
+  for (const char* name : { RadiusArrayName(),
+         ParentArrayName(),
+         LevelArrayName(),
+         FirstChildArrayName(),
+         ChildCountArrayName(),
+         ErrorArrayName() })
   {
     std::string problem = CheckArray(tree, name, 1, n);
     if (!problem.empty())
@@ -288,8 +292,9 @@ void vtkSLIMTree::GetSurfaceBounds(vtkPolyData* tree, double bounds[6])
   {
     children = nullptr;
   }
-  double b[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX,
-    VTK_DOUBLE_MIN };
+  double b[6] = {
+    VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN
+  };
   for (vtkIdType i = 0; i < n; ++i)
   {
     if (children && children->GetComponent(i, 0) != 0)
@@ -310,10 +315,13 @@ void vtkSLIMTree::GetSurfaceBounds(vtkPolyData* tree, double bounds[6])
 
 //------------------------------------------------------------------------------
 vtkSmartPointer<vtkPolyData> vtkSLIMTree::FromNodes(const std::vector<vtkSLIMNode>& nodes,
-  bool oriented, std::string* why, std::vector<vtkIdType>* newIds)
+  bool oriented,
+  std::string* why,
+  std::vector<vtkIdType>* newIds)
 {
   const vtkIdType n = static_cast<vtkIdType>(nodes.size());
-  auto fail = [why](const std::string& msg) -> vtkSmartPointer<vtkPolyData> {
+  auto fail = [why](const std::string& msg) -> vtkSmartPointer<vtkPolyData>
+  {
     if (why)
     {
       *why = msg;
@@ -391,7 +399,8 @@ vtkSmartPointer<vtkPolyData> vtkSLIMTree::FromNodes(const std::vector<vtkSLIMNod
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(n);
-  auto makeDouble = [n](const char* name, int comps) {
+  auto makeDouble = [n](const char* name, int comps)
+  {
     vtkNew<vtkDoubleArray> a;
     a->SetName(name);
     a->SetNumberOfComponents(comps);

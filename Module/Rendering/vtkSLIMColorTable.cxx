@@ -16,8 +16,9 @@ vtkSLIMColorTable::vtkSLIMColorTable() = default;
 vtkSLIMColorTable::~vtkSLIMColorTable() = default;
 
 //------------------------------------------------------------------------------
-vtkTextureObject* vtkSLIMColorTable::Update(
-  vtkOpenGLRenderWindow* win, vtkScalarsToColors* table, vtkMTimeType time)
+vtkTextureObject* vtkSLIMColorTable::Update(vtkOpenGLRenderWindow* win,
+  vtkScalarsToColors* table,
+  vtkMTimeType time)
 {
   if (this->Texture && this->Texture->GetContext() == win && this->Time == time)
   {

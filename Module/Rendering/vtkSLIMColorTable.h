@@ -31,7 +31,9 @@ public:
 
   /** Sample `table` (built, its range set) unless `time` and the context are those of the
    * last sampling; returns the texture. */
-  vtkTextureObject* Update(vtkOpenGLRenderWindow* win, vtkScalarsToColors* table, vtkMTimeType time);
+  vtkTextureObject* Update(vtkOpenGLRenderWindow* win,
+    vtkScalarsToColors* table,
+    vtkMTimeType time);
   /** The range of the last sampling. */
   const double* GetRange() const { return this->Range; }
   void ReleaseGraphicsResources(vtkWindow* win);

@@ -111,13 +111,18 @@ void vtkSLIMFrameGeometry::ComputeRays()
     const double farNdc[4] = { ndc[0], ndc[1], 1.0, 1.0 };
     double f[4];
     this->DCVC->MultiplyPoint(farNdc, f);
-    const double along[3] = { f[0] / f[3] - q[0] / q[3], f[1] / f[3] - q[1] / q[3],
-      f[2] / f[3] - q[2] / q[3] };
+    const double along[3] = {
+      f[0] / f[3] - q[0] / q[3], f[1] / f[3] - q[1] / q[3], f[2] / f[3] - q[2] / q[3]
+    };
     const double dz = along[2] != 0.0 ? -along[2] : 1.0;
     const double originVC[4] = { this->Parallel ? q[0] / q[3] : 0.0,
-      this->Parallel ? q[1] / q[3] : 0.0, this->Parallel ? q[2] / q[3] : 0.0, 1.0 };
+      this->Parallel ? q[1] / q[3] : 0.0,
+      this->Parallel ? q[2] / q[3] : 0.0,
+      1.0 };
     const double dirVC[4] = { this->Parallel ? along[0] / dz : q[0] / q[3],
-      this->Parallel ? along[1] / dz : q[1] / q[3], this->Parallel ? -1.0 : q[2] / q[3], 0.0 };
+      this->Parallel ? along[1] / dz : q[1] / q[3],
+      this->Parallel ? -1.0 : q[2] / q[3],
+      0.0 };
     double o[4];
     double d[4];
     this->VCMC->MultiplyPoint(originVC, o);
@@ -180,7 +185,9 @@ bool vtkSLIMFrameGeometry::MayNeedQuads(double factor,
     for (int corner = 0; corner < 8; ++corner)
     {
       const double p[4] = { centerBounds[(corner & 1) ? 1 : 0],
-        centerBounds[(corner & 2) ? 3 : 2], centerBounds[(corner & 4) ? 5 : 4], 1.0 };
+        centerBounds[(corner & 2) ? 3 : 2],
+        centerBounds[(corner & 4) ? 5 : 4],
+        1.0 };
       double v[4];
       this->MCVC->MultiplyPoint(p, v);
       nearest = std::min(nearest, -v[2]);
@@ -203,8 +210,10 @@ void vtkSLIMFrameGeometry::ResolveRect(const double sphereBounds[6], float rect[
   bool whole = false;
   for (int corner = 0; corner < 8 && !whole; ++corner)
   {
-    const double p[4] = { sphereBounds[(corner & 1) ? 1 : 0], sphereBounds[(corner & 2) ? 3 : 2],
-      sphereBounds[(corner & 4) ? 5 : 4], 1.0 };
+    const double p[4] = { sphereBounds[(corner & 1) ? 1 : 0],
+      sphereBounds[(corner & 2) ? 3 : 2],
+      sphereBounds[(corner & 4) ? 5 : 4],
+      1.0 };
     double clip[4];
     this->MCDC->MultiplyPoint(p, clip);
     if (clip[3] <= 1e-9 * std::abs(clip[2]) || clip[3] <= 0.0)

@@ -65,7 +65,6 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
-
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -112,11 +111,11 @@ struct vtkSLIMMapper::vtkInternals
 {
   // Passes 1 and 2 draw each node as a point sprite (NearestHitBO, BlendBO) or, when its
   // square would exceed the largest point size, as a quad (the *QuadBO programs).
-  vtkOpenGLHelper NearestHitBO;     // pass 1
-  vtkOpenGLHelper NearestHitQuadBO; // pass 1, large nodes
-  vtkOpenGLHelper BlendBO;          // pass 2
-  vtkOpenGLHelper BlendQuadBO;      // pass 2, large nodes
-  vtkOpenGLHelper ResolveBO;        // pass 3
+  vtkOpenGLHelper NearestHitBO;                    // pass 1
+  vtkOpenGLHelper NearestHitQuadBO;                // pass 1, large nodes
+  vtkOpenGLHelper BlendBO;                         // pass 2
+  vtkOpenGLHelper BlendQuadBO;                     // pass 2, large nodes
+  vtkOpenGLHelper ResolveBO;                       // pass 3
   std::unique_ptr<vtkOpenGLQuadHelper> RefineQuad; // refinement (function blend)
 
   bool IsBillboardPass(const vtkOpenGLHelper* bo) const
@@ -134,7 +133,10 @@ struct vtkSLIMMapper::vtkInternals
   }
   std::vector<vtkOpenGLHelper*> Helpers()
   {
-    return { &this->NearestHitBO, &this->NearestHitQuadBO, &this->BlendBO, &this->BlendQuadBO,
+    return { &this->NearestHitBO,
+      &this->NearestHitQuadBO,
+      &this->BlendBO,
+      &this->BlendQuadBO,
       &this->ResolveBO };
   }
 
@@ -387,8 +389,13 @@ void vtkSLIMMapper::UpdateFrameGeometry(vtkRenderer* ren, vtkActor* act, const i
   }
   const int origin[2] = { viewport[0], viewport[1] };
   const int size[2] = { viewport[2], viewport[3] };
-  this->Internals->Frame.Compute(wcvc, vcdc, act->GetIsIdentity() ? nullptr : mcwc.Get(),
-    this->Internals->Nodes.GetShift(), origin, size, camera->GetParallelProjection() != 0,
+  this->Internals->Frame.Compute(wcvc,
+    vcdc,
+    act->GetIsIdentity() ? nullptr : mcwc.Get(),
+    this->Internals->Nodes.GetShift(),
+    origin,
+    size,
+    camera->GetParallelProjection() != 0,
     camera->GetClippingRange());
 }
 
@@ -492,8 +499,13 @@ void vtkSLIMMapper::GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shad
     in.ShaderKeys[this->LastBoundBO] = this->ShaderKey();
     std::string vs, gs, fs;
     vtkSLIMShaderSources::Billboard(in.IsBlendPass(this->LastBoundBO),
-      in.IsQuadPass(this->LastBoundBO), this->BillboardGeometry(), this->UsesFunctionBlend(),
-      this->UsesScalarColors(), vs, gs, fs);
+      in.IsQuadPass(this->LastBoundBO),
+      this->BillboardGeometry(),
+      this->UsesFunctionBlend(),
+      this->UsesScalarColors(),
+      vs,
+      gs,
+      fs);
     shaders[vtkShader::Vertex]->SetSource(vs);
     shaders[vtkShader::Geometry]->SetSource(gs);
     shaders[vtkShader::Fragment]->SetSource(fs);
@@ -1016,8 +1028,7 @@ vtkTextureObject* vtkSLIMMapper::UpdateColorTable(vtkOpenGLRenderWindow* win)
     lut->SetRange(this->ScalarRange);
   }
   lut->Build();
-  return this->Internals->ColorTable.Update(
-    win, lut, std::max(lut->GetMTime(), this->GetMTime()));
+  return this->Internals->ColorTable.Update(win, lut, std::max(lut->GetMTime(), this->GetMTime()));
 }
 
 //------------------------------------------------------------------------------
@@ -1104,8 +1115,12 @@ bool vtkSLIMMapper::UpdateCut(vtkActor* act)
   // Culling must keep every node that can reach a pixel: the blend sphere in pass 2.
   cut->SetCullRadiusFactor(std::max(1.0, this->BlendRadiusFactor));
 
-  const size_t ignored = in.Drawn.Select(cut, cut->GetFrustumCulling() || screen,
-    this->CurrentInput, in.Nodes, in.Frame, in.NearestHitBO.IBO);
+  const size_t ignored = in.Drawn.Select(cut,
+    cut->GetFrustumCulling() || screen,
+    this->CurrentInput,
+    in.Nodes,
+    in.Frame,
+    in.NearestHitBO.IBO);
   if (ignored && !in.WarnedIds)
   {
     in.WarnedIds = true;
@@ -1130,8 +1145,9 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
   // A frame that drew no node left the targets as they were: its surface has no hit.
   const bool empty = in.LastFrameEmpty;
   const vtkSLIMRenderTargets& targets = in.Targets;
-  if (!buffers || (!empty && (!in.LastWindow || !targets.Get(vtkSLIMRenderTargets::HIT_FBO) ||
-                               targets.GetWidth() <= 0)))
+  if (!buffers ||
+    (!empty &&
+      (!in.LastWindow || !targets.Get(vtkSLIMRenderTargets::HIT_FBO) || targets.GetWidth() <= 0)))
   {
     return false;
   }
@@ -1153,8 +1169,16 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
       targets.Read(win, accum, 2, 4, curvature.data());
     }
   }
-  vtkSLIMSurfaceBuffers::Reconstruct(in.Frame, w, h, hit.data(), gradient.data(), offset.data(),
-    oc, oc == 4 ? curvature.data() : nullptr, this->ProximityFactor, buffers);
+  vtkSLIMSurfaceBuffers::Reconstruct(in.Frame,
+    w,
+    h,
+    hit.data(),
+    gradient.data(),
+    offset.data(),
+    oc,
+    oc == 4 ? curvature.data() : nullptr,
+    this->ProximityFactor,
+    buffers);
   return true;
 }
 
@@ -1186,8 +1210,9 @@ double vtkSLIMMapper::GetPointSpriteMargin() const
 void vtkSLIMMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  static const char* modes[] = { "Shaded", "Normal", "Depth", "NodeId", "WeightSum", "Level",
-    "SupportSpheres", "Billboards" };
+  static const char* modes[] = {
+    "Shaded", "Normal", "Depth", "NodeId", "WeightSum", "Level", "SupportSpheres", "Billboards"
+  };
   os << indent << "DisplayMode: " << modes[this->DisplayMode] << "\n";
   os << indent << "BlendRadiusFactor: " << this->BlendRadiusFactor << "\n";
   os << indent << "ProximityFactor: " << this->ProximityFactor << "\n";

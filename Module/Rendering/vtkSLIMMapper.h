@@ -10,10 +10,10 @@
  * or the ids given with SetNodeIds(), through an index list, so changing the subset
  * uploads only indices. Mappers of the same tree object share its node buffers (in one
  * render window) and its cut data, so call Modified() on a tree changed in place (VTK's
- * convention): a tree whose MTime did not change is taken to be the same. Each node is one billboard, computed directly in NDC and
- * provably covering the projection of its sphere (the tight bound under perspective,
- * centre +- r under parallel projection): a point sprite whose square holds that bound,
- * from the vertex shader, or, for nodes larger than the largest point sprite (see
+ * convention): a tree whose MTime did not change is taken to be the same. Each node is one
+ * billboard, computed directly in NDC and provably covering the projection of its sphere (the tight
+ * bound under perspective, centre +- r under parallel projection): a point sprite whose square
+ * holds that bound, from the vertex shader, or, for nodes larger than the largest point sprite (see
  * MaximumPointSpriteSize), a quad of the bound from a geometry shader in a second draw.
  * Three passes, after Kanai,
  * Ohtake, Kawata and Kase, "Direct Rendering of Point-Based Implicit Surfaces on GPUs"

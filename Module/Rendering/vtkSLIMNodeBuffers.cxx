@@ -200,7 +200,8 @@ vtkTextureObject* vtkSLIMNodeBuffers::GetLevelTexture(vtkOpenGLRenderWindow* win
     this->LevelBuffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
     this->LevelBuffer->SetType(vtkOpenGLBufferObject::TextureBuffer);
     this->LevelBuffer->Upload(levels->GetPointer(0),
-      static_cast<size_t>(levels->GetNumberOfTuples()), vtkOpenGLBufferObject::TextureBuffer);
+      static_cast<size_t>(levels->GetNumberOfTuples()),
+      vtkOpenGLBufferObject::TextureBuffer);
     this->LevelTexture = vtkSmartPointer<vtkTextureObject>::New();
     this->LevelTexture->SetContext(win);
     this->LevelTexture->CreateTextureBuffer(

@@ -135,7 +135,8 @@ void vtkSLIMRenderTargets::PrepareRefinement(vtkOpenGLRenderWindow* win)
     this->Framebuffer[REFINE_FBO] = MakeFramebuffer(win);
     this->Framebuffer[REFINE_FBO]->AddColorAttachment(0, this->Texture[REFINED_HIT]);
   }
-  else if (static_cast<int>(refined->GetWidth()) != w || static_cast<int>(refined->GetHeight()) != h)
+  else if (static_cast<int>(refined->GetWidth()) != w ||
+    static_cast<int>(refined->GetHeight()) != h)
   {
     refined->Resize(w, h);
   }

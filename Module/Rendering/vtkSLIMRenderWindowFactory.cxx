@@ -137,8 +137,8 @@ vtkRenderWindow* vtkSLIMRenderWindowFactory::CreateRenderWindow(const std::strin
 }
 
 //------------------------------------------------------------------------------
-vtkRenderWindow* vtkSLIMRenderWindowFactory::CreateRenderWindow(
-  const std::string& backendName, std::string& why)
+vtkRenderWindow* vtkSLIMRenderWindowFactory::CreateRenderWindow(const std::string& backendName,
+  std::string& why)
 {
   why.clear();
   std::string backend = NormalizeBackendName(backendName);

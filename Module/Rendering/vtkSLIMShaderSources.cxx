@@ -89,12 +89,14 @@ void vtkSLIMShaderSources::ResolveFragment(std::string& fs, bool functionBlend, 
   // VTK's own colour code (which sets the property's colours).
   if (scalarColors)
   {
-    vtkShaderProgram::Substitute(fs, "//VTK::Color::Impl",
+    vtkShaderProgram::Substitute(fs,
+      "//VTK::Color::Impl",
       "//VTK::Color::Impl\n"
       "  diffuseColor = diffuseIntensity * slimScalarColor.rgb;\n"
       "  ambientColor = ambientIntensity * slimScalarColor.rgb;\n");
   }
-  vtkShaderProgram::Substitute(fs, "//VTK::PositionVC::Dec",
+  vtkShaderProgram::Substitute(fs,
+    "//VTK::PositionVC::Dec",
     std::string("#define SLIM_BLEND_FUNCTIONS ") + (functionBlend ? "1\n" : "0\n") +
       "#define SLIM_SCALAR_COLORS " + (scalarColors ? "1\n" : "0\n") + vtkSLIMResolveDec);
   vtkShaderProgram::Substitute(fs, "//VTK::PositionVC::Impl", vtkSLIMResolvePositionImpl);
@@ -117,7 +119,8 @@ void vtkSLIMShaderSources::PickingIds(std::string& vs, std::string& fs, bool low
   vtkShaderProgram::Substitute(vs, "//VTK::Picking::Dec", "");
   vtkShaderProgram::Substitute(vs, "//VTK::Picking::Impl", "");
   vtkShaderProgram::Substitute(fs, "//VTK::Picking::Dec", "");
-  vtkShaderProgram::Substitute(fs, "//VTK::Picking::Impl",
+  vtkShaderProgram::Substitute(fs,
+    "//VTK::Picking::Impl",
     low ? "  int slimNode = int(slimHit.y - 1.0);\n"
           "  gl_FragData[0] = vec4(float(slimNode % 256) / 255.0, "
           "float((slimNode / 256) % 256) / 255.0, float((slimNode / 65536) % 256) / 255.0, 1.0);\n"

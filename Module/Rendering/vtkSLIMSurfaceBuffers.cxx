@@ -71,9 +71,12 @@ void vtkSLIMSurfaceBuffers::Reconstruct(const vtkSLIMFrameGeometry& frame,
       // is not theirs.
       const float* pp = &offset[4 * i];
       float root = 0.0f;
-      covered = slimglsl::slimSummedRoot(slimglsl::vec3(pp[0], pp[1], pp[2]), gp[3],
-        curvature[4 * i + 3], static_cast<float>(proximity),
-        slimglsl::vec3(direction[0], direction[1], direction[2]), root);
+      covered = slimglsl::slimSummedRoot(slimglsl::vec3(pp[0], pp[1], pp[2]),
+        gp[3],
+        curvature[4 * i + 3],
+        static_cast<float>(proximity),
+        slimglsl::vec3(direction[0], direction[1], direction[2]),
+        root);
       shift = root;
     }
     else if (covered)
@@ -108,8 +111,9 @@ void vtkSLIMSurfaceBuffers::Reconstruct(const vtkSLIMFrameGeometry& frame,
       }
     }
     vtkMath::Normalize(g);
-    const double view[3] = { frame.Parallel ? 0.0 : vc[0], frame.Parallel ? 0.0 : vc[1],
-      frame.Parallel ? -1.0 : vc[2] };
+    const double view[3] = {
+      frame.Parallel ? 0.0 : vc[0], frame.Parallel ? 0.0 : vc[1], frame.Parallel ? -1.0 : vc[2]
+    };
     if (vtkMath::Dot(g, view) > 0.0)
     {
       g[0] = -g[0];

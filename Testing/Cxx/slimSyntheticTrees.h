@@ -69,7 +69,9 @@ inline void SphereQuadric(const double o[3], double r, const double c[3], double
 }
 
 /// A node at `centre` whose polynomial is the sphere of `radius` about centre + offset.
-inline vtkSLIMNode SphereNode(const double centre[3], const double offset[3], double radius,
+inline vtkSLIMNode SphereNode(const double centre[3],
+  const double offset[3],
+  double radius,
   double support)
 {
   vtkSLIMNode node;
@@ -161,9 +163,10 @@ inline std::vector<double> FibonacciSphere(int n)
  * splits; `polynomial(centre, a)` gives an inner node's coefficients (or nullptr to copy
  * the first child's). Returns the index of the subtree root.
  */
-template <typename PolyFn>
-inline vtkIdType BuildHierarchy(
-  std::vector<vtkSLIMNode>& nodes, std::vector<vtkIdType> leaves, PolyFn polynomial)
+template<typename PolyFn>
+inline vtkIdType BuildHierarchy(std::vector<vtkSLIMNode>& nodes,
+  std::vector<vtkIdType> leaves,
+  PolyFn polynomial)
 {
   if (leaves.size() == 1)
   {
@@ -184,7 +187,9 @@ inline vtkIdType BuildHierarchy(
     axis = (hi[d] - lo[d] > hi[axis] - lo[axis]) ? d : axis;
   }
   const size_t mid = leaves.size() / 2;
-  std::nth_element(leaves.begin(), leaves.begin() + mid, leaves.end(),
+  std::nth_element(leaves.begin(),
+    leaves.begin() + mid,
+    leaves.end(),
     [&](vtkIdType a, vtkIdType b) { return nodes[a].Center[axis] < nodes[b].Center[axis]; });
   std::vector<vtkIdType> left(leaves.begin(), leaves.begin() + mid);
   std::vector<vtkIdType> right(leaves.begin() + mid, leaves.end());
@@ -218,8 +223,11 @@ inline vtkIdType BuildHierarchy(
  * the mean leaf spacing; with `hierarchy`, a binary tree above them, else a flat list of
  * root leaves.
  */
-inline vtkSmartPointer<vtkPolyData> MakeSphereTree(int leaves, const double o[3], double r,
-  bool hierarchy = true, double radiusFactor = 1.0)
+inline vtkSmartPointer<vtkPolyData> MakeSphereTree(int leaves,
+  const double o[3],
+  double r,
+  bool hierarchy = true,
+  double radiusFactor = 1.0)
 {
   const std::vector<double> pts = FibonacciSphere(leaves);
   const double spacing = r * std::sqrt(4.0 * Pi / leaves);
@@ -237,7 +245,8 @@ inline vtkSmartPointer<vtkPolyData> MakeSphereTree(int leaves, const double o[3]
   }
   if (hierarchy && leaves > 1)
   {
-    BuildHierarchy(nodes, ids, [o, r](const double c[3], double a[10]) { SphereQuadric(o, r, c, a); });
+    BuildHierarchy(
+      nodes, ids, [o, r](const double c[3], double a[10]) { SphereQuadric(o, r, c, a); });
   }
   return vtkSLIMTree::FromNodes(nodes, true);
 }
@@ -245,8 +254,11 @@ inline vtkSmartPointer<vtkPolyData> MakeSphereTree(int leaves, const double o[3]
 /// Torus leaves on an nu x nv grid of (u, v) (offset by half a cell in v), radius
 /// `radiusFactor` times the larger local grid spacing; optional hierarchy (inner nodes
 /// copy the Taylor quadric of the surface point nearest to their centre).
-inline vtkSmartPointer<vtkPolyData> MakeTorusTree(
-  const Torus& torus, int nu, int nv, bool hierarchy = false, double radiusFactor = 1.0)
+inline vtkSmartPointer<vtkPolyData> MakeTorusTree(const Torus& torus,
+  int nu,
+  int nv,
+  bool hierarchy = false,
+  double radiusFactor = 1.0)
 {
   std::vector<vtkSLIMNode> nodes;
   nodes.reserve(2 * static_cast<size_t>(nu) * nv);
@@ -270,33 +282,39 @@ inline vtkSmartPointer<vtkPolyData> MakeTorusTree(
   if (hierarchy)
   {
     const Torus t = torus;
-    BuildHierarchy(nodes, ids, [t](const double c[3], double a[10]) {
-      const double u = std::atan2(c[1] - t.Center[1], c[0] - t.Center[0]);
-      const double rho = std::hypot(c[0] - t.Center[0], c[1] - t.Center[1]) - t.R;
-      const double v = std::atan2(c[2] - t.Center[2], rho);
-      double p[3], n[3];
-      t.Point(u, v, p, n);
-      t.Quadric(u, v, a);
-      // Shift the expansion from p to the node centre c: f(y') with y' = y + (c - p).
-      const double s[3] = { c[0] - p[0], c[1] - p[1], c[2] - p[2] };
-      const double g0[3] = { 2 * a[0] * s[0] + a[3] * s[1] + a[5] * s[2] + a[6],
-        2 * a[1] * s[1] + a[3] * s[0] + a[4] * s[2] + a[7],
-        2 * a[2] * s[2] + a[4] * s[1] + a[5] * s[0] + a[8] };
-      const double f0 = a[0] * s[0] * s[0] + a[1] * s[1] * s[1] + a[2] * s[2] * s[2] +
-        a[3] * s[0] * s[1] + a[4] * s[1] * s[2] + a[5] * s[2] * s[0] + a[6] * s[0] +
-        a[7] * s[1] + a[8] * s[2] + a[9];
-      a[6] = g0[0];
-      a[7] = g0[1];
-      a[8] = g0[2];
-      a[9] = f0;
-    });
+    BuildHierarchy(nodes,
+      ids,
+      [t](const double c[3], double a[10])
+      {
+        const double u = std::atan2(c[1] - t.Center[1], c[0] - t.Center[0]);
+        const double rho = std::hypot(c[0] - t.Center[0], c[1] - t.Center[1]) - t.R;
+        const double v = std::atan2(c[2] - t.Center[2], rho);
+        double p[3], n[3];
+        t.Point(u, v, p, n);
+        t.Quadric(u, v, a);
+        // Shift the expansion from p to the node centre c: f(y') with y' = y + (c - p).
+        const double s[3] = { c[0] - p[0], c[1] - p[1], c[2] - p[2] };
+        const double g0[3] = { 2 * a[0] * s[0] + a[3] * s[1] + a[5] * s[2] + a[6],
+          2 * a[1] * s[1] + a[3] * s[0] + a[4] * s[2] + a[7],
+          2 * a[2] * s[2] + a[4] * s[1] + a[5] * s[0] + a[8] };
+        const double f0 = a[0] * s[0] * s[0] + a[1] * s[1] * s[1] + a[2] * s[2] * s[2] +
+          a[3] * s[0] * s[1] + a[4] * s[1] * s[2] + a[5] * s[2] * s[0] + a[6] * s[0] + a[7] * s[1] +
+          a[8] * s[2] + a[9];
+        a[6] = g0[0];
+        a[7] = g0[1];
+        a[8] = g0[2];
+        a[9] = f0;
+      });
   }
   return vtkSLIMTree::FromNodes(nodes, true);
 }
 
 /// One-node tree: the sphere of `radius` about the node centre, support `support`.
-inline vtkSmartPointer<vtkPolyData> SphereTree(
-  double cx, double cy, double cz, double radius, double support)
+inline vtkSmartPointer<vtkPolyData> SphereTree(double cx,
+  double cy,
+  double cz,
+  double radius,
+  double support)
 {
   const double c[3] = { cx, cy, cz };
   const double zero[3] = { 0.0, 0.0, 0.0 };
@@ -304,8 +322,8 @@ inline vtkSmartPointer<vtkPolyData> SphereTree(
 }
 
 /// One-node tree: the ellipsoid x^2/a^2 + y^2/b^2 + z^2/c^2 = 1 (about the centre).
-inline vtkSmartPointer<vtkPolyData> EllipsoidTree(
-  double cx, double cy, double cz, double a, double b, double c, double support)
+inline vtkSmartPointer<vtkPolyData>
+EllipsoidTree(double cx, double cy, double cz, double a, double b, double c, double support)
 {
   vtkSLIMNode node;
   node.Center[0] = cx;
@@ -321,8 +339,11 @@ inline vtkSmartPointer<vtkPolyData> EllipsoidTree(
 }
 
 /// One-node tree: the plane n . x = 0 through the centre (a linear node), support R.
-inline vtkSmartPointer<vtkPolyData> PlaneTree(
-  double cx, double cy, double cz, const double n[3], double support)
+inline vtkSmartPointer<vtkPolyData> PlaneTree(double cx,
+  double cy,
+  double cz,
+  const double n[3],
+  double support)
 {
   vtkSLIMNode node;
   node.Center[0] = cx;
@@ -343,8 +364,7 @@ inline vtkSmartPointer<vtkPolyData> PlaneTree(
  * the tube's circle, approximate along the ring), under one root per ring sector (so the
  * tree has two levels). Support radius `support`.
  */
-inline vtkSmartPointer<vtkPolyData> TorusTree(
-  double R0, double r, int nu, int nv, double support)
+inline vtkSmartPointer<vtkPolyData> TorusTree(double R0, double r, int nu, int nv, double support)
 {
   std::vector<vtkSLIMNode> nodes;
   for (int i = 0; i < nu; ++i)
@@ -391,8 +411,12 @@ inline vtkSLIMNode TorusPatch(double R0, double r, double u, double v, double su
  * it, with support 1.6 x the level's largest grid spacing. `levels` >= 1; the finest level
  * holds the leaves. Error = the level's spacing (coarser = larger).
  */
-inline vtkSmartPointer<vtkPolyData> TorusPatchTree(
-  double R0, double r, int nu, int nv, int factor, int levels)
+inline vtkSmartPointer<vtkPolyData> TorusPatchTree(double R0,
+  double r,
+  int nu,
+  int nv,
+  int factor,
+  int levels)
 {
   std::vector<vtkSLIMNode> nodes;
   std::vector<vtkIdType> previous; // ids of the previous level, row-major (i, j)

@@ -92,8 +92,7 @@ vtkSmartPointer<vtkPolyData> Generate(vtkIdType n, bool torus, double sigma)
     }
     const double s[3] = { std::sin(k * d[0]), std::sin(k * d[1]), std::sin(k * d[2]) };
     const double c[3] = { std::cos(k * d[0]), std::cos(k * d[1]), std::cos(k * d[2]) };
-    const double gh[3] = { k * c[0] * s[1] * s[2], k * s[0] * c[1] * s[2],
-      k * s[0] * s[1] * c[2] };
+    const double gh[3] = { k * c[0] * s[1] * s[2], k * s[0] * c[1] * s[2], k * s[0] * s[1] * c[2] };
     const double radius = 1.0 + a * s[0] * s[1] * s[2];
     const double dg = d[0] * gh[0] + d[1] * gh[1] + d[2] * gh[2];
     double nl = 0;
@@ -126,7 +125,8 @@ bool SameBits(vtkDataArray* a, vtkDataArray* b)
 {
   return a && b && a->GetDataType() == b->GetDataType() &&
     a->GetNumberOfValues() == b->GetNumberOfValues() &&
-    std::memcmp(a->GetVoidPointer(0), b->GetVoidPointer(0),
+    std::memcmp(a->GetVoidPointer(0),
+      b->GetVoidPointer(0),
       static_cast<size_t>(a->GetNumberOfValues()) * a->GetDataTypeSize()) == 0;
 }
 
@@ -185,16 +185,15 @@ int main(int argc, char* argv[])
   timer->StopTimer();
   std::cout << "BenchFitter: vtkSLIMFitter on a generated " << (torus ? "torus" : "bumpy sphere")
             << ", " << n << " points with normals, noise " << noise << " x diagonal\n"
-            << "CPU: " << slim::bench::CpuModel() << ", SMP backend "
-            << vtkSMPTools::GetBackend() << "\n"
+            << "CPU: " << slim::bench::CpuModel() << ", SMP backend " << vtkSMPTools::GetBackend()
+            << "\n"
             << "generated in " << std::fixed << std::setprecision(2) << timer->GetElapsedTime()
-            << " s, peak memory so far " << std::setprecision(0) << PeakMemoryMiB()
-            << " MiB\n\n";
+            << " s, peak memory so far " << std::setprecision(0) << PeakMemoryMiB() << " MiB\n\n";
 
   std::cout << std::left << std::setw(8) << "threads" << std::right << std::setw(10) << "wall s"
-            << std::setw(10) << "CPU s" << std::setw(12) << "points/s" << std::setw(9)
-            << "nodes" << std::setw(9) << "leaves" << std::setw(7) << "depth" << std::setw(12)
-            << "RMS/diag" << std::setw(12) << "max/diag" << std::setw(11) << "peak MiB"
+            << std::setw(10) << "CPU s" << std::setw(12) << "points/s" << std::setw(9) << "nodes"
+            << std::setw(9) << "leaves" << std::setw(7) << "depth" << std::setw(12) << "RMS/diag"
+            << std::setw(12) << "max/diag" << std::setw(11) << "peak MiB"
             << "\n";
   vtkSmartPointer<vtkPolyData> first;
   bool identical = true;

@@ -27,8 +27,8 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <ctime>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <functional>
 #include <iomanip>
@@ -60,19 +60,21 @@ struct Timing
 Timing Best(int threads, int repeats, const std::function<void()>& fn)
 {
   Timing best;
-  vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads }, [&]() {
-    for (int r = 0; r < repeats; ++r)
+  vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads },
+    [&]()
     {
-      const std::clock_t c0 = std::clock();
-      const double wall = Seconds(fn);
-      const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-      if (wall < best.Wall)
+      for (int r = 0; r < repeats; ++r)
       {
-        best.Wall = wall;
-        best.Cpu = cpu;
+        const std::clock_t c0 = std::clock();
+        const double wall = Seconds(fn);
+        const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+        if (wall < best.Wall)
+        {
+          best.Wall = wall;
+          best.Cpu = cpu;
+        }
       }
-    }
-  });
+    });
   return best;
 }
 } // namespace
@@ -99,9 +101,9 @@ int main(int argc, char* argv[])
   const bool raycast = !noRaycast;
   const int maxThreads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
   std::cout << "machine: " << slim::bench::CpuModel() << ", nproc "
-            << std::thread::hardware_concurrency()
-            << ", vtkSMPTools backend " << vtkSMPTools::GetBackend() << " (" << maxThreads
-            << " threads), VTK " << vtkVersion::GetVTKVersion() << "\n";
+            << std::thread::hardware_concurrency() << ", vtkSMPTools backend "
+            << vtkSMPTools::GetBackend() << " (" << maxThreads << " threads), VTK "
+            << vtkVersion::GetVTKVersion() << "\n";
 
   const double o[3] = { 0.0, 0.0, 0.0 };
   const double r = 1.0;
@@ -133,31 +135,42 @@ int main(int argc, char* argv[])
       for (int k = 0; k < 3; ++k)
       {
         shell[3 * i + k] = o[k] + rad * d[k] / len;
-        box[3 * i + k] = 0.5 * (b[2 * k] + b[2 * k + 1]) + 0.5 * (b[2 * k + 1] - b[2 * k]) * uni(rng);
+        box[3 * i + k] =
+          0.5 * (b[2 * k] + b[2 * k + 1]) + 0.5 * (b[2 * k + 1] - b[2 * k]) * uni(rng);
       }
     }
   }
   std::vector<double> values(static_cast<size_t>(points));
-  auto evaluateAll = [&](const std::vector<double>& pts) {
-    vtkSMPTools::For(0, points, 4096, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
+  auto evaluateAll = [&](const std::vector<double>& pts)
+  {
+    vtkSMPTools::For(0,
+      points,
+      4096,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        double v, g[3], w;
-        f->Evaluate(&pts[3 * i], v, g, w);
-        values[i] = v;
-      }
-    });
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          double v, g[3], w;
+          f->Evaluate(&pts[3 * i], v, g, w);
+          values[i] = v;
+        }
+      });
   };
   // The virtual vtkImplicitFunction entry point (what vtkSampleFunction calls): value
   // only, plus the modification-time check of the lazy index.
-  auto evaluateValues = [&](const std::vector<double>& pts) {
-    vtkSMPTools::For(0, points, 4096, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
+  auto evaluateValues = [&](const std::vector<double>& pts)
+  {
+    vtkSMPTools::For(0,
+      points,
+      4096,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        double x[3] = { pts[3 * i], pts[3 * i + 1], pts[3 * i + 2] };
-        values[i] = f->EvaluateFunction(x);
-      }
-    });
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          double x[3] = { pts[3 * i], pts[3 * i + 1], pts[3 * i + 2] };
+          values[i] = f->EvaluateFunction(x);
+        }
+      });
   };
   vtkNew<vtkDoubleArray> input;
   input->SetNumberOfComponents(3);
@@ -177,8 +190,8 @@ int main(int argc, char* argv[])
       std::uint64_t key = 0;
       for (int k = 0; k < 3; ++k)
       {
-        const auto q = static_cast<std::uint64_t>(
-          std::min(1023.0, std::max(0.0, 1024.0 * (shell[3 * i + k] - b[2 * k]) / (b[2 * k + 1] - b[2 * k]))));
+        const auto q = static_cast<std::uint64_t>(std::min(1023.0,
+          std::max(0.0, 1024.0 * (shell[3 * i + k] - b[2 * k]) / (b[2 * k + 1] - b[2 * k]))));
         for (int bit = 0; bit < 10; ++bit)
         {
           key |= ((q >> bit) & 1ULL) << (3 * bit + k);
@@ -244,10 +257,13 @@ int main(int argc, char* argv[])
     std::cout << "ray casting " << image << "x" << image << " (best of 2):\n";
     for (int t : threadCounts)
     {
-      const Timing sec = Best(t, 2, [&]() {
-        caster->Modified();
-        caster->Update();
-      });
+      const Timing sec = Best(t,
+        2,
+        [&]()
+        {
+          caster->Modified();
+          caster->Update();
+        });
       std::cout << "  " << t << (t == 1 ? " thread:  " : " threads: ") << std::setprecision(3)
                 << sec.Wall << " s = " << std::setprecision(2) << 1.0 / sec.Wall
                 << " frames/s (CPU " << std::setprecision(3) << sec.Cpu << " s, CPU/wall "

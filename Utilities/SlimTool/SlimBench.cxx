@@ -99,16 +99,19 @@ slim::Command slim::AddBenchCommand(CLI::App& app)
   for (const auto& spelling : removed)
   {
     const std::string name = spelling.first, now = spelling.second;
-    bench->add_option_function<std::string>(
-      name,
-      [name, now](const std::string&) { throw CLI::ValidationError(name, "is now `" + now + "`"); },
-      "")
+    bench
+      ->add_option_function<std::string>(
+        name,
+        [name, now](const std::string&)
+        { throw CLI::ValidationError(name, "is now `" + now + "`"); },
+        "")
       ->group("");
   }
-  bench->add_flag_function(
-    "--render",
-    [](std::int64_t) { throw CLI::ValidationError("--render", "is now `slim bench render`"); },
-    "")
+  bench
+    ->add_flag_function(
+      "--render",
+      [](std::int64_t) { throw CLI::ValidationError("--render", "is now `slim bench render`"); },
+      "")
     ->group("");
   // One set of common options (only one subcommand is parsed), kept alive by the command.
   auto opt = std::make_shared<BenchOptions>();

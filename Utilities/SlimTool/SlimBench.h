@@ -25,13 +25,13 @@
 
 #include "SlimBenchFormat.h"
 
-#include "vtkActor.h"          // for MapperScene
-#include "vtkNew.h"            // for MapperScene
-#include "vtkRenderWindow.h"   // for MapperScene
-#include "vtkRenderer.h"       // for MapperScene
-#include "vtkSLIMMapper.h"     // for MapperScene
-#include "vtkSmartPointer.h"   // for Model
-#include "vtkType.h"           // for vtkIdType
+#include "vtkActor.h"        // for MapperScene
+#include "vtkNew.h"          // for MapperScene
+#include "vtkRenderWindow.h" // for MapperScene
+#include "vtkRenderer.h"     // for MapperScene
+#include "vtkSLIMMapper.h"   // for MapperScene
+#include "vtkSmartPointer.h" // for Model
+#include "vtkType.h"         // for vtkIdType
 
 #include <cmath>      // for NAN
 #include <functional> // for Runner

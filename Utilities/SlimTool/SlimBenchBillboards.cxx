@@ -72,8 +72,17 @@ bool BillboardRect(const View& v,
   slimglsl::vec2 ndcLo, ndcHi;
   float depth = 0.0f, side = 0.0f;
   const bool kept = slimglsl::slimBillboardBound(slimglsl::vec4(c[0], c[1], c[2], r),
-    slimglsl::mat4(1.0f), slimglsl::FromRowMajor(v.Projection), v.Parallel, 1.0f, 1.0f,
-    slimglsl::vec2(v.Size[0], v.Size[1]), 0.0f, ndcLo, ndcHi, depth, side);
+    slimglsl::mat4(1.0f),
+    slimglsl::FromRowMajor(v.Projection),
+    v.Parallel,
+    1.0f,
+    1.0f,
+    slimglsl::vec2(v.Size[0], v.Size[1]),
+    0.0f,
+    ndcLo,
+    ndcHi,
+    depth,
+    side);
   whole = !v.Parallel && slimglsl::slimSphereCoversView(float(-c[2]), float(r));
   for (int a = 0; a < 2; ++a)
   {
@@ -246,8 +255,11 @@ Coverage CoverageOfView(vtkPolyData* tree, vtkSLIMMapper* mapper, const View& vi
       // As the billboard shaders: slimFacesAway of vtkSLIMBillboardMath.glsl.
       if (oriented &&
         slimglsl::slimFacesAway(slimglsl::vec4(p[0], p[1], p[2], R),
-          slimglsl::vec4(a[0], a[1], a[2], a[3]), slimglsl::vec4(a[4], a[5], a[6], a[7]),
-          slimglsl::vec2(a[8], a[9]), float(support[pass]), view.Parallel,
+          slimglsl::vec4(a[0], a[1], a[2], a[3]),
+          slimglsl::vec4(a[4], a[5], a[6], a[7]),
+          slimglsl::vec2(a[8], a[9]),
+          float(support[pass]),
+          view.Parallel,
           slimglsl::vec3(view.Eye[0], view.Eye[1], view.Eye[2]),
           slimglsl::vec3(viewDir[0], viewDir[1], viewDir[2])))
       {

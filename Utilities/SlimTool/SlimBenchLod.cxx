@@ -300,9 +300,8 @@ Runner AddLodCommand(CLI::App* cmd, const BenchOptions& opt)
     ->delimiter(',')
     ->required();
   cmd
-    ->add_option("--zooms",
-      lod->Zooms,
-      "Camera zooms (vtkCamera::Dolly after ResetCamera, comma-separated)")
+    ->add_option(
+      "--zooms", lod->Zooms, "Camera zooms (vtkCamera::Dolly after ResetCamera, comma-separated)")
     ->delimiter(',')
     ->capture_default_str();
   cmd

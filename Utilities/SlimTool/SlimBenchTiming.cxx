@@ -373,4 +373,3 @@ bool ForEachModel(const BenchOptions& opt,
 }
 }
 }
-

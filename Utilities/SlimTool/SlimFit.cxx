@@ -118,8 +118,8 @@ public:
     }
     this->Last = percent;
     const int filled = percent * 30 / 100;
-    std::cerr << "\rfitting [" << std::string(filled, '#') << std::string(30 - filled, ' ')
-              << "] " << std::setw(3) << percent << "%" << std::flush;
+    std::cerr << "\rfitting [" << std::string(filled, '#') << std::string(30 - filled, ' ') << "] "
+              << std::setw(3) << percent << "%" << std::flush;
   }
   void Finish()
   {
@@ -134,7 +134,8 @@ private:
 };
 
 /// Reads the oriented points; nullptr with the reason in `why`.
-vtkSmartPointer<vtkPolyData> ReadCloud(const std::string& path, std::string& why,
+vtkSmartPointer<vtkPolyData> ReadCloud(const std::string& path,
+  std::string& why,
   std::string& normalsFrom)
 {
   if (!vtksys::SystemTools::FileExists(path, true))
@@ -253,8 +254,8 @@ int Fit(const FitOptions& opt)
   s << "leaves:     " << fitter->GetNumberOfLeaves() << " (" << fitter->GetNumberOfLinearLeaves()
     << " linear)\n";
   s << "depth:      " << fitter->GetDepth() << "\n";
-  s << "tolerance:  " << opt.Tolerance << " x diagonal " << diag << " = "
-    << opt.Tolerance * diag << "\n";
+  s << "tolerance:  " << opt.Tolerance << " x diagonal " << diag << " = " << opt.Tolerance * diag
+    << "\n";
   s << "RMS error:  " << fitter->GetBlendedRMSError() / diag << " x diagonal ("
     << fitter->GetBlendedRMSError() << ")\n";
   s << "max error:  " << fitter->GetBlendedMaximumError() / diag << " x diagonal ("
@@ -275,25 +276,32 @@ slim::Command slim::AddFitCommand(CLI::App& app)
 {
   auto opt = std::make_shared<FitOptions>();
   CLI::App* sub = app.add_subcommand("fit", "Fit a SLIM tree to oriented points");
-  sub->add_option("input", opt->Input,
-       "Points with outward normals: .ply .obj .off .stl .xyz .npts .pwn (read by "
-       "vtkSLIMPointCloudReader) or .vtp with a 'Normals' point array")
+  sub
+    ->add_option("input",
+      opt->Input,
+      "Points with outward normals: .ply .obj .off .stl .xyz .npts .pwn (read by "
+      "vtkSLIMPointCloudReader) or .vtp with a 'Normals' point array")
     ->required();
   sub->add_option("-o,--output", opt->Output, "Tree file to write (.vtp, .slim2t, .slim2)")
     ->required();
-  sub->add_option("--tolerance", opt->Tolerance,
-       "Approximation tolerance relative to the bounding-box diagonal")
+  sub
+    ->add_option("--tolerance",
+      opt->Tolerance,
+      "Approximation tolerance relative to the bounding-box diagonal")
     ->check(CLI::Range(1e-9, 1.0))
     ->capture_default_str();
   sub->add_option("--max-depth", opt->MaximumDepth, "Deepest octree level")
     ->check(CLI::Range(0, 20))
     ->capture_default_str();
-  sub->add_option("--min-points", opt->MinimumPoints,
-       "Points a support ball must hold (N_min); smaller balls grow")
+  sub
+    ->add_option("--min-points",
+      opt->MinimumPoints,
+      "Points a support ball must hold (N_min); smaller balls grow")
     ->check(CLI::Range(1, 100000))
     ->capture_default_str();
-  sub->add_option("--support-factor", opt->SupportFactor,
-       "Support radius over the cell diagonal (alpha)")
+  sub
+    ->add_option(
+      "--support-factor", opt->SupportFactor, "Support radius over the cell diagonal (alpha)")
     ->check(CLI::Range(0.5, 4.0))
     ->capture_default_str();
   sub->add_option("--degree", opt->Degree, "Node degrees: adaptive, linear or quadratic")

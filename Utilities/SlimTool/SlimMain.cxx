@@ -22,7 +22,8 @@ int main(int argc, char* argv[])
   app.set_version_flag("--version", std::string("slim ") + SLIM_VERSION);
 
   std::map<const CLI::App*, slim::Command> commands;
-  auto add = [&](slim::Command (*adder)(CLI::App&)) {
+  auto add = [&](slim::Command (*adder)(CLI::App&))
+  {
     const size_t before = app.get_subcommands({}).size();
     slim::Command cmd = adder(app);
     commands[app.get_subcommands({})[before]] = std::move(cmd);

@@ -7,11 +7,11 @@
 #include "SlimTreeFile.h"
 
 #include "vtkSLIMMapper.h"
-#include "vtkSLIMTreeCut.h"
 #include "vtkSLIMRayCaster.h"
 #include "vtkSLIMReader.h"
 #include "vtkSLIMRenderWindowFactory.h"
 #include "vtkSLIMTree.h"
+#include "vtkSLIMTreeCut.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -156,8 +156,10 @@ int Run(const RenderOptions& opt)
   mapper->SetDisplayMode(mode->second);
   mapper->SetWeightExponent(opt.WeightExponent);
   const std::map<std::string, int> cuts = { { "leaves", vtkSLIMTreeCut::LEAVES },
-    { "lod", vtkSLIMTreeCut::SCREEN_RADIUS }, { "lod-error", vtkSLIMTreeCut::SCREEN_ERROR },
-    { "error", vtkSLIMTreeCut::ERROR_THRESHOLD }, { "level", vtkSLIMTreeCut::LEVEL } };
+    { "lod", vtkSLIMTreeCut::SCREEN_RADIUS },
+    { "lod-error", vtkSLIMTreeCut::SCREEN_ERROR },
+    { "error", vtkSLIMTreeCut::ERROR_THRESHOLD },
+    { "level", vtkSLIMTreeCut::LEVEL } };
   vtkSLIMTreeCut* cut = mapper->GetTreeCut();
   cut->SetMode(cuts.at(opt.Cut));
   cut->SetPixelThreshold(opt.PixelThreshold);

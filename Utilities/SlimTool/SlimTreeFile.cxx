@@ -105,8 +105,10 @@ bool slim::WriteTree(vtkPolyData* tree, const std::string& path, int format, std
   return ok && why.empty();
 }
 
-bool slim::LoadTreeOrFit(
-  const std::string& path, double tolerance, LoadedSurface& out, std::string& why)
+bool slim::LoadTreeOrFit(const std::string& path,
+  double tolerance,
+  LoadedSurface& out,
+  std::string& why)
 {
   out = LoadedSurface();
   const int format = vtkSLIMReader::GetFormatFromFileName(path.c_str());

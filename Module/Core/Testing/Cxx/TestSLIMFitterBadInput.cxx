@@ -32,8 +32,8 @@ void ExpectError(vtkPolyData* input, const std::string& fragment, const std::str
   fitter->Update();
   Expect(errors->GetError(), what + ": an error is reported");
   Expect(errors->GetErrorMessage().find(fragment) != std::string::npos,
-    what + ": the message names the problem ('" + fragment + "'), got: " +
-      errors->GetErrorMessage());
+    what + ": the message names the problem ('" + fragment +
+      "'), got: " + errors->GetErrorMessage());
   Expect(fitter->GetOutput()->GetNumberOfPoints() == 0, what + ": empty output");
 }
 
@@ -139,11 +139,22 @@ int TestSLIMFitterBadInput(int, char*[])
     fitter->SetDegreePolicyToLinear();
     std::ostringstream printed;
     fitter->Print(printed);
-    for (const char* field : { "Tolerance: 0.001", "MaximumDepth: 12", "MinimumPoints: 15",
-           "MaximumFitPoints: 4096", "SupportFactor: 0.75", "DegreePolicy: Linear",
-           "NormalWeight: 0.1", "Regularization: 1e-06", "BoundingBoxPadding: 0.05",
-           "StopAtDataResolution: On", "ComputeBlendedError: On", "NumberOfNodes: 1",
-           "NumberOfLeaves: 1", "Depth: 0", "BlendedRMSError: ", "BoundingBoxDiagonal: " })
+    for (const char* field : { "Tolerance: 0.001",
+           "MaximumDepth: 12",
+           "MinimumPoints: 15",
+           "MaximumFitPoints: 4096",
+           "SupportFactor: 0.75",
+           "DegreePolicy: Linear",
+           "NormalWeight: 0.1",
+           "Regularization: 1e-06",
+           "BoundingBoxPadding: 0.05",
+           "StopAtDataResolution: On",
+           "ComputeBlendedError: On",
+           "NumberOfNodes: 1",
+           "NumberOfLeaves: 1",
+           "Depth: 0",
+           "BlendedRMSError: ",
+           "BoundingBoxDiagonal: " })
     {
       Expect(printed.str().find(field) != std::string::npos,
         std::string("PrintSelf prints '") + field + "'");
@@ -158,13 +169,15 @@ int TestSLIMFitterBadInput(int, char*[])
     int reports = 0;
     vtkNew<vtkCallbackCommand> abort;
     abort->SetClientData(&reports);
-    abort->SetCallback([](vtkObject* caller, unsigned long, void* data, void*) {
-      int* count = static_cast<int*>(data);
-      if (++*count == 3)
+    abort->SetCallback(
+      [](vtkObject* caller, unsigned long, void* data, void*)
       {
-        static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
-      }
-    });
+        int* count = static_cast<int*>(data);
+        if (++*count == 3)
+        {
+          static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+        }
+      });
     const unsigned long tag = fitter->AddObserver(vtkCommand::ProgressEvent, abort);
     vtkNew<vtkTest::ErrorObserver> warnings;
     fitter->AddObserver(vtkCommand::WarningEvent, warnings);

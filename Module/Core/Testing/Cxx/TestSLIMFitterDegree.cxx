@@ -23,10 +23,10 @@ struct Counts
 {
   vtkIdType Nodes = 0;
   vtkIdType Leaves = 0;
-  vtkIdType LinearLeaves = 0;    ///< leaves with vtkSLIMQuadric::Degree <= 1
-  vtkIdType LinearNodes = 0;     ///< all nodes with degree <= 1
-  vtkIdType ReportedLinear = 0;  ///< GetNumberOfLinearLeaves()
-  double MaxError = 0;           ///< blended, relative to the diagonal
+  vtkIdType LinearLeaves = 0;   ///< leaves with vtkSLIMQuadric::Degree <= 1
+  vtkIdType LinearNodes = 0;    ///< all nodes with degree <= 1
+  vtkIdType ReportedLinear = 0; ///< GetNumberOfLinearLeaves()
+  double MaxError = 0;          ///< blended, relative to the diagonal
 };
 
 Counts Fit(vtkPolyData* cloud, int policy, double tolerance)
@@ -37,8 +37,9 @@ Counts Fit(vtkPolyData* cloud, int policy, double tolerance)
   fitter->SetDegreePolicy(policy);
   fitter->Update();
   vtkPolyData* tree = fitter->GetOutput();
-  Expect(vtkSLIMTree::IsValid(tree), std::string("valid tree, policy ") +
-      fitter->GetDegreePolicyAsString() + ": " + vtkSLIMTree::Check(tree));
+  Expect(vtkSLIMTree::IsValid(tree),
+    std::string("valid tree, policy ") + fitter->GetDegreePolicyAsString() + ": " +
+      vtkSLIMTree::Check(tree));
   Counts c;
   c.ReportedLinear = fitter->GetNumberOfLinearLeaves();
   c.MaxError = fitter->GetBlendedMaximumError() / fitter->GetBoundingBoxDiagonal();

@@ -16,8 +16,13 @@ namespace
 {
 using slimtest::Expect;
 
-void CheckShape(const std::string& name, const slimfittest::Shape& shape, int count,
-  double tolerance, vtkIdType maxLeaves, double minGradient, double maxGradient)
+void CheckShape(const std::string& name,
+  const slimfittest::Shape& shape,
+  int count,
+  double tolerance,
+  vtkIdType maxLeaves,
+  double minGradient,
+  double maxGradient)
 {
   auto cloud = shape.Cloud(count, 7);
   vtkNew<vtkSLIMFitter> fitter;
@@ -52,16 +57,14 @@ void CheckShape(const std::string& name, const slimfittest::Shape& shape, int co
   int tested = 0;
   const int wrongVolume =
     slimfittest::CountWrongSigns(blend, shape, box, 0.02 * diag, 20000, 5, tested);
-  std::cout << name << ": " << count << " points, " << nodes << " nodes, " << leaves
-            << " leaves (" << fitter->GetNumberOfLinearLeaves() << " linear), depth "
-            << fitter->GetDepth() << "; input points: RMS "
-            << fitter->GetBlendedRMSError() / diag << ", max "
-            << fitter->GetBlendedMaximumError() / diag
-            << " x diag; true surface: RMS " << r.RMSTaubin / diag << ", max "
-            << r.MaxTaubin / diag << " x diag, |grad F| in [" << r.MinGradient << ", "
-            << r.MaxGradient << "], uncovered " << r.Uncovered << ", wrong signs "
-            << r.WrongInside << " in / " << r.WrongOutside << " out; wrong signs in the supports "
-            << wrongVolume << " of " << tested << "\n";
+  std::cout << name << ": " << count << " points, " << nodes << " nodes, " << leaves << " leaves ("
+            << fitter->GetNumberOfLinearLeaves() << " linear), depth " << fitter->GetDepth()
+            << "; input points: RMS " << fitter->GetBlendedRMSError() / diag << ", max "
+            << fitter->GetBlendedMaximumError() / diag << " x diag; true surface: RMS "
+            << r.RMSTaubin / diag << ", max " << r.MaxTaubin / diag << " x diag, |grad F| in ["
+            << r.MinGradient << ", " << r.MaxGradient << "], uncovered " << r.Uncovered
+            << ", wrong signs " << r.WrongInside << " in / " << r.WrongOutside
+            << " out; wrong signs in the supports " << wrongVolume << " of " << tested << "\n";
 
   Expect(fitter->GetBlendedMaximumError() <= tolerance * diag * 1.5,
     name + ": blended error at the input points within the tolerance");
@@ -72,8 +75,7 @@ void CheckShape(const std::string& name, const slimfittest::Shape& shape, int co
   Expect(tested > 1000 && wrongVolume == 0, name + ": no spurious sheet in the supports");
   Expect(r.MinGradient > minGradient && r.MaxGradient < maxGradient,
     name + ": |grad F| ~ 1 on the surface");
-  Expect(leaves <= maxLeaves, name + ": sparse (at most " + std::to_string(maxLeaves) +
-      " leaves)");
+  Expect(leaves <= maxLeaves, name + ": sparse (at most " + std::to_string(maxLeaves) + " leaves)");
   Expect(leaves * 5 < count, name + ": far fewer leaves than points");
 
   // The node errors are the fits' Taubin distances: every leaf within tolerance.

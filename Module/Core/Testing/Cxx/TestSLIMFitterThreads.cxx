@@ -60,8 +60,9 @@ void Compare(const Run& a, const Run& b, const std::string& what)
   Expect(a.Tree->GetNumberOfPoints() > 100, what + ": a real tree");
   Expect(SameBits(a.Tree->GetPoints()->GetData(), b.Tree->GetPoints()->GetData()),
     what + ": identical centres");
-  const char* arrays[] = { "Radius", "Coefficients", "Parent", "Level", "FirstChild",
-    "ChildCount", "Error" };
+  const char* arrays[] = {
+    "Radius", "Coefficients", "Parent", "Level", "FirstChild", "ChildCount", "Error"
+  };
   for (const char* name : arrays)
   {
     Expect(SameBits(a.Tree->GetPointData()->GetArray(name), b.Tree->GetPointData()->GetArray(name)),

@@ -37,8 +37,12 @@ bool Near(double a, double b, double tol)
 }
 
 /// Brute-force blend over the given nodes (no index): value, blended gradient, weight sum.
-double BruteForce(const std::vector<vtkSLIMNode>& nodes, const std::vector<vtkIdType>& ids,
-  const double x[3], double factor, double g[3], double& wsum)
+double BruteForce(const std::vector<vtkSLIMNode>& nodes,
+  const std::vector<vtkIdType>& ids,
+  const double x[3],
+  double factor,
+  double g[3],
+  double& wsum)
 {
   double fw = 0.0;
   wsum = 0.0;
@@ -129,7 +133,8 @@ void CheckAgainstBruteForce(vtkSLIMImplicitFunction* f, vtkPolyData* tree, const
       }
     }
   }
-  Expect(mismatches == 0, what + ": " + std::to_string(mismatches) + " of 3000 points differ from the brute-force blend");
+  Expect(mismatches == 0,
+    what + ": " + std::to_string(mismatches) + " of 3000 points differ from the brute-force blend");
   Expect(covered > 500, what + ": too few covered sample points (" + std::to_string(covered) + ")");
 }
 
@@ -150,8 +155,13 @@ void TestOneNodeSphere()
   double b[6];
   Expect(f->GetSupportBounds(b) && Near(b[0], c[0] - 1.5, 1e-15) && Near(b[5], c[2] + 1.5, 1e-15),
     "support bounds = centre +- 1.5 R");
-  const double offsets[][3] = { { 0, 0, 0 }, { 0.5, 0, 0 }, { 0.2, -0.3, 0.1 }, { 0, 0, 1.2 },
-    { 0.8, 0.8, 0.8 }, { 1.0, 1.0, 0.0 }, { 0, 0, 1.4999 } };
+  const double offsets[][3] = { { 0, 0, 0 },
+    { 0.5, 0, 0 },
+    { 0.2, -0.3, 0.1 },
+    { 0, 0, 1.2 },
+    { 0.8, 0.8, 0.8 },
+    { 1.0, 1.0, 0.0 },
+    { 0, 0, 1.4999 } };
   for (const auto& y : offsets)
   {
     double x[3] = { c[0] + y[0], c[1] + y[1], c[2] + y[2] };
@@ -206,7 +216,8 @@ void TestExactGradient()
   std::vector<vtkSLIMNode> nodes(3);
   const double centres[3][3] = { { 0, 0, 0 }, { 0.6, 0.1, 0 }, { 0.2, 0.5, 0.3 } };
   const double coeffs[3][10] = { { 1, 0.5, 0.2, 0.1, 0, 0.3, 0.2, -0.1, 0.4, -0.2 },
-    { 0, 0, 0, 0, 0, 0, 1, 0, 0, 0.1 }, { -0.3, 0.2, 0.1, 0.05, 0.2, 0, 0, 1, 0, -0.05 } };
+    { 0, 0, 0, 0, 0, 0, 1, 0, 0, 0.1 },
+    { -0.3, 0.2, 0.1, 0.05, 0.2, 0, 0, 1, 0, -0.05 } };
   for (int i = 0; i < 3; ++i)
   {
     std::copy(centres[i], centres[i] + 3, nodes[i].Center);
@@ -217,8 +228,9 @@ void TestExactGradient()
   vtkNew<vtkSLIMImplicitFunction> f;
   f->SetTree(tree);
   f->BuildIndex();
-  const double pts[][3] = { { 0.3, 0.2, 0.1 }, { 0.1, 0.4, 0.2 }, { 0.5, 0.0, -0.2 },
-    { 0.0, 0.0, 0.0 }, { 0.9, 0.3, 0.2 } };
+  const double pts[][3] = {
+    { 0.3, 0.2, 0.1 }, { 0.1, 0.4, 0.2 }, { 0.5, 0.0, -0.2 }, { 0.0, 0.0, 0.0 }, { 0.9, 0.3, 0.2 }
+  };
   const double h = 1e-6;
   double maxBlendedDiff = 0.0;
   for (const auto& p : pts)
@@ -262,7 +274,9 @@ void TestSelectionModes()
   }
   std::vector<vtkIdType> newIds;
   auto tree = vtkSLIMTree::FromNodes(nodes, true, nullptr, &newIds);
-  auto expectSet = [&](vtkSLIMImplicitFunction* f, std::vector<int> inputIds, const std::string& what) {
+  auto expectSet = [&](
+                     vtkSLIMImplicitFunction* f, std::vector<int> inputIds, const std::string& what)
+  {
     std::vector<vtkIdType> expected;
     for (int i : inputIds)
     {
@@ -272,7 +286,8 @@ void TestSelectionModes()
     vtkNew<vtkIdList> got;
     f->GetSelectedNodeIds(got);
     Expect(Ids(got) == expected, what);
-    Expect(f->GetNumberOfSelectedNodes() == static_cast<vtkIdType>(expected.size()), what + " (count)");
+    Expect(
+      f->GetNumberOfSelectedNodes() == static_cast<vtkIdType>(expected.size()), what + " (count)");
   };
   vtkNew<vtkSLIMImplicitFunction> f;
   f->SetTree(tree);
@@ -331,8 +346,8 @@ void TestSelectionModes()
         g->SetNodeSelectionToErrorThreshold();
         g->SetErrorThreshold(0.9 / p);
       }
-      const std::string what = (mode == 0 ? "level " : "error threshold ") +
-        std::to_string(mode == 0 ? p : 0.9 / p);
+      const std::string what =
+        (mode == 0 ? "level " : "error threshold ") + std::to_string(mode == 0 ? p : 0.9 / p);
       vtkNew<vtkIdList> sel;
       g->GetSelectedNodeIds(sel);
       std::set<vtkIdType> selected(sel->begin(), sel->end());
@@ -364,8 +379,10 @@ void TestSelectionModes()
       {
         for (vtkIdType id : selected)
         {
-          const bool leaf = sphere->GetPointData()->GetArray("ChildCount")->GetComponent(id, 0) == 0;
-          Expect(leaf || sn[id].Error < 0.9 / p, what + ": selected inner nodes are below the threshold");
+          const bool leaf =
+            sphere->GetPointData()->GetArray("ChildCount")->GetComponent(id, 0) == 0;
+          Expect(leaf || sn[id].Error < 0.9 / p,
+            what + ": selected inner nodes are below the threshold");
           if (sn[id].Parent >= 0)
           {
             Expect(sn[sn[id].Parent].Error >= 0.9 / p, what + ": parents are not below it");
@@ -400,7 +417,8 @@ void TestThreads()
     }
   }
   std::vector<double> serial(4 * n), parallel(4 * n);
-  auto evalRange = [&](std::vector<double>& out, vtkIdType begin, vtkIdType end) {
+  auto evalRange = [&](std::vector<double>& out, vtkIdType begin, vtkIdType end)
+  {
     for (vtkIdType i = begin; i < end; ++i)
     {
       double x[3], v, g[3], w;
@@ -413,7 +431,8 @@ void TestThreads()
     }
   };
   evalRange(serial, 0, n);
-  vtkSMPTools::For(0, n, 64, [&](vtkIdType begin, vtkIdType end) { evalRange(parallel, begin, end); });
+  vtkSMPTools::For(
+    0, n, 64, [&](vtkIdType begin, vtkIdType end) { evalRange(parallel, begin, end); });
   Expect(serial == parallel, "vtkSMPTools::For gives bitwise the serial results");
   // Batched evaluation (double and float output).
   vtkNew<vtkDoubleArray> out;
@@ -432,14 +451,18 @@ void TestThreads()
   // serialized and every thread sees the new index.
   f->SetBlendRadiusFactor(1.3);
   std::vector<double> fromThreads(n);
-  vtkSMPTools::For(0, n, 16, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
+  vtkSMPTools::For(0,
+    n,
+    16,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      double x[3];
-      pts->GetTypedTuple(i, x);
-      fromThreads[i] = f->EvaluateFunction(x);
-    }
-  });
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        double x[3];
+        pts->GetTypedTuple(i, x);
+        fromThreads[i] = f->EvaluateFunction(x);
+      }
+    });
   int differ = 0;
   for (int i = 0; i < n; ++i)
   {
@@ -470,7 +493,8 @@ void TestBadInput()
   bad->GetPointData()->GetArray("Radius")->SetComponent(4, 0, -1.0);
   f->SetTree(bad);
   Expect(f->GetNumberOfSelectedNodes() == 0, "invalid tree: nothing selected");
-  Expect(errors->GetError() && errors->GetErrorMessage().find("node 4: radius") != std::string::npos,
+  Expect(
+    errors->GetError() && errors->GetErrorMessage().find("node 4: radius") != std::string::npos,
     "invalid tree: error names the node");
   Expect(f->EvaluateFunction(x) == 1.0, "invalid tree: OutsideValue");
   errors->Clear();
@@ -487,7 +511,8 @@ void TestBadInput()
     "out-of-range ids reported");
   errors->Clear();
   f->SetNodeIds(nullptr);
-  Expect(f->GetNumberOfSelectedNodes() == 0 && errors->GetWarning(), "NodeIds mode without ids warns");
+  Expect(
+    f->GetNumberOfSelectedNodes() == 0 && errors->GetWarning(), "NodeIds mode without ids warns");
   errors->Clear();
 
   vtkNew<vtkDoubleArray> two;

@@ -26,14 +26,18 @@ using slimtest::Expect;
 
 double Diagonal(const double b[6])
 {
-  return std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-    (b[5] - b[4]) * (b[5] - b[4]));
+  return std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
 }
 
 /// Root of F along p + t n, t in [-delta, delta], by bisection; NaN without a bracket.
-double RootAlongNormal(vtkSLIMImplicitFunction* f, const double p[3], const double n[3], double delta)
+double RootAlongNormal(vtkSLIMImplicitFunction* f,
+  const double p[3],
+  const double n[3],
+  double delta)
 {
-  auto at = [&](double t) {
+  auto at = [&](double t)
+  {
     double x[3] = { p[0] + t * n[0], p[1] + t * n[1], p[2] + t * n[2] };
     return f->EvaluateFunction(x);
   };
@@ -60,7 +64,9 @@ struct ContourStats
   int Regions = 0;
 };
 
-ContourStats Contour(vtkSLIMImplicitFunction* f, const double bounds[6], int res,
+ContourStats Contour(vtkSLIMImplicitFunction* f,
+  const double bounds[6],
+  int res,
   const std::function<double(const double*)>& distance)
 {
   vtkNew<vtkSampleFunction> sample;
@@ -127,9 +133,11 @@ void TestSphere()
   std::cout << "sphere (" << f->GetNumberOfSelectedNodes() << " leaves): worst zero-set offset "
             << worst << ", tolerance " << tol << "\n";
   Expect(missing == 0, "sphere: a zero crossing along every normal");
-  Expect(worst < tol, "sphere: zero set within 1e-4 of the diagonal (worst " + std::to_string(worst) + ")");
+  Expect(worst < tol,
+    "sphere: zero set within 1e-4 of the diagonal (worst " + std::to_string(worst) + ")");
 
-  auto dist = [o, r](const double* x) {
+  auto dist = [o, r](const double* x)
+  {
     return std::sqrt((x[0] - o[0]) * (x[0] - o[0]) + (x[1] - o[1]) * (x[1] - o[1]) +
              (x[2] - o[2]) * (x[2] - o[2])) -
       r;
@@ -141,7 +149,8 @@ void TestSphere()
   const ContourStats s = Contour(f, box, res, dist);
   Expect(s.Points > 1000 && s.Regions == 1 && s.MaxDistance < 0.1 * voxel,
     "sphere: marching cubes gives one sheet on the surface (" + std::to_string(s.Regions) +
-      " regions, max distance " + std::to_string(s.MaxDistance) + ", voxel " + std::to_string(voxel) + ")");
+      " regions, max distance " + std::to_string(s.MaxDistance) + ", voxel " +
+      std::to_string(voxel) + ")");
   // The test can fail: with a constant positive outside value the inner edge of the
   // support shell makes a second sheet.
   f->SetOutsideModeToConstant();
@@ -181,8 +190,9 @@ void TestTorus()
   std::cout << "torus (" << f->GetNumberOfSelectedNodes() << " leaves): worst zero-set offset "
             << worst << ", tolerance " << tol << "\n";
   Expect(missing == 0, "torus: a zero crossing along every normal");
-  Expect(worst < tol, "torus: zero set within 1e-4 of the diagonal (worst " + std::to_string(worst) +
-      ", tolerance " + std::to_string(tol) + ")");
+  Expect(worst < tol,
+    "torus: zero set within 1e-4 of the diagonal (worst " + std::to_string(worst) + ", tolerance " +
+      std::to_string(tol) + ")");
 
   auto dist = [&torus](const double* x) { return torus.Distance(x); };
   double box[6];
@@ -192,7 +202,8 @@ void TestTorus()
   const ContourStats s = Contour(f, box, res, dist);
   Expect(s.Points > 1000 && s.Regions == 1 && s.MaxDistance < 0.1 * voxel,
     "torus: marching cubes gives one sheet on the surface (" + std::to_string(s.Regions) +
-      " regions, max distance " + std::to_string(s.MaxDistance) + ", voxel " + std::to_string(voxel) + ")");
+      " regions, max distance " + std::to_string(s.MaxDistance) + ", voxel " +
+      std::to_string(voxel) + ")");
   // A coarser cut of the same tree still closes cleanly.
   f->SetNodeSelectionToLevel();
   f->SetLevel(10);

@@ -41,7 +41,10 @@ namespace
 using slimtest::Expect;
 
 /// One node, f = |y|^2 - r^2 around c, support radius R.
-vtkSmartPointer<vtkPolyData> OneNodeSphere(const double c[3], double r, double R, bool oriented = true)
+vtkSmartPointer<vtkPolyData> OneNodeSphere(const double c[3],
+  double r,
+  double R,
+  bool oriented = true)
 {
   std::vector<vtkSLIMNode> nodes(1);
   std::copy(c, c + 3, nodes[0].Center);
@@ -90,7 +93,12 @@ void PixelRay(vtkCamera* cam, int w, int h, int i, int j, double o[3], double d[
 }
 
 /// Nearest ray-sphere hit distance t >= tmin, or -1; `disc` returns the discriminant.
-double RaySphere(const double o[3], const double d[3], const double c[3], double r, double tmin, double& disc)
+double RaySphere(const double o[3],
+  const double d[3],
+  const double c[3],
+  double r,
+  double tmin,
+  double& disc)
 {
   double oc[3] = { o[0] - c[0], o[1] - c[1], o[2] - c[2] };
   const double b = vtkMath::Dot(oc, d);
@@ -205,7 +213,8 @@ void CheckSphere(bool parallel)
     ones += mask->GetValue(p);
   }
   Expect(caster->GetLastNumberOfHits() == ones, what + "hit count");
-  Expect(maskErrors == 0, what + std::to_string(maskErrors) + " mask errors away from the silhouette");
+  Expect(
+    maskErrors == 0, what + std::to_string(maskErrors) + " mask errors away from the silhouette");
   Expect(depthErrors == 0, what + std::to_string(depthErrors) + " depth/position errors");
   Expect(normalErrors == 0, what + std::to_string(normalErrors) + " normal errors");
 }
@@ -232,8 +241,8 @@ void CheckTorus()
   auto* mask = img->GetPointData()->GetArray("Mask");
   double b[6];
   caster->GetImplicitFunction()->GetSupportBounds(b);
-  const double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-    (b[5] - b[4]) * (b[5] - b[4]));
+  const double diag = std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
   // Sphere tracing of the true torus gives the expected hit and distance of every pixel.
   std::vector<double> expectedT(static_cast<size_t>(w) * h, -1.0);
   for (int j = 0; j < h; ++j)
@@ -257,7 +266,8 @@ void CheckTorus()
     }
   }
   // A pixel on the silhouette (a neighbour differs) may go either way.
-  auto silhouette = [&](int i, int j) {
+  auto silhouette = [&](int i, int j)
+  {
     const bool e = expectedT[j * w + i] >= 0;
     for (int dj = -1; dj <= 1; ++dj)
     {
@@ -300,7 +310,8 @@ void CheckTorus()
       }
       const double e = std::abs(torus.Distance(x));
       worst = std::max(worst, e);
-      const bool depthOff = !silhouette(i, j) && std::abs(depth->GetComponent(p, 0) - t) > 1e-4 * diag;
+      const bool depthOff =
+        !silhouette(i, j) && std::abs(depth->GetComponent(p, 0) - t) > 1e-4 * diag;
       surfaceErrors += e > 1e-4 * diag || depthOff ? 1 : 0;
       // Analytic normal at the hit.
       const double rho = std::hypot(x[0], x[1]);
@@ -312,21 +323,26 @@ void CheckTorus()
   std::cout << "torus: " << hits << " hits, worst |distance| of a hit " << worst << " (diagonal "
             << diag << "), " << caster->GetLastNumberOfEvaluations() << " evaluations\n";
   Expect(hits > 400, "torus: enough hits");
-  Expect(maskErrors == 0, "torus: " + std::to_string(maskErrors) + " mask errors away from the silhouette");
+  Expect(maskErrors == 0,
+    "torus: " + std::to_string(maskErrors) + " mask errors away from the silhouette");
   Expect(surfaceErrors == 0, "torus: " + std::to_string(surfaceErrors) + " hits off the surface");
   Expect(normalErrors == 0, "torus: " + std::to_string(normalErrors) + " normal errors");
 
   // The same image with 1 and 2 threads.
   vtkNew<vtkImageData> one;
-  vtkSMPTools::LocalScope(vtkSMPTools::Config{ 1 }, [&]() {
-    caster->Modified();
-    caster->Update();
-    one->DeepCopy(caster->GetOutput());
-  });
-  vtkSMPTools::LocalScope(vtkSMPTools::Config{ 2 }, [&]() {
-    caster->Modified();
-    caster->Update();
-  });
+  vtkSMPTools::LocalScope(vtkSMPTools::Config{ 1 },
+    [&]()
+    {
+      caster->Modified();
+      caster->Update();
+      one->DeepCopy(caster->GetOutput());
+    });
+  vtkSMPTools::LocalScope(vtkSMPTools::Config{ 2 },
+    [&]()
+    {
+      caster->Modified();
+      caster->Update();
+    });
   bool same = true;
   for (const char* name : { "Depth", "Position", "Normal", "Mask", "Colors" })
   {
@@ -334,8 +350,10 @@ void CheckTorus()
     vtkDataArray* b2 = caster->GetOutput()->GetPointData()->GetArray(name);
     for (vtkIdType k = 0; same && k < a->GetNumberOfValues(); ++k)
     {
-      const double va = a->GetComponent(k / a->GetNumberOfComponents(), k % a->GetNumberOfComponents());
-      const double vb = b2->GetComponent(k / a->GetNumberOfComponents(), k % a->GetNumberOfComponents());
+      const double va =
+        a->GetComponent(k / a->GetNumberOfComponents(), k % a->GetNumberOfComponents());
+      const double vb =
+        b2->GetComponent(k / a->GetNumberOfComponents(), k % a->GetNumberOfComponents());
       same = (va == vb) || (std::isnan(va) && std::isnan(vb));
     }
   }
@@ -404,7 +422,8 @@ void CheckOrientationAndSupports()
       }
     }
   }
-  Expect(wrong == 0, "plane node: hits exactly inside the support disc (" + std::to_string(wrong) + " wrong)");
+  Expect(wrong == 0,
+    "plane node: hits exactly inside the support disc (" + std::to_string(wrong) + " wrong)");
 }
 
 void CheckNoHitAndBadInput()
@@ -458,8 +477,13 @@ void CheckNoHitAndBadInput()
 
 /// VTK 9.1 Phong for one pixel, written from the shader text (ReplaceShaderLight):
 /// view-coordinate unit normal n and position p.
-void ExpectedColour(int complexity, const std::vector<vtkLight*>& lights, vtkCamera* cam,
-  vtkProperty* prop, const double nWorld[3], const double pWorld[3], double rgb[3])
+void ExpectedColour(int complexity,
+  const std::vector<vtkLight*>& lights,
+  vtkCamera* cam,
+  vtkProperty* prop,
+  const double nWorld[3],
+  const double pWorld[3],
+  double rgb[3])
 {
   vtkMatrix4x4* mv = cam->GetModelViewTransformMatrix();
   double n[3], p[3];
@@ -682,8 +706,10 @@ void CheckShading()
         ExpectedColour(complexity, lights, cam, prop, n, x, rgb);
         for (int k = 0; k < 3; ++k)
         {
-          const int expected = static_cast<int>(std::floor(std::min(1.0, std::max(0.0, rgb[k])) * 255 + 0.5));
-          worst = std::max(worst, static_cast<int>(std::abs(colors->GetComponent(p, k) - expected)));
+          const int expected =
+            static_cast<int>(std::floor(std::min(1.0, std::max(0.0, rgb[k])) * 255 + 0.5));
+          worst =
+            std::max(worst, static_cast<int>(std::abs(colors->GetComponent(p, k) - expected)));
           lit += expected > 200 ? 1 : 0;
         }
       }
@@ -691,7 +717,8 @@ void CheckShading()
     std::cout << "shading, light complexity " << complexity << ": " << hits
               << " hits, largest 8-bit difference " << worst << "\n";
     Expect(hits > 200 && lit > 0, "shading: hits and some bright pixels");
-    Expect(worst <= 1, "shading, complexity " + std::to_string(complexity) +
+    Expect(worst <= 1,
+      "shading, complexity " + std::to_string(complexity) +
         ": colours match VTK's Phong within 1/255 (worst " + std::to_string(worst) + ")");
   }
 }

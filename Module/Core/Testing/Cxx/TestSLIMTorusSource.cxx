@@ -38,8 +38,8 @@ void ExpectWellFormed(vtkPolyData* out, vtkIdType count, const std::string& what
   Expect(out->GetNumberOfPoints() == count,
     what + ": " + std::to_string(count) + " points, got " +
       std::to_string(out->GetNumberOfPoints()));
-  Expect(out->GetPoints() && out->GetPoints()->GetDataType() == VTK_DOUBLE,
-    what + ": double points");
+  Expect(
+    out->GetPoints() && out->GetPoints()->GetDataType() == VTK_DOUBLE, what + ": double points");
   Expect(normals && std::string(normals->GetName()) == "Normals" &&
       normals->GetNumberOfComponents() == 3 && normals->GetNumberOfTuples() == count,
     what + ": active 3-component Normals, one per point");
@@ -118,8 +118,9 @@ void TestNoise()
     const double d[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
     const double along = Dot(d, n);
     sum2 += along * along;
-    const double across[3] = { d[1] * n[2] - d[2] * n[1], d[2] * n[0] - d[0] * n[2],
-      d[0] * n[1] - d[1] * n[0] };
+    const double across[3] = {
+      d[1] * n[2] - d[2] * n[1], d[2] * n[0] - d[0] * n[2], d[0] * n[1] - d[1] * n[0]
+    };
     worstAcross = std::max(worstAcross, std::sqrt(Dot(across, across)));
   }
   const double sigma = std::sqrt(sum2 / 5000);
@@ -153,7 +154,8 @@ void TestGridBumps()
     source->EvaluateSurface(u, v + h, pv1, unused);
     const double du[3] = { pu1[0] - pu0[0], pu1[1] - pu0[1], pu1[2] - pu0[2] };
     const double dv[3] = { pv1[0] - pv0[0], pv1[1] - pv0[1], pv1[2] - pv0[2] };
-    worstTangent = std::max({ worstTangent, std::abs(Dot(du, n)) / std::sqrt(Dot(du, du)),
+    worstTangent = std::max({ worstTangent,
+      std::abs(Dot(du, n)) / std::sqrt(Dot(du, du)),
       std::abs(Dot(dv, n)) / std::sqrt(Dot(dv, dv)) });
     worstUnit = std::max(worstUnit, std::abs(Dot(n, n) - 1.0));
     // Outward: away from the tube's core circle.

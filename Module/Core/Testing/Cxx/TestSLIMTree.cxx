@@ -115,8 +115,9 @@ int TestSLIMTree(int, char*[])
   {
     vtkNew<vtkPolyData> copy;
     copy->DeepCopy(tree);
-    copy->GetPointData()->GetArray("Coefficients")->SetComponent(
-      2, 4, std::numeric_limits<double>::quiet_NaN());
+    copy->GetPointData()
+      ->GetArray("Coefficients")
+      ->SetComponent(2, 4, std::numeric_limits<double>::quiet_NaN());
     ExpectProblem(copy, "node 2: coefficient a4", "NaN coefficient");
   }
   {

@@ -46,9 +46,9 @@ struct Shape
   };
   Kind Type = Sphere;
   double Center[3] = { 0.1, -0.2, 0.3 };
-  double Axes[3] = { 1.0, 1.0, 1.0 }; ///< sphere/ellipsoid semi-axes
-  double MajorRadius = 1.0;           ///< torus
-  double MinorRadius = 0.35;          ///< torus
+  double Axes[3] = { 1.0, 1.0, 1.0 };                                ///< sphere/ellipsoid semi-axes
+  double MajorRadius = 1.0;                                          ///< torus
+  double MinorRadius = 0.35;                                         ///< torus
   double Rotation[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } }; ///< local -> world
 
   static Shape MakeSphere()
@@ -85,10 +85,12 @@ struct Shape
   /// Rotation about z by a, then about x by b.
   void SetRotation(double a, double b)
   {
-    const double rz[3][3] = { { std::cos(a), -std::sin(a), 0 }, { std::sin(a), std::cos(a), 0 },
-      { 0, 0, 1 } };
-    const double rx[3][3] = { { 1, 0, 0 }, { 0, std::cos(b), -std::sin(b) },
-      { 0, std::sin(b), std::cos(b) } };
+    const double rz[3][3] = {
+      { std::cos(a), -std::sin(a), 0 }, { std::sin(a), std::cos(a), 0 }, { 0, 0, 1 }
+    };
+    const double rx[3][3] = {
+      { 1, 0, 0 }, { 0, std::cos(b), -std::sin(b) }, { 0, std::sin(b), std::cos(b) }
+    };
     for (int i = 0; i < 3; ++i)
     {
       for (int j = 0; j < 3; ++j)
@@ -125,8 +127,8 @@ struct Shape
         d[0] = gauss(rng);
         d[1] = gauss(rng);
         d[2] = gauss(rng);
-        len = std::pow(std::pow(std::abs(d[0]), 6) + std::pow(std::abs(d[1]), 6) +
-            std::pow(std::abs(d[2]), 6),
+        len = std::pow(
+          std::pow(std::abs(d[0]), 6) + std::pow(std::abs(d[1]), 6) + std::pow(std::abs(d[2]), 6),
           1.0 / 6.0);
       } while (len < 1e-9);
       double nl = 0;
@@ -195,7 +197,7 @@ struct Shape
     {
       // The L6 norm minus 1: |x - y|_2 >= |x - y|_6 >= | |x|_6 - 1 | for y on the surface.
       return std::pow(std::pow(std::abs(l[0]), 6) + std::pow(std::abs(l[1]), 6) +
-               std::pow(std::abs(l[2]), 6),
+                 std::pow(std::abs(l[2]), 6),
                1.0 / 6.0) -
         1.0;
     }
@@ -392,17 +394,20 @@ private:
 /// Statistics of the blend at fresh samples of the true surface.
 struct SurfaceReport
 {
-  double MaxTaubin = 0;      ///< max |F| / |grad F| on the true surface
+  double MaxTaubin = 0; ///< max |F| / |grad F| on the true surface
   double RMSTaubin = 0;
   double MinGradient = 1e300; ///< range of |grad F| on the true surface
   double MaxGradient = 0;
-  int Uncovered = 0;   ///< samples outside every leaf support
-  int WrongInside = 0; ///< F >= 0 at p - delta n
+  int Uncovered = 0;    ///< samples outside every leaf support
+  int WrongInside = 0;  ///< F >= 0 at p - delta n
   int WrongOutside = 0; ///< F <= 0 at p + delta n
 };
 
-inline SurfaceReport MeasureSurface(
-  const LeafBlend& blend, const Shape& shape, int count, unsigned int seed, double delta)
+inline SurfaceReport MeasureSurface(const LeafBlend& blend,
+  const Shape& shape,
+  int count,
+  unsigned int seed,
+  double delta)
 {
   SurfaceReport r;
   vtkSmartPointer<vtkPolyData> samples = shape.Cloud(count, seed);
@@ -442,8 +447,13 @@ inline SurfaceReport MeasureSurface(
 /// Random points of `box` inside some leaf support and at least `margin` from the true
 /// surface where the sign of F differs from the true sign (spurious sheets), counted;
 /// `tested` receives the number of such points checked.
-inline int CountWrongSigns(const LeafBlend& blend, const Shape& shape, const double box[6],
-  double margin, int count, unsigned int seed, int& tested)
+inline int CountWrongSigns(const LeafBlend& blend,
+  const Shape& shape,
+  const double box[6],
+  double margin,
+  int count,
+  unsigned int seed,
+  int& tested)
 {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
@@ -452,7 +462,8 @@ inline int CountWrongSigns(const LeafBlend& blend, const Shape& shape, const dou
   for (int i = 0; i < count; ++i)
   {
     const double p[3] = { box[0] + (box[1] - box[0]) * uni(rng),
-      box[2] + (box[3] - box[2]) * uni(rng), box[4] + (box[5] - box[4]) * uni(rng) };
+      box[2] + (box[3] - box[2]) * uni(rng),
+      box[4] + (box[5] - box[4]) * uni(rng) };
     const double truth = shape.SignedDistanceBound(p);
     double value, g[3], w;
     if (std::abs(truth) < margin || !blend.Evaluate(p, value, g, w))

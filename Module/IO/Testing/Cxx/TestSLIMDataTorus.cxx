@@ -87,8 +87,8 @@ void TestDataTorus(const std::string& points, const std::string& treeFile)
     "torus.vtp: |F| / |grad F| within the fit tolerance at the points (" +
       std::to_string(worstTaubin / diagonal) + " x diagonal)");
   Expect(wrongSigns == 0,
-    "torus.vtp: F < 0 inside and > 0 outside, 0.05 from the points (" +
-      std::to_string(wrongSigns) + " wrong)");
+    "torus.vtp: F < 0 inside and > 0 outside, 0.05 from the points (" + std::to_string(wrongSigns) +
+      " wrong)");
 }
 } // namespace
 

@@ -130,11 +130,9 @@ void TestPai(const std::string& path)
   vtkDataArray* count = pd->GetArray("ChildCount");
   Expect(parent->GetComponent(0, 0) == -1 && parent->GetComponent(1, 0) == 0,
     "pai: root has parent -1, record 1 has parent 0");
-  Expect(
-    error->GetComponent(0, 0) == static_cast<double>(slimiotest::ReadF32(bytes, 12 + 60)),
+  Expect(error->GetComponent(0, 0) == static_cast<double>(slimiotest::ReadF32(bytes, 12 + 60)),
     "pai: Error of the root is user[0] exactly");
-  Expect(
-    Near7(error->GetComponent(0, 0), 20867.28) && Near7(error->GetComponent(1, 0), 6184.858),
+  Expect(Near7(error->GetComponent(0, 0), 20867.28) && Near7(error->GetComponent(1, 0), 6184.858),
     "pai: errors 20867.28 and 6184.858");
   // Leaves are planes with f(0) = 0 and error 0 (sec. 5.4); binary tree.
   vtkIdType planes = 0, binary = 0;
@@ -186,12 +184,9 @@ void TestMoai(const std::string& path)
     "moai: 6,948 nodes, got " + std::to_string(reader->GetNumberOfNodes()));
   Expect(reader->GetNumberOfLeaves() == 5421,
     "moai: 5,421 leaves, got " + std::to_string(reader->GetNumberOfLeaves()));
-  Expect(
-    reader->GetNumberOfChildlessInternalNodes() == 0, "moai: no childless internal ball");
-  Expect(
-    reader->GetNumberOfUnparentedNodes() == 0, "moai: every ball of level >= 1 has a parent");
-  Expect(
-    reader->GetNumberOfRoots() == 51 + 359, "moai: the 410 balls of level 0 are the roots");
+  Expect(reader->GetNumberOfChildlessInternalNodes() == 0, "moai: no childless internal ball");
+  Expect(reader->GetNumberOfUnparentedNodes() == 0, "moai: every ball of level >= 1 has a parent");
+  Expect(reader->GetNumberOfRoots() == 51 + 359, "moai: the 410 balls of level 0 are the roots");
   Expect(reader->GetNumberOfLevels() == 5, "moai: 5 levels");
   Expect(reader->GetFileDegree() == 2, "moai: degree +2");
   Expect(vtkSLIMTree::IsOriented(tree), "moai: oriented (from the file)");

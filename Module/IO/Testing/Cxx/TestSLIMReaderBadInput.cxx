@@ -25,9 +25,9 @@
 
 namespace
 {
-using slimtest::Expect;
 using slimiotest::F32s;
 using slimiotest::I32;
+using slimtest::Expect;
 
 using Record = std::vector<float>;
 
@@ -129,11 +129,9 @@ struct Fixture
     Expect(
       message.find(fragment) != std::string::npos && message.compare(0, path.size(), path) == 0,
       what + ": GetErrorMessage() is 'file: problem', got '" + message + "'");
-    Expect(
-      out->GetNumberOfPoints() == 0 && out->GetPointData()->GetNumberOfArrays() == 0,
+    Expect(out->GetNumberOfPoints() == 0 && out->GetPointData()->GetNumberOfArrays() == 0,
       what + ": empty output");
-    Expect(
-      this->Reader->GetErrorCode() != vtkErrorCode::NoError, what + ": error code");
+    Expect(this->Reader->GetErrorCode() != vtkErrorCode::NoError, what + ": error code");
     Expect(this->Reader->GetNumberOfNodes() == 0, what + ": no nodes reported");
   }
 
@@ -148,11 +146,9 @@ struct Fixture
     const std::string path = this->Dir + "/" + name;
     slimiotest::WriteFile(path, bytes);
     vtkPolyData* out = this->Read(path, format);
-    Expect(
-      this->Messages->Errors.empty(), name + ": no error: " + this->Messages->All());
+    Expect(this->Messages->Errors.empty(), name + ": no error: " + this->Messages->All());
     Expect(this->Reader->GetErrorMessage().empty(), name + ": empty GetErrorMessage()");
-    Expect(
-      vtkSLIMTree::Check(out).empty(), name + ": valid tree: " + vtkSLIMTree::Check(out));
+    Expect(vtkSLIMTree::Check(out).empty(), name + ": valid tree: " + vtkSLIMTree::Check(out));
     Expect(out->GetNumberOfPoints() == nodes,
       name + ": " + std::to_string(nodes) + " nodes, got " +
         std::to_string(out->GetNumberOfPoints()));
@@ -197,8 +193,7 @@ void TestSlim2t(Fixture& f)
     f.ExpectBad("absurdU.slim2t", absurdU, "needs 12 + 4*N*(15+U)");
     const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    Expect(
-      seconds < 0.5, "absurd counts are refused at once (" + std::to_string(seconds) + " s)");
+    Expect(seconds < 0.5, "absurd counts are refused at once (" + std::to_string(seconds) + " s)");
   }
   auto with = [](size_t record, size_t field, float value)
   {
@@ -297,8 +292,7 @@ void TestSlim2(Fixture& f)
   // Good files: hierarchy, orientation, unparented and childless balls, linear degree.
   {
     vtkPolyData* out = f.ExpectGood("good.slim2", good, 4);
-    Expect(
-      vtkSLIMTree::GetNumberOfRoots(out) == 2 && vtkSLIMTree::GetNumberOfLeaves(out) == 3,
+    Expect(vtkSLIMTree::GetNumberOfRoots(out) == 2 && vtkSLIMTree::GetNumberOfLeaves(out) == 3,
       "good.slim2: 2 roots, 3 leaves");
     Expect(vtkSLIMTree::IsOriented(out), "good.slim2: degree +2 is oriented");
   }
@@ -327,8 +321,8 @@ void TestSlim2(Fixture& f)
     vtkDataArray* c = out->GetPointData()->GetArray("Coefficients");
     double a[10];
     c->GetTuple(0, a);
-    Expect(a[0] == 0 && a[5] == 0 && a[6] == 0.6f && a[7] == 0.8f && a[8] == 0 &&
-        a[9] == -0.5 && out->GetPointData()->GetArray("Radius")->GetComponent(0, 0) == 0.75,
+    Expect(a[0] == 0 && a[5] == 0 && a[6] == 0.6f && a[7] == 0.8f && a[8] == 0 && a[9] == -0.5 &&
+        out->GetPointData()->GetArray("Radius")->GetComponent(0, 0) == 0.75,
       "linear .slim2 coefficients go to a6..a9");
   }
 }

@@ -258,12 +258,10 @@ void TestAuthorsFiles(const std::string& dir)
   // moai: .slim2 -> .slim2 keeps the blocks, the node set and the tree counts.
   vtkSmartPointer<vtkPolyData> m = Read(moai);
   Expect(Write(m, dir + "/moai.slim2"), "write moai.slim2");
-  Expect(
-    slimiotest::ReadFile(dir + "/moai.slim2").size() == 389136, "moai.slim2: 389,136 bytes");
+  Expect(slimiotest::ReadFile(dir + "/moai.slim2").size() == 389136, "moai.slim2: 389,136 bytes");
   vtkSmartPointer<vtkPolyData> m2 = Read(dir + "/moai.slim2");
   Expect(NodeSet(m2) == NodeSet(m), "moai .slim2 write-read: same node set");
-  Expect(
-    vtkSLIMTree::GetNumberOfNodes(m2) == 6948 && vtkSLIMTree::GetNumberOfLeaves(m2) == 5421,
+  Expect(vtkSLIMTree::GetNumberOfNodes(m2) == 6948 && vtkSLIMTree::GetNumberOfLeaves(m2) == 5421,
     "moai .slim2 write-read: 6,948 nodes, 5,421 leaves");
   // moai -> .slim2t -> read: the tree itself is kept.
   Expect(Write(m, dir + "/moai.slim2t"), "write moai.slim2t");
@@ -337,7 +335,7 @@ void TestFailures(const std::string& dir)
 
 int TestSLIMWriter(int argc, char* argv[])
 {
-    const std::string dir = slimiotest::TempDir(argc, argv, "TestSLIMWriter");
+  const std::string dir = slimiotest::TempDir(argc, argv, "TestSLIMWriter");
   TestRoundTrips(dir);
   TestAuthorsFiles(dir);
   TestFailures(dir);

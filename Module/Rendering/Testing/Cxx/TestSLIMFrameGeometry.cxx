@@ -52,8 +52,13 @@ struct Setup
     this->Actor->Scale(1.5, 0.8, 1.1);
     const double aspect = static_cast<double>(this->Size[0]) / this->Size[1];
     this->Frame.Compute(this->Camera->GetViewTransformMatrix(),
-      this->Camera->GetProjectionTransformMatrix(aspect, -1.0, 1.0), this->Actor->GetMatrix(),
-      this->Shift, this->Origin, this->Size, parallel, this->Camera->GetClippingRange());
+      this->Camera->GetProjectionTransformMatrix(aspect, -1.0, 1.0),
+      this->Actor->GetMatrix(),
+      this->Shift,
+      this->Origin,
+      this->Size,
+      parallel,
+      this->Camera->GetClippingRange());
   }
 
   // Viewport pixel (gl_FragCoord less the viewport origin) of shifted model point p.
@@ -142,8 +147,9 @@ int TestSLIMFrameGeometry(int, char*[])
     f.ResolveRect(box, rect);
     for (int corner = 0; corner < 8; ++corner)
     {
-      const double p[3] = { box[(corner & 1) ? 1 : 0], box[(corner & 2) ? 3 : 2],
-        box[(corner & 4) ? 5 : 4] };
+      const double p[3] = {
+        box[(corner & 1) ? 1 : 0], box[(corner & 2) ? 3 : 2], box[(corner & 4) ? 5 : 4]
+      };
       double x, y;
       s.Pixel(p, x, y);
       const double nx = 2.0 * x / s.Size[0] - 1.0;
@@ -178,13 +184,13 @@ int TestSLIMFrameGeometry(int, char*[])
         hi[1] = std::max(hi[1], y);
       }
       const double side = std::max(hi[0] - lo[0], hi[1] - lo[1]);
-      if (side > maxPointSize && side < s.Size[0] &&
-        !f.MayNeedQuads(1.0, r, centers, maxPointSize))
+      if (side > maxPointSize && side < s.Size[0] && !f.MayNeedQuads(1.0, r, centers, maxPointSize))
       {
         ++missed;
       }
     }
-    Expect(missed == 0, kind + ": MayNeedQuads said no for " + std::to_string(missed) +
+    Expect(missed == 0,
+      kind + ": MayNeedQuads said no for " + std::to_string(missed) +
         " spheres larger than the point size");
     const double far[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
     Expect(!f.MayNeedQuads(1.0, 1e-4, far, 64.0), kind + ": a tiny sphere needs quads");

@@ -7,8 +7,8 @@
 // the same image again, and the actor's face culling changes nothing.
 #include "vtkSLIMMapper.h"
 
-#include "slimTestRendering.h"
 #include "slimSyntheticTrees.h"
+#include "slimTestRendering.h"
 #include "slimTestUtilities.h"
 
 #include "vtkActor.h"

@@ -5,8 +5,8 @@
 // polygonal actors first. Both halves must be identical, and match the baseline.
 #include "vtkSLIMMapper.h"
 
-#include "slimTestRendering.h"
 #include "slimSyntheticTrees.h"
+#include "slimTestRendering.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"

@@ -5,8 +5,8 @@
 // spheres and the billboards, one viewport each.
 #include "vtkSLIMMapper.h"
 
-#include "slimTestRendering.h"
 #include "slimSyntheticTrees.h"
+#include "slimTestRendering.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"

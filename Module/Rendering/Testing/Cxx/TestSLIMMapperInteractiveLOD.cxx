@@ -9,8 +9,8 @@
 #include "vtkSLIMMapper.h"
 #include "vtkSLIMTreeCut.h"
 
-#include "slimTestRendering.h"
 #include "slimSyntheticTrees.h"
+#include "slimTestRendering.h"
 #include "slimTestUtilities.h"
 
 #include "vtkActor.h"

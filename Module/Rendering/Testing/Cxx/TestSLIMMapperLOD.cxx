@@ -6,14 +6,15 @@
 //    at most 1% of the covered pixels for a large tree (163,840 leaves), with far fewer
 //    nodes drawn;
 //  - the cut follows the camera (zooming in draws more nodes);
-//  - the error-guarded cut (vtkSLIMTreeCut::SCREEN_ERROR) is the radius cut without errors and refines
+//  - the error-guarded cut (vtkSLIMTreeCut::SCREEN_ERROR) is the radius cut without errors and
+//  refines
 //    nodes whose projected error is too large;
 //  - a camera close to, and inside, the support spheres renders without error.
 #include "vtkSLIMMapper.h"
 #include "vtkSLIMTreeCut.h"
 
-#include "slimTestRendering.h"
 #include "slimSyntheticTrees.h"
+#include "slimTestRendering.h"
 #include "slimTestUtilities.h"
 
 #include "vtkActor.h"
@@ -118,9 +119,10 @@ int TestSLIMMapperLOD(int, char*[])
   const vtkIdType lodCount = mapper->GetNumberOfDrawnNodes();
   vtkIdType covered = 0;
   const double differing = DifferingFraction(leaves, lod, 16, covered);
-  std::cout << "leaves: " << leafCount << " nodes; LOD (" << mapper->GetTreeCut()->GetPixelThreshold()
-            << " px): " << lodCount << " nodes, " << mapper->GetLastCutTime() << " ms cut; "
-            << 100.0 * differing << "% of " << covered << " covered pixels differ\n";
+  std::cout << "leaves: " << leafCount << " nodes; LOD ("
+            << mapper->GetTreeCut()->GetPixelThreshold() << " px): " << lodCount << " nodes, "
+            << mapper->GetLastCutTime() << " ms cut; " << 100.0 * differing << "% of " << covered
+            << " covered pixels differ\n";
   Expect(leafCount == 163840, "all 163,840 leaves drawn in leaves mode");
   Expect(slimtest::CountPinholes(leaves, Background) == 0,
     "no pinholes among sub-pixel leaves (" +

@@ -4,8 +4,8 @@
 // (a linear node, clipped by its support sphere), each its own actor.
 #include "vtkSLIMMapper.h"
 
-#include "slimTestRendering.h"
 #include "slimSyntheticTrees.h"
+#include "slimTestRendering.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"

@@ -7,8 +7,8 @@
 // (checked against the surface point: it lies in that node's support sphere).
 #include "vtkSLIMMapper.h"
 
-#include "slimTestRendering.h"
 #include "slimSyntheticTrees.h"
+#include "slimTestRendering.h"
 #include "slimTestUtilities.h"
 
 #include "vtkActor.h"

@@ -7,8 +7,8 @@
 // both blends colour alike; the default lookup table works without a call to Build().
 #include "vtkSLIMMapper.h"
 
-#include "slimTestRendering.h"
 #include "slimSyntheticTrees.h"
+#include "slimTestRendering.h"
 #include "slimTestUtilities.h"
 
 #include "vtkActor.h"

@@ -4,8 +4,8 @@
 // right: parallel projection (two viewports, two cameras).
 #include "vtkSLIMMapper.h"
 
-#include "slimTestRendering.h"
 #include "slimSyntheticTrees.h"
+#include "slimTestRendering.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"

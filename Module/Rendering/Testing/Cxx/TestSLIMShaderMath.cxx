@@ -46,8 +46,13 @@ struct Quadric
 /// o + t d (o node-local) with t >= 0 inside the sphere |x| <= R, entering the surface
 /// when oriented. Also how safe the case is: the root's relative distance to the ends of
 /// the interval and to a double root (0 when near either: float may decide either way).
-bool ReferenceFirstHit(const Quadric& q, const double o[3], const double d[3], double R,
-  bool oriented, double& t, double& margin)
+bool ReferenceFirstHit(const Quadric& q,
+  const double o[3],
+  const double d[3],
+  double R,
+  bool oriented,
+  double& t,
+  double& margin)
 {
   margin = 1.0;
   const double a = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
@@ -154,59 +159,59 @@ void TestFirstHitDegenerate()
   float t = 0.0f;
   // Linear node (the plane z = 0.25): qa = 0.
   Quadric plane = { { 0, 0, 0, 0, 0, 0, 0, 0, 1, -0.25 } };
-  Expect(slimglsl::slimFirstHit(vec3(0.1f, 0.2f, -3.0f), d, 1.0f, false, plane.A(), plane.B(),
-           plane.C(), t) &&
+  Expect(slimglsl::slimFirstHit(
+           vec3(0.1f, 0.2f, -3.0f), d, 1.0f, false, plane.A(), plane.B(), plane.C(), t) &&
       std::abs(t - 3.25f) < 1e-5f,
     "linear node: the plane's hit");
   // Oriented: f < 0 below the plane, so the ray going up leaves the inside
   // (d . grad f > 0): oriented trees discard that hit.
-  Expect(!slimglsl::slimFirstHit(vec3(0.1f, 0.2f, -3.0f), d, 1.0f, true, plane.A(), plane.B(),
-           plane.C(), t),
+  Expect(!slimglsl::slimFirstHit(
+           vec3(0.1f, 0.2f, -3.0f), d, 1.0f, true, plane.A(), plane.B(), plane.C(), t),
     "oriented: a ray leaving the surface has no hit");
-  Expect(slimglsl::slimFirstHit(vec3(0.1f, 0.2f, 3.0f), -d, 1.0f, true, plane.A(), plane.B(),
-           plane.C(), t) &&
+  Expect(slimglsl::slimFirstHit(
+           vec3(0.1f, 0.2f, 3.0f), -d, 1.0f, true, plane.A(), plane.B(), plane.C(), t) &&
       std::abs(t - 2.75f) < 1e-5f,
     "oriented: a ray entering the surface hits");
   // The sphere |x| = 0.5 inside the support R = 1.
   Quadric sphere = { { 1, 1, 1, 0, 0, 0, 0, 0, 0, -0.25 } };
-  Expect(slimglsl::slimFirstHit(vec3(0.0f, 0.0f, -5.0f), d, 1.0f, true, sphere.A(), sphere.B(),
-           sphere.C(), t) &&
+  Expect(slimglsl::slimFirstHit(
+           vec3(0.0f, 0.0f, -5.0f), d, 1.0f, true, sphere.A(), sphere.B(), sphere.C(), t) &&
       std::abs(t - 4.5f) < 1e-5f,
     "sphere: the front hit");
   // From inside the quadric sphere: only the exit, which faces away.
-  Expect(slimglsl::slimFirstHit(vec3(0.0f, 0.0f, 0.0f), d, 1.0f, false, sphere.A(), sphere.B(),
-           sphere.C(), t) &&
+  Expect(slimglsl::slimFirstHit(
+           vec3(0.0f, 0.0f, 0.0f), d, 1.0f, false, sphere.A(), sphere.B(), sphere.C(), t) &&
       std::abs(t - 0.5f) < 1e-6f,
     "inside: the exit when not oriented");
-  Expect(!slimglsl::slimFirstHit(vec3(0.0f, 0.0f, 0.0f), d, 1.0f, true, sphere.A(), sphere.B(),
-           sphere.C(), t),
+  Expect(!slimglsl::slimFirstHit(
+           vec3(0.0f, 0.0f, 0.0f), d, 1.0f, true, sphere.A(), sphere.B(), sphere.C(), t),
     "inside: no hit when oriented");
   // Tangent to the quadric sphere (a double root at t = 5): hit or not, never elsewhere.
-  if (slimglsl::slimFirstHit(vec3(0.5f, 0.0f, -5.0f), d, 1.0f, false, sphere.A(), sphere.B(),
-        sphere.C(), t))
+  if (slimglsl::slimFirstHit(
+        vec3(0.5f, 0.0f, -5.0f), d, 1.0f, false, sphere.A(), sphere.B(), sphere.C(), t))
   {
     Expect(std::abs(t - 5.0f) < 1e-2f, "tangent: the double root");
   }
-  Expect(slimglsl::slimFirstHit(vec3(0.499f, 0.0f, -5.0f), d, 1.0f, false, sphere.A(),
-           sphere.B(), sphere.C(), t),
+  Expect(slimglsl::slimFirstHit(
+           vec3(0.499f, 0.0f, -5.0f), d, 1.0f, false, sphere.A(), sphere.B(), sphere.C(), t),
     "just inside the tangent: a hit");
-  Expect(!slimglsl::slimFirstHit(vec3(0.501f, 0.0f, -5.0f), d, 1.0f, false, sphere.A(),
-           sphere.B(), sphere.C(), t),
+  Expect(!slimglsl::slimFirstHit(
+           vec3(0.501f, 0.0f, -5.0f), d, 1.0f, false, sphere.A(), sphere.B(), sphere.C(), t),
     "just outside the tangent: no hit");
   // No root: the ray misses the quadric; misses the support; the node is behind the eye.
-  Expect(!slimglsl::slimFirstHit(vec3(0.7f, 0.0f, -5.0f), d, 1.0f, false, sphere.A(), sphere.B(),
-           sphere.C(), t),
+  Expect(!slimglsl::slimFirstHit(
+           vec3(0.7f, 0.0f, -5.0f), d, 1.0f, false, sphere.A(), sphere.B(), sphere.C(), t),
     "the ray misses the quadric");
-  Expect(!slimglsl::slimFirstHit(vec3(1.5f, 0.0f, -5.0f), d, 1.0f, false, plane.A(), plane.B(),
-           plane.C(), t),
+  Expect(!slimglsl::slimFirstHit(
+           vec3(1.5f, 0.0f, -5.0f), d, 1.0f, false, plane.A(), plane.B(), plane.C(), t),
     "the ray misses the support sphere");
-  Expect(!slimglsl::slimFirstHit(vec3(0.0f, 0.0f, 5.0f), d, 1.0f, false, sphere.A(), sphere.B(),
-           sphere.C(), t),
+  Expect(!slimglsl::slimFirstHit(
+           vec3(0.0f, 0.0f, 5.0f), d, 1.0f, false, sphere.A(), sphere.B(), sphere.C(), t),
     "the node is behind the ray's origin");
   // A root outside the support: the plane z = 2 seen through a support of radius 1.
   Quadric far = { { 0, 0, 0, 0, 0, 0, 0, 0, 1, -2 } };
-  Expect(!slimglsl::slimFirstHit(vec3(0.0f, 0.0f, -5.0f), d, 1.0f, false, far.A(), far.B(),
-           far.C(), t),
+  Expect(
+    !slimglsl::slimFirstHit(vec3(0.0f, 0.0f, -5.0f), d, 1.0f, false, far.A(), far.B(), far.C(), t),
     "a root outside the support does not count");
 }
 
@@ -252,8 +257,14 @@ void TestRootNear(std::mt19937& rng)
     }
     float sf = 0.0f;
     vec3 grad(0.0f);
-    const bool hit = slimglsl::slimRootNear(
-      vec3(P[0], P[1], P[2]), vec3(d[0], d[1], d[2]), float(gate), false, q.A(), q.B(), q.C(), sf,
+    const bool hit = slimglsl::slimRootNear(vec3(P[0], P[1], P[2]),
+      vec3(d[0], d[1], d[2]),
+      float(gate),
+      false,
+      q.A(),
+      q.B(),
+      q.C(),
+      sf,
       grad);
     ++compared;
     Expect(hit == ref, "root near P agrees with the double reference, case " + std::to_string(i));
@@ -296,12 +307,12 @@ void TestSummedRoot()
   const vec3 D(0.0f, 2.0f, 0.0f); // |D| = 2
   // w (s - 0.3)(s + 5) with w = 2: the root nearest P is 0.3, 0.6 along the ray.
   const vec3 poly(2.0f, 2.0f * 4.7f, 2.0f * -1.5f);
-  Expect(slimglsl::slimSummedRoot(poly, 2.0f, 2.0f, 1.0f, D, shift) &&
-      std::abs(shift - 0.3f) < 1e-6f,
+  Expect(
+    slimglsl::slimSummedRoot(poly, 2.0f, 2.0f, 1.0f, D, shift) && std::abs(shift - 0.3f) < 1e-6f,
     "summed root: the root nearest P");
   // Reach: reachFactor sum w R / sum w against |shift| |D| = 0.6.
-  Expect(slimglsl::slimSummedRoot(poly, 2.0f, 2.0f * 0.61f, 1.0f, D, shift),
-    "summed root within reach");
+  Expect(
+    slimglsl::slimSummedRoot(poly, 2.0f, 2.0f * 0.61f, 1.0f, D, shift), "summed root within reach");
   Expect(!slimglsl::slimSummedRoot(poly, 2.0f, 2.0f * 0.59f, 1.0f, D, shift),
     "summed root beyond reach");
   Expect(slimglsl::slimSummedRoot(poly, 2.0f, 2.0f * 0.59f, 1.1f, D, shift),
@@ -367,10 +378,9 @@ View MakeView(bool parallel, int width, int height)
   const double aspect = double(width) / height;
   View v;
   v.MCVC = slimglsl::FromRowMajor(&camera->GetViewTransformMatrix()->Element[0][0]);
-  v.VCDC = slimglsl::FromRowMajor(
-    &camera->GetProjectionTransformMatrix(aspect, -1, 1)->Element[0][0]);
-  vtkMatrix4x4::DeepCopy(
-    v.Composite, camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
+  v.VCDC =
+    slimglsl::FromRowMajor(&camera->GetProjectionTransformMatrix(aspect, -1, 1)->Element[0][0]);
+  vtkMatrix4x4::DeepCopy(v.Composite, camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
   camera->GetPosition(v.Eye);
   camera->GetDirectionOfProjection(v.ViewDir);
   v.Parallel = parallel;
@@ -415,8 +425,18 @@ void TestBillboardBound(bool parallel, std::mt19937& rng)
     const double r = R * radiusScale;
     vec2 lo, hi;
     float depth = 0.0f, side = 0.0f;
-    const bool kept = slimglsl::slimBillboardBound(vec4(c[0], c[1], c[2], R), v.MCVC, v.VCDC,
-      parallel, radiusScale, radiusScale, v.Viewport, margin, lo, hi, depth, side);
+    const bool kept = slimglsl::slimBillboardBound(vec4(c[0], c[1], c[2], R),
+      v.MCVC,
+      v.VCDC,
+      parallel,
+      radiusScale,
+      radiusScale,
+      v.Viewport,
+      margin,
+      lo,
+      hi,
+      depth,
+      side);
     // The silhouette, sampled densely on the sphere: clamped to the viewport, it must lie
     // in [lo, hi]; in front of the depth bound.
     double box[2][2] = { { 1e30, 1e30 }, { -1e30, -1e30 } };
@@ -429,7 +449,8 @@ void TestBillboardBound(bool parallel, std::mt19937& rng)
       {
         const double phi = M_PI * b / n;
         const double p[3] = { c[0] + r * std::sin(theta) * std::cos(phi),
-          c[1] + r * std::sin(theta) * std::sin(phi), c[2] + r * std::cos(theta) };
+          c[1] + r * std::sin(theta) * std::sin(phi),
+          c[2] + r * std::cos(theta) };
         double ndc[3];
         if (!Project(v, p, ndc))
         {
@@ -446,8 +467,8 @@ void TestBillboardBound(bool parallel, std::mt19937& rng)
         if (visible && kept)
         {
           const double e = 1e-5;
-          Expect(ndc[0] >= lo.x - e && ndc[0] <= hi.x + e && ndc[1] >= lo.y - e &&
-              ndc[1] <= hi.y + e,
+          Expect(
+            ndc[0] >= lo.x - e && ndc[0] <= hi.x + e && ndc[1] >= lo.y - e && ndc[1] <= hi.y + e,
             kind + " bound holds the projected sphere, case " + std::to_string(i));
           // (The depth bound is clamped to the near plane, NDC -1.)
           Expect(ndc[2] < -1 || ndc[2] >= depth - 1e-5,
@@ -485,12 +506,22 @@ void TestBillboardBound(bool parallel, std::mt19937& rng)
   float depth = 0.0f, side = 0.0f;
   if (!parallel)
   {
-    Expect(slimglsl::slimBillboardBound(vec4(v.Eye[0], v.Eye[1], v.Eye[2], 1.0f), v.MCVC,
-             v.VCDC, false, 1.0f, 1.0f, v.Viewport, margin, lo, hi, depth, side) &&
+    Expect(slimglsl::slimBillboardBound(vec4(v.Eye[0], v.Eye[1], v.Eye[2], 1.0f),
+             v.MCVC,
+             v.VCDC,
+             false,
+             1.0f,
+             1.0f,
+             v.Viewport,
+             margin,
+             lo,
+             hi,
+             depth,
+             side) &&
         lo == vec2(-1.0f) && hi == vec2(1.0f) && depth == -1.0f,
       "a sphere around the eye covers the viewport at the near plane");
-    Expect(slimglsl::slimSphereCoversView(1.0f, 1.0f) &&
-        !slimglsl::slimSphereCoversView(2.0f, 1.0f),
+    Expect(
+      slimglsl::slimSphereCoversView(1.0f, 1.0f) && !slimglsl::slimSphereCoversView(2.0f, 1.0f),
       "slimSphereCoversView");
   }
 }
@@ -515,8 +546,8 @@ void TestFacesAway(std::mt19937& rng)
       const double c[3] = { 2 * u(rng), 2 * u(rng), 2 * u(rng) };
       const double R = 0.05 + 0.25 * (u(rng) + 1.0);
       const float support = 1.5f;
-      if (!slimglsl::slimFacesAway(vec4(c[0], c[1], c[2], R), q.A(), q.B(), q.C(), support,
-            parallel, eye, dir))
+      if (!slimglsl::slimFacesAway(
+            vec4(c[0], c[1], c[2], R), q.A(), q.B(), q.C(), support, parallel, eye, dir))
       {
         continue;
       }
