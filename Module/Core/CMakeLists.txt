@@ -15,9 +15,10 @@ set(headers
   vtkSLIMTreeDataCache.h)
 
 # Implementation classes shared inside the module: not installed, not wrapped. The
-# estimation passes behind vtkSLIMNormalEstimation, the ray caster's VTK lighting, the
+# fitter's octree cells and local fits, the estimation passes behind vtkSLIMNormalEstimation, the ray caster's VTK lighting, the
 # implicit function's spatial index, and the blend sums (the CPU mirror of the blend pass).
 set(private_classes
+  vtkSLIMFitterCells
   vtkSLIMNormalEstimationPasses
   vtkSLIMPhongShading
   vtkSLIMSupportIndex)
