@@ -33,22 +33,6 @@ namespace
 {
 namespace parsers = vtkSLIMPointCloudParsers;
 
-// The reader passes its policy settings to vtkSLIMNormalEstimation as they are.
-constexpr bool Same(int a, int b)
-{
-  return a == b;
-}
-static_assert(Same(vtkSLIMPointCloudReader::NORMALS_AUTO, vtkSLIMNormalEstimation::NORMALS_AUTO) &&
-    Same(vtkSLIMPointCloudReader::NORMALS_FROM_FILE, vtkSLIMNormalEstimation::NORMALS_FROM_INPUT) &&
-    Same(vtkSLIMPointCloudReader::NORMALS_FROM_MESH, vtkSLIMNormalEstimation::NORMALS_FROM_MESH) &&
-    Same(vtkSLIMPointCloudReader::NORMALS_ESTIMATE, vtkSLIMNormalEstimation::NORMALS_ESTIMATE),
-  "normal sources");
-static_assert(
-  Same(vtkSLIMPointCloudReader::REORIENT_DETECT, vtkSLIMNormalEstimation::REORIENT_DETECT) &&
-    Same(vtkSLIMPointCloudReader::REORIENT_NEVER, vtkSLIMNormalEstimation::REORIENT_NEVER) &&
-    Same(vtkSLIMPointCloudReader::REORIENT_ALWAYS, vtkSLIMNormalEstimation::REORIENT_ALWAYS),
-  "orientations of file normals");
-
 const char* const InputIdName = "vtkSLIMInputId";
 
 // Re-issues the normal policy's warnings as the reader's, "'file': message.", and keeps
@@ -176,24 +160,31 @@ void FacesInsteadOfVertices(const parsers::RawData& raw, vtkPolyData* output)
 vtkSLIMPointCloudReader::vtkSLIMPointCloudReader()
 {
   this->SetNumberOfInputPorts(0);
+  this->NormalEstimation = vtkSLIMNormalEstimation::New();
+  this->NormalEstimation->SetNormalSourceToAuto();
 }
 
 //------------------------------------------------------------------------------
-const char* vtkSLIMPointCloudReader::GetNormalSourceAsString(int source)
+vtkSLIMPointCloudReader::~vtkSLIMPointCloudReader()
 {
-  switch (source)
+  this->NormalEstimation->Delete();
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMPointCloudReader::SetNormalEstimation(vtkSLIMNormalEstimation* estimation)
+{
+  if (!estimation)
   {
-    case NORMALS_AUTO:
-      return "Auto";
-    case NORMALS_FROM_FILE:
-      return "File";
-    case NORMALS_FROM_MESH:
-      return "MeshVertexNormals";
-    case NORMALS_ESTIMATE:
-      return "Estimate";
-    default:
-      return "Unknown";
+    vtkErrorMacro("SetNormalEstimation: nullptr refused (the reader keeps its normal policy).");
+    return;
   }
+  vtkSetObjectBodyMacro(NormalEstimation, vtkSLIMNormalEstimation, estimation);
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkSLIMPointCloudReader::GetMTime()
+{
+  return std::max(this->Superclass::GetMTime(), this->NormalEstimation->GetMTime());
 }
 
 //------------------------------------------------------------------------------
@@ -207,18 +198,10 @@ bool vtkSLIMPointCloudReader::CanReadFile(const char* fileName)
 //------------------------------------------------------------------------------
 void vtkSLIMPointCloudReader::ResetFigures()
 {
-  this->UsedNormalSource = NORMALS_AUTO;
-  this->FileNormalsReoriented = false;
-  this->NormalsFlippedOutward = false;
-  this->FileNormalsDisagreement = -1.0;
   this->NumberOfRemovedPoints = 0;
   this->NumberOfMergedPoints = 0;
   this->NumberOfUnusedVertices = 0;
-  this->NumberOfEstimatedPoints = 0;
   this->NumberOfFaces = 0;
-  this->NumberOfBoundaryEdges = 0;
-  this->NumberOfNonManifoldEdges = 0;
-  this->NumberOfInconsistentEdges = 0;
 }
 
 //------------------------------------------------------------------------------
@@ -297,58 +280,56 @@ int vtkSLIMPointCloudReader::RequestData(vtkInformation*,
 
   // 3. Normals: the policy of vtkSLIMNormalEstimation, its messages relayed as ours.
   const bool isMesh = raw.NumberOfFaces() > 0;
-  if (this->NormalSource == NORMALS_FROM_FILE && !raw.HasNormals())
-  {
-    return fail(vtkErrorCode::FileFormatError, "NormalSource is File but the file has no normals");
-  }
-  if (this->NormalSource == NORMALS_FROM_MESH && !isMesh)
+  vtkSLIMNormalEstimation* policy = this->NormalEstimation;
+  if (policy->GetNormalSource() == vtkSLIMNormalEstimation::NORMALS_FROM_INPUT && !raw.HasNormals())
   {
     return fail(
-      vtkErrorCode::FileFormatError, "NormalSource is MeshVertexNormals but the file has no faces");
+      vtkErrorCode::FileFormatError, "NormalSource is FromInput but the file has no normals");
   }
-  vtkNew<vtkSLIMNormalEstimation> policy;
-  policy->SetNormalSource(this->NormalSource);
-  policy->SetReorientInputNormals(this->ReorientFileNormals);
-  policy->SetOutwardCheck(this->FlipInwardNormals);
-  policy->SetNumberOfNeighbors(this->NumberOfNeighbors);
+  if (policy->GetNormalSource() == vtkSLIMNormalEstimation::NORMALS_FROM_MESH && !isMesh)
+  {
+    return fail(
+      vtkErrorCode::FileFormatError, "NormalSource is FromMesh but the file has no faces");
+  }
+  // The policy's input is set for this read and removed after it (its output emptied), so
+  // that it holds nothing of the file; being changed here, inside RequestData, it does
+  // not make the reader's next Update re-execute.
   policy->SetInputData(ToPolyData(raw, this->KeepFaces && isMesh));
   vtkNew<PolicyRelay> relay;
   relay->Reader = this;
   relay->Path = path;
-  policy->AddObserver(vtkCommand::WarningEvent, relay);
-  policy->AddObserver(vtkCommand::ErrorEvent, relay);
+  const unsigned long warnings = policy->AddObserver(vtkCommand::WarningEvent, relay);
+  const unsigned long errors = policy->AddObserver(vtkCommand::ErrorEvent, relay);
   policy->Update();
-  this->UsedNormalSource = policy->GetUsedNormalSource();
-  this->FileNormalsReoriented = policy->GetInputNormalsReoriented();
-  this->NormalsFlippedOutward = policy->GetNormalsFlippedOutward();
-  this->FileNormalsDisagreement = policy->GetInputNormalsDisagreement();
+  policy->RemoveObserver(warnings);
+  policy->RemoveObserver(errors);
+  vtkNew<vtkPolyData> normals;
+  normals->ShallowCopy(policy->GetOutput());
+  policy->SetInputData(nullptr);
+  policy->GetOutput()->ReleaseData();
   this->NumberOfRemovedPoints = policy->GetNumberOfRemovedPoints();
-  this->NumberOfEstimatedPoints = policy->GetNumberOfEstimatedPoints();
-  this->NumberOfBoundaryEdges = policy->GetNumberOfBoundaryEdges();
-  this->NumberOfNonManifoldEdges = policy->GetNumberOfNonManifoldEdges();
-  this->NumberOfInconsistentEdges = policy->GetNumberOfInconsistentEdges();
-  if (!relay->Error.empty() || policy->GetOutput()->GetNumberOfPoints() == 0)
+  if (!relay->Error.empty() || normals->GetNumberOfPoints() == 0)
   {
     return fail(vtkErrorCode::FileFormatError,
       relay->Error.empty() ? "no point has a usable normal" : relay->Error);
   }
 
   // 4. Output: the points with their unit normals, and where they came from.
-  output->ShallowCopy(policy->GetOutput());
+  output->ShallowCopy(normals);
   if (this->KeepFaces && isMesh)
   {
     FacesInsteadOfVertices(raw, output);
   }
   const char* label = "estimated";
-  if (this->UsedNormalSource == NORMALS_FROM_FILE)
+  if (policy->GetUsedNormalSource() == vtkSLIMNormalEstimation::NORMALS_FROM_INPUT)
   {
-    label = this->FileNormalsReoriented ? "file (re-oriented)"
-      : this->NormalsFlippedOutward     ? "file (flipped outward)"
-                                        : "file";
+    label = policy->GetInputNormalsReoriented() ? "file (re-oriented)"
+      : policy->GetNormalsFlippedOutward()      ? "file (flipped outward)"
+                                                : "file";
   }
-  else if (this->UsedNormalSource == NORMALS_FROM_MESH)
+  else if (policy->GetUsedNormalSource() == vtkSLIMNormalEstimation::NORMALS_FROM_MESH)
   {
-    label = this->NumberOfEstimatedPoints > 0 ? "mesh (partly estimated)" : "mesh";
+    label = policy->GetNumberOfEstimatedPoints() > 0 ? "mesh (partly estimated)" : "mesh";
   }
   vtkNew<vtkStringArray> sourceArray;
   sourceArray->SetName("SLIMNormalSource");
@@ -361,25 +342,11 @@ int vtkSLIMPointCloudReader::RequestData(vtkInformation*,
 void vtkSLIMPointCloudReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "NormalSource: " << GetNormalSourceAsString(this->NormalSource) << "\n";
-  os << indent << "ReorientFileNormals: "
-     << (this->ReorientFileNormals == REORIENT_DETECT
-            ? "Detect"
-            : (this->ReorientFileNormals == REORIENT_NEVER ? "Never" : "Always"))
-     << "\n";
-  os << indent << "FlipInwardNormals: " << (this->FlipInwardNormals ? "On" : "Off") << "\n";
-  os << indent << "NumberOfNeighbors: " << this->NumberOfNeighbors << "\n";
+  os << indent << "NormalEstimation: " << this->NormalEstimation << "\n";
+  this->NormalEstimation->PrintSelf(os, indent.GetNextIndent());
   os << indent << "KeepFaces: " << (this->KeepFaces ? "On" : "Off") << "\n";
-  os << indent << "UsedNormalSource: " << GetNormalSourceAsString(this->UsedNormalSource) << "\n";
-  os << indent << "FileNormalsReoriented: " << (this->FileNormalsReoriented ? "On" : "Off") << "\n";
-  os << indent << "NormalsFlippedOutward: " << (this->NormalsFlippedOutward ? "On" : "Off") << "\n";
-  os << indent << "FileNormalsDisagreement: " << this->FileNormalsDisagreement << "\n";
   os << indent << "NumberOfRemovedPoints: " << this->NumberOfRemovedPoints << "\n";
   os << indent << "NumberOfMergedPoints: " << this->NumberOfMergedPoints << "\n";
   os << indent << "NumberOfUnusedVertices: " << this->NumberOfUnusedVertices << "\n";
-  os << indent << "NumberOfEstimatedPoints: " << this->NumberOfEstimatedPoints << "\n";
   os << indent << "NumberOfFaces: " << this->NumberOfFaces << "\n";
-  os << indent << "NumberOfBoundaryEdges: " << this->NumberOfBoundaryEdges << "\n";
-  os << indent << "NumberOfNonManifoldEdges: " << this->NumberOfNonManifoldEdges << "\n";
-  os << indent << "NumberOfInconsistentEdges: " << this->NumberOfInconsistentEdges << "\n";
 }

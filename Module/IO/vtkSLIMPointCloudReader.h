@@ -18,33 +18,37 @@
  * - `.xyz`, `.npts`, `.pwn`: text, one point a line, `x y z nx ny nz` or `x y z`; `#`
  *   starts a comment.
  *
- * Normals policy (NormalSource), carried out by vtkSLIMNormalEstimation (whose class
- * description has the details; its FromInput is File here):
+ * Normals: the reader runs its normal policy, a vtkSLIMNormalEstimation (whose class
+ * description has the details; its input's normals are the file's, its polygons the
+ * file's faces), on the file's points. The reader's own (SetNormalEstimation replaces it)
+ * has NormalSource Auto and the estimator's other defaults:
  * - Auto: from the file when it has them, else the mesh's vertex normals when it has
  *   faces, else estimated (with a warning).
- * - File: the file's normals (an error if there are none), their signs checked per
- *   ReorientFileNormals.
- * - MeshVertexNormals: area-weighted vertex normals of the faces after vtkSLIMOrientMesh
- *   (an error without faces).
- * - Estimate: vtkSLIMNormalEstimation on the points, whatever the file holds.
+ * - FromInput: the file's normals (an error if there are none), their signs checked per
+ *   ReorientInputNormals.
+ * - FromMesh: area-weighted vertex normals of the faces after vtkSLIMOrientMesh (an
+ *   error without faces).
+ * - Estimate: the estimator's passes on the points, whatever the file holds.
  *
  * Meshes: exactly coincident vertices are merged and vertices used by no face dropped
  * before that. vtkSLIMOrientMesh classifies the edges (boundary, manifold, non-manifold;
  * inconsistent when both faces of a manifold edge run it the same way), re-orients
  * inconsistent faces and turns closed components with a negative signed volume outward
- * (FlipInwardNormals); when the faces cannot be oriented (a non-orientable mesh) the
- * normals are estimated for all points. Vertices on non-manifold edges, or whose area
- * vector vanishes, get an estimated normal oriented like their faces' other vertices.
+ * (the estimator's OutwardCheck); when the faces cannot be oriented (a non-orientable
+ * mesh) the normals are estimated for all points. Vertices on non-manifold edges, or whose
+ * area vector vanishes, get an estimated normal oriented like their faces' other vertices.
  *
  * File normals: normalised; the signs are checked against a consistent outward
- * orientation (the mesh's, or vtkSLIMNormalEstimation's with KeepExistingNormals). With
- * ReorientFileNormals = Detect, when at most 10% disagree the file is trusted; when at
- * least 90% disagree they are consistently inward and all flipped (FlipInwardNormals,
- * and for meshes only when closed); in between they count as unoriented (e.g. from PCA)
- * and are re-oriented, with a warning, provided that lowers the share of nearly opposite
- * normals among each point's 8 nearest neighbours; otherwise the reference is what went
- * wrong (thin or sparse parts) and the file's normals are kept, with a warning. Always
- * re-orients, Never takes them as they are.
+ * orientation (the mesh's, or the estimator's with KeepExistingNormals). With
+ * ReorientInputNormals Detect, when at most 10% disagree the file is trusted; when at
+ * least 90% disagree they are consistently inward and all flipped (OutwardCheck, and for
+ * meshes only when closed); in between they count as unoriented (e.g. from PCA) and are
+ * re-oriented, with a warning, provided that lowers the share of nearly opposite normals
+ * among each point's 8 nearest neighbours; otherwise the reference is what went wrong
+ * (thin or sparse parts) and the file's normals are kept, with a warning. Always
+ * re-orients, Never takes them as they are. The policy's figures of the last read (the
+ * source used, re-oriented or flipped file normals, their disagreement, estimated mesh
+ * vertices, edge counts) are the estimator's: `reader->GetNormalEstimation()`.
  *
  * Output: a vtkPolyData with double points, a unit double `Normals` point array (the
  * active normals), one vertex cell per point (with KeepFaces, the file's faces instead),
@@ -62,8 +66,8 @@
  * hung or silently took damaged files of the project's fuzz corpus; the measured failure
  * of each is stated at the top of its parser.
  * @warning Normal estimation and the orientation check are heuristics (see
- * vtkSLIMNormalEstimation); files with good normals and NormalSource File and
- * ReorientFileNormals Never bypass them.
+ * vtkSLIMNormalEstimation); files with good normals and the estimator's NormalSource
+ * FromInput and ReorientInputNormals Never bypass them.
  *
  * @sa vtkSLIMNormalEstimation, vtkSLIMOrientMesh
  */
@@ -73,6 +77,8 @@
 #include "vtkAbstractPolyDataReader.h"
 #include "vtkSLIMIOModule.h" // For export macro
 
+class vtkSLIMNormalEstimation;
+
 class VTKSLIMIO_EXPORT vtkSLIMPointCloudReader : public vtkAbstractPolyDataReader
 {
 public:
@@ -80,58 +86,20 @@ public:
   vtkTypeMacro(vtkSLIMPointCloudReader, vtkAbstractPolyDataReader);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /** Where the normals come from (see the class description). */
-  enum NormalSources
-  {
-    NORMALS_AUTO = 0,
-    NORMALS_FROM_FILE = 1,
-    NORMALS_FROM_MESH = 2,
-    NORMALS_ESTIMATE = 3
-  };
-
-  /** What to do with the signs of normals read from the file. */
-  enum FileNormalsOrientations
-  {
-    REORIENT_DETECT = 0,
-    REORIENT_NEVER = 1,
-    REORIENT_ALWAYS = 2
-  };
-
-  ///@{
-  /** Normals policy. Default Auto. */
-  vtkSetClampMacro(NormalSource, int, NORMALS_AUTO, NORMALS_ESTIMATE);
-  vtkGetMacro(NormalSource, int);
-  void SetNormalSourceToAuto() { this->SetNormalSource(NORMALS_AUTO); }
-  void SetNormalSourceToFile() { this->SetNormalSource(NORMALS_FROM_FILE); }
-  void SetNormalSourceToMeshVertexNormals() { this->SetNormalSource(NORMALS_FROM_MESH); }
-  void SetNormalSourceToEstimate() { this->SetNormalSource(NORMALS_ESTIMATE); }
-  static const char* GetNormalSourceAsString(int source);
-  ///@}
-
-  ///@{
-  /** Sign handling of file normals. Default Detect. */
-  vtkSetClampMacro(ReorientFileNormals, int, REORIENT_DETECT, REORIENT_ALWAYS);
-  vtkGetMacro(ReorientFileNormals, int);
-  void SetReorientFileNormalsToDetect() { this->SetReorientFileNormals(REORIENT_DETECT); }
-  void SetReorientFileNormalsToNever() { this->SetReorientFileNormals(REORIENT_NEVER); }
-  void SetReorientFileNormalsToAlways() { this->SetReorientFileNormals(REORIENT_ALWAYS); }
-  ///@}
-
   ///@{
   /**
-   * Turn inward data outward: closed meshes with a negative signed volume, and
-   * consistently inward normals of closed data (mesh or point cloud). Default on.
+   * The normal policy, run on the file's points at each read (its input is set for the
+   * read and removed after it; its warnings and errors are relayed as the reader's). The
+   * reader creates its own, with NormalSource Auto; one may be shared by several readers.
+   * Its settings are part of the reader's: changing them re-executes the read. nullptr is
+   * refused (an error; the current one is kept).
    */
-  vtkSetMacro(FlipInwardNormals, bool);
-  vtkGetMacro(FlipInwardNormals, bool);
-  vtkBooleanMacro(FlipInwardNormals, bool);
+  void SetNormalEstimation(vtkSLIMNormalEstimation* estimation);
+  vtkGetObjectMacro(NormalEstimation, vtkSLIMNormalEstimation);
   ///@}
 
-  ///@{
-  /** Neighbours for normal estimation and orientation checks. Default 16. */
-  vtkSetClampMacro(NumberOfNeighbors, int, 3, 128);
-  vtkGetMacro(NumberOfNeighbors, int);
-  ///@}
+  /** The reader's MTime, or its normal policy's when later. */
+  vtkMTimeType GetMTime() override;
 
   ///@{
   /**
@@ -149,55 +117,32 @@ public:
 
   ///@{
   /**
-   * Figures of the last read. UsedNormalSource is FROM_FILE, FROM_MESH or ESTIMATE.
-   * FileNormalsDisagreement is the fraction of file normals whose sign disagreed with
-   * the reference orientation (-1 when not checked). Removed points had a non-finite
-   * coordinate or normal; merged points coincided exactly with another mesh vertex;
-   * unused vertices belonged to no face; estimated points are mesh vertices that got an
-   * estimated normal. The edge counts are those of the file's faces, before repairs (0
-   * when the faces were not analysed: NormalSource Estimate, or file normals taken with
-   * ReorientFileNormals Never).
+   * Figures of the last read (those of the normal policy are its own, see
+   * GetNormalEstimation). Removed points had a non-finite coordinate or normal; merged
+   * points coincided exactly with another mesh vertex; unused vertices belonged to no face;
+   * faces are those of the file, after the clean-up.
    */
-  vtkGetMacro(UsedNormalSource, int);
-  vtkGetMacro(FileNormalsReoriented, bool);
-  vtkGetMacro(NormalsFlippedOutward, bool);
-  vtkGetMacro(FileNormalsDisagreement, double);
   vtkGetMacro(NumberOfRemovedPoints, vtkIdType);
   vtkGetMacro(NumberOfMergedPoints, vtkIdType);
   vtkGetMacro(NumberOfUnusedVertices, vtkIdType);
-  vtkGetMacro(NumberOfEstimatedPoints, vtkIdType);
   vtkGetMacro(NumberOfFaces, vtkIdType);
-  vtkGetMacro(NumberOfBoundaryEdges, vtkIdType);
-  vtkGetMacro(NumberOfNonManifoldEdges, vtkIdType);
-  vtkGetMacro(NumberOfInconsistentEdges, vtkIdType);
   ///@}
 
 protected:
   vtkSLIMPointCloudReader();
-  ~vtkSLIMPointCloudReader() override = default;
+  ~vtkSLIMPointCloudReader() override;
 
   int RequestData(vtkInformation* request,
     vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
-  int NormalSource = NORMALS_AUTO;
-  int ReorientFileNormals = REORIENT_DETECT;
-  bool FlipInwardNormals = true;
-  int NumberOfNeighbors = 16;
+  vtkSLIMNormalEstimation* NormalEstimation = nullptr;
   bool KeepFaces = false;
 
-  int UsedNormalSource = NORMALS_AUTO;
-  bool FileNormalsReoriented = false;
-  bool NormalsFlippedOutward = false;
-  double FileNormalsDisagreement = -1.0;
   vtkIdType NumberOfRemovedPoints = 0;
   vtkIdType NumberOfMergedPoints = 0;
   vtkIdType NumberOfUnusedVertices = 0;
-  vtkIdType NumberOfEstimatedPoints = 0;
   vtkIdType NumberOfFaces = 0;
-  vtkIdType NumberOfBoundaryEdges = 0;
-  vtkIdType NumberOfNonManifoldEdges = 0;
-  vtkIdType NumberOfInconsistentEdges = 0;
 
 private:
   void ResetFigures();

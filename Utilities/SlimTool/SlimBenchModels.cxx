@@ -7,6 +7,7 @@
 #include "SlimTreeFile.h"
 
 #include "vtkSLIMFitter.h"
+#include "vtkSLIMNormalEstimation.h"
 #include "vtkSLIMPointCloudReader.h"
 #include "vtkSLIMTorusSource.h"
 #include "vtkSLIMTree.h"
@@ -46,7 +47,7 @@ vtkSmartPointer<vtkPolyData> ReadOFF(const std::string& path)
   reader->AddObserver(vtkCommand::ErrorEvent, quiet);
   reader->SetFileName(path.c_str());
   reader->KeepFacesOn();
-  reader->SetNormalSourceToMeshVertexNormals();
+  reader->GetNormalEstimation()->SetNormalSourceToFromMesh();
   reader->Update();
   if (reader->GetErrorCode() != 0)
   {

@@ -9,6 +9,7 @@
 #include "SlimTreeFile.h"
 
 #include "vtkSLIMFitter.h"
+#include "vtkSLIMNormalEstimation.h"
 #include "vtkSLIMPointCloudReader.h"
 #include "vtkSLIMTree.h"
 #include "vtkSLIMWriter.h"
@@ -133,6 +134,21 @@ private:
   int Last = -1;
 };
 
+/// Where the read's normals came from (vtkSLIMNormalEstimation's UsedNormalSource), in the
+/// summary's words: File, MeshVertexNormals or Estimate.
+const char* NormalsFrom(int usedSource)
+{
+  switch (usedSource)
+  {
+    case vtkSLIMNormalEstimation::NORMALS_FROM_INPUT:
+      return "File";
+    case vtkSLIMNormalEstimation::NORMALS_FROM_MESH:
+      return "MeshVertexNormals";
+    default:
+      return vtkSLIMNormalEstimation::GetNormalSourceAsString(usedSource);
+  }
+}
+
 /// Reads the oriented points; nullptr with the reason in `why`.
 vtkSmartPointer<vtkPolyData> ReadCloud(const std::string& path,
   std::string& why,
@@ -188,7 +204,7 @@ vtkSmartPointer<vtkPolyData> ReadCloud(const std::string& path,
     }
     return nullptr;
   }
-  normalsFrom = vtkSLIMPointCloudReader::GetNormalSourceAsString(reader->GetUsedNormalSource());
+  normalsFrom = NormalsFrom(reader->GetNormalEstimation()->GetUsedNormalSource());
   return reader->GetOutput();
 }
 

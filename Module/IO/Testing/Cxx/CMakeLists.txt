@@ -15,7 +15,8 @@ slim_add_tests_cxx(vtkSLIMIOPointCloudCxxTests point_cloud_tests
   NO_DATA NO_VALID
   TestSLIMPointCloudReader.cxx
   TestSLIMPointCloudReaderBadInput.cxx
-  TestSLIMPointCloudReaderModels.cxx)
+  TestSLIMPointCloudReaderModels.cxx
+  TestSLIMPointCloudReaderPolicy.cxx)
 slim_test_cxx_executable(vtkSLIMIOPointCloudCxxTests point_cloud_tests)
 
 # The repository's Data/ torus (points and fitted tree), read as the examples read it.

@@ -12,6 +12,7 @@
 #include "vtkObject.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSLIMNormalEstimation.h"
 #include "vtkSLIMPointCloudReader.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
@@ -37,7 +38,7 @@ Result ReadOnce(const std::string& path, int source)
 {
   vtkNew<vtkSLIMPointCloudReader> reader;
   reader->SetFileName(path.c_str());
-  reader->SetNormalSource(source);
+  reader->GetNormalEstimation()->SetNormalSource(source);
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
   reader->Update();
@@ -81,8 +82,8 @@ int main(int argc, char* argv[])
             << "\n";
   for (const std::string& path : files)
   {
-    const Result auto_ = ReadOnce(path, vtkSLIMPointCloudReader::NORMALS_AUTO);
-    const Result estimate = ReadOnce(path, vtkSLIMPointCloudReader::NORMALS_ESTIMATE);
+    const Result auto_ = ReadOnce(path, vtkSLIMNormalEstimation::NORMALS_AUTO);
+    const Result estimate = ReadOnce(path, vtkSLIMNormalEstimation::NORMALS_ESTIMATE);
     vtkDataArray* a = auto_.Output->GetPointData()->GetNormals();
     vtkDataArray* b = estimate.Output->GetPointData()->GetNormals();
     double same = -1.0;

@@ -5,6 +5,7 @@
 // is a valid, oriented fit whose zero set is that torus, with the right sign on both
 // sides. (Data/generate.py --check keeps the files what the generator writes today.)
 #include "vtkSLIMImplicitFunction.h"
+#include "vtkSLIMNormalEstimation.h"
 #include "vtkSLIMPointCloudReader.h"
 #include "vtkSLIMReader.h"
 #include "vtkSLIMTree.h"
@@ -33,7 +34,8 @@ void TestDataTorus(const std::string& points, const std::string& treeFile)
   vtkPolyData* cloud = cloudReader->GetOutput();
   vtkDataArray* normals = cloud->GetPointData()->GetNormals();
   Expect(cloud->GetNumberOfPoints() == 2000 && normals, "torus.xyz: 2,000 oriented points");
-  Expect(cloudReader->GetUsedNormalSource() == vtkSLIMPointCloudReader::NORMALS_FROM_FILE,
+  Expect(cloudReader->GetNormalEstimation()->GetUsedNormalSource() ==
+      vtkSLIMNormalEstimation::NORMALS_FROM_INPUT,
     "torus.xyz: the normals come from the file");
 
   vtkNew<vtkSLIMReader> reader;

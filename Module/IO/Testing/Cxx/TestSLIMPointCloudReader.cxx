@@ -173,14 +173,14 @@ void TestPLY(const std::string& dir)
     slimpc::ExpectWellFormed(r, "ascii PLY");
     Expect(r.Size() == NumVertices && r.Source() == "mesh", "ascii PLY: mesh normals");
     Expect(r.Reader->GetNumberOfFaces() == 2 * NumVertices, "ascii PLY: faces");
-    Expect(r.Reader->GetNumberOfBoundaryEdges() == 0 &&
-        r.Reader->GetNumberOfNonManifoldEdges() == 0 &&
-        r.Reader->GetNumberOfInconsistentEdges() == 0,
+    Expect(r.Policy()->GetNumberOfBoundaryEdges() == 0 &&
+        r.Policy()->GetNumberOfNonManifoldEdges() == 0 &&
+        r.Policy()->GetNumberOfInconsistentEdges() == 0,
       "ascii PLY: a closed, consistent manifold");
     Expect(MinDotWithTruth(r) > 0.995, "ascii PLY: normals match the torus");
     Expect(!r.Observer->GetWarning(), "ascii PLY: no warning: " + r.Observer->GetWarningMessage());
 
-    Read e(dir + "/torus_ascii.ply", vtkSLIMPointCloudReader::NORMALS_ESTIMATE);
+    Read e(dir + "/torus_ascii.ply", vtkSLIMNormalEstimation::NORMALS_ESTIMATE);
     Expect(e.Source() == "estimated" && e.Size() == NumVertices, "Estimate on a mesh");
     Expect(MinDotWithTruth(e) > 0.97, "Estimate on a mesh: outward and accurate");
   }
@@ -193,26 +193,26 @@ void TestPLY(const std::string& dir)
     const std::string name = big ? "binary BE PLY" : "binary LE PLY";
     slimpc::ExpectWellFormed(r, name);
     Expect(r.Size() == NumVertices && r.Source() == "file", name + ": file normals");
-    Expect(r.Reader->GetFileNormalsDisagreement() == 0.0, name + ": consistent with the mesh");
+    Expect(r.Policy()->GetInputNormalsDisagreement() == 0.0, name + ": consistent with the mesh");
     Expect(MinDotWithTruth(r) > 0.9999, name + ": the file's normals");
   }
   // Inward file normals on a closed mesh are flipped, unless disabled.
   {
     WriteBinaryPLY(dir + "/torus_inward.ply", false, false, -1.0);
     Read r(dir + "/torus_inward.ply");
-    Expect(r.Source() == "file (flipped outward)" && r.Reader->GetNormalsFlippedOutward(),
+    Expect(r.Source() == "file (flipped outward)" && r.Policy()->GetNormalsFlippedOutward(),
       "inward PLY normals flipped: " + r.Source());
     Expect(MinDotWithTruth(r) > 0.9999, "inward PLY normals: now outward");
     Expect(r.Observer->GetWarningMessage().find("point inward") != std::string::npos,
       "inward PLY normals: warning");
     vtkNew<vtkSLIMPointCloudReader> keep;
     keep->SetFileName((dir + "/torus_inward.ply").c_str());
-    keep->FlipInwardNormalsOff();
+    keep->GetNormalEstimation()->OutwardCheckOff();
     keep->Update();
     double n[3];
     keep->GetOutput()->GetPointData()->GetNormals()->GetTuple(0, n);
     Expect(n[0] * TorusNormal(0)[0] + n[1] * TorusNormal(0)[1] + n[2] * TorusNormal(0)[2] < -0.99,
-      "FlipInwardNormals off keeps inward normals");
+      "OutwardCheck off keeps inward normals");
   }
   // Triangle strips (as igea.ply): one strip per band of the grid, -1 separated.
   {
@@ -243,14 +243,14 @@ void TestPLY(const std::string& dir)
     slimpc::WriteText(dir + "/torus_strips.ply", s);
     // No flipping: the decoded winding itself is tested.
     Read r(dir + "/torus_strips.ply",
-      vtkSLIMPointCloudReader::NORMALS_AUTO,
-      vtkSLIMPointCloudReader::REORIENT_DETECT,
+      vtkSLIMNormalEstimation::NORMALS_AUTO,
+      vtkSLIMNormalEstimation::REORIENT_DETECT,
       false);
     Expect(r.Reader->GetNumberOfFaces() == 2 * NumVertices, "tristrips: triangles decoded");
-    Expect(
-      r.Reader->GetNumberOfInconsistentEdges() == 0 && r.Reader->GetNumberOfBoundaryEdges() == 0,
+    Expect(r.Policy()->GetNumberOfInconsistentEdges() == 0 &&
+        r.Policy()->GetNumberOfBoundaryEdges() == 0,
       "tristrips: alternating winding decoded consistently");
-    Expect(!r.Reader->GetNormalsFlippedOutward() && MinDotWithTruth(r) > 0.995,
+    Expect(!r.Policy()->GetNormalsFlippedOutward() && MinDotWithTruth(r) > 0.995,
       "tristrips: outward without flipping");
   }
 }
@@ -276,17 +276,18 @@ void TestOFF(const std::string& dir)
   slimpc::ExpectWellFormed(r, "OFF");
   Expect(r.Size() == NumVertices && r.Reader->GetNumberOfUnusedVertices() == 1,
     "OFF: the unused vertex is dropped");
-  Expect(r.Source() == "mesh" && r.Reader->GetNormalsFlippedOutward(), "OFF: inward mesh flipped");
+  Expect(
+    r.Source() == "mesh" && r.Policy()->GetNormalsFlippedOutward(), "OFF: inward mesh flipped");
   Expect(MinDotWithTruth(r) > 0.995, "OFF: outward");
 
   vtkNew<vtkSLIMPointCloudReader> keep;
   keep->SetFileName((dir + "/torus_inward.off").c_str());
-  keep->FlipInwardNormalsOff();
+  keep->GetNormalEstimation()->OutwardCheckOff();
   keep->Update();
   double n[3];
   keep->GetOutput()->GetPointData()->GetNormals()->GetTuple(0, n);
   Expect(n[0] * TorusNormal(0)[0] + n[1] * TorusNormal(0)[1] + n[2] * TorusNormal(0)[2] < -0.99,
-    "OFF, FlipInwardNormals off: the winding is kept");
+    "OFF, OutwardCheck off: the winding is kept");
 
   // KeepFaces: the same points and normals, the file's triangles instead of vertex cells.
   vtkNew<vtkSLIMPointCloudReader> faces;
@@ -370,7 +371,7 @@ void TestOBJ(const std::string& dir)
     Read r(dir + "/torus_mixed.obj");
     slimpc::ExpectWellFormed(r, "OBJ");
     Expect(r.Size() == NumVertices && r.Source() == "mesh", "OBJ: mesh normals, " + r.Source());
-    Expect(r.Reader->GetNumberOfInconsistentEdges() > 0, "OBJ: inconsistent edges found");
+    Expect(r.Policy()->GetNumberOfInconsistentEdges() > 0, "OBJ: inconsistent edges found");
     Expect(r.Observer->GetWarningMessage().find("reversed") != std::string::npos,
       "OBJ: repair warning: " + r.Observer->GetWarningMessage());
     Expect(r.Observer->GetWarningMessage().find("vn are ignored") != std::string::npos,
@@ -402,7 +403,7 @@ void TestOBJ(const std::string& dir)
     Read r(dir + "/torus_soup.obj");
     Expect(r.Size() == NumVertices && r.Reader->GetNumberOfMergedPoints() == 5 * NumVertices,
       "OBJ soup: coincident vertices merged (" + std::to_string(r.Size()) + ")");
-    Expect(r.Reader->GetNumberOfBoundaryEdges() == 0, "OBJ soup: closed after merging");
+    Expect(r.Policy()->GetNumberOfBoundaryEdges() == 0, "OBJ soup: closed after merging");
     Expect(r.Source() == "file (flipped outward)" && MinDotWithTruth(r) > 0.9999,
       "OBJ soup: inward vn flipped, " + r.Source());
   }
@@ -467,7 +468,7 @@ void TestSTL(const std::string& dir)
     Read r(dir + "/torus.stl");
     slimpc::ExpectWellFormed(r, "binary STL");
     Expect(r.Size() == NumVertices && r.Source() == "mesh", "binary STL: merged points, mesh");
-    Expect(r.Reader->GetNumberOfBoundaryEdges() == 0, "binary STL: closed");
+    Expect(r.Policy()->GetNumberOfBoundaryEdges() == 0, "binary STL: closed");
     // float coordinates: compare with a looser vertex match through the normals only
     double minDot = 2.0;
     for (vtkIdType i = 0; i < r.Size(); ++i)
@@ -499,7 +500,7 @@ void TestSTL(const std::string& dir)
     slimpc::WriteText(dir + "/tetra.stl", s);
     Read r(dir + "/tetra.stl");
     slimpc::ExpectWellFormed(r, "ascii STL");
-    Expect(r.Size() == 4 && r.Reader->GetNormalsFlippedOutward(), "ascii STL: 4 points, flipped");
+    Expect(r.Size() == 4 && r.Policy()->GetNormalsFlippedOutward(), "ascii STL: 4 points, flipped");
     Expect(slimpc::AwayFraction(r) == 1.0, "ascii STL: outward");
   }
 }
@@ -535,15 +536,15 @@ void TestText(const std::string& dir)
   }
   slimpc::WriteText(dir + "/torus_signs.npts", signs);
   Read s(dir + "/torus_signs.npts");
-  Expect(s.Source() == "file (re-oriented)" && s.Reader->GetFileNormalsReoriented(),
+  Expect(s.Source() == "file (re-oriented)" && s.Policy()->GetInputNormalsReoriented(),
     "random signs re-oriented: " + s.Source());
-  Expect(
-    s.Reader->GetFileNormalsDisagreement() > 0.3 && s.Reader->GetFileNormalsDisagreement() < 0.7,
+  Expect(s.Policy()->GetInputNormalsDisagreement() > 0.3 &&
+      s.Policy()->GetInputNormalsDisagreement() < 0.7,
     "random signs: about half disagreed");
   Expect(MinDotWithTruth(s) > 0.9999, "random signs: outward, directions kept");
   Read never(dir + "/torus_signs.npts",
-    vtkSLIMPointCloudReader::NORMALS_AUTO,
-    vtkSLIMPointCloudReader::REORIENT_NEVER);
+    vtkSLIMNormalEstimation::NORMALS_AUTO,
+    vtkSLIMNormalEstimation::REORIENT_NEVER);
   Expect(
     never.Source() == "file" && MinDotWithTruth(never) < -0.9999, "REORIENT_NEVER keeps the signs");
 
@@ -552,8 +553,8 @@ void TestText(const std::string& dir)
   bad.insert(0, "nan 0 0 0 0 1\n1 2 3 0 0 0\n");
   slimpc::WriteText(dir + "/torus_bad.pwn", bad);
   Read b(dir + "/torus_bad.pwn",
-    vtkSLIMPointCloudReader::NORMALS_AUTO,
-    vtkSLIMPointCloudReader::REORIENT_ALWAYS);
+    vtkSLIMNormalEstimation::NORMALS_AUTO,
+    vtkSLIMNormalEstimation::REORIENT_ALWAYS);
   Expect(b.Size() == NumVertices && b.Reader->GetNumberOfRemovedPoints() == 2,
     "degenerate points removed (" + std::to_string(b.Reader->GetNumberOfRemovedPoints()) + ")");
   Expect(b.Observer->GetWarningMessage().find("removed 2 of") != std::string::npos,

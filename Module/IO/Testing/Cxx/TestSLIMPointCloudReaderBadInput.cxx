@@ -16,7 +16,7 @@ using slimpc::Expect;
 
 void ExpectFailure(const std::string& path,
   const std::string& fragment,
-  int source = vtkSLIMPointCloudReader::NORMALS_AUTO)
+  int source = vtkSLIMNormalEstimation::NORMALS_AUTO)
 {
   slimpc::Read r(path, source);
   const std::string message = r.Observer->GetErrorMessage();
@@ -149,8 +149,8 @@ int TestSLIMPointCloudReaderBadInput(int argc, char* argv[])
 
   // Normal sources the file cannot serve.
   const std::string plain = file("plain.xyz", "0 0 0\n1 0 0\n0 1 0\n1 1 0.1\n");
-  ExpectFailure(plain, "has no normals", vtkSLIMPointCloudReader::NORMALS_FROM_FILE);
-  ExpectFailure(plain, "has no faces", vtkSLIMPointCloudReader::NORMALS_FROM_MESH);
+  ExpectFailure(plain, "has no normals", vtkSLIMNormalEstimation::NORMALS_FROM_INPUT);
+  ExpectFailure(plain, "has no faces", vtkSLIMNormalEstimation::NORMALS_FROM_MESH);
 
   // The same reader recovers after an error.
   {

@@ -112,10 +112,10 @@ void Report(const std::string& name, const Read& r)
 {
   std::cout << name << ": " << r.Size() << " points, " << r.Reader->GetNumberOfFaces()
             << " faces, normals: " << r.Source() << ", boundary/non-manifold/inconsistent edges: "
-            << r.Reader->GetNumberOfBoundaryEdges() << "/"
-            << r.Reader->GetNumberOfNonManifoldEdges() << "/"
-            << r.Reader->GetNumberOfInconsistentEdges()
-            << ", file-normal disagreement: " << r.Reader->GetFileNormalsDisagreement()
+            << r.Policy()->GetNumberOfBoundaryEdges() << "/"
+            << r.Policy()->GetNumberOfNonManifoldEdges() << "/"
+            << r.Policy()->GetNumberOfInconsistentEdges()
+            << ", file-normal disagreement: " << r.Policy()->GetInputNormalsDisagreement()
             << ", away from centroid: " << slimpc::AwayFraction(r) << "\n";
 }
 
@@ -158,10 +158,10 @@ int TestSLIMPointCloudReaderModels(int, char*[])
     slimpc::ExpectWellFormed(*bunnyPts, "bunny_pts.xyz");
     Expect(
       bunnyPts->Size() == 34835 && bunnyPts->Source() == "file", "bunny_pts.xyz: file normals");
-    Expect(bunnyPts->Reader->GetFileNormalsDisagreement() < 0.01,
+    Expect(bunnyPts->Policy()->GetInputNormalsDisagreement() < 0.01,
       "bunny_pts.xyz: consistent with the estimated orientation");
 
-    Read estimated(bunnyPtsPath, vtkSLIMPointCloudReader::NORMALS_ESTIMATE);
+    Read estimated(bunnyPtsPath, vtkSLIMNormalEstimation::NORMALS_ESTIMATE);
     const auto a = slimpc::CompareWith(estimated, *bunnyPts);
     std::cout << "bunny_pts.xyz estimated vs file: same sign " << a.SameSign << ", mean "
               << a.MeanDegrees << " deg\n";
@@ -178,8 +178,8 @@ int TestSLIMPointCloudReaderModels(int, char*[])
     slimpc::ExpectWellFormed(r, "bunny.ply");
     Expect(r.Size() == 35947 - 1113 && r.Reader->GetNumberOfUnusedVertices() == 1113,
       "bunny.ply: unused vertices dropped");
-    Expect(r.Reader->GetNumberOfFaces() == 69451 && r.Reader->GetNumberOfBoundaryEdges() == 223 &&
-        r.Reader->GetNumberOfNonManifoldEdges() == 0,
+    Expect(r.Reader->GetNumberOfFaces() == 69451 && r.Policy()->GetNumberOfBoundaryEdges() == 223 &&
+        r.Policy()->GetNumberOfNonManifoldEdges() == 0,
       "bunny.ply: faces and edges as in SOURCES.md");
     Expect(r.Source() == "mesh" && slimpc::AwayFraction(r) > 0.85, "bunny.ply: mesh normals");
     if (bunnyPts)
@@ -199,8 +199,8 @@ int TestSLIMPointCloudReaderModels(int, char*[])
     Report("bunny_res4.ply", r);
     slimpc::ExpectWellFormed(r, "bunny_res4.ply");
     Expect(r.Size() == 453 && r.Reader->GetNumberOfFaces() == 948, "bunny_res4.ply: counts");
-    Expect(r.Reader->GetNumberOfNonManifoldEdges() > 0 &&
-        r.Reader->GetNumberOfEstimatedPoints() > 0 && r.Source() == "mesh (partly estimated)",
+    Expect(r.Policy()->GetNumberOfNonManifoldEdges() > 0 &&
+        r.Policy()->GetNumberOfEstimatedPoints() > 0 && r.Source() == "mesh (partly estimated)",
       "bunny_res4.ply: non-manifold vertices estimated");
     if (bunnyPts)
     {
@@ -216,7 +216,7 @@ int TestSLIMPointCloudReaderModels(int, char*[])
   {
     Read r(cube);
     Read raw(
-      cube, vtkSLIMPointCloudReader::NORMALS_FROM_FILE, vtkSLIMPointCloudReader::REORIENT_NEVER);
+      cube, vtkSLIMNormalEstimation::NORMALS_FROM_INPUT, vtkSLIMNormalEstimation::REORIENT_NEVER);
     Report("cube_unoriented_pts.xyz", r);
     slimpc::ExpectWellFormed(r, "cube_unoriented_pts.xyz");
     Expect(r.Size() == 50000 && raw.Size() == 50000, "cube: 50000 points");
@@ -300,8 +300,8 @@ int TestSLIMPointCloudReaderModels(int, char*[])
     Read r(dragon);
     Report("xyzrgb_dragon.obj", r);
     slimpc::ExpectWellFormed(r, "xyzrgb_dragon.obj");
-    Expect(
-      r.Size() == 14101 && r.Source() == "file" && r.Reader->GetFileNormalsDisagreement() < 0.001,
+    Expect(r.Size() == 14101 && r.Source() == "file" &&
+        r.Policy()->GetInputNormalsDisagreement() < 0.001,
       "xyzrgb_dragon.obj: vn agree with the outward mesh");
   }
 
@@ -309,7 +309,7 @@ int TestSLIMPointCloudReaderModels(int, char*[])
   const std::string igeaPts = Path("igea_pts.ply");
   if (!igeaPts.empty())
   {
-    Read r(igeaPts, vtkSLIMPointCloudReader::NORMALS_AUTO, vtkSLIMPointCloudReader::REORIENT_NEVER);
+    Read r(igeaPts, vtkSLIMNormalEstimation::NORMALS_AUTO, vtkSLIMNormalEstimation::REORIENT_NEVER);
     slimpc::ExpectWellFormed(r, "igea_pts.ply");
     Expect(r.Size() == 134345 && r.Source() == "file" && slimpc::AwayFraction(r) > 0.99,
       "igea_pts.ply: binary PLY with normals");
@@ -320,8 +320,8 @@ int TestSLIMPointCloudReaderModels(int, char*[])
     Read r(igea);
     Report("igea.ply", r);
     Expect(r.Size() == 134345 && r.Reader->GetNumberOfFaces() == 268686, "igea.ply: tristrips");
-    Expect(r.Reader->GetNumberOfBoundaryEdges() == 0 &&
-        r.Reader->GetNumberOfInconsistentEdges() == 0 && !r.Reader->GetNormalsFlippedOutward(),
+    Expect(r.Policy()->GetNumberOfBoundaryEdges() == 0 &&
+        r.Policy()->GetNumberOfInconsistentEdges() == 0 && !r.Policy()->GetNormalsFlippedOutward(),
       "igea.ply: closed, consistent, outward as wound");
   }
 

@@ -7,6 +7,7 @@
 #ifndef slimPointCloudTestHelpers_h
 #define slimPointCloudTestHelpers_h
 
+#include "vtkSLIMNormalEstimation.h"
 #include "vtkSLIMPointCloudReader.h"
 
 #include "slimTestUtilities.h"
@@ -36,7 +37,8 @@ namespace slimpc
 {
 using slimtest::Expect;
 
-/// One read, with the reader's errors and warnings caught (and not printed).
+/// One read, with the reader's errors and warnings caught (and not printed); the normal
+/// policy's settings (vtkSLIMNormalEstimation) given.
 struct Read
 {
   vtkNew<vtkSLIMPointCloudReader> Reader;
@@ -44,19 +46,20 @@ struct Read
   vtkPolyData* Output = nullptr;
 
   explicit Read(const std::string& path,
-    int source = vtkSLIMPointCloudReader::NORMALS_AUTO,
-    int reorient = vtkSLIMPointCloudReader::REORIENT_DETECT,
-    bool flipInward = true)
+    int source = vtkSLIMNormalEstimation::NORMALS_AUTO,
+    int reorient = vtkSLIMNormalEstimation::REORIENT_DETECT,
+    bool outwardCheck = true)
   {
     this->Reader->AddObserver(vtkCommand::ErrorEvent, this->Observer);
     this->Reader->AddObserver(vtkCommand::WarningEvent, this->Observer);
     this->Reader->SetFileName(path.c_str());
-    this->Reader->SetNormalSource(source);
-    this->Reader->SetReorientFileNormals(reorient);
-    this->Reader->SetFlipInwardNormals(flipInward);
+    this->Policy()->SetNormalSource(source);
+    this->Policy()->SetReorientInputNormals(reorient);
+    this->Policy()->SetOutwardCheck(outwardCheck);
     this->Reader->Update();
     this->Output = this->Reader->GetOutput();
   }
+  vtkSLIMNormalEstimation* Policy() const { return this->Reader->GetNormalEstimation(); }
   vtkIdType Size() const { return this->Output->GetNumberOfPoints(); }
   std::string Source() const
   {
