@@ -736,7 +736,6 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(ostate);
     vtkOpenGLState::ScopedglDepthMask depthMaskSaver(ostate);
     vtkOpenGLState::ScopedglColorMask colorMaskSaver(ostate);
-    ostate->PushFramebufferBindings();
     ostate->vtkglViewport(0, 0, vp[2], vp[3]);
     ostate->vtkglDisable(GL_SCISSOR_TEST);
     ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -762,8 +761,6 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     {
       glDisable(GL_PROGRAM_POINT_SIZE);
     }
-    in.Targets.Get(vtkSLIMRenderTargets::ACCUM_FBO)->DeactivateDrawBuffers();
-    ostate->PopFramebufferBindings();
   }
   if (!ready)
   {
@@ -822,6 +819,7 @@ bool vtkSLIMMapper::RenderNearestHitPass(vtkRenderer* ren, vtkActor* act)
   vtkOpenGLState* ostate = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow())->GetState();
   const float one = 1.0f;
   vtkOpenGLFramebufferObject* fbo = in.Targets.Get(vtkSLIMRenderTargets::HIT_FBO);
+  ostate->PushFramebufferBindings();
   fbo->Bind();
   fbo->ActivateDrawBuffers(1);
   ostate->vtkglDepthMask(GL_TRUE);
@@ -830,11 +828,10 @@ bool vtkSLIMMapper::RenderNearestHitPass(vtkRenderer* ren, vtkActor* act)
   ostate->vtkglDisable(GL_BLEND);
   ostate->vtkglEnable(GL_DEPTH_TEST);
   ostate->vtkglDepthFunc(GL_LESS);
-  if (!this->DrawNodes(in.NearestHitBO, ren, act, nullptr))
-  {
-    return false;
-  }
-  return !in.DrawQuads[0] || this->DrawNodes(in.NearestHitQuadBO, ren, act, nullptr);
+  const bool drawn = this->DrawNodes(in.NearestHitBO, ren, act, nullptr) &&
+    (!in.DrawQuads[0] || this->DrawNodes(in.NearestHitQuadBO, ren, act, nullptr));
+  ostate->PopFramebufferBindings();
+  return drawn;
 }
 
 //------------------------------------------------------------------------------
@@ -851,6 +848,7 @@ bool vtkSLIMMapper::RenderBlendPass(vtkRenderer* ren,
   vtkOpenGLState* ostate = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow())->GetState();
   vtkOpenGLFramebufferObject* fbo = in.Targets.Get(vtkSLIMRenderTargets::ACCUM_FBO);
   const unsigned int targets = in.Targets.GetNumberOfAccumulationTargets();
+  ostate->PushFramebufferBindings();
   fbo->Bind();
   fbo->ActivateDrawBuffers(targets);
   for (unsigned int k = 0; k < targets; ++k)
@@ -873,6 +871,8 @@ bool vtkSLIMMapper::RenderBlendPass(vtkRenderer* ren,
   const bool drawn = this->DrawNodes(in.BlendBO, ren, act, hits) &&
     (!in.DrawQuads[1] || this->DrawNodes(in.BlendQuadBO, ren, act, hits));
   hits->Deactivate();
+  fbo->DeactivateDrawBuffers();
+  ostate->PopFramebufferBindings();
   return drawn;
 }
 
@@ -886,6 +886,8 @@ bool vtkSLIMMapper::RenderRefinePass(vtkRenderer* ren, vtkActor* act)
   auto& in = *this->Internals;
   auto* renWin = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow());
   vtkOpenGLState* ostate = renWin->GetState();
+  // The refinement's own target, created on first use, is bound while it is made.
+  ostate->PushFramebufferBindings();
   in.Targets.PrepareRefinement(renWin);
   if (!in.RefineQuad)
   {
@@ -899,6 +901,7 @@ bool vtkSLIMMapper::RenderRefinePass(vtkRenderer* ren, vtkActor* act)
   vtkShaderProgram* refine = in.RefineQuad->Program;
   if (!refine)
   {
+    ostate->PopFramebufferBindings();
     return true; // the refinement did not build: the unrefined blend stands
   }
   vtkTextureObject* gradient = in.Targets.Get(vtkSLIMRenderTargets::ACCUM_GRADIENT);
@@ -938,10 +941,12 @@ bool vtkSLIMMapper::RenderRefinePass(vtkRenderer* ren, vtkActor* act)
     from->Deactivate();
     if (!this->RenderBlendPass(ren, act, to, false))
     {
+      ostate->PopFramebufferBindings();
       return false;
     }
     in.ResolveHit = to;
   }
+  ostate->PopFramebufferBindings();
   return true;
 }
 
