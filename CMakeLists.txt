@@ -55,6 +55,8 @@ vtk_module_build(
   MODULES                    ${slim_modules}
   INSTALL_EXPORT             SLIM
   CMAKE_DESTINATION          "${CMAKE_INSTALL_LIBDIR}/cmake/slim"
+  # Headers in their own folder, not flat in PREFIX/include beside everything else.
+  HEADERS_DESTINATION        "${CMAKE_INSTALL_INCLUDEDIR}/slim"
   VERSION                    "${PROJECT_VERSION}"
   SOVERSION                  "0"
   TEST_INPUT_DATA_DIRECTORY  "${CMAKE_CURRENT_SOURCE_DIR}"
