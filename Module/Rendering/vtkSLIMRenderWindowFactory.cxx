@@ -2,11 +2,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSLIMRenderWindowFactory.h"
 
+#include "vtkGenericRenderWindowInteractor.h"
 #include "vtkLogger.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkRenderingOpenGLConfigure.h" // for VTK_USE_X, VTK_OPENGL_HAS_EGL/OSMESA
 #include "vtkSLIMEGLRenderWindow.h"
 #include "vtkSmartPointer.h"
+#include "vtkVersion.h"
 
 #ifdef VTK_USE_X
 #include "vtkXOpenGLRenderWindow.h"
@@ -22,6 +25,51 @@
 #include <cstdlib>
 
 vtkStandardNewMacro(vtkSLIMRenderWindowFactory);
+
+namespace
+{
+// The overrides of RegisterHeadlessOverrides().
+vtkObject* NewHeadlessRenderWindow()
+{
+  vtkSLIMEGLRenderWindow* win = vtkSLIMEGLRenderWindow::New();
+  win->SetOffScreenRendering(1);
+  return win;
+}
+
+vtkObject* NewHeadlessInteractor()
+{
+  return vtkGenericRenderWindowInteractor::New();
+}
+
+class vtkSLIMHeadlessObjectFactory : public vtkObjectFactory
+{
+public:
+  static vtkSLIMHeadlessObjectFactory* New()
+  {
+    auto* f = new vtkSLIMHeadlessObjectFactory;
+    f->InitializeObjectBase();
+    return f;
+  }
+  vtkTypeMacro(vtkSLIMHeadlessObjectFactory, vtkObjectFactory);
+  const char* GetVTKSourceVersion() override { return VTK_SOURCE_VERSION; }
+  const char* GetDescription() override { return "SLIM-VTK headless render windows"; }
+
+protected:
+  vtkSLIMHeadlessObjectFactory()
+  {
+    this->RegisterOverride("vtkRenderWindow",
+      "vtkSLIMEGLRenderWindow",
+      "SLIM-VTK headless EGL window",
+      1,
+      NewHeadlessRenderWindow);
+    this->RegisterOverride("vtkRenderWindowInteractor",
+      "vtkGenericRenderWindowInteractor",
+      "an interactor that needs no display",
+      1,
+      NewHeadlessInteractor);
+  }
+};
+} // namespace
 
 namespace
 {
@@ -203,6 +251,28 @@ vtkRenderWindow* vtkSLIMRenderWindowFactory::CreateRenderWindow(const std::strin
         "context cannot serve it. Use the egl backend for headless rendering.";
   return nullptr;
 #endif
+}
+
+//------------------------------------------------------------------------------
+bool vtkSLIMRenderWindowFactory::RegisterHeadlessOverrides()
+{
+  static bool registered = false;
+  if (registered)
+  {
+    return true;
+  }
+  if (GetDefaultBackend() != "egl")
+  {
+    return false;
+  }
+  // VTK's factories were registered first and would win: their overrides of these two
+  // classes are switched off, ours (registered after) stays on.
+  vtkObjectFactory::SetAllEnableFlags(0, "vtkRenderWindow");
+  vtkObjectFactory::SetAllEnableFlags(0, "vtkRenderWindowInteractor");
+  vtkNew<vtkSLIMHeadlessObjectFactory> factory;
+  vtkObjectFactory::RegisterFactory(factory);
+  registered = true;
+  return true;
 }
 
 //------------------------------------------------------------------------------

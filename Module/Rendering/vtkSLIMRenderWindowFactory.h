@@ -65,6 +65,16 @@ public:
   /** Canonical name of a backend alias ("x11" -> "x"); empty if unknown. */
   static std::string NormalizeBackendName(const std::string& backend);
 
+  /**
+   * Where the default backend is `egl` (no usable X display, or SLIM_GL_BACKEND=egl),
+   * make plain `vtkRenderWindow::New()` give the headless EGL window (created off
+   * screen, its context made on first render) and `vtkRenderWindowInteractor::New()` a
+   * vtkGenericRenderWindowInteractor, through an object factory registered ahead of VTK's
+   * X classes, which abort or crash without a display. `import vtkslim` calls it. Returns
+   * whether the overrides are in place (idempotent; false where X is the default).
+   */
+  static bool RegisterHeadlessOverrides();
+
 protected:
   vtkSLIMRenderWindowFactory() = default;
   ~vtkSLIMRenderWindowFactory() override = default;

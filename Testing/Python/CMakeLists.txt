@@ -8,3 +8,5 @@ slim_add_python_test(SLIM::Python TestSLIMRayCasterVTKShading
 # Data/: the committed files are byte for byte what Data/generate.py writes today.
 slim_add_python_test(SLIM::Data UpToDate SCRIPT "${CMAKE_SOURCE_DIR}/Data/generate.py"
   ARGS --check)
+# Without a display, plain vtkRenderWindow() / vtkRenderWindowInteractor() are headless.
+slim_add_python_test(SLIM::Python TestHeadlessDefaults SCRIPT TestHeadlessDefaults.py)
