@@ -116,6 +116,8 @@ struct FileContents
   int Degree = 0;
   vtkIdType ChildlessInternal = 0;
   vtkIdType Unparented = 0;
+  vtkIdType OutsideParent = 0;         // nodes whose sphere is not inside their parent's
+  vtkIdType LargerErrorThanParent = 0; // nodes whose Error exceeds their parent's
   std::vector<std::string> Warnings;
 };
 
@@ -267,7 +269,9 @@ std::string ReadSlim2t(BinaryInput& in, FileContents& out)
     out.Warnings.push_back("U = " + std::to_string(u) +
       " user values per record: only user[0] (the fitting error) is kept");
   }
-  vtkIdType outside = 0, firstOutside = -1, inverted = 0, firstInverted = -1;
+  // Children outside their parent's sphere and errors that grow downwards are allowed
+  // (docs/data-model.md: the schema does not require nesting; the tree cut bounds whole
+  // subtrees, and the fitter's support balls overlap by design): counted, not warned.
   for (size_t i = 0; i < out.Nodes.size(); ++i)
   {
     const vtkSLIMNode& node = out.Nodes[i];
@@ -280,24 +284,12 @@ std::string ReadSlim2t(BinaryInput& in, FileContents& out)
     // float32 rounding of centres and radii: allow a relative 1e-5 of the parent radius.
     if (d + node.Radius > parent.Radius * (1.0 + 1e-5))
     {
-      firstOutside = outside++ == 0 ? static_cast<vtkIdType>(i) : firstOutside;
+      ++out.OutsideParent;
     }
     if (u > 0 && parent.Error < node.Error)
     {
-      firstInverted = inverted++ == 0 ? static_cast<vtkIdType>(i) : firstInverted;
+      ++out.LargerErrorThanParent;
     }
-  }
-  if (outside > 0)
-  {
-    out.Warnings.push_back(std::to_string(outside) +
-      " node(s) are not inside their parent's sphere (first: record " +
-      std::to_string(firstOutside) + ")");
-  }
-  if (inverted > 0)
-  {
-    out.Warnings.push_back(std::to_string(inverted) +
-      " node(s) have a larger error than their parent (first: record " +
-      std::to_string(firstInverted) + ")");
   }
   return std::string();
 }
@@ -636,6 +628,8 @@ void vtkSLIMReader::ResetResults()
   this->NumberOfLevels = 0;
   this->NumberOfChildlessInternalNodes = 0;
   this->NumberOfUnparentedNodes = 0;
+  this->NumberOfNodesOutsideParent = 0;
+  this->NumberOfNodesWithLargerErrorThanParent = 0;
   this->ErrorMessage.clear();
   this->SetErrorCode(vtkErrorCode::NoError);
 }
@@ -800,6 +794,8 @@ int vtkSLIMReader::RequestData(vtkInformation*,
   this->NumberOfLevels = vtkSLIMTree::GetMaximumLevel(output) + 1;
   this->NumberOfChildlessInternalNodes = contents.ChildlessInternal;
   this->NumberOfUnparentedNodes = contents.Unparented;
+  this->NumberOfNodesOutsideParent = contents.OutsideParent;
+  this->NumberOfNodesWithLargerErrorThanParent = contents.LargerErrorThanParent;
   return 1;
 }
 
@@ -816,6 +812,10 @@ void vtkSLIMReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfNodes: " << this->NumberOfNodes << "\n";
   os << indent << "NumberOfLeaves: " << this->NumberOfLeaves << "\n";
   os << indent << "NumberOfRoots: " << this->NumberOfRoots << "\n";
+  os << indent << "NumberOfNodesOutsideParent: " << this->NumberOfNodesOutsideParent << "\n";
+  os << indent
+     << "NumberOfNodesWithLargerErrorThanParent: " << this->NumberOfNodesWithLargerErrorThanParent
+     << "\n";
   os << indent << "NumberOfLevels: " << this->NumberOfLevels << "\n";
   os << indent << "NumberOfChildlessInternalNodes: " << this->NumberOfChildlessInternalNodes
      << "\n";

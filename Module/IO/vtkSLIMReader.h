@@ -129,7 +129,11 @@ public:
    * NumberOfLevels is the maximum depth + 1. NumberOfLeaves counts every node without
    * children; for `.slim2`, NumberOfChildlessInternalNodes says how many of those were
    * internal balls, and NumberOfUnparentedNodes how many balls of level >= 1 had no
-   * containing internal ball and became roots.
+   * containing internal ball and became roots. For `.slim2t`,
+   * NumberOfNodesOutsideParent counts the nodes whose sphere is not inside their parent's
+   * and NumberOfNodesWithLargerErrorThanParent those whose Error exceeds their parent's:
+   * both are allowed (the schema does not require nesting, see docs/data-model.md; the
+   * fitter's support balls overlap by design), so they are reported, not warned about.
    */
   vtkGetMacro(FormatRead, int);
   vtkGetMacro(FileDegree, int);
@@ -139,6 +143,8 @@ public:
   vtkGetMacro(NumberOfLevels, int);
   vtkGetMacro(NumberOfChildlessInternalNodes, vtkIdType);
   vtkGetMacro(NumberOfUnparentedNodes, vtkIdType);
+  vtkGetMacro(NumberOfNodesOutsideParent, vtkIdType);
+  vtkGetMacro(NumberOfNodesWithLargerErrorThanParent, vtkIdType);
   ///@}
 
   /** The error of the last Update() ("file: problem"), empty when it succeeded. */
@@ -164,6 +170,8 @@ protected:
   int NumberOfLevels = 0;
   vtkIdType NumberOfChildlessInternalNodes = 0;
   vtkIdType NumberOfUnparentedNodes = 0;
+  vtkIdType NumberOfNodesOutsideParent = 0;
+  vtkIdType NumberOfNodesWithLargerErrorThanParent = 0;
   std::string ErrorMessage;
 
 private:

@@ -353,3 +353,13 @@ set_tests_properties(SLIM::Python-ExampleRenderTreeRefinedColors PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SLIM_PYTHON_DESTINATION};SLIM_GL_BACKEND=egl;DISPLAY="
   FIXTURES_REQUIRED slim_render_torus
   PASS_REGULAR_EXPRESSION "depths within 0.2% of the diagonal on (99|100)\\.[0-9]+%")
+
+# A tree the project fitted, written as .slim2t, reads back without warnings about its
+# own structure (#16 item 4): nesting is reported by slim info, not warned about.
+add_test(NAME SLIM::Cli-Slim2tOwnTreeNoWarnings
+  COMMAND sh -c "\"$1\" convert \"$2\" \"$3\" && \"$1\" info \"$3\" 2>&1"
+    sh "$<TARGET_FILE:slim>" "${CMAKE_SOURCE_DIR}/Data/torus.vtp"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/own-tree.slim2t")
+set_tests_properties(SLIM::Cli-Slim2tOwnTreeNoWarnings PROPERTIES
+  PASS_REGULAR_EXPRESSION "nodes reaching outside their parent's sphere: [0-9]+"
+  FAIL_REGULAR_EXPRESSION "[Ww]arning|not inside their parent")

@@ -76,6 +76,17 @@ int ReportFile(const InfoOptions& opt)
   {
     std::cout << "unparented balls (roots): " << reader->GetNumberOfUnparentedNodes() << "\n";
   }
+  // Allowed by the schema (no nesting required): reported, not warned about.
+  if (reader->GetNumberOfNodesOutsideParent() > 0)
+  {
+    std::cout << "nodes reaching outside their parent's sphere: "
+              << reader->GetNumberOfNodesOutsideParent() << "\n";
+  }
+  if (reader->GetNumberOfNodesWithLargerErrorThanParent() > 0)
+  {
+    std::cout << "nodes with a larger error than their parent: "
+              << reader->GetNumberOfNodesWithLargerErrorThanParent() << "\n";
+  }
   std::cout << "bounds:    x [" << b[0] << ", " << b[1] << "]  y [" << b[2] << ", " << b[3]
             << "]  z [" << b[4] << ", " << b[5] << "] (centres)\n"
             << "radius:    [" << r[0] << ", " << r[1] << "]\n"

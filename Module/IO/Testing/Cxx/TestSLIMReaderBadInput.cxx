@@ -237,8 +237,15 @@ void TestSlim2t(Fixture& f)
     }
     f.ExpectGood("twoUser.slim2t", Slim2t(2, 3, 2, r), 3, { "only user[0]" });
   }
-  f.ExpectGood("outside.slim2t", with(1, 0, 1.8f), 3, { "not inside their parent" });
-  f.ExpectGood("inverted.slim2t", with(2, 15, 5.0f), 3, { "larger error than their parent" });
+  // Nesting is not required (docs/data-model.md): counted, no warning.
+  f.ExpectGood("outside.slim2t", with(1, 0, 1.8f), 3);
+  Expect(f.Reader->GetNumberOfNodesOutsideParent() == 1 &&
+      f.Reader->GetNumberOfNodesWithLargerErrorThanParent() == 0,
+    "outside.slim2t: one node outside its parent, counted");
+  f.ExpectGood("inverted.slim2t", with(2, 15, 5.0f), 3);
+  Expect(f.Reader->GetNumberOfNodesWithLargerErrorThanParent() == 1 &&
+      f.Reader->GetNumberOfNodesOutsideParent() == 0,
+    "inverted.slim2t: one node with a larger error than its parent, counted");
   {
     // Several roots, each record with parent -1 is one; U = 1 errors kept.
     std::vector<Record> r = GoodRecords();
