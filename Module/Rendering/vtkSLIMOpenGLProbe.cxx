@@ -32,6 +32,18 @@ std::string GLString(GLenum name)
 //------------------------------------------------------------------------------
 bool vtkSLIMOpenGLProbe::Probe(vtkRenderWindow* window)
 {
+  if (!this->ProbeLimits(window))
+  {
+    return false;
+  }
+  this->FloatBlending = this->ProbeFloatBlending(window);
+  this->Modified();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSLIMOpenGLProbe::ProbeLimits(vtkRenderWindow* window)
+{
   auto* win = vtkOpenGLRenderWindow::SafeDownCast(window);
   this->Vendor.clear();
   this->Renderer.clear();
@@ -39,6 +51,7 @@ bool vtkSLIMOpenGLProbe::Probe(vtkRenderWindow* window)
   this->ShadingLanguageVersion.clear();
   this->MaxTextureSize = 0;
   this->MaxViewportDims[0] = this->MaxViewportDims[1] = 0;
+  this->MaxRenderbufferSize = 0;
   this->PointSizeRange[0] = this->PointSizeRange[1] = 0.0;
   this->PointSizeGranularity = 0.0;
   this->FloatBlending = false;
@@ -61,6 +74,7 @@ bool vtkSLIMOpenGLProbe::Probe(vtkRenderWindow* window)
   this->ShadingLanguageVersion = GLString(GL_SHADING_LANGUAGE_VERSION);
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &this->MaxTextureSize);
   glGetIntegerv(GL_MAX_VIEWPORT_DIMS, this->MaxViewportDims);
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &this->MaxRenderbufferSize);
   GLfloat pointSizes[2] = { 0.0f, 0.0f };
   GLfloat granularity = 0.0f;
   glGetFloatv(GL_POINT_SIZE_RANGE, pointSizes);
@@ -68,7 +82,6 @@ bool vtkSLIMOpenGLProbe::Probe(vtkRenderWindow* window)
   this->PointSizeRange[0] = pointSizes[0];
   this->PointSizeRange[1] = pointSizes[1];
   this->PointSizeGranularity = granularity;
-  this->FloatBlending = this->ProbeFloatBlending(win);
   this->Modified();
   return true;
 }
@@ -194,6 +207,7 @@ void vtkSLIMOpenGLProbe::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PointSizeGranularity: " << this->PointSizeGranularity << "\n";
   os << indent << "MaxViewportDims: " << this->MaxViewportDims[0] << " x "
      << this->MaxViewportDims[1] << "\n";
+  os << indent << "MaxRenderbufferSize: " << this->MaxRenderbufferSize << "\n";
   os << indent << "FloatBlending: " << (this->FloatBlending ? "yes" : "no") << " ("
      << this->FloatBlendingDetail << ")\n";
 }

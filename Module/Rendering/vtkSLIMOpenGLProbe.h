@@ -5,9 +5,9 @@
  * @brief   Reports what an OpenGL context offers vtkSLIMMapper, by testing it.
  *
  * Probe() makes the window current and records the GL vendor, renderer and version
- * strings, GL_MAX_TEXTURE_SIZE and GL_MAX_VIEWPORT_DIMS, and then actually renders two
- * additive full-screen passes into an FBO with two RGBA32F colour attachments (two draw
- * buffers) and reads both back: the float-blending check passes only if the sums are
+ * strings, GL_MAX_TEXTURE_SIZE, GL_MAX_VIEWPORT_DIMS and GL_MAX_RENDERBUFFER_SIZE, and then
+ * actually renders two additive full-screen passes into an FBO with two RGBA32F colour attachments
+ * (two draw buffers) and reads both back: the float-blending check passes only if the sums are
  * exact, including negative and > 1 values. This is what the mapper's blend pass needs.
  *
  * @sa vtkSLIMRenderWindowFactory
@@ -35,6 +35,12 @@ public:
    */
   bool Probe(vtkRenderWindow* window);
 
+  /**
+   * Only the strings and limits of Probe(), without the float-blending test (which
+   * renders): what a caller needs to check an image size before rendering it.
+   */
+  bool ProbeLimits(vtkRenderWindow* window);
+
   ///@{
   /** Results of the last Probe(). */
   std::string GetVendor() const { return this->Vendor; }
@@ -43,6 +49,7 @@ public:
   std::string GetShadingLanguageVersion() const { return this->ShadingLanguageVersion; }
   vtkGetMacro(MaxTextureSize, int);
   vtkGetVector2Macro(MaxViewportDims, int);
+  vtkGetMacro(MaxRenderbufferSize, int);
   /** GL_POINT_SIZE_RANGE and GL_POINT_SIZE_GRANULARITY (vtkSLIMMapper's point sprites). */
   vtkGetVector2Macro(PointSizeRange, double);
   vtkGetMacro(PointSizeGranularity, double);
@@ -60,6 +67,7 @@ protected:
   std::string ShadingLanguageVersion;
   int MaxTextureSize = 0;
   int MaxViewportDims[2] = { 0, 0 };
+  int MaxRenderbufferSize = 0;
   double PointSizeRange[2] = { 0.0, 0.0 };
   double PointSizeGranularity = 0.0;
   bool FloatBlending = false;

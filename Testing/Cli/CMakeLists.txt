@@ -7,6 +7,72 @@ set_tests_properties(SLIM::Cli-Help PROPERTIES
 add_test(NAME SLIM::Cli-BadSubcommand COMMAND "$<TARGET_FILE:slim>" frobnicate)
 set_tests_properties(SLIM::Cli-BadSubcommand PROPERTIES LABELS "cli" WILL_FAIL TRUE)
 
+# Bad arguments, refused before anything is read or rendered: one line "slim: MESSAGE" and
+# exit status 1 (exit_status.py prints the status after the command's output); --help exits 0.
+function (_slim_exit_status_test name regex)
+  add_test(NAME SLIM::Cli-${name}
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/exit_status.py"
+      "$<TARGET_FILE:slim>" ${ARGN})
+  set_tests_properties(SLIM::Cli-${name} PROPERTIES LABELS "cli"
+    ENVIRONMENT "SLIM_GL_BACKEND=egl;DISPLAY=" PASS_REGULAR_EXPRESSION "${regex}")
+endfunction ()
+function (_slim_bad_argument_test name message)
+  _slim_exit_status_test(${name} "^slim: ${message}\nexit status: 1\n$" ${ARGN})
+endfunction ()
+_slim_exit_status_test(HelpStatus "Subcommands:.*\nexit status: 0\n$" --help)
+_slim_exit_status_test(FitHelpStatus "--tolerance.*\nexit status: 0\n$" fit --help)
+_slim_bad_argument_test(FitNoOutput "--output is required" fit points.xyz)
+set(tolerance_wants "--tolerance: must be a finite number in \\(0, 1\\], got")
+foreach (value IN ITEMS nan inf -inf -1 0 2 1e400 abc)
+  _slim_bad_argument_test(FitTolerance_${value} "${tolerance_wants} ${value}"
+    fit points.xyz -o never.vtp --tolerance ${value})
+  _slim_bad_argument_test(RenderTolerance_${value} "${tolerance_wants} ${value}"
+    render points.xyz -o never.png --tolerance ${value})
+endforeach ()
+_slim_bad_argument_test(FitMaxDepthFraction "--max-depth: must be an integer in \\[0, 20\\], got 1.5"
+  fit points.xyz -o never.vtp --max-depth 1.5)
+_slim_bad_argument_test(FitThreadsNegative "--threads: must be an integer in \\[0, 1024\\], got -1"
+  fit points.xyz -o never.vtp --threads -1)
+_slim_bad_argument_test(FitSupportFactorNaN "--support-factor: must be a finite number in \\[0.5, 4\\], got nan"
+  fit points.xyz -o never.vtp --support-factor nan)
+_slim_bad_argument_test(RenderBlendFactorInf "--blend-factor: must be a finite number in \\[1, 4\\], got inf"
+  render tree.vtp -o never.png --blend-factor inf)
+_slim_bad_argument_test(RenderColorNaN "--color: must be a finite number in \\[0, 1\\], got nan"
+  render tree.vtp -o never.png --color 1 nan 0)
+_slim_bad_argument_test(RenderErrorThresholdNegative "--error-threshold: must be a finite number >= 0, got -1e-3"
+  render tree.vtp -o never.png --error-threshold -1e-3)
+_slim_bad_argument_test(RenderPixelThresholdHuge "--pixel-threshold: must be a finite number in \\[0, 1000000\\], got 1e9"
+  render tree.vtp -o never.png --pixel-threshold 1e9)
+_slim_bad_argument_test(BenchMaxSecondsInf "--max-seconds: must be a finite number > 0, got inf"
+  bench render generated --max-seconds inf)
+_slim_bad_argument_test(BenchMaxSecondsNegative "--max-seconds: must be a finite number > 0, got -2"
+  bench render generated --max-seconds -2)
+_slim_bad_argument_test(BenchToleranceNaN "${tolerance_wants} nan"
+  bench render generated --tolerance nan)
+_slim_bad_argument_test(BenchFramesZero "--frames: must be an integer in \\[1, 100000\\], got 0"
+  bench render generated --frames 0)
+_slim_bad_argument_test(BenchThresholdsNaN "--thresholds: must be a finite number > 0, got nan"
+  bench lod generated --thresholds 2,nan)
+_slim_bad_argument_test(BenchSizeZero "--size: must be WxH with W and H > 0 \\(e.g. 512x512\\), got 0x5"
+  bench render generated --size 0x5)
+# Image sizes: malformed ones are refused as arguments; ones the OpenGL context cannot render
+# (its largest viewport, texture or renderbuffer; or more memory than the machine has left)
+# are refused before rendering, naming the limit; a small one still renders.
+foreach (size IN ITEMS 0x5 -3x4 abcxdef)
+  _slim_bad_argument_test(RenderSize_${size} "--size: must be WxH with W and H > 0 \\(e.g. 512x512\\), got ${size}"
+    render "${CMAKE_SOURCE_DIR}/Data/torus.vtp" -o never.png --size ${size})
+endforeach ()
+set(too_large "larger than this OpenGL context's largest (viewport|texture|renderbuffer) \\([0-9]+x[0-9]+\\)")
+_slim_bad_argument_test(RenderSize_20000x20000
+  "--size 20000x20000: (${too_large}|needs about [0-9.]+ GiB for its render targets, more than the [0-9.]+ GiB of memory available)"
+  render "${CMAKE_SOURCE_DIR}/Data/torus.vtp" -o never.png --size 20000x20000)
+_slim_bad_argument_test(RenderSize_100000x1 "--size 100000x1: ${too_large}"
+  render "${CMAKE_SOURCE_DIR}/Data/torus.vtp" -o never.png --size 100000x1)
+_slim_exit_status_test(RenderSize_64x48 "^wrote [^\n]*64x48, vtkSLIMMapper, 780 nodes[^\n]*\nexit status: 0\n$"
+  render "${CMAKE_SOURCE_DIR}/Data/torus.vtp" -o "${CMAKE_CURRENT_BINARY_DIR}/torus-64x48.png" --size 64x48)
+set_tests_properties(SLIM::Cli-RenderSize_20000x20000 SLIM::Cli-RenderSize_100000x1
+  SLIM::Cli-RenderSize_64x48 PROPERTIES LABELS "cli;egl")
+
 foreach (backend IN LISTS SLIM_TEST_BACKENDS)
   set(cmd "$<TARGET_FILE:slim>" info --gl --backend "${backend}")
   if (backend STREQUAL "x11")
@@ -241,7 +307,7 @@ set_tests_properties(SLIM::Cli-RenderMissingFile PROPERTIES
 add_test(NAME SLIM::Cli-RenderBadSize
   COMMAND "$<TARGET_FILE:slim>" render "${render_out}/torus.vtp" -o "${render_out}/x.png" --size 12)
 set_tests_properties(SLIM::Cli-RenderBadSize PROPERTIES
-  LABELS "cli" FIXTURES_REQUIRED slim_render_torus PASS_REGULAR_EXPRESSION "--size wants WxH")
+  LABELS "cli" FIXTURES_REQUIRED slim_render_torus PASS_REGULAR_EXPRESSION "^slim: --size: must be WxH with W and H > 0 \\(e.g. 512x512\\), got 12\n$")
 
 # slim bench on the generated torus only (no shared data): a few frames at a small size.
 if ("egl" IN_LIST SLIM_TEST_BACKENDS)
@@ -296,14 +362,14 @@ if ("egl" IN_LIST SLIM_TEST_BACKENDS)
   set_tests_properties(SLIM::Cli-BenchLodReferenceAlone PROPERTIES
     LABELS "cli"
     ENVIRONMENT "${env}"
-    PASS_REGULAR_EXPRESSION "^The following argument was not expected: --reference")
+    PASS_REGULAR_EXPRESSION "^slim: The following argument was not expected: --reference\n$")
   # The spellings before the subcommands fail, naming the new one.
   add_test(NAME SLIM::Cli-BenchRemovedSpelling
     COMMAND "$<TARGET_FILE:slim>" bench --render generated)
   set_tests_properties(SLIM::Cli-BenchRemovedSpelling PROPERTIES
     LABELS "cli"
     ENVIRONMENT "${env}"
-    PASS_REGULAR_EXPRESSION "^--render: is now `slim bench render`")
+    PASS_REGULAR_EXPRESSION "^slim: --render: is now `slim bench render`\n$")
   add_test(NAME SLIM::Cli-BenchLodSweepBad
     COMMAND "$<TARGET_FILE:slim>" bench lod generated --thresholds 2,0.01)
   set_tests_properties(SLIM::Cli-BenchLodSweepBad PROPERTIES

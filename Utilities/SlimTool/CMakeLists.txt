@@ -15,6 +15,7 @@ target_include_directories(slimBenchFormat PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 add_executable(slim
   SlimMain.cxx
   SlimCommands.h
+  SlimOptions.h
   SlimInfo.cxx
   SlimConvert.cxx
   SlimFit.cxx

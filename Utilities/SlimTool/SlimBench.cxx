@@ -13,6 +13,7 @@
 // fitted first).
 #include "SlimBench.h"
 #include "SlimCommands.h"
+#include "SlimOptions.h"
 
 #include <CLI/CLI.hpp>
 
@@ -33,40 +34,46 @@ void AddCommonOptions(CLI::App* cmd, BenchOptions& opt)
     opt.Models,
     "moai, dino, feline, armadillo, dragon, lucy, pai, bunny, igea (from ../shared/data), "
     "generated, dense, or a file (default: every model available)");
-  cmd->add_option("--size", opt.Size, "Image size WxH")->capture_default_str();
+  cmd->add_option("--size", opt.Size, "Image size WxH")
+    ->check(slim::ImageSize())
+    ->capture_default_str();
   cmd->add_option("--frames", opt.Frames, "Timed frames per measurement")
-    ->check(CLI::Range(1, 100000))
+    ->check(slim::IntegerRange(1, 100000))
     ->capture_default_str();
   cmd->add_option("--warmup", opt.Warmup, "Untimed frames first")
-    ->check(CLI::Range(0, 1000))
+    ->check(slim::IntegerRange(0, 1000))
     ->capture_default_str();
   cmd
     ->add_option(
       "--max-seconds", opt.MaxSeconds, "Stop a measurement after this long (at least 3 frames)")
+    ->check(slim::Positive())
     ->capture_default_str();
   cmd->add_option("--cpu-frames", opt.CpuFrames, "Runs of the CPU reference (best taken)")
-    ->check(CLI::Range(1, 1000))
+    ->check(slim::IntegerRange(1, 1000))
     ->capture_default_str();
   cmd->add_option("--backend", opt.Backend, "OpenGL backend: egl, x (default: auto)");
   cmd->add_option("--data",
     opt.Data,
     "Folder with slim/ and models/ (default: $SLIM_SHARED_DIR/data, else ../shared/data)");
   cmd->add_option("--tolerance", opt.Tolerance, "Fit tolerance of point and mesh models")
+    ->check(slim::Tolerance())
     ->capture_default_str();
   cmd->add_option("--generated-points", opt.GeneratedPoints, "Points of the generated torus")
-    ->check(CLI::Range(100, 100000000))
+    ->check(slim::IntegerRange(100, 100000000))
     ->capture_default_str();
   cmd->add_option("--save-trees",
     opt.SaveTrees,
     "Write each model's tree (fitted or read) as NAME.vtp into this folder");
   cmd->add_option("--dense-points", opt.DensePoints, "Points of the dense (LOD) torus")
-    ->check(CLI::Range(100, 100000000))
+    ->check(slim::IntegerRange(100, 100000000))
     ->capture_default_str();
   cmd->add_option("--dense-tolerance", opt.DenseTolerance, "Fit tolerance of the dense torus")
+    ->check(slim::Tolerance())
     ->capture_default_str();
   cmd
     ->add_option(
       "--dense-detail", opt.DenseDetail, "Relative amplitude of the dense torus' fine bumps")
+    ->check(slim::NonNegative())
     ->capture_default_str();
 }
 
@@ -150,9 +157,9 @@ slim::Command slim::AddBenchCommand(CLI::App& app)
       if (entry.first->parsed())
       {
         int size[2];
-        if (!bench::ParseSize(opt->Size, size))
+        if (!bench::ParseSize(opt->Size, size)) // checked by slim::ImageSize() already
         {
-          return slim::Fail("--size wants WxH, e.g. 512x512 (got '" + opt->Size + "')");
+          return slim::Fail("--size: must be WxH, got " + opt->Size);
         }
         return entry.second(size);
       }

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `slim bench`: the LOD cut (see SlimBenchCut.h).
 #include "SlimBenchCut.h"
+#include "SlimOptions.h"
 
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -21,9 +22,11 @@ void AddCutOptions(CLI::App* cmd, CutOptions& cut, bool pixelThreshold)
 {
   if (pixelThreshold)
   {
-    cmd->add_option("--pixel-threshold",
-      cut.PixelThreshold,
-      "LOD threshold in pixels (default: the mapper's default)");
+    cmd
+      ->add_option("--pixel-threshold",
+        cut.PixelThreshold,
+        "LOD threshold in pixels (default: the mapper's default)")
+      ->check(slim::Range(0.0, 1e6));
   }
   cmd
     ->add_option("--lod-cut",
@@ -32,9 +35,11 @@ void AddCutOptions(CLI::App* cmd, CutOptions& cut, bool pixelThreshold)
       "radius cut where the nodes' projected fit error is also small)")
     ->check(CLI::IsMember({ "radius", "error" }))
     ->capture_default_str();
-  cmd->add_option("--error-pixel-threshold",
-    cut.ErrorPixelThreshold,
-    "--lod-cut error: largest projected node error in pixels (default: the mapper's)");
+  cmd
+    ->add_option("--error-pixel-threshold",
+      cut.ErrorPixelThreshold,
+      "--lod-cut error: largest projected node error in pixels (default: the mapper's)")
+    ->check(slim::Range(0.0, 1e6));
 }
 
 void ConfigureCut(vtkSLIMMapper* mapper, Cut which, const CutOptions& lod)

@@ -5,6 +5,7 @@
 #include "SlimBench.h"
 #include "SlimBenchCut.h"
 #include "SlimCommands.h"
+#include "SlimOptions.h"
 
 #include "vtkCamera.h"
 #include "vtksys/SystemTools.hxx"
@@ -298,18 +299,20 @@ Runner AddLodCommand(CLI::App* cmd, const BenchOptions& opt)
       "PixelThresholds of the LOD cut (comma-separated): its speed-up and pixels differing "
       "from the leaves at each, per model and zoom")
     ->delimiter(',')
+    ->check(slim::Positive())
     ->required();
   cmd
     ->add_option(
       "--zooms", lod->Zooms, "Camera zooms (vtkCamera::Dolly after ResetCamera, comma-separated)")
     ->delimiter(',')
+    ->check(slim::Positive())
     ->capture_default_str();
   cmd
     ->add_option("--reference",
       lod->Reference,
       "Also judge the leaves and LOD images against the leaves rendered this many times "
       "larger each way and box-filtered down (antialiased; 0: off)")
-    ->check(CLI::Range(0, 16))
+    ->check(slim::IntegerRange(0, 16))
     ->capture_default_str();
   cmd->add_option("--csv", lod->Csv, "Write lod_sweep.csv into this folder");
   AddCutOptions(cmd, lod->Cut, false);

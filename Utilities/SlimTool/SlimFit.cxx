@@ -6,6 +6,7 @@
 // reads (.ply .obj .off .stl .xyz .npts .pwn) or a .vtp with a `Normals` point array;
 // OUT is a tree file (.vtp, .slim2t, .slim2). Progress on stderr, summary on stdout.
 #include "SlimCommands.h"
+#include "SlimOptions.h"
 #include "SlimTreeFile.h"
 
 #include "vtkSLIMFitter.h"
@@ -304,27 +305,27 @@ slim::Command slim::AddFitCommand(CLI::App& app)
     ->add_option("--tolerance",
       opt->Tolerance,
       "Approximation tolerance relative to the bounding-box diagonal")
-    ->check(CLI::Range(1e-9, 1.0))
+    ->check(slim::Tolerance())
     ->capture_default_str();
   sub->add_option("--max-depth", opt->MaximumDepth, "Deepest octree level")
-    ->check(CLI::Range(0, 20))
+    ->check(slim::IntegerRange(0, 20))
     ->capture_default_str();
   sub
     ->add_option("--min-points",
       opt->MinimumPoints,
       "Points a support ball must hold (N_min); smaller balls grow")
-    ->check(CLI::Range(1, 100000))
+    ->check(slim::IntegerRange(1, 100000))
     ->capture_default_str();
   sub
     ->add_option(
       "--support-factor", opt->SupportFactor, "Support radius over the cell diagonal (alpha)")
-    ->check(CLI::Range(0.5, 4.0))
+    ->check(slim::Range(0.5, 4.0))
     ->capture_default_str();
   sub->add_option("--degree", opt->Degree, "Node degrees: adaptive, linear or quadratic")
     ->check(CLI::IsMember({ "adaptive", "linear", "quadratic" }))
     ->capture_default_str();
   sub->add_option("--threads", opt->Threads, "Threads (0: vtkSMPTools' default)")
-    ->check(CLI::Range(0, 1024))
+    ->check(slim::IntegerRange(0, 1024))
     ->capture_default_str();
   sub->add_flag("-q,--quiet", opt->Quiet, "No progress bar");
   return [opt]() { return Fit(*opt); };

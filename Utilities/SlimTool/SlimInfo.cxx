@@ -133,6 +133,7 @@ int ReportGL(const InfoOptions& opt)
               << "  GL version:      " << probe->GetVersion() << "\n"
               << "  GLSL version:    " << probe->GetShadingLanguageVersion() << "\n"
               << "  max texture:     " << probe->GetMaxTextureSize() << "\n"
+              << "  max renderbuffer: " << probe->GetMaxRenderbufferSize() << "\n"
               << "  max viewport:    " << probe->GetMaxViewportDims()[0] << " x "
               << probe->GetMaxViewportDims()[1] << "\n"
               << "  point sprites:   up to " << probe->GetPointSizeRange()[1] << " px, granularity "

@@ -14,6 +14,29 @@ int slim::Fail(const std::string& message)
   return 1;
 }
 
+namespace
+{
+/// CLI11's parse errors as the tool's other bad input: one line "slim: <what>" on stderr
+/// and exit status 1; --help and --version (CLI11's "errors" with status 0) print as usual.
+int ParseFailure(const CLI::App& app, const CLI::ParseError& e)
+{
+  if (e.get_exit_code() == 0)
+  {
+    return app.exit(e);
+  }
+  std::string what = e.what();
+  for (char& c : what)
+  {
+    c = c == '\n' ? ' ' : c;
+  }
+  while (!what.empty() && what.back() == ' ')
+  {
+    what.pop_back();
+  }
+  return slim::Fail(what);
+}
+}
+
 int main(int argc, char* argv[])
 {
   CLI::App app{ "SLIM-VTK " SLIM_VERSION
@@ -40,7 +63,7 @@ int main(int argc, char* argv[])
   }
   catch (const CLI::ParseError& e)
   {
-    return app.exit(e);
+    return ParseFailure(app, e);
   }
   for (auto& entry : commands)
   {

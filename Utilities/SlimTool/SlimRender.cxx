@@ -4,9 +4,11 @@
 // ray casting) or, with --reference, by the CPU reference vtkSLIMRayCaster. FILE is a
 // SLIM tree (.slim2t, .slim2, .vtp) or a mesh / point cloud, which is fitted first.
 #include "SlimCommands.h"
+#include "SlimOptions.h"
 #include "SlimTreeFile.h"
 
 #include "vtkSLIMMapper.h"
+#include "vtkSLIMOpenGLProbe.h"
 #include "vtkSLIMRayCaster.h"
 #include "vtkSLIMReader.h"
 #include "vtkSLIMRenderWindowFactory.h"
@@ -32,11 +34,14 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <unistd.h>
 
 namespace
 {
@@ -68,14 +73,6 @@ struct RenderOptions
   std::vector<double> Background = { 0.1, 0.1, 0.15 };
 };
 
-bool ParsePair(const std::string& text, char sep, int out[2])
-{
-  char extra = 0;
-  char s = 0;
-  return std::sscanf(text.c_str(), "%d%c%d%c", &out[0], &s, &out[1], &extra) == 3 &&
-    (s == sep || (sep == 'x' && s == 'X')) && out[0] > 0 && out[1] > 0;
-}
-
 bool WritePNG(vtkImageData* image, const std::string& path, std::string& why)
 {
   vtkNew<vtkPNGWriter> writer;
@@ -90,19 +87,90 @@ bool WritePNG(vtkImageData* image, const std::string& path, std::string& why)
   return true;
 }
 
+/// Bytes the machine can still give: MemAvailable of /proc/meminfo, else the free pages;
+/// 0 if neither is known.
+double AvailableBytes()
+{
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  double kib = 0.0;
+  std::string unit;
+  while (meminfo >> key >> kib >> unit)
+  {
+    if (key == "MemAvailable:")
+    {
+      return kib * 1024.0;
+    }
+  }
+  const long pages = sysconf(_SC_AVPHYS_PAGES);
+  const long page = sysconf(_SC_PAGESIZE);
+  return pages > 0 && page > 0 ? double(pages) * double(page) : 0.0;
+}
+
+/// Whether `win`'s context can render `size` (asked as `text`): within its largest viewport,
+/// texture and renderbuffer, and within the memory left for the mapper's targets. Checked
+/// before rendering: past these limits the driver draws nothing or a blank image.
+bool CheckRenderSize(vtkRenderWindow* win,
+  const int size[2],
+  const std::string& text,
+  std::string& why)
+{
+  vtkNew<vtkSLIMOpenGLProbe> probe;
+  if (!probe->ProbeLimits(win))
+  {
+    why = "no usable OpenGL context (see `slim info --gl`)";
+    return false;
+  }
+  struct Limit
+  {
+    const char* Name;
+    int Width, Height;
+  };
+  const Limit limits[] = {
+    { "viewport", probe->GetMaxViewportDims()[0], probe->GetMaxViewportDims()[1] },
+    { "texture", probe->GetMaxTextureSize(), probe->GetMaxTextureSize() },
+    { "renderbuffer", probe->GetMaxRenderbufferSize(), probe->GetMaxRenderbufferSize() },
+  };
+  for (const Limit& limit : limits)
+  {
+    if (size[0] > limit.Width || size[1] > limit.Height)
+    {
+      why = "--size " + text + ": larger than this OpenGL context's largest " + limit.Name + " (" +
+        std::to_string(limit.Width) + "x" + std::to_string(limit.Height) + ")";
+      return false;
+    }
+  }
+  // The mapper's targets: hits (2 floats), two RGBA32F accumulators, the offset sums (up to
+  // 4 floats), the resolved surface (4 floats) and a float depth; the window's colour and
+  // depth-stencil buffers, twice (render and display framebuffers).
+  const double bytesPerPixel = (2 + 4 + 4 + 4 + 4 + 1) * 4.0 + 2 * (4 + 4);
+  const double needed = bytesPerPixel * double(size[0]) * double(size[1]);
+  const double available = AvailableBytes();
+  if (available > 0.0 && needed > available)
+  {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(1) << "--size " << text << ": needs about "
+      << needed / 1073741824.0 << " GiB for its render targets, more than the "
+      << available / 1073741824.0 << " GiB of memory available";
+    why = s.str();
+    return false;
+  }
+  return true;
+}
+
 int Run(const RenderOptions& opt)
 {
   int size[2];
-  if (!ParsePair(opt.Size, 'x', size))
+  if (!slim::bench::ParseSize(opt.Size, size)) // checked by slim::ImageSize() already
   {
-    return slim::Fail("--size wants WxH, e.g. 512x512 (got '" + opt.Size + "')");
+    return slim::Fail("--size: must be WxH, got " + opt.Size);
   }
   double azimuth = 0, elevation = 0, zoom = 1;
   {
     char extra = 0;
     if (std::sscanf(opt.Camera.c_str(), "%lf,%lf,%lf%c", &azimuth, &elevation, &zoom, &extra) !=
         3 ||
-      !(zoom > 0))
+      !(zoom > 0) || !std::isfinite(azimuth) || !std::isfinite(elevation) || !std::isfinite(zoom))
     {
       return slim::Fail("--camera wants azimuth,elevation,zoom (got '" + opt.Camera + "')");
     }
@@ -250,6 +318,10 @@ int Run(const RenderOptions& opt)
     {
       return slim::Fail(why);
     }
+    if (!CheckRenderSize(win, size, opt.Size, why))
+    {
+      return slim::Fail(why);
+    }
     win->SetSize(size[0], size[1]);
     win->SetMultiSamples(0);
     win->AddRenderer(renderer);
@@ -271,6 +343,15 @@ int Run(const RenderOptions& opt)
     grab->ShouldRerenderOff();
     grab->Update();
     picture = grab->GetOutput();
+    // A context that gave a smaller window than asked would make a wrong image.
+    const int* actual = win->GetActualSize();
+    const int* grabbed = picture->GetDimensions();
+    if (actual[0] != size[0] || actual[1] != size[1] || grabbed[0] != size[0] ||
+      grabbed[1] != size[1])
+    {
+      return slim::Fail("--size " + opt.Size + ": the OpenGL context rendered " +
+        std::to_string(actual[0]) + "x" + std::to_string(actual[1]) + " instead; nothing written");
+    }
   }
 
   if (!WritePNG(picture, opt.Output, why))
@@ -328,7 +409,9 @@ slim::Command slim::AddRenderCommand(CLI::App& app)
   cmd->add_option("FILE", opt->Input, "SLIM tree (.slim2t, .slim2, .vtp) or mesh / points")
     ->required();
   cmd->add_option("-o,--output", opt->Output, "PNG file to write")->required();
-  cmd->add_option("--size", opt->Size, "Image size WxH")->capture_default_str();
+  cmd->add_option("--size", opt->Size, "Image size WxH")
+    ->check(slim::ImageSize())
+    ->capture_default_str();
   cmd->add_option("--backend", opt->Backend, "OpenGL backend: egl, x (default: auto)");
   cmd
     ->add_option("--camera",
@@ -344,18 +427,19 @@ slim::Command slim::AddRenderCommand(CLI::App& app)
     "--buffers", opt->Buffers, "Also write Depth, Normal, Position, Mask as a .vti image");
   cmd->add_flag("--stats", opt->Stats, "Print nodes drawn and time/fragments per pass");
   cmd->add_option("--tolerance", opt->Tolerance, "Fit tolerance when FILE is not a tree")
+    ->check(slim::Tolerance())
     ->capture_default_str();
   cmd->add_option("--weight-exponent", opt->WeightExponent, "Blend with w (1) or w^2 (2)")
-    ->check(CLI::Range(1, 2))
+    ->check(slim::IntegerRange(1, 2))
     ->capture_default_str();
   cmd->add_option("--blend-factor", opt->BlendFactor, "Blend radius in units of R")
-    ->check(CLI::Range(1.0, 4.0))
+    ->check(slim::Range(1.0, 4.0))
     ->capture_default_str();
   cmd
     ->add_option("--proximity",
       opt->Proximity,
       "Blend hits farther than this times R from the nearest hit are rejected")
-    ->check(CLI::Range(0.0, 100.0))
+    ->check(slim::Range(0.0, 100.0))
     ->capture_default_str();
   cmd
     ->add_option("--blend",
@@ -370,7 +454,7 @@ slim::Command slim::AddRenderCommand(CLI::App& app)
       opt->RefineIterations,
       "--blend refined: how many times the hits move to the zero and the nodes are blended "
       "again (each one more blend pass; more converge closer at creases)")
-    ->check(CLI::Range(1, 8))
+    ->check(slim::IntegerRange(1, 8))
     ->capture_default_str();
   cmd
     ->add_option("--cut",
@@ -381,21 +465,32 @@ slim::Command slim::AddRenderCommand(CLI::App& app)
   cmd
     ->add_option(
       "--pixel-threshold", opt->PixelThreshold, "lod, lod-error: projected radius in pixels")
+    ->check(slim::Range(0.0, 1e6))
     ->capture_default_str();
   cmd
     ->add_option("--error-pixel-threshold",
       opt->ErrorPixelThreshold,
       "lod-error: largest projected node error in pixels")
+    ->check(slim::Range(0.0, 1e6))
     ->capture_default_str();
   cmd->add_option("--error-threshold", opt->ErrorThreshold, "error: stored-error threshold")
+    ->check(slim::NonNegative())
     ->capture_default_str();
-  cmd->add_option("--level", opt->Level, "level: depth of the cut")->capture_default_str();
-  cmd->add_option("--color", opt->Color, "Surface colour r g b in [0,1]")->expected(3);
+  cmd->add_option("--level", opt->Level, "level: depth of the cut")
+    ->check(slim::IntegerRange(0, 1000))
+    ->capture_default_str();
+  cmd->add_option("--color", opt->Color, "Surface colour r g b in [0,1]")
+    ->expected(3)
+    ->check(slim::Range(0.0, 1.0));
   cmd->add_option("--color-by",
     opt->ColorBy,
     "Colour by a per-node point array of the tree (e.g. Level, Radius, Error) through VTK's "
     "default lookup table, over the array's range");
-  cmd->add_option("--color-range", opt->ColorRange, "Range for --color-by: min max")->expected(2);
-  cmd->add_option("--background", opt->Background, "Background r g b in [0,1]")->expected(3);
+  cmd->add_option("--color-range", opt->ColorRange, "Range for --color-by: min max")
+    ->expected(2)
+    ->check(slim::Finite());
+  cmd->add_option("--background", opt->Background, "Background r g b in [0,1]")
+    ->expected(3)
+    ->check(slim::Range(0.0, 1.0));
   return [opt]() { return Run(*opt); };
 }
