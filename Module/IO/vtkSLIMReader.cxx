@@ -658,11 +658,80 @@ int vtkSLIMReader::Fail(vtkPolyData* output, const std::string& problem)
 }
 
 //------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> vtkSLIMReader::ReadXMLPolyData(const char* path,
+  std::string& why,
+  std::vector<std::string>* warnings)
+{
+  why.clear();
+  const std::string name = path ? path : "";
+  vtkNew<vtkXMLPolyDataReader> xml;
+  try
+  {
+    if (name.empty() || !xml->CanReadFile(name.c_str()))
+    {
+      why = "not a VTK XML PolyData (.vtp) file";
+      return nullptr;
+    }
+    // Errors of the reader, of its XML parser and of its executive are collected and
+    // reported as one error.
+    vtkNew<MessageCollector> messages;
+    xml->AddObserver(vtkCommand::ErrorEvent, messages);
+    xml->AddObserver(vtkCommand::WarningEvent, messages);
+    xml->SetReaderErrorObserver(messages);
+    xml->SetParserErrorObserver(messages);
+    xml->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, messages);
+    xml->SetFileName(name.c_str());
+    xml->Update();
+    if (!messages->Errors.empty() || xml->GetErrorCode() != vtkErrorCode::NoError)
+    {
+      why = "cannot be read as VTK XML PolyData: " +
+        (messages->Errors.empty() ? std::string(vtkErrorCode::GetStringFromErrorCode(
+                                      static_cast<unsigned long>(xml->GetErrorCode())))
+                                  : messages->Errors.front());
+      return nullptr;
+    }
+    if (warnings)
+    {
+      *warnings = messages->Warnings;
+    }
+  }
+  catch (const std::exception& e)
+  {
+    // VTK 9.1's XML reader throws on some damaged headers (std::length_error for
+    // NumberOfComponents="-1").
+    why = std::string("cannot be read as VTK XML PolyData: the reader failed (") + e.what() + ")";
+    return nullptr;
+  }
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->ShallowCopy(xml->GetOutput());
+  return data;
+}
+
+//------------------------------------------------------------------------------
 int vtkSLIMReader::RequestData(vtkInformation*,
   vtkInformationVector**,
   vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  // Nothing thrown below (by VTK's XML reader on a damaged header, by an allocation)
+  // leaves this reader: it becomes an error like any other.
+  try
+  {
+    return this->ReadFile(output);
+  }
+  catch (const std::exception& e)
+  {
+    return this->Fail(output, std::string("read failed: ") + e.what());
+  }
+  catch (...)
+  {
+    return this->Fail(output, "read failed: unknown exception");
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkSLIMReader::ReadFile(vtkPolyData* output)
+{
   this->ResetResults();
   if (!this->FileName || !*this->FileName)
   {
@@ -695,37 +764,18 @@ int vtkSLIMReader::RequestData(vtkInformation*,
   FileContents contents;
   if (format == FORMAT_VTP)
   {
-    vtkNew<vtkXMLPolyDataReader> xml;
-    if (!xml->CanReadFile(path.c_str()))
+    std::string problem;
+    vtkSmartPointer<vtkPolyData> xml = ReadXMLPolyData(path.c_str(), problem, &warnings);
+    if (!xml)
     {
-      return this->Fail(output, "not a VTK XML PolyData (.vtp) file");
+      return this->Fail(output, problem);
     }
-    // Errors of the reader, of its XML parser and of its executive are collected and
-    // reported as one error of this reader.
-    vtkNew<MessageCollector> messages;
-    xml->AddObserver(vtkCommand::ErrorEvent, messages);
-    xml->AddObserver(vtkCommand::WarningEvent, messages);
-    xml->SetReaderErrorObserver(messages);
-    xml->SetParserErrorObserver(messages);
-    xml->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, messages);
-    xml->SetFileName(path.c_str());
-    xml->Update();
-    if (!messages->Errors.empty() || xml->GetErrorCode() != vtkErrorCode::NoError)
-    {
-      return this->Fail(output,
-        "cannot be read as VTK XML PolyData: " +
-          (messages->Errors.empty() ? std::string(vtkErrorCode::GetStringFromErrorCode(
-                                        static_cast<unsigned long>(xml->GetErrorCode())))
-                                    : messages->Errors.front()));
-    }
-    warnings = messages->Warnings;
-    const std::string problem = vtkSLIMTree::Check(xml->GetOutput());
+    problem = vtkSLIMTree::Check(xml);
     if (!problem.empty())
     {
       return this->Fail(output, "not a valid SLIM tree: " + problem);
     }
-    tree = vtkSmartPointer<vtkPolyData>::New();
-    tree->ShallowCopy(xml->GetOutput());
+    tree = xml;
     if (this->Orientation == ORIENTATION_ORIENTED || this->Orientation == ORIENTATION_UNORIENTED)
     {
       vtkNew<vtkFieldData> fieldData;

@@ -24,8 +24,8 @@
  *   docs/data-model.md). The block each ball came from is kept in the point-data array
  *   `SLIM2Block` (2i: leaf of level i, 2i+1: internal) so that vtkSLIMWriter can write
  *   the same blocks back.
- * - `.vtp`: read with vtkXMLPolyDataReader and accepted only if vtkSLIMTree::Check()
- *   passes.
+ * - `.vtp`: read with vtkXMLPolyDataReader (through ReadXMLPolyData()) and accepted only
+ *   if vtkSLIMTree::Check() passes.
  *
  * The header's degree is kept in the field-data array `SLIMFileDegree` (e.g. -2), so
  * that a `.slim2t` round trip preserves its orientation flag. The flag of `.slim2t`
@@ -39,7 +39,9 @@
  * output, ErrorCode set, and GetErrorMessage() returns the same text. Sizes are checked
  * against the file length before anything is allocated. Suspicious but usable data
  * (no error values, a child not inside its parent, a parent error below its child's,
- * childless internal balls, unparented balls) give a vtkWarningMacro.
+ * childless internal balls, unparented balls) give a vtkWarningMacro. Nothing thrown while
+ * reading (VTK 9.1's XML reader throws std::length_error on some damaged headers) leaves
+ * RequestData: it is caught and reported as such an error.
  *
  * @warning The byte order of `.slim2t` / `.slim2` is little-endian; values are swapped on
  * big-endian hosts.
@@ -53,7 +55,10 @@
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkSLIMIOModule.h" // For export macro
 
+#include "vtkSmartPointer.h" // for the return value of ReadXMLPolyData
+
 #include <string> // for std::string
+#include <vector> // for ReadXMLPolyData's warnings
 
 class VTKSLIMIO_EXPORT vtkSLIMReader : public vtkPolyDataAlgorithm
 {
@@ -141,6 +146,17 @@ public:
   vtkGetMacro(NumberOfUnparentedNodes, vtkIdType);
   ///@}
 
+  /**
+   * Reads any VTK XML PolyData file (a SLIM tree or not, e.g. a point cloud) with
+   * vtkXMLPolyDataReader: its output, or nullptr with the one-line problem (without the
+   * file name) in `why`. The reader's errors are collected instead of printed, its
+   * warnings go to `warnings` when given, and whatever it throws is caught. Use it rather
+   * than vtkXMLPolyDataReader on files from outside.
+   */
+  static vtkSmartPointer<vtkPolyData> ReadXMLPolyData(const char* path,
+    std::string& why,
+    std::vector<std::string>* warnings = nullptr);
+
   /** The error of the last Update() ("file: problem"), empty when it succeeded. */
   std::string GetErrorMessage() const { return this->ErrorMessage; }
 
@@ -171,6 +187,7 @@ private:
   void operator=(const vtkSLIMReader&) = delete;
 
   void ResetResults();
+  int ReadFile(vtkPolyData* output); // RequestData's work; RequestData catches what it throws
   int Fail(vtkPolyData* output, const std::string& problem);
 };
 

@@ -353,3 +353,27 @@ set_tests_properties(SLIM::Python-ExampleRenderTreeRefinedColors PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SLIM_PYTHON_DESTINATION};SLIM_GL_BACKEND=egl;DISPLAY="
   FIXTURES_REQUIRED slim_render_torus
   PASS_REGULAR_EXPRESSION "depths within 0.2% of the diagonal on (99|100)\\.[0-9]+%")
+
+# A .vtp whose Radius array header says NumberOfComponents="-1": VTK 9.1's XML reader
+# throws std::length_error. Every command that reads it refuses it in one line (exit 1),
+# none aborts.
+set(damaged_vtp_out "${CMAKE_CURRENT_BINARY_DIR}/damaged-vtp")
+file(MAKE_DIRECTORY "${damaged_vtp_out}")
+add_test(NAME SLIM::Cli-NegativeComponentsSetup
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/edit_header.py"
+    "${CMAKE_SOURCE_DIR}/Data/torus.vtp" "${damaged_vtp_out}/negative-components.vtp"
+    "Name=\"Radius\"" "Name=\"Radius\" NumberOfComponents=\"-1\"")
+set_tests_properties(SLIM::Cli-NegativeComponentsSetup PROPERTIES LABELS "cli"
+  FIXTURES_SETUP slim_negative_components)
+set(negative_vtp "${damaged_vtp_out}/negative-components.vtp")
+add_test(NAME SLIM::Cli-NegativeComponentsInfo COMMAND "$<TARGET_FILE:slim>" info "${negative_vtp}")
+add_test(NAME SLIM::Cli-NegativeComponentsConvert
+  COMMAND "$<TARGET_FILE:slim>" convert "${negative_vtp}" "${damaged_vtp_out}/never.slim2t")
+add_test(NAME SLIM::Cli-NegativeComponentsFit
+  COMMAND "$<TARGET_FILE:slim>" fit "${negative_vtp}" -o "${damaged_vtp_out}/never.vtp" -q)
+add_test(NAME SLIM::Cli-NegativeComponentsRender
+  COMMAND "$<TARGET_FILE:slim>" render "${negative_vtp}" -o "${damaged_vtp_out}/never.png")
+set_tests_properties(SLIM::Cli-NegativeComponentsInfo SLIM::Cli-NegativeComponentsConvert
+  SLIM::Cli-NegativeComponentsFit SLIM::Cli-NegativeComponentsRender PROPERTIES LABELS "cli"
+  FIXTURES_REQUIRED slim_negative_components
+  PASS_REGULAR_EXPRESSION "slim: [^\n]*negative-components.vtp: cannot be read as VTK XML PolyData: the reader failed \\(")

@@ -11,6 +11,7 @@
 #include "vtkSLIMFitter.h"
 #include "vtkSLIMNormalEstimation.h"
 #include "vtkSLIMPointCloudReader.h"
+#include "vtkSLIMReader.h"
 #include "vtkSLIMTree.h"
 #include "vtkSLIMWriter.h"
 
@@ -20,7 +21,6 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
-#include "vtkXMLPolyDataReader.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <CLI/CLI.hpp>
@@ -30,6 +30,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <vector>
 
 namespace
 {
@@ -164,19 +165,18 @@ vtkSmartPointer<vtkPolyData> ReadCloud(const std::string& path,
   vtkNew<MessageCatcher> messages;
   if (ext == ".vtp")
   {
-    vtkNew<vtkXMLPolyDataReader> reader;
-    messages->Watch(reader);
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    if (!messages->Error.empty() || reader->GetErrorCode() != 0 ||
-      reader->GetOutput()->GetNumberOfPoints() == 0)
+    std::vector<std::string> warnings;
+    vtkSmartPointer<vtkPolyData> cloud =
+      vtkSLIMReader::ReadXMLPolyData(path.c_str(), why, &warnings);
+    for (const std::string& warning : warnings)
     {
-      why = path + ": " +
-        (messages->Error.empty() ? std::string("not a VTK XML PolyData file with points")
-                                 : messages->Error);
+      std::cerr << "slim: warning: " << warning << std::endl;
+    }
+    if (!cloud || cloud->GetNumberOfPoints() == 0)
+    {
+      why = path + ": " + (cloud ? std::string("not a VTK XML PolyData file with points") : why);
       return nullptr;
     }
-    vtkPolyData* cloud = reader->GetOutput();
     if (!cloud->GetPointData()->GetArray("Normals") && !cloud->GetPointData()->GetNormals())
     {
       why = path + ": the points have no 'Normals' array";

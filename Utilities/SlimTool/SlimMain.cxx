@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <exception>
 #include <iostream>
 #include <map>
 
@@ -42,12 +43,25 @@ int main(int argc, char* argv[])
   {
     return app.exit(e);
   }
-  for (auto& entry : commands)
+  // Last resort: whatever a command lets through (an allocation failure, an exception
+  // thrown inside VTK) is one line and exit 1, never an abort.
+  try
   {
-    if (entry.first->parsed())
+    for (auto& entry : commands)
     {
-      return entry.second();
+      if (entry.first->parsed())
+      {
+        return entry.second();
+      }
     }
+  }
+  catch (const std::exception& e)
+  {
+    return slim::Fail(e.what());
+  }
+  catch (...)
+  {
+    return slim::Fail("unknown exception");
   }
   return slim::Fail("no subcommand");
 }

@@ -121,7 +121,10 @@ bool slim::LoadTreeOrFit(const std::string& path,
       out.Tree = reader->GetOutput();
       return true;
     }
-    if (format != vtkSLIMReader::FORMAT_VTP)
+    // Only a .vtp that parsed but is not a tree may hold points to fit; a damaged one
+    // keeps the reader's reason.
+    if (format != vtkSLIMReader::FORMAT_VTP ||
+      readWhy.find("not a valid SLIM tree") == std::string::npos)
     {
       why = readWhy;
       return false;
