@@ -48,6 +48,30 @@ std::string CheckArray(vtkPolyData* tree, const char* name, int comps, vtkIdType
   }
   return s.str();
 }
+
+// The one-component value of `a` at node i as an integer in [lo, hi]: false, with the
+// problem ("node 3: Level 1e+300 is not an integer in [0, 9]") in `problem`, for a
+// non-finite, fractional or out-of-range value. Checked on the double, before any cast.
+bool IntegerValue(vtkDataArray* a,
+  vtkIdType i,
+  vtkIdType lo,
+  vtkIdType hi,
+  vtkIdType& value,
+  std::string& problem)
+{
+  const double v = a->GetComponent(i, 0);
+  if (!std::isfinite(v) || v != std::floor(v) || v < static_cast<double>(lo) ||
+    v > static_cast<double>(hi))
+  {
+    std::ostringstream s;
+    s << "node " << i << ": " << a->GetName() << " " << v << " is not an integer in [" << lo << ", "
+      << hi << "]";
+    problem = s.str();
+    return false;
+  }
+  value = static_cast<vtkIdType>(v);
+  return true;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -96,6 +120,20 @@ std::string vtkSLIMTree::Check(vtkPolyData* tree)
   vtkDataArray* count = GetArray(tree, ChildCountArrayName());
   vtkDataArray* error = GetArray(tree, ErrorArrayName());
 
+  // Parent, Level, FirstChild and ChildCount as integers, each checked in range first.
+  std::vector<vtkIdType> parents(static_cast<size_t>(n)), levels(static_cast<size_t>(n));
+  std::vector<vtkIdType> firsts(static_cast<size_t>(n)), counts(static_cast<size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (!IntegerValue(parent, i, -1, n - 1, parents[i], problem) ||
+      !IntegerValue(level, i, 0, n - 1, levels[i], problem) ||
+      !IntegerValue(first, i, -1, n, firsts[i], problem) ||
+      !IntegerValue(count, i, 0, n, counts[i], problem))
+    {
+      return problem;
+    }
+  }
+
   std::vector<vtkIdType> children(static_cast<size_t>(n), 0);
   for (vtkIdType i = 0; i < n; ++i)
   {
@@ -127,14 +165,8 @@ std::string vtkSLIMTree::Check(vtkPolyData* tree)
       s << "error is not finite";
       return s.str();
     }
-    const double pd = parent->GetComponent(i, 0);
-    const vtkIdType pid = static_cast<vtkIdType>(pd);
-    const int lev = static_cast<int>(level->GetComponent(i, 0));
-    if (pid < -1 || static_cast<double>(pid) != pd)
-    {
-      s << "parent " << pd << " is not a node id or -1";
-      return s.str();
-    }
+    const vtkIdType pid = parents[i];
+    const vtkIdType lev = levels[i];
     if (pid >= i)
     {
       s << "parent " << pid << " does not come before the node (breadth-first order "
@@ -151,7 +183,7 @@ std::string vtkSLIMTree::Check(vtkPolyData* tree)
     }
     else
     {
-      const int plev = static_cast<int>(level->GetComponent(pid, 0));
+      const vtkIdType plev = levels[pid];
       if (lev != plev + 1)
       {
         s << "level " << lev << " is not its parent's level " << plev << " + 1";
@@ -164,8 +196,8 @@ std::string vtkSLIMTree::Check(vtkPolyData* tree)
   {
     std::ostringstream s;
     s << "node " << i << ": ";
-    const vtkIdType fc = static_cast<vtkIdType>(first->GetComponent(i, 0));
-    const vtkIdType cc = static_cast<vtkIdType>(count->GetComponent(i, 0));
+    const vtkIdType fc = firsts[i];
+    const vtkIdType cc = counts[i];
     if (cc != children[i])
     {
       s << "ChildCount " << cc << " but " << children[i] << " nodes name it as parent";
@@ -187,10 +219,9 @@ std::string vtkSLIMTree::Check(vtkPolyData* tree)
     }
     for (vtkIdType c = fc; c < fc + cc; ++c)
     {
-      if (static_cast<vtkIdType>(parent->GetComponent(c, 0)) != i)
+      if (parents[c] != i)
       {
-        s << "child " << c << " in its child range has parent "
-          << static_cast<vtkIdType>(parent->GetComponent(c, 0));
+        s << "child " << c << " in its child range has parent " << parents[c];
         return s.str();
       }
     }

@@ -6,6 +6,7 @@
 #include "slimTestUtilities.h"
 
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkIdList.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
@@ -15,6 +16,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <sstream>
 #include <string>
 
 namespace
@@ -137,6 +139,29 @@ int TestSLIMTree(int, char*[])
     copy->DeepCopy(tree);
     copy->GetPointData()->RemoveArray("Level");
     ExpectProblem(copy, "missing point-data array 'Level'", "missing array");
+  }
+  // Out-of-range, non-finite and fractional values in the integer arrays (a .vtp may hold
+  // them as Float64): refused on the double, naming the node, the array and the value,
+  // never cast first (a cast of 1e300 to int is undefined and printed -2147483648).
+  const char* ranges[4][2] = { { "Parent", "[-1, 6]" },
+    { "Level", "[0, 6]" },
+    { "FirstChild", "[-1, 7]" },
+    { "ChildCount", "[0, 7]" } };
+  for (const auto& range : ranges)
+  {
+    for (double value : { 1e300, std::numeric_limits<double>::quiet_NaN(), -1e300, 2.5 })
+    {
+      vtkNew<vtkPolyData> copy;
+      copy->DeepCopy(tree);
+      vtkNew<vtkDoubleArray> doubles;
+      doubles->DeepCopy(copy->GetPointData()->GetArray(range[0]));
+      doubles->SetName(range[0]);
+      doubles->SetValue(2, value);
+      copy->GetPointData()->AddArray(doubles); // replaces the array of that name
+      std::ostringstream fragment;
+      fragment << "node 2: " << range[0] << " " << value << " is not an integer in " << range[1];
+      ExpectProblem(copy, fragment.str(), std::string(range[0]) + " " + fragment.str());
+    }
   }
   return slimtest::ExitCode();
 }
