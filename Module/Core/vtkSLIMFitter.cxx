@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <numeric>
@@ -34,6 +35,73 @@ vtkStandardNewMacro(vtkSLIMFitter);
 
 // The octree cells and their local fits (vtkSLIMFitterCells.h).
 using namespace slimfit;
+
+namespace
+{
+// A bounding-box diagonal above this many diagonals of the percentile box is dominated by
+// far points; a far point is farther than FarDistance such diagonals from that box.
+constexpr double OutlierRatio = 1e6;
+constexpr double FarDistance = 1e3;
+
+// Per axis, the 1st and 99th percentile (nearest rank) of the n points' coordinates.
+void PercentileBounds(const std::vector<double>& points, vtkIdType n, double box[6])
+{
+  std::vector<double> values(static_cast<size_t>(n));
+  const auto lo = static_cast<std::ptrdiff_t>(std::floor(0.01 * static_cast<double>(n - 1)));
+  const auto hi = static_cast<std::ptrdiff_t>(std::ceil(0.99 * static_cast<double>(n - 1)));
+  for (int k = 0; k < 3; ++k)
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      values[i] = points[3 * i + k];
+    }
+    std::nth_element(values.begin(), values.begin() + lo, values.end());
+    box[2 * k] = values[lo];
+    std::nth_element(values.begin() + lo, values.begin() + hi, values.end());
+    box[2 * k + 1] = values[hi];
+  }
+}
+
+// "" or the problem of an input whose bounding box (diagonal `diagonal`) far points
+// dominate (see the class doc).
+std::string FarPointsProblem(const std::vector<double>& points, vtkIdType n, double diagonal)
+{
+  double box[6];
+  PercentileBounds(points, n, box);
+  double robust2 = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    robust2 += (box[2 * k + 1] - box[2 * k]) * (box[2 * k + 1] - box[2 * k]);
+  }
+  const double robust = std::sqrt(robust2);
+  if (!(diagonal > OutlierRatio * robust))
+  {
+    return std::string();
+  }
+  const double far2 = (FarDistance * robust) * (FarDistance * robust);
+  vtkIdType far = 0, first = -1;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double d2 = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double p = points[3 * i + k];
+      const double out = std::max(box[2 * k] - p, std::max(0.0, p - box[2 * k + 1]));
+      d2 += out * out;
+    }
+    if (d2 > far2)
+    {
+      first = far++ == 0 ? i : first;
+    }
+  }
+  std::ostringstream s;
+  s << far << " far point(s) (first: point " << first << ") make the bounding-box diagonal "
+    << diagonal << ", more than " << OutlierRatio << " times the diagonal " << robust
+    << " of the box of the 1st to 99th percentiles of the coordinates: damaged "
+    << "coordinates? Remove them; nothing is fitted.";
+  return s.str();
+}
+} // namespace
 
 //------------------------------------------------------------------------------
 vtkSLIMFitter::vtkSLIMFitter() = default;
@@ -50,6 +118,12 @@ const char* vtkSLIMFitter::GetDegreePolicyAsString()
     default:
       return "Adaptive";
   }
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkSLIMFitter::GetMinimumNumberOfInputPoints() const
+{
+  return std::max<vtkIdType>(this->MinimumPoints, 10);
 }
 
 //------------------------------------------------------------------------------
@@ -84,6 +158,13 @@ int vtkSLIMFitter::RequestData(vtkInformation*,
   if (numPoints < 1 || !input->GetPoints())
   {
     vtkErrorMacro("The input has no points: nothing to fit.");
+    return 1;
+  }
+  if (numPoints < this->GetMinimumNumberOfInputPoints())
+  {
+    vtkErrorMacro("The input has " << numPoints << " point(s); fitting needs at least "
+                                   << this->GetMinimumNumberOfInputPoints()
+                                   << " (max(MinimumPoints, 10)).");
     return 1;
   }
   if (numPoints >= std::numeric_limits<int32_t>::max())
@@ -150,6 +231,12 @@ int vtkSLIMFitter::RequestData(vtkInformation*,
   if (!(diagonal > 0) || !std::isfinite(diagonal))
   {
     vtkErrorMacro("The points' bounding box is degenerate (all points coincide).");
+    return 1;
+  }
+  const std::string farPoints = FarPointsProblem(points, numPoints, diagonal);
+  if (!farPoints.empty())
+  {
+    vtkErrorMacro(<< farPoints);
     return 1;
   }
   this->BoundingBoxDiagonal = diagonal;

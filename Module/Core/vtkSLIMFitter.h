@@ -72,8 +72,27 @@
  * SMP backend.
  *
  * @warning Bad input (no points, no or wrongly sized normals, non-finite coordinates,
- * zero normals, a degenerate bounding box) is reported with vtkErrorMacro and yields an
- * empty output. An aborted execution (SetAbortExecute) yields an empty output too.
+ * zero normals, a degenerate bounding box, too few points, far points) is reported with
+ * vtkErrorMacro and yields an empty output. An aborted execution (SetAbortExecute)
+ * yields an empty output too.
+ *
+ * @warning Too few points: the input must hold at least GetMinimumNumberOfInputPoints()
+ * = max(MinimumPoints, 10) points. 10 is the number of coefficients of a quadric, and a
+ * support ball is meant to hold MinimumPoints points: with fewer (the default
+ * MinimumPoints is 15) the fit would be a single node through a handful of points,
+ * which is no surface (2 to 5 points used to give such 1-node trees silently).
+ *
+ * @warning Far points: a damaged coordinate (1e30, 1e38) is finite, but it makes the
+ * bounding box, hence the octree and the unit of Tolerance, meaningless (a 1e38 point
+ * made a 10-node tree whose error was 1.5 diagonals). So when the bounding-box diagonal
+ * exceeds 1e6 times the diagonal of the box of the 1st to 99th percentiles of the
+ * coordinates (per axis), the input is refused with an error naming the count of far
+ * points (farther than 1000 such diagonals from that box) and the first of them. They
+ * are refused, not dropped: the fitter trusts its input as it trusts the normals, and
+ * silently removing points would fit another surface than the one given; at 1e6 the
+ * bulk of the points would lie inside one default tolerance anyway. The percentiles
+ * only leave out points when there are more than about 100, and only far points that
+ * are fewer than about 1% of them.
  *
  * @warning Normals must be consistently oriented (outward). The fit trusts them: f < 0
  * inside follows from them.
@@ -124,11 +143,17 @@ public:
   ///@{
   /**
    * N_min: a support ball grows (1.5x steps) until it holds at least this many points.
-   * Default 15.
+   * Default 15. The input must hold at least max(MinimumPoints, 10) points.
    */
   vtkSetClampMacro(MinimumPoints, int, 1, 100000);
   vtkGetMacro(MinimumPoints, int);
   ///@}
+
+  /**
+   * The fewest input points the fitter takes: max(MinimumPoints, 10), 10 being the
+   * number of coefficients of a quadric. Fewer give an error and an empty output.
+   */
+  vtkIdType GetMinimumNumberOfInputPoints() const;
 
   ///@{
   /**

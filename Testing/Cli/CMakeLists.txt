@@ -377,3 +377,32 @@ set_tests_properties(SLIM::Cli-NegativeComponentsInfo SLIM::Cli-NegativeComponen
   SLIM::Cli-NegativeComponentsFit SLIM::Cli-NegativeComponentsRender PROPERTIES LABELS "cli"
   FIXTURES_REQUIRED slim_negative_components
   PASS_REGULAR_EXPRESSION "slim: [^\n]*negative-components.vtp: cannot be read as VTK XML PolyData: the reader failed \\(")
+
+# slim fit on generated unit spheres (Testing/Cli/make_points.py): too few points and one
+# damaged coordinate are refused in one line; 15 points (the minimum) are fitted.
+set(fit_gen "${CMAKE_CURRENT_BINARY_DIR}/fit-generated")
+file(MAKE_DIRECTORY "${fit_gen}")
+foreach (case IN ITEMS "points3;3" "points14;14" "points15;15" "far1e30;2000;1e30"
+    "far1e38;2000;1e38")
+  list(GET case 0 name)
+  list(REMOVE_AT case 0)
+  add_test(NAME SLIM::Cli-FitGenerate-${name}
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/make_points.py"
+      "${fit_gen}/${name}.xyz" ${case})
+  set_tests_properties(SLIM::Cli-FitGenerate-${name} PROPERTIES LABELS "cli"
+    FIXTURES_SETUP slim_fit_gen_${name})
+  add_test(NAME SLIM::Cli-FitGenerated-${name}
+    COMMAND "$<TARGET_FILE:slim>" fit "${fit_gen}/${name}.xyz" -o "${fit_gen}/${name}.vtp" -q)
+  set_tests_properties(SLIM::Cli-FitGenerated-${name} PROPERTIES LABELS "cli"
+    FIXTURES_REQUIRED slim_fit_gen_${name})
+endforeach ()
+foreach (n IN ITEMS 3 14)
+  set_tests_properties(SLIM::Cli-FitGenerated-points${n} PROPERTIES
+    PASS_REGULAR_EXPRESSION "^slim: [^\n]*points${n}.xyz: The input has ${n} point\\(s\\); fitting needs at least 15 [^\n]*\n$")
+endforeach ()
+set_tests_properties(SLIM::Cli-FitGenerated-points15 PROPERTIES
+  PASS_REGULAR_EXPRESSION "input: +[^\n]*points15.xyz \\(15 points[^\n]*\nnodes: +1\n")
+foreach (far IN ITEMS 1e30 1e38)
+  set_tests_properties(SLIM::Cli-FitGenerated-far${far} PROPERTIES
+    PASS_REGULAR_EXPRESSION "^slim: [^\n]*far${far}.xyz: 1 far point\\(s\\) \\(first: point 0\\) make the bounding-box diagonal 1e\\+[0-9]+, [^\n]*\n$")
+endforeach ()

@@ -13,6 +13,7 @@
 #include "vtkFloatArray.h"
 #include "vtkTestErrorObserver.h"
 
+#include <algorithm>
 #include <iostream>
 #include <limits>
 #include <sstream>
@@ -90,18 +91,68 @@ int TestSLIMFitterBadInput(int, char*[])
     ExpectError(c, "degenerate", "coincident points");
   }
 
-  // Tiny inputs are not errors: 2 and 3 points give valid trees that interpolate them.
-  for (int n = 2; n <= 3; ++n)
+  // Too few points: fewer than max(MinimumPoints, 10) are refused (2 to 5 points used to
+  // give 1-node trees without a word); exactly that many are fitted.
+  for (int minimumPoints : { 15, 1 })
   {
-    auto c = Cloud(n);
+    const int required = std::max(minimumPoints, 10);
+    for (int n : { 2, 3, 5, required - 1, required })
+    {
+      auto c = Cloud(n);
+      vtkNew<vtkSLIMFitter> fitter;
+      vtkNew<vtkTest::ErrorObserver> errors;
+      fitter->AddObserver(vtkCommand::ErrorEvent, errors);
+      fitter->SetMinimumPoints(minimumPoints);
+      fitter->SetInputData(c);
+      fitter->Update();
+      const std::string what =
+        std::to_string(n) + " points, MinimumPoints " + std::to_string(minimumPoints);
+      Expect(fitter->GetMinimumNumberOfInputPoints() == required, what + ": minimum reported");
+      if (n < required)
+      {
+        Expect(errors->GetError() &&
+            errors->GetErrorMessage().find("The input has " + std::to_string(n) +
+              " point(s); fitting needs at least " + std::to_string(required)) != std::string::npos,
+          what + ": refused, got: " + errors->GetErrorMessage());
+        Expect(fitter->GetOutput()->GetNumberOfPoints() == 0, what + ": empty output");
+      }
+      else
+      {
+        Expect(!errors->GetError() && vtkSLIMTree::IsValid(fitter->GetOutput()),
+          what + ": a valid tree: " + vtkSLIMTree::Check(fitter->GetOutput()));
+        Expect(fitter->GetBlendedUncoveredPoints() == 0 &&
+            fitter->GetBlendedMaximumError() < 1e-6 * fitter->GetBoundingBoxDiagonal(),
+          what + ": fitted exactly");
+      }
+    }
+  }
+
+  // Far points: one damaged but finite coordinate (1e30, 1e38), or a few, dominate the
+  // bounding box: refused with their count. A point 10 times the sphere away is kept.
+  for (double far : { 1e30, 1e38, -1e30 })
+  {
+    for (vtkIdType count : { 1, 5 })
+    {
+      auto c = Cloud(2000);
+      for (vtkIdType i = 0; i < count; ++i)
+      {
+        c->GetPoints()->SetPoint(17 + i, far, 0, 0);
+      }
+      std::ostringstream what;
+      what << count << " point(s) at x = " << far;
+      ExpectError(c, std::to_string(count) + " far point(s) (first: point 17)", what.str());
+    }
+  }
+  {
+    auto c = Cloud(2000);
+    c->GetPoints()->SetPoint(17, 10, 0, 0);
     vtkNew<vtkSLIMFitter> fitter;
+    vtkNew<vtkTest::ErrorObserver> errors;
+    fitter->AddObserver(vtkCommand::ErrorEvent, errors);
     fitter->SetInputData(c);
     fitter->Update();
-    Expect(vtkSLIMTree::IsValid(fitter->GetOutput()),
-      std::to_string(n) + " points: a valid tree: " + vtkSLIMTree::Check(fitter->GetOutput()));
-    Expect(fitter->GetBlendedUncoveredPoints() == 0 &&
-        fitter->GetBlendedMaximumError() < 1e-6 * fitter->GetBoundingBoxDiagonal(),
-      std::to_string(n) + " points: fitted exactly");
+    Expect(!errors->GetError() && vtkSLIMTree::IsValid(fitter->GetOutput()),
+      "a point at x = 10 is not a far point: " + errors->GetErrorMessage());
   }
 
   // The same filter: bad input, then good input (recovers), normals as the active
