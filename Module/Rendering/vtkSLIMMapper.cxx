@@ -698,7 +698,8 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
   const int offsetComponents = this->UsesFunctionBlend() ? 4 : (this->UsesScalarColors() ? 2 : 1);
   if (!in.Targets.Prepare(renWin, vp[2], vp[3], offsetComponents))
   {
-    vtkErrorMacro("Could not allocate the float render targets.");
+    vtkErrorMacro("Could not allocate the float render targets for a "
+      << vp[2] << "x" << vp[3] << " viewport (beyond this context's limits or memory).");
     return;
   }
   if (in.PointSizeWindow != renWin)
@@ -888,7 +889,12 @@ bool vtkSLIMMapper::RenderRefinePass(vtkRenderer* ren, vtkActor* act)
   vtkOpenGLState* ostate = renWin->GetState();
   // The refinement's own target, created on first use, is bound while it is made.
   ostate->PushFramebufferBindings();
-  in.Targets.PrepareRefinement(renWin);
+  if (!in.Targets.PrepareRefinement(renWin))
+  {
+    ostate->PopFramebufferBindings();
+    vtkWarningMacro("Could not allocate the refinement's target: the blend is not refined.");
+    return true;
+  }
   if (!in.RefineQuad)
   {
     in.RefineQuad.reset(

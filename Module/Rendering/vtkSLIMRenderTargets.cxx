@@ -10,7 +10,8 @@
 
 namespace
 {
-// A float render target of `components` (1, 2 or 4) channels.
+// A float render target of `components` (1, 2 or 4) channels; nullptr when it could not
+// be allocated (too large for the context or its memory).
 vtkSmartPointer<vtkTextureObject> MakeFloatTarget(vtkOpenGLRenderWindow* win,
   int w,
   int h,
@@ -27,7 +28,10 @@ vtkSmartPointer<vtkTextureObject> MakeFloatTarget(vtkOpenGLRenderWindow* win,
   t->SetMagnificationFilter(vtkTextureObject::Nearest);
   t->SetWrapS(vtkTextureObject::ClampToEdge);
   t->SetWrapT(vtkTextureObject::ClampToEdge);
-  t->Allocate2D(w, h, components, VTK_FLOAT);
+  if (!t->Allocate2D(w, h, components, VTK_FLOAT))
+  {
+    return nullptr;
+  }
   return t;
 }
 
@@ -88,7 +92,18 @@ bool vtkSLIMRenderTargets::Prepare(vtkOpenGLRenderWindow* win, int w, int h, int
     }
     this->Texture[DEPTH] = vtkSmartPointer<vtkTextureObject>::New();
     this->Texture[DEPTH]->SetContext(win);
-    this->Texture[DEPTH]->AllocateDepth(w, h, vtkTextureObject::Float32);
+    if (!this->Texture[DEPTH]->AllocateDepth(w, h, vtkTextureObject::Float32))
+    {
+      this->Texture[DEPTH] = nullptr;
+    }
+    const bool curvature = this->OffsetComponents != 4 || this->Texture[ACCUM_CURVATURE];
+    if (!this->Texture[HIT] || !this->Texture[ACCUM_GRADIENT] || !this->Texture[ACCUM_OFFSET] ||
+      !curvature || !this->Texture[DEPTH])
+    {
+      // Nothing half made: the next frame tries again (and fails the same way).
+      this->Release(win);
+      return false;
+    }
 
     vtkOpenGLState* ostate = win->GetState();
     ostate->PushFramebufferBindings();
@@ -124,7 +139,7 @@ bool vtkSLIMRenderTargets::Prepare(vtkOpenGLRenderWindow* win, int w, int h, int
 }
 
 //------------------------------------------------------------------------------
-void vtkSLIMRenderTargets::PrepareRefinement(vtkOpenGLRenderWindow* win)
+bool vtkSLIMRenderTargets::PrepareRefinement(vtkOpenGLRenderWindow* win)
 {
   vtkTextureObject* refined = this->Texture[REFINED_HIT];
   const int w = this->Size[0];
@@ -132,6 +147,10 @@ void vtkSLIMRenderTargets::PrepareRefinement(vtkOpenGLRenderWindow* win)
   if (!refined || refined->GetContext() != win)
   {
     this->Texture[REFINED_HIT] = MakeFloatTarget(win, w, h, 2);
+    if (!this->Texture[REFINED_HIT])
+    {
+      return false;
+    }
     this->Framebuffer[REFINE_FBO] = MakeFramebuffer(win);
     this->Framebuffer[REFINE_FBO]->AddColorAttachment(0, this->Texture[REFINED_HIT]);
   }
@@ -140,6 +159,7 @@ void vtkSLIMRenderTargets::PrepareRefinement(vtkOpenGLRenderWindow* win)
   {
     refined->Resize(w, h);
   }
+  return true;
 }
 
 //------------------------------------------------------------------------------

@@ -59,11 +59,13 @@ public:
   /**
    * Create (or resize) the targets of passes 1 and 2 for a w x h viewport, with
    * `offsetComponents` (1, 2 or 4) channels in ACCUM_OFFSET; 4 also creates
-   * ACCUM_CURVATURE. False if the textures could not be allocated.
+   * ACCUM_CURVATURE. False, with nothing allocated, if any texture could not be (a size
+   * beyond the context's limits or memory).
    */
   bool Prepare(vtkOpenGLRenderWindow* win, int w, int h, int offsetComponents);
-  /** Create (or resize) REFINED_HIT and REFINE_FBO (after Prepare()). */
-  void PrepareRefinement(vtkOpenGLRenderWindow* win);
+  /** Create (or resize) REFINED_HIT and REFINE_FBO (after Prepare()); false if the
+   * texture could not be allocated. */
+  bool PrepareRefinement(vtkOpenGLRenderWindow* win);
   /** Free every texture and framebuffer (idempotent). */
   void Release(vtkWindow* win);
 
