@@ -482,3 +482,44 @@ foreach (far IN ITEMS 1e30 1e38)
   set_tests_properties(SLIM::Cli-FitGenerated-far${far} PROPERTIES
     PASS_REGULAR_EXPRESSION "^slim: [^\n]*far${far}.xyz: 1 far point\\(s\\) \\(first: point 0\\) make the bounding-box diagonal 1e\\+[0-9]+, [^\n]*\n$")
 endforeach ()
+
+# No silent failures (#16 item 5): each failure is the one line "slim: <file or option>:
+# <what>" on stderr and exit status 1: no VTK log lines, no banner before it.
+set(messages_out "${CMAKE_CURRENT_BINARY_DIR}/messages")
+file(MAKE_DIRECTORY "${messages_out}")
+file(WRITE "${messages_out}/bad.xyz" "this is not\na point file\n")
+file(WRITE "${messages_out}/text.vtp" "not xml at all\n")
+set(torus_vtp "${CMAKE_SOURCE_DIR}/Data/torus.vtp")
+set(bad_line "line 1: 'this' is not a number\\.")
+_slim_bad_argument_test(RenderBadPoints "[^\n]*bad.xyz: ${bad_line}"
+  render "${messages_out}/bad.xyz" -o "${messages_out}/never.png")
+_slim_bad_argument_test(FitBadPoints "[^\n]*bad.xyz: ${bad_line}"
+  fit "${messages_out}/bad.xyz" -o "${messages_out}/never.vtp" -q)
+set(no_dir "the folder /no/such/dir does not exist")
+_slim_bad_argument_test(RenderMissingFolder "-o /no/such/dir/x.png: ${no_dir}"
+  render "${torus_vtp}" -o /no/such/dir/x.png)
+_slim_bad_argument_test(RenderBuffersMissingFolder "--buffers /no/such/dir/x.vti: ${no_dir}"
+  render "${torus_vtp}" -o "${messages_out}/never.png" --buffers /no/such/dir/x.vti)
+_slim_bad_argument_test(FitMissingFolder "-o /no/such/dir/x.vtp: ${no_dir}"
+  fit "${CMAKE_SOURCE_DIR}/Data/torus.xyz" -o /no/such/dir/x.vtp -q)
+_slim_bad_argument_test(ConvertMissingFolder "/no/such/dir/x.slim2t: ${no_dir}"
+  convert "${torus_vtp}" /no/such/dir/x.slim2t)
+_slim_bad_argument_test(RenderUnknownImageType
+  "-o [^\n]*never.tif: unknown image type '.tif' \\(use .png, .jpg or .jpeg\\)"
+  render "${torus_vtp}" -o "${messages_out}/never.tif")
+_slim_bad_argument_test(InfoMissingFileOneLine "[^\n]*no-such-tree.vtp: no such file"
+  info "${messages_out}/no-such-tree.vtp")
+_slim_bad_argument_test(InfoTextVtp "[^\n]*text.vtp: not a VTK XML PolyData \\(.vtp\\) file"
+  info "${messages_out}/text.vtp")
+_slim_bad_argument_test(RenderTextVtp "[^\n]*text.vtp: not a VTK XML PolyData \\(.vtp\\) file"
+  render "${messages_out}/text.vtp" -o "${messages_out}/never.png")
+# JPEG for .jpg / .jpeg (checked by its magic bytes), PNG for .png.
+foreach (ext IN ITEMS jpg JPEG png)
+  add_test(NAME SLIM::Cli-RenderImageType-${ext}
+    COMMAND sh -c "\"$1\" render \"$2\" -o \"$3\" --size 64x48 --reference >/dev/null && od -An -tx1 -N4 \"$3\""
+      sh "$<TARGET_FILE:slim>" "${torus_vtp}" "${messages_out}/torus.${ext}")
+endforeach ()
+set_tests_properties(SLIM::Cli-RenderImageType-jpg SLIM::Cli-RenderImageType-JPEG PROPERTIES
+  LABELS "cli" PASS_REGULAR_EXPRESSION "^ ff d8 ff [0-9a-f][0-9a-f]\n$")
+set_tests_properties(SLIM::Cli-RenderImageType-png PROPERTIES
+  LABELS "cli" PASS_REGULAR_EXPRESSION "^ 89 50 4e 47\n$")

@@ -16,6 +16,8 @@ add_executable(slim
   SlimMain.cxx
   SlimCommands.h
   SlimOptions.h
+  SlimMessages.h
+  SlimMessages.cxx
   SlimInfo.cxx
   SlimConvert.cxx
   SlimFit.cxx

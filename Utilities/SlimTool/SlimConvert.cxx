@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `slim convert IN OUT`: converts a SLIM tree between .slim2t, .slim2 and .vtp.
 #include "SlimCommands.h"
+#include "SlimMessages.h"
 #include "SlimTreeFile.h"
 
 #include "vtkNew.h"
@@ -40,10 +41,14 @@ int Convert(const ConvertOptions& opt)
     return slim::Fail("unknown orientation '" + opt.Orientation +
       "' (use default, from-file, oriented or unoriented)");
   }
+  std::string why;
+  if (!slim::CheckOutputPath("", opt.Output, why))
+  {
+    return slim::Fail(why);
+  }
   vtkNew<vtkSLIMReader> reader;
   reader->SetFormat(inFormat);
   reader->SetOrientation(orientation);
-  std::string why;
   if (!slim::ReadTree(reader, opt.Input, why))
   {
     return slim::Fail(why);

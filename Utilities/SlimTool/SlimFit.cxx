@@ -6,6 +6,7 @@
 // reads (.ply .obj .off .stl .xyz .npts .pwn) or a .vtp with a `Normals` point array;
 // OUT is a tree file (.vtp, .slim2t, .slim2). Progress on stderr, summary on stdout.
 #include "SlimCommands.h"
+#include "SlimMessages.h"
 #include "SlimOptions.h"
 #include "SlimTreeFile.h"
 
@@ -46,65 +47,6 @@ struct FitOptions
   std::string Degree = "adaptive";
   int Threads = 0;
   bool Quiet = false;
-};
-
-/// Keeps the first VTK error of an object as one line ("message", without VTK's "ERROR:
-/// In file, line" header) and prints warnings as "slim: warning: ...".
-class MessageCatcher : public vtkCommand
-{
-public:
-  static MessageCatcher* New() { return new MessageCatcher; }
-  void Execute(vtkObject*, unsigned long event, void* callData) override
-  {
-    if (!callData)
-    {
-      return;
-    }
-    const std::string text = OneLine(static_cast<const char*>(callData));
-    if (event == vtkCommand::ErrorEvent)
-    {
-      if (this->Error.empty())
-      {
-        this->Error = text;
-      }
-    }
-    else if (event == vtkCommand::WarningEvent)
-    {
-      std::cerr << "slim: warning: " << text << std::endl;
-    }
-  }
-  void Watch(vtkObject* object)
-  {
-    object->AddObserver(vtkCommand::ErrorEvent, this);
-    object->AddObserver(vtkCommand::WarningEvent, this);
-  }
-  std::string Error;
-
-private:
-  static std::string OneLine(std::string text)
-  {
-    // "ERROR: In file, line N\nClass (0x...): message\n\n" -> "message"
-    const size_t eol = text.find('\n');
-    if ((text.compare(0, 10, "ERROR: In ") == 0 || text.compare(0, 12, "Warning: In ") == 0) &&
-      eol != std::string::npos)
-    {
-      text = text.substr(eol + 1);
-    }
-    const size_t colon = text.find("): ");
-    if (colon != std::string::npos)
-    {
-      text = text.substr(colon + 3);
-    }
-    for (char& c : text)
-    {
-      c = (c == '\n') ? ' ' : c;
-    }
-    while (!text.empty() && text.back() == ' ')
-    {
-      text.pop_back();
-    }
-    return text;
-  }
 };
 
 /// A progress bar on stderr, redrawn when the percentage changes.
@@ -163,7 +105,7 @@ vtkSmartPointer<vtkPolyData> ReadCloud(const std::string& path,
   }
   const std::string ext =
     vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(path));
-  vtkNew<MessageCatcher> messages;
+  vtkNew<slim::MessageCatcher> messages;
   if (ext == ".vtp")
   {
     std::vector<std::string> warnings;
@@ -198,11 +140,7 @@ vtkSmartPointer<vtkPolyData> ReadCloud(const std::string& path,
   reader->Update();
   if (!messages->Error.empty() || reader->GetOutput()->GetNumberOfPoints() == 0)
   {
-    why = messages->Error.empty() ? path + ": no points" : messages->Error;
-    if (why.find(path) == std::string::npos)
-    {
-      why = path + ": " + why;
-    }
+    why = slim::AboutFile(path, messages->Error.empty() ? "no points" : messages->Error);
     return nullptr;
   }
   normalsFrom = NormalsFrom(reader->GetNormalEstimation()->GetUsedNormalSource());
@@ -222,6 +160,10 @@ int Fit(const FitOptions& opt)
     return slim::Fail("unknown degree '" + opt.Degree + "' (use adaptive, linear or quadratic)");
   }
   std::string why, normalsFrom;
+  if (!slim::CheckOutputPath("-o", opt.Output, why))
+  {
+    return slim::Fail(why);
+  }
   vtkSmartPointer<vtkPolyData> cloud = ReadCloud(opt.Input, why, normalsFrom);
   if (!cloud)
   {
@@ -239,7 +181,7 @@ int Fit(const FitOptions& opt)
   fitter->SetMinimumPoints(opt.MinimumPoints);
   fitter->SetSupportFactor(opt.SupportFactor);
   fitter->SetDegreePolicy(policy);
-  vtkNew<MessageCatcher> messages;
+  vtkNew<slim::MessageCatcher> messages;
   messages->Watch(fitter);
   vtkNew<ProgressBar> progress;
   if (!opt.Quiet)
@@ -254,8 +196,8 @@ int Fit(const FitOptions& opt)
   vtkPolyData* tree = fitter->GetOutput();
   if (!messages->Error.empty() || tree->GetNumberOfPoints() == 0)
   {
-    return slim::Fail(opt.Input + ": " +
-      (messages->Error.empty() ? std::string("the fit produced no tree") : messages->Error));
+    return slim::Fail(slim::AboutFile(
+      opt.Input, messages->Error.empty() ? "the fit produced no tree" : messages->Error));
   }
   if (!slim::WriteTree(tree, opt.Output, vtkSLIMWriter::FORMAT_AUTO, why))
   {

@@ -23,6 +23,7 @@
 
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <vector>
 
 namespace
@@ -35,8 +36,8 @@ struct InfoOptions
   std::string Format = "auto";
 };
 
-// Format, counts, bounds, radius range and oriented flag of a tree file.
-int ReportFile(const InfoOptions& opt)
+// Format, counts, bounds, radius range and oriented flag of a tree file, on `out`.
+int ReportFile(const InfoOptions& opt, std::ostream& out)
 {
   const int format = slim::ParseTreeFormat(opt.Format);
   if (format < 0)
@@ -55,52 +56,52 @@ int ReportFile(const InfoOptions& opt)
   tree->GetBounds(b);
   double r[2];
   tree->GetPointData()->GetArray(vtkSLIMTree::RadiusArrayName())->GetRange(r, 0);
-  std::cout << "file:      " << opt.File << "\n"
-            << "format:    " << vtkSLIMReader::GetFormatAsString(reader->GetFormatRead());
+  out << "file:      " << opt.File << "\n"
+      << "format:    " << vtkSLIMReader::GetFormatAsString(reader->GetFormatRead());
   if (reader->GetFileDegree() != 0)
   {
-    std::cout << " (degree " << reader->GetFileDegree() << ")";
+    out << " (degree " << reader->GetFileDegree() << ")";
   }
-  std::cout << "\n"
-            << "nodes:     " << reader->GetNumberOfNodes() << "\n"
-            << "leaves:    " << reader->GetNumberOfLeaves() << "\n"
-            << "roots:     " << reader->GetNumberOfRoots() << "\n"
-            << "levels:    " << reader->GetNumberOfLevels() << " (max depth "
-            << reader->GetNumberOfLevels() - 1 << ")\n";
+  out << "\n"
+      << "nodes:     " << reader->GetNumberOfNodes() << "\n"
+      << "leaves:    " << reader->GetNumberOfLeaves() << "\n"
+      << "roots:     " << reader->GetNumberOfRoots() << "\n"
+      << "levels:    " << reader->GetNumberOfLevels() << " (max depth "
+      << reader->GetNumberOfLevels() - 1 << ")\n";
   if (reader->GetNumberOfChildlessInternalNodes() > 0)
   {
-    std::cout << "childless internal balls: " << reader->GetNumberOfChildlessInternalNodes()
-              << "\n";
+    out << "childless internal balls: " << reader->GetNumberOfChildlessInternalNodes() << "\n";
   }
   if (reader->GetNumberOfUnparentedNodes() > 0)
   {
-    std::cout << "unparented balls (roots): " << reader->GetNumberOfUnparentedNodes() << "\n";
+    out << "unparented balls (roots): " << reader->GetNumberOfUnparentedNodes() << "\n";
   }
   // Allowed by the schema (no nesting required): reported, not warned about.
   if (reader->GetNumberOfNodesOutsideParent() > 0)
   {
-    std::cout << "nodes reaching outside their parent's sphere: "
-              << reader->GetNumberOfNodesOutsideParent() << "\n";
+    out << "nodes reaching outside their parent's sphere: "
+        << reader->GetNumberOfNodesOutsideParent() << "\n";
   }
   if (reader->GetNumberOfNodesWithLargerErrorThanParent() > 0)
   {
-    std::cout << "nodes with a larger error than their parent: "
-              << reader->GetNumberOfNodesWithLargerErrorThanParent() << "\n";
+    out << "nodes with a larger error than their parent: "
+        << reader->GetNumberOfNodesWithLargerErrorThanParent() << "\n";
   }
-  std::cout << "bounds:    x [" << b[0] << ", " << b[1] << "]  y [" << b[2] << ", " << b[3]
-            << "]  z [" << b[4] << ", " << b[5] << "] (centres)\n"
-            << "radius:    [" << r[0] << ", " << r[1] << "]\n"
-            << "oriented:  " << (vtkSLIMTree::IsOriented(tree) ? "yes" : "no");
+  out << "bounds:    x [" << b[0] << ", " << b[1] << "]  y [" << b[2] << ", " << b[3] << "]  z ["
+      << b[4] << ", " << b[5] << "] (centres)\n"
+      << "radius:    [" << r[0] << ", " << r[1] << "]\n"
+      << "oriented:  " << (vtkSLIMTree::IsOriented(tree) ? "yes" : "no");
   if (reader->GetFormatRead() == vtkSLIMReader::FORMAT_SLIM2T && reader->GetFileDegree() < 0 &&
     vtkSLIMTree::IsOriented(tree))
   {
-    std::cout << " (the .slim2t default: the header's unoriented flag is unreliable)";
+    out << " (the .slim2t default: the header's unoriented flag is unreliable)";
   }
-  std::cout << "\n";
+  out << "\n";
   return 0;
 }
 
-int ReportGL(const InfoOptions& opt)
+// What each OpenGL backend offers, on `out`; a failure when none works.
+int ReportGL(const InfoOptions& opt, std::ostream& out)
 {
   std::vector<std::string> backends = vtkSLIMRenderWindowFactory::GetBackendNames();
   if (!opt.Backend.empty())
@@ -112,48 +113,51 @@ int ReportGL(const InfoOptions& opt)
     }
     backends = { name == "auto" ? vtkSLIMRenderWindowFactory::GetDefaultBackend() : name };
   }
-  std::cout << "Default OpenGL backend: " << vtkSLIMRenderWindowFactory::GetDefaultBackend()
-            << "\n";
+  out << "Default OpenGL backend: " << vtkSLIMRenderWindowFactory::GetDefaultBackend() << "\n";
   int working = 0;
+  std::string reasons;
   for (const std::string& backend : backends)
   {
-    std::cout << "\n[" << backend << "]\n";
+    out << "\n[" << backend << "]\n";
     std::string why;
     vtkSmartPointer<vtkRenderWindow> win;
     win.TakeReference(vtkSLIMRenderWindowFactory::CreateRenderWindow(backend, why));
     if (!win)
     {
-      std::cout << "  available:       no (" << why << ")\n";
+      out << "  available:       no (" << why << ")\n";
+      reasons += (reasons.empty() ? "" : "; ") + backend + ": " + why;
       continue;
     }
     win->SetSize(64, 64);
     vtkNew<vtkSLIMOpenGLProbe> probe;
     if (!probe->Probe(win))
     {
-      std::cout << "  available:       no (no current OpenGL context)\n";
+      out << "  available:       no (no current OpenGL context)\n";
+      reasons += (reasons.empty() ? "" : "; ") + backend + ": no current OpenGL context";
       continue;
     }
     ++working;
-    std::cout << "  available:       yes (" << win->GetClassName() << ")\n";
+    out << "  available:       yes (" << win->GetClassName() << ")\n";
     if (auto* egl = vtkSLIMEGLRenderWindow::SafeDownCast(win))
     {
-      std::cout << "  EGL platform:    " << egl->GetPlatformDescription() << "\n";
+      out << "  EGL platform:    " << egl->GetPlatformDescription() << "\n";
     }
-    std::cout << "  GL vendor:       " << probe->GetVendor() << "\n"
-              << "  GL renderer:     " << probe->GetRenderer() << "\n"
-              << "  GL version:      " << probe->GetVersion() << "\n"
-              << "  GLSL version:    " << probe->GetShadingLanguageVersion() << "\n"
-              << "  max texture:     " << probe->GetMaxTextureSize() << "\n"
-              << "  max renderbuffer: " << probe->GetMaxRenderbufferSize() << "\n"
-              << "  max viewport:    " << probe->GetMaxViewportDims()[0] << " x "
-              << probe->GetMaxViewportDims()[1] << "\n"
-              << "  point sprites:   up to " << probe->GetPointSizeRange()[1] << " px, granularity "
-              << probe->GetPointSizeGranularity() << " px\n"
-              << "  RGBA32F additive blending, 2 draw buffers: "
-              << (probe->GetFloatBlending() ? "yes" : "NO") << " ("
-              << probe->GetFloatBlendingDetail() << ")\n";
+    out << "  GL vendor:       " << probe->GetVendor() << "\n"
+        << "  GL renderer:     " << probe->GetRenderer() << "\n"
+        << "  GL version:      " << probe->GetVersion() << "\n"
+        << "  GLSL version:    " << probe->GetShadingLanguageVersion() << "\n"
+        << "  max texture:     " << probe->GetMaxTextureSize() << "\n"
+        << "  max renderbuffer: " << probe->GetMaxRenderbufferSize() << "\n"
+        << "  max viewport:    " << probe->GetMaxViewportDims()[0] << " x "
+        << probe->GetMaxViewportDims()[1] << "\n"
+        << "  point sprites:   up to " << probe->GetPointSizeRange()[1] << " px, granularity "
+        << probe->GetPointSizeGranularity() << " px\n"
+        << "  RGBA32F additive blending, 2 draw buffers: "
+        << (probe->GetFloatBlending() ? "yes" : "NO") << " (" << probe->GetFloatBlendingDetail()
+        << ")\n";
   }
-  return working > 0 ? 0 : slim::Fail("no OpenGL backend works here");
+  const std::string option = opt.Backend.empty() ? "--gl" : "--backend " + opt.Backend;
+  return working > 0 ? 0 : slim::Fail(option + ": no OpenGL backend works here (" + reasons + ")");
 }
 } // namespace
 
@@ -170,22 +174,22 @@ slim::Command slim::AddInfoCommand(CLI::App& app)
     opt->Format,
     "Format of FILE: auto (from the extension), slim2t, "
     "slim2 or vtp");
+  // The report is printed, after the versions, only when it is complete: a failure is the
+  // one line slim::Fail prints.
   return [opt]()
   {
-    std::cout << "SLIM-VTK " << SLIM_VERSION << "\n"
-              << "VTK " << vtkVersion::GetVTKVersion() << "\n";
-    if (!opt->File.empty())
+    std::ostringstream report;
+    report << "SLIM-VTK " << SLIM_VERSION << "\n"
+           << "VTK " << vtkVersion::GetVTKVersion() << "\n";
+    if (!opt->File.empty() && ReportFile(*opt, report) != 0)
     {
-      const int status = ReportFile(*opt);
-      if (status != 0 || !(opt->GL || !opt->Backend.empty()))
-      {
-        return status;
-      }
+      return 1;
     }
-    if (opt->GL || !opt->Backend.empty())
+    if ((opt->GL || !opt->Backend.empty()) && ReportGL(*opt, report) != 0)
     {
-      return ReportGL(*opt);
+      return 1;
     }
+    std::cout << report.str();
     return 0;
   };
 }

@@ -4,6 +4,7 @@
 // ray casting) or, with --reference, by the CPU reference vtkSLIMRayCaster. FILE is a
 // SLIM tree (.slim2t, .slim2, .vtp) or a mesh / point cloud, which is fitted first.
 #include "SlimCommands.h"
+#include "SlimMessages.h"
 #include "SlimOptions.h"
 #include "SlimTreeFile.h"
 
@@ -19,6 +20,7 @@
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkJPEGWriter.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkPointData.h"
@@ -30,6 +32,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtkXMLImageDataWriter.h"
+#include "vtksys/SystemTools.hxx"
 
 #include <CLI/CLI.hpp>
 
@@ -73,15 +76,54 @@ struct RenderOptions
   std::vector<double> Background = { 0.1, 0.1, 0.15 };
 };
 
-bool WritePNG(vtkImageData* image, const std::string& path, std::string& why)
+/// The image writer for `path`'s extension: vtkPNGWriter for .png, vtkJPEGWriter for .jpg
+/// and .jpeg; nullptr for any other.
+vtkSmartPointer<vtkImageWriter> ImageWriterFor(const std::string& path)
 {
-  vtkNew<vtkPNGWriter> writer;
+  const std::string ext =
+    vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(path));
+  if (ext == ".png")
+  {
+    return vtkSmartPointer<vtkPNGWriter>::New();
+  }
+  if (ext == ".jpg" || ext == ".jpeg")
+  {
+    return vtkSmartPointer<vtkJPEGWriter>::New();
+  }
+  return nullptr;
+}
+
+/// Whether the image can be written to `path` (a known image type in a writable folder),
+/// checked before rendering; false with the reason in `why`.
+bool CheckImagePath(const std::string& path, std::string& why)
+{
+  if (!slim::CheckOutputPath("-o", path, why))
+  {
+    return false;
+  }
+  if (!ImageWriterFor(path))
+  {
+    const std::string ext = vtksys::SystemTools::GetFilenameLastExtension(path);
+    why = "-o " + path + ": " +
+      (ext.empty() ? "no image type" : "unknown image type '" + ext + "'") +
+      " (use .png, .jpg or .jpeg)";
+    return false;
+  }
+  return true;
+}
+
+bool WriteImage(vtkImageData* image, const std::string& path, std::string& why)
+{
+  vtkSmartPointer<vtkImageWriter> writer = ImageWriterFor(path);
+  vtkNew<slim::MessageCatcher> messages;
+  messages->Watch(writer);
   writer->SetFileName(path.c_str());
   writer->SetInputData(image);
   writer->Write();
-  if (writer->GetErrorCode() != 0)
+  if (writer->GetErrorCode() != 0 || !messages->Error.empty())
   {
-    why = "cannot write '" + path + "'";
+    why = "-o " + path + ": cannot be written" +
+      (messages->Error.empty() ? std::string() : " (" + messages->Error + ")");
     return false;
   }
   return true;
@@ -204,6 +246,11 @@ int Run(const RenderOptions& opt)
   }
 
   std::string why;
+  if (!CheckImagePath(opt.Output, why) ||
+    (!opt.Buffers.empty() && !slim::CheckOutputPath("--buffers", opt.Buffers, why)))
+  {
+    return slim::Fail(why);
+  }
   slim::LoadedSurface surface;
   if (!slim::LoadTreeOrFit(opt.Input, opt.Tolerance, surface, why))
   {
@@ -354,7 +401,7 @@ int Run(const RenderOptions& opt)
     }
   }
 
-  if (!WritePNG(picture, opt.Output, why))
+  if (!WriteImage(picture, opt.Output, why))
   {
     return slim::Fail(why);
   }
@@ -367,11 +414,14 @@ int Run(const RenderOptions& opt)
       out->GetPointData()->AddArray(buffers->GetPointData()->GetArray(name));
     }
     vtkNew<vtkXMLImageDataWriter> writer;
+    vtkNew<slim::MessageCatcher> messages;
+    messages->Watch(writer);
     writer->SetFileName(opt.Buffers.c_str());
     writer->SetInputData(out);
-    if (!writer->Write())
+    if (!writer->Write() || !messages->Error.empty())
     {
-      return slim::Fail("cannot write '" + opt.Buffers + "'");
+      return slim::Fail("--buffers " + opt.Buffers + ": cannot be written" +
+        (messages->Error.empty() ? std::string() : " (" + messages->Error + ")"));
     }
   }
   std::cout << "wrote " << opt.Output << " (" << size[0] << "x" << size[1] << ", "
@@ -404,11 +454,11 @@ int Run(const RenderOptions& opt)
 slim::Command slim::AddRenderCommand(CLI::App& app)
 {
   auto opt = std::make_shared<RenderOptions>();
-  CLI::App* cmd = app.add_subcommand(
-    "render", "Render a SLIM surface (or a mesh / point cloud, fitted first) to a PNG, headless");
+  CLI::App* cmd = app.add_subcommand("render",
+    "Render a SLIM surface (or a mesh / point cloud, fitted first) to a PNG or JPEG, headless");
   cmd->add_option("FILE", opt->Input, "SLIM tree (.slim2t, .slim2, .vtp) or mesh / points")
     ->required();
-  cmd->add_option("-o,--output", opt->Output, "PNG file to write")->required();
+  cmd->add_option("-o,--output", opt->Output, "Image to write: .png, .jpg or .jpeg")->required();
   cmd->add_option("--size", opt->Size, "Image size WxH")
     ->check(slim::ImageSize())
     ->capture_default_str();

@@ -1,53 +1,18 @@
 // SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SlimTreeFile.h"
+#include "SlimMessages.h"
 
 #include "vtkSLIMFitter.h"
 #include "vtkSLIMPointCloudReader.h"
 #include "vtkSLIMReader.h"
 #include "vtkSLIMWriter.h"
 
-#include "vtkCommand.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 
 #include <chrono>
 #include <iostream>
-
-namespace
-{
-// Swallows VTK's error and warning output of one object; warnings go to stderr as one
-// line each, errors are taken from the object's GetErrorMessage().
-class QuietObserver : public vtkCommand
-{
-public:
-  static QuietObserver* New() { return new QuietObserver; }
-  void Execute(vtkObject*, unsigned long event, void* callData) override
-  {
-    if (event != vtkCommand::WarningEvent || !callData)
-    {
-      return;
-    }
-    std::string text = static_cast<const char*>(callData);
-    // "Warning: In file, line N\nClass (0x...): message\n\n" -> "message"
-    const size_t eol = text.find('\n');
-    if (text.compare(0, 12, "Warning: In ") == 0 && eol != std::string::npos)
-    {
-      text = text.substr(eol + 1);
-    }
-    const size_t colon = text.find("): ");
-    if (colon != std::string::npos)
-    {
-      text = text.substr(colon + 3);
-    }
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-    {
-      text.pop_back();
-    }
-    std::cerr << "slim: warning: " << text << std::endl;
-  }
-};
-} // namespace
 
 int slim::ParseTreeFormat(const std::string& name)
 {
@@ -76,7 +41,7 @@ int slim::ParseOrientation(const std::string& name)
 
 bool slim::ReadTree(vtkSLIMReader* reader, const std::string& path, std::string& why)
 {
-  vtkNew<QuietObserver> quiet;
+  vtkNew<slim::MessageCatcher> quiet;
   const unsigned long e = reader->AddObserver(vtkCommand::ErrorEvent, quiet);
   const unsigned long w = reader->AddObserver(vtkCommand::WarningEvent, quiet);
   reader->SetFileName(path.c_str());
@@ -90,9 +55,8 @@ bool slim::ReadTree(vtkSLIMReader* reader, const std::string& path, std::string&
 bool slim::WriteTree(vtkPolyData* tree, const std::string& path, int format, std::string& why)
 {
   vtkNew<vtkSLIMWriter> writer;
-  vtkNew<QuietObserver> quiet;
-  writer->AddObserver(vtkCommand::ErrorEvent, quiet);
-  writer->AddObserver(vtkCommand::WarningEvent, quiet);
+  vtkNew<slim::MessageCatcher> quiet;
+  quiet->Watch(writer);
   writer->SetInputData(tree);
   writer->SetFileName(path.c_str());
   writer->SetFormat(format);
@@ -131,16 +95,25 @@ bool slim::LoadTreeOrFit(const std::string& path,
     }
     // A .vtp that is not a tree: points to fit.
   }
+  // Errors as one line, not VTK's log (the reader's and the fitter's).
+  vtkNew<slim::MessageCatcher> messages;
   vtkNew<vtkSLIMPointCloudReader> points;
+  messages->Watch(points);
   points->SetFileName(path.c_str());
   points->Update();
   vtkPolyData* cloud = points->GetOutput();
+  if (!messages->Error.empty())
+  {
+    why = slim::AboutFile(path, messages->Error);
+    return false;
+  }
   if (!cloud || cloud->GetNumberOfPoints() == 0)
   {
     why = "cannot read '" + path + "' as a SLIM tree, a mesh or a point cloud";
     return false;
   }
   vtkNew<vtkSLIMFitter> fitter;
+  messages->Watch(fitter);
   fitter->SetInputData(cloud);
   fitter->SetTolerance(tolerance);
   fitter->ComputeBlendedErrorOff();
@@ -149,9 +122,10 @@ bool slim::LoadTreeOrFit(const std::string& path,
   out.FitSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.FittedPoints = cloud->GetNumberOfPoints();
   out.Tree = fitter->GetOutput();
-  if (!out.Tree || out.Tree->GetNumberOfPoints() == 0)
+  if (!messages->Error.empty() || !out.Tree || out.Tree->GetNumberOfPoints() == 0)
   {
-    why = "fitting '" + path + "' gave no tree";
+    why = messages->Error.empty() ? "fitting '" + path + "' gave no tree"
+                                  : slim::AboutFile(path, messages->Error);
     out.Tree = nullptr;
     return false;
   }
