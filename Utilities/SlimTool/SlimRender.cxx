@@ -372,12 +372,20 @@ int Run(const RenderOptions& opt)
     win->SetSize(size[0], size[1]);
     win->SetMultiSamples(0);
     win->AddRenderer(renderer);
+    // The mapper's errors (targets that cannot be allocated, shaders that do not build)
+    // would leave a blank or partial image: they fail the command instead.
+    vtkNew<slim::MessageCatcher> mapperMessages;
+    mapperMessages->Watch(mapper);
     // A first frame builds the buffers and shaders; the second is timed.
     win->Render();
     mapper->SetMeasurePasses(opt.Stats);
     const auto start = std::chrono::steady_clock::now();
     win->Render();
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!mapperMessages->Error.empty())
+    {
+      return slim::Fail(mapperMessages->Error + "; nothing written");
+    }
     if (!opt.Buffers.empty())
     {
       buffers = vtkSmartPointer<vtkImageData>::New();
