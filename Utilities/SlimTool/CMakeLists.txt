@@ -22,6 +22,8 @@ add_executable(slim
   SlimConvert.cxx
   SlimFit.cxx
   SlimRender.cxx
+  SlimScene.h
+  SlimScene.cxx
   SlimBench.h
   SlimBench.cxx
   SlimBenchBillboards.h

@@ -3,6 +3,7 @@
 // `slim bench`: scenes, frame timing, snapshots, the run's heading, ForEachModel.
 #include "SlimBench.h"
 #include "SlimBenchCut.h"
+#include "SlimScene.h"
 
 #include "vtkSLIMEGLRenderWindow.h"
 #include "vtkSLIMOpenGLProbe.h"
@@ -16,7 +17,6 @@
 #include "vtkProperty.h"
 #include "vtkSMPTools.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtkWindowToImageFilter.h"
 
 #include <algorithm>
 #include <chrono>
@@ -149,12 +149,7 @@ double CpuReferenceSeconds(vtkPolyData* tree,
   const int size[2],
   int frames)
 {
-  vtkNew<vtkSLIMRayCaster> caster;
-  caster->SetInputData(tree);
-  caster->SetImageSize(size[0], size[1]);
-  caster->SetRenderer(renderer);
-  caster->SetCamera(renderer->GetActiveCamera());
-  caster->SetProperty(actor->GetProperty());
+  vtkSmartPointer<vtkSLIMRayCaster> caster = NewReferenceCaster(tree, renderer, actor, size);
   caster->Update();
   double best = 1e300;
   for (int i = 0; i < std::max(1, frames); ++i)
@@ -180,13 +175,8 @@ Snapshot Grab(vtkRenderWindow* win, vtkSLIMMapper* mapper)
       shot.Mask.assign(mask->GetPointer(0), mask->GetPointer(0) + mask->GetNumberOfValues());
     }
   }
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(win);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->ShouldRerenderOff();
-  grab->Update();
-  auto* rgb = vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
+  vtkSmartPointer<vtkImageData> frame = GrabFrame(win);
+  auto* rgb = vtkUnsignedCharArray::SafeDownCast(frame->GetPointData()->GetScalars());
   if (rgb)
   {
     shot.Rgb.assign(rgb->GetPointer(0), rgb->GetPointer(0) + rgb->GetNumberOfValues());

@@ -6,6 +6,7 @@
 #include "SlimCommands.h"
 #include "SlimMessages.h"
 #include "SlimOptions.h"
+#include "SlimScene.h"
 #include "SlimTreeFile.h"
 
 #include "vtkSLIMMapper.h"
@@ -30,7 +31,6 @@
 #include "vtkRenderer.h"
 #include "vtkScalarsToColors.h"
 #include "vtkSmartPointer.h"
-#include "vtkWindowToImageFilter.h"
 #include "vtkXMLImageDataWriter.h"
 #include "vtksys/SystemTools.hxx"
 
@@ -112,6 +112,13 @@ bool CheckImagePath(const std::string& path, std::string& why)
   return true;
 }
 
+/// "<name>: cannot be written", with the writer's error caught by `messages` if any.
+std::string CannotWrite(const std::string& name, const slim::MessageCatcher* messages)
+{
+  return name + ": cannot be written" +
+    (messages->Error.empty() ? std::string() : " (" + messages->Error + ")");
+}
+
 bool WriteImage(vtkImageData* image, const std::string& path, std::string& why)
 {
   vtkSmartPointer<vtkImageWriter> writer = ImageWriterFor(path);
@@ -122,8 +129,7 @@ bool WriteImage(vtkImageData* image, const std::string& path, std::string& why)
   writer->Write();
   if (writer->GetErrorCode() != 0 || !messages->Error.empty())
   {
-    why = "-o " + path + ": cannot be written" +
-      (messages->Error.empty() ? std::string() : " (" + messages->Error + ")");
+    why = CannotWrite("-o " + path, messages);
     return false;
   }
   return true;
@@ -231,8 +237,13 @@ int Run(const RenderOptions& opt)
     return slim::Fail(
       "--mode is one of shaded, normal, depth, nodes, weights, level, spheres, billboards");
   }
-  if (opt.Cut != "leaves" && opt.Cut != "lod" && opt.Cut != "lod-error" && opt.Cut != "error" &&
-    opt.Cut != "level")
+  const std::map<std::string, int> cuts = { { "leaves", vtkSLIMTreeCut::LEAVES },
+    { "lod", vtkSLIMTreeCut::SCREEN_RADIUS },
+    { "lod-error", vtkSLIMTreeCut::SCREEN_ERROR },
+    { "error", vtkSLIMTreeCut::ERROR_THRESHOLD },
+    { "level", vtkSLIMTreeCut::LEVEL } };
+  auto cutMode = cuts.find(opt.Cut);
+  if (cutMode == cuts.end())
   {
     return slim::Fail("--cut is one of leaves, lod, lod-error, error, level");
   }
@@ -270,13 +281,8 @@ int Run(const RenderOptions& opt)
   mapper->SetInputData(tree);
   mapper->SetDisplayMode(mode->second);
   mapper->SetWeightExponent(opt.WeightExponent);
-  const std::map<std::string, int> cuts = { { "leaves", vtkSLIMTreeCut::LEAVES },
-    { "lod", vtkSLIMTreeCut::SCREEN_RADIUS },
-    { "lod-error", vtkSLIMTreeCut::SCREEN_ERROR },
-    { "error", vtkSLIMTreeCut::ERROR_THRESHOLD },
-    { "level", vtkSLIMTreeCut::LEVEL } };
   vtkSLIMTreeCut* cut = mapper->GetTreeCut();
-  cut->SetMode(cuts.at(opt.Cut));
+  cut->SetMode(cutMode->second);
   cut->SetPixelThreshold(opt.PixelThreshold);
   cut->SetErrorThreshold(opt.ErrorThreshold);
   cut->SetErrorPixelThreshold(opt.ErrorPixelThreshold);
@@ -341,12 +347,8 @@ int Run(const RenderOptions& opt)
   double seconds = 0.0;
   if (opt.Reference)
   {
-    vtkNew<vtkSLIMRayCaster> caster;
-    caster->SetInputData(tree);
-    caster->SetImageSize(size[0], size[1]);
-    caster->SetRenderer(renderer);
-    caster->SetCamera(renderer->GetActiveCamera());
-    caster->SetProperty(actor->GetProperty());
+    vtkSmartPointer<vtkSLIMRayCaster> caster =
+      slim::NewReferenceCaster(tree, renderer, actor, size);
     caster->SetBackground(opt.Background[0], opt.Background[1], opt.Background[2]);
     caster->SetBlendRadiusFactor(opt.BlendFactor);
     const auto start = std::chrono::steady_clock::now();
@@ -391,13 +393,7 @@ int Run(const RenderOptions& opt)
       buffers = vtkSmartPointer<vtkImageData>::New();
       mapper->GetSurfaceBuffers(buffers);
     }
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(win);
-    grab->SetInputBufferTypeToRGB();
-    grab->ReadFrontBufferOff();
-    grab->ShouldRerenderOff();
-    grab->Update();
-    picture = grab->GetOutput();
+    picture = slim::GrabFrame(win);
     // A context that gave a smaller window than asked would make a wrong image.
     const int* actual = win->GetActualSize();
     const int* grabbed = picture->GetDimensions();
@@ -428,8 +424,7 @@ int Run(const RenderOptions& opt)
     writer->SetInputData(out);
     if (!writer->Write() || !messages->Error.empty())
     {
-      return slim::Fail("--buffers " + opt.Buffers + ": cannot be written" +
-        (messages->Error.empty() ? std::string() : " (" + messages->Error + ")"));
+      return slim::Fail(CannotWrite("--buffers " + opt.Buffers, messages));
     }
   }
   std::cout << "wrote " << opt.Output << " (" << size[0] << "x" << size[1] << ", "
