@@ -21,6 +21,7 @@
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
 #include "vtkStaticPointLocator.h"
 
 #include <algorithm>
@@ -37,18 +38,29 @@ namespace
 namespace passes = vtkSLIMNormalEstimationPasses;
 using passes::Dot;
 
+// v made unit; zero (and false) when it cannot be.
 bool UnitInPlace(double* v)
 {
-  const double len = std::sqrt(Dot(v, v));
-  if (!(len > 0.0) || !std::isfinite(len))
+  if (passes::Normalized(v, v))
   {
-    v[0] = v[1] = v[2] = 0.0;
-    return false;
+    return true;
   }
-  v[0] /= len;
-  v[1] /= len;
-  v[2] /= len;
-  return true;
+  v[0] = v[1] = v[2] = 0.0;
+  return false;
+}
+
+// x (xyz) as double precision vtkPoints.
+vtkSmartPointer<vtkPoints> ToPoints(const std::vector<double>& x)
+{
+  const vtkIdType np = static_cast<vtkIdType>(x.size() / 3);
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    points->SetPoint(i, &x[3 * i]);
+  }
+  return points;
 }
 
 // The estimation passes on x, with given normals to orient (KeepExistingNormals) or none;
@@ -84,15 +96,8 @@ std::vector<double> LocalFlipRates(const std::vector<double>& x,
   {
     return rates;
   }
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(np);
-  for (vtkIdType i = 0; i < np; ++i)
-  {
-    points->SetPoint(i, &x[3 * i]);
-  }
   vtkNew<vtkPolyData> cloud;
-  cloud->SetPoints(points);
+  cloud->SetPoints(ToPoints(x));
   vtkNew<vtkStaticPointLocator> locator;
   locator->SetDataSet(cloud);
   locator->BuildLocator();
@@ -319,15 +324,8 @@ NormalPolicy::MeshNormals NormalPolicy::OrientMesh(const std::vector<double>& x,
   bool forMesh)
 {
   const vtkIdType np = static_cast<vtkIdType>(x.size() / 3);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(np);
-  for (vtkIdType i = 0; i < np; ++i)
-  {
-    points->SetPoint(i, &x[3 * i]);
-  }
   vtkNew<vtkPolyData> input;
-  input->SetPoints(points);
+  input->SetPoints(ToPoints(x));
   input->SetPolys(polys);
   vtkNew<vtkSLIMOrientMesh> orient;
   orient->SetOutwardCheck(this->Options.OutwardCheck);

@@ -8,6 +8,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -46,13 +47,6 @@ struct MeshReport
   bool Orientable = true;
 };
 
-void Sub(const double* a, const double* b, double* out)
-{
-  out[0] = a[0] - b[0];
-  out[1] = a[1] - b[1];
-  out[2] = a[2] - b[2];
-}
-
 // Newell's area vector of a polygon (twice its area along its normal).
 void AreaVector(const std::vector<double>& x, const vtkIdType* ids, vtkIdType n, double out[3])
 {
@@ -60,16 +54,13 @@ void AreaVector(const std::vector<double>& x, const vtkIdType* ids, vtkIdType n,
   const double* o = &x[3 * ids[0]];
   for (vtkIdType i = 1; i + 1 < n; ++i)
   {
-    double a[3], b[3];
-    Sub(&x[3 * ids[i]], o, a);
-    Sub(&x[3 * ids[i + 1]], o, b);
-    out[0] += a[1] * b[2] - a[2] * b[1];
-    out[1] += a[2] * b[0] - a[0] * b[2];
-    out[2] += a[0] * b[1] - a[1] * b[0];
+    double a[3], b[3], c[3];
+    vtkMath::Subtract(&x[3 * ids[i]], o, a);
+    vtkMath::Subtract(&x[3 * ids[i + 1]], o, b);
+    vtkMath::Cross(a, b, c);
+    vtkMath::Add(out, c, out);
   }
 }
-
-// Analyse and repair the faces in place; vertexNormals (unit or zero) and the vertices
 
 // Passes 1 to 4 in place on the faces; vertexNormals (unit or zero) and the vertices
 // without a reliable normal come back (nothing when the faces are not orientable).
@@ -235,30 +226,24 @@ MeshReport Orient(Mesh& mesh,
       centre[3 * c + d] /= std::max<vtkIdType>(1, corners[c]);
     }
   }
+  std::vector<double> faceArea(3 * nf); // kept for the vertex normals
   for (vtkIdType f = 0; f < nf; ++f)
   {
     const vtkIdType c = label[f];
     const vtkIdType* ids = mesh.FaceIds.data() + mesh.FaceOffsets[f];
     const vtkIdType n = mesh.FaceOffsets[f + 1] - mesh.FaceOffsets[f];
-    double a[3];
+    double* a = &faceArea[3 * f];
     AreaVector(mesh.Points, ids, n, a);
-    for (int d = 0; d < 3; ++d)
-    {
-      areaSum[3 * c + d] += a[d];
-    }
-    area[c] += std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    vtkMath::Add(&areaSum[3 * c], a, &areaSum[3 * c]);
+    area[c] += vtkMath::Norm(a);
     double o[3];
-    Sub(&mesh.Points[3 * ids[0]], &centre[3 * c], o);
-    volume[c] += (o[0] * a[0] + o[1] * a[1] + o[2] * a[2]) / 6.0; // fan tetrahedra
+    vtkMath::Subtract(&mesh.Points[3 * ids[0]], &centre[3 * c], o);
+    volume[c] += vtkMath::Dot(o, a) / 6.0; // fan tetrahedra
   }
   std::vector<char> flipComponent(nc, 0);
   for (vtkIdType c = 0; c < nc; ++c)
   {
-    const double closure = area[c] > 0.0
-      ? std::sqrt(areaSum[3 * c] * areaSum[3 * c] + areaSum[3 * c + 1] * areaSum[3 * c + 1] +
-          areaSum[3 * c + 2] * areaSum[3 * c + 2]) /
-        area[c]
-      : 1.0;
+    const double closure = area[c] > 0.0 ? vtkMath::Norm(&areaSum[3 * c]) / area[c] : 1.0;
     const bool closed = !open[c] || closure < tolerance;
     report.ClosedComponents += closed ? 1 : 0;
     if (outward && closed && volume[c] < 0.0)
@@ -273,6 +258,11 @@ MeshReport Orient(Mesh& mesh,
     {
       std::reverse(
         mesh.FaceIds.begin() + mesh.FaceOffsets[f], mesh.FaceIds.begin() + mesh.FaceOffsets[f + 1]);
+      // Again, from the reversed corners (the same up to the sign and rounding).
+      AreaVector(mesh.Points,
+        mesh.FaceIds.data() + mesh.FaceOffsets[f],
+        mesh.FaceOffsets[f + 1] - mesh.FaceOffsets[f],
+        &faceArea[3 * f]);
     }
   }
 
@@ -282,20 +272,15 @@ MeshReport Orient(Mesh& mesh,
   {
     const vtkIdType* ids = mesh.FaceIds.data() + mesh.FaceOffsets[f];
     const vtkIdType n = mesh.FaceOffsets[f + 1] - mesh.FaceOffsets[f];
-    double a[3];
-    AreaVector(mesh.Points, ids, n, a);
     for (vtkIdType k = 0; k < n; ++k)
     {
-      for (int d = 0; d < 3; ++d)
-      {
-        vertexNormals[3 * ids[k] + d] += a[d];
-      }
+      vtkMath::Add(&vertexNormals[3 * ids[k]], &faceArea[3 * f], &vertexNormals[3 * ids[k]]);
     }
   }
   for (vtkIdType i = 0; i < np; ++i)
   {
     double* v = &vertexNormals[3 * i];
-    const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    const double len = vtkMath::Norm(v);
     if (len > 0.0 && std::isfinite(len) && !unreliable[i])
     {
       v[0] /= len;

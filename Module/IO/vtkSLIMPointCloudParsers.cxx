@@ -4,6 +4,7 @@
 // (PLY: vtkSLIMPLYParser.cxx). Private to SLIM::IO.
 #include "vtkSLIMPointCloudParsers.h"
 
+#include "vtkByteSwap.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
@@ -109,8 +110,11 @@ bool Slurp(const std::string& path, std::string& data, std::string& error)
 
 namespace Text
 {
-//------------------------------------------------------------------------------
-bool ParseDouble(const char* b, const char* e, double& v)
+namespace
+{
+// A number of type T spanning exactly [b, e) (a leading '+' allowed).
+template<typename T>
+bool ParseNumber(const char* b, const char* e, T& v)
 {
   if (b < e && *b == '+')
   {
@@ -122,6 +126,13 @@ bool ParseDouble(const char* b, const char* e, double& v)
   }
   const auto r = std::from_chars(b, e, v);
   return r.ec == std::errc() && r.ptr == e;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool ParseDouble(const char* b, const char* e, double& v)
+{
+  return ParseNumber(b, e, v);
 }
 
 //------------------------------------------------------------------------------
@@ -133,18 +144,7 @@ bool ParseDouble(std::string_view s, double& v)
 //------------------------------------------------------------------------------
 bool ParseIndex(std::string_view s, long long& v)
 {
-  const char* b = s.data();
-  const char* e = b + s.size();
-  if (b < e && *b == '+')
-  {
-    ++b;
-  }
-  if (b == e)
-  {
-    return false;
-  }
-  const auto r = std::from_chars(b, e, v);
-  return r.ec == std::errc() && r.ptr == e;
+  return ParseNumber(s.data(), s.data() + s.size(), v);
 }
 
 //------------------------------------------------------------------------------
@@ -213,6 +213,33 @@ bool HasNul(const std::string& data)
 }
 } // namespace Text
 
+namespace
+{
+// The first `count` tokens (3: x y z; 6: and nx ny nz) appended to raw's points (and
+// normals); false with raw.Error set when one is not a number.
+bool AppendVertex(const std::vector<std::string_view>& tok,
+  size_t count,
+  size_t lineNumber,
+  RawData& raw)
+{
+  double v[6];
+  for (size_t c = 0; c < count; ++c)
+  {
+    if (!ParseDouble(tok[c], v[c]))
+    {
+      raw.Error = AtLine(lineNumber) + "'" + std::string(tok[c]) + "' is not a number";
+      return false;
+    }
+  }
+  raw.Points.insert(raw.Points.end(), v, v + 3);
+  if (count == 6)
+  {
+    raw.Normals.insert(raw.Normals.end(), v + 3, v + 6);
+  }
+  return true;
+}
+} // namespace
+
 //------------------------------------------------------------------------------
 // XYZ / NPTS / PWN: `x y z [nx ny nz]` per line; '#' starts a comment.
 // Own parser: no library reader reads these with normals (VTK's vtkSimplePointsReader reads
@@ -252,19 +279,9 @@ RawData ReadXYZ(const std::string& data)
         std::to_string(columns) + " as on the first data line";
       return raw;
     }
-    double v[6];
-    for (size_t c = 0; c < columns; ++c)
+    if (!AppendVertex(tok, columns, lines.LineNumber(), raw))
     {
-      if (!ParseDouble(tok[c], v[c]))
-      {
-        raw.Error = AtLine(lines.LineNumber()) + "'" + std::string(tok[c]) + "' is not a number";
-        return raw;
-      }
-    }
-    raw.Points.insert(raw.Points.end(), v, v + 3);
-    if (columns == 6)
-    {
-      raw.Normals.insert(raw.Normals.end(), v + 3, v + 6);
+      return raw;
     }
   }
   return raw;
@@ -372,24 +389,14 @@ RawData ReadOFF(const std::string& data)
       raw.Error = "truncated: " + std::to_string(i) + " of " + std::to_string(nv) + " vertices";
       return raw;
     }
-    double v[6];
     if (tok.size() < need)
     {
       raw.Error = AtLine(lines.LineNumber()) + "a vertex needs " + std::to_string(need) + " values";
       return raw;
     }
-    for (size_t c = 0; c < need; ++c)
+    if (!AppendVertex(tok, need, lines.LineNumber(), raw))
     {
-      if (!ParseDouble(tok[c], v[c]))
-      {
-        raw.Error = AtLine(lines.LineNumber()) + "'" + std::string(tok[c]) + "' is not a number";
-        return raw;
-      }
-    }
-    raw.Points.insert(raw.Points.end(), v, v + 3);
-    if (hasNormals)
-    {
-      raw.Normals.insert(raw.Normals.end(), v + 3, v + 6);
+      return raw;
     }
   }
   std::vector<vtkIdType> ids;
@@ -604,13 +611,8 @@ RawData ReadSTL(const std::string& path, const std::string& data)
   if (data.size() >= 84)
   {
     uint32_t count = 0;
-    std::memcpy(&count, data.data() + 80, 4); // little endian by definition
-    const uint16_t one = 1;
-    if (*reinterpret_cast<const unsigned char*>(&one) != 1)
-    {
-      count = ((count & 0xffu) << 24) | ((count & 0xff00u) << 8) | ((count >> 8) & 0xff00u) |
-        (count >> 24);
-    }
+    std::memcpy(&count, data.data() + 80, 4);
+    vtkByteSwap::Swap4LE(&count); // little endian by definition
     const double expected = 84.0 + 50.0 * count;
     size_t first = data.find_first_not_of(" \t\r\n");
     const bool solid = first != std::string::npos && data.compare(first, 5, "solid") == 0 &&
