@@ -244,19 +244,28 @@ bool vtkSLIMImplicitFunction::Evaluate(const double x[3],
     acc.BlendedGradient(blendedGradient);
     return true;
   }
+  this->EvaluateOutside(x, value, blendedGradient);
+  return false;
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMImplicitFunction::EvaluateOutside(const double x[3],
+  double& value,
+  double gradient[3]) const
+{
+  const vtkSLIMSupportIndex& index = this->Internals->Index;
   const vtkSLIMSupportIndex::Index j =
     this->OutsideMode == OUTSIDE_NEAREST_NODE ? index.FindNearest(x) : vtkSLIMSupportIndex::NoNode;
   if (j == vtkSLIMSupportIndex::NoNode)
   {
     value = this->OutsideValue;
-    blendedGradient[0] = blendedGradient[1] = blendedGradient[2] = 0.0;
-    return false;
+    gradient[0] = gradient[1] = gradient[2] = 0.0;
+    return;
   }
   const vtkSLIMBlendNode& sp = index.GetNodes()[j];
   const double y[3] = { x[0] - sp.C[0], x[1] - sp.C[1], x[2] - sp.C[2] };
   value = vtkSLIMQuadric::Evaluate(sp.A, y);
-  vtkSLIMQuadric::Gradient(sp.A, y, blendedGradient);
-  return false;
+  vtkSLIMQuadric::Gradient(sp.A, y, gradient);
 }
 
 //------------------------------------------------------------------------------
@@ -272,8 +281,7 @@ void vtkSLIMImplicitFunction::EvaluateWithGradient(const double x[3],
     acc.ExactGradient(value, gradient);
     return;
   }
-  double w;
-  this->Evaluate(x, value, gradient, w);
+  this->EvaluateOutside(x, value, gradient);
 }
 
 //------------------------------------------------------------------------------
@@ -286,8 +294,8 @@ double vtkSLIMImplicitFunction::EvaluateFunction(double x[3])
   {
     return acc.Value();
   }
-  double value, g[3], w;
-  this->Evaluate(x, value, g, w);
+  double value, g[3];
+  this->EvaluateOutside(x, value, g);
   return value;
 }
 

@@ -234,6 +234,8 @@ private:
 
   void EnsureIndex();
   void SelectNodes(std::vector<vtkIdType>& ids);
+  /// Value and gradient where x lies in no support (OutsideMode).
+  void EvaluateOutside(const double x[3], double& value, double gradient[3]) const;
 
   // The ray caster marches rays through the index (built by BuildIndex()).
   friend class vtkSLIMRayCaster;
