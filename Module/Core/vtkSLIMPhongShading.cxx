@@ -16,15 +16,10 @@
 
 namespace
 {
-inline double Dot(const double a[3], const double b[3])
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
 /// GLSL reflect(i, n) = i - 2 dot(n, i) n.
 inline void Reflect(const double i[3], const double n[3], double r[3])
 {
-  const double k = 2.0 * Dot(n, i);
+  const double k = 2.0 * vtkMath::Dot(n, i);
   for (int c = 0; c < 3; ++c)
   {
     r[c] = i[c] - k * n[c];
@@ -36,19 +31,6 @@ inline double Sign(double x)
   return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
 }
 } // namespace
-
-//------------------------------------------------------------------------------
-void vtkSLIMPhongShading::TransformPoint(const vtkMatrix4x4* m, const double in[4], double out[4])
-{
-  for (int r = 0; r < 4; ++r)
-  {
-    out[r] = 0.0;
-    for (int c = 0; c < 4; ++c)
-    {
-      out[r] += m->GetElement(r, c) * in[c];
-    }
-  }
-}
 
 //------------------------------------------------------------------------------
 void vtkSLIMPhongShading::Shade(const double n[3], const double p[3], double rgb[3]) const
@@ -96,17 +78,18 @@ void vtkSLIMPhongShading::Shade(const double n[3], const double p[3], double rgb
           (l.Attenuation[0] + l.Attenuation[1] * distance + l.Attenuation[2] * distance * distance);
         if (l.ConeAngle < 90.0)
         {
-          const double coneDot = Dot(dir, l.Direction);
+          const double coneDot = vtkMath::Dot(dir, l.Direction);
           attenuation = coneDot >= std::cos(vtkMath::RadiansFromDegrees(l.ConeAngle))
             ? attenuation * std::pow(coneDot, l.Exponent)
             : 0.0;
         }
       }
       const double minusDir[3] = { -dir[0], -dir[1], -dir[2] };
-      const double df = std::max(0.0, attenuation * Dot(n, minusDir));
+      const double df = std::max(0.0, attenuation * vtkMath::Dot(n, minusDir));
       double r[3];
       Reflect(dir, n, r);
-      const double sf = Sign(df) * attenuation * std::pow(std::max(0.0, Dot(r, v)), m.Power);
+      const double sf =
+        Sign(df) * attenuation * std::pow(std::max(0.0, vtkMath::Dot(r, v)), m.Power);
       for (int c = 0; c < 3; ++c)
       {
         diffuse[c] += df * l.Color[c];
@@ -197,14 +180,14 @@ void vtkSLIMPhongShading::Configure(vtkRenderer* renderer,
       double p4[4] = { 0, 0, 0, 1 }, q4[4];
       light->GetPosition(p4);
       p4[3] = 1.0;
-      TransformPoint(m, p4, q4);
+      m->MultiplyPoint(p4, q4);
       for (int c = 0; c < 3; ++c)
       {
         lp[c] = q4[c] / q4[3];
       }
       light->GetFocalPoint(p4);
       p4[3] = 1.0;
-      TransformPoint(m, p4, q4);
+      m->MultiplyPoint(p4, q4);
       for (int c = 0; c < 3; ++c)
       {
         lfp[c] = q4[c] / q4[3];
@@ -219,11 +202,11 @@ void vtkSLIMPhongShading::Configure(vtkRenderer* renderer,
     vtkMath::Normalize(dir);
     for (int r = 0; r < 3; ++r)
     {
-      l.Direction[r] = Dot(normalMatrix[r], dir);
+      l.Direction[r] = vtkMath::Dot(normalMatrix[r], dir);
     }
     const double lp4[4] = { lp[0], lp[1], lp[2], 1.0 };
     double lpv[4];
-    TransformPoint(mv, lp4, lpv);
+    mv->MultiplyPoint(lp4, lpv);
     for (int c = 0; c < 3; ++c)
     {
       l.Position[c] = lpv[c];

@@ -46,9 +46,6 @@ public:
   /// Colour (not clamped) for the unit view-coordinate normal n at view position p.
   void Shade(const double n[3], const double p[3], double rgb[3]) const;
 
-  /// out = m in, as the shaders compute a mat4 times a vec4.
-  static void TransformPoint(const vtkMatrix4x4* m, const double in[4], double out[4]);
-
 private:
   /// One light in view coordinates, as vtkOpenGLRenderer::UpdateLightingUniforms sets it.
   struct LightVC

@@ -724,8 +724,8 @@ int vtkSLIMRayCaster::RequestData(vtkInformation*,
           const double ndc[2] = { (i + 0.5) / w * 2.0 - 1.0, (j + 0.5) / h * 2.0 - 1.0 };
           double p0[4] = { ndc[0], ndc[1], -1.0, 1.0 }, p1[4] = { ndc[0], ndc[1], 1.0, 1.0 };
           double n0[4], n1[4];
-          vtkSLIMPhongShading::TransformPoint(inverse, p0, n0);
-          vtkSLIMPhongShading::TransformPoint(inverse, p1, n1);
+          inverse->MultiplyPoint(p0, n0);
+          inverse->MultiplyPoint(p1, n1);
           double origin[3], dir[3];
           for (int c = 0; c < 3; ++c)
           {
@@ -777,7 +777,7 @@ int vtkSLIMRayCaster::RequestData(vtkInformation*,
           vtkMath::Normalize(nvc);
           const double hp[4] = { hit.Position[0], hit.Position[1], hit.Position[2], 1.0 };
           double pvc[4];
-          vtkSLIMPhongShading::TransformPoint(mv, hp, pvc);
+          mv->MultiplyPoint(hp, pvc);
           double rgb[3];
           shading.Shade(nvc, pvc, rgb);
           for (int c = 0; c < 3; ++c)
