@@ -8,14 +8,16 @@
  * Input port 0 is a SLIM tree (vtkPolyData, vtkSLIMTree schema); the output is a
  * vtkImageData of ImageSize[0] x ImageSize[1] x 1 pixels with point arrays
  *
- * | array      | type              | meaning                                                  |
- * |------------|-------------------|----------------------------------------------------------|
- * | `Depth`    | float             | distance along the ray: from the eye (perspective) or from the
- * near-plane point (parallel); NaN where no hit | | `Position` | float, 3          | hit point,
- * world coordinates (NaN where no hit)          | | `Normal`   | float, 3          | normalized
- * blended gradient sum w grad f / sum w, world (0 where no hit) | | `Mask`     | unsigned char | 1
- * where a ray hit the surface                             | | `Colors`   | unsigned char, 3  |
- * shaded colour, Background where no hit (active scalars)  |
+ * | array      | type             | meaning                                                |
+ * |------------|------------------|--------------------------------------------------------|
+ * | `Depth`    | float            | distance along the ray (see below); NaN where no hit   |
+ * | `Position` | float, 3         | hit point, world coordinates (NaN where no hit)        |
+ * | `Normal`   | float, 3         | normalized sum w grad f / sum w, world (0 where no hit)|
+ * | `Mask`     | unsigned char    | 1 where a ray hit the surface                          |
+ * | `Colors`   | unsigned char, 3 | shaded colour, Background where no hit (active scalars)|
+ *
+ * Depth is measured from the eye (perspective) or from the near-plane point (parallel);
+ * Normal is the blended gradient.
  *
  * Pixel (i, j) (row 0 at the bottom, as vtkWindowToImageFilter) shoots the ray through
  * its centre exactly as OpenGL rasterizes: NDC ((i + 0.5) / w * 2 - 1, (j + 0.5) / h * 2 - 1)
@@ -23,13 +25,13 @@
  * `camera->GetCompositeProjectionTransformMatrix(w / h, -1, 1)`, so perspective and
  * parallel cameras work alike and the ray runs from the near to the far clipping plane.
  *
- * Along each ray the supports of the selected nodes (found with the implicit function's
- * bounding-volume hierarchy) give the intervals where F is defined; in each, F is sampled
- * with a step of StepFactor times the local support radius R (steps where the node
- * polynomials prove one sign are skipped), and the first sign change is refined to
- * RelativeTolerance times the diagonal of the support bounds. When the tree is oriented
- * (SLIMOriented), only crossings from outside (F > 0) to inside count; otherwise any.
- * Where the weight sum is 0 nothing is hit.
+ * Along each ray the supports of the selected nodes (found with the bounding-volume
+ * hierarchy of the implicit function's vtkSLIMSupportIndex) give the intervals where F is
+ * defined; in each, F is sampled with a step of StepFactor times the local support radius
+ * R (steps where the node polynomials prove one sign are skipped), and the first sign
+ * change is refined to RelativeTolerance times the diagonal of the support bounds. When
+ * the tree is oriented (SLIMOriented), only crossings from outside (F > 0) to inside
+ * count; otherwise any. Where the weight sum is 0 nothing is hit.
  *
  * Shading replicates vtkOpenGLPolyDataMapper's Phong (non-PBR) fragment code of VTK 9.1
  * (ReplaceShaderLight) in view coordinates, for light complexity 0 (Lighting off or no

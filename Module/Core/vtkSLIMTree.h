@@ -8,16 +8,17 @@
  * vtkPolyData with one point and one vertex cell per node; the point is the centre of
  * the node's support sphere. Point-data arrays:
  *
- * | array          | comp. | type       | meaning                                          |
- * |----------------|-------|------------|--------------------------------------------------|
- * | `Radius`       | 1     | double     | support radius R > 0                             |
- * | `Coefficients` | 10    | double     | a0..a9 of f =
- * a0x^2+a1y^2+a2z^2+a3xy+a4yz+a5zx+a6x+a7y+a8z+a9, local to the centre | | `Parent`       | 1     |
- * vtkIdType  | parent node id, -1 for a root                    | | `Level`        | 1     | int |
- * depth, 0 for roots                               | | `FirstChild`   | 1     | vtkIdType  | id of
- * the first child, -1 for a leaf             | | `ChildCount`   | 1     | int        | number of
- * children (contiguous ids)              | | `Error`        | 1     | double     | fitting error of
- * the node (0 if unknown)         |
+ * | array          | comp. | type      | meaning                                   |
+ * |----------------|-------|-----------|-------------------------------------------|
+ * | `Radius`       | 1     | double    | support radius R > 0                      |
+ * | `Coefficients` | 10    | double    | a0..a9 of f (below), local to the centre  |
+ * | `Parent`       | 1     | vtkIdType | parent node id, -1 for a root             |
+ * | `Level`        | 1     | int       | depth, 0 for roots                        |
+ * | `FirstChild`   | 1     | vtkIdType | id of the first child, -1 for a leaf      |
+ * | `ChildCount`   | 1     | int       | number of children (contiguous ids)       |
+ * | `Error`        | 1     | double    | fitting error of the node (0 if unknown)  |
+ *
+ * with f = a0x^2+a1y^2+a2z^2+a3xy+a4yz+a5zx+a6x+a7y+a8z+a9.
  *
  * Field data: `SLIMSchemaVersion` (int, currently 1) and `SLIMOriented` (int, 1 when the
  * gradients are consistently outward).
