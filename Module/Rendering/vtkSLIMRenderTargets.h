@@ -4,15 +4,17 @@
  * @class   vtkSLIMRenderTargets
  * @brief   vtkSLIMMapper's own float render targets and framebuffers, sized to the viewport.
  *
- * | texture          | format   | holds                                                  |
- * |------------------|----------|--------------------------------------------------------|
- * | HIT              | RG32F    | pass 1: (t, node id + 1); 0 means no hit               |
- * | DEPTH            | depth32F | pass 1's depth, tested (not written) by pass 2         |
- * | ACCUM_GRADIENT   | RGBA32F  | pass 2: (sum w grad f, sum w)                          |
- * | ACCUM_OFFSET     | R32F     | pass 2: sum w s; RG32F with scalar colours (and sum w v); RGBA32F
- * for the function blend (sum w (a, b, c, v)) | | ACCUM_CURVATURE  | RGBA32F  | function blend:
- * (sum w M D, sum w R)                    | | REFINED_HIT      | RG32F    | refinement: the refined
- * hits                            |
+ * | texture         | format   | holds                                           |
+ * |-----------------|----------|-------------------------------------------------|
+ * | HIT             | RG32F    | pass 1: (t, node id + 1); 0 means no hit        |
+ * | DEPTH           | depth32F | pass 1's depth, tested (not written) by pass 2  |
+ * | ACCUM_GRADIENT  | RGBA32F  | pass 2: (sum w grad f, sum w)                   |
+ * | ACCUM_OFFSET    | see below| pass 2: sum w s, and more (below)               |
+ * | ACCUM_CURVATURE | RGBA32F  | function blend: (sum w M D, sum w R)            |
+ * | REFINED_HIT     | RG32F    | refinement: the refined hits                    |
+ *
+ * ACCUM_OFFSET is R32F (sum w s), RG32F with scalar colours (and sum w v), RGBA32F for
+ * the function blend (sum w (a, b, c, v)).
  *
  * Framebuffers: HIT_FBO (HIT + DEPTH), ACCUM_FBO (the accumulation targets + DEPTH),
  * REFINE_FBO (REFINED_HIT). Created lazily by Prepare(); a new size resizes the textures
