@@ -100,6 +100,9 @@ void SetMatrix(vtkShaderProgram* program, const char* name, const double m[3][3]
 }
 
 const float Zero[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+// Function blend: how many times pass 1 and the blend run again behind the hits that the
+// blend rejected (RenderPeelPass). One removes nearly all pinholes (docs/accuracy.md).
+constexpr int FunctionBlendPeels = 1;
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -620,6 +623,7 @@ void vtkSLIMMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO,
     program->SetUniform2i("slimViewportOrigin", in.Frame.ViewportOrigin);
     program->SetUniform4f("slimResolveRect", in.ResolveRect);
     program->SetUniformf("slimReachFactor", static_cast<float>(this->ProximityFactor));
+    program->SetUniformi("slimRefinedHits", this->RefinedHits() ? 1 : 0);
     const double* scalarRange = in.ColorTable.GetRange();
     const float colorRange[2] = { static_cast<float>(scalarRange[0]),
       static_cast<float>(scalarRange[1]) };
@@ -741,14 +745,34 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     const GLboolean programPointSize = glIsEnabled(GL_PROGRAM_POINT_SIZE);
     glEnable(GL_PROGRAM_POINT_SIZE);
 
+    // The function blend's pass 1 starts its rays at REFINED_HIT's t (see RenderPeelPass):
+    // 0 for the first.
+    const bool functions = this->UsesFunctionBlend();
+    bool peel = functions && FunctionBlendPeels > 0;
+    if (functions)
+    {
+      ostate->PushFramebufferBindings();
+      ready = in.Targets.PrepareRefinement(renWin);
+      if (ready)
+      {
+        in.Targets.Get(vtkSLIMRenderTargets::REFINE_FBO)->Bind();
+        glClearBufferfv(GL_COLOR, 0, Zero);
+      }
+      ostate->PopFramebufferBindings();
+      if (!ready)
+      {
+        vtkErrorMacro("Could not allocate the function blend's target; nothing drawn.");
+      }
+    }
     in.Timers.BeginPass(NEAREST_HIT_PASS);
-    ready = this->RenderNearestHitPass(ren, act);
+    ready = ready && this->RenderNearestHitPass(ren, act);
     in.Timers.EndPass(NEAREST_HIT_PASS);
 
     in.Timers.BeginPass(BLEND_PASS);
     in.ResolveHit = in.Targets.Get(vtkSLIMRenderTargets::HIT);
     ready = ready && this->RenderBlendPass(ren, act, in.ResolveHit, true);
-    if (ready && this->UsesFunctionBlend() && this->FunctionBlendRefinement)
+    ready = ready && (!peel || this->RenderPeelPass(ren, act));
+    if (ready && functions && this->FunctionBlendRefinement)
     {
       ready = this->RenderRefinePass(ren, act);
     }
@@ -801,6 +825,10 @@ bool vtkSLIMMapper::DrawNodes(vtkOpenGLHelper& bo,
   {
     bo.Program->SetUniformi("slimNearestHit", hits->GetTextureUnit());
   }
+  else if (hits)
+  {
+    bo.Program->SetUniformi("slimHitStart", hits->GetTextureUnit());
+  }
   in.NearestHitBO.IBO->Bind();
   glDrawElements(GL_POINTS, static_cast<GLsizei>(in.Drawn.GetCount()), GL_UNSIGNED_INT, nullptr);
   in.NearestHitBO.IBO->Release();
@@ -825,8 +853,19 @@ bool vtkSLIMMapper::RenderNearestHitPass(vtkRenderer* ren, vtkActor* act)
   ostate->vtkglDisable(GL_BLEND);
   ostate->vtkglEnable(GL_DEPTH_TEST);
   ostate->vtkglDepthFunc(GL_LESS);
-  const bool drawn = this->DrawNodes(in.NearestHitBO, ren, act, nullptr) &&
-    (!in.DrawQuads[0] || this->DrawNodes(in.NearestHitQuadBO, ren, act, nullptr));
+  // The function blend's rays start at REFINED_HIT's t (RenderPeelPass).
+  vtkTextureObject* start =
+    this->UsesFunctionBlend() ? in.Targets.Get(vtkSLIMRenderTargets::REFINED_HIT) : nullptr;
+  if (start)
+  {
+    start->Activate();
+  }
+  const bool drawn = this->DrawNodes(in.NearestHitBO, ren, act, start) &&
+    (!in.DrawQuads[0] || this->DrawNodes(in.NearestHitQuadBO, ren, act, start));
+  if (start)
+  {
+    start->Deactivate();
+  }
   ostate->PopFramebufferBindings();
   return drawn;
 }
@@ -874,23 +913,19 @@ bool vtkSLIMMapper::RenderBlendPass(vtkRenderer* ren,
 }
 
 //------------------------------------------------------------------------------
-// Function blend refinement: move the hits to the roots of their summed polynomials and
-// blend again there, FunctionBlendRefinementIterations times, ping-ponging between
-// REFINED_HIT and HIT (pass 1's hits are not needed after the first); the resolve reads
-// the last.
-bool vtkSLIMMapper::RenderRefinePass(vtkRenderer* ren, vtkActor* act)
+// The refinement's quad program (vtkSLIMRefineFS) over the whole target, reading the hits
+// `from` and the accumulation targets, writing `to`: the refined hits, or with `peel` the
+// ray parameters pass 1 starts from again. Null when it did not build. The refinement's
+// target must be prepared.
+bool vtkSLIMMapper::RenderRefineQuad(vtkRenderer* ren,
+  vtkTextureObject* from,
+  vtkTextureObject* to,
+  bool peel,
+  bool keepRejected)
 {
   auto& in = *this->Internals;
   auto* renWin = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow());
   vtkOpenGLState* ostate = renWin->GetState();
-  // The refinement's own target, created on first use, is bound while it is made.
-  ostate->PushFramebufferBindings();
-  if (!in.Targets.PrepareRefinement(renWin))
-  {
-    ostate->PopFramebufferBindings();
-    vtkWarningMacro("Could not allocate the refinement's target: the blend is not refined.");
-    return true;
-  }
   if (!in.RefineQuad)
   {
     in.RefineQuad.reset(
@@ -898,49 +933,95 @@ bool vtkSLIMMapper::RenderRefinePass(vtkRenderer* ren, vtkActor* act)
   }
   else
   {
+    // The blend draws bound their own programs: bind this one again
+    // (vtkOpenGLQuadHelper::Render does not).
     renWin->GetShaderCache()->ReadyShaderProgram(in.RefineQuad->Program);
   }
   vtkShaderProgram* refine = in.RefineQuad->Program;
   if (!refine)
   {
-    ostate->PopFramebufferBindings();
-    return true; // the refinement did not build: the unrefined blend stands
+    return false;
   }
   vtkTextureObject* gradient = in.Targets.Get(vtkSLIMRenderTargets::ACCUM_GRADIENT);
   vtkTextureObject* offset = in.Targets.Get(vtkSLIMRenderTargets::ACCUM_OFFSET);
   vtkTextureObject* curvature = in.Targets.Get(vtkSLIMRenderTargets::ACCUM_CURVATURE);
+  vtkOpenGLFramebufferObject* toFBO = in.Targets.FramebufferOf(to);
+  toFBO->Bind();
+  toFBO->ActivateDrawBuffers(1);
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  from->Activate();
+  gradient->Activate();
+  offset->Activate();
+  curvature->Activate();
+  refine->SetUniformi("slimNearestHit", from->GetTextureUnit());
+  refine->SetUniformi("slimAccumGradient", gradient->GetTextureUnit());
+  refine->SetUniformi("slimAccumOffset", offset->GetTextureUnit());
+  refine->SetUniformi("slimAccumCurvature", curvature->GetTextureUnit());
+  refine->SetUniformf("slimReachFactor", static_cast<float>(this->ProximityFactor));
+  refine->SetUniformi("slimPeel", peel ? 1 : 0);
+  refine->SetUniformi("slimKeepRejected", keepRejected ? 1 : 0);
+  SetMatrix(refine, "slimRayDirection", in.Frame.RayDirection);
+  in.RefineQuad->Render();
+  curvature->Deactivate();
+  offset->Deactivate();
+  gradient->Deactivate();
+  from->Deactivate();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// Function blend peel: where the first blend found no root of the summed polynomial
+// within reach of pass 1's hit, that hit is a node's quadric where the blended surface is
+// not (beyond a crease or a rim, inside its support): pass 1 runs again from one reach
+// behind it (the refine quad writes the start into REFINED_HIT; 0 elsewhere, which gives
+// the same hits again) and the nodes are blended around the new hits. Without it such
+// pixels were pinholes wherever the blended surface lies behind. FunctionBlendPeels times.
+bool vtkSLIMMapper::RenderPeelPass(vtkRenderer* ren, vtkActor* act)
+{
+  auto& in = *this->Internals;
+  auto* renWin = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow());
+  vtkOpenGLState* ostate = renWin->GetState();
+  vtkTextureObject* hit = in.Targets.Get(vtkSLIMRenderTargets::HIT);
+  vtkTextureObject* start = in.Targets.Get(vtkSLIMRenderTargets::REFINED_HIT);
+  for (int peel = 0; peel < FunctionBlendPeels; ++peel)
+  {
+    ostate->PushFramebufferBindings();
+    const bool marked = this->RenderRefineQuad(ren, hit, start, true, false);
+    ostate->PopFramebufferBindings();
+    if (!marked)
+    {
+      return true; // the refine program did not build: the unpeeled blend stands
+    }
+    if (!this->RenderNearestHitPass(ren, act) || !this->RenderBlendPass(ren, act, hit, true))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// Function blend refinement: move the hits to the roots of their summed polynomials and
+// blend again there, FunctionBlendRefinementIterations times, ping-ponging between
+// REFINED_HIT and HIT (pass 1's hits are not needed after the first); the resolve reads
+// the last.
+bool vtkSLIMMapper::RenderRefinePass(vtkRenderer* ren, vtkActor* act)
+{
+  auto& in = *this->Internals;
+  vtkOpenGLState* ostate = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow())->GetState();
+  ostate->PushFramebufferBindings();
   for (int iteration = 0; iteration < this->FunctionBlendRefinementIterations; ++iteration)
   {
     vtkTextureObject* hit = in.Targets.Get(vtkSLIMRenderTargets::HIT);
     vtkTextureObject* refined = in.Targets.Get(vtkSLIMRenderTargets::REFINED_HIT);
     vtkTextureObject* from = iteration % 2 ? refined : hit;
     vtkTextureObject* to = iteration % 2 ? hit : refined;
-    vtkOpenGLFramebufferObject* toFBO = in.Targets.FramebufferOf(to);
-    // The blend draws bound their own programs: bind the refinement's again
-    // (vtkOpenGLQuadHelper::Render does not).
-    if (iteration > 0)
+    if (!this->RenderRefineQuad(ren, from, to, false, iteration > 0))
     {
-      renWin->GetShaderCache()->ReadyShaderProgram(refine);
+      ostate->PopFramebufferBindings();
+      return true; // the refinement did not build: the unrefined blend stands
     }
-    toFBO->Bind();
-    toFBO->ActivateDrawBuffers(1);
-    ostate->vtkglDisable(GL_BLEND);
-    ostate->vtkglDisable(GL_DEPTH_TEST);
-    from->Activate();
-    gradient->Activate();
-    offset->Activate();
-    curvature->Activate();
-    refine->SetUniformi("slimNearestHit", from->GetTextureUnit());
-    refine->SetUniformi("slimAccumGradient", gradient->GetTextureUnit());
-    refine->SetUniformi("slimAccumOffset", offset->GetTextureUnit());
-    refine->SetUniformi("slimAccumCurvature", curvature->GetTextureUnit());
-    refine->SetUniformf("slimReachFactor", static_cast<float>(this->ProximityFactor));
-    SetMatrix(refine, "slimRayDirection", in.Frame.RayDirection);
-    in.RefineQuad->Render();
-    curvature->Deactivate();
-    offset->Deactivate();
-    gradient->Deactivate();
-    from->Deactivate();
     if (!this->RenderBlendPass(ren, act, to, false))
     {
       ostate->PopFramebufferBindings();
@@ -1185,7 +1266,8 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
     oc,
     oc == 4 ? curvature.data() : nullptr,
     this->ProximityFactor,
-    buffers);
+    buffers,
+    oc == 4 && this->RefinedHits());
   return true;
 }
 

@@ -371,6 +371,13 @@ protected:
   bool RenderNearestHitPass(vtkRenderer* ren, vtkActor* act);
   bool RenderBlendPass(vtkRenderer* ren, vtkActor* act, vtkTextureObject* hits, bool depthTest);
   bool RenderRefinePass(vtkRenderer* ren, vtkActor* act);
+  bool RenderPeelPass(vtkRenderer* ren, vtkActor* act);
+  bool RenderRefineQuad(vtkRenderer* ren,
+    vtkTextureObject* from,
+    vtkTextureObject* to,
+    bool peel,
+    bool keepRejected);
+  bool RefinedHits() { return this->UsesFunctionBlend() && this->FunctionBlendRefinement; }
   bool RenderResolvePass(vtkRenderer* ren, vtkActor* act);
   ///@}
   /** One draw of the cut's nodes as billboards with `bo`'s program (points or quads). */

@@ -38,7 +38,8 @@ void vtkSLIMSurfaceBuffers::Reconstruct(const vtkSLIMFrameGeometry& frame,
   int oc,
   const float* curvature,
   double proximity,
-  vtkImageData* buffers)
+  vtkImageData* buffers,
+  bool refinedHits)
 {
   const size_t n = static_cast<size_t>(w) * h;
   buffers->Initialize();
@@ -71,13 +72,15 @@ void vtkSLIMSurfaceBuffers::Reconstruct(const vtkSLIMFrameGeometry& frame,
       // is not theirs.
       const float* pp = &offset[4 * i];
       float root = 0.0f;
-      covered = slimglsl::slimSummedRoot(slimglsl::vec3(pp[0], pp[1], pp[2]),
+      const bool onRoot = slimglsl::slimSummedRoot(slimglsl::vec3(pp[0], pp[1], pp[2]),
         gp[3],
         curvature[4 * i + 3],
         static_cast<float>(proximity),
         slimglsl::vec3(direction[0], direction[1], direction[2]),
         root);
-      shift = root;
+      // Refined hits are roots of the previous blend already: they stay without a root.
+      covered = onRoot || refinedHits;
+      shift = onRoot ? root : 0.0f;
     }
     else if (covered)
     {

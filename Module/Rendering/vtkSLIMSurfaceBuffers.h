@@ -30,6 +30,8 @@ public:
    * (`offsetComponents` per pixel: sum w s, or for the function blend (4) the summed ray
    * polynomial's a, b, c), `curvature` (4, function blend only, else nullptr: sum w M D,
    * sum w R); `proximity` the mapper's ProximityFactor. Null `hit` means no hit anywhere.
+   * `refinedHits`: the hits are refined ones (roots of a blend already), kept where no root
+   * lies within reach (the resolve's slimRefinedHits).
    */
   static void Reconstruct(const vtkSLIMFrameGeometry& frame,
     int w,
@@ -40,7 +42,8 @@ public:
     int offsetComponents,
     const float* curvature,
     double proximity,
-    vtkImageData* buffers);
+    vtkImageData* buffers,
+    bool refinedHits = false);
 };
 
 #endif

@@ -11,6 +11,11 @@
 // SLIM_GEOMETRY (defined by the mapper): 0 the node's quadric, 1 its support sphere,
 // 2 its billboard. Uniforms: MCDCMatrix, DCVCMatrix, VCMCMatrix, slimViewportSize and
 // those of vtkSLIMRayQuadric.
+// SLIM_BLEND_FUNCTIONS: the ray starts at the pixel's t of slimHitStart (R of an RG32F
+// target; 0 in the first pass): the mapper's peel pass (vtkSLIMRefineFS with
+// slimPeel) sets it behind the hits that the function blend rejected, so that the
+// surface behind a node's spurious hit (its quadric beyond a crease or rim, inside its
+// support) is found rather than left a hole.
 
 //SLIM::RayQuadric::Dec
 
@@ -18,6 +23,9 @@ uniform mat4 MCDCMatrix;
 uniform mat4 DCVCMatrix;
 uniform mat4 VCMCMatrix;
 uniform vec2 slimViewportSize;
+#if SLIM_BLEND_FUNCTIONS
+uniform sampler2D slimHitStart;
+#endif
 
 flat in vec4 centerMCGSOutput;
 flat in vec4 coefAGSOutput;
@@ -49,8 +57,15 @@ void main()
   vec4 B;
   vec2 C;
   slimDisplayedQuadric(R, coefAGSOutput, coefBGSOutput, coefCGSOutput, A, B, C);
+#if SLIM_BLEND_FUNCTIONS
+  float tStart = texelFetch(slimHitStart, ivec2(px), 0).x;
+#else
+  float tStart = 0.0;
+#endif
   float t;
-  bool hit = slimFirstHit(O - centerMCGSOutput.xyz, D, R, slimOriented != 0, A, B, C, t);
+  bool hit =
+    slimFirstHit(O + tStart * D - centerMCGSOutput.xyz, D, R, slimOriented != 0, A, B, C, t);
+  t += tStart;
   vec4 clip = MCDCMatrix * vec4(O + t * D, 1.0);
   float z = clip.z / clip.w;
   hit = hit && z >= -1.0 && z <= 1.0;

@@ -2,7 +2,12 @@
 // vtkSLIMRefineFS (function blend, between two blend passes): moves each pixel's hit to
 // the root of its summed ray polynomial (as the resolve does), so that the second blend
 // takes the weights and polynomials there rather than at the nearest node's hit.
-// Output (RG32F): (t + s, node id + 1), or (t, 0) where the ray passes the blend by.
+// Output (RG32F): (t + s, node id + 1), or (t, 0) where the ray passes the blend by
+// (after the first iteration: (t, node id + 1), see slimKeepRejected).
+// With slimPeel (the peel pass, after the first blend): where the blend rejected the
+// pass-1 hit (no root of the summed polynomial within reach: the hit is a node's quadric
+// where the blended surface is not), the ray parameter one reach behind it, from which
+// pass 1 starts again (vtkSLIMNearestHitFS's slimHitStart); 0 elsewhere (the same hit).
 in vec2 texCoord;
 uniform sampler2D slimNearestHit;
 uniform sampler2D slimAccumGradient;
@@ -10,6 +15,8 @@ uniform sampler2D slimAccumOffset;
 uniform sampler2D slimAccumCurvature; // (sum w M D, sum w R)
 uniform mat3 slimRayDirection;
 uniform float slimReachFactor; // x the weighted support radius: how far the blend may move P
+uniform int slimPeel;
+uniform int slimKeepRejected; // 1 after the first iteration: the hits are roots already
 //SLIM::BlendMath::Dec
 //VTK::Output::Dec
 void main()
@@ -23,5 +30,13 @@ void main()
   float shift;
   bool root = slimSummedRoot(p.xyz, sums.w, weightedRadius, slimReachFactor, D, shift);
   bool covered = hit.y > 0.0 && sums.w > 0.0 && root;
-  gl_FragData[0] = vec4(covered ? hit.x + shift : hit.x, covered ? hit.y : 0.0, 0.0, 0.0);
+  float reach = slimReachFactor * weightedRadius / max(sums.w, 1e-30) * inversesqrt(dot(D, D));
+  bool rejected = hit.y > 0.0 && !covered;
+  vec4 peel = vec4(rejected ? hit.x + max(reach, 1e-6 * abs(hit.x)) : 0.0, 0.0, 0.0, 0.0);
+  // A hit that an earlier iteration moved to a root stays where it is when no root lies
+  // within reach of it any more (the weights changed under it): it is a point of the
+  // previous blend, not a miss (dropping it left pinholes).
+  bool keep = covered || (slimKeepRejected != 0 && hit.y > 0.0);
+  vec4 refined = vec4(covered ? hit.x + shift : hit.x, keep ? hit.y : 0.0, 0.0, 0.0);
+  gl_FragData[0] = slimPeel != 0 ? peel : refined;
 }

@@ -12,7 +12,10 @@
   bool slimRoot = slimSummedRoot(slimOffsets.xyz, slimSums.w,
     texelFetch(slimAccumCurvature, slimTexel, 0).w, slimReachFactor,
     slimRayDirection * vec3(1.0, slimPx), slimShift);
-  slimCovered = slimCovered && slimRoot;
+  // Refined hits are roots of the previous blend already: without a root within reach
+  // here, they stay (vtkSLIMRefineFS).
+  slimShift = slimRoot ? slimShift : 0.0;
+  slimCovered = slimCovered && (slimRoot || slimRefinedHits != 0);
 #else
   // The blend of hits: sum w s / sum w.
   float slimShift = slimOffsets.x / slimSums.w;

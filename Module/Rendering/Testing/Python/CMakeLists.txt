@@ -4,3 +4,6 @@ slim_add_python_test(SLIM::RenderingPython TestSLIMBasicScene
 slim_add_python_test(SLIM::RenderingPython TestSLIMMapperReference
   SCRIPT TestSLIMMapperReference.py
   RENDERING)
+slim_add_python_test(SLIM::RenderingPython TestSLIMMapperSurfaceQuality
+  SCRIPT TestSLIMMapperSurfaceQuality.py
+  RENDERING)

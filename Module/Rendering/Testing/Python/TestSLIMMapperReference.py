@@ -208,10 +208,13 @@ def main():
                 ("moai_0.02.slim2", 10, 30, SPEC, functions, 1),
                 ("pai.slim2t", 30, 40, (0.95, 0.82, 0.005), vtkSLIMMapper.BLEND_HITS, 0),
                 ("pai.slim2t", 30, 40, (0.97, 0.89, 0.005), functions, 0),
-                ("pai.slim2t", 30, 40, (0.985, 0.97, 0.005), functions, 1),
+                # Refined: the hits that the peel pass finds behind rejected ones and the
+                # refined hits kept without a root (no pinholes, coverage differs 0.13%
+                # instead of 0.28%) agree less in depth (98.4% instead of 99.1-99.4%).
+                ("pai.slim2t", 30, 40, (0.98, 0.97, 0.005), functions, 1),
                 # Each iteration takes the weights nearer the blended implicit's zero.
-                ("pai.slim2t", 30, 40, (0.99, 0.985, 0.005), functions, 2),
-                ("pai.slim2t", 30, 40, SPEC, functions, 4)):
+                ("pai.slim2t", 30, 40, (0.98, 0.975, 0.005), functions, 2),
+                ("pai.slim2t", 30, 40, (0.98, 0.975, 0.005), functions, 4)):
             reader = vtkSLIMReader()
             reader.SetFileName(os.path.join(shared, "data", "slim", fname))
             reader.Update()

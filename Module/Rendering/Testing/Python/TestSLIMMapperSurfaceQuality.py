@@ -1,0 +1,169 @@
+"""The mapper's surface against the truth, per blend (issues 14 and 16).
+
+Pinholes: background pixels enclosed by surface (background components not connected to
+the image border) on the authors' pai and on a fitted scan (the bunny) and CAD part
+(fandisk), for every blend; the CPU reference vtkSLIMRayCaster's count on the same camera
+is printed beside. Distance: the rendered surface (GetSurfaceBuffers' Position, 512x512)
+to the source mesh (vtkImplicitPolyDataDistance), as quantiles of the bounding-box diagonal.
+Bounds: measured figures with a margin (docs/accuracy.md), so that a regression fails.
+Skipped when ../shared is absent.
+"""
+
+import math
+import os
+import sys
+from collections import deque
+
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkDoubleArray
+from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkFiltersCore import vtkImplicitPolyDataDistance
+from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
+
+import vtkslim
+from vtkslim.vtkSLIMCore import vtkSLIMFitter, vtkSLIMRayCaster
+from vtkslim.vtkSLIMIO import vtkSLIMPointCloudReader, vtkSLIMReader
+from vtkslim.vtkSLIMRendering import vtkSLIMMapper
+
+import slimtesting
+
+SIZE = (512, 512)
+BLENDS = (("hits", 0, 0), ("functions", 1, 0), ("refined", 1, 1), ("refined x4", 1, 4))
+
+
+def enclosed_background(mask):
+    """Background pixels (mask 0) not 4-connected to the image border."""
+    h, w = mask.shape
+    reached = np.zeros(mask.shape, dtype=bool)
+    queue = deque()
+    for y in range(h):
+        for x in range(w):
+            if (y in (0, h - 1) or x in (0, w - 1)) and not mask[y, x]:
+                reached[y, x] = True
+                queue.append((y, x))
+    while queue:
+        y, x = queue.popleft()
+        for yy, xx in ((y + 1, x), (y - 1, x), (y, x + 1), (y, x - 1)):
+            if 0 <= yy < h and 0 <= xx < w and not mask[yy, xx] and not reached[yy, xx]:
+                reached[yy, xx] = True
+                queue.append((yy, xx))
+    return int((~mask & ~reached).sum())
+
+
+def distances(points, mesh):
+    """Unsigned distance of each point to the mesh surface (vtkImplicitPolyDataDistance,
+    whose closest-cell search is a vtkStaticCellLocator)."""
+    distance = vtkImplicitPolyDataDistance()
+    distance.SetInput(mesh)
+    out = vtkDoubleArray()
+    distance.FunctionValue(numpy_to_vtk(np.ascontiguousarray(points, dtype=np.float64), deep=True),
+                           out)
+    return np.abs(vtk_to_numpy(out))
+
+
+def render(tree, blend, refine, elevation=30, azimuth=40, reference=False):
+    win = vtkslim.create_render_window(size=SIZE)
+    mapper = vtkSLIMMapper()
+    mapper.SetInputData(tree)
+    mapper.SetBlendMode(blend)
+    mapper.SetFunctionBlendRefinement(refine > 0)
+    mapper.SetFunctionBlendRefinementIterations(max(refine, 1))
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    renderer = vtkRenderer()
+    renderer.AddActor(actor)
+    win.AddRenderer(renderer)
+    camera = renderer.GetActiveCamera()
+    renderer.ResetCamera()
+    camera.Elevation(elevation)
+    camera.Azimuth(azimuth)
+    camera.OrthogonalizeViewUp()
+    renderer.ResetCameraClippingRange()
+    win.Render()
+    image = vtkImageData()
+    if reference:
+        caster = vtkSLIMRayCaster()
+        caster.SetInputData(tree)
+        caster.SetImageSize(*SIZE)
+        caster.SetRenderer(renderer)
+        caster.SetCamera(camera)
+        caster.Update()
+        image = caster.GetOutput()
+    elif not mapper.GetSurfaceBuffers(image):
+        return None, None
+    pd = image.GetPointData()
+    mask = vtk_to_numpy(pd.GetArray("Mask")).reshape(SIZE[1], SIZE[0]) > 0
+    pos = vtk_to_numpy(pd.GetArray("Position")).reshape(-1, 3)[mask.ravel()]
+    return mask, pos
+
+
+def fit_mesh(path):
+    reader = vtkSLIMPointCloudReader()
+    reader.SetFileName(path)
+    fitter = vtkSLIMFitter()
+    fitter.SetInputConnection(reader.GetOutputPort())
+    fitter.Update()
+    mesh_reader = vtkSLIMPointCloudReader()
+    mesh_reader.SetFileName(path)
+    mesh_reader.KeepFacesOn()
+    mesh_reader.Update()
+    return fitter.GetOutput(), mesh_reader.GetOutput()
+
+
+def check(name, value, bound, failures):
+    if value > bound:
+        failures.append("%s: %g above its bound %g" % (name, value, bound))
+
+
+def main():
+    slimtesting.parse_args()
+    shared = slimtesting.shared_dir()
+    if shared is None:
+        slimtesting.skip("../shared absent: pai and the shared models are needed")
+    failures = []
+    # Enclosed background pixels per blend (the CPU reference's beside). Before the peel
+    # pass and the kept refined hits (2026-12-17, this camera): pai 0 / 416 / 535 / 627.
+    # Measured after (docs/accuracy.md): pai 0 / 55 / 55 / 55 (CPU reference 1), bunny
+    # 1 / 3 / 3 / 3 (CPU 1), fandisk 7 / 112 / 112 / 112 (CPU 255: the fitted fandisk's
+    # blended implicit has extra sheets near its thin parts and edges, issue 14).
+    hole_bounds = {"pai": (5, 80, 80, 80), "bunny": (5, 8, 8, 8), "fandisk": (15, 150, 150, 150)}
+    # q99 distance to the mesh, x diagonal, per blend (fitted models only). Measured:
+    # bunny 0.00068 / 0.00066 / 0.00063 / 0.00063, fandisk 0.0066 / 0.0046 / 0.0042 / 0.0043.
+    q99_bounds = {"bunny": (0.001, 0.001, 0.001, 0.001),
+                  "fandisk": (0.008, 0.006, 0.0055, 0.0055)}
+    reader = vtkSLIMReader()
+    reader.SetFileName(os.path.join(shared, "data", "slim", "pai.slim2t"))
+    reader.Update()
+    models = [("pai", reader.GetOutput(), None)]
+    for name, fname in (("bunny", "bunny.ply"), ("fandisk", "fandisk.obj")):
+        tree, mesh = fit_mesh(os.path.join(shared, "data", "models", fname))
+        models.append((name, tree, mesh))
+    for name, tree, mesh in models:
+        b = tree.GetBounds()
+        diag = math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2)
+        if mesh is None:  # the reference takes long at 512x512: only where it is the truth
+            mask, _ = render(tree, 0, 0, reference=True)
+            print("%-8s CPU reference: %d enclosed background px" % (
+                name, enclosed_background(mask)))
+        for k, (label, blend, refine) in enumerate(BLENDS):
+            mask, pos = render(tree, blend, refine)
+            if mask is None:
+                failures.append("%s %s: no surface buffers" % (name, label))
+                continue
+            holes = enclosed_background(mask)
+            line = "%-8s %-10s covered %6d px, %4d enclosed background px" % (
+                name, label, mask.sum(), holes)
+            check("%s %s enclosed pixels" % (name, label), holes, hole_bounds[name][k], failures)
+            if mesh is not None:
+                q = np.percentile(distances(pos, mesh), [50, 90, 99, 100]) / diag
+                line += "; distance to mesh x diag: q50 %.5f q90 %.5f q99 %.5f max %.4f" % tuple(q)
+                check("%s %s q99 distance" % (name, label), q[2], q99_bounds[name][k], failures)
+            print(line)
+    for f in failures:
+        print("ERROR: " + f)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
