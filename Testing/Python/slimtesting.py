@@ -42,3 +42,32 @@ def shared_dir():
 def skip(reason):
     print("SKIP: " + reason)
     sys.exit(125)
+
+
+def mapper_scene(tree, size, elevation, azimuth, parallel=False, blend=0, refine=0):
+    """A window of `size` with a vtkSLIMMapper of `tree` (BlendMode `blend`; refine:
+    FunctionBlendRefinementIterations, 0 for none), the camera reset, then turned by
+    elevation and azimuth, rendered. Returns (window, renderer, camera, mapper)."""
+    import vtkslim
+    from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
+    from vtkslim.vtkSLIMRendering import vtkSLIMMapper
+    win = vtkslim.create_render_window(size=size)
+    mapper = vtkSLIMMapper()
+    mapper.SetInputData(tree)
+    mapper.SetBlendMode(blend)
+    mapper.SetFunctionBlendRefinement(refine > 0)
+    mapper.SetFunctionBlendRefinementIterations(max(refine, 1))
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    renderer = vtkRenderer()
+    renderer.AddActor(actor)
+    win.AddRenderer(renderer)
+    camera = renderer.GetActiveCamera()
+    camera.SetParallelProjection(parallel)
+    renderer.ResetCamera()
+    camera.Elevation(elevation)
+    camera.Azimuth(azimuth)
+    camera.OrthogonalizeViewUp()
+    renderer.ResetCameraClippingRange()
+    win.Render()
+    return win, renderer, camera, mapper

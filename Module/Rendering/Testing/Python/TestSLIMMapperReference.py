@@ -25,9 +25,7 @@ import sys
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
 
-import vtkslim
 from vtkslim.vtkSLIMCore import vtkSLIMRayCaster
 from vtkslim.vtkSLIMIO import vtkSLIMReader
 from vtkslim.vtkSLIMRendering import vtkSLIMMapper
@@ -129,25 +127,8 @@ def one_node(coeffs, radius):
 
 def compare(name, tree, elevation, azimuth, parallel=False, limits=SPEC, blend=0, refine=0):
     """refine: FunctionBlendRefinementIterations (0: no refinement)."""
-    win = vtkslim.create_render_window(size=SIZE)
-    mapper = vtkSLIMMapper()
-    mapper.SetInputData(tree)
-    mapper.SetBlendMode(blend)
-    mapper.SetFunctionBlendRefinement(refine > 0)
-    mapper.SetFunctionBlendRefinementIterations(max(refine, 1))
-    actor = vtkActor()
-    actor.SetMapper(mapper)
-    renderer = vtkRenderer()
-    renderer.AddActor(actor)
-    win.AddRenderer(renderer)
-    camera = renderer.GetActiveCamera()
-    camera.SetParallelProjection(parallel)
-    renderer.ResetCamera()
-    camera.Elevation(elevation)
-    camera.Azimuth(azimuth)
-    camera.OrthogonalizeViewUp()
-    renderer.ResetCameraClippingRange()
-    win.Render()
+    win, renderer, camera, mapper = slimtesting.mapper_scene(
+        tree, SIZE, elevation, azimuth, parallel, blend, refine)
     gpu_image = vtkImageData()
     if not mapper.GetSurfaceBuffers(gpu_image):
         print("ERROR: %s: no GPU buffers" % name)

@@ -19,12 +19,9 @@ from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkDoubleArray
 from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkFiltersCore import vtkImplicitPolyDataDistance
-from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
 
-import vtkslim
 from vtkslim.vtkSLIMCore import vtkSLIMFitter, vtkSLIMRayCaster
 from vtkslim.vtkSLIMIO import vtkSLIMPointCloudReader, vtkSLIMReader
-from vtkslim.vtkSLIMRendering import vtkSLIMMapper
 
 import slimtesting
 
@@ -63,24 +60,8 @@ def distances(points, mesh):
 
 
 def render(tree, blend, refine, elevation=30, azimuth=40, reference=False):
-    win = vtkslim.create_render_window(size=SIZE)
-    mapper = vtkSLIMMapper()
-    mapper.SetInputData(tree)
-    mapper.SetBlendMode(blend)
-    mapper.SetFunctionBlendRefinement(refine > 0)
-    mapper.SetFunctionBlendRefinementIterations(max(refine, 1))
-    actor = vtkActor()
-    actor.SetMapper(mapper)
-    renderer = vtkRenderer()
-    renderer.AddActor(actor)
-    win.AddRenderer(renderer)
-    camera = renderer.GetActiveCamera()
-    renderer.ResetCamera()
-    camera.Elevation(elevation)
-    camera.Azimuth(azimuth)
-    camera.OrthogonalizeViewUp()
-    renderer.ResetCameraClippingRange()
-    win.Render()
+    win, renderer, camera, mapper = slimtesting.mapper_scene(
+        tree, SIZE, elevation, azimuth, blend=blend, refine=refine)
     image = vtkImageData()
     if reference:
         caster = vtkSLIMRayCaster()
