@@ -327,6 +327,16 @@ if ("egl" IN_LIST SLIM_TEST_BACKENDS)
     LABELS "cli"
     FIXTURES_REQUIRED slim_bench_csv
     PASS_REGULAR_EXPRESSION "^model,total_nodes,leaf_nodes,cpu_fps,mapper_fps_leaves,mapper_fps_lod,lod_nodes,[^\n]*\ngenerated,[0-9]+,[0-9]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9]+,")
+  # The surface against the source mesh per blend (no mesh for the generated torus: the
+  # distances are '-'; TestSLIMMapperSurfaceQuality.py checks them on shared meshes).
+  add_test(NAME SLIM::Cli-BenchSurface-egl
+    COMMAND "$<TARGET_FILE:slim>" bench surface generated --size 96x96 --frames 3 --warmup 1
+      --generated-points 8000)
+  set_tests_properties(SLIM::Cli-BenchSurface-egl PROPERTIES
+    LABELS "cli;egl"
+    ENVIRONMENT "${env}"
+    PASS_REGULAR_EXPRESSION "\\| model +\\| blend +\\| fps best +\\|[^\n]*\n\\|:-+\\|[^\n]*\n\\| generated +\\| +hits \\| +[0-9.]+ \\| +[0-9.]+ \\| +[0-9,]+ \\| +[0-9,]+ \\| +- \\|.*\\| generated +\\| +refined x4 \\|"
+    FAIL_REGULAR_EXPRESSION "ERROR: ")
   # The LOD sweep with the error-guarded cut: one row per zoom and threshold, the worst
   # case per threshold, and its CSV.
   add_test(NAME SLIM::Cli-BenchLodSweep-egl

@@ -33,6 +33,7 @@ add_executable(slim
   SlimBenchLod.cxx
   SlimBenchModels.cxx
   SlimBenchRender.cxx
+  SlimBenchSurface.cxx
   SlimBenchTable.cxx
   SlimBenchTiming.cxx
   SlimTreeFile.h

@@ -141,6 +141,10 @@ slim::Command slim::AddBenchCommand(CLI::App& app)
     { "lod",
       "LOD speed-up and pixels differing from the leaves per PixelThreshold and camera zoom",
       &bench::AddLodCommand },
+    { "surface",
+      "Distance of the rendered surface to the source mesh (q50/q90/q99/max of the diagonal) "
+      "and enclosed background pixels, per blend, with frame rates",
+      &bench::AddSurfaceCommand },
   };
   auto runners = std::make_shared<std::vector<std::pair<const CLI::App*, bench::Runner>>>();
   for (const Subcommand& sub : subcommands)

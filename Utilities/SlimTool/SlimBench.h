@@ -81,6 +81,7 @@ using Runner = std::function<int(const int size[2])>;
 Runner AddTableCommand(CLI::App* cmd, const BenchOptions& opt);
 Runner AddRenderCommand(CLI::App* cmd, const BenchOptions& opt);
 Runner AddLodCommand(CLI::App* cmd, const BenchOptions& opt);
+Runner AddSurfaceCommand(CLI::App* cmd, const BenchOptions& opt);
 
 // ----------------------------------------------------------------------------------
 // Models (SlimBenchModels.cxx).
