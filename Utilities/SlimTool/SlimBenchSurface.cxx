@@ -149,6 +149,23 @@ int RunSurface(const BenchOptions& opt, const int size[2])
       model.Tree->GetBounds(b);
       const double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
         (b[5] - b[4]) * (b[5] - b[4]));
+      // A built-in tree and its mesh may come from different sources (the authors' moai is
+      // placed and scaled otherwise than moai.off): no distance unless their boxes agree.
+      double mb[6] = { 0, 0, 0, 0, 0, 0 };
+      if (mesh)
+      {
+        mesh->GetBounds(mb);
+      }
+      for (int k = 0; mesh && k < 6; ++k)
+      {
+        if (std::abs(mb[k] - b[k]) > 0.02 * diag)
+        {
+          std::cerr << "slim bench: " << model.Name << ": "
+                    << vtksys::SystemTools::GetFilenameName(model.MeshPath)
+                    << " is not where the tree is (bounds differ): no distances\n";
+          mesh = nullptr;
+        }
+      }
       for (const Blend& blend : Blends)
       {
         vtkSLIMMapper* mapper = scene.Mapper;
@@ -219,7 +236,8 @@ int RunSurface(const BenchOptions& opt, const int size[2])
     rows);
   std::cout << "\ndistance: of each covered pixel's blended point (GetSurfaceBuffers Position) "
                "to the source mesh (vtkStaticCellLocator), in % of the tree's bounding-box "
-               "diagonal; '-' where the model has no mesh. Enclosed background: pixels "
+               "diagonal; '-' where the model has no mesh or one placed otherwise than the tree. "
+               "Enclosed background: pixels "
                "without surface not connected to the image border. Each model's blends are "
                "timed one after the other on the same scene.\n";
   std::cout << "goal (issue 14): q99 <= 0.2% of the diagonal in the default blend (hits)\n";
