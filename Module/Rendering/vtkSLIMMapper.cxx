@@ -6,6 +6,8 @@
 // a method of its own and a fragment shader of its own:
 //   1. RenderNearestHitPass  glsl/vtkSLIMNearestHitFS.glsl   into HIT (vtkSLIMRenderTargets)
 //   2. RenderBlendPass       glsl/vtkSLIMBlendFS.glsl        into the ACCUM_* targets
+//      RenderPeelPass        glsl/vtkSLIMRefineFS.glsl       (function blend: passes 1 and 2
+//                                                         again behind rejected hits)
 //      RenderRefinePass      glsl/vtkSLIMRefineFS.glsl       (function blend, optional)
 //   3. RenderResolvePass     glsl/vtkSLIMResolve*.glsl       into the bound framebuffer
 // Passes 1 and 2 draw every node of the cut as a billboard (glsl/vtkSLIMBillboardVS.glsl,
