@@ -71,3 +71,16 @@ def mapper_scene(tree, size, elevation, azimuth, parallel=False, blend=0, refine
     renderer.ResetCameraClippingRange()
     win.Render()
     return win, renderer, camera, mapper
+
+
+def reference_image(tree, size, renderer, camera):
+    """The CPU reference vtkSLIMRayCaster's image of `tree` for the renderer's lights and
+    `camera`."""
+    from vtkslim.vtkSLIMCore import vtkSLIMRayCaster
+    caster = vtkSLIMRayCaster()
+    caster.SetInputData(tree)
+    caster.SetImageSize(*size)
+    caster.SetRenderer(renderer)
+    caster.SetCamera(camera)
+    caster.Update()
+    return caster.GetOutput()

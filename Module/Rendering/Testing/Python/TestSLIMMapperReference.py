@@ -26,7 +26,6 @@ import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkImageData
 
-from vtkslim.vtkSLIMCore import vtkSLIMRayCaster
 from vtkslim.vtkSLIMIO import vtkSLIMReader
 from vtkslim.vtkSLIMRendering import vtkSLIMMapper
 
@@ -134,15 +133,8 @@ def compare(name, tree, elevation, azimuth, parallel=False, limits=SPEC, blend=0
         print("ERROR: %s: no GPU buffers" % name)
         return False
 
-    caster = vtkSLIMRayCaster()
-    caster.SetInputData(tree)
-    caster.SetImageSize(*SIZE)
-    caster.SetRenderer(renderer)
-    caster.SetCamera(camera)
-    caster.Update()
-
     gpu = arrays(gpu_image)
-    cpu = arrays(caster.GetOutput())
+    cpu = arrays(slimtesting.reference_image(tree, SIZE, renderer, camera))
     b = mapper.GetBounds()
     diag = math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2)
     g, c = gpu["Mask"] > 0, cpu["Mask"] > 0

@@ -2,8 +2,9 @@
 
 Pinholes: background pixels enclosed by surface (background components not connected to
 the image border) on the authors' pai and on a fitted scan (the bunny) and CAD part
-(fandisk), for every blend; the CPU reference vtkSLIMRayCaster's count on the same camera
-is printed beside. Distance: the rendered surface (GetSurfaceBuffers' Position, 512x512)
+(fandisk), for every blend; on pai the CPU reference vtkSLIMRayCaster's count on the same
+camera is printed beside (on the fitted meshes the mesh is the truth, and the reference
+takes long at this size). Distance: the rendered surface (GetSurfaceBuffers' Position, 512x512)
 to the source mesh (vtkImplicitPolyDataDistance), as quantiles of the bounding-box diagonal.
 Bounds: measured figures with a margin (docs/accuracy.md), so that a regression fails.
 Skipped when ../shared is absent.
@@ -20,7 +21,7 @@ from vtkmodules.vtkCommonCore import vtkDoubleArray
 from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkFiltersCore import vtkImplicitPolyDataDistance
 
-from vtkslim.vtkSLIMCore import vtkSLIMFitter, vtkSLIMRayCaster
+from vtkslim.vtkSLIMCore import vtkSLIMFitter
 from vtkslim.vtkSLIMIO import vtkSLIMPointCloudReader, vtkSLIMReader
 
 import slimtesting
@@ -64,13 +65,7 @@ def render(tree, blend, refine, elevation=30, azimuth=40, reference=False):
         tree, SIZE, elevation, azimuth, blend=blend, refine=refine)
     image = vtkImageData()
     if reference:
-        caster = vtkSLIMRayCaster()
-        caster.SetInputData(tree)
-        caster.SetImageSize(*SIZE)
-        caster.SetRenderer(renderer)
-        caster.SetCamera(camera)
-        caster.Update()
-        image = caster.GetOutput()
+        image = slimtesting.reference_image(tree, SIZE, renderer, camera)
     elif not mapper.GetSurfaceBuffers(image):
         return None, None
     pd = image.GetPointData()
