@@ -12,6 +12,7 @@ set(headers
   vtkSLIMDisjointSets.h
   vtkSLIMNode.h
   vtkSLIMQuadric.h
+  vtkSLIMSharpFunction.h
   vtkSLIMTreeDataCache.h)
 
 # Implementation classes shared inside the module: not installed, not wrapped. The
@@ -19,12 +20,14 @@ set(headers
 # implicit function's spatial index, and the blend sums (the CPU mirror of the blend pass).
 set(private_classes
   vtkSLIMFitterCells
+  vtkSLIMFitterSharp
   vtkSLIMNormalEstimationPasses
   vtkSLIMPhongShading
   vtkSLIMSupportIndex)
 
 set(private_headers
-  vtkSLIMBlendAccumulator.h)
+  vtkSLIMBlendAccumulator.h
+  vtkSLIMFitterMath.h)
 
 vtk_module_add_module(SLIM::Core
   CLASSES ${classes}

@@ -22,18 +22,21 @@
 #define vtkSLIMBlendAccumulator_h
 
 #include "vtkSLIMQuadric.h"
+#include "vtkSLIMSharpFunction.h"
 
 #include <cmath> // for std::sqrt
 
 /// A selected node: support sphere (the hot data of a query, first), blend radius and
-/// polynomial; two cache lines.
+/// polynomial; two cache lines. Sharp nodes (vtkSLIMSharpFunction.h) point to their
+/// kind and extra quadrics, stored by the owner (vtkSLIMSupportIndex).
 struct alignas(64) vtkSLIMBlendNode
 {
   double C[3]; ///< centre
   double S2;   ///< squared blend radius
   double S;    ///< blend radius
   double A[10];
-  double R; ///< support radius
+  /// nullptr for one quadric, else [kind, the 20 extra coefficients]
+  const double* Sharp = nullptr;
 };
 
 struct vtkSLIMBlendAccumulator
@@ -56,12 +59,26 @@ struct vtkSLIMBlendAccumulator
   template<Terms terms>
   void Add(const vtkSLIMBlendNode& p, const double x[3])
   {
-    this->Add<terms>(p.C, p.S, p.S2, p.A, x);
+    if (p.Sharp)
+    {
+      this->Add<terms>(p.C, p.S, p.S2, p.A, x, static_cast<int>(p.Sharp[0]), p.Sharp + 1);
+    }
+    else
+    {
+      this->Add<terms>(p.C, p.S, p.S2, p.A, x);
+    }
   }
 
-  /// The same for a node of centre c, blend radius s (s2 = s * s) and quadric a.
+  /// The same for a node of centre c, blend radius s (s2 = s * s) and quadric a; with
+  /// kind != 0, a sharp node whose further quadrics are in `extra`.
   template<Terms terms>
-  void Add(const double c[3], double s, double s2, const double a[10], const double x[3])
+  void Add(const double c[3],
+    double s,
+    double s2,
+    const double a[10],
+    const double x[3],
+    int kind = 0,
+    const double* extra = nullptr)
   {
     const double y[3] = { x[0] - c[0], x[1] - c[1], x[2] - c[2] };
     const double d2 = y[0] * y[0] + y[1] * y[1] + y[2] * y[2];
@@ -75,13 +92,15 @@ struct vtkSLIMBlendAccumulator
     {
       return;
     }
-    const double f = vtkSLIMQuadric::Evaluate(a, y);
+    int active = 0;
+    const double f = kind == 0 ? vtkSLIMQuadric::Evaluate(a, y)
+                               : vtkSLIMSharp::Evaluate(kind, a, extra, y, active);
     this->W += w;
     this->FW += w * f;
     if (terms != Terms::Value)
     {
       double g[3];
-      vtkSLIMQuadric::Gradient(a, y, g);
+      vtkSLIMQuadric::Gradient(vtkSLIMSharp::Function(a, extra, active), y, g);
       this->G[0] += w * g[0];
       this->G[1] += w * g[1];
       this->G[2] += w * g[2];

@@ -5,11 +5,13 @@
 #include "vtkSLIMFitterCells.h"
 #include "vtkSLIMNode.h"
 #include "vtkSLIMQuadric.h"
+#include "vtkSLIMSharpFunction.h"
 #include "vtkSLIMTree.h"
 
 #include "vtkDataArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -38,6 +40,48 @@ using namespace slimfit;
 
 namespace
 {
+/// Why the blend misses the tolerance at x: from the leaf of largest weight there.
+std::string WorstPointCause(const std::vector<vtkSLIMNode>& nodes,
+  const std::vector<vtkIdType>& leaves,
+  const double x[3],
+  double tolerance)
+{
+  const vtkSLIMNode* best = nullptr;
+  double bestWeight = 0;
+  int covering = 0;
+  for (vtkIdType id : leaves)
+  {
+    const vtkSLIMNode& node = nodes[id];
+    const double d = std::sqrt(vtkMath::Distance2BetweenPoints(x, node.Center));
+    const double w = vtkSLIMQuadric::BSplineWeight(d, 1.5 * node.Radius);
+    covering += w > 0 ? 1 : 0;
+    if (w > bestWeight)
+    {
+      bestWeight = w;
+      best = &node;
+    }
+  }
+  std::ostringstream s;
+  if (!best)
+  {
+    return "no leaf covers it";
+  }
+  s << "under " << covering << " leaves; the heaviest is "
+    << (best->Kind ? (vtkSLIMSharp::Count(best->Kind) == 2 ? "an edge node" : "a corner node")
+                   : "a smooth node");
+  if (best->Error > tolerance)
+  {
+    s << " that misses the tolerance itself (error " << best->Error / tolerance
+      << " x tolerance: data resolution, noise, or more features than a corner)";
+  }
+  else
+  {
+    s << " within the tolerance: the blend with overlapping leaves (their functions "
+         "extended across a crease or a thin part) pulls it off";
+  }
+  return s.str();
+}
+
 // A bounding-box diagonal above this many diagonals of the percentile box is dominated by
 // far points; a far point is farther than FarDistance such diagonals from that box.
 constexpr double OutlierRatio = 1e6;
@@ -136,6 +180,11 @@ void vtkSLIMFitter::ResetResults()
   this->NumberOfNodes = 0;
   this->NumberOfLeaves = 0;
   this->NumberOfLinearLeaves = 0;
+  this->NumberOfSharpNodes = 0;
+  this->NumberOfSharpLeaves = 0;
+  this->BlendedPointsAboveTolerance = 0;
+  this->BlendedWorstPoint[0] = this->BlendedWorstPoint[1] = this->BlendedWorstPoint[2] = 0.0;
+  this->BlendedWorstPointCause.clear();
   this->Depth = 0;
 }
 
@@ -330,6 +379,8 @@ int vtkSLIMFitter::RequestData(vtkInformation*,
   ctx.Regularization = this->Regularization;
   ctx.Tolerance = this->Tolerance * diagonal;
   ctx.StopAtDataResolution = this->StopAtDataResolution;
+  ctx.SharpFeatures = this->SharpFeatures && this->DegreePolicy == ADAPTIVE;
+  ctx.SharpCosAngle = std::cos(vtkMath::RadiansFromDegrees(this->SharpAngle));
 
   // Level by level: fit the cells of a level in parallel, then number the nodes and
   // create the next level's cells serially, in cell order (deterministic ids).
@@ -337,6 +388,7 @@ int vtkSLIMFitter::RequestData(vtkInformation*,
   std::vector<vtkSLIMNode> nodes;
   std::vector<char> isLeaf;
   std::vector<char> isLinear;
+  std::vector<char> isSharp;
   std::vector<Cell> cells(1, Cell{ { 0, 0, 0 }, 0, -1 });
   double remaining = 1.0; // share of the points still in active cells
   this->UpdateProgress(0.0);
@@ -367,6 +419,7 @@ int vtkSLIMFitter::RequestData(vtkInformation*,
       nodes.push_back(results[i].Node);
       isLeaf.push_back(results[i].Subdivide ? 0 : 1);
       isLinear.push_back(results[i].Linear ? 1 : 0);
+      isSharp.push_back(results[i].Sharp ? 1 : 0);
       if (!results[i].Subdivide)
       {
         continue;
@@ -406,7 +459,9 @@ int vtkSLIMFitter::RequestData(vtkInformation*,
     {
       leaves.push_back(static_cast<vtkIdType>(i));
       this->NumberOfLinearLeaves += isLinear[i] ? 1 : 0;
+      this->NumberOfSharpLeaves += isSharp[i] ? 1 : 0;
     }
+    this->NumberOfSharpNodes += isSharp[i] ? 1 : 0;
   }
   this->NumberOfNodes = static_cast<vtkIdType>(nodes.size());
   this->NumberOfLeaves = static_cast<vtkIdType>(leaves.size());
@@ -417,16 +472,29 @@ int vtkSLIMFitter::RequestData(vtkInformation*,
     BlendedDistances(nodes, leaves, points.data(), numPoints, index, distance);
     double sum2 = 0, maximum = 0;
     vtkIdType counted = 0;
-    for (double d : distance)
+    vtkIdType worst = -1;
+    for (vtkIdType p = 0; p < numPoints; ++p)
     {
+      const double d = distance[p];
       if (d < 0)
       {
         ++this->BlendedUncoveredPoints;
         continue;
       }
       sum2 += d * d;
-      maximum = std::max(maximum, d);
+      if (worst < 0 || d > maximum)
+      {
+        maximum = d;
+        worst = p;
+      }
+      this->BlendedPointsAboveTolerance += d > ctx.Tolerance ? 1 : 0;
       ++counted;
+    }
+    if (worst >= 0)
+    {
+      std::copy(&points[3 * worst], &points[3 * worst] + 3, this->BlendedWorstPoint);
+      this->BlendedWorstPointCause =
+        WorstPointCause(nodes, leaves, &points[3 * worst], ctx.Tolerance);
     }
     this->BlendedRMSError = counted > 0 ? std::sqrt(sum2 / static_cast<double>(counted)) : 0.0;
     this->BlendedMaximumError = maximum;
@@ -450,6 +518,10 @@ void vtkSLIMFitter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Regularization: " << this->Regularization << "\n";
   os << indent << "BoundingBoxPadding: " << this->BoundingBoxPadding << "\n";
   os << indent << "StopAtDataResolution: " << (this->StopAtDataResolution ? "On" : "Off") << "\n";
+  os << indent << "SharpFeatures: " << (this->SharpFeatures ? "On" : "Off") << "\n";
+  os << indent << "SharpAngle: " << this->SharpAngle << "\n";
+  os << indent << "NumberOfSharpNodes: " << this->NumberOfSharpNodes << "\n";
+  os << indent << "NumberOfSharpLeaves: " << this->NumberOfSharpLeaves << "\n";
   os << indent << "ComputeBlendedError: " << (this->ComputeBlendedError ? "On" : "Off") << "\n";
   os << indent << "BlendedRMSError: " << this->BlendedRMSError << "\n";
   os << indent << "BlendedMaximumError: " << this->BlendedMaximumError << "\n";

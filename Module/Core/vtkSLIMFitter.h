@@ -53,6 +53,13 @@
  *    With StopAtDataResolution (default on) a cell whose ball had to grow is a leaf:
  *    its children would only refit the same points. Every node keeps its own fit, and
  *    its Error array entry is that error (input units).
+ * 5b. Sharp features (SharpFeatures, default off; with DegreePolicy ADAPTIVE): a cell whose smooth
+ * fit misses the tolerance and whose normals form two or three clusters more than SharpAngle apart
+ *    gets MPU's edge or corner function instead, a plane or quadric per cluster combined
+ *    by max (convex edges, both sides of a thin wall) or min (concave edges), when that
+ *    is more accurate (vtkSLIMFitterSharp.h, vtkSLIMSharpFunction.h,
+ *    docs/sharp-features.md). Such nodes carry the tree's `SharpKind` and
+ *    `SharpCoefficients` arrays (vtkSLIMTree).
  * 6. Optionally (ComputeBlendedError, default on) the blend of the leaves, exactly as
  *    rendered (leaves, 1.5 R, B-spline weights), is evaluated at every input point, and
  *    the RMS and largest Taubin distance are reported by GetBlendedRMSError() and
@@ -115,6 +122,8 @@
 
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkSLIMCoreModule.h" // For export macro
+
+#include <string> // for std::string
 
 class VTKSLIMCORE_EXPORT vtkSLIMFitter : public vtkPolyDataAlgorithm
 {
@@ -236,6 +245,28 @@ public:
 
   ///@{
   /**
+   * Fit sharp edges, corners and thin walls with min/max combinations of two or three
+   * functions (step 5b of the class description), with DegreePolicy ADAPTIVE only (the
+   * forced policies keep every node one plane or one quadric). Default off: the GPU
+   * mapper does not evaluate sharp nodes yet (docs/sharp-features.md); the CPU reference
+   * (vtkSLIMRayCaster), vtkSLIMImplicitFunction and the .vtp format do.
+   */
+  vtkSetMacro(SharpFeatures, bool);
+  vtkGetMacro(SharpFeatures, bool);
+  vtkBooleanMacro(SharpFeatures, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Crease angle in degrees: normals of a cell must form clusters at least this far
+   * apart for a sharp fit. Default 25.
+   */
+  vtkSetClampMacro(SharpAngle, double, 1.0, 179.0);
+  vtkGetMacro(SharpAngle, double);
+  ///@}
+
+  ///@{
+  /**
    * Evaluate the rendered blend of the leaves at every input point after the fit and
    * record its RMS and largest Taubin distance. Default on.
    */
@@ -254,10 +285,23 @@ public:
   vtkGetMacro(BlendedRMSError, double);
   vtkGetMacro(BlendedMaximumError, double);
   vtkGetMacro(BlendedUncoveredPoints, vtkIdType);
+  vtkGetMacro(BlendedPointsAboveTolerance, vtkIdType);
+  vtkGetVector3Macro(BlendedWorstPoint, double);
+  ///@}
+
+  ///@{
+  /**
+   * Where and why the blend misses the tolerance: the number of input points whose
+   * blended distance exceeds Tolerance x diagonal, the point of the largest one, and a
+   * one-line diagnosis from the leaves over it (empty before an execution).
+   */
+  const char* GetBlendedWorstPointCause() const { return this->BlendedWorstPointCause.c_str(); }
   vtkGetMacro(BoundingBoxDiagonal, double);
   vtkGetMacro(NumberOfNodes, vtkIdType);
   vtkGetMacro(NumberOfLeaves, vtkIdType);
   vtkGetMacro(NumberOfLinearLeaves, vtkIdType);
+  vtkGetMacro(NumberOfSharpNodes, vtkIdType);
+  vtkGetMacro(NumberOfSharpLeaves, vtkIdType);
   vtkGetMacro(Depth, int);
   ///@}
 
@@ -278,14 +322,21 @@ protected:
   double BoundingBoxPadding = 0.05;
   bool StopAtDataResolution = true;
   bool ComputeBlendedError = true;
+  bool SharpFeatures = false;
+  double SharpAngle = 25.0;
 
   double BlendedRMSError = 0.0;
   double BlendedMaximumError = 0.0;
   vtkIdType BlendedUncoveredPoints = 0;
+  vtkIdType BlendedPointsAboveTolerance = 0;
+  double BlendedWorstPoint[3] = { 0, 0, 0 };
+  std::string BlendedWorstPointCause;
   double BoundingBoxDiagonal = 0.0;
   vtkIdType NumberOfNodes = 0;
   vtkIdType NumberOfLeaves = 0;
   vtkIdType NumberOfLinearLeaves = 0;
+  vtkIdType NumberOfSharpNodes = 0;
+  vtkIdType NumberOfSharpLeaves = 0;
   int Depth = 0;
 
 private:

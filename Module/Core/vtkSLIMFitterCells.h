@@ -15,10 +15,10 @@
 #define vtkSLIMFitterCells_h
 
 #include "vtkSLIMFitter.h"
+#include "vtkSLIMFitterMath.h"
+#include "vtkSLIMFitterSharp.h"
 #include "vtkSLIMNode.h"
 #include "vtkSMPThreadLocal.h"
-
-#include <Eigen/Dense> // for the 10x10 and 4x4 normal equations
 
 #include <algorithm>
 #include <cstdint>
@@ -32,11 +32,6 @@ constexpr double BlendFactor = 1.5;
 constexpr double MaximumGrowth = 25.0;
 /// Cells fitted between two progress reports / abort checks.
 constexpr vtkIdType CellsPerChunk = 2048;
-
-using Matrix10 = Eigen::Matrix<double, 10, 10>;
-using Vector10 = Eigen::Matrix<double, 10, 1>;
-using Matrix4 = Eigen::Matrix<double, 4, 4>;
-using Vector4 = Eigen::Matrix<double, 4, 1>;
 
 /// One octree cell waiting to be fitted.
 struct Cell
@@ -52,6 +47,7 @@ struct CellResult
   vtkSLIMNode Node;
   bool Subdivide = false;
   bool Linear = false;
+  bool Sharp = false;         ///< an edge or corner node (vtkSLIMFitterSharp.h)
   uint8_t ChildMask = 0;      ///< octants (bit x | y<<1 | z<<2) holding points
   vtkIdType PointsInCell = 0; ///< counted only when subdivided (progress estimate)
 };
@@ -65,6 +61,8 @@ struct Scratch
   std::vector<double> Local;      ///< per point: u (3), rotated normal (3), weight
   std::vector<double> X;          ///< design rows of the values (column major, 10 columns)
   std::vector<double> T;          ///< design rows of the normal derivatives
+  SharpScratch Sharp;
+  SharpFit SharpResult;
 };
 
 /// The points sorted along the Morton curve of their finest octree cells, so that every
@@ -225,6 +223,8 @@ struct FitContext
   double Regularization = 1e-6;
   double Tolerance = 1e-3; ///< absolute (input units)
   bool StopAtDataResolution = true;
+  bool SharpFeatures = true;
+  double SharpCosAngle = 0.9; ///< cosine of the crease angle
 
   void Fit(const Cell& cell, CellResult& out, Scratch& scratch) const;
 };

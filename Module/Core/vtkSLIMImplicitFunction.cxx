@@ -264,6 +264,12 @@ void vtkSLIMImplicitFunction::EvaluateOutside(const double x[3],
   }
   const vtkSLIMBlendNode& sp = index.GetNodes()[j];
   const double y[3] = { x[0] - sp.C[0], x[1] - sp.C[1], x[2] - sp.C[2] };
+  if (sp.Sharp)
+  {
+    value = vtkSLIMSharp::EvaluateWithGradient(
+      static_cast<int>(sp.Sharp[0]), sp.A, sp.Sharp + 1, y, gradient);
+    return;
+  }
   value = vtkSLIMQuadric::Evaluate(sp.A, y);
   vtkSLIMQuadric::Gradient(sp.A, y, gradient);
 }

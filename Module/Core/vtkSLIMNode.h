@@ -19,6 +19,10 @@ struct vtkSLIMNode
   double Coefficients[10] = { 0.0 }; ///< quadric in local coordinates, see vtkSLIMQuadric.h
   vtkIdType Parent = -1;             ///< index of the parent node, -1 for a root
   double Error = 0.0;                ///< fitting error of the node (0 if unknown)
+  /// Sharp nodes (vtkSLIMSharpFunction.h): 0 for one quadric, else the kind code of
+  /// two or three quadrics combined by min/max; the second and third are in Extra.
+  int Kind = 0;
+  double Extra[20] = { 0.0 };
 };
 
 #endif

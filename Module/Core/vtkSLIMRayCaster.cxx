@@ -53,9 +53,10 @@ using NodeIndex = vtkSLIMSupportIndex::Index;
 /// A support crossed by a ray, and its node polynomial on the ray: Q0 t^2 + Q1 t + Q2.
 struct RaySupport
 {
-  double T0; ///< entry into the blend sphere
-  double T1; ///< exit
-  double Q[3];
+  double T0;      ///< entry into the blend sphere
+  double T1;      ///< exit
+  double Q[3][3]; ///< the ray polynomial of each function (sharp nodes: up to three)
+  int Count;      ///< functions of the node (1, or 2-3 for sharp nodes)
   NodeIndex Node; ///< index in vtkSLIMSupportIndex::GetNodes()
 };
 
@@ -127,7 +128,14 @@ bool IntersectRay(const vtkSLIMSupportIndex& index,
       s.T0 = t0;
       s.T1 = t1;
       s.Node = idx;
-      vtkSLIMQuadric::RayPolynomial(nodes[idx].A, oc, dir, s.Q[0], s.Q[1], s.Q[2]);
+      // A sharp node's min/max lies within the range of its functions on the ray.
+      const vtkSLIMBlendNode& node = nodes[idx];
+      s.Count = node.Sharp ? vtkSLIMSharp::Count(static_cast<int>(node.Sharp[0])) : 1;
+      for (int f = 0; f < s.Count; ++f)
+      {
+        const double* a = vtkSLIMSharp::Function(node.A, node.Sharp ? node.Sharp + 1 : nullptr, f);
+        vtkSLIMQuadric::RayPolynomial(a, oc, dir, s.Q[f][0], s.Q[f][1], s.Q[f][2]);
+      }
       ws.Supports.push_back(s);
     });
   if (ws.Supports.empty())
@@ -193,18 +201,22 @@ bool IntersectRay(const vtkSLIMSupportIndex& index,
       {
         continue;
       }
-      auto q = [&s](double t) { return (s.Q[0] * t + s.Q[1]) * t + s.Q[2]; };
-      const double qa = q(a1), qb = q(b1);
-      lo = std::min(lo, std::min(qa, qb));
-      hi = std::max(hi, std::max(qa, qb));
-      if (s.Q[0] != 0.0)
+      for (int f = 0; f < s.Count; ++f)
       {
-        const double tv = -0.5 * s.Q[1] / s.Q[0];
-        if (tv > a1 && tv < b1)
+        const double* Q = s.Q[f];
+        auto q = [Q](double t) { return (Q[0] * t + Q[1]) * t + Q[2]; };
+        const double qa = q(a1), qb = q(b1);
+        lo = std::min(lo, std::min(qa, qb));
+        hi = std::max(hi, std::max(qa, qb));
+        if (Q[0] != 0.0)
         {
-          const double qv = q(tv);
-          lo = std::min(lo, qv);
-          hi = std::max(hi, qv);
+          const double tv = -0.5 * Q[1] / Q[0];
+          if (tv > a1 && tv < b1)
+          {
+            const double qv = q(tv);
+            lo = std::min(lo, qv);
+            hi = std::max(hi, qv);
+          }
         }
       }
     }
@@ -284,7 +296,7 @@ bool IntersectRay(const vtkSLIMSupportIndex& index,
       if (s.T1 > t)
       {
         active[keep++] = active[k];
-        rMin = std::min(rMin, nodes[s.Node].R);
+        rMin = std::min(rMin, index.GetRadius(s.Node));
       }
     }
     active.resize(keep);

@@ -59,6 +59,8 @@ void vtkSLIMSupportIndex::Clear()
 {
   this->TreeIds.clear();
   this->Nodes.clear();
+  this->Radii.clear();
+  this->SharpData.clear();
   this->Classes.clear();
   this->BVH.clear();
   this->BVHItems.clear();
@@ -79,6 +81,12 @@ void vtkSLIMSupportIndex::Build(const std::vector<vtkIdType>& ids, vtkPolyData* 
   }
   vtkDataArray* radius = tree->GetPointData()->GetArray(vtkSLIMTree::RadiusArrayName());
   vtkDataArray* coeffs = tree->GetPointData()->GetArray(vtkSLIMTree::CoefficientsArrayName());
+  vtkDataArray* kinds = tree->GetPointData()->GetArray(vtkSLIMTree::SharpKindArrayName());
+  vtkDataArray* extras = tree->GetPointData()->GetArray(vtkSLIMTree::SharpCoefficientsArrayName());
+  if (!kinds || !extras)
+  {
+    kinds = extras = nullptr;
+  }
   const size_t m = ids.size();
 
   // Radius classes: blend radii within a factor 2 of each other.
@@ -107,6 +115,8 @@ void vtkSLIMSupportIndex::Build(const std::vector<vtkIdType>& ids, vtkPolyData* 
   double hi[3] = { -Infinity, -Infinity, -Infinity };
   this->TreeIds.resize(m);
   this->Nodes.resize(m);
+  this->Radii.resize(m);
+  std::vector<size_t> sharpNodes;
   for (size_t k = 0; k < m; ++k)
   {
     const size_t src = order[k];
@@ -121,12 +131,27 @@ void vtkSLIMSupportIndex::Build(const std::vector<vtkIdType>& ids, vtkPolyData* 
     p.S2 = s[src] * s[src];
     coeffs->GetTuple(id, p.A);
     p.S = s[src];
-    p.R = radius->GetComponent(id, 0);
+    this->Radii[k] = radius->GetComponent(id, 0);
+    p.Sharp = nullptr;
+    if (kinds && kinds->GetComponent(id, 0) != 0)
+    {
+      sharpNodes.push_back(k);
+      this->SharpData.push_back(kinds->GetComponent(id, 0));
+      for (int c = 0; c < vtkSLIMSharp::NumberOfExtraCoefficients; ++c)
+      {
+        this->SharpData.push_back(extras->GetComponent(id, c));
+      }
+    }
     for (int d = 0; d < 3; ++d)
     {
       lo[d] = std::min(lo[d], c[d] - p.S);
       hi[d] = std::max(hi[d], c[d] + p.S);
     }
+  }
+  // The vector is complete: point the sharp nodes at their data.
+  for (size_t j = 0; j < sharpNodes.size(); ++j)
+  {
+    this->Nodes[sharpNodes[j]].Sharp = this->SharpData.data() + 21 * j;
   }
   for (int d = 0; d < 3; ++d)
   {

@@ -48,6 +48,11 @@ public:
   using Index = std::uint32_t;
   static constexpr Index NoNode = ~Index(0);
 
+  vtkSLIMSupportIndex() = default;
+  // The sharp nodes point into SharpData: no copies.
+  vtkSLIMSupportIndex(const vtkSLIMSupportIndex&) = delete;
+  vtkSLIMSupportIndex& operator=(const vtkSLIMSupportIndex&) = delete;
+
   /**
    * Index the tree nodes `ids` (valid, at most 2^32 - 2 of them) with blend radius
    * factor * Radius; an empty list clears the index.
@@ -57,6 +62,10 @@ public:
 
   /// The indexed nodes in internal order (grouped by radius class, spatially sorted).
   const std::vector<vtkSLIMBlendNode>& GetNodes() const { return this->Nodes; }
+  /// Support radius of each internal node.
+  double GetRadius(size_t node) const { return this->Radii[node]; }
+  /// Number of sharp nodes indexed.
+  size_t GetNumberOfSharpNodes() const { return this->SharpData.size() / 21; }
   /// Tree id of each internal node.
   const std::vector<vtkIdType>& GetTreeIds() const { return this->TreeIds; }
   /// Box of the union of the blend spheres; (1, -1, ...) when empty.
@@ -166,6 +175,8 @@ private:
 
   std::vector<vtkIdType> TreeIds;
   std::vector<vtkSLIMBlendNode> Nodes;
+  std::vector<double> Radii;
+  std::vector<double> SharpData; ///< per sharp node: kind, 20 coefficients (Nodes point here)
   std::vector<GridClass> Classes;
   std::vector<BVHNode> BVH;
   std::vector<Index> BVHItems;

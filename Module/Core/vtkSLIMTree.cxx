@@ -13,6 +13,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSLIMSharpFunction.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,6 +27,50 @@ namespace
 vtkDataArray* GetArray(vtkPolyData* tree, const char* name)
 {
   return tree ? tree->GetPointData()->GetArray(name) : nullptr;
+}
+
+std::string CheckArray(vtkPolyData* tree, const char* name, int comps, vtkIdType n);
+
+// The optional sharp arrays: both or neither, sizes, valid kinds, finite coefficients.
+std::string CheckSharpArrays(vtkPolyData* tree, vtkIdType n)
+{
+  vtkDataArray* kind = GetArray(tree, vtkSLIMTree::SharpKindArrayName());
+  vtkDataArray* extra = GetArray(tree, vtkSLIMTree::SharpCoefficientsArrayName());
+  if (!kind && !extra)
+  {
+    return std::string();
+  }
+  std::string problem = CheckArray(tree, vtkSLIMTree::SharpKindArrayName(), 1, n);
+  if (problem.empty())
+  {
+    problem = CheckArray(
+      tree, vtkSLIMTree::SharpCoefficientsArrayName(), vtkSLIMSharp::NumberOfExtraCoefficients, n);
+  }
+  if (!problem.empty())
+  {
+    return problem + " (the sharp arrays come together)";
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double k = kind->GetComponent(i, 0);
+    if (!(k >= 0 && k <= 15) || k != std::floor(k) ||
+      !vtkSLIMSharp::IsValidKind(static_cast<int>(k)))
+    {
+      std::ostringstream s;
+      s << "node " << i << ": SharpKind " << k << " is not a valid kind code";
+      return s.str();
+    }
+    for (int c = 0; c < vtkSLIMSharp::NumberOfExtraCoefficients; ++c)
+    {
+      if (!std::isfinite(extra->GetComponent(i, c)))
+      {
+        std::ostringstream s;
+        s << "node " << i << ": sharp coefficient " << c << " is not finite";
+        return s.str();
+      }
+    }
+  }
+  return std::string();
 }
 
 std::string CheckArray(vtkPolyData* tree, const char* name, int comps, vtkIdType n)
@@ -100,6 +145,11 @@ std::string vtkSLIMTree::Check(vtkPolyData* tree)
     }
   }
   std::string problem = CheckArray(tree, CoefficientsArrayName(), 10, n);
+  if (!problem.empty())
+  {
+    return problem;
+  }
+  problem = CheckSharpArrays(tree, n);
   if (!problem.empty())
   {
     return problem;
@@ -492,6 +542,21 @@ vtkSmartPointer<vtkPolyData> vtkSLIMTree::FromNodes(const std::vector<vtkSLIMNod
   pd->AddArray(firstChild);
   pd->AddArray(childCount);
   pd->AddArray(error);
+  if (std::any_of(
+        nodes.begin(), nodes.end(), [](const vtkSLIMNode& node) { return node.Kind != 0; }))
+  {
+    vtkNew<vtkIntArray> kind;
+    kind->SetName(SharpKindArrayName());
+    kind->SetNumberOfTuples(n);
+    auto extra = makeDouble(SharpCoefficientsArrayName(), vtkSLIMSharp::NumberOfExtraCoefficients);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      kind->SetValue(k, nodes[order[k]].Kind);
+      extra->SetTypedTuple(k, nodes[order[k]].Extra);
+    }
+    pd->AddArray(kind);
+    pd->AddArray(extra);
+  }
   vtkNew<vtkIntArray> version;
   version->SetName(SchemaVersionArrayName());
   version->InsertNextValue(GetSchemaVersion());
@@ -515,6 +580,12 @@ std::vector<vtkSLIMNode> vtkSLIMTree::ToNodes(vtkPolyData* tree)
   vtkDataArray* coeffs = GetArray(tree, CoefficientsArrayName());
   vtkDataArray* parent = GetArray(tree, ParentArrayName());
   vtkDataArray* error = GetArray(tree, ErrorArrayName());
+  vtkDataArray* kind = GetArray(tree, SharpKindArrayName());
+  vtkDataArray* extra = GetArray(tree, SharpCoefficientsArrayName());
+  if (!kind || !extra)
+  {
+    kind = extra = nullptr;
+  }
   if (!radius || !coeffs || !parent)
   {
     return nodes;
@@ -529,8 +600,29 @@ std::vector<vtkSLIMNode> vtkSLIMTree::ToNodes(vtkPolyData* tree)
     coeffs->GetTuple(i, node.Coefficients);
     node.Parent = static_cast<vtkIdType>(parent->GetComponent(i, 0));
     node.Error = error ? error->GetComponent(i, 0) : 0.0;
+    if (kind)
+    {
+      node.Kind = static_cast<int>(kind->GetComponent(i, 0));
+      extra->GetTuple(i, node.Extra);
+    }
   }
   return nodes;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkSLIMTree::GetNumberOfSharpNodes(vtkPolyData* tree)
+{
+  vtkDataArray* kind = GetArray(tree, SharpKindArrayName());
+  if (!kind || !GetArray(tree, SharpCoefficientsArrayName()))
+  {
+    return 0;
+  }
+  vtkIdType count = 0;
+  for (vtkIdType i = 0; i < kind->GetNumberOfTuples(); ++i)
+  {
+    count += kind->GetComponent(i, 0) != 0 ? 1 : 0;
+  }
+  return count;
 }
 
 //------------------------------------------------------------------------------

@@ -20,6 +20,14 @@
  *
  * with f = a0x^2+a1y^2+a2z^2+a3xy+a4yz+a5zx+a6x+a7y+a8z+a9.
  *
+ * Optional, both or neither (sharp nodes, vtkSLIMSharpFunction.h; written only when some
+ * node is sharp):
+ *
+ * | array               | comp. | type   | meaning                                     |
+ * |---------------------|-------|--------|---------------------------------------------|
+ * | `SharpKind`         | 1     | int    | 0: one quadric; else min/max of 2 or 3       |
+ * | `SharpCoefficients` | 20    | double | the second and third quadrics (0 if unused)  |
+ *
  * Field data: `SLIMSchemaVersion` (int, currently 1) and `SLIMOriented` (int, 1 when the
  * gradients are consistently outward).
  *
@@ -60,6 +68,8 @@ public:
   static const char* FirstChildArrayName() { return "FirstChild"; }
   static const char* ChildCountArrayName() { return "ChildCount"; }
   static const char* ErrorArrayName() { return "Error"; }
+  static const char* SharpKindArrayName() { return "SharpKind"; }
+  static const char* SharpCoefficientsArrayName() { return "SharpCoefficients"; }
   static const char* SchemaVersionArrayName() { return "SLIMSchemaVersion"; }
   static const char* OrientedArrayName() { return "SLIMOriented"; }
   static int GetSchemaVersion() { return 1; }
@@ -81,6 +91,8 @@ public:
   static vtkIdType GetNumberOfRoots(vtkPolyData* tree);
   static int GetMaximumLevel(vtkPolyData* tree);
   static bool IsOriented(vtkPolyData* tree);
+  /** Number of sharp nodes (SharpKind != 0); 0 without the sharp arrays. */
+  static vtkIdType GetNumberOfSharpNodes(vtkPolyData* tree);
   ///@}
 
   /** Ids of the leaves (nodes without children), in id order. */

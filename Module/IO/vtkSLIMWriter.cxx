@@ -445,6 +445,17 @@ void vtkSLIMWriter::WriteData()
     return;
   }
   const vtkIdType n = tree->GetNumberOfPoints();
+  const vtkIdType sharp = vtkSLIMTree::GetNumberOfSharpNodes(tree);
+  if (format != FORMAT_VTP && sharp > 0)
+  {
+    // The authors' formats hold one polynomial per ball: writing only the first function
+    // of an edge or corner node would lose its crease silently.
+    this->Fail("the tree has " + std::to_string(sharp) + " sharp nodes (edge and corner " +
+        "functions), which ." + (format == FORMAT_SLIM2T ? "slim2t" : "slim2") +
+        " cannot hold: write .vtp instead; nothing written",
+      vtkErrorCode::UnknownError);
+    return;
+  }
   if (format == FORMAT_SLIM2T && n > GetMaximumSlim2tNodes())
   {
     this->Fail("the tree has " + std::to_string(n) +

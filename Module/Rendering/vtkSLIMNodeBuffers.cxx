@@ -122,6 +122,16 @@ bool vtkSLIMNodeBuffers::Build(vtkPolyData* tree,
     error = why.str();
     return false;
   }
+  if (const vtkIdType sharp = vtkSLIMTree::GetNumberOfSharpNodes(tree))
+  {
+    // Sharp nodes (docs/sharp-features.md): drawing their first function only would show
+    // wrong creases without a word.
+    why << "The tree has " << sharp
+        << " sharp nodes (edge and corner functions), which the GPU mapper does not evaluate "
+           "yet: render it with the CPU reference (vtkSLIMRayCaster, slim render --reference).";
+    error = why.str();
+    return false;
+  }
   if (n > (vtkIdType(1) << 24))
   {
     // Node ids travel as floats through pass 1.

@@ -47,6 +47,8 @@ struct FitOptions
   std::string Degree = "adaptive";
   int Threads = 0;
   bool Quiet = false;
+  bool Sharp = false;
+  double SharpAngle = 25.0;
 };
 
 /// A progress bar on stderr, redrawn when the percentage changes.
@@ -181,6 +183,8 @@ int Fit(const FitOptions& opt)
   fitter->SetMinimumPoints(opt.MinimumPoints);
   fitter->SetSupportFactor(opt.SupportFactor);
   fitter->SetDegreePolicy(policy);
+  fitter->SetSharpFeatures(opt.Sharp);
+  fitter->SetSharpAngle(opt.SharpAngle);
   vtkNew<slim::MessageCatcher> messages;
   messages->Watch(fitter);
   vtkNew<ProgressBar> progress;
@@ -211,7 +215,12 @@ int Fit(const FitOptions& opt)
     << " points, normals: " << normalsFrom << ")\n";
   s << "nodes:      " << fitter->GetNumberOfNodes() << "\n";
   s << "leaves:     " << fitter->GetNumberOfLeaves() << " (" << fitter->GetNumberOfLinearLeaves()
-    << " linear)\n";
+    << " linear";
+  if (opt.Sharp)
+  {
+    s << ", " << fitter->GetNumberOfSharpLeaves() << " sharp";
+  }
+  s << ")\n";
   s << "depth:      " << fitter->GetDepth() << "\n";
   s << "tolerance:  " << opt.Tolerance << " x diagonal " << diag << " = " << opt.Tolerance * diag
     << "\n";
@@ -226,6 +235,15 @@ int Fit(const FitOptions& opt)
   s << "seconds:    " << seconds << " (" << vtkSMPTools::GetBackend() << ", "
     << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads)\n";
   s << "written:    " << opt.Output << "\n";
+  if (fitter->GetBlendedPointsAboveTolerance() > 0)
+  {
+    const double* w = fitter->GetBlendedWorstPoint();
+    s << "above tolerance: " << fitter->GetBlendedPointsAboveTolerance() << " points ("
+      << 100.0 * static_cast<double>(fitter->GetBlendedPointsAboveTolerance()) /
+        static_cast<double>(cloud->GetNumberOfPoints())
+      << "%), the worst at (" << w[0] << ", " << w[1] << ", " << w[2] << "), "
+      << fitter->GetBlendedWorstPointCause() << "\n";
+  }
   std::cout << s.str();
   return 0;
 }
@@ -270,5 +288,16 @@ slim::Command slim::AddFitCommand(CLI::App& app)
     ->check(slim::IntegerRange(0, 1024))
     ->capture_default_str();
   sub->add_flag("-q,--quiet", opt->Quiet, "No progress bar");
+  sub->add_flag("--sharp",
+    opt->Sharp,
+    "Sharp nodes: edge and corner functions (min/max of 2 or 3 functions) at creases and "
+    "thin walls; rendered by the CPU reference and the implicit function, written to .vtp "
+    "only (docs/sharp-features.md)");
+  sub
+    ->add_option("--sharp-angle",
+      opt->SharpAngle,
+      "Crease angle in degrees between the normal clusters of a sharp node")
+    ->check(slim::Range(1.0, 179.0))
+    ->capture_default_str();
   return [opt]() { return Fit(*opt); };
 }

@@ -27,5 +27,6 @@ slim_add_tests_cxx(vtkSLIMCoreFitterCxxTests fitter_tests
   TestSLIMFitterDegree.cxx
   TestSLIMFitterScans.cxx
   TestSLIMFitterShapes.cxx
+  TestSLIMFitterSharp.cxx
   TestSLIMFitterThreads.cxx)
 slim_test_cxx_executable(vtkSLIMCoreFitterCxxTests fitter_tests)

@@ -5,6 +5,7 @@ slim_add_tests_cxx(vtkSLIMIOCxxTests tests
   NO_DATA NO_VALID
   TestSLIMReader.cxx
   TestSLIMReaderBadInput.cxx
+  TestSLIMSharpIO.cxx
   TestSLIMWriter.cxx)
 slim_test_cxx_executable(vtkSLIMIOCxxTests tests)
 
@@ -16,6 +17,7 @@ slim_add_tests_cxx(vtkSLIMIOPointCloudCxxTests point_cloud_tests
   TestSLIMPointCloudReader.cxx
   TestSLIMPointCloudReaderBadInput.cxx
   TestSLIMPointCloudReaderModels.cxx
+  TestSLIMFitterSharpModels.cxx
   TestSLIMPointCloudReaderPolicy.cxx)
 slim_test_cxx_executable(vtkSLIMIOPointCloudCxxTests point_cloud_tests)
 

@@ -1,0 +1,394 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkSLIMFitterSharp.h"
+
+#include "vtkSLIMFitterMath.h"
+#include "vtkSLIMSharpFunction.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace slimfit
+{
+namespace
+{
+constexpr int MaximumClusters = 3;
+constexpr int LloydIterations = 6;
+constexpr vtkIdType ClusterSample = 1024;
+
+inline double Dot(const double* a, const double* b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+inline bool Normalize(double v[3])
+{
+  const double len = std::sqrt(Dot(v, v));
+  if (!(len > 1e-300))
+  {
+    return false;
+  }
+  v[0] /= len;
+  v[1] /= len;
+  v[2] /= len;
+  return true;
+}
+
+/// Index of the row whose normal has the smallest largest cosine to the centres.
+vtkIdType Farthest(const double* local,
+  vtkIdType used,
+  const double (*centres)[3],
+  int count,
+  double& bestCosine)
+{
+  vtkIdType best = -1;
+  bestCosine = 2.0;
+  const vtkIdType stride = std::max<vtkIdType>(1, (used + ClusterSample - 1) / ClusterSample);
+  for (vtkIdType k = 0; k < used; k += stride)
+  {
+    const double* n = local + 7 * k + 3;
+    double cosine = -2.0;
+    for (int j = 0; j < count; ++j)
+    {
+      cosine = std::max(cosine, Dot(n, centres[j]));
+    }
+    if (cosine < bestCosine)
+    {
+      bestCosine = cosine;
+      best = k;
+    }
+  }
+  return best;
+}
+
+/// Lloyd iterations of spherical k-means; returns the weighted count of each cluster's
+/// points in `counts`.
+void Lloyd(const double* local,
+  vtkIdType used,
+  int count,
+  double (*centres)[3],
+  std::vector<int>& label,
+  int counts[MaximumClusters])
+{
+  label.assign(static_cast<size_t>(used), 0);
+  // The iterations on an even subset of at most ClusterSample rows (coarse cells hold
+  // many thousands), then one assignment of every row.
+  const vtkIdType stride = std::max<vtkIdType>(1, (used + ClusterSample - 1) / ClusterSample);
+  for (int iteration = 0; iteration <= LloydIterations; ++iteration)
+  {
+    const bool last = iteration == LloydIterations;
+    const vtkIdType step = last ? 1 : stride;
+    bool changed = iteration == 0;
+    double sums[MaximumClusters][3] = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } };
+    std::fill(counts, counts + MaximumClusters, 0);
+    for (vtkIdType k = 0; k < used; k += step)
+    {
+      const double* l = local + 7 * k;
+      int best = 0;
+      double bestCosine = -2.0;
+      for (int j = 0; j < count; ++j)
+      {
+        const double cosine = Dot(l + 3, centres[j]);
+        if (cosine > bestCosine)
+        {
+          bestCosine = cosine;
+          best = j;
+        }
+      }
+      changed = changed || label[k] != best;
+      label[k] = best;
+      ++counts[best];
+      for (int i = 0; i < 3; ++i)
+      {
+        sums[best][i] += l[6] * l[3 + i];
+      }
+    }
+    if (last)
+    {
+      break;
+    }
+    for (int j = 0; j < count; ++j)
+    {
+      if (Normalize(sums[j]))
+      {
+        std::copy(sums[j], sums[j] + 3, centres[j]);
+      }
+    }
+    if (!changed)
+    {
+      iteration = LloydIterations - 1; // converged: the final assignment
+    }
+  }
+}
+
+/// The fitter's objective over the rows of cluster `j`, as a plane and, when the plane
+/// misses the tolerance, a quadric without a second sheet; the better one in `q`.
+bool FitCluster(const double* local,
+  vtkIdType used,
+  const std::vector<int>& label,
+  int j,
+  const double centre[3],
+  int clusterSize,
+  const SharpParameters& p,
+  double q[10],
+  bool& quadric)
+{
+  const vtkIdType stride =
+    std::max<vtkIdType>(1, (clusterSize + p.MaximumFitPoints - 1) / p.MaximumFitPoints);
+  Matrix10 m = Matrix10::Zero();
+  Vector10 v = Vector10::Zero();
+  Vector10 moments = Vector10::Zero();
+  double weightSum = 0;
+  vtkIdType seen = 0;
+  for (vtkIdType k = 0; k < used; ++k)
+  {
+    if (label[k] != j || (seen++ % stride) != 0)
+    {
+      continue;
+    }
+    const double* l = local + 7 * k;
+    const double* u = l;
+    const double* nl = l + 3;
+    const double w = l[6] * static_cast<double>(stride);
+    // A normal beyond the crease angle from its cluster (an averaged vertex normal on
+    // the crease) keeps only its position.
+    const bool normal = Dot(nl, centre) >= p.CosAngle;
+    Vector10 mono;
+    mono << u[0] * u[0], u[1] * u[1], u[2] * u[2], u[0] * u[1], u[1] * u[2], u[2] * u[0], u[0],
+      u[1], u[2], 1.0;
+    m.noalias() += w * mono * mono.transpose();
+    if (normal)
+    {
+      Vector10 t;
+      t << 2 * u[0] * nl[0], 2 * u[1] * nl[1], 2 * u[2] * nl[2], u[1] * nl[0] + u[0] * nl[1],
+        u[2] * nl[1] + u[1] * nl[2], u[2] * nl[0] + u[0] * nl[2], nl[0], nl[1], nl[2], 0.0;
+      m.noalias() -= (w * p.Lambda) * t * t.transpose();
+      moments += (w * p.Lambda) * mono;
+      v += w * t;
+      weightSum += w;
+    }
+  }
+  if (!(weightSum > 0))
+  {
+    return false;
+  }
+  AddGradientGram(moments, 1.0, m);
+
+  // The cluster's own error (its points in the support ball).
+  auto clusterError = [&](const double* poly)
+  {
+    MaxTaubin worst;
+    for (vtkIdType k = 0; k < used; ++k)
+    {
+      const double* l = local + 7 * k;
+      if (label[k] != j || l[6] < p.ErrorWeight)
+      {
+        continue;
+      }
+      double g[3];
+      vtkSLIMQuadric::Gradient(poly, l, g);
+      if (!worst.Add(vtkSLIMQuadric::Evaluate(poly, l), g, l + 3))
+      {
+        break;
+      }
+    }
+    return worst.Get(p.Scale, p.Cap);
+  };
+
+  double linear[10] = { 0 };
+  double linearError = p.Cap;
+  {
+    const Matrix4 ml = m.block<4, 4>(6, 6);
+    const Vector4 vl = v.segment<4>(6);
+    Vector4 solution;
+    if (SolveConstrained(ml, vl, weightSum, solution))
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        linear[6 + i] = solution(i);
+      }
+      linearError = clusterError(linear);
+    }
+  }
+  quadric = false;
+  std::copy(linear, linear + 10, q);
+  if (linearError <= p.Tolerance || clusterSize < 10)
+  {
+    return linearError < p.Cap;
+  }
+  const double ridge = p.Ridge * weightSum;
+  for (int i = 0; i < 6; ++i)
+  {
+    m(i, i) += (i < 3 ? 1.0 : 0.5) * ridge;
+  }
+  Vector10 solution;
+  if (SolveConstrained(m, v, weightSum, solution))
+  {
+    double full[10];
+    for (int i = 0; i < 10; ++i)
+    {
+      full[i] = solution(i);
+    }
+    // The second-sheet test looks along the cluster's normal: its frame.
+    double e[3][3];
+    FrameFromNormal(centre, e);
+    const double transposed[3][3] = {
+      { e[0][0], e[1][0], e[2][0] }, { e[0][1], e[1][1], e[2][1] }, { e[0][2], e[1][2], e[2][2] }
+    };
+    double inFrame[10];
+    TransformQuadric(full, transposed, 1.0, true, inFrame);
+    if (!HasSecondSheet(inFrame, p.Rho) && clusterError(full) < linearError)
+    {
+      std::copy(full, full + 10, q);
+      quadric = true;
+    }
+  }
+  return linearError < p.Cap || quadric;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool FitSharp(const double* local,
+  vtkIdType used,
+  const SharpParameters& p,
+  SharpScratch& scratch,
+  SharpFit& out)
+{
+  if (used < 2 * p.MinimumClusterPoints)
+  {
+    return false;
+  }
+  // Seeds: the normal farthest from the mean, then the one farthest from it.
+  double centres[MaximumClusters][3];
+  {
+    double mean[3] = { 0, 0, 0 };
+    for (vtkIdType k = 0; k < used; ++k)
+    {
+      const double* l = local + 7 * k;
+      for (int i = 0; i < 3; ++i)
+      {
+        mean[i] += l[6] * l[3 + i];
+      }
+    }
+    if (!Normalize(mean))
+    {
+      std::copy(local + 3, local + 6, mean);
+    }
+    double cosine;
+    const vtkIdType a = Farthest(local, used, &mean, 1, cosine);
+    std::copy(local + 7 * a + 3, local + 7 * a + 6, centres[0]);
+    const vtkIdType b = Farthest(local, used, centres, 1, cosine);
+    if (!(cosine < p.CosAngle))
+    {
+      return false; // one smooth sheet of normals
+    }
+    std::copy(local + 7 * b + 3, local + 7 * b + 6, centres[1]);
+  }
+  std::vector<int>& label = scratch.Label;
+  int counts[MaximumClusters] = { 0, 0, 0 };
+  int count = 2;
+  Lloyd(local, used, count, centres, label, counts);
+  {
+    double cosine;
+    const vtkIdType c = Farthest(local, used, centres, 2, cosine);
+    if (cosine < p.CosAngle)
+    {
+      double saved[2][3];
+      std::copy(&centres[0][0], &centres[0][0] + 6, &saved[0][0]);
+      std::copy(local + 7 * c + 3, local + 7 * c + 6, centres[2]);
+      count = 3;
+      Lloyd(local, used, count, centres, label, counts);
+      if (*std::min_element(counts, counts + 3) < p.MinimumClusterPoints)
+      {
+        // The third cluster is too small to fit: back to an edge.
+        std::copy(&saved[0][0], &saved[0][0] + 6, &centres[0][0]);
+        count = 2;
+        Lloyd(local, used, count, centres, label, counts);
+      }
+    }
+  }
+  if (std::min(counts[0], counts[1]) < p.MinimumClusterPoints ||
+    !(Dot(centres[0], centres[1]) < p.CosAngle))
+  {
+    return false;
+  }
+
+  // One function per cluster.
+  double q[MaximumClusters][10];
+  out.Quadrics = 0;
+  for (int j = 0; j < count; ++j)
+  {
+    bool quadric = false;
+    if (!FitCluster(local, used, label, j, centres[j], counts[j], p, q[j], quadric))
+    {
+      return false;
+    }
+    out.Quadrics += quadric ? 1 : 0;
+  }
+
+  // Operators: max where each cluster lies inside the other's function.
+  double inside[MaximumClusters][MaximumClusters] = { { 0 } }; // mean f_i over cluster j
+  double weights[MaximumClusters] = { 0, 0, 0 };
+  for (vtkIdType k = 0; k < used; ++k)
+  {
+    const double* l = local + 7 * k;
+    const int j = label[k];
+    weights[j] += l[6];
+    for (int i = 0; i < count; ++i)
+    {
+      inside[i][j] += l[6] * vtkSLIMQuadric::Evaluate(q[i], l);
+    }
+  }
+  auto isMax = [&](int a, int b)
+  { return inside[a][b] / weights[b] + inside[b][a] / weights[a] < 0.0; };
+  int order[3] = { 0, 1, 2 };
+  bool first = isMax(0, 1);
+  bool third = first;
+  if (count == 3)
+  {
+    const bool ops[3] = { isMax(0, 1), isMax(0, 2), isMax(1, 2) };
+    if (ops[0] == ops[1] && ops[1] == ops[2])
+    {
+      third = first;
+    }
+    else
+    {
+      // The pair whose operator differs is the inner one.
+      const int odd = ops[1] == ops[2] ? 0 : (ops[0] == ops[2] ? 1 : 2);
+      static const int pairs[3][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 2, 0 } };
+      std::copy(pairs[odd], pairs[odd] + 3, order);
+      first = ops[odd];
+      third = !first;
+    }
+  }
+  out.Kind = vtkSLIMSharp::MakeKind(count, first, third);
+  for (int j = 0; j < count; ++j)
+  {
+    std::copy(q[order[j]], q[order[j]] + 10, out.Q[j]);
+  }
+  for (int j = count; j < MaximumClusters; ++j)
+  {
+    std::fill(out.Q[j], out.Q[j] + 10, 0.0);
+  }
+
+  // The error of the combination over the support ball.
+  MaxTaubin worst;
+  const double reject2 = (p.Reject / p.Scale) * (p.Reject / p.Scale);
+  for (vtkIdType k = 0; k < used; ++k)
+  {
+    const double* l = local + 7 * k;
+    if (l[6] < p.ErrorWeight)
+    {
+      continue;
+    }
+    double g[3];
+    const double value = vtkSLIMSharp::EvaluateWithGradient(out.Kind, out.Q[0], out.Q[1], l, g);
+    if (!worst.Add(value, g, l + 3) || worst.Ratio2 >= reject2)
+    {
+      break;
+    }
+  }
+  out.Error = worst.Get(p.Scale, p.Cap);
+  return out.Error < p.Reject;
+}
+} // namespace slimfit
