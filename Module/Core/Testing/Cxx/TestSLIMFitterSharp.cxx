@@ -5,15 +5,19 @@
 // thin slab (both sides of a wall inside one support: two sheets). Fresh samples of the
 // exact faces near the edges are measured against vtkSLIMImplicitFunction's blend (the
 // Taubin distance |F| / |grad F|), with sharp nodes and without them; the slab's sheets
-// are found as sign changes of F along lines across it.
+// are found as sign changes of F along lines across it; the CPU reference's image of the
+// sharp cube must lie on the true cube with face normals only (crisp creases).
 #include "vtkSLIMFitter.h"
 #include "vtkSLIMImplicitFunction.h"
+#include "vtkSLIMRayCaster.h"
 #include "vtkSLIMSharpFunction.h"
 #include "vtkSLIMTree.h"
 
 #include "slimTestUtilities.h"
 
+#include "vtkCamera.h"
 #include "vtkDoubleArray.h"
+#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -306,6 +310,67 @@ void CheckThinSlab()
   Expect(worst <= 2 * tolerance * fit.Diagonal, "thin slab: sheets within 2x the tolerance");
 }
 
+/// The CPU reference (vtkSLIMRayCaster) on the sharp cube: every hit on the true cube,
+/// every normal one of the six face normals (crisp creases: no rounded band), no pixel
+/// outside the cube's silhouette (no spurious surface).
+void CheckCubeImage()
+{
+  const std::vector<Box> boxes = { Box{ { -1, -1, -1 }, { 1, 1, 1 } } };
+  auto cloud = ToCloud(SampleUnion(boxes, 0.02, 0.005, 1));
+  const Fit fit = RunFit(cloud, 1e-3, true);
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(4, 3, 5);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetViewAngle(30);
+  camera->SetClippingRange(1, 20);
+  vtkNew<vtkSLIMRayCaster> caster;
+  caster->SetInputData(fit.Tree);
+  caster->SetCamera(camera);
+  caster->SetImageSize(96, 96);
+  caster->Update();
+  vtkImageData* image = caster->GetOutput();
+  vtkDataArray* position = image->GetPointData()->GetArray("Position");
+  vtkDataArray* normal = image->GetPointData()->GetArray("Normal");
+  vtkDataArray* mask = image->GetPointData()->GetArray("Mask");
+  vtkIdType hits = 0, off = 0, tilted = 0;
+  double worst = 0, worstCosine = 1;
+  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
+  {
+    if (mask->GetComponent(i, 0) == 0)
+    {
+      continue;
+    }
+    ++hits;
+    double p[3], n[3];
+    position->GetTuple(i, p);
+    normal->GetTuple(i, n);
+    // Distance to the cube's surface (inside points: to the nearest face).
+    double outside = 0, inside = 1e300;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double e = std::abs(p[k]) - 1.0;
+      outside += e > 0 ? e * e : 0.0;
+      inside = std::min(inside, -e);
+    }
+    const double d = outside > 0 ? std::sqrt(outside) : inside;
+    worst = std::max(worst, d);
+    off += d > 1e-3 * fit.Diagonal ? 1 : 0;
+    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    const double cosine =
+      std::max(std::abs(n[0]), std::max(std::abs(n[1]), std::abs(n[2]))) / std::max(len, 1e-300);
+    worstCosine = std::min(worstCosine, cosine);
+    tilted += cosine < std::cos(3.0 * 3.14159265358979 / 180.0) ? 1 : 0;
+  }
+  std::cout << "cube image (CPU reference, 96x96): " << hits << " hits, worst distance "
+            << worst / fit.Diagonal << " x diag, " << off << " beyond the tolerance, " << tilted
+            << " normals more than 3 degrees off a face normal (smallest cosine " << worstCosine
+            << ")\n";
+  Expect(hits > 2000, "cube image: the cube is hit");
+  Expect(off == 0, "cube image: every hit on the true cube");
+  Expect(tilted == 0, "cube image: crisp creases (every normal a face normal)");
+}
+
 /// The kernels of vtkSLIMSharpFunction.h: kinds, combination, ray roots.
 void CheckKernels()
 {
@@ -347,5 +412,6 @@ int TestSLIMFitterSharp(int, char*[])
   CheckCreases(
     "L block", { Box{ { -1, -1, -1 }, { 1, 0, 1 } }, Box{ { -1, -1, -1 }, { 0, 1, 1 } } }, true);
   CheckThinSlab();
+  CheckCubeImage();
   return slimtest::ExitCode();
 }
