@@ -523,3 +523,25 @@ set_tests_properties(SLIM::Cli-RenderImageType-jpg SLIM::Cli-RenderImageType-JPE
   LABELS "cli" PASS_REGULAR_EXPRESSION "^ ff d8 ff [0-9a-f][0-9a-f]\n$")
 set_tests_properties(SLIM::Cli-RenderImageType-png PROPERTIES
   LABELS "cli" PASS_REGULAR_EXPRESSION "^ 89 50 4e 47\n$")
+
+# Sharp nodes (docs/sharp-features.md) on the shared fandisk: `fit --sharp` makes them and
+# says where the tolerance is missed; the authors' formats and the GPU mapper refuse them
+# with a message (exit 1), nothing written.
+set(slim_fandisk "${SLIM_SHARED_DIR}/data/models/fandisk.obj")
+if (EXISTS "${slim_fandisk}")
+  add_test(NAME SLIM::Cli-FitSharpFandisk
+    COMMAND "$<TARGET_FILE:slim>" fit --sharp -q "${slim_fandisk}" -o "${fit_out}/fandisk-sharp.vtp")
+  set_tests_properties(SLIM::Cli-FitSharpFandisk PROPERTIES LABELS "cli"
+    FIXTURES_SETUP slim_fit_sharp
+    PASS_REGULAR_EXPRESSION "leaves: +[0-9]+ \\([0-9]+ linear, [1-9][0-9]* sharp\\)\n.*written: [^\n]*\nabove tolerance: [0-9]+ points [^\n]*, the worst at \\([^\n]*\\), under [0-9]+ leaves")
+  add_test(NAME SLIM::Cli-ConvertSharpToSlim2tRefused
+    COMMAND "$<TARGET_FILE:slim>" convert "${fit_out}/fandisk-sharp.vtp" "${fit_out}/never-sharp.slim2t")
+  add_test(NAME SLIM::Cli-RenderSharpRefused
+    COMMAND "$<TARGET_FILE:slim>" render --size 32x32 "${fit_out}/fandisk-sharp.vtp" -o "${fit_out}/never-sharp.png")
+  set_tests_properties(SLIM::Cli-ConvertSharpToSlim2tRefused PROPERTIES LABELS "cli"
+    FIXTURES_REQUIRED slim_fit_sharp
+    PASS_REGULAR_EXPRESSION "slim: [^\n]*never-sharp.slim2t: the tree has [0-9]+ sharp nodes [^\n]*write .vtp instead; nothing written")
+  set_tests_properties(SLIM::Cli-RenderSharpRefused PROPERTIES LABELS "cli;egl"
+    FIXTURES_REQUIRED slim_fit_sharp ENVIRONMENT "SLIM_GL_BACKEND=egl;DISPLAY="
+    PASS_REGULAR_EXPRESSION "slim: The tree has [0-9]+ sharp nodes [^\n]*GPU mapper does not evaluate yet: render it with the CPU reference")
+endif ()
