@@ -93,6 +93,19 @@ install(FILES "${CMAKE_BINARY_DIR}/SLIMConfig.cmake" "${CMAKE_BINARY_DIR}/SLIMCo
 
 add_subdirectory(Utilities/SlimTool)
 add_subdirectory(Utilities/Benchmarks)
+
+# SLIM Studio (issue #13): SLIM::Qt (Module/Qt) and the slim-studio application, built
+# where Qt5 and VTK's Qt support are installed (Module/Qt/CMakeLists.txt says what lacks).
+option(SLIM_BUILD_STUDIO "Build SLIM::Qt and the slim-studio desktop application" ON)
+if (SLIM_BUILD_STUDIO)
+  # Here, not in Module/Qt: VTK's imported VTK::GUISupportQt (defined in this directory)
+  # names Qt5::OpenGL, which must be visible where VTK's targets live.
+  find_package(Qt5 5.15 QUIET COMPONENTS Widgets OpenGL Test)
+  add_subdirectory(Module/Qt)
+  if (TARGET SLIM::Qt)
+    add_subdirectory(Utilities/SlimStudio)
+  endif ()
+endif ()
 if (BUILD_TESTING)
   add_subdirectory(Testing)
   set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")

@@ -18,6 +18,8 @@ cd "$(dirname "$0")/.."
 #   xvfb xauth                                      the x11 tests (xvfb-run)
 #   python3-numpy                                   the Python tests and examples
 #   clang-format                                    the format check (SLIM::Format)
+#   qtbase5-dev libqt5opengl5-dev libvtk9-qt-dev    SLIM::Qt and slim-studio (Qt5 widgets,
+#                                                   QVTKOpenGLNativeWidget), their QtTests
 # OpenMesh is not installed: its IO failed the fuzz corpus (docs/dependencies.md).
 packages="
   build-essential cmake ninja-build pkg-config
@@ -28,6 +30,7 @@ packages="
   xvfb xauth
   python3-numpy
   clang-format
+  qtbase5-dev libqt5opengl5-dev libvtk9-qt-dev
 "
 
 missing=""

@@ -1,0 +1,150 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "SlimQtInfoPanel.h"
+
+#include "vtkPointData.h"
+#include "vtkSLIMTree.h"
+
+#include <QCheckBox>
+#include <QFileInfo>
+#include <QGroupBox>
+#include <QLabel>
+#include <QScrollArea>
+#include <QVBoxLayout>
+
+namespace slimqt
+{
+namespace
+{
+QLabel* AddGroup(QVBoxLayout* layout, const QString& title, QWidget* parent)
+{
+  auto* group = new QGroupBox(title, parent);
+  auto* inner = new QVBoxLayout(group);
+  auto* label = new QLabel(group);
+  label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  label->setWordWrap(false);
+  label->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  inner->addWidget(label);
+  layout->addWidget(group);
+  return label;
+}
+} // namespace
+
+InfoPanel::InfoPanel(QWidget* parent)
+  : QWidget(parent)
+{
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(0, 0, 0, 0);
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  auto* body = new QWidget(scroll);
+  scroll->setWidget(body);
+  outer->addWidget(scroll);
+  auto* layout = new QVBoxLayout(body);
+  layout->setContentsMargins(2, 2, 2, 2);
+  this->Item = AddGroup(layout, tr("Data"), this);
+  this->Stats = AddGroup(layout, tr("Frame"), this);
+  this->MeasurePasses = new QCheckBox(tr("Time each pass (waits for the GPU)"), this);
+  layout->addWidget(this->MeasurePasses);
+  this->PickLabel = AddGroup(layout, tr("Pick"), this);
+  this->PickLabel->setText(tr("View > Pick (P), then click a surface."));
+  layout->addStretch(1);
+  this->SetItem(nullptr);
+}
+
+void InfoPanel::SetItem(PipelineItem* item)
+{
+  if (!item)
+  {
+    this->Item->setText(tr("Nothing selected."));
+    return;
+  }
+  QStringList lines;
+  lines << tr("%1 (%2)").arg(item->Name, KindName(item->Kind));
+  if (!item->FileName.isEmpty())
+  {
+    lines << tr("file: %1").arg(QFileInfo(item->FileName).fileName());
+    this->Item->setToolTip(item->FileName);
+  }
+  vtkPolyData* data = item->Output;
+  if (!data)
+  {
+    lines << tr("not applied yet: press Apply");
+    this->Item->setText(lines.join('\n'));
+    return;
+  }
+  if (item->IsTree())
+  {
+    lines << tr("nodes: %1").arg(vtkSLIMTree::GetNumberOfNodes(data));
+    lines << tr("leaves: %1").arg(vtkSLIMTree::GetNumberOfLeaves(data));
+    lines << tr("levels: %1").arg(vtkSLIMTree::GetMaximumLevel(data) + 1);
+    lines << tr("oriented: %1").arg(vtkSLIMTree::IsOriented(data) ? tr("yes") : tr("no"));
+  }
+  else
+  {
+    lines << tr("points: %1").arg(data->GetNumberOfPoints());
+    lines << tr("faces: %1").arg(data->GetNumberOfPolys());
+  }
+  double b[6];
+  data->GetBounds(b);
+  lines << tr("bounds: [%1, %2] x [%3, %4] x [%5, %6]")
+             .arg(b[0], 0, 'g', 4)
+             .arg(b[1], 0, 'g', 4)
+             .arg(b[2], 0, 'g', 4)
+             .arg(b[3], 0, 'g', 4)
+             .arg(b[4], 0, 'g', 4)
+             .arg(b[5], 0, 'g', 4);
+  lines << tr("memory: %1 MiB").arg(data->GetActualMemorySize() / 1024.0, 0, 'f', 2);
+  QStringList arrays;
+  for (int i = 0; i < data->GetPointData()->GetNumberOfArrays(); ++i)
+  {
+    if (const char* name = data->GetPointData()->GetArrayName(i))
+    {
+      arrays << QString::fromUtf8(name);
+    }
+  }
+  lines << tr("arrays: %1").arg(arrays.join(", "));
+  this->Item->setText(lines.join('\n'));
+}
+
+void InfoPanel::ShowStats(const FrameStats& s)
+{
+  QStringList lines;
+  lines << tr("nodes drawn: %1, culled: %2").arg(s.DrawnNodes).arg(s.CulledNodes);
+  const double fps = s.FrameSeconds > 0 ? 1.0 / s.FrameSeconds : 0.0;
+  lines << tr("frame: %1 ms (%2 fps)").arg(s.FrameSeconds * 1000.0, 0, 'f', 1).arg(fps, 0, 'f', 1);
+  if (s.PixelThreshold > 0)
+  {
+    lines << tr("pixel threshold used: %1").arg(s.PixelThreshold, 0, 'g', 3);
+  }
+  if (s.PassMs[0] >= 0)
+  {
+    lines << tr("passes: hit %1 ms, blend %2 ms, resolve %3 ms")
+               .arg(s.PassMs[0], 0, 'f', 2)
+               .arg(s.PassMs[1], 0, 'f', 2)
+               .arg(s.PassMs[2], 0, 'f', 2);
+  }
+  this->Stats->setText(lines.join('\n'));
+}
+
+void InfoPanel::ShowPick(const PickResult& pick)
+{
+  this->PickLabel->setText(pick.Text);
+}
+
+QString InfoPanel::ItemText() const
+{
+  return this->Item->text();
+}
+
+QString InfoPanel::StatsText() const
+{
+  return this->Stats->text();
+}
+
+QString InfoPanel::PickText() const
+{
+  return this->PickLabel->text();
+}
+} // namespace slimqt

@@ -1,0 +1,118 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file SlimQtPipeline.h
+ * @brief The pipeline: sources (opened files) and filters (Fit SLIM), a tree model for the
+ * pipeline browser (name, eye toggle as the check state, rename by editing).
+ *
+ * Each item holds its output (a vtkPolyData: a SLIM tree, a mesh or a point cloud), its
+ * applied display settings and, for filters, its applied parameters. Views listen to
+ * itemChanged/itemAdded/itemRemoved and keep one representation per item.
+ */
+#ifndef SlimQtPipeline_h
+#define SlimQtPipeline_h
+
+#include "SlimQtSettings.h"
+#include "slimQtExport.h"
+
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <QAbstractItemModel>
+#include <QString>
+
+#include <memory>
+#include <vector>
+
+namespace slimqt
+{
+enum class ItemKind
+{
+  Tree,       ///< a SLIM tree (vtkSLIMTree schema), drawn by vtkSLIMMapper
+  Mesh,       ///< polygons, drawn by vtkPolyDataMapper
+  PointCloud, ///< vertices only, drawn by vtkPolyDataMapper
+  FitFilter,  ///< vtkSLIMFitter on its parent's output (a tree once applied)
+  Polygonize  ///< a triangle mesh of its parent tree
+};
+
+/** One source or filter. */
+struct SLIMQT_EXPORT PipelineItem
+{
+  int Id = 0;
+  QString Name;
+  ItemKind Kind = ItemKind::Tree;
+  QString FileName; ///< sources read from a file
+  vtkSmartPointer<vtkPolyData> Output;
+  bool Visible = true;
+  DisplaySettings Display;
+  FitSettings Fit;
+  PipelineItem* Parent = nullptr;
+  std::vector<std::unique_ptr<PipelineItem>> Children;
+
+  /** Whether its output is a SLIM tree (drawn with vtkSLIMMapper). */
+  bool IsTree() const;
+  /** Whether the filter has been applied at least once (sources: always). */
+  bool HasOutput() const { return this->Output != nullptr; }
+};
+
+QString SLIMQT_EXPORT KindName(ItemKind kind);
+
+class SLIMQT_EXPORT Pipeline : public QAbstractItemModel
+{
+  Q_OBJECT
+public:
+  explicit Pipeline(QObject* parent = nullptr);
+  ~Pipeline() override;
+
+  /** A new item under `parent` (nullptr: a source at the top); returns it. */
+  PipelineItem* AddItem(const QString& name,
+    ItemKind kind,
+    vtkPolyData* output,
+    PipelineItem* parent = nullptr,
+    const QString& fileName = QString());
+  /** Removes the item and its children. */
+  void RemoveItem(PipelineItem* item);
+  void Clear();
+
+  /** Replaces an item's output (a filter applied) and tells the views. */
+  void SetOutput(PipelineItem* item, vtkPolyData* output);
+  void SetDisplay(PipelineItem* item, const DisplaySettings& display);
+  void SetFit(PipelineItem* item, const FitSettings& fit);
+  void SetVisible(PipelineItem* item, bool visible);
+  void Rename(PipelineItem* item, const QString& name);
+
+  /** Every item, depth first (parents before children). */
+  std::vector<PipelineItem*> Items() const;
+  PipelineItem* FindItem(int id) const;
+  PipelineItem* ItemFromIndex(const QModelIndex& index) const;
+  QModelIndex IndexOf(PipelineItem* item) const;
+
+  // QAbstractItemModel
+  QModelIndex index(int row, int column, const QModelIndex& parent = QModelIndex()) const override;
+  QModelIndex parent(const QModelIndex& child) const override;
+  int rowCount(const QModelIndex& parent = QModelIndex()) const override;
+  int columnCount(const QModelIndex& parent = QModelIndex()) const override;
+  QVariant data(const QModelIndex& index, int role) const override;
+  bool setData(const QModelIndex& index, const QVariant& value, int role) override;
+  Qt::ItemFlags flags(const QModelIndex& index) const override;
+  QVariant headerData(int section, Qt::Orientation o, int role) const override;
+
+signals:
+  void itemAdded(slimqt::PipelineItem* item);
+  /** Emitted before the item is deleted. */
+  void itemRemoved(slimqt::PipelineItem* item);
+  /** Output, display, visibility or name changed. */
+  void itemChanged(slimqt::PipelineItem* item);
+
+private:
+  std::vector<std::unique_ptr<PipelineItem>>& Siblings(PipelineItem* parent);
+  const std::vector<std::unique_ptr<PipelineItem>>& Siblings(PipelineItem* parent) const;
+  int RowOf(PipelineItem* item) const;
+  void EmitRemoved(PipelineItem* item);
+
+  std::vector<std::unique_ptr<PipelineItem>> Roots;
+  int NextId = 1;
+};
+} // namespace slimqt
+
+#endif

@@ -1,0 +1,39 @@
+# SLIM Studio's QtTest executable; each test function is its own ctest test, run under a
+# private Xvfb server (Qt's offscreen platform has no OpenGL context here), label `qt`.
+set(CMAKE_AUTOMOC ON)
+add_executable(TestSlimStudio TestSlimStudio.cxx slimStudioTestUtilities.h)
+target_link_libraries(TestSlimStudio PRIVATE SLIM::Qt Qt5::Test VTK::TestingRendering
+  VTK::IOImage VTK::ImagingCore VTK::RenderingOpenGL2 VTK::GUISupportQt)
+target_include_directories(TestSlimStudio PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Cxx")
+
+if (NOT SLIM_XVFB_RUN)
+  message(WARNING "xvfb-run not found: the SLIM Studio tests (label qt) are not added")
+  return ()
+endif ()
+set(functions
+  OpenMoaiMatchesBaseline
+  OpenKindsAndRecentFiles
+  BadFilesGiveMessages
+  ApplyResetSemantics
+  FitTorusReachesFullProgress
+  FitCancelLeavesPipeline
+  FitKeepsEventLoopResponsive
+  ViewInteractiveDuringFit
+  FitOfBadDataSaysWhy
+  StateRoundTripSameImage
+  SplitViewLinkedCameras
+  PickReportsNode
+  ScreenshotAnySize
+  AboutNamesVersions
+  WindowLayout)
+set(out "${CMAKE_BINARY_DIR}/Testing/Temporary/studio")
+file(MAKE_DIRECTORY "${out}")
+foreach (f IN LISTS functions)
+  add_test(NAME "SlimStudio-${f}"
+    COMMAND "${SLIM_XVFB_RUN}" -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:TestSlimStudio> ${f})
+  set_tests_properties("SlimStudio-${f}" PROPERTIES
+    LABELS "qt;x11"
+    TIMEOUT 300
+    SKIP_REGULAR_EXPRESSION "SKIP   :"
+    ENVIRONMENT "SLIM_SHARED_DIR=${SLIM_SHARED_DIR};SLIM_DATA_DIR=${CMAKE_SOURCE_DIR}/Data;SLIM_STUDIO_BASELINES=${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline;SLIM_STUDIO_OUTPUT=${out};XDG_CONFIG_HOME=${out}/config-${f};SLIM_GL_BACKEND=x")
+endforeach ()
