@@ -3,6 +3,7 @@ set(classes
   vtkSLIMImplicitFunction
   vtkSLIMNormalEstimation
   vtkSLIMOrientMesh
+  vtkSLIMPolygonizer
   vtkSLIMRayCaster
   vtkSLIMTorusSource
   vtkSLIMTree

@@ -237,8 +237,10 @@ private:
   /// Value and gradient where x lies in no support (OutsideMode).
   void EvaluateOutside(const double x[3], double& value, double gradient[3]) const;
 
-  // The ray caster marches rays through the index (built by BuildIndex()).
+  // The ray caster marches rays through the index (built by BuildIndex()); the
+  // polygonizer visits the nodes around a point for its proximity gate.
   friend class vtkSLIMRayCaster;
+  friend class vtkSLIMPolygonizer;
   const vtkSLIMSupportIndex& GetSupportIndex() const;
 
   struct vtkInternals;

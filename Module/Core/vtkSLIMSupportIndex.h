@@ -69,6 +69,11 @@ public:
   template<vtkSLIMBlendAccumulator::Terms terms>
   void Accumulate(const double x[3], vtkSLIMBlendAccumulator& acc) const;
 
+  /// Call visit(node) for every candidate node of x: a superset of the nodes whose blend
+  /// sphere contains x (the visitor tests containment), as Accumulate() sees them.
+  template<typename Visit>
+  void ForEachCandidate(const double x[3], Visit&& visit) const;
+
   /// The node for the value outside every support (see the class description), or NoNode
   /// when the index is empty.
   Index FindNearest(const double x[3]) const { return this->NearestCells.Find(x); }
@@ -234,9 +239,8 @@ inline vtkSLIMSupportIndex::Index vtkSLIMSupportIndex::NearestMap::Find(const do
 }
 
 //------------------------------------------------------------------------------
-template<vtkSLIMBlendAccumulator::Terms terms>
-VTK_ALWAYS_INLINE void vtkSLIMSupportIndex::Accumulate(const double x[3],
-  vtkSLIMBlendAccumulator& acc) const
+template<typename Visit>
+VTK_ALWAYS_INLINE void vtkSLIMSupportIndex::ForEachCandidate(const double x[3], Visit&& visit) const
 {
   for (const GridClass& g : this->Classes)
   {
@@ -258,9 +262,17 @@ VTK_ALWAYS_INLINE void vtkSLIMSupportIndex::Accumulate(const double x[3],
 #endif
     for (Index k = 0; k < s->Count; ++k)
     {
-      acc.Add<terms>(this->Nodes[e[k]], x);
+      visit(this->Nodes[e[k]]);
     }
   }
+}
+
+//------------------------------------------------------------------------------
+template<vtkSLIMBlendAccumulator::Terms terms>
+VTK_ALWAYS_INLINE void vtkSLIMSupportIndex::Accumulate(const double x[3],
+  vtkSLIMBlendAccumulator& acc) const
+{
+  this->ForEachCandidate(x, [&acc, x](const vtkSLIMBlendNode& node) { acc.Add<terms>(node, x); });
 }
 
 //------------------------------------------------------------------------------

@@ -29,3 +29,10 @@ slim_add_tests_cxx(vtkSLIMCoreFitterCxxTests fitter_tests
   TestSLIMFitterShapes.cxx
   TestSLIMFitterThreads.cxx)
 slim_test_cxx_executable(vtkSLIMCoreFitterCxxTests fitter_tests)
+
+# vtkSLIMPolygonizer (own executable).
+set(polygonizer_tests)
+slim_add_tests_cxx(vtkSLIMCorePolygonizerCxxTests polygonizer_tests
+  NO_DATA NO_VALID NO_OUTPUT
+  TestSLIMPolygonizer.cxx)
+slim_test_cxx_executable(vtkSLIMCorePolygonizerCxxTests polygonizer_tests)

@@ -1,0 +1,198 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkSLIMPolygonizer
+ * @brief   Watertight triangle mesh of a SLIM surface: sparse marching cubes over blocks
+ *          that cover the supports, gated as the mapper gates its blend.
+ *
+ * Input port 0 is a SLIM tree (vtkPolyData, vtkSLIMTree schema), as vtkSLIMMapper and
+ * vtkSLIMRayCaster take it; the output is a vtkPolyData of triangles with float points
+ * and unit float point normals `Normals` (the active normals), the normalized blended
+ * gradient sum w_i grad f_i / sum w_i at each vertex (the normal the mapper shades with).
+ * Node selection and blend radius are those of the internal vtkSLIMImplicitFunction
+ * (GetImplicitFunction()); by default the leaves, blended with 1.5 R.
+ *
+ * Resolution (ResolutionMode): NumberOfCellsAcrossDiagonal cells across the diagonal
+ * of the box of the selected nodes' support spheres (radius R; for the leaves that is
+ * vtkSLIMTree::GetSurfaceBounds()), an absolute VoxelSize, or a RelativeVoxelSize times
+ * that diagonal. The grid is cubic, anchored at the box of the blend spheres.
+ *
+ * Algorithm (every pass but the merge is threaded with vtkSMPTools):
+ *  1. Blocks: the grid is cut into blocks of 16^3 cells; the blocks whose box meets the
+ *     blend sphere of some selected node are listed (sorted, unique). F is defined only
+ *     there (the weight sum is 0 elsewhere), so the rest of the box is never sampled and
+ *     memory follows the surface's shell of supports, not the bounding volume.
+ *  2. Sampling and marching cubes: per block, F at its 17^3 grid points (undefined
+ *     where no blend sphere holds the point), then VTK's marching cubes case table
+ *     (vtkMarchingCubesTriangleCases, the table of vtkMarchingCubes) on every cell whose
+ *     eight corners are defined. A triangle corner is named by its global grid edge
+ *     (point index and axis, one 64-bit key), so the neighbouring blocks that share a
+ *     face name its edges alike and compute them from the same samples.
+ *  3. Merge: the edge keys of all blocks are sorted and made unique (a sparse edge-vertex
+ *     table), which gives shared vertices between cells and blocks: the mesh has no
+ *     duplicated vertex and no crack at block borders, by construction rather than by
+ *     a tolerance-based point merge afterwards. (Running vtkFlyingEdges3D per block and
+ *     merging points with vtkStaticCleanPolyData would need a distance tolerance and
+ *     would sample block faces into separate images; a global sampled image is what
+ *     the block list avoids.)
+ *  4. Vertices: the zero of F on each edge, from linear interpolation refined by two
+ *     regula falsi steps along the edge; its normal; the proximity gate.
+ *
+ * Proximity gate (ProximityGate, on by default): the mapper draws the blended surface
+ * at a pixel only where a node whose blend sphere holds the point has its own zero set
+ * within ProximityFactor x R of it along the ray (vtkSLIMMapper's blend pass:
+ * slimRootNear with the gate slimProximity * R; vtkSLIMMapper::ProximityFactor, 1 by
+ * default). The polygonizer applies the same rule at each vertex x, with the ray along
+ * the vertex normal: x is kept when some node i with |x - c_i| < BlendRadiusFactor R_i
+ * has a root of f_i(x + t n) with |t| <= ProximityFactor R_i. Triangles with a vertex
+ * that fails the gate are dropped, with the vertices only they used. Where the surface
+ * is well fitted every vertex passes; the gate removes the sheets where F crosses 0
+ * far from every node's own surface (a lone quadric near the rim of the supports).
+ *
+ * Memory: before anything is allocated, an upper bound of the block list (the sum over
+ * the nodes of the blocks their sphere's box covers) and then, from the listed blocks,
+ * an estimate of the mesh (16^2 x 3 triangles per block, with their keys and vertices)
+ * are compared with MaximumMemory; above it the filter refuses with one error line.
+ *
+ * Progress is reported while the blocks are processed (UpdateProgress), and an abort
+ * request (SetAbortExecute) stops the execution with an empty output.
+ *
+ * @warning An empty or invalid tree, no selected node, or a resolution beyond the
+ * limits (more than 2^20 cells along an axis, or the memory estimate above
+ * MaximumMemory) is reported with one vtkErrorMacro; the output is then empty and
+ * GetErrorMessage() returns the same line (empty after a successful run).
+ *
+ * @sa vtkSLIMImplicitFunction vtkSLIMMapper vtkSLIMRayCaster vtkMarchingCubes
+ */
+#ifndef vtkSLIMPolygonizer_h
+#define vtkSLIMPolygonizer_h
+
+#include "vtkPolyDataAlgorithm.h"
+#include "vtkSLIMCoreModule.h" // For export macro
+
+#include <string> // for std::string
+
+class vtkSLIMImplicitFunction;
+
+class VTKSLIMCORE_EXPORT vtkSLIMPolygonizer : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkSLIMPolygonizer* New();
+  vtkTypeMacro(vtkSLIMPolygonizer, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** How the voxel size is given. */
+  enum ResolutionModes
+  {
+    CELLS_ACROSS_DIAGONAL = 0, ///< NumberOfCellsAcrossDiagonal
+    VOXEL_SIZE = 1,            ///< VoxelSize, absolute
+    RELATIVE_VOXEL_SIZE = 2    ///< RelativeVoxelSize x the diagonal
+  };
+
+  ///@{
+  /** Resolution mode, CELLS_ACROSS_DIAGONAL by default. The setters below select it. */
+  vtkSetClampMacro(ResolutionMode, int, CELLS_ACROSS_DIAGONAL, RELATIVE_VOXEL_SIZE);
+  vtkGetMacro(ResolutionMode, int);
+  ///@}
+
+  ///@{
+  /**
+   * Cells across the diagonal (at least 1; default 128). Setting it selects
+   * CELLS_ACROSS_DIAGONAL.
+   */
+  void SetNumberOfCellsAcrossDiagonal(double cells);
+  vtkGetMacro(NumberOfCellsAcrossDiagonal, double);
+  ///@}
+
+  ///@{
+  /** Absolute voxel size (> 0). Setting it selects VOXEL_SIZE. Default 0 (unset). */
+  void SetVoxelSize(double size);
+  vtkGetMacro(VoxelSize, double);
+  ///@}
+
+  ///@{
+  /** Voxel size over the diagonal (> 0). Setting it selects RELATIVE_VOXEL_SIZE. */
+  void SetRelativeVoxelSize(double fraction);
+  vtkGetMacro(RelativeVoxelSize, double);
+  ///@}
+
+  ///@{
+  /** The proximity gate (see the class description). On by default. */
+  vtkSetMacro(ProximityGate, bool);
+  vtkGetMacro(ProximityGate, bool);
+  vtkBooleanMacro(ProximityGate, bool);
+  ///@}
+
+  ///@{
+  /** Gate distance in units of R, as vtkSLIMMapper::ProximityFactor. Default 1. */
+  vtkSetClampMacro(ProximityFactor, double, 0.0, 100.0);
+  vtkGetMacro(ProximityFactor, double);
+  ///@}
+
+  ///@{
+  /** Memory the execution may use, in MiB (see the class description). Default 4096. */
+  vtkSetClampMacro(MaximumMemory, double, 1.0, 1e9);
+  vtkGetMacro(MaximumMemory, double);
+  ///@}
+
+  ///@{
+  /** The implicit function (node selection, blend radius). Never null. */
+  virtual void SetImplicitFunction(vtkSLIMImplicitFunction*);
+  vtkGetObjectMacro(ImplicitFunction, vtkSLIMImplicitFunction);
+  ///@}
+
+  ///@{
+  /**
+   * Figures of the last execution: voxel size, grid cells along x, y, z, blocks
+   * sampled, grid points evaluated, triangles dropped by the gate, the memory estimate
+   * (bytes) the execution was checked against.
+   */
+  vtkGetMacro(LastVoxelSize, double);
+  vtkGetVector3Macro(LastGridCells, vtkIdType);
+  vtkGetMacro(LastNumberOfBlocks, vtkIdType);
+  vtkGetMacro(LastNumberOfSamples, vtkIdType);
+  vtkGetMacro(LastNumberOfGatedTriangles, vtkIdType);
+  vtkGetMacro(LastMemoryEstimate, double);
+  ///@}
+
+  /** The error of the last execution (one line), empty when it succeeded. */
+  const char* GetErrorMessage() const { return this->ErrorMessage.c_str(); }
+
+  /** Includes the implicit function's modification time. */
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkSLIMPolygonizer();
+  ~vtkSLIMPolygonizer() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation* request,
+    vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  int ResolutionMode = CELLS_ACROSS_DIAGONAL;
+  double NumberOfCellsAcrossDiagonal = 128.0;
+  double VoxelSize = 0.0;
+  double RelativeVoxelSize = 1.0 / 128.0;
+  bool ProximityGate = true;
+  double ProximityFactor = 1.0;
+  double MaximumMemory = 4096.0;
+  vtkSLIMImplicitFunction* ImplicitFunction = nullptr;
+
+  double LastVoxelSize = 0.0;
+  vtkIdType LastGridCells[3] = { 0, 0, 0 };
+  vtkIdType LastNumberOfBlocks = 0;
+  vtkIdType LastNumberOfSamples = 0;
+  vtkIdType LastNumberOfGatedTriangles = 0;
+  double LastMemoryEstimate = 0.0;
+  std::string ErrorMessage;
+
+private:
+  vtkSLIMPolygonizer(const vtkSLIMPolygonizer&) = delete;
+  void operator=(const vtkSLIMPolygonizer&) = delete;
+
+  /// Record `message` as the error of this execution and report it.
+  void Fail(const std::string& message);
+};
+
+#endif
