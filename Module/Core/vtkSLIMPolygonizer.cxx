@@ -310,8 +310,9 @@ struct MarchBlocks
   }
 };
 
-/// Whether some node whose blend sphere holds x has its own zero set within
-/// factor x R of x along the unit direction n (the mapper's proximity gate).
+/// Whether some node whose blend sphere holds x has a point of its own zero set inside its
+/// support sphere within factor x R of x along the unit direction n (the mapper's
+/// proximity gate).
 bool PassesGate(const vtkSLIMSupportIndex& index,
   const double x[3],
   const double n[3],
@@ -334,9 +335,14 @@ bool PassesGate(const vtkSLIMSupportIndex& index,
       double qa, qb, qc, roots[2];
       vtkSLIMQuadric::RayPolynomial(node.A, y, n, qa, qb, qc);
       const int count = vtkSLIMQuadric::SolveQuadratic(qa, qb, qc, reach, roots);
-      for (int r = 0; r < count; ++r)
+      for (int r = 0; r < count && !pass; ++r)
       {
-        pass = pass || std::abs(roots[r]) <= reach * (1.0 + 1e-9);
+        // The node's own hit must be near x and inside its support sphere (where the
+        // mapper's first pass finds the nodes' own hits).
+        const double t = roots[r];
+        const double p[3] = { y[0] + t * n[0], y[1] + t * n[1], y[2] + t * n[2] };
+        pass = std::abs(t) <= reach * (1.0 + 1e-9) &&
+          p[0] * p[0] + p[1] * p[1] + p[2] * p[2] <= node.R * node.R;
       }
     });
   return pass;
