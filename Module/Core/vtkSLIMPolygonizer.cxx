@@ -137,6 +137,26 @@ inline double SampleF(const vtkSLIMSupportIndex& index, const double x[3])
   return acc.Inside() ? acc.Value() : std::numeric_limits<double>::quiet_NaN();
 }
 
+/// F at x; outside every blend sphere, the polynomial of the nearest node (as
+/// vtkSLIMImplicitFunction's OUTSIDE_NEAREST_NODE), so that cells reaching out of the
+/// supports still get the sign of the surface near them.
+inline double SampleOrExtrapolate(const vtkSLIMSupportIndex& index,
+  const double x[3],
+  bool& defined)
+{
+  vtkSLIMBlendAccumulator acc;
+  index.Accumulate<Terms::Value>(x, acc);
+  defined = acc.Inside();
+  if (defined)
+  {
+    return acc.Value();
+  }
+  const vtkSLIMSupportIndex::Index j = index.FindNearest(x);
+  const vtkSLIMBlendNode& node = index.GetNodes()[j];
+  const double y[3] = { x[0] - node.C[0], x[1] - node.C[1], x[2] - node.C[2] };
+  return vtkSLIMQuadric::Evaluate(node.A, y);
+}
+
 /// PASS 1: the blocks met by the blend spheres, sorted and unique.
 struct ListBlocks
 {
@@ -196,7 +216,13 @@ struct MarchBlocks
   const Grid& G;
   const std::vector<std::uint64_t>& Keys;
   std::vector<BlockResult>& Results;
-  vtkSMPThreadLocal<std::vector<double>> Samples;
+  /// Per thread: F at the block's grid points, and whether the blend is defined there.
+  struct Scratch
+  {
+    std::vector<double> V;
+    std::vector<unsigned char> In;
+  };
+  vtkSMPThreadLocal<Scratch> Samples;
   vtkMarchingCubesTriangleCases* Cases;
 
   MarchBlocks(const vtkSLIMSupportIndex& index,
@@ -213,16 +239,17 @@ struct MarchBlocks
   void Initialize() {}
   void operator()(vtkIdType begin, vtkIdType end)
   {
-    std::vector<double>& v = this->Samples.Local();
-    v.resize(static_cast<size_t>(BlockPoints) * BlockPoints * BlockPoints);
+    Scratch& scratch = this->Samples.Local();
+    scratch.V.resize(static_cast<size_t>(BlockPoints) * BlockPoints * BlockPoints);
+    scratch.In.resize(scratch.V.size());
     for (vtkIdType b = begin; b < end; ++b)
     {
-      this->March(b, v);
+      this->March(b, scratch.V, scratch.In);
     }
   }
   void Reduce() {}
 
-  void March(vtkIdType block, std::vector<double>& v)
+  void March(vtkIdType block, std::vector<double>& v, std::vector<unsigned char>& in)
   {
     std::int64_t bijk[3], base[3], n[3];
     this->G.DecodeBlock(this->Keys[block], bijk);
@@ -241,8 +268,10 @@ struct MarchBlocks
           const double x[3] = { this->G.Origin[0] + (base[0] + i) * this->G.H,
             this->G.Origin[1] + (base[1] + j) * this->G.H,
             this->G.Origin[2] + (base[2] + k) * this->G.H };
-          const double f = SampleF(this->Index, x);
+          bool defined;
+          const double f = SampleOrExtrapolate(this->Index, x, defined);
           v[i + BlockPoints * (j + BlockPoints * k)] = f;
+          in[i + BlockPoints * (j + BlockPoints * k)] = defined ? 1 : 0;
           negative |= f < 0.0;
           positive |= f >= 0.0;
         }
@@ -261,14 +290,16 @@ struct MarchBlocks
         for (std::int64_t i = 0; i < n[0]; ++i)
         {
           int index = 0;
-          bool defined = true;
-          for (int c = 0; c < 8 && defined; ++c)
+          bool defined = false;
+          for (int c = 0; c < 8; ++c)
           {
-            s[c] = v[(i + CornerOffset[c][0]) +
-              BlockPoints * ((j + CornerOffset[c][1]) + BlockPoints * (k + CornerOffset[c][2]))];
-            defined = !std::isnan(s[c]);
+            const size_t at = static_cast<size_t>((i + CornerOffset[c][0]) +
+              BlockPoints * ((j + CornerOffset[c][1]) + BlockPoints * (k + CornerOffset[c][2])));
+            s[c] = v[at];
+            defined = defined || in[at];
             index |= (s[c] >= 0.0) ? (1 << c) : 0;
           }
+          // A cell wholly outside the blend spheres has nothing to draw.
           if (!defined || index == 0 || index == 255)
           {
             continue;
@@ -310,42 +341,103 @@ struct MarchBlocks
   }
 };
 
-/// Whether some node whose blend sphere holds x has a point of its own zero set inside its
-/// support sphere within factor x R of x along the unit direction n (the mapper's
-/// proximity gate).
+/// The root t of node's f(y + t n) nearest to 0 with |t| <= reach, facing +n when
+/// oriented (the mapper's slimRootNear with the ray direction -n); false if none.
+bool RootNear(const vtkSLIMBlendNode& node,
+  const double y[3],
+  const double n[3],
+  double reach,
+  bool oriented,
+  double& t)
+{
+  double qa, qb, qc, roots[2];
+  vtkSLIMQuadric::RayPolynomial(node.A, y, n, qa, qb, qc);
+  const int count = vtkSLIMQuadric::SolveQuadratic(qa, qb, qc, reach, roots);
+  bool found = false;
+  for (int r = 0; r < count; ++r)
+  {
+    const double s = roots[r];
+    if (std::abs(s) <= reach * (1.0 + 1e-9) && (!oriented || qb + 2.0 * qa * s >= 0.0) &&
+      (!found || std::abs(s) < std::abs(t)))
+    {
+      t = s;
+      found = true;
+    }
+  }
+  return found;
+}
+
+/**
+ * The mapper's surface along the line x + t n, seen from +n (vtkSLIMMapper's passes 1
+ * and 2 for that ray): pass 1 takes the node hit nearest the viewer among the nodes' own
+ * zero sets inside their support spheres (within factor x R of x, facing the viewer when
+ * oriented); pass 2 blends, with the weights at that hit P, the hits of the nodes whose
+ * blend sphere holds P within factor x R of P. x passes when the blended point lies
+ * within half the first node's reach of x: the mapper draws the surface there. On a
+ * phantom sheet of F (where two quadrics extrapolated beyond their data blend to 0), the
+ * nodes' own surfaces are far from x and the mapper draws them, not x.
+ */
 bool PassesGate(const vtkSLIMSupportIndex& index,
   const double x[3],
   const double n[3],
-  double factor)
+  double factor,
+  bool oriented)
 {
-  bool pass = false;
+  // Pass 1: the hit nearest the viewer (largest t).
+  bool hit = false;
+  bool inSupport = false;
+  double tP = 0.0, reachP = 0.0;
   index.ForEachCandidate(x,
     [&](const vtkSLIMBlendNode& node)
     {
-      if (pass)
-      {
-        return;
-      }
       const double y[3] = { x[0] - node.C[0], x[1] - node.C[1], x[2] - node.C[2] };
-      if (!(y[0] * y[0] + y[1] * y[1] + y[2] * y[2] < node.S2))
+      const double d2 = y[0] * y[0] + y[1] * y[1] + y[2] * y[2];
+      if (!(d2 < node.S2))
       {
         return;
       }
-      const double reach = factor * node.R;
-      double qa, qb, qc, roots[2];
-      vtkSLIMQuadric::RayPolynomial(node.A, y, n, qa, qb, qc);
-      const int count = vtkSLIMQuadric::SolveQuadratic(qa, qb, qc, reach, roots);
-      for (int r = 0; r < count && !pass; ++r)
+      inSupport = inSupport || d2 <= node.R * node.R;
+      double t;
+      if (!RootNear(node, y, n, factor * node.R, oriented, t))
       {
-        // The node's own hit must be near x and inside its support sphere (where the
-        // mapper's first pass finds the nodes' own hits).
-        const double t = roots[r];
-        const double p[3] = { y[0] + t * n[0], y[1] + t * n[1], y[2] + t * n[2] };
-        pass = std::abs(t) <= reach * (1.0 + 1e-9) &&
-          p[0] * p[0] + p[1] * p[1] + p[2] * p[2] <= node.R * node.R;
+        return;
+      }
+      const double p[3] = { y[0] + t * n[0], y[1] + t * n[1], y[2] + t * n[2] };
+      if (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] <= node.R * node.R &&
+        (!hit || std::abs(t) < std::abs(tP)))
+      {
+        hit = true;
+        tP = t;
+        reachP = factor * node.R;
       }
     });
-  return pass;
+  if (!hit || !inSupport)
+  {
+    return false;
+  }
+  // Pass 2: the blend of hits around P.
+  const double P[3] = { x[0] + tP * n[0], x[1] + tP * n[1], x[2] + tP * n[2] };
+  double sumW = 0.0, sumWS = 0.0;
+  index.ForEachCandidate(P,
+    [&](const vtkSLIMBlendNode& node)
+    {
+      const double y[3] = { P[0] - node.C[0], P[1] - node.C[1], P[2] - node.C[2] };
+      const double d2 = y[0] * y[0] + y[1] * y[1] + y[2] * y[2];
+      if (!(d2 < node.S2))
+      {
+        return;
+      }
+      const double w = vtkSLIMQuadric::BSplineWeight(std::sqrt(d2), node.S);
+      double s;
+      if (w > 0.0 && RootNear(node, y, n, factor * node.R, oriented, s))
+      {
+        sumW += w;
+        sumWS += w * s;
+      }
+    });
+  // P itself contributes (its node's root is 0 at P), so sumW > 0.
+  const double offset = sumW > 0.0 ? tP + sumWS / sumW : tP;
+  return std::abs(offset) <= 0.5 * reachP;
 }
 
 /// PASS 4: vertex positions (zero of F on the edge), normals and the gate.
@@ -356,6 +448,7 @@ struct PlaceVertices
   const std::vector<EdgeVertex>& Edges;
   bool Gate;
   double Factor;
+  bool Oriented;
   float* Points;
   float* Normals;
   std::vector<unsigned char>& Keep;
@@ -419,7 +512,11 @@ struct PlaceVertices
         this->Points[3 * v + d] = static_cast<float>(x[d]);
         this->Normals[3 * v + d] = static_cast<float>(g[d]);
       }
-      this->Keep[v] = (!this->Gate || PassesGate(this->Index, x, g, this->Factor)) ? 1 : 0;
+      // Only where the blend is defined, and (with the gate) where the mapper draws.
+      this->Keep[v] =
+        acc.Inside() && (!this->Gate || PassesGate(this->Index, x, g, this->Factor, this->Oriented))
+        ? 1
+        : 0;
     }
   }
 };
@@ -768,6 +865,7 @@ int vtkSLIMPolygonizer::RequestData(vtkInformation*,
     edges,
     this->ProximityGate,
     this->ProximityFactor,
+    f->GetTreeOriented(),
     points.data(),
     normals.data(),
     keep };
