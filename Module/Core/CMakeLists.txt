@@ -17,11 +17,12 @@ set(headers
 
 # Implementation classes shared inside the module: not installed, not wrapped. The
 # fitter's octree cells and local fits, the estimation passes behind vtkSLIMNormalEstimation, the ray caster's VTK lighting, the
-# implicit function's spatial index, and the blend sums (the CPU mirror of the blend pass).
+# implicit function's spatial index, the polygonizer's passes, and the blend sums (the CPU mirror of the blend pass).
 set(private_classes
   vtkSLIMFitterCells
   vtkSLIMNormalEstimationPasses
   vtkSLIMPhongShading
+  vtkSLIMPolygonizerPasses
   vtkSLIMSupportIndex)
 
 set(private_headers

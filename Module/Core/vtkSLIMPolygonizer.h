@@ -22,32 +22,40 @@
  *     blend sphere of some selected node are listed (sorted, unique). F is defined only
  *     there (the weight sum is 0 elsewhere), so the rest of the box is never sampled and
  *     memory follows the surface's shell of supports, not the bounding volume.
- *  2. Sampling and marching cubes: per block, F at its 17^3 grid points (undefined
- *     where no blend sphere holds the point), then VTK's marching cubes case table
- *     (vtkMarchingCubesTriangleCases, the table of vtkMarchingCubes) on every cell whose
- *     eight corners are defined. A triangle corner is named by its global grid edge
- *     (point index and axis, one 64-bit key), so the neighbouring blocks that share a
- *     face name its edges alike and compute them from the same samples.
+ *  2. Sampling and marching cubes: per block, F at its 17^3 grid points, then VTK's
+ *     marching cubes case table (vtkMarchingCubesTriangleCases, the table of
+ *     vtkMarchingCubes) on every cell with a corner inside some blend sphere. A corner
+ *     outside every blend sphere takes the value of the nearest node's polynomial (as
+ *     vtkSLIMImplicitFunction's OUTSIDE_NEAREST_NODE), so a coarse cell that reaches out
+ *     of the thin shell of supports still closes the surface. A triangle corner is named
+ *     by its global grid edge (point index and axis, one 64-bit key), so the blocks that
+ *     share a face name its edges alike and compute them from the same samples.
  *  3. Merge: the edge keys of all blocks are sorted and made unique (a sparse edge-vertex
  *     table), which gives shared vertices between cells and blocks: the mesh has no
- *     duplicated vertex and no crack at block borders, by construction rather than by
- *     a tolerance-based point merge afterwards. (Running vtkFlyingEdges3D per block and
- *     merging points with vtkStaticCleanPolyData would need a distance tolerance and
- *     would sample block faces into separate images; a global sampled image is what
- *     the block list avoids.)
+ *     duplicated vertex and no crack at block borders, by construction rather than by a
+ *     tolerance-based point merge afterwards. (vtkFlyingEdges3D per block followed by
+ *     vtkStaticCleanPolyData would need a merge tolerance, and would meet the same
+ *     vertices from both sides of a block face only up to rounding; one
+ *     vtkFlyingEdges3D over a vtkImageData of the box is what the block list avoids.)
  *  4. Vertices: the zero of F on each edge, from linear interpolation refined by two
- *     regula falsi steps along the edge; its normal; the proximity gate.
+ *     regula falsi steps along the edge; its normal; the proximity gate. Only vertices
+ *     where the blend is defined (some blend sphere holds them) and that pass the gate
+ *     are drawn; triangles with another vertex are dropped, with the vertices only they
+ *     used.
  *
- * Proximity gate (ProximityGate, on by default): the mapper draws the blended surface
- * at a pixel only where a node whose blend sphere holds the point has its own zero set
- * within ProximityFactor x R of it along the ray (vtkSLIMMapper's blend pass:
- * slimRootNear with the gate slimProximity * R; vtkSLIMMapper::ProximityFactor, 1 by
- * default). The polygonizer applies the same rule at each vertex x, with the ray along
- * the vertex normal: x is kept when some node i with |x - c_i| < BlendRadiusFactor R_i
- * has a root of f_i(x + t n) with |t| <= ProximityFactor R_i. Triangles with a vertex
- * that fails the gate are dropped, with the vertices only they used. Where the surface
- * is well fitted every vertex passes; the gate removes the sheets where F crosses 0
- * far from every node's own surface (a lone quadric near the rim of the supports).
+ * Proximity gate (ProximityGate, on by default): the mapper draws a pixel only where its
+ * first pass hits some node's own zero set inside that node's support sphere, and its
+ * second pass blends, with the weights at that hit P, the own hits of the nodes whose
+ * blend sphere holds P, each only within ProximityFactor x R of P (vtkSLIMMapper's blend
+ * pass, slimRootNear with the gate slimProximity * R; ProximityFactor is 1 by default
+ * there and here). The polygonizer runs those two passes for the ray along the vertex
+ * normal n (facing hits only for an oriented tree): a vertex x passes when x lies in some
+ * node's support sphere, some node has its own zero set inside its support sphere within
+ * ProximityFactor x R of x along n (the hit P nearest x), and the blend of hits around P
+ * comes back to within half that reach of x. Where the surface is fitted, every vertex
+ * passes. The gate removes the sheets where F crosses 0 away from the nodes' own
+ * surfaces: near the rim of the supports, two quadrics extrapolated beyond their data
+ * blend to 0 where neither has its own surface, and the mapper draws nothing there.
  *
  * Memory: before anything is allocated, an upper bound of the block list (the sum over
  * the nodes of the blocks their sphere's box covers) and then, from the listed blocks,

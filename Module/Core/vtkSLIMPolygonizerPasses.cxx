@@ -1,0 +1,666 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkSLIMPolygonizerPasses.h"
+
+#include "vtkSLIMBlendAccumulator.h"
+#include "vtkSLIMQuadric.h"
+#include "vtkSLIMSupportIndex.h"
+
+#include "vtkMarchingCubesTriangleCases.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace
+{
+using namespace vtkSLIMPolygonizerPasses;
+using Terms = vtkSLIMBlendAccumulator::Terms;
+
+using Terms = vtkSLIMBlendAccumulator::Terms;
+
+constexpr int BlockPoints = BlockCells + 1;
+
+/// Hexahedron corner offsets in the order of vtkMarchingCubes' case table.
+constexpr int CornerOffset[8][3] = { { 0, 0, 0 },
+  { 1, 0, 0 },
+  { 1, 1, 0 },
+  { 0, 1, 0 },
+  { 0, 0, 1 },
+  { 1, 0, 1 },
+  { 1, 1, 1 },
+  { 0, 1, 1 } };
+/// The table's edges as (lower corner, upper corner) along one axis.
+constexpr int EdgeCorners[12][2] = { { 0, 1 },
+  { 1, 2 },
+  { 3, 2 },
+  { 0, 3 },
+  { 4, 5 },
+  { 5, 6 },
+  { 7, 6 },
+  { 4, 7 },
+  { 0, 4 },
+  { 1, 5 },
+  { 3, 7 },
+  { 2, 6 } };
+
+/// A global grid edge: lower point (i, j, k) and axis, packed in 62 bits.
+inline std::uint64_t EdgeKey(std::int64_t i, std::int64_t j, std::int64_t k, int axis)
+{
+  return ((((static_cast<std::uint64_t>(k) << 20) | static_cast<std::uint64_t>(j)) << 20 |
+            static_cast<std::uint64_t>(i))
+           << 2) |
+    static_cast<std::uint64_t>(axis);
+}
+
+inline void DecodeEdgeKey(std::uint64_t key, std::int64_t ijk[3], int& axis)
+{
+  axis = static_cast<int>(key & 3u);
+  key >>= 2;
+  const std::uint64_t mask = (std::uint64_t(1) << 20) - 1;
+  ijk[0] = static_cast<std::int64_t>(key & mask);
+  ijk[1] = static_cast<std::int64_t>((key >> 20) & mask);
+  ijk[2] = static_cast<std::int64_t>(key >> 40);
+}
+
+/// A crossing edge: its key and F at its lower and upper end.
+struct EdgeVertex
+{
+  std::uint64_t Key;
+  double F0;
+  double F1;
+};
+
+/// What one block gives: triangle corners as edge keys, and its crossing edges.
+struct BlockResult
+{
+  std::vector<std::uint64_t> Corners;
+  std::vector<EdgeVertex> Edges;
+};
+
+/// Packed block keys (20 bits per block index).
+inline std::uint64_t BlockKey(const std::int64_t b[3])
+{
+  return static_cast<std::uint64_t>(b[0]) | (static_cast<std::uint64_t>(b[1]) << 20) |
+    (static_cast<std::uint64_t>(b[2]) << 40);
+}
+
+inline void DecodeBlock(std::uint64_t key, std::int64_t b[3])
+{
+  const std::uint64_t mask = (std::uint64_t(1) << 20) - 1;
+  b[0] = static_cast<std::int64_t>(key & mask);
+  b[1] = static_cast<std::int64_t>((key >> 20) & mask);
+  b[2] = static_cast<std::int64_t>(key >> 40);
+}
+
+/// Value of F at x; NaN where no blend sphere holds x.
+inline double SampleF(const vtkSLIMSupportIndex& index, const double x[3])
+{
+  vtkSLIMBlendAccumulator acc;
+  index.Accumulate<Terms::Value>(x, acc);
+  return acc.Inside() ? acc.Value() : std::numeric_limits<double>::quiet_NaN();
+}
+
+/// F at x; outside every blend sphere, the polynomial of the nearest node (as
+/// vtkSLIMImplicitFunction's OUTSIDE_NEAREST_NODE), so that cells reaching out of the
+/// supports still get the sign of the surface near them.
+inline double SampleOrExtrapolate(const vtkSLIMSupportIndex& index,
+  const double x[3],
+  bool& defined)
+{
+  vtkSLIMBlendAccumulator acc;
+  index.Accumulate<Terms::Value>(x, acc);
+  defined = acc.Inside();
+  if (defined)
+  {
+    return acc.Value();
+  }
+  const vtkSLIMSupportIndex::Index j = index.FindNearest(x);
+  const vtkSLIMBlendNode& node = index.GetNodes()[j];
+  const double y[3] = { x[0] - node.C[0], x[1] - node.C[1], x[2] - node.C[2] };
+  return vtkSLIMQuadric::Evaluate(node.A, y);
+}
+
+/// PASS 1: the blocks met by the blend spheres, sorted and unique.
+struct BlockLister
+{
+  const std::vector<vtkSLIMBlendNode>& Nodes;
+  const Grid& G;
+  vtkSMPThreadLocal<std::vector<std::uint64_t>> Local;
+
+  BlockLister(const std::vector<vtkSLIMBlendNode>& nodes, const Grid& g)
+    : Nodes(nodes)
+    , G(g)
+  {
+  }
+  void Initialize() {}
+  void operator()(vtkIdType begin, vtkIdType end)
+  {
+    std::vector<std::uint64_t>& out = this->Local.Local();
+    const double size = this->G.H * BlockCells;
+    for (vtkIdType n = begin; n < end; ++n)
+    {
+      const vtkSLIMBlendNode& node = this->Nodes[n];
+      std::int64_t lo[3], hi[3];
+      for (int d = 0; d < 3; ++d)
+      {
+        this->G.BlockRange(d, node.C[d] - node.S, node.C[d] + node.S, lo[d], hi[d]);
+      }
+      std::int64_t b[3];
+      for (b[2] = lo[2]; b[2] <= hi[2]; ++b[2])
+      {
+        for (b[1] = lo[1]; b[1] <= hi[1]; ++b[1])
+        {
+          for (b[0] = lo[0]; b[0] <= hi[0]; ++b[0])
+          {
+            // Squared distance of the centre to the block's box.
+            double d2 = 0.0;
+            for (int d = 0; d < 3; ++d)
+            {
+              const double a = this->G.Origin[d] + b[d] * size;
+              const double e = std::max({ a - node.C[d], 0.0, node.C[d] - (a + size) });
+              d2 += e * e;
+            }
+            if (d2 < node.S2)
+            {
+              out.push_back(BlockKey(b));
+            }
+          }
+        }
+      }
+    }
+  }
+  void Reduce() {}
+};
+
+/// PASS 2: sample F over each block and run marching cubes on its cells.
+struct MarchBlocks
+{
+  const vtkSLIMSupportIndex& Index;
+  const Grid& G;
+  const std::vector<std::uint64_t>& Keys;
+  std::vector<BlockResult>& Results;
+  /// Per thread: F at the block's grid points, and whether the blend is defined there.
+  struct Scratch
+  {
+    std::vector<double> V;
+    std::vector<unsigned char> In;
+  };
+  vtkSMPThreadLocal<Scratch> Samples;
+  vtkMarchingCubesTriangleCases* Cases;
+
+  MarchBlocks(const vtkSLIMSupportIndex& index,
+    const Grid& g,
+    const std::vector<std::uint64_t>& keys,
+    std::vector<BlockResult>& results)
+    : Index(index)
+    , G(g)
+    , Keys(keys)
+    , Results(results)
+    , Cases(vtkMarchingCubesTriangleCases::GetCases())
+  {
+  }
+  void Initialize() {}
+  void operator()(vtkIdType begin, vtkIdType end)
+  {
+    Scratch& scratch = this->Samples.Local();
+    scratch.V.resize(static_cast<size_t>(BlockPoints) * BlockPoints * BlockPoints);
+    scratch.In.resize(scratch.V.size());
+    for (vtkIdType b = begin; b < end; ++b)
+    {
+      this->March(b, scratch.V, scratch.In);
+    }
+  }
+  void Reduce() {}
+
+  void March(vtkIdType block, std::vector<double>& v, std::vector<unsigned char>& in)
+  {
+    std::int64_t bijk[3], base[3], n[3];
+    DecodeBlock(this->Keys[block], bijk);
+    for (int d = 0; d < 3; ++d)
+    {
+      base[d] = bijk[d] * BlockCells;
+      n[d] = std::min<std::int64_t>(BlockCells, this->G.Cells[d] - base[d]); // cells
+    }
+    bool negative = false, positive = false;
+    for (std::int64_t k = 0; k <= n[2]; ++k)
+    {
+      for (std::int64_t j = 0; j <= n[1]; ++j)
+      {
+        for (std::int64_t i = 0; i <= n[0]; ++i)
+        {
+          const double x[3] = { this->G.Origin[0] + (base[0] + i) * this->G.H,
+            this->G.Origin[1] + (base[1] + j) * this->G.H,
+            this->G.Origin[2] + (base[2] + k) * this->G.H };
+          bool defined;
+          const double f = SampleOrExtrapolate(this->Index, x, defined);
+          v[i + BlockPoints * (j + BlockPoints * k)] = f;
+          in[i + BlockPoints * (j + BlockPoints * k)] = defined ? 1 : 0;
+          negative |= f < 0.0;
+          positive |= f >= 0.0;
+        }
+      }
+    }
+    if (!negative || !positive)
+    {
+      return;
+    }
+    BlockResult& out = this->Results[block];
+    double s[8];
+    for (std::int64_t k = 0; k < n[2]; ++k)
+    {
+      for (std::int64_t j = 0; j < n[1]; ++j)
+      {
+        for (std::int64_t i = 0; i < n[0]; ++i)
+        {
+          int index = 0;
+          bool defined = false;
+          for (int c = 0; c < 8; ++c)
+          {
+            const size_t at = static_cast<size_t>((i + CornerOffset[c][0]) +
+              BlockPoints * ((j + CornerOffset[c][1]) + BlockPoints * (k + CornerOffset[c][2])));
+            s[c] = v[at];
+            defined = defined || in[at];
+            index |= (s[c] >= 0.0) ? (1 << c) : 0;
+          }
+          // A cell wholly outside the blend spheres has nothing to draw.
+          if (!defined || index == 0 || index == 255)
+          {
+            continue;
+          }
+          const EDGE_LIST* edges = this->Cases[index].edges;
+          for (; edges[0] > -1; edges += 3)
+          {
+            // The table winds its triangles clockwise seen from F > 0: reversed, so that
+            // they face the outside (+grad F), as the normals do.
+            for (int t = 2; t >= 0; --t)
+            {
+              const int e = edges[t];
+              const int a = EdgeCorners[e][0], c = EdgeCorners[e][1];
+              int axis = 0;
+              while (CornerOffset[a][axis] == CornerOffset[c][axis])
+              {
+                ++axis;
+              }
+              const std::uint64_t key = EdgeKey(base[0] + i + CornerOffset[a][0],
+                base[1] + j + CornerOffset[a][1],
+                base[2] + k + CornerOffset[a][2],
+                axis);
+              out.Corners.push_back(key);
+              out.Edges.push_back(EdgeVertex{ key, s[a], s[c] });
+            }
+          }
+        }
+      }
+    }
+    // One record per crossing edge of the block.
+    std::sort(out.Edges.begin(),
+      out.Edges.end(),
+      [](const EdgeVertex& l, const EdgeVertex& r) { return l.Key < r.Key; });
+    out.Edges.erase(std::unique(out.Edges.begin(),
+                      out.Edges.end(),
+                      [](const EdgeVertex& l, const EdgeVertex& r) { return l.Key == r.Key; }),
+      out.Edges.end());
+    out.Edges.shrink_to_fit();
+  }
+};
+
+/// The root t of node's f(y + t n) nearest to 0 with |t| <= reach, facing +n when
+/// oriented (the mapper's slimRootNear with the ray direction -n); false if none.
+bool RootNear(const vtkSLIMBlendNode& node,
+  const double y[3],
+  const double n[3],
+  double reach,
+  bool oriented,
+  double& t)
+{
+  double qa, qb, qc, roots[2];
+  vtkSLIMQuadric::RayPolynomial(node.A, y, n, qa, qb, qc);
+  const int count = vtkSLIMQuadric::SolveQuadratic(qa, qb, qc, reach, roots);
+  bool found = false;
+  for (int r = 0; r < count; ++r)
+  {
+    const double s = roots[r];
+    if (std::abs(s) <= reach * (1.0 + 1e-9) && (!oriented || qb + 2.0 * qa * s >= 0.0) &&
+      (!found || std::abs(s) < std::abs(t)))
+    {
+      t = s;
+      found = true;
+    }
+  }
+  return found;
+}
+
+/**
+ * The mapper's surface along the line x + t n, seen from +n (vtkSLIMMapper's passes 1
+ * and 2 for that ray): pass 1 takes the node hit nearest the viewer among the nodes' own
+ * zero sets inside their support spheres (within factor x R of x, facing the viewer when
+ * oriented); pass 2 blends, with the weights at that hit P, the hits of the nodes whose
+ * blend sphere holds P within factor x R of P. x passes when the blended point lies
+ * within half the first node's reach of x: the mapper draws the surface there. On a
+ * phantom sheet of F (where two quadrics extrapolated beyond their data blend to 0), the
+ * nodes' own surfaces are far from x and the mapper draws them, not x.
+ */
+bool PassesGate(const vtkSLIMSupportIndex& index,
+  const double x[3],
+  const double n[3],
+  double factor,
+  bool oriented)
+{
+  // Pass 1: the hit nearest the viewer (largest t).
+  bool hit = false;
+  bool inSupport = false;
+  double tP = 0.0, reachP = 0.0;
+  index.ForEachCandidate(x,
+    [&](const vtkSLIMBlendNode& node)
+    {
+      const double y[3] = { x[0] - node.C[0], x[1] - node.C[1], x[2] - node.C[2] };
+      const double d2 = y[0] * y[0] + y[1] * y[1] + y[2] * y[2];
+      if (!(d2 < node.S2))
+      {
+        return;
+      }
+      inSupport = inSupport || d2 <= node.R * node.R;
+      double t;
+      if (!RootNear(node, y, n, factor * node.R, oriented, t))
+      {
+        return;
+      }
+      const double p[3] = { y[0] + t * n[0], y[1] + t * n[1], y[2] + t * n[2] };
+      if (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] <= node.R * node.R &&
+        (!hit || std::abs(t) < std::abs(tP)))
+      {
+        hit = true;
+        tP = t;
+        reachP = factor * node.R;
+      }
+    });
+  if (!hit || !inSupport)
+  {
+    return false;
+  }
+  // Pass 2: the blend of hits around P.
+  const double P[3] = { x[0] + tP * n[0], x[1] + tP * n[1], x[2] + tP * n[2] };
+  double sumW = 0.0, sumWS = 0.0;
+  index.ForEachCandidate(P,
+    [&](const vtkSLIMBlendNode& node)
+    {
+      const double y[3] = { P[0] - node.C[0], P[1] - node.C[1], P[2] - node.C[2] };
+      const double d2 = y[0] * y[0] + y[1] * y[1] + y[2] * y[2];
+      if (!(d2 < node.S2))
+      {
+        return;
+      }
+      const double w = vtkSLIMQuadric::BSplineWeight(std::sqrt(d2), node.S);
+      double s;
+      if (w > 0.0 && RootNear(node, y, n, factor * node.R, oriented, s))
+      {
+        sumW += w;
+        sumWS += w * s;
+      }
+    });
+  // P itself contributes (its node's root is 0 at P), so sumW > 0.
+  const double offset = sumW > 0.0 ? tP + sumWS / sumW : tP;
+  return std::abs(offset) <= 0.5 * reachP;
+}
+
+/// PASS 4: vertex positions (zero of F on the edge), normals and the gate.
+struct PlaceVertices
+{
+  const vtkSLIMSupportIndex& Index;
+  const Grid& G;
+  const std::vector<EdgeVertex>& Edges;
+  bool Gate;
+  double Factor;
+  bool Oriented;
+  float* Points;
+  float* Normals;
+  std::vector<unsigned char>& Keep;
+
+  void operator()(vtkIdType begin, vtkIdType end) const
+  {
+    for (vtkIdType v = begin; v < end; ++v)
+    {
+      const EdgeVertex& e = this->Edges[v];
+      std::int64_t ijk[3];
+      int axis;
+      DecodeEdgeKey(e.Key, ijk, axis);
+      double p0[3];
+      for (int d = 0; d < 3; ++d)
+      {
+        p0[d] = this->G.Origin[d] + ijk[d] * this->G.H;
+      }
+      // Regula falsi on [t0, t1] along the edge, from linear interpolation.
+      double t0 = 0.0, t1 = 1.0, f0 = e.F0, f1 = e.F1;
+      double t = f0 / (f0 - f1);
+      double x[3] = { p0[0], p0[1], p0[2] };
+      for (int it = 0; it < 2; ++it)
+      {
+        x[axis] = p0[axis] + t * this->G.H;
+        const double f = SampleF(this->Index, x);
+        if (std::isnan(f) || f == 0.0)
+        {
+          break;
+        }
+        if ((f < 0.0) == (f0 < 0.0))
+        {
+          t0 = t;
+          f0 = f;
+        }
+        else
+        {
+          t1 = t;
+          f1 = f;
+        }
+        t = t0 + (t1 - t0) * f0 / (f0 - f1);
+      }
+      x[axis] = p0[axis] + t * this->G.H;
+      vtkSLIMBlendAccumulator acc;
+      this->Index.Accumulate<Terms::Blended>(x, acc);
+      double g[3] = { 0.0, 0.0, 0.0 };
+      if (acc.Inside())
+      {
+        acc.BlendedGradient(g);
+      }
+      double len = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+      if (!(len > 0.0))
+      {
+        // A degenerate gradient: the edge direction, towards the positive end.
+        g[0] = g[1] = g[2] = 0.0;
+        g[axis] = e.F1 > e.F0 ? 1.0 : -1.0;
+        len = 1.0;
+      }
+      for (int d = 0; d < 3; ++d)
+      {
+        g[d] /= len;
+        this->Points[3 * v + d] = static_cast<float>(x[d]);
+        this->Normals[3 * v + d] = static_cast<float>(g[d]);
+      }
+      // Only where the blend is defined, and (with the gate) where the mapper draws.
+      this->Keep[v] =
+        acc.Inside() && (!this->Gate || PassesGate(this->Index, x, g, this->Factor, this->Oriented))
+        ? 1
+        : 0;
+    }
+  }
+};
+} // namespace
+
+//------------------------------------------------------------------------------
+void vtkSLIMPolygonizerPasses::Grid::BlockRange(int d,
+  double a,
+  double b,
+  std::int64_t& lo,
+  std::int64_t& hi) const
+{
+  const double size = this->H * BlockCells;
+  lo = static_cast<std::int64_t>(std::floor((a - this->Origin[d]) / size));
+  hi = static_cast<std::int64_t>(std::floor((b - this->Origin[d]) / size));
+  lo = std::max<std::int64_t>(0, lo);
+  hi = std::min<std::int64_t>(this->Blocks[d] - 1, hi);
+}
+
+//------------------------------------------------------------------------------
+double vtkSLIMPolygonizerPasses::BlockListBound(const vtkSLIMSupportIndex& index, const Grid& grid)
+{
+  double bound = 0.0;
+  for (const vtkSLIMBlendNode& n : index.GetNodes())
+  {
+    double count = 1.0;
+    for (int d = 0; d < 3; ++d)
+    {
+      std::int64_t lo, hi;
+      grid.BlockRange(d, n.C[d] - n.S, n.C[d] + n.S, lo, hi);
+      count *= static_cast<double>(std::max<std::int64_t>(0, hi - lo + 1));
+    }
+    bound += count;
+  }
+  return bound;
+}
+
+//------------------------------------------------------------------------------
+std::vector<std::uint64_t> vtkSLIMPolygonizerPasses::ListBlocks(const vtkSLIMSupportIndex& index,
+  const Grid& grid)
+{
+  const std::vector<vtkSLIMBlendNode>& nodes = index.GetNodes();
+  std::vector<std::uint64_t> keys;
+  {
+    BlockLister list(nodes, grid);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(nodes.size()), list);
+    size_t total = 0;
+    for (const auto& v : list.Local)
+    {
+      total += v.size();
+    }
+    keys.reserve(total);
+    for (const auto& v : list.Local)
+    {
+      keys.insert(keys.end(), v.begin(), v.end());
+    }
+  }
+  vtkSMPTools::Sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+
+  return keys;
+}
+
+//------------------------------------------------------------------------------
+double vtkSLIMPolygonizerPasses::EstimatedBytesPerBlock()
+{
+  // At most about 3 x 16^2 triangles (corner keys and cells, 56 bytes) and half as many
+  // vertices (records, merged copy, points and normals, 80 bytes) per block.
+  return 3.0 * BlockCells * BlockCells * (56.0 + 0.5 * 80.0) + sizeof(BlockResult) + 8.0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSLIMPolygonizerPasses::Polygonize(const vtkSLIMSupportIndex& index,
+  const Grid& grid,
+  const std::vector<std::uint64_t>& keys,
+  bool gate,
+  double proximityFactor,
+  bool oriented,
+  const std::function<bool(double)>& progress,
+  Mesh& mesh)
+{
+  const vtkIdType numBlocks = static_cast<vtkIdType>(keys.size());
+  // PASS 2: sampling and marching cubes, in batches for progress and abort.
+  std::vector<BlockResult> results(static_cast<size_t>(numBlocks));
+  {
+    MarchBlocks march(index, grid, keys, results);
+    const vtkIdType batch = std::max<vtkIdType>(64, numBlocks / 40);
+    for (vtkIdType b = 0; b < numBlocks; b += batch)
+    {
+      vtkSMPTools::For(b, std::min(numBlocks, b + batch), march);
+      if (!progress(0.85 * static_cast<double>(std::min(numBlocks, b + batch)) /
+            static_cast<double>(numBlocks)))
+      {
+        return false;
+      }
+    }
+  }
+  mesh.NumberOfSamples = 0;
+  for (vtkIdType b = 0; b < numBlocks; ++b)
+  {
+    std::int64_t bijk[3];
+    DecodeBlock(keys[b], bijk);
+    vtkIdType count = 1;
+    for (int d = 0; d < 3; ++d)
+    {
+      count *= static_cast<vtkIdType>(
+        std::min<std::int64_t>(BlockCells, grid.Cells[d] - bijk[d] * BlockCells) + 1);
+    }
+    mesh.NumberOfSamples += count;
+  }
+
+  // PASS 3: the sparse edge-vertex table: every crossing edge once, sorted by key.
+  std::vector<vtkIdType> edgeOffsets(results.size() + 1, 0);
+  std::vector<vtkIdType> cornerOffsets(results.size() + 1, 0);
+  for (size_t b = 0; b < results.size(); ++b)
+  {
+    edgeOffsets[b + 1] = edgeOffsets[b] + static_cast<vtkIdType>(results[b].Edges.size());
+    cornerOffsets[b + 1] = cornerOffsets[b] + static_cast<vtkIdType>(results[b].Corners.size());
+  }
+  std::vector<EdgeVertex> edges(static_cast<size_t>(edgeOffsets.back()));
+  vtkSMPTools::For(0,
+    numBlocks,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType b = begin; b < end; ++b)
+      {
+        std::copy(results[b].Edges.begin(), results[b].Edges.end(), edges.begin() + edgeOffsets[b]);
+        std::vector<EdgeVertex>().swap(results[b].Edges);
+      }
+    });
+  const auto byKey = [](const EdgeVertex& l, const EdgeVertex& r) { return l.Key < r.Key; };
+  vtkSMPTools::Sort(edges.begin(), edges.end(), byKey);
+  edges.erase(std::unique(edges.begin(),
+                edges.end(),
+                [](const EdgeVertex& l, const EdgeVertex& r) { return l.Key == r.Key; }),
+    edges.end());
+  const vtkIdType numEdges = static_cast<vtkIdType>(edges.size());
+  std::vector<vtkIdType>& corners = mesh.Corners;
+  corners.assign(static_cast<size_t>(cornerOffsets.back()), 0);
+  vtkSMPTools::For(0,
+    numBlocks,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType b = begin; b < end; ++b)
+      {
+        vtkIdType* out = corners.data() + cornerOffsets[b];
+        for (std::uint64_t key : results[b].Corners)
+        {
+          const auto it =
+            std::lower_bound(edges.begin(), edges.end(), EdgeVertex{ key, 0.0, 0.0 }, byKey);
+          *out++ = static_cast<vtkIdType>(it - edges.begin());
+        }
+        std::vector<std::uint64_t>().swap(results[b].Corners);
+      }
+    });
+  std::vector<BlockResult>().swap(results);
+  if (!progress(0.9))
+  {
+    return false;
+  }
+
+  // PASS 4: vertices, normals and the gate.
+  mesh.Points.assign(3 * static_cast<size_t>(numEdges), 0.0f);
+  mesh.Normals.assign(3 * static_cast<size_t>(numEdges), 0.0f);
+  mesh.Keep.assign(static_cast<size_t>(numEdges), 0);
+  PlaceVertices place{ index,
+    grid,
+    edges,
+    gate,
+    proximityFactor,
+    oriented,
+    mesh.Points.data(),
+    mesh.Normals.data(),
+    mesh.Keep };
+  vtkSMPTools::For(0, numEdges, place);
+  std::vector<EdgeVertex>().swap(edges);
+
+  return true;
+}
