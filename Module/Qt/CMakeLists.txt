@@ -14,7 +14,8 @@ endif ()
 set(CMAKE_AUTOMOC ON)
 set(sources
   SlimQtFileLoader.cxx
-  SlimQtFitTask.cxx
+  SlimQtFilterController.cxx
+  SlimQtFilterTask.cxx
   SlimQtInfoPanel.cxx
   SlimQtMainWindow.cxx
   SlimQtMessages.cxx
@@ -29,7 +30,8 @@ set(sources
 set(headers
   slimQtExport.h
   SlimQtFileLoader.h
-  SlimQtFitTask.h
+  SlimQtFilterController.h
+  SlimQtFilterTask.h
   SlimQtInfoPanel.h
   SlimQtMainWindow.h
   SlimQtMessages.h

@@ -3,7 +3,7 @@
 #include "SlimQtMainWindow.h"
 
 #include "SlimQtFileLoader.h"
-#include "SlimQtFitTask.h"
+#include "SlimQtFilterController.h"
 #include "SlimQtInfoPanel.h"
 #include "SlimQtMessages.h"
 #include "SlimQtPropertiesPanel.h"
@@ -61,7 +61,8 @@ const char* HelpText =
   "renames, Delete removes. The selected item's <b>Properties</b> are edited, highlighted, "
   "then applied with <b>Apply</b> (or at once with Auto Apply).</p>"
   "<p><b>Filters &gt; Fit SLIM</b> on a mesh or point cloud fits a SLIM tree in the "
-  "background: set its parameters and press Apply; Cancel stops it.</p>"
+  "background: set its parameters and press Apply; Cancel (Esc) stops it. "
+  "<b>Filters &gt; Polygonize</b> on a SLIM tree makes a triangle mesh of it.</p>"
   "<p>Mouse: left drag rotates, middle drag (or Shift+left) pans, wheel or right drag "
   "zooms. R resets the camera; View has the six axis views, the split views and camera "
   "linking; P turns on picking (click a point to see its node).</p>";
@@ -71,7 +72,6 @@ MainWindow::MainWindow(QWidget* parent)
   : QMainWindow(parent)
   , ThePipeline(new Pipeline(this))
   , Views(nullptr)
-  , Fit(new FitTask(this))
 {
   this->setWindowTitle(tr("SLIM Studio"));
   UseThreadsThatInheritPriority(); // a fit's threads stay below the window's (SlimQtSMP.h)
@@ -79,6 +79,7 @@ MainWindow::MainWindow(QWidget* parent)
   this->Views = new ViewLayout(this->ThePipeline, this);
   this->setCentralWidget(this->Views);
   this->CreateDocks();
+  this->Filters = new FilterController(this->ThePipeline, this->Messages, this);
   this->CreateActions();
   for (RenderView* view : this->Views->GetViews())
   {
@@ -94,9 +95,10 @@ MainWindow::MainWindow(QWidget* parent)
   this->CancelButton->hide();
   this->statusBar()->addPermanentWidget(this->Progress);
   this->statusBar()->addPermanentWidget(this->CancelButton);
-  connect(this->CancelButton, &QPushButton::clicked, this, &MainWindow::CancelFit);
-  connect(this->Fit, &FitTask::progress, this, &MainWindow::OnFitProgress);
-  connect(this->Fit, &FitTask::finished, this, &MainWindow::OnFitFinished);
+  connect(this->CancelButton, &QPushButton::clicked, this, &MainWindow::CancelFilter);
+  connect(this->Filters, &FilterController::started, this, &MainWindow::OnFilterStarted);
+  connect(this->Filters, &FilterController::progress, this, &MainWindow::OnFilterProgress);
+  connect(this->Filters, &FilterController::finished, this, &MainWindow::OnFilterFinished);
   connect(this->Properties, &PropertiesPanel::applyRequested, this, &MainWindow::OnApply);
 
   QSettings settings;
@@ -116,10 +118,10 @@ MainWindow::MainWindow(QWidget* parent)
 
 MainWindow::~MainWindow()
 {
-  if (this->Fit->IsRunning())
+  if (this->Filters->IsRunning())
   {
-    this->Fit->Cancel();
-    this->Fit->Wait();
+    this->Filters->Cancel();
+    this->Filters->Wait();
   }
   // The views hold VTK objects bound to the output window's panel: let VTK print again.
   vtkOutputWindow::SetInstance(nullptr);
@@ -347,7 +349,11 @@ void MainWindow::CreateActions()
     tr("&Fit SLIM"),
     QKeySequence(tr("Ctrl+F")),
     [this]() { this->AddFitFilter(this->GetSelectedItem()); });
-  add(filters, tr("&Cancel Fit"), QKeySequence(Qt::Key_Escape), [this]() { this->CancelFit(); });
+  add(filters,
+    tr("&Polygonize"),
+    QKeySequence(tr("Ctrl+G")),
+    [this]() { this->AddPolygonizeFilter(this->GetSelectedItem()); });
+  add(filters, tr("&Cancel"), QKeySequence(Qt::Key_Escape), [this]() { this->CancelFilter(); });
 
   QMenu* help = this->menuBar()->addMenu(tr("&Help"));
   add(help, tr("&Getting Started"), QKeySequence::HelpContents, [this]() { this->ShowHelp(); });
@@ -507,14 +513,14 @@ void MainWindow::DeleteItem(PipelineItem* item)
   {
     return;
   }
-  if (this->Fit->IsRunning() && this->FitItem)
+  if (this->Filters->IsRunning() && this->Filters->GetRunningItem())
   {
-    for (PipelineItem* p = this->FitItem; p; p = p->Parent)
+    for (PipelineItem* p = this->Filters->GetRunningItem(); p; p = p->Parent)
     {
       if (p == item)
       {
         this->Messages->Post(MessagesPanel::Warning,
-          tr("%1 is in use by the running fit: cancel it first").arg(item->Name));
+          tr("%1 is in use by the running filter: cancel it first").arg(item->Name));
         return;
       }
     }
@@ -534,129 +540,92 @@ void MainWindow::DeleteItem(PipelineItem* item)
 
 PipelineItem* MainWindow::AddFitFilter(PipelineItem* input)
 {
-  if (!input || !input->Output || input->IsTree())
+  PipelineItem* item = this->Filters->AddFit(input);
+  if (item)
   {
-    this->Messages->Post(
-      MessagesPanel::Warning, tr("Fit SLIM: select a mesh or a point cloud first"));
-    return nullptr;
+    this->Browser->expand(this->ThePipeline->IndexOf(input));
+    this->Select(item);
   }
-  PipelineItem* item = this->ThePipeline->AddItem(
-    tr("FitSLIM%1").arg(input->Children.size() + 1), ItemKind::FitFilter, nullptr, input);
-  this->Browser->expand(this->ThePipeline->IndexOf(input));
-  this->Select(item);
   return item;
 }
 
-PipelineItem* MainWindow::AddPolygonizeFilter(PipelineItem*)
+PipelineItem* MainWindow::AddPolygonizeFilter(PipelineItem* input)
 {
-  this->Messages->Post(MessagesPanel::Warning, tr("Polygonize: not available in this build"));
-  return nullptr;
+  PipelineItem* item = this->Filters->AddPolygonize(input);
+  if (item)
+  {
+    this->Browser->expand(this->ThePipeline->IndexOf(input));
+    this->Select(item);
+  }
+  return item;
 }
 
-void MainWindow::OnApply(PipelineItem* item, const DisplaySettings& display, const FitSettings& fit)
+void MainWindow::OnApply(PipelineItem* item,
+  const DisplaySettings& display,
+  const FitSettings& fit,
+  const PolygonizeSettings& poly)
 {
   if (display != item->Display)
   {
     this->ThePipeline->SetDisplay(item, display);
   }
-  if (item->Kind != ItemKind::FitFilter || (item->HasOutput() && fit == item->Fit))
-  {
-    return;
-  }
-  if (this->Fit->IsRunning())
-  {
-    this->Messages->Post(MessagesPanel::Warning, tr("A fit is running: wait for it or cancel it"));
-    return;
-  }
-  this->FitBefore = item->Fit;
-  this->FitItem = item;
-  this->ThePipeline->SetFit(item, fit);
+  this->Filters->Apply(item, fit, poly);
+}
+
+void MainWindow::OnFilterStarted(PipelineItem*, const QString& what)
+{
   this->Progress->setValue(0);
   this->Progress->show();
   this->CancelButton->show();
-  this->statusBar()->showMessage(tr("Fitting %1...").arg(item->Parent->Name));
-  this->Fit->Start(item->Parent->Output, fit);
+  this->statusBar()->showMessage(tr("Running %1...").arg(what));
 }
 
-void MainWindow::OnFitProgress(double fraction)
+void MainWindow::OnFilterProgress(double fraction)
 {
   this->Progress->setValue(static_cast<int>(fraction * 100.0 + 0.5));
-  emit this->fitProgress(fraction);
+  emit this->filterProgress(fraction);
 }
 
-void MainWindow::OnFitFinished()
+void MainWindow::OnFilterFinished(PipelineItem* item, bool ok, const QString& summary)
 {
   this->Progress->hide();
   this->CancelButton->hide();
-  PipelineItem* item = this->FitItem;
-  this->FitItem = nullptr;
-  const FitTask::Result& r = this->Fit->GetResult();
-  if (!item)
-  {
-    return;
-  }
-  if (!r.Tree)
-  {
-    // Cancelled or failed: the item keeps what it had before this Apply.
-    this->ThePipeline->SetFit(item, this->FitBefore);
-    if (this->Properties->GetItem() == item)
-    {
-      this->Properties->Reset();
-    }
-    this->Messages->Post(r.Cancelled ? MessagesPanel::Info : MessagesPanel::Error,
-      r.Cancelled ? tr("Fit SLIM of %1 cancelled").arg(item->Parent->Name)
-                  : tr("Fit SLIM of %1 failed: %2").arg(item->Parent->Name, r.Error));
-    this->statusBar()->showMessage(r.Cancelled ? tr("Fit cancelled") : tr("Fit failed"), 5000);
-    emit this->fitFinished(false);
-    return;
-  }
-  const bool first = !item->HasOutput();
-  this->ThePipeline->SetOutput(item, r.Tree);
-  if (first)
-  {
-    this->ThePipeline->SetVisible(item->Parent, false);
-  }
-  if (this->Properties->GetItem() == item)
+  if (item && this->Properties->GetItem() == item)
   {
     this->Properties->Reset();
   }
-  this->Messages->Post(MessagesPanel::Info,
-    tr("Fit SLIM of %1: %2 nodes, %3 leaves in %4 s; blended error RMS %5, max %6")
-      .arg(item->Parent->Name)
-      .arg(r.Nodes)
-      .arg(r.Leaves)
-      .arg(r.Seconds, 0, 'f', 2)
-      .arg(r.BlendedRMSError, 0, 'g', 3)
-      .arg(r.BlendedMaximumError, 0, 'g', 3));
-  this->statusBar()->showMessage(tr("Fit done: %1 nodes").arg(r.Nodes), 5000);
-  emit this->fitFinished(true);
+  this->statusBar()->showMessage(summary, 8000);
+  emit this->filterFinished(ok);
 }
 
-void MainWindow::CancelFit()
+void MainWindow::CancelFilter()
 {
-  this->Fit->Cancel();
+  this->Filters->Cancel();
 }
 
-bool MainWindow::IsFitRunning() const
+bool MainWindow::IsFilterRunning() const
 {
-  return this->Fit->IsRunning();
+  return this->Filters->IsRunning();
 }
 
-void MainWindow::WaitForFit()
+void MainWindow::WaitForFilter()
 {
-  this->Fit->Wait();
+  this->Filters->Wait();
 }
 
 bool MainWindow::ApplyNow(PipelineItem* item)
 {
-  if (item->Kind != ItemKind::FitFilter || !item->Parent || !item->Parent->Output)
+  if (!item->IsFilter() || !item->Parent || !item->Parent->Output)
   {
     return false;
   }
-  // Without an output, Apply always runs the fit.
+  // Without an output, Apply always runs the filter.
   item->Output = nullptr;
-  this->OnApply(item, item->Display, item->Fit);
-  this->WaitForFit();
+  if (!this->Filters->Apply(item, item->Fit, item->Poly))
+  {
+    return false;
+  }
+  this->WaitForFilter();
   return item->HasOutput();
 }
 
@@ -751,10 +720,10 @@ bool MainWindow::SaveState(const QString& path)
 
 bool MainWindow::LoadState(const QString& path)
 {
-  if (this->Fit->IsRunning())
+  if (this->Filters->IsRunning())
   {
-    this->Fit->Cancel();
-    this->Fit->Wait();
+    this->Filters->Cancel();
+    this->Filters->Wait();
   }
   QString error;
   this->Properties->SetItem(nullptr);

@@ -25,7 +25,7 @@ class QTreeView;
 
 namespace slimqt
 {
-class FitTask;
+class FilterController;
 class InfoPanel;
 class MessagesPanel;
 class PropertiesPanel;
@@ -44,16 +44,16 @@ public:
   /** Adds a Fit SLIM filter (not applied) under `input`, selects it; nullptr if `input`
    * is not a mesh or point cloud. */
   PipelineItem* AddFitFilter(PipelineItem* input);
-  /** Polygonize filter under a tree (vtkSLIMPolygonizer); nullptr when not built in. */
+  /** Adds a Polygonize filter (vtkSLIMPolygonizer, not applied) under a SLIM tree. */
   PipelineItem* AddPolygonizeFilter(PipelineItem* input);
   void Select(PipelineItem* item);
   PipelineItem* GetSelectedItem() const;
   void DeleteItem(PipelineItem* item);
-  /** Cancels the running fit (the pipeline stays as it was before its Apply). */
-  void CancelFit();
-  bool IsFitRunning() const;
-  /** Blocks until the running fit is done and its result is in the pipeline. */
-  void WaitForFit();
+  /** Cancels the running filter (the pipeline stays as it was before its Apply). */
+  void CancelFilter();
+  bool IsFilterRunning() const;
+  /** Blocks until the running filter is done and its result is in the pipeline. */
+  void WaitForFilter();
 
   bool SaveScreenshot(const QString& path, int width, int height);
   bool SaveState(const QString& path);
@@ -75,8 +75,8 @@ public:
   void ShowHelpOnFirstRun();
 
 signals:
-  void fitProgress(double fraction);
-  void fitFinished(bool ok);
+  void filterProgress(double fraction);
+  void filterFinished(bool ok);
 
 protected:
   void dragEnterEvent(QDragEnterEvent* event) override;
@@ -86,9 +86,13 @@ protected:
 private:
   void CreateDocks();
   void CreateActions();
-  void OnApply(PipelineItem* item, const DisplaySettings& display, const FitSettings& fit);
-  void OnFitProgress(double fraction);
-  void OnFitFinished();
+  void OnApply(PipelineItem* item,
+    const DisplaySettings& display,
+    const FitSettings& fit,
+    const PolygonizeSettings& poly);
+  void OnFilterStarted(PipelineItem* item, const QString& what);
+  void OnFilterProgress(double fraction);
+  void OnFilterFinished(PipelineItem* item, bool ok, const QString& summary);
   void OnSelectionChanged();
   void AddRecentFile(const QString& path);
   void UpdateRecentMenu();
@@ -105,9 +109,7 @@ private:
   PropertiesPanel* Properties = nullptr;
   InfoPanel* Info = nullptr;
   MessagesPanel* Messages = nullptr;
-  FitTask* Fit = nullptr;
-  PipelineItem* FitItem = nullptr;
-  FitSettings FitBefore;
+  FilterController* Filters = nullptr;
   QProgressBar* Progress = nullptr;
   QPushButton* CancelButton = nullptr;
   QMenu* RecentMenu = nullptr;

@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file SlimQtPipeline.h
- * @brief The pipeline: sources (opened files) and filters (Fit SLIM), a tree model for the
- * pipeline browser (name, eye toggle as the check state, rename by editing).
+ * @brief The pipeline: sources (opened files) and filters (Fit SLIM, Polygonize), a tree model for
+ * the pipeline browser (name, eye toggle as the check state, rename by editing).
  *
  * Each item holds its output (a vtkPolyData: a SLIM tree, a mesh or a point cloud), its
  * applied display settings and, for filters, its applied parameters. Views listen to
@@ -32,7 +32,7 @@ enum class ItemKind
   Mesh,       ///< polygons, drawn by vtkPolyDataMapper
   PointCloud, ///< vertices only, drawn by vtkPolyDataMapper
   FitFilter,  ///< vtkSLIMFitter on its parent's output (a tree once applied)
-  Polygonize  ///< a triangle mesh of its parent tree
+  Polygonize  ///< vtkSLIMPolygonizer on its parent tree (a mesh once applied)
 };
 
 /** One source or filter. */
@@ -46,11 +46,16 @@ struct SLIMQT_EXPORT PipelineItem
   bool Visible = true;
   DisplaySettings Display;
   FitSettings Fit;
+  PolygonizeSettings Poly;
   PipelineItem* Parent = nullptr;
   std::vector<std::unique_ptr<PipelineItem>> Children;
 
   /** Whether its output is a SLIM tree (drawn with vtkSLIMMapper). */
   bool IsTree() const;
+  bool IsFilter() const
+  {
+    return this->Kind == ItemKind::FitFilter || this->Kind == ItemKind::Polygonize;
+  }
   /** Whether the filter has been applied at least once (sources: always). */
   bool HasOutput() const { return this->Output != nullptr; }
 };

@@ -82,8 +82,10 @@ PropertiesPanel::PropertiesPanel(QWidget* parent)
   auto* body = new QWidget(scroll);
   auto* layout = new QVBoxLayout(body);
   this->BuildFitGroup();
+  this->BuildPolygonizeGroup();
   this->BuildDisplayGroup();
   layout->addWidget(this->FitGroup);
+  layout->addWidget(this->PolyGroup);
   layout->addWidget(this->DisplayGroup);
   layout->addWidget(this->TreeGroup);
   layout->addStretch(1);
@@ -191,6 +193,24 @@ void PropertiesPanel::BuildFitGroup()
     this->AddCheck(f, tr("Stop at data resolution"), tr("A cell whose ball had to grow is a leaf"));
   this->ComputeBlendedError = this->AddCheck(
     f, tr("Compute blended error"), tr("Evaluate the blended surface at every input point"));
+}
+
+void PropertiesPanel::BuildPolygonizeGroup()
+{
+  this->PolyGroup = new QGroupBox(tr("Polygonize (vtkSLIMPolygonizer)"));
+  auto* f = new QFormLayout(this->PolyGroup);
+  this->CellsAcrossDiagonal = this->AddDouble(f,
+    tr("Cells across diagonal"),
+    1.0,
+    1e6,
+    true,
+    tr("Marching-cubes resolution: cells across the supports' diagonal"));
+  this->ProximityGate = this->AddCheck(
+    f, tr("Proximity gate"), tr("Drop the sheets the mapper does not draw (see the class)"));
+  this->PolyProximityFactor = this->AddDouble(
+    f, tr("Proximity factor"), 0.0, 100.0, false, tr("Gate distance in support radii"));
+  this->MaximumMemory =
+    this->AddDouble(f, tr("Maximum memory (MiB)"), 1.0, 1e9, true, tr("Refuse runs above it"));
 }
 
 void PropertiesPanel::BuildDisplayGroup()
@@ -350,13 +370,15 @@ void PropertiesPanel::SetItem(PipelineItem* item)
 {
   this->Item = item;
   this->FitGroup->setVisible(item && item->Kind == ItemKind::FitFilter);
+  this->PolyGroup->setVisible(item && item->Kind == ItemKind::Polygonize);
   this->DisplayGroup->setVisible(item != nullptr);
   this->Reset();
 }
 
 void PropertiesPanel::UpdateVisibility()
 {
-  const bool tree = this->Item && (this->Item->IsTree() || this->Item->Kind == ItemKind::FitFilter);
+  const bool tree = this->Item &&
+    (this->Item->IsTree() || (this->Item->Kind == ItemKind::FitFilter && !this->Item->HasOutput()));
   this->TreeGroup->setVisible(tree);
   this->PointSize->setEnabled(!tree);
   const int mode = this->CutMode->currentIndex();
@@ -369,7 +391,9 @@ void PropertiesPanel::UpdateVisibility()
   this->ShowLegend->setEnabled(colored);
 }
 
-void PropertiesPanel::Show(const DisplaySettings& d, const FitSettings& f)
+void PropertiesPanel::Show(const DisplaySettings& d,
+  const FitSettings& f,
+  const PolygonizeSettings& p)
 {
   this->Loading = true;
   // The arrays of the item's output (a filter not applied yet: of its input).
@@ -420,6 +444,10 @@ void PropertiesPanel::Show(const DisplaySettings& d, const FitSettings& f)
   this->BoundingBoxPadding->setValue(f.BoundingBoxPadding);
   this->StopAtDataResolution->setChecked(f.StopAtDataResolution);
   this->ComputeBlendedError->setChecked(f.ComputeBlendedError);
+  this->CellsAcrossDiagonal->setValue(p.CellsAcrossDiagonal);
+  this->ProximityGate->setChecked(p.ProximityGate);
+  this->PolyProximityFactor->setValue(p.ProximityFactor);
+  this->MaximumMemory->setValue(p.MaximumMemory);
   this->Loading = false;
   this->UpdateVisibility();
 }
@@ -428,7 +456,8 @@ void PropertiesPanel::Reset()
 {
   this->setEnabled(this->Item != nullptr);
   this->Show(this->Item ? this->Item->Display : DisplaySettings(),
-    this->Item ? this->Item->Fit : FitSettings::Defaults());
+    this->Item ? this->Item->Fit : FitSettings::Defaults(),
+    this->Item ? this->Item->Poly : PolygonizeSettings());
   this->ClearPending();
 }
 
@@ -441,8 +470,9 @@ void PropertiesPanel::Apply()
   PipelineItem* item = this->Item;
   const DisplaySettings display = this->EditedDisplay();
   const FitSettings fit = this->EditedFit();
+  const PolygonizeSettings poly = this->EditedPoly();
   this->ClearPending();
-  emit this->applyRequested(item, display, fit);
+  emit this->applyRequested(item, display, fit, poly);
 }
 
 DisplaySettings PropertiesPanel::EditedDisplay() const
@@ -486,11 +516,21 @@ FitSettings PropertiesPanel::EditedFit() const
   return f;
 }
 
+PolygonizeSettings PropertiesPanel::EditedPoly() const
+{
+  PolygonizeSettings p;
+  p.CellsAcrossDiagonal = this->CellsAcrossDiagonal->value();
+  p.ProximityGate = this->ProximityGate->isChecked();
+  p.ProximityFactor = this->PolyProximityFactor->value();
+  p.MaximumMemory = this->MaximumMemory->value();
+  return p;
+}
+
 void PropertiesPanel::Edit(const DisplaySettings& display)
 {
   const FitSettings fit = this->EditedFit();
   const bool wasPending = this->Pending;
-  this->Show(display, fit);
+  this->Show(display, fit, this->EditedPoly());
   if (this->Item && (wasPending || display != this->Item->Display))
   {
     this->MarkPending(this->DisplayGroup);
@@ -500,10 +540,19 @@ void PropertiesPanel::Edit(const DisplaySettings& display)
 void PropertiesPanel::Edit(const FitSettings& fit)
 {
   const DisplaySettings display = this->EditedDisplay();
-  this->Show(display, fit);
+  this->Show(display, fit, this->EditedPoly());
   if (this->Item)
   {
     this->MarkPending(this->FitGroup);
+  }
+}
+
+void PropertiesPanel::Edit(const PolygonizeSettings& poly)
+{
+  this->Show(this->EditedDisplay(), this->EditedFit(), poly);
+  if (this->Item)
+  {
+    this->MarkPending(this->PolyGroup);
   }
 }
 } // namespace slimqt

@@ -5,8 +5,8 @@
  * @brief The properties panel of the selected item, with ParaView's Apply/Reset
  * semantics: edits stay pending (highlighted) until Apply, Reset goes back to the applied
  * values, Auto Apply applies every edit at once. It shows the Fit SLIM filter's parameters
- * (every vtkSLIMFitter setting) and the display properties: blend mode, display mode,
- * colouring by a node array with a colour map and legend, material, cut mode and
+ * (every vtkSLIMFitter setting), the Polygonize filter's and the display properties: blend mode,
+ * display mode, colouring by a node array with a colour map and legend, material, cut mode and
  * thresholds, culling, interactive LOD.
  */
 #ifndef SlimQtPropertiesPanel_h
@@ -45,9 +45,11 @@ public:
   /** The values shown in the panel (pending or not). */
   DisplaySettings EditedDisplay() const;
   FitSettings EditedFit() const;
+  PolygonizeSettings EditedPoly() const;
   /** Puts values in the panel as if the user typed them (they become pending). */
   void Edit(const DisplaySettings& display);
   void Edit(const FitSettings& fit);
+  void Edit(const PolygonizeSettings& poly);
 
   // The editors, for tests and the state file.
   QComboBox* BlendMode = nullptr;
@@ -81,6 +83,11 @@ public:
   QCheckBox* StopAtDataResolution = nullptr;
   QCheckBox* ComputeBlendedError = nullptr;
 
+  QDoubleSpinBox* CellsAcrossDiagonal = nullptr;
+  QCheckBox* ProximityGate = nullptr;
+  QDoubleSpinBox* PolyProximityFactor = nullptr;
+  QDoubleSpinBox* MaximumMemory = nullptr;
+
   QPushButton* ApplyButton = nullptr;
   QPushButton* ResetButton = nullptr;
 
@@ -92,12 +99,14 @@ signals:
   /** Apply pressed (or auto-applied) with these values for `item`. */
   void applyRequested(slimqt::PipelineItem* item,
     const slimqt::DisplaySettings& display,
-    const slimqt::FitSettings& fit);
+    const slimqt::FitSettings& fit,
+    const slimqt::PolygonizeSettings& poly);
 
 private:
   void BuildFitGroup();
+  void BuildPolygonizeGroup();
   void BuildDisplayGroup();
-  void Show(const DisplaySettings& display, const FitSettings& fit);
+  void Show(const DisplaySettings& display, const FitSettings& fit, const PolygonizeSettings& poly);
   void MarkPending(QWidget* editor);
   void ClearPending();
   void Watch(QWidget* editor);
@@ -120,6 +129,7 @@ private:
   bool Loading = false;
   double Color[3] = { 1, 1, 1 };
   QGroupBox* FitGroup = nullptr;
+  QGroupBox* PolyGroup = nullptr;
   QGroupBox* DisplayGroup = nullptr;
   QGroupBox* TreeGroup = nullptr;
   QCheckBox* AutoApply = nullptr;

@@ -12,6 +12,7 @@
 #include "vtkProperty.h"
 #include "vtkSLIMFitter.h"
 #include "vtkSLIMMapper.h"
+#include "vtkSLIMPolygonizer.h"
 #include "vtkSLIMTreeCut.h"
 
 #include <QJsonArray>
@@ -259,5 +260,33 @@ void FitSettings::Apply(vtkSLIMFitter* f) const
   f->SetBoundingBoxPadding(this->BoundingBoxPadding);
   f->SetStopAtDataResolution(this->StopAtDataResolution);
   f->SetComputeBlendedError(this->ComputeBlendedError);
+}
+
+QJsonObject PolygonizeSettings::ToJson() const
+{
+  QJsonObject o;
+  o["cellsAcrossDiagonal"] = this->CellsAcrossDiagonal;
+  o["proximityGate"] = this->ProximityGate;
+  o["proximityFactor"] = this->ProximityFactor;
+  o["maximumMemory"] = this->MaximumMemory;
+  return o;
+}
+
+PolygonizeSettings PolygonizeSettings::FromJson(const QJsonObject& o)
+{
+  PolygonizeSettings s;
+  s.CellsAcrossDiagonal = o["cellsAcrossDiagonal"].toDouble(s.CellsAcrossDiagonal);
+  s.ProximityGate = o["proximityGate"].toBool(s.ProximityGate);
+  s.ProximityFactor = o["proximityFactor"].toDouble(s.ProximityFactor);
+  s.MaximumMemory = o["maximumMemory"].toDouble(s.MaximumMemory);
+  return s;
+}
+
+void PolygonizeSettings::Apply(vtkSLIMPolygonizer* p) const
+{
+  p->SetNumberOfCellsAcrossDiagonal(this->CellsAcrossDiagonal);
+  p->SetProximityGate(this->ProximityGate);
+  p->SetProximityFactor(this->ProximityFactor);
+  p->SetMaximumMemory(this->MaximumMemory);
 }
 } // namespace slimqt

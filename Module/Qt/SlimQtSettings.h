@@ -3,7 +3,7 @@
 /**
  * @file SlimQtSettings.h
  * @brief The applied properties of a pipeline item: how it is displayed (DisplaySettings)
- * and, for a Fit SLIM filter, the vtkSLIMFitter parameters (FitSettings), each with its
+ * and the parameters of its filter (FitSettings, PolygonizeSettings), each with its
  * JSON form (state files) and the code that puts it on VTK objects.
  */
 #ifndef SlimQtSettings_h
@@ -19,6 +19,7 @@ class vtkMapper;
 class vtkPolyData;
 class vtkLookupTable;
 class vtkSLIMFitter;
+class vtkSLIMPolygonizer;
 
 namespace slimqt
 {
@@ -75,6 +76,21 @@ struct SLIMQT_EXPORT FitSettings
   bool operator==(const FitSettings& other) const { return this->ToJson() == other.ToJson(); }
   bool operator!=(const FitSettings& other) const { return !(*this == other); }
   void Apply(vtkSLIMFitter* fitter) const;
+};
+
+/** The parameters of vtkSLIMPolygonizer that the Polygonize filter offers. */
+struct SLIMQT_EXPORT PolygonizeSettings
+{
+  double CellsAcrossDiagonal = 128.0;
+  bool ProximityGate = true;
+  double ProximityFactor = 1.0;
+  double MaximumMemory = 4096.0; ///< MiB
+
+  QJsonObject ToJson() const;
+  static PolygonizeSettings FromJson(const QJsonObject& json);
+  bool operator==(const PolygonizeSettings& o) const { return this->ToJson() == o.ToJson(); }
+  bool operator!=(const PolygonizeSettings& o) const { return !(*this == o); }
+  void Apply(vtkSLIMPolygonizer* polygonizer) const;
 };
 
 /** Names of the colour maps offered; fills a 256-entry table with one of them. */

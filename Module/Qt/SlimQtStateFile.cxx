@@ -51,6 +51,10 @@ bool StateFile::Save(MainWindow* window, const QString& path, QString* error)
     {
       o["fit"] = item->Fit.ToJson();
     }
+    if (item->Kind == ItemKind::Polygonize)
+    {
+      o["polygonize"] = item->Poly.ToJson();
+    }
     o["display"] = item->Display.ToJson();
     items.append(o);
   }
@@ -117,20 +121,24 @@ bool StateFile::Load(MainWindow* window, const QString& path, QString* error)
         return false;
       }
     }
-    else if (type == "FitSLIM")
+    else if (type == "FitSLIM" || type == "Polygonize")
     {
       auto parent = byId.find(o["parent"].toInt());
-      item = parent == byId.end() ? nullptr : window->AddFitFilter(parent->second);
+      const bool fit = type == "FitSLIM";
+      item = parent == byId.end() ? nullptr
+                                  : (fit ? window->AddFitFilter(parent->second)
+                                         : window->AddPolygonizeFilter(parent->second));
       if (!item)
       {
-        *error = QStringLiteral("Fit SLIM without a mesh or point cloud input");
+        *error = QStringLiteral("%1 without a suitable input").arg(type);
         pipeline->Clear();
         return false;
       }
       item->Fit = FitSettings::FromJson(o["fit"].toObject());
+      item->Poly = PolygonizeSettings::FromJson(o["polygonize"].toObject());
       if (o["applied"].toBool() && !window->ApplyNow(item))
       {
-        *error = QStringLiteral("the fit of %1 failed").arg(item->Parent->Name);
+        *error = QStringLiteral("%1 of %2 failed").arg(type, item->Parent->Name);
         pipeline->Clear();
         return false;
       }

@@ -20,6 +20,7 @@ set(functions
   FitKeepsEventLoopResponsive
   ViewInteractiveDuringFit
   FitOfBadDataSaysWhy
+  PolygonizeTorusTree
   StateRoundTripSameImage
   SplitViewLinkedCameras
   PickReportsNode

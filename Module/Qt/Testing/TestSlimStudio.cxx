@@ -87,12 +87,12 @@ private:
   {
     QElapsedTimer t;
     t.start();
-    while (w->IsFitRunning() && t.elapsed() < ms)
+    while (w->IsFilterRunning() && t.elapsed() < ms)
     {
       QApplication::processEvents(QEventLoop::AllEvents, 20);
     }
     Spin(50);
-    return !w->IsFitRunning();
+    return !w->IsFilterRunning();
   }
 
   /** The pipeline as a comparable string: items, parents, kinds, outputs, visibility, fit. */
@@ -277,13 +277,13 @@ private slots:
     double highest = -1.0;
     int reports = 0;
     connect(w,
-      &MainWindow::fitProgress,
+      &MainWindow::filterProgress,
       [&](double f)
       {
         highest = std::max(highest, f);
         ++reports;
       });
-    QSignalSpy done(w, &MainWindow::fitFinished);
+    QSignalSpy done(w, &MainWindow::filterFinished);
     w->GetProperties()->Apply();
     QVERIFY(WaitFit(w));
     QCOMPARE(done.count(), 1);
@@ -307,12 +307,12 @@ private slots:
     PipelineItem* fit = w->AddFitFilter(cloud);
     QVERIFY(fit);
     const QString before = Describe(w);
-    QSignalSpy done(w, &MainWindow::fitFinished);
-    QSignalSpy progress(w, &MainWindow::fitProgress);
+    QSignalSpy done(w, &MainWindow::filterFinished);
+    QSignalSpy progress(w, &MainWindow::filterProgress);
     w->GetProperties()->Apply();
-    QVERIFY(w->IsFitRunning());
+    QVERIFY(w->IsFilterRunning());
     QVERIFY(progress.wait(30000));
-    w->CancelFit();
+    w->CancelFilter();
     QVERIFY(WaitFit(w));
     QCOMPARE(done.count(), 1);
     QCOMPARE(done.at(0).at(0).toBool(), false);
@@ -357,7 +357,7 @@ private slots:
     bool finished = false;
     qint64 fitWorst = -1;
     connect(w,
-      &MainWindow::fitFinished,
+      &MainWindow::filterFinished,
       [&]()
       {
         finished = true;
@@ -398,14 +398,14 @@ private slots:
     RenderView* view = w->GetActiveView();
     Spin(100);
     w->GetProperties()->Apply();
-    QVERIFY(w->IsFitRunning());
+    QVERIFY(w->IsFilterRunning());
     int frames = 0;
     connect(view, &RenderView::frameRendered, [&frames]() { ++frames; });
     double before[3];
     view->GetCamera()->GetPosition(before);
     Drag(view->GetWidget(), QPoint(100, 100), QPoint(150, 120), 4);
     Spin(50);
-    const bool stillFitting = w->IsFitRunning();
+    const bool stillFitting = w->IsFilterRunning();
     double after[3];
     view->GetCamera()->GetPosition(after);
     QVERIFY(WaitFit(w));
@@ -420,7 +420,7 @@ private slots:
     MainWindow* w = this->NewWindow();
     PipelineItem* cloud = this->AddTorusPoints(5);
     PipelineItem* fit = w->AddFitFilter(cloud);
-    QSignalSpy done(w, &MainWindow::fitFinished);
+    QSignalSpy done(w, &MainWindow::filterFinished);
     w->GetProperties()->Apply();
     QVERIFY(WaitFit(w));
     QCOMPARE(done.count(), 1);
@@ -428,6 +428,53 @@ private slots:
     QVERIFY(!fit->HasOutput());
     const QString last = w->GetMessages()->Last(slimqt::MessagesPanel::Error);
     QVERIFY2(last.contains("failed") && last.contains("points"), qPrintable(last));
+  }
+
+  // Polygonize a tree in the worker: a closed triangle mesh on the torus, shown by VTK's
+  // mapper beside (here: instead of) the SLIM surface.
+  void PolygonizeTorusTree()
+  {
+    MainWindow* w = this->NewWindow();
+    PipelineItem* tree = w->OpenFile(DataFile("torus.vtp"));
+    QVERIFY(tree);
+    QVERIFY(!w->AddPolygonizeFilter(nullptr));
+    PipelineItem* poly = w->AddPolygonizeFilter(tree);
+    QVERIFY(poly);
+    slimqt::PolygonizeSettings settings;
+    settings.CellsAcrossDiagonal = 64;
+    w->GetProperties()->Edit(settings);
+    double highest = 0.0;
+    connect(w, &MainWindow::filterProgress, [&](double f) { highest = std::max(highest, f); });
+    w->GetProperties()->Apply();
+    QVERIFY(WaitFit(w));
+    QVERIFY2(poly->HasOutput(), qPrintable(w->GetMessages()->Text()));
+    QCOMPARE(highest, 1.0);
+    QCOMPARE(poly->Poly.CellsAcrossDiagonal, 64.0);
+    vtkPolyData* mesh = poly->Output;
+    QVERIFY(mesh->GetNumberOfPolys() > 1000);
+    double worst = 0.0;
+    double sum = 0.0;
+    for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      mesh->GetPoint(i, p);
+      const double d = std::abs(std::hypot(std::hypot(p[0], p[1]) - 1.0, p[2]) - 0.35);
+      worst = std::max(worst, d);
+      sum += d;
+    }
+    const double mean = sum / mesh->GetNumberOfPoints();
+    qInfo("polygonized torus: %lld triangles, distance to the torus mean %.2e, largest %.2e",
+      static_cast<long long>(mesh->GetNumberOfPolys()),
+      mean,
+      worst);
+    QVERIFY(mean < 5e-3);
+    QVERIFY(worst < 0.05);
+    QVERIFY(!tree->Visible);
+    RenderView* view = w->GetActiveView();
+    QVERIFY(!view->GetRepresentation(poly)->GetSLIMMapper());
+    Spin(50);
+    QVERIFY(CoveredPixels(view->Grab()) > 1000);
+    QVERIFY(w->GetMessages()->Text().contains("triangles"));
   }
 
   // Save the state, load it in a fresh window: the same image, view by view.

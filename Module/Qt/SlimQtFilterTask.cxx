@@ -1,11 +1,10 @@
 // SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
 // SPDX-License-Identifier: BSD-3-Clause
-#include "SlimQtFitTask.h"
+#include "SlimQtFilterTask.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkNew.h"
-#include "vtkSLIMFitter.h"
 
 #include <QElapsedTimer>
 #include <QPointer>
@@ -20,12 +19,12 @@
 
 namespace slimqt
 {
-FitTask::FitTask(QObject* parent)
+FilterTask::FilterTask(QObject* parent)
   : QObject(parent)
 {
 }
 
-FitTask::~FitTask()
+FilterTask::~FilterTask()
 {
   if (this->Running)
   {
@@ -37,9 +36,9 @@ FitTask::~FitTask()
   }
 }
 
-bool FitTask::Start(vtkPolyData* input, const FitSettings& settings)
+bool FilterTask::Start(vtkPolyDataAlgorithm* algorithm, vtkPolyData* input)
 {
-  if (this->Running || !input)
+  if (this->Running || !input || !algorithm)
   {
     return false;
   }
@@ -48,16 +47,16 @@ bool FitTask::Start(vtkPolyData* input, const FitSettings& settings)
   this->LastPercent = -1;
   auto copy = vtkSmartPointer<vtkPolyData>::New();
   copy->DeepCopy(input);
-  this->Fitter = vtkSmartPointer<vtkSLIMFitter>::New();
-  settings.Apply(this->Fitter);
-  this->Fitter->SetInputData(copy);
+  this->Algorithm = algorithm;
+  this->Algorithm->SetAbortExecute(0);
+  this->Algorithm->SetInputData(copy);
 
   vtkNew<vtkCallbackCommand> onProgress;
   onProgress->SetClientData(this);
   onProgress->SetCallback(
     [](vtkObject*, unsigned long, void* clientData, void* callData)
     {
-      auto* self = static_cast<FitTask*>(clientData);
+      auto* self = static_cast<FilterTask*>(clientData);
       const double fraction = *static_cast<double*>(callData);
       const int percent = static_cast<int>(std::floor(fraction * 100.0));
       // One queued call per percent, not one per level step.
@@ -68,7 +67,7 @@ bool FitTask::Start(vtkPolyData* input, const FitSettings& settings)
       QMetaObject::invokeMethod(
         self, [self, fraction]() { emit self->progress(fraction); }, Qt::QueuedConnection);
     });
-  this->Fitter->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  this->Algorithm->AddObserver(vtkCommand::ProgressEvent, onProgress);
   vtkNew<vtkCallbackCommand> onError;
   onError->SetClientData(&this->Last);
   onError->SetCallback(
@@ -82,22 +81,21 @@ bool FitTask::Start(vtkPolyData* input, const FitSettings& settings)
         result->Error = (at >= 0 ? text.mid(at + 3) : text).simplified();
       }
     });
-  this->Fitter->AddObserver(vtkCommand::ErrorEvent, onError);
+  this->Algorithm->AddObserver(vtkCommand::ErrorEvent, onError);
 
-  vtkSLIMFitter* fitter = this->Fitter;
   Result* result = &this->Last;
   this->Worker = QThread::create(
-    [fitter, result]()
+    [algorithm, result]()
     {
       // Below the window and the rasterizer: nice 10 for this thread and those it starts
       // (Linux nice values are per thread and inherited). Not SCHED_IDLE, which starves
-      // the fit on a busy machine.
+      // the filter on a busy machine.
       setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
       QElapsedTimer timer;
       timer.start();
       try
       {
-        fitter->Update();
+        algorithm->Update();
       }
       catch (const std::exception& e)
       {
@@ -105,21 +103,21 @@ bool FitTask::Start(vtkPolyData* input, const FitSettings& settings)
       }
       result->Seconds = timer.elapsed() / 1000.0;
     });
-  connect(this->Worker, &QThread::finished, this, &FitTask::Done);
+  connect(this->Worker, &QThread::finished, this, &FilterTask::Done);
   connect(this->Worker, &QThread::finished, this->Worker, &QObject::deleteLater);
   this->Worker->start();
   return true;
 }
 
-void FitTask::Cancel()
+void FilterTask::Cancel()
 {
-  if (this->Running && this->Fitter)
+  if (this->Running && this->Algorithm)
   {
-    this->Fitter->SetAbortExecute(1);
+    this->Algorithm->SetAbortExecute(1);
   }
 }
 
-void FitTask::Wait()
+void FilterTask::Wait()
 {
   if (this->Running)
   {
@@ -131,7 +129,7 @@ void FitTask::Wait()
   }
 }
 
-void FitTask::Done()
+void FilterTask::Done()
 {
   if (!this->Running)
   {
@@ -139,22 +137,19 @@ void FitTask::Done()
   }
   this->Running = false;
   Result& r = this->Last;
-  r.Cancelled = this->Fitter->GetAbortExecute() != 0;
-  vtkPolyData* output = this->Fitter->GetOutput();
+  r.Cancelled = this->Algorithm->GetAbortExecute() != 0;
+  r.Algorithm = this->Algorithm;
+  vtkPolyData* output = this->Algorithm->GetOutput();
   if (!r.Cancelled && r.Error.isEmpty() && output && output->GetNumberOfPoints() > 0)
   {
-    r.Tree = vtkSmartPointer<vtkPolyData>::New();
-    r.Tree->ShallowCopy(output);
-    r.Nodes = this->Fitter->GetNumberOfNodes();
-    r.Leaves = this->Fitter->GetNumberOfLeaves();
-    r.BlendedRMSError = this->Fitter->GetBlendedRMSError();
-    r.BlendedMaximumError = this->Fitter->GetBlendedMaximumError();
+    r.Output = vtkSmartPointer<vtkPolyData>::New();
+    r.Output->ShallowCopy(output);
   }
   else if (!r.Cancelled && r.Error.isEmpty())
   {
-    r.Error = QStringLiteral("the fit gave an empty tree");
+    r.Error = QStringLiteral("the output is empty");
   }
-  this->Fitter = nullptr;
+  this->Algorithm = nullptr;
   emit this->finished();
 }
 } // namespace slimqt
