@@ -7,57 +7,46 @@
 
 #include <QCheckBox>
 #include <QFileInfo>
-#include <QGroupBox>
-#include <QLabel>
-#include <QScrollArea>
+#include <QScrollBar>
+#include <QTextBrowser>
 #include <QVBoxLayout>
 
 namespace slimqt
 {
-namespace
-{
-QLabel* AddGroup(QVBoxLayout* layout, const QString& title, QWidget* parent)
-{
-  auto* group = new QGroupBox(title, parent);
-  auto* inner = new QVBoxLayout(group);
-  auto* label = new QLabel(group);
-  label->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  label->setWordWrap(false);
-  label->setAlignment(Qt::AlignTop | Qt::AlignLeft);
-  inner->addWidget(label);
-  layout->addWidget(group);
-  return label;
-}
-} // namespace
-
 InfoPanel::InfoPanel(QWidget* parent)
   : QWidget(parent)
 {
-  auto* outer = new QVBoxLayout(this);
-  outer->setContentsMargins(0, 0, 0, 0);
-  auto* scroll = new QScrollArea(this);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  auto* body = new QWidget(scroll);
-  scroll->setWidget(body);
-  outer->addWidget(scroll);
-  auto* layout = new QVBoxLayout(body);
+  auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
-  this->Item = AddGroup(layout, tr("Data"), this);
-  this->Stats = AddGroup(layout, tr("Frame"), this);
+  this->View = new QTextBrowser(this);
+  this->View->setObjectName("InformationText");
+  this->View->setLineWrapMode(QTextEdit::NoWrap);
+  layout->addWidget(this->View, 1);
   this->MeasurePasses = new QCheckBox(tr("Time each pass (waits for the GPU)"), this);
   layout->addWidget(this->MeasurePasses);
-  this->PickLabel = AddGroup(layout, tr("Pick"), this);
-  this->PickLabel->setText(tr("View > Pick (P), then click a surface."));
-  layout->addStretch(1);
+  this->PickText_ = tr("View > Pick (P), then click a surface.");
   this->SetItem(nullptr);
+}
+
+void InfoPanel::Refresh()
+{
+  auto section = [](const QString& title, const QString& text)
+  {
+    return QStringLiteral("<p><b>%1</b><br>%2</p>")
+      .arg(title, text.toHtmlEscaped().replace('\n', QStringLiteral("<br>")));
+  };
+  const int scroll = this->View->verticalScrollBar()->value();
+  this->View->setHtml(section(tr("Data"), this->ItemText_) +
+    section(tr("Frame"), this->StatsText_) + section(tr("Pick"), this->PickText_));
+  this->View->verticalScrollBar()->setValue(scroll);
 }
 
 void InfoPanel::SetItem(PipelineItem* item)
 {
   if (!item)
   {
-    this->Item->setText(tr("Nothing selected."));
+    this->ItemText_ = tr("Nothing selected.");
+    this->Refresh();
     return;
   }
   QStringList lines;
@@ -65,13 +54,13 @@ void InfoPanel::SetItem(PipelineItem* item)
   if (!item->FileName.isEmpty())
   {
     lines << tr("file: %1").arg(QFileInfo(item->FileName).fileName());
-    this->Item->setToolTip(item->FileName);
   }
   vtkPolyData* data = item->Output;
   if (!data)
   {
     lines << tr("not applied yet: press Apply");
-    this->Item->setText(lines.join('\n'));
+    this->ItemText_ = lines.join('\n');
+    this->Refresh();
     return;
   }
   if (item->IsTree())
@@ -105,7 +94,8 @@ void InfoPanel::SetItem(PipelineItem* item)
     }
   }
   lines << tr("arrays: %1").arg(arrays.join(", "));
-  this->Item->setText(lines.join('\n'));
+  this->ItemText_ = lines.join('\n');
+  this->Refresh();
 }
 
 void InfoPanel::ShowStats(const FrameStats& s)
@@ -125,26 +115,28 @@ void InfoPanel::ShowStats(const FrameStats& s)
                .arg(s.PassMs[1], 0, 'f', 2)
                .arg(s.PassMs[2], 0, 'f', 2);
   }
-  this->Stats->setText(lines.join('\n'));
+  this->StatsText_ = lines.join('\n');
+  this->Refresh();
 }
 
 void InfoPanel::ShowPick(const PickResult& pick)
 {
-  this->PickLabel->setText(pick.Text);
+  this->PickText_ = pick.Text;
+  this->Refresh();
 }
 
 QString InfoPanel::ItemText() const
 {
-  return this->Item->text();
+  return this->ItemText_;
 }
 
 QString InfoPanel::StatsText() const
 {
-  return this->Stats->text();
+  return this->StatsText_;
 }
 
 QString InfoPanel::PickText() const
 {
-  return this->PickLabel->text();
+  return this->PickText_;
 }
 } // namespace slimqt

@@ -14,7 +14,7 @@
 
 #include <QWidget>
 
-class QLabel;
+class QTextBrowser;
 class QCheckBox;
 
 namespace slimqt
@@ -34,9 +34,11 @@ public:
   QCheckBox* MeasurePasses = nullptr;
 
 private:
-  QLabel* Item = nullptr;
-  QLabel* Stats = nullptr;
-  QLabel* PickLabel = nullptr;
+  void Refresh();
+  QTextBrowser* View = nullptr;
+  QString ItemText_;
+  QString StatsText_;
+  QString PickText_;
 };
 } // namespace slimqt
 

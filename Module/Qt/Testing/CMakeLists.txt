@@ -23,6 +23,7 @@ set(functions
   PolygonizeTorusTree
   StateRoundTripSameImage
   SplitViewLinkedCameras
+  InteractiveLODWhileDragging
   PickReportsNode
   ScreenshotAnySize
   AboutNamesVersions

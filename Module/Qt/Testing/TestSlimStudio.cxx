@@ -22,6 +22,7 @@
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
 #include "vtkPointData.h"
+#include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 #include "vtkSLIMMapper.h"
 #include "vtkSLIMTorusSource.h"
@@ -582,6 +583,60 @@ private slots:
     }
     w->GetViews()->CloseActiveView();
     QCOMPARE(int(w->GetViews()->GetViews().size()), 1);
+  }
+
+  // Interactive LOD: while a drag moves the camera, a screen-radius cut is coarsened
+  // (the mapper's adaptive threshold); the still frame after it uses the cut's own.
+  void InteractiveLODWhileDragging()
+  {
+    const QString moai = SharedFile("data/slim/moai_0.02.slim2");
+    if (moai.isEmpty())
+    {
+      QSKIP("the shared moai (SLIM_SHARED_DIR/data/slim/moai_0.02.slim2) is absent");
+    }
+    MainWindow* w = this->NewWindow(400, 400);
+    PipelineItem* item = w->OpenFile(moai);
+    QVERIFY(item);
+    slimqt::DisplaySettings d = item->Display;
+    d.CutMode = 3; // SCREEN_RADIUS
+    d.PixelThreshold = 1.0;
+    d.InteractiveLOD = true;
+    w->GetProperties()->Edit(d);
+    w->GetProperties()->Apply();
+    RenderView* view = w->GetActiveView();
+    // The interactor asks for 100 frames a second while moving: no frame here is that fast.
+    view->GetRenderWindow()->GetInteractor()->SetDesiredUpdateRate(100.0);
+    Spin(100);
+    double coarsest = 0.0;
+    long long fewest = -1;
+    connect(view,
+      &RenderView::frameRendered,
+      [&](const slimqt::FrameStats& s)
+      {
+        coarsest = std::max(coarsest, s.PixelThreshold);
+        fewest = fewest < 0 ? s.DrawnNodes : std::min(fewest, s.DrawnNodes);
+      });
+    Drag(view->GetWidget(), QPoint(200, 200), QPoint(260, 230), 12);
+    Spin(200);
+    view->Render();
+    const slimqt::FrameStats still = view->GetLastStats();
+    qInfo("screen-radius cut: largest threshold while dragging %.2f px (%lld nodes), still "
+          "frame %.2f px (%lld nodes)",
+      coarsest,
+      fewest,
+      still.PixelThreshold,
+      still.DrawnNodes);
+    QVERIFY(coarsest > 1.5);
+    QVERIFY(fewest < still.DrawnNodes);
+    QCOMPARE(still.PixelThreshold, 1.0);
+    // Off: the drag keeps the cut's threshold.
+    d.InteractiveLOD = false;
+    w->GetProperties()->Edit(d);
+    w->GetProperties()->Apply();
+    coarsest = 0.0;
+    Drag(view->GetWidget(), QPoint(200, 200), QPoint(150, 230), 6);
+    Spin(100);
+    QCOMPARE(coarsest, 1.0);
   }
 
   // A click with picking on reports the position, the node and its arrays.
