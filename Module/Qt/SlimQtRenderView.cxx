@@ -60,7 +60,21 @@ bool ReadVec(const QJsonValue& value, double* v, int n)
   return true;
 }
 
-/** Calls a member function of RenderView on a VTK event. */
+/** The window's back buffer as it is (RGB), without rendering again. */
+vtkSmartPointer<vtkImageData> ReadImage(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
+}
+
+/** Calls a function on a VTK event. */
 template<typename F>
 unsigned long Observe(vtkObject* object, unsigned long event, F function)
 {
@@ -162,6 +176,7 @@ void RenderView::AddItem(PipelineItem* item)
 {
   const bool first = this->Representations.empty();
   this->Representations[item] = std::make_unique<Representation>(this->Renderer, item);
+  this->UpdateItem(item); // the view's own settings (pass timers) on its mapper
   if (first && item->HasOutput())
   {
     this->ResetCamera();
@@ -364,15 +379,7 @@ void RenderView::CollectStats()
 vtkSmartPointer<vtkImageData> RenderView::Grab()
 {
   this->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(this->Window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->ShouldRerenderOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
-  return image;
+  return ReadImage(this->Window);
 }
 
 vtkSmartPointer<vtkImageData> RenderView::Screenshot(int width, int height)
@@ -382,14 +389,7 @@ vtkSmartPointer<vtkImageData> RenderView::Screenshot(int width, int height)
   this->Widget->makeCurrent();
   this->Window->SetSize(width, height);
   this->Window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(this->Window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->ShouldRerenderOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
+  vtkSmartPointer<vtkImageData> image = ReadImage(this->Window);
   this->Window->SetSize(own[0], own[1]);
   this->Window->Render();
   this->Widget->update();

@@ -39,3 +39,5 @@ foreach (f IN LISTS functions)
     SKIP_REGULAR_EXPRESSION "SKIP   :"
     ENVIRONMENT "SLIM_SHARED_DIR=${SLIM_SHARED_DIR};SLIM_DATA_DIR=${CMAKE_SOURCE_DIR}/Data;SLIM_STUDIO_BASELINES=${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline;SLIM_STUDIO_OUTPUT=${out};XDG_CONFIG_HOME=${out}/config-${f};SLIM_GL_BACKEND=x")
 endforeach ()
+# A latency measure: alone, not beside another test's CPU load (ctest -j).
+set_tests_properties(SlimStudio-FitKeepsEventLoopResponsive PROPERTIES RUN_SERIAL TRUE)

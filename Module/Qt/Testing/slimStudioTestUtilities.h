@@ -9,6 +9,7 @@
 #define slimStudioTestUtilities_h
 
 #include "SlimQtRenderView.h"
+#include "slimTestRendering.h"
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkImageData.h"
@@ -75,22 +76,7 @@ inline bool WritePNG(vtkImageData* image, const QString& path)
   return writer->GetErrorCode() == 0;
 }
 
-/** Largest per-channel difference (-1: sizes differ). */
-inline int MaxDifference(vtkImageData* a, vtkImageData* b)
-{
-  auto* pa = vtkUnsignedCharArray::SafeDownCast(a->GetPointData()->GetScalars());
-  auto* pb = vtkUnsignedCharArray::SafeDownCast(b->GetPointData()->GetScalars());
-  if (!pa || !pb || pa->GetNumberOfValues() != pb->GetNumberOfValues())
-  {
-    return -1;
-  }
-  int worst = 0;
-  for (vtkIdType i = 0; i < pa->GetNumberOfValues(); ++i)
-  {
-    worst = std::max(worst, std::abs(int(pa->GetValue(i)) - int(pb->GetValue(i))));
-  }
-  return worst;
-}
+using slimtest::MaxDifference; // largest per-channel difference, -1 if sizes differ
 
 /** Pixels that differ from the first pixel (the background) by more than 8. */
 inline long CoveredPixels(vtkImageData* image)
