@@ -13,6 +13,7 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <string>
@@ -45,6 +46,7 @@ bool FilterTask::Start(vtkPolyDataAlgorithm* algorithm, vtkPolyData* input)
   this->Running = true;
   this->Last = Result();
   this->LastPercent = -1;
+  this->LastReport = 0;
   auto copy = vtkSmartPointer<vtkPolyData>::New();
   copy->DeepCopy(input);
   this->Algorithm = algorithm;
@@ -59,11 +61,18 @@ bool FilterTask::Start(vtkPolyDataAlgorithm* algorithm, vtkPolyData* input)
       auto* self = static_cast<FilterTask*>(clientData);
       const double fraction = *static_cast<double*>(callData);
       const int percent = static_cast<int>(std::floor(fraction * 100.0));
-      // One queued call per percent, not one per level step.
-      if (percent == self->LastPercent.exchange(percent))
+      // At most one queued call per percent and per 50 ms (each repaints the window, which
+      // on llvmpipe composes the whole window), and always the last one.
+      const qint64 now = std::chrono::duration_cast<std::chrono::milliseconds>(
+        std::chrono::steady_clock::now().time_since_epoch())
+                           .count();
+      if (fraction < 1.0 &&
+        (percent == self->LastPercent.load() || now - self->LastReport.load() < 50))
       {
         return;
       }
+      self->LastPercent = percent;
+      self->LastReport = now;
       QMetaObject::invokeMethod(
         self, [self, fraction]() { emit self->progress(fraction); }, Qt::QueuedConnection);
     });

@@ -63,6 +63,7 @@ private:
   Result Last;
   bool Running = false;
   std::atomic<int> LastPercent{ -1 };
+  std::atomic<qint64> LastReport{ 0 }; ///< steady clock, ms
 };
 } // namespace slimqt
 

@@ -99,6 +99,9 @@ RenderView::RenderView(Pipeline* pipeline, QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(this->Widget);
+  // No multisampling: the SLIM surface is resolved per pixel, and on llvmpipe 8 samples
+  // (VTK's default) cost the frame more than the edges of meshes gain.
+  this->Window->SetMultiSamples(0);
   this->Widget->setRenderWindow(this->Window);
   this->Widget->setMinimumSize(120, 120);
   this->Window->AddRenderer(this->Renderer);

@@ -375,17 +375,29 @@ private slots:
     probe.stop();
     const qint64 ms = clock.elapsed() - started;
     QVERIFY2(finished, "the fit finished");
-    worst = fitWorst;
     QVERIFY(WaitFit(w));
-    qInfo("fit of 150,000 points: %lld ms; largest gap of a 10 ms timer: %lld ms during the fit, "
-          "%lld ms before it (%d ticks)",
+    // The same probe as long again (at most 3 s) with no fit: what the machine itself
+    // gives (other processes' load). On a shared, overloaded machine the bound is twice
+    // that, never less than 100 ms; a fit run in the GUI thread would stall it for seconds.
+    Spin(200);
+    worst = 0;
+    last = clock.elapsed();
+    probe.start();
+    Spin(static_cast<int>(std::min<qint64>(ms, 3000)));
+    probe.stop();
+    const qint64 idleAfter = worst;
+    const qint64 bound = std::max<qint64>(100, 2 * std::max(idleWorst, idleAfter));
+    qInfo("fit of 150,000 points: %lld ms; largest gap of a 10 ms timer: %lld ms during the "
+          "fit, %lld / %lld ms without one (before / after, %d ticks); bound %lld ms",
       ms,
-      worst,
+      fitWorst,
       idleWorst,
-      ticks);
+      idleAfter,
+      ticks,
+      bound);
     QVERIFY2(ms > 300, "the fit lasted long enough to measure");
     QVERIFY(fit->IsTree());
-    QVERIFY2(worst <= 100, qPrintable(QString("largest event-loop gap %1 ms").arg(worst)));
+    QVERIFY2(fitWorst <= bound, qPrintable(QString("largest event-loop gap %1 ms").arg(fitWorst)));
   }
 
   // The view renders and follows drags while a fit runs.
