@@ -155,6 +155,15 @@ int vtkSLIMPolygonizer::RequestData(vtkInformation*,
     this->Fail("the input is not a valid SLIM tree: " + problem);
     return 1;
   }
+  if (const vtkIdType sharp = vtkSLIMTree::GetNumberOfSharpNodes(tree))
+  {
+    // The gate follows the mapper's passes, which do not evaluate sharp nodes yet
+    // (docs/sharp-features.md): refuse rather than gate with their first function only.
+    this->Fail("the tree has " + std::to_string(sharp) +
+      " sharp nodes (edge and corner functions), which the polygonizer's gate does not "
+      "evaluate yet; fit without --sharp");
+    return 1;
+  }
   vtkSLIMImplicitFunction* f = this->ImplicitFunction;
   f->SetTree(tree);
   f->BuildIndex();
@@ -172,12 +181,14 @@ int vtkSLIMPolygonizer::RequestData(vtkInformation*,
     -VTK_DOUBLE_MAX,
     VTK_DOUBLE_MAX,
     -VTK_DOUBLE_MAX };
-  for (const vtkSLIMBlendNode& n : nodes)
+  for (size_t i = 0; i < nodes.size(); ++i)
   {
+    const vtkSLIMBlendNode& n = nodes[i];
+    const double r = index.GetRadius(i);
     for (int d = 0; d < 3; ++d)
     {
-      support[2 * d] = std::min(support[2 * d], n.C[d] - n.R);
-      support[2 * d + 1] = std::max(support[2 * d + 1], n.C[d] + n.R);
+      support[2 * d] = std::min(support[2 * d], n.C[d] - r);
+      support[2 * d + 1] = std::max(support[2 * d + 1], n.C[d] + r);
     }
   }
   const double diagonal = Diagonal(support);

@@ -360,23 +360,23 @@ bool PassesGate(const vtkSLIMSupportIndex& index,
     {
       const double y[3] = { x[0] - node.C[0], x[1] - node.C[1], x[2] - node.C[2] };
       const double d2 = y[0] * y[0] + y[1] * y[1] + y[2] * y[2];
+      const double r = index.GetRadius(node);
       if (!(d2 < node.S2))
       {
         return;
       }
-      inSupport = inSupport || d2 <= node.R * node.R;
+      inSupport = inSupport || d2 <= r * r;
       double t;
-      if (!RootNear(node, y, n, factor * node.R, oriented, t))
+      if (!RootNear(node, y, n, factor * r, oriented, t))
       {
         return;
       }
       const double p[3] = { y[0] + t * n[0], y[1] + t * n[1], y[2] + t * n[2] };
-      if (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] <= node.R * node.R &&
-        (!hit || std::abs(t) < std::abs(tP)))
+      if (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] <= r * r && (!hit || std::abs(t) < std::abs(tP)))
       {
         hit = true;
         tP = t;
-        reachP = factor * node.R;
+        reachP = factor * r;
       }
     });
   if (!hit || !inSupport)
@@ -391,13 +391,14 @@ bool PassesGate(const vtkSLIMSupportIndex& index,
     {
       const double y[3] = { P[0] - node.C[0], P[1] - node.C[1], P[2] - node.C[2] };
       const double d2 = y[0] * y[0] + y[1] * y[1] + y[2] * y[2];
+      const double r = index.GetRadius(node);
       if (!(d2 < node.S2))
       {
         return;
       }
       const double w = vtkSLIMQuadric::BSplineWeight(std::sqrt(d2), node.S);
       double s;
-      if (w > 0.0 && RootNear(node, y, n, factor * node.R, oriented, s))
+      if (w > 0.0 && RootNear(node, y, n, factor * r, oriented, s))
       {
         sumW += w;
         sumWS += w * s;

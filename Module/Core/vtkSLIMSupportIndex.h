@@ -64,6 +64,11 @@ public:
   const std::vector<vtkSLIMBlendNode>& GetNodes() const { return this->Nodes; }
   /// Support radius of each internal node.
   double GetRadius(size_t node) const { return this->Radii[node]; }
+  /// Support radius of `node`, which must be one of GetNodes() (as ForEachCandidate gives).
+  double GetRadius(const vtkSLIMBlendNode& node) const
+  {
+    return this->Radii[static_cast<size_t>(&node - this->Nodes.data())];
+  }
   /// Number of sharp nodes indexed.
   size_t GetNumberOfSharpNodes() const { return this->SharpData.size() / 21; }
   /// Tree id of each internal node.
