@@ -37,6 +37,29 @@ add_executable(slim
   SlimBenchTiming.cxx
   SlimTreeFile.h
   SlimTreeFile.cxx)
+
+# `slim compare`: the comparison with marching-cubes meshes (SlimCompare.h); its plots use
+# VTK's charts, its captions FreeType, its equal-memory mesh OpenMesh's decimater.
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2 RenderingFreeType)
+find_package(OpenMesh REQUIRED)
+target_sources(slim PRIVATE
+  SlimCompare.h
+  SlimCompare.cxx
+  SlimCompareImages.cxx
+  SlimCompareMeshes.cxx
+  SlimComparePlots.cxx
+  SlimCompareReport.cxx)
+target_link_libraries(slim PRIVATE
+  OpenMeshCore
+  OpenMeshTools
+  VTK::ChartsCore
+  VTK::ViewsContext2D
+  VTK::RenderingContext2D
+  VTK::RenderingContextOpenGL2
+  VTK::RenderingFreeType
+  VTK::InteractionStyle
+  VTK::ImagingHybrid)
 target_link_libraries(slim PRIVATE
   CLI11::CLI11
   slimBenchFormat
@@ -52,5 +75,6 @@ target_link_libraries(slim PRIVATE
   VTK::RenderingCore
   VTK::RenderingOpenGL2)
 target_compile_definitions(slim PRIVATE "SLIM_VERSION=\"${PROJECT_VERSION}\"")
-vtk_module_autoinit(TARGETS slim MODULES VTK::RenderingOpenGL2 SLIM::Rendering)
+vtk_module_autoinit(TARGETS slim MODULES VTK::RenderingOpenGL2 SLIM::Rendering
+  VTK::RenderingContextOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
 install(TARGETS slim RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -23,6 +23,7 @@ Command AddConvertCommand(CLI::App& app);
 Command AddFitCommand(CLI::App& app);
 Command AddRenderCommand(CLI::App& app);
 Command AddBenchCommand(CLI::App& app);
+Command AddCompareCommand(CLI::App& app);
 
 /// Print "slim: <message>" on stderr and return the failure exit status.
 int Fail(const std::string& message);

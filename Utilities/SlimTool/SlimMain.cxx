@@ -57,6 +57,7 @@ int main(int argc, char* argv[])
   add(&slim::AddFitCommand);
   add(&slim::AddRenderCommand);
   add(&slim::AddBenchCommand);
+  add(&slim::AddCompareCommand);
 
   try
   {
