@@ -58,8 +58,7 @@ target_link_libraries(slim PRIVATE
   VTK::RenderingContext2D
   VTK::RenderingContextOpenGL2
   VTK::RenderingFreeType
-  VTK::InteractionStyle
-  VTK::ImagingHybrid)
+  VTK::InteractionStyle)
 target_link_libraries(slim PRIVATE
   CLI11::CLI11
   slimBenchFormat

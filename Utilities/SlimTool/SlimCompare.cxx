@@ -9,8 +9,8 @@
 // first image in a new mapper, its frames per view, its surface images against the
 // reference, its 8x zoom into a detail. Then the CSV, the plots, the pictures and the
 // Markdown report in DIR.
-#include "SlimCommands.h"
 #include "SlimCompare.h"
+#include "SlimCommands.h"
 #include "SlimMessages.h"
 #include "SlimOptions.h"
 #include "SlimTreeFile.h"
@@ -245,9 +245,8 @@ void MakeReferences(Session& s, vtkPolyData* tree, ModelReport& report)
   auto grab = [&]()
   {
     s.Window->Render();
-    return Downsample(s.Mesh ? GrabMesh(s.Window, s.Renderer, actor, normals)
-                             : GrabSlim(s.Window, slimMapper),
-      2);
+    return Downsample(
+      s.Mesh ? GrabMesh(s.Window, s.Renderer, actor, normals) : GrabSlim(s.Window, slimMapper), 2);
   };
   for (vtkCamera* camera : s.Cameras)
   {
@@ -316,8 +315,8 @@ bool WritePictures(Session& s, ModelReport& report, const std::string& dir, std:
       return false;
     }
     report.Images.push_back(file);
-    report.ImageCaptions.push_back(
-      std::to_string(s.Options->Zoom) + "x zoom into a detail of view 0: facets against the implicit surface");
+    report.ImageCaptions.push_back(std::to_string(s.Options->Zoom) +
+      "x zoom into a detail of view 0: facets against the implicit surface");
   }
   return true;
 }
@@ -529,7 +528,9 @@ int Run(const CompareOptions& opt)
     {
       return Fail(why);
     }
-    const char* plotCaptions[] = { "q99 depth error against bytes", "frames per second against bytes",
+    const char* plotCaptions[] = { report.HasMesh ? "q99 distance to the source mesh against bytes"
+                                                  : "q99 depth error against bytes",
+      "frames per second against bytes",
       "time to the first image against bytes" };
     for (size_t i = 0; i < plots.size(); ++i)
     {
@@ -569,8 +570,7 @@ Command AddCompareCommand(CLI::App& app)
     ->required();
   cmd->add_option("-o,--output", opt->Output, "Folder for the report (made if missing)")
     ->required();
-  cmd
-    ->add_option("--resolutions", opt->Resolutions, "Marching-cubes cells across the diagonal")
+  cmd->add_option("--resolutions", opt->Resolutions, "Marching-cubes cells across the diagonal")
     ->delimiter(',')
     ->check(IntegerRange(4, 4096))
     ->capture_default_str();

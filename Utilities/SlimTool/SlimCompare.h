@@ -60,9 +60,7 @@ struct CompareOptions
 
 /// The marching-cubes mesh of the tree's surface at `cellsAcross` cells across the
 /// bounding-box diagonal, with vertex normals; nullptr with `why` on failure.
-vtkSmartPointer<vtkPolyData> PolygonizeTree(vtkPolyData* tree,
-  int cellsAcross,
-  std::string& why);
+vtkSmartPointer<vtkPolyData> PolygonizeTree(vtkPolyData* tree, int cellsAcross, std::string& why);
 
 /// What the polygonizer is, for the report (one line).
 std::string PolygonizerDescription();
@@ -128,7 +126,8 @@ vtkSmartPointer<vtkActor> NewNormalActor(vtkPolyData* mesh);
 /// subsamples are; depth, position and colour averaged, normals averaged and normalized.
 SurfaceImage Downsample(const SurfaceImage& big, int factor);
 
-/// Per-pixel errors of an image against the reference, where both are covered.
+/// Per-pixel errors of an image against the reference, where both are covered and the
+/// reference is smooth (not at its silhouettes or depth jumps: one pixel either side).
 struct PixelErrors
 {
   double DepthMedian = NAN; // fraction of the diagonal
@@ -142,7 +141,9 @@ struct PixelErrors
   size_t Either = 0;
 };
 
-PixelErrors CompareImages(const SurfaceImage& image, const SurfaceImage& reference, double diagonal);
+PixelErrors CompareImages(const SurfaceImage& image,
+  const SurfaceImage& reference,
+  double diagonal);
 
 /// The errors of several views pooled (medians and quantiles over all their pixels).
 PixelErrors Pool(const std::vector<PixelErrors>& views);
@@ -186,9 +187,9 @@ bool PickDetail(const SurfaceImage& reference, int margin, double point[3]);
 
 struct Row
 {
-  std::string Name;  // "slim", "mc 64", "decimated"
-  std::string Kind;  // "slim", "marching cubes", "decimated", "source mesh"
-  int Cells = 0;     // cells across the diagonal (marching cubes), else 0
+  std::string Name; // "slim", "mc 64", "decimated"
+  std::string Kind; // "slim", "marching cubes", "decimated", "source mesh"
+  int Cells = 0;    // cells across the diagonal (marching cubes), else 0
   vtkIdType Triangles = 0;
   vtkIdType Nodes = 0;
   double Bytes = 0;

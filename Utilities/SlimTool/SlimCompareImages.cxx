@@ -79,8 +79,9 @@ SurfaceImage Empty(int w, int h)
 
 std::vector<vtkSmartPointer<vtkCamera>> MakeCameras(const double bounds[6], int views)
 {
-  const double c[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
-    0.5 * (bounds[4] + bounds[5]) };
+  const double c[3] = {
+    0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5])
+  };
   const double dx = bounds[1] - bounds[0], dy = bounds[3] - bounds[2], dz = bounds[5] - bounds[4];
   const double r = 0.5 * std::sqrt(dx * dx + dy * dy + dz * dz);
   std::vector<vtkSmartPointer<vtkCamera>> cameras;
@@ -90,8 +91,9 @@ std::vector<vtkSmartPointer<vtkCamera>> MakeCameras(const double bounds[6], int 
   for (int k = 0; k < views; ++k)
   {
     const double a = (30.0 + 360.0 * k / views) * bench::Pi / 180.0;
-    const double d[3] = { std::sin(a) * std::cos(elevation), std::sin(elevation),
-      std::cos(a) * std::cos(elevation) };
+    const double d[3] = {
+      std::sin(a) * std::cos(elevation), std::sin(elevation), std::cos(a) * std::cos(elevation)
+    };
     auto camera = vtkSmartPointer<vtkCamera>::New();
     camera->SetViewAngle(angle);
     camera->SetFocalPoint(c);
@@ -117,7 +119,8 @@ vtkSmartPointer<vtkCamera> ZoomedCamera(vtkCamera* camera, const double point[3]
   const double toPoint = std::sqrt((point[0] - eye[0]) * (point[0] - eye[0]) +
     (point[1] - eye[1]) * (point[1] - eye[1]) + (point[2] - eye[2]) * (point[2] - eye[2]));
   zoomed->SetFocalPoint(point);
-  zoomed->SetPosition(point[0] - dir[0] / len * toPoint, point[1] - dir[1] / len * toPoint,
+  zoomed->SetPosition(point[0] - dir[0] / len * toPoint,
+    point[1] - dir[1] / len * toPoint,
     point[2] - dir[2] / len * toPoint);
   zoomed->SetViewAngle(camera->GetViewAngle() / zoom);
   zoomed->SetClippingRange(camera->GetClippingRange()[0], far);
@@ -226,8 +229,9 @@ SurfaceImage GrabMesh(vtkRenderWindow* win,
       {
         continue;
       }
-      const double ndc[4] = { 2.0 * (x + 0.5) / w - 1.0, 2.0 * (y + 0.5) / h - 1.0,
-        2.0 * z[i] - 1.0, 1.0 };
+      const double ndc[4] = {
+        2.0 * (x + 0.5) / w - 1.0, 2.0 * (y + 0.5) / h - 1.0, 2.0 * z[i] - 1.0, 1.0
+      };
       double p[4];
       inverse->MultiplyPoint(ndc, p);
       float* pos = &image.Position[3 * i];
@@ -236,7 +240,8 @@ SurfaceImage GrabMesh(vtkRenderWindow* win,
         pos[c] = static_cast<float>(p[c] / p[3]);
       }
       const double ray[3] = { pos[0] - eye[0], pos[1] - eye[1], pos[2] - eye[2] };
-      image.Depth[i] = static_cast<float>(std::sqrt(ray[0] * ray[0] + ray[1] * ray[1] + ray[2] * ray[2]));
+      image.Depth[i] =
+        static_cast<float>(std::sqrt(ray[0] * ray[0] + ray[1] * ray[1] + ray[2] * ray[2]));
       float* nrm = &image.Normal[3 * i];
       for (int c = 0; c < 3; ++c)
       {
@@ -272,8 +277,8 @@ SurfaceImage Downsample(const SurfaceImage& big, int factor)
       {
         for (int i = 0; i < factor; ++i)
         {
-          const size_t k = (static_cast<size_t>(y) * factor + j) * big.Width +
-            static_cast<size_t>(x) * factor + i;
+          const size_t k =
+            (static_cast<size_t>(y) * factor + j) * big.Width + static_cast<size_t>(x) * factor + i;
           for (int c = 0; c < 3; ++c)
           {
             rgb[c] += big.Rgb[3 * k + c];
@@ -337,6 +342,35 @@ void Summarize(PixelErrors& e)
 }
 }
 
+namespace
+{
+/// Whether the reference is smooth at pixel (x, y): it and its four neighbours covered,
+/// and no depth jump across it in x or y (a jump: the second difference of the depth is
+/// over half the sum of the two first differences, and over 1e-4 of the diagonal).
+bool Smooth(const SurfaceImage& r, int x, int y, double diagonal)
+{
+  if (x < 1 || y < 1 || x >= r.Width - 1 || y >= r.Height - 1)
+  {
+    return false;
+  }
+  const size_t i = static_cast<size_t>(y) * r.Width + x;
+  const size_t neighbours[2][2] = { { i - 1, i + 1 }, { i - r.Width, i + r.Width } };
+  for (const auto& pair : neighbours)
+  {
+    if (!r.Covered(i) || !r.Covered(pair[0]) || !r.Covered(pair[1]))
+    {
+      return false;
+    }
+    const double a = r.Depth[pair[0]] - r.Depth[i], b = r.Depth[pair[1]] - r.Depth[i];
+    if (std::abs(a + b) > 0.5 * (std::abs(a) + std::abs(b)) && std::abs(a + b) > 1e-4 * diagonal)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+}
+
 PixelErrors CompareImages(const SurfaceImage& image, const SurfaceImage& reference, double diagonal)
 {
   PixelErrors e;
@@ -344,25 +378,28 @@ PixelErrors CompareImages(const SurfaceImage& image, const SurfaceImage& referen
   {
     return e;
   }
-  const size_t n = image.Depth.size();
-  for (size_t i = 0; i < n; ++i)
+  for (int y = 0; y < image.Height; ++y)
   {
-    const bool a = image.Covered(i), b = reference.Covered(i);
-    e.Either += (a || b) ? 1 : 0;
-    if (a != b)
+    for (int x = 0; x < image.Width; ++x)
     {
-      ++e.Mismatched;
-      continue;
+      const size_t i = static_cast<size_t>(y) * image.Width + x;
+      const bool a = image.Covered(i), b = reference.Covered(i);
+      e.Either += (a || b) ? 1 : 0;
+      if (a != b)
+      {
+        ++e.Mismatched;
+        continue;
+      }
+      if (!a || !Smooth(reference, x, y, diagonal))
+      {
+        continue;
+      }
+      e.Depths.push_back(std::abs(image.Depth[i] - reference.Depth[i]) / diagonal);
+      const float* p = &image.Normal[3 * i];
+      const float* q = &reference.Normal[3 * i];
+      const double dot = std::clamp(double(p[0] * q[0] + p[1] * q[1] + p[2] * q[2]), -1.0, 1.0);
+      e.Angles.push_back(std::acos(dot) * 180.0 / bench::Pi);
     }
-    if (!a)
-    {
-      continue;
-    }
-    e.Depths.push_back(std::abs(image.Depth[i] - reference.Depth[i]) / diagonal);
-    const float* p = &image.Normal[3 * i];
-    const float* q = &reference.Normal[3 * i];
-    const double dot = std::clamp(double(p[0] * q[0] + p[1] * q[1] + p[2] * q[2]), -1.0, 1.0);
-    e.Angles.push_back(std::acos(dot) * 180.0 / bench::Pi);
   }
   Summarize(e);
   return e;
@@ -406,8 +443,9 @@ Picture DepthErrorPicture(const SurfaceImage& image,
   {
     return p;
   }
-  static const std::array<std::array<double, 3>, 4> ramp = { { { 20, 20, 90 }, { 200, 40, 40 },
-    { 250, 220, 40 }, { 255, 255, 255 } } };
+  static const std::array<std::array<double, 3>, 4> ramp = {
+    { { 20, 20, 90 }, { 200, 40, 40 }, { 250, 220, 40 }, { 255, 255, 255 } }
+  };
   for (size_t i = 0; i < n; ++i)
   {
     const bool a = image.Covered(i), b = reference.Covered(i);
@@ -513,7 +551,8 @@ Picture Montage(const std::vector<Picture>& pictures,
     {
       std::copy(p.Rgb.begin() + 3 * static_cast<size_t>(y) * w,
         p.Rgb.begin() + 3 * (static_cast<size_t>(y) + 1) * w,
-        m.Rgb.begin() + 3 * ((static_cast<size_t>(y0) + y) * m.Width + static_cast<size_t>(col) * w));
+        m.Rgb.begin() +
+          3 * ((static_cast<size_t>(y0) + y) * m.Width + static_cast<size_t>(col) * w));
     }
     if (k < static_cast<int>(captions.size()))
     {
@@ -528,8 +567,8 @@ bool WritePng(const Picture& picture, const std::string& path, std::string& why)
   vtkNew<vtkImageData> image;
   image->SetDimensions(picture.Width, picture.Height, 1);
   image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  std::copy(picture.Rgb.begin(), picture.Rgb.end(),
-    static_cast<unsigned char*>(image->GetScalarPointer()));
+  std::copy(
+    picture.Rgb.begin(), picture.Rgb.end(), static_cast<unsigned char*>(image->GetScalarPointer()));
   vtkNew<vtkPNGWriter> writer;
   writer->SetInputData(image);
   writer->SetFileName(path.c_str());
@@ -563,19 +602,21 @@ bool PickDetail(const SurfaceImage& reference, int margin, double point[3])
     {
       const size_t i = static_cast<size_t>(y) * w + x;
       const bool covered = reference.Covered(i);
-      const double v[4] = { covered ? 1.0 : 0.0, covered ? reference.Normal[3 * i] : 0.0,
-        covered ? reference.Normal[3 * i + 1] : 0.0, covered ? reference.Normal[3 * i + 2] : 0.0 };
+      const double v[4] = { covered ? 1.0 : 0.0,
+        covered ? reference.Normal[3 * i] : 0.0,
+        covered ? reference.Normal[3 * i + 1] : 0.0,
+        covered ? reference.Normal[3 * i + 2] : 0.0 };
       for (int k = 0; k < 4; ++k)
       {
-        sums[k][(y + 1) * W + x + 1] = v[k] + sums[k][y * W + x + 1] + sums[k][(y + 1) * W + x] -
-          sums[k][y * W + x];
+        sums[k][(y + 1) * W + x + 1] =
+          v[k] + sums[k][y * W + x + 1] + sums[k][(y + 1) * W + x] - sums[k][y * W + x];
       }
     }
   }
   auto box = [&](int k, int x0, int y0, int x1, int y1) // inclusive pixel box
   {
-    return sums[k][(y1 + 1) * W + x1 + 1] - sums[k][y0 * W + x1 + 1] -
-      sums[k][(y1 + 1) * W + x0] + sums[k][y0 * W + x0];
+    return sums[k][(y1 + 1) * W + x1 + 1] - sums[k][y0 * W + x1 + 1] - sums[k][(y1 + 1) * W + x0] +
+      sums[k][y0 * W + x0];
   };
   const double area = double(2 * margin + 1) * (2 * margin + 1);
   double best = -1;

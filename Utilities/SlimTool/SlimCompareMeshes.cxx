@@ -1,23 +1,22 @@
 // SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
 // SPDX-License-Identifier: BSD-3-Clause
-// `slim compare`: the meshes. The marching-cubes mesh of a tree (PolygonizeTree, the one
-// place that knows the polygonizer), the equal-memory mesh of OpenMesh's decimater
+// `slim compare`: the meshes. The marching-cubes mesh of a tree (PolygonizeTree:
+// vtkSLIMPolygonizer), the equal-memory mesh of OpenMesh's decimater
 // (vtkPolyData <-> OpenMesh::TriMesh in memory; OpenMesh's IO is not used, see
 // docs/dependencies.md), bytes in memory and distances to the source mesh.
 #include "SlimCompare.h"
 
-#include "vtkSLIMImplicitFunction.h"
-#include "vtkSLIMTree.h"
+#include "SlimMessages.h"
+
+#include "vtkSLIMPolygonizer.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
-#include "vtkFlyingEdges3D.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
-#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -25,7 +24,6 @@
 #include "vtkPolyDataNormals.h"
 #include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
-#include "vtkSampleFunction.h"
 #include "vtkStaticCellLocator.h"
 #include "vtkTriangleFilter.h"
 
@@ -62,45 +60,6 @@ double CellBytes(vtkCellArray* cells)
 {
   return cells ? ArrayBytes(cells->GetOffsetsArray()) + ArrayBytes(cells->GetConnectivityArray())
                : 0.0;
-}
-
-// TEMPORARY ROUTE until vtkSLIMPolygonizer (branch poly) is merged: the blend sampled over
-// the bounding box of the leaves' supports and contoured by vtkFlyingEdges3D.
-vtkSmartPointer<vtkPolyData> SampleAndContour(vtkPolyData* tree, int cellsAcross, std::string& why)
-{
-  double bounds[6];
-  vtkSLIMTree::GetSurfaceBounds(tree, bounds);
-  const double dx = bounds[1] - bounds[0], dy = bounds[3] - bounds[2], dz = bounds[5] - bounds[4];
-  const double diagonal = std::sqrt(dx * dx + dy * dy + dz * dz);
-  if (!(diagonal > 0))
-  {
-    why = "the tree has no extent";
-    return nullptr;
-  }
-  const double h = diagonal / cellsAcross;
-  vtkNew<vtkSLIMImplicitFunction> function;
-  function->SetTree(tree);
-  vtkNew<vtkSampleFunction> sample;
-  sample->SetImplicitFunction(function);
-  sample->SetModelBounds(bounds);
-  sample->SetSampleDimensions(
-    std::max(2, int(std::ceil(dx / h)) + 1), std::max(2, int(std::ceil(dy / h)) + 1),
-    std::max(2, int(std::ceil(dz / h)) + 1));
-  sample->ComputeNormalsOff();
-  sample->SetOutputScalarTypeToFloat();
-  vtkNew<vtkFlyingEdges3D> contour;
-  contour->SetInputConnection(sample->GetOutputPort());
-  contour->SetValue(0, 0.0);
-  contour->ComputeNormalsOff();
-  contour->ComputeScalarsOff();
-  contour->Update();
-  vtkSmartPointer<vtkPolyData> mesh = contour->GetOutput();
-  if (!mesh || mesh->GetNumberOfPolys() == 0)
-  {
-    why = "the contour of the sampled blend is empty";
-    return nullptr;
-  }
-  return WithNormals(mesh);
 }
 
 using TriMesh = OpenMesh::TriMesh_ArrayKernelT<>;
@@ -192,14 +151,31 @@ vtkSmartPointer<vtkPolyData> Decimate(vtkPolyData* mesh, size_t vertices, std::s
 
 std::string PolygonizerDescription()
 {
-  return "TEMPORARY ROUTE: vtkSLIMImplicitFunction sampled by vtkSampleFunction over the "
-         "leaves' support bounds, contoured at 0 by vtkFlyingEdges3D, normals by "
-         "vtkPolyDataNormals";
+  return "vtkSLIMPolygonizer (sparse marching cubes over the blocks that cover the leaves' "
+         "supports, with the mapper's proximity gate; normals: the blended gradient), N cells "
+         "across the diagonal of the leaves' support bounds";
 }
 
 vtkSmartPointer<vtkPolyData> PolygonizeTree(vtkPolyData* tree, int cellsAcross, std::string& why)
 {
-  return SampleAndContour(tree, cellsAcross, why);
+  vtkNew<vtkSLIMPolygonizer> polygonizer;
+  vtkNew<MessageCatcher> catcher;
+  catcher->Watch(polygonizer);
+  polygonizer->SetInputData(tree);
+  polygonizer->SetNumberOfCellsAcrossDiagonal(cellsAcross);
+  polygonizer->Update();
+  vtkSmartPointer<vtkPolyData> mesh = polygonizer->GetOutput();
+  if (!catcher->Error.empty() || !mesh || mesh->GetNumberOfPolys() == 0)
+  {
+    why = !catcher->Error.empty() ? catcher->Error : "the polygonizer gave no triangle";
+    return nullptr;
+  }
+  // The mesh as drawn: points and the polygonizer's normals (no other array counts).
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(mesh->GetPoints());
+  out->SetPolys(mesh->GetPolys());
+  out->GetPointData()->SetNormals(mesh->GetPointData()->GetNormals());
+  return out;
 }
 
 double Bytes(vtkPolyData* data)
@@ -211,8 +187,8 @@ double Bytes(vtkPolyData* data)
   double bytes = data->GetPoints() ? ArrayBytes(data->GetPoints()->GetData()) : 0.0;
   bytes += FieldBytes(data->GetPointData()) + FieldBytes(data->GetCellData()) +
     FieldBytes(data->GetFieldData());
-  bytes += CellBytes(data->GetVerts()) + CellBytes(data->GetLines()) +
-    CellBytes(data->GetPolys()) + CellBytes(data->GetStrips());
+  bytes += CellBytes(data->GetVerts()) + CellBytes(data->GetLines()) + CellBytes(data->GetPolys()) +
+    CellBytes(data->GetStrips());
   return bytes;
 }
 
@@ -239,7 +215,9 @@ vtkSmartPointer<vtkPolyData> WithNormals(vtkPolyData* mesh)
   return out;
 }
 
-vtkSmartPointer<vtkPolyData> DecimateToBytes(vtkPolyData* mesh, double targetBytes, std::string& why)
+vtkSmartPointer<vtkPolyData> DecimateToBytes(vtkPolyData* mesh,
+  double targetBytes,
+  std::string& why)
 {
   const double sourceBytes = Bytes(mesh);
   const vtkIdType n = mesh->GetNumberOfPoints();
@@ -291,7 +269,8 @@ std::vector<double> DistancesToMesh(vtkPolyData* mesh, const std::vector<float>&
   std::vector<double> d(n);
   vtkSMPThreadLocalObject<vtkGenericCell> cells;
   // vtkStaticCellLocator's queries with a caller's vtkGenericCell are thread safe.
-  vtkSMPTools::For(0, n,
+  vtkSMPTools::For(0,
+    n,
     [&](vtkIdType begin, vtkIdType end)
     {
       vtkGenericCell* cell = cells.Local();

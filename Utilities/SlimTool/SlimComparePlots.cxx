@@ -158,12 +158,25 @@ bool WritePlots(const ModelReport& report,
     bool LogY;
     std::function<double(const Row&)> Value;
   };
+  // The geometric error: the distance to the source mesh when there is one (the truth),
+  // else the depth error against the reference.
+  const bool mesh = report.HasMesh;
   const Plot plots[] = {
-    { "error-vs-bytes", "q99 depth error against bytes", "q99 depth error, % of the diagonal",
-      true, [](const Row& r) { return 100.0 * r.Errors.DepthQ99; } },
-    { "fps-vs-bytes", "frames per second against bytes", "frames per second (median)", true,
+    { "error-vs-bytes",
+      mesh ? "q99 distance to the source mesh against bytes" : "q99 depth error against bytes",
+      mesh ? "q99 distance to the source mesh, % of the diagonal"
+           : "q99 depth error, % of the diagonal",
+      true,
+      [mesh](const Row& r) { return 100.0 * (mesh ? r.DistanceQ99 : r.Errors.DepthQ99); } },
+    { "fps-vs-bytes",
+      "frames per second against bytes",
+      "frames per second (median)",
+      true,
       [](const Row& r) { return r.Fps; } },
-    { "first-image", "time to the first image", "seconds to the first image", true,
+    { "first-image",
+      "time to the first image",
+      "seconds to the first image",
+      true,
       [](const Row& r) { return r.FirstImageSeconds(); } },
   };
   for (const Plot& p : plots)

@@ -47,14 +47,13 @@ bool WriteCsv(const std::vector<ModelReport>& reports, const std::string& path, 
   {
     for (const Row& r : report.Rows)
     {
-      out << report.Name << "," << r.Name << "," << r.Kind << "," << r.Cells << ","
-          << r.Triangles << "," << r.Nodes << "," << std::llround(r.Bytes) << ","
-          << Csv(r.PrepareSeconds, 6) << "," << Csv(r.FirstFrameSeconds, 6) << ","
-          << Csv(r.FirstImageSeconds(), 6) << "," << Csv(r.Fps, 6) << ","
-          << Csv(r.Errors.DepthMedian, 6) << "," << Csv(r.Errors.DepthQ99, 6) << ","
-          << Csv(r.Errors.NormalMedian, 6) << "," << Csv(r.Errors.NormalQ99, 6) << ","
-          << Csv(r.Errors.CoverageMismatch, 6) << "," << Csv(r.DistanceMedian, 6) << ","
-          << Csv(r.DistanceQ99, 6) << "\n";
+      out << report.Name << "," << r.Name << "," << r.Kind << "," << r.Cells << "," << r.Triangles
+          << "," << r.Nodes << "," << std::llround(r.Bytes) << "," << Csv(r.PrepareSeconds, 6)
+          << "," << Csv(r.FirstFrameSeconds, 6) << "," << Csv(r.FirstImageSeconds(), 6) << ","
+          << Csv(r.Fps, 6) << "," << Csv(r.Errors.DepthMedian, 6) << ","
+          << Csv(r.Errors.DepthQ99, 6) << "," << Csv(r.Errors.NormalMedian, 6) << ","
+          << Csv(r.Errors.NormalQ99, 6) << "," << Csv(r.Errors.CoverageMismatch, 6) << ","
+          << Csv(r.DistanceMedian, 6) << "," << Csv(r.DistanceQ99, 6) << "\n";
     }
   }
   out.close();
@@ -100,8 +99,8 @@ void PrintVerdict(std::ostream& md, const ModelReport& report)
     }
   }
   md << "- frame rate: " << faster << " of " << meshes.size()
-     << " marching-cubes meshes draw faster than the SLIM mapper ("
-     << bench::Fixed(slim->Fps, 1) << " fps)";
+     << " marching-cubes meshes draw faster than the SLIM mapper (" << bench::Fixed(slim->Fps, 1)
+     << " fps)";
   md << (faster > 0 ? "; there marching cubes wins.\n" : ".\n");
   md << "- memory at equal q99 depth error: ";
   if (equal)
@@ -142,7 +141,10 @@ bool WriteMarkdown(const std::vector<ModelReport>& reports,
   md << "- bytes: the arrays of the vtkPolyData in memory (tree: points and node arrays; "
         "mesh: float points, normals, cell offsets and connectivity)\n";
   md << "- depth error: |depth - reference depth| per pixel covered in both, as a fraction "
-        "of the bounding-box diagonal; normal error: angle between the normals (degrees); "
+        "of the bounding-box diagonal, leaving out the pixels at the reference's silhouettes "
+        "and depth jumps (a pixel whose four neighbours are not all covered, or where the "
+        "depth's second difference exceeds half the sum of its first differences); normal error: "
+        "angle between the normals (degrees); "
         "coverage mismatch: pixels covered in one only / covered in either\n";
   md << "- marching cubes: " << PolygonizerDescription() << "\n";
   md << "- decimated: OpenMesh's Decimater with its quadric module (no error bound), to the "
@@ -162,19 +164,34 @@ bool WriteMarkdown(const std::vector<ModelReport>& reports,
     std::vector<std::vector<std::string>> rows;
     for (const Row& r : report.Rows)
     {
-      rows.push_back({ r.Name, r.Cells ? std::to_string(r.Cells) : "-",
-        r.Triangles ? bench::Grouped(r.Triangles) : "-", r.Nodes ? bench::Grouped(r.Nodes) : "-",
-        KiB(r.Bytes), bench::Fixed(r.PrepareSeconds, 3), bench::Fixed(r.FirstFrameSeconds, 3),
-        bench::Fixed(r.FirstImageSeconds(), 3), bench::Fixed(r.Fps, 1),
+      rows.push_back({ r.Name,
+        r.Cells ? std::to_string(r.Cells) : "-",
+        r.Triangles ? bench::Grouped(r.Triangles) : "-",
+        r.Nodes ? bench::Grouped(r.Nodes) : "-",
+        KiB(r.Bytes),
+        bench::Fixed(r.PrepareSeconds, 3),
+        bench::Fixed(r.FirstFrameSeconds, 3),
+        bench::Fixed(r.FirstImageSeconds(), 3),
+        bench::Fixed(r.Fps, 1),
         Percent(r.Errors.DepthMedian, 4) + " / " + Percent(r.Errors.DepthQ99, 4),
         bench::Fixed(r.Errors.NormalMedian, 2) + " / " + bench::Fixed(r.Errors.NormalQ99, 2),
         Percent(r.Errors.CoverageMismatch, 2),
         report.HasMesh ? Percent(r.DistanceMedian, 4) + " / " + Percent(r.DistanceQ99, 4) : "-" });
     }
     bench::PrintTable(md,
-      { "row", "cells across", "triangles", "nodes", "KiB", "prepare s", "upload + frame s",
-        "first image s", "fps", "depth error % diag median / q99", "normal error deg median / q99",
-        "coverage mismatch %", "distance to mesh % diag median / q99" },
+      { "row",
+        "cells across",
+        "triangles",
+        "nodes",
+        "KiB",
+        "prepare s",
+        "upload + frame s",
+        "first image s",
+        "fps",
+        "depth error % diag median / q99",
+        "normal error deg median / q99",
+        "coverage mismatch %",
+        "distance to mesh % diag median / q99" },
       rows);
     md << "\n";
     PrintVerdict(md, report);
