@@ -18,7 +18,9 @@ cd "$(dirname "$0")/.."
 #   xvfb xauth                                      the x11 tests (xvfb-run)
 #   python3-numpy                                   the Python tests and examples
 #   clang-format                                    the format check (SLIM::Format)
-# OpenMesh is not installed: its IO failed the fuzz corpus (docs/dependencies.md).
+#   libopenmesh-dev                                 the decimater of `slim compare` (its
+#                                                   equal-memory mesh); OpenMesh's IO is not
+#                                                   used (docs/dependencies.md)
 packages="
   build-essential cmake ninja-build pkg-config
   libvtk9-dev vtk9 python3-vtk9
@@ -28,6 +30,7 @@ packages="
   xvfb xauth
   python3-numpy
   clang-format
+  libopenmesh-dev
 "
 
 missing=""
