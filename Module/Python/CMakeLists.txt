@@ -6,7 +6,8 @@ install(FILES "${CMAKE_BINARY_DIR}/${SLIM_PYTHON_DESTINATION}/vtkslim/__init__.p
   DESTINATION "${SLIM_PYTHON_DESTINATION}/vtkslim")
 
 set(slim_python_helpers
-  rendering.py)
+  rendering.py
+  compare.py)
 foreach (helper IN LISTS slim_python_helpers)
   configure_file("vtkslim/${helper}"
     "${CMAKE_BINARY_DIR}/${SLIM_PYTHON_DESTINATION}/vtkslim/${helper}" COPYONLY)

@@ -330,11 +330,11 @@ bool CompareModel(const CompareOptions& opt,
   std::string& why)
 {
   bench::Model model;
-  Progress(name, "loading");
   if (!bench::LoadModel(load, name, model, available, why))
   {
     return false;
   }
+  Progress(model.Name, "loaded " + model.Source);
   report.Name = model.Name;
   report.Source = model.Source;
   Session s;
@@ -423,14 +423,19 @@ bool CompareModel(const CompareOptions& opt,
     vtkPolyData* from = s.Mesh ? s.Mesh.Get() : meshes.back().Mesh.Get();
     const auto start = Clock::now();
     std::string decimateWhy;
-    vtkSmartPointer<vtkPolyData> decimated = DecimateToBytes(from, slimRow.Bytes, decimateWhy);
+    vtkIdType refused = 0;
+    vtkSmartPointer<vtkPolyData> decimated =
+      DecimateToBytes(from, slimRow.Bytes, refused, decimateWhy);
     const double seconds = Since(start);
     if (decimated)
     {
+      const double gap = Bytes(decimated) / slimRow.Bytes - 1.0;
       Progress(model.Name,
         "decimated " + bench::Grouped(from->GetNumberOfPolys()) + " to " +
           bench::Grouped(decimated->GetNumberOfPolys()) + " triangles in " +
-          bench::Fixed(seconds, 2) + " s");
+          bench::Fixed(seconds, 2) + " s, " + bench::Fixed(100 * gap, 1) +
+          "% from the tree's bytes" +
+          (refused ? "; OpenMesh refused " + bench::Grouped(refused) + " non-manifold faces" : ""));
       report.Rows.push_back(MeshRow(s, "decimated", "decimated", decimated, seconds));
     }
     else

@@ -67,9 +67,11 @@ std::string PolygonizerDescription();
 
 /// `mesh` decimated by OpenMesh's Decimater (quadric module) until its bytes in memory
 /// (Bytes, with vertex normals) are about `targetBytes`; its normals recomputed. nullptr
-/// with `why` on failure. Faces OpenMesh refuses (non-manifold) are left out.
+/// with `why` on failure. Exactly coincident points are merged first; the faces OpenMesh
+/// refuses (non-manifold) are left out and counted in `refused`.
 vtkSmartPointer<vtkPolyData> DecimateToBytes(vtkPolyData* mesh,
   double targetBytes,
+  vtkIdType& refused,
   std::string& why);
 
 /// Bytes in memory of a polydata's arrays: points, point, cell and field data, cells

@@ -13,6 +13,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
+#include "vtkCleanPolyData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkGenericCell.h"
@@ -28,6 +29,7 @@
 #include "vtkTriangleFilter.h"
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/System/omstream.hh>
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 
@@ -124,11 +126,24 @@ vtkSmartPointer<vtkPolyData> FromOpenMesh(TriMesh& mesh)
 }
 
 /// The mesh decimated to `vertices` vertices (OpenMesh's quadric decimater, no error bound).
-vtkSmartPointer<vtkPolyData> Decimate(vtkPolyData* mesh, size_t vertices, std::string& why)
+vtkSmartPointer<vtkPolyData> Decimate(vtkPolyData* mesh,
+  size_t vertices,
+  vtkIdType& refused,
+  std::string& why)
 {
+  // Points that coincide exactly (a parametric seam, a scan's duplicates) become one, so
+  // that OpenMesh sees the surface connected there rather than as a boundary.
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputData(mesh);
+  clean->SetTolerance(0.0);
+  clean->PointMergingOn();
+  clean->Update();
   TriMesh om;
-  vtkIdType refused = 0;
-  ToOpenMesh(mesh, om, refused);
+  // OpenMesh says "complex edge" on std::cerr for each non-manifold face it refuses: they
+  // are counted instead.
+  omerr().disable();
+  ToOpenMesh(clean->GetOutput(), om, refused);
+  omerr().enable();
   if (om.n_faces() == 0)
   {
     why = "OpenMesh took none of the mesh's triangles";
@@ -217,6 +232,7 @@ vtkSmartPointer<vtkPolyData> WithNormals(vtkPolyData* mesh)
 
 vtkSmartPointer<vtkPolyData> DecimateToBytes(vtkPolyData* mesh,
   double targetBytes,
+  vtkIdType& refused,
   std::string& why)
 {
   const double sourceBytes = Bytes(mesh);
@@ -239,7 +255,7 @@ vtkSmartPointer<vtkPolyData> DecimateToBytes(vtkPolyData* mesh,
   for (int attempt = 0; attempt < 3; ++attempt)
   {
     const size_t vertices = static_cast<size_t>(std::max(4.0, std::round(targetBytes / perVertex)));
-    vtkSmartPointer<vtkPolyData> out = Decimate(mesh, vertices, why);
+    vtkSmartPointer<vtkPolyData> out = Decimate(mesh, vertices, refused, why);
     if (!out || out->GetNumberOfPoints() == 0)
     {
       return best;
