@@ -10,3 +10,9 @@ slim_add_python_test(SLIM::Data UpToDate SCRIPT "${CMAKE_SOURCE_DIR}/Data/genera
   ARGS --check)
 # Without a display, plain vtkRenderWindow() / vtkRenderWindowInteractor() are headless.
 slim_add_python_test(SLIM::Python TestHeadlessDefaults SCRIPT TestHeadlessDefaults.py)
+# vtkslim.compare and Examples/Python/compare_surfaces.py: `slim compare` from Python.
+if ("egl" IN_LIST SLIM_TEST_BACKENDS)
+  slim_add_python_test(SLIM::Python TestCompare SCRIPT TestCompare.py LABELS egl)
+  set_tests_properties(SLIM::Python-TestCompare PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/${SLIM_PYTHON_DESTINATION};SLIM_BUILD_DIR=${CMAKE_BINARY_DIR};SLIM_GL_BACKEND=egl;DISPLAY=")
+endif ()
