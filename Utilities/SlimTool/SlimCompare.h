@@ -177,8 +177,9 @@ Picture Montage(const std::vector<Picture>& pictures,
   const std::vector<std::string>& captions,
   int columns);
 
-/// Writes `picture` as PNG; false with `why`.
+/// Writes `picture` (or an RGB image) as PNG; false with `why`.
 bool WritePng(const Picture& picture, const std::string& path, std::string& why);
+bool WritePng(vtkImageData* image, const std::string& path, std::string& why);
 
 /// The covered pixel of `reference` around which its normals vary most (a detail worth a
 /// zoom), at least `margin` pixels inside the covered region; its world position.

@@ -562,13 +562,8 @@ Picture Montage(const std::vector<Picture>& pictures,
   return m;
 }
 
-bool WritePng(const Picture& picture, const std::string& path, std::string& why)
+bool WritePng(vtkImageData* image, const std::string& path, std::string& why)
 {
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(picture.Width, picture.Height, 1);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  std::copy(
-    picture.Rgb.begin(), picture.Rgb.end(), static_cast<unsigned char*>(image->GetScalarPointer()));
   vtkNew<vtkPNGWriter> writer;
   writer->SetInputData(image);
   writer->SetFileName(path.c_str());
@@ -579,6 +574,16 @@ bool WritePng(const Picture& picture, const std::string& path, std::string& why)
     return false;
   }
   return true;
+}
+
+bool WritePng(const Picture& picture, const std::string& path, std::string& why)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(picture.Width, picture.Height, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  std::copy(
+    picture.Rgb.begin(), picture.Rgb.end(), static_cast<unsigned char*>(image->GetScalarPointer()));
+  return WritePng(image, path, why);
 }
 
 bool PickDetail(const SurfaceImage& reference, int margin, double point[3])

@@ -13,7 +13,6 @@
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkPNGWriter.h"
 #include "vtkPen.h"
 #include "vtkPlot.h"
 #include "vtkPlotPoints.h"
@@ -130,17 +129,7 @@ bool WritePlot(const ModelReport& report,
   // The first frame lays the chart out (axes, legend), the second draws it.
   win->Render();
   win->Render();
-  vtkSmartPointer<vtkImageData> frame = GrabFrame(win);
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(frame);
-  writer->SetFileName(path.c_str());
-  writer->Write();
-  if (writer->GetErrorCode() != 0)
-  {
-    why = path + ": cannot be written";
-    return false;
-  }
-  return true;
+  return WritePng(GrabFrame(win), path, why);
 }
 }
 
