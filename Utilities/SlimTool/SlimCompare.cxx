@@ -321,6 +321,21 @@ bool WritePictures(Session& s, ModelReport& report, const std::string& dir, std:
   return true;
 }
 
+/// Whether two boxes agree to 5% of the diagonal of `b` at every face.
+bool SameBox(const double a[6], const double b[6])
+{
+  const double d = std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+  for (int i = 0; i < 6; ++i)
+  {
+    if (std::abs(a[i] - b[i]) > 0.05 * d)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 bool CompareModel(const CompareOptions& opt,
   const bench::BenchOptions& load,
   const std::string& name,
@@ -385,7 +400,24 @@ bool CompareModel(const CompareOptions& opt,
         " triangles in " + bench::Fixed(meshes.back().Seconds, 2) + " s");
   }
   double bounds[6];
-  (s.Mesh ? s.Mesh : meshes.back().Mesh)->GetBounds(bounds);
+  meshes.back().Mesh->GetBounds(bounds);
+  if (s.Mesh && !SameBox(s.Mesh->GetBounds(), bounds))
+  {
+    // The tree is not a fit of this mesh (another frame or scale: the authors' moai tree
+    // and models/moai.off), so the mesh is no truth for it.
+    Progress(model.Name,
+      "the source mesh does not lie where the tree's surface does (bounds differ by more "
+      "than 5% of the diagonal): it is left out, the SLIM surface is the reference");
+    s.Mesh = nullptr;
+    report.HasMesh = false;
+    report.Source = model.Source + "; the source mesh " +
+      vtksys::SystemTools::GetFilenameName(model.MeshPath) +
+      " is left out: it does not lie where the tree's surface does";
+  }
+  if (s.Mesh)
+  {
+    s.Mesh->GetBounds(bounds);
+  }
   s.Diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
     (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
     (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));

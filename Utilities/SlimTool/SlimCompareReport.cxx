@@ -87,13 +87,17 @@ void PrintVerdict(std::ostream& md, const ModelReport& report)
   {
     return;
   }
-  int faster = 0, smallerError = 0;
-  const Row* equal = nullptr; // the smallest mesh at least as accurate as the tree (q99 depth)
+  // The geometric error of the plot: the distance to the source mesh when there is one,
+  // else the depth error against the reference.
+  auto error = [&report](const Row& r)
+  { return report.HasMesh ? r.DistanceQ99 : r.Errors.DepthQ99; };
+  const char* errorName = report.HasMesh ? "q99 distance to the source mesh" : "q99 depth error";
+  int faster = 0;
+  const Row* equal = nullptr; // the smallest mesh at least as accurate as the tree
   for (const Row* m : meshes)
   {
     faster += m->Fps > slim->Fps ? 1 : 0;
-    smallerError += m->Errors.DepthQ99 <= slim->Errors.DepthQ99 ? 1 : 0;
-    if (m->Errors.DepthQ99 <= slim->Errors.DepthQ99 && (!equal || m->Bytes < equal->Bytes))
+    if (error(*m) <= error(*slim) && (!equal || m->Bytes < equal->Bytes))
     {
       equal = m;
     }
@@ -102,16 +106,16 @@ void PrintVerdict(std::ostream& md, const ModelReport& report)
      << " marching-cubes meshes draw faster than the SLIM mapper (" << bench::Fixed(slim->Fps, 1)
      << " fps)";
   md << (faster > 0 ? "; there marching cubes wins.\n" : ".\n");
-  md << "- memory at equal q99 depth error: ";
+  md << "- memory at equal " << errorName << ": ";
   if (equal)
   {
-    md << "the smallest mesh as accurate as the tree, " << equal->Name << ", takes "
+    md << "the smallest marching-cubes mesh as accurate as the tree, " << equal->Name << ", takes "
        << bench::Fixed(equal->Bytes / slim->Bytes, 1) << "x the tree's bytes.\n";
   }
   else
   {
-    md << "no marching-cubes mesh here is as accurate as the tree (q99 depth error "
-       << Percent(slim->Errors.DepthQ99, 3) << "% of the diagonal).\n";
+    md << "no marching-cubes mesh here is as accurate as the tree (" << errorName << " "
+       << Percent(error(*slim), 3) << "% of the diagonal).\n";
   }
   md << "- time to the first image: the tree " << bench::Fixed(slim->FirstImageSeconds(), 3)
      << " s; the meshes " << bench::Fixed(meshes.front()->FirstImageSeconds(), 3) << " s ("
