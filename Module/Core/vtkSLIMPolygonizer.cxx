@@ -232,7 +232,7 @@ int vtkSLIMPolygonizer::RequestData(vtkInformation*,
   const auto refuse = [this, h](double bytes)
   {
     std::ostringstream os;
-    os.precision(3);
+    os.precision(4);
     os << "the voxel size " << h << " needs about " << bytes / (1024.0 * 1024.0)
        << " MiB, more than the limit of " << this->MaximumMemory
        << " MiB (MaximumMemory): use a larger voxel size";

@@ -523,3 +523,6 @@ set_tests_properties(SLIM::Cli-RenderImageType-jpg SLIM::Cli-RenderImageType-JPE
   LABELS "cli" PASS_REGULAR_EXPRESSION "^ ff d8 ff [0-9a-f][0-9a-f]\n$")
 set_tests_properties(SLIM::Cli-RenderImageType-png PROPERTIES
   LABELS "cli" PASS_REGULAR_EXPRESSION "^ 89 50 4e 47\n$")
+
+# `slim polygonize`.
+include("${CMAKE_CURRENT_SOURCE_DIR}/SlimPolygonizeTests.cmake")

@@ -36,7 +36,9 @@ add_executable(slim
   SlimBenchTable.cxx
   SlimBenchTiming.cxx
   SlimTreeFile.h
-  SlimTreeFile.cxx)
+  SlimTreeFile.cxx
+  # Polygonization (vtkSLIMPolygonizer).
+  SlimPolygonize.cxx)
 target_link_libraries(slim PRIVATE
   CLI11::CLI11
   slimBenchFormat

@@ -24,6 +24,9 @@ Command AddFitCommand(CLI::App& app);
 Command AddRenderCommand(CLI::App& app);
 Command AddBenchCommand(CLI::App& app);
 
+// Polygonization (vtkSLIMPolygonizer).
+Command AddPolygonizeCommand(CLI::App& app);
+
 /// Print "slim: <message>" on stderr and return the failure exit status.
 int Fail(const std::string& message);
 }

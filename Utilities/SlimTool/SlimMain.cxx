@@ -57,6 +57,8 @@ int main(int argc, char* argv[])
   add(&slim::AddFitCommand);
   add(&slim::AddRenderCommand);
   add(&slim::AddBenchCommand);
+  // Polygonization.
+  add(&slim::AddPolygonizeCommand);
 
   try
   {
