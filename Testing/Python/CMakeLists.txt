@@ -10,3 +10,7 @@ slim_add_python_test(SLIM::Data UpToDate SCRIPT "${CMAKE_SOURCE_DIR}/Data/genera
   ARGS --check)
 # Without a display, plain vtkRenderWindow() / vtkRenderWindowInteractor() are headless.
 slim_add_python_test(SLIM::Python TestHeadlessDefaults SCRIPT TestHeadlessDefaults.py)
+# Examples/Python/polygonize_side_by_side.py (vtkSLIMMapper beside vtkSLIMPolygonizer).
+slim_add_python_test(SLIM::Python TestPolygonizeSideBySide
+  SCRIPT TestPolygonizeSideBySide.py
+  RENDERING)
