@@ -14,3 +14,5 @@ slim_add_python_test(SLIM::Python TestHeadlessDefaults SCRIPT TestHeadlessDefaul
 slim_add_python_test(SLIM::Python TestPolygonizeSideBySide
   SCRIPT TestPolygonizeSideBySide.py
   RENDERING)
+# vtkSLIMPolygonizer on a fitted shared scan (pieces, distance to the source mesh).
+slim_add_python_test(SLIM::Python TestPolygonizeScan SCRIPT TestPolygonizeScan.py)

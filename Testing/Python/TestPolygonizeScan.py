@@ -1,0 +1,85 @@
+"""vtkSLIMPolygonizer on a fitted shared scan (../shared/data/models/xyzrgb_dragon.obj,
+skipped when absent): at 256 cells across, the mesh has as many connected pieces as the
+source mesh, and the 99th percentile of its vertices' distances to the source mesh is
+at most 0.3% of the diagonal."""
+
+import math
+import os
+import sys
+import time
+
+from vtkmodules.vtkCommonCore import reference
+from vtkmodules.vtkCommonDataModel import vtkStaticCellLocator
+from vtkmodules.vtkFiltersCore import vtkPolyDataConnectivityFilter
+from vtkmodules.vtkIOGeometry import vtkOBJReader
+from vtkslim.vtkSLIMCore import vtkSLIMFitter, vtkSLIMPolygonizer
+from vtkslim.vtkSLIMIO import vtkSLIMPointCloudReader
+
+import slimtesting
+
+
+def pieces(mesh):
+    connectivity = vtkPolyDataConnectivityFilter()
+    connectivity.SetInputData(mesh)
+    connectivity.SetExtractionModeToAllRegions()
+    connectivity.Update()
+    return connectivity.GetNumberOfExtractedRegions()
+
+
+def distance_quantiles(mesh, source, diagonal):
+    """Median and 99th percentile of the vertices' distances to `source`, over diagonal."""
+    locator = vtkStaticCellLocator()
+    locator.SetDataSet(source)
+    locator.BuildLocator()
+    closest = [0.0, 0.0, 0.0]
+    cell, sub, d2 = reference(0), reference(0), reference(0.0)
+    d = []
+    for i in range(mesh.GetNumberOfPoints()):
+        locator.FindClosestPoint(mesh.GetPoint(i), closest, cell, sub, d2)
+        d.append(math.sqrt(float(d2)))
+    d.sort()
+    return d[len(d) // 2] / diagonal, d[int(0.99 * (len(d) - 1))] / diagonal
+
+
+def main():
+    shared = slimtesting.shared_dir()
+    path = shared and os.path.join(shared, "data", "models", "xyzrgb_dragon.obj")
+    if not path or not os.path.exists(path):
+        slimtesting.skip("../shared/data/models/xyzrgb_dragon.obj is not present")
+    points = vtkSLIMPointCloudReader()
+    points.SetFileName(path)
+    fitter = vtkSLIMFitter()
+    fitter.SetInputConnection(points.GetOutputPort())
+    fitter.Update()
+    tree = fitter.GetOutput()
+    source_reader = vtkOBJReader()
+    source_reader.SetFileName(path)
+    source_reader.Update()
+    source = source_reader.GetOutput()
+    b = source.GetBounds()
+    diagonal = math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2)
+    source_pieces = pieces(source)
+
+    polygonizer = vtkSLIMPolygonizer()
+    polygonizer.SetInputData(tree)
+    polygonizer.SetNumberOfCellsAcrossDiagonal(256)
+    start = time.perf_counter()
+    polygonizer.Update()
+    seconds = time.perf_counter() - start
+    assert polygonizer.GetErrorMessage() == "", polygonizer.GetErrorMessage()
+    mesh = polygonizer.GetOutput()
+    mesh_pieces = pieces(mesh)
+    median, q99 = distance_quantiles(mesh, source, diagonal)
+    print("%s: %d leaves; 256 cells: %d triangles, %d pieces (source %d), %d gated, "
+          "distance to the source median %.5f q99 %.5f x diagonal, %.2f s"
+          % (os.path.basename(path), fitter.GetNumberOfLeaves(), mesh.GetNumberOfPolys(),
+             mesh_pieces, source_pieces, polygonizer.GetLastNumberOfGatedTriangles(), median,
+             q99, seconds))
+    assert mesh.GetNumberOfPolys() > 50000, "too few triangles"
+    assert mesh_pieces == source_pieces, "pieces: %d, source %d" % (mesh_pieces, source_pieces)
+    assert q99 <= 0.003, "q99 distance %.5f of the diagonal" % q99
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
