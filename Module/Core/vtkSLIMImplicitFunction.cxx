@@ -182,6 +182,10 @@ void vtkSLIMImplicitFunction::EnsureIndex()
   std::vector<vtkIdType> ids;
   this->SelectNodes(ids);
   I.Index.Build(ids, this->Tree, this->BlendRadiusFactor);
+  if (this->OutsideMode == OUTSIDE_CLASSIFIED)
+  {
+    I.Index.BuildSides();
+  }
   I.BuildStamp.Modified();
   I.BuildTime.store(I.BuildStamp.GetMTime(), std::memory_order_release);
 }
@@ -238,14 +242,37 @@ bool vtkSLIMImplicitFunction::Evaluate(const double x[3],
   vtkSLIMBlendAccumulator acc;
   index.Accumulate<Terms::Blended>(x, acc);
   weightSum = acc.W;
-  if (acc.Inside())
+  if (this->Defined(acc, x))
   {
     value = acc.Value();
     acc.BlendedGradient(blendedGradient);
     return true;
   }
   this->EvaluateOutside(x, value, blendedGradient);
+  weightSum = 0.0;
   return false;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSLIMImplicitFunction::Defined(const vtkSLIMBlendAccumulator& acc, const double x[3]) const
+{
+  if (!acc.Inside())
+  {
+    return false;
+  }
+  if (this->OutsideMode != OUTSIDE_CLASSIFIED)
+  {
+    return true;
+  }
+  // OUTSIDE_CLASSIFIED: only inside some node's support sphere (radius R).
+  bool inSupport = false;
+  this->Internals->Index.ForEachCandidate(x,
+    [&inSupport, x](const vtkSLIMBlendNode& node)
+    {
+      const double y[3] = { x[0] - node.C[0], x[1] - node.C[1], x[2] - node.C[2] };
+      inSupport = inSupport || y[0] * y[0] + y[1] * y[1] + y[2] * y[2] <= node.R * node.R;
+    });
+  return inSupport;
 }
 
 //------------------------------------------------------------------------------
@@ -254,6 +281,12 @@ void vtkSLIMImplicitFunction::EvaluateOutside(const double x[3],
   double gradient[3]) const
 {
   const vtkSLIMSupportIndex& index = this->Internals->Index;
+  if (this->OutsideMode == OUTSIDE_CLASSIFIED && !index.GetNodes().empty())
+  {
+    value = index.FindSide(x) * std::abs(this->OutsideValue);
+    gradient[0] = gradient[1] = gradient[2] = 0.0;
+    return;
+  }
   const vtkSLIMSupportIndex::Index j =
     this->OutsideMode == OUTSIDE_NEAREST_NODE ? index.FindNearest(x) : vtkSLIMSupportIndex::NoNode;
   if (j == vtkSLIMSupportIndex::NoNode)
@@ -275,7 +308,7 @@ void vtkSLIMImplicitFunction::EvaluateWithGradient(const double x[3],
 {
   vtkSLIMBlendAccumulator acc;
   this->Internals->Index.Accumulate<Terms::Exact>(x, acc);
-  if (acc.Inside())
+  if (this->Defined(acc, x))
   {
     value = acc.Value();
     acc.ExactGradient(value, gradient);
@@ -290,7 +323,7 @@ double vtkSLIMImplicitFunction::EvaluateFunction(double x[3])
   this->EnsureIndex();
   vtkSLIMBlendAccumulator acc;
   this->Internals->Index.Accumulate<Terms::Value>(x, acc);
-  if (acc.Inside())
+  if (this->Defined(acc, x))
   {
     return acc.Value();
   }
@@ -383,8 +416,10 @@ void vtkSLIMImplicitFunction::PrintSelf(ostream& os, vtkIndent indent)
   }
   os << "\n";
   os << indent << "BlendRadiusFactor: " << this->BlendRadiusFactor << "\n";
-  os << indent
-     << "OutsideMode: " << (this->OutsideMode == OUTSIDE_CONSTANT ? "Constant" : "NearestNode")
+  os << indent << "OutsideMode: "
+     << (this->OutsideMode == OUTSIDE_CONSTANT
+            ? "Constant"
+            : (this->OutsideMode == OUTSIDE_CLASSIFIED ? "Classified" : "NearestNode"))
      << "\n";
   os << indent << "OutsideValue: " << this->OutsideValue << "\n";
   const vtkInternals& I = *this->Internals;

@@ -40,6 +40,21 @@
  *   use OUTSIDE_CONSTANT where only the supports matter.
  * - OUTSIDE_CONSTANT: OutsideValue and a zero gradient (OutsideValue is also the value
  *   when no node is selected).
+ * - OUTSIDE_CLASSIFIED: +|OutsideValue| outside the surface and -|OutsideValue| inside it,
+ *   with a zero gradient. The side comes from the nearest-node grid: its cells that meet
+ *   no blend sphere are flooded from the border of the support bounds (outside); the
+ *   cells the flood cannot reach are enclosed by the shell of supports (inside); cells
+ *   that meet a sphere take the side of the nearest classified cell. Every 0-contour then
+ *   lies where F is defined: use this mode to contour the function with
+ *   vtkSampleFunction and vtkFlyingEdges3D / vtkContourFilter over the bounding box of
+ *   a real scan (the other modes make sheets there: the nearest node's polynomial jumps
+ *   between the grid's cells, and a constant has one sign on both sides). In this mode
+ *   the blend counts only inside some node's support sphere (radius R, not the blend
+ *   radius): in the rim between R and BlendRadiusFactor x R, where no node has data,
+ *   two quadrics extrapolated beyond their data can blend to 0 and make a sheet of
+ *   their own; there the side value holds instead (Evaluate() returns false with a zero
+ *   weight sum). An open surface (a scan with holes) encloses nothing: everything
+ *   outside the supports is then outside. docs/polygonizer.md gives the figures.
  *
  * The evaluation uses a static index over the support spheres: a hashed uniform grid per
  * radius class (the nodes of one class have blend radii within a factor 2, and the cell
@@ -74,6 +89,7 @@
 class vtkIdList;
 class vtkPolyData;
 class vtkSLIMSupportIndex;
+struct vtkSLIMBlendAccumulator;
 
 class VTKSLIMCORE_EXPORT vtkSLIMImplicitFunction : public vtkImplicitFunction
 {
@@ -147,15 +163,17 @@ public:
   enum OutsideModes
   {
     OUTSIDE_NEAREST_NODE = 0,
-    OUTSIDE_CONSTANT = 1
+    OUTSIDE_CONSTANT = 1,
+    OUTSIDE_CLASSIFIED = 2
   };
 
   ///@{
   /** Outside behaviour, OUTSIDE_NEAREST_NODE by default. */
-  vtkSetClampMacro(OutsideMode, int, OUTSIDE_NEAREST_NODE, OUTSIDE_CONSTANT);
+  vtkSetClampMacro(OutsideMode, int, OUTSIDE_NEAREST_NODE, OUTSIDE_CLASSIFIED);
   vtkGetMacro(OutsideMode, int);
   void SetOutsideModeToNearestNode() { this->SetOutsideMode(OUTSIDE_NEAREST_NODE); }
   void SetOutsideModeToConstant() { this->SetOutsideMode(OUTSIDE_CONSTANT); }
+  void SetOutsideModeToClassified() { this->SetOutsideMode(OUTSIDE_CLASSIFIED); }
   ///@}
 
   ///@{
@@ -234,6 +252,9 @@ private:
 
   void EnsureIndex();
   void SelectNodes(std::vector<vtkIdType>& ids);
+  /// Whether F is the blend at x: some blend sphere holds x (and, for OUTSIDE_CLASSIFIED,
+  /// some support sphere).
+  bool Defined(const vtkSLIMBlendAccumulator& acc, const double x[3]) const;
   /// Value and gradient where x lies in no support (OutsideMode).
   void EvaluateOutside(const double x[3], double& value, double gradient[3]) const;
 

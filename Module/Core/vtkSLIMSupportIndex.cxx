@@ -8,6 +8,8 @@
 #include "vtkSLIMTree.h"
 #include "vtkSMPTools.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <utility>
 
@@ -486,4 +488,141 @@ void vtkSLIMSupportIndex::SubdivideBVH(int node, int begin, int end)
   this->BVH[node] = n;
   this->SubdivideBVH(left, begin, mid);
   this->SubdivideBVH(left + 1, mid, end);
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMSupportIndex::BuildSides()
+{
+  NearestMap& g = this->NearestCells;
+  const std::int64_t nx = g.Dims[0], ny = g.Dims[1], nz = g.Dims[2];
+  const std::int64_t total = nx * ny * nz;
+  g.Sides.assign(static_cast<size_t>(total), 0);
+  if (this->Nodes.empty() || total == 0)
+  {
+    return;
+  }
+  // PASS 1: the cells that meet a blend sphere (2: covered).
+  for (const Node& n : this->Nodes)
+  {
+    std::int64_t lo[3], hi[3];
+    for (int d = 0; d < 3; ++d)
+    {
+      lo[d] = std::max<std::int64_t>(
+        0, static_cast<std::int64_t>(std::floor((n.C[d] - n.S - g.Origin[d]) * g.InvH)));
+      hi[d] = std::min<std::int64_t>(g.Dims[d] - 1,
+        static_cast<std::int64_t>(std::floor((n.C[d] + n.S - g.Origin[d]) * g.InvH)));
+    }
+    for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
+    {
+      for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
+      {
+        for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
+        {
+          const std::int64_t ijk[3] = { i, j, k };
+          double d2 = 0.0;
+          for (int d = 0; d < 3; ++d)
+          {
+            const double a = g.Origin[d] + ijk[d] * g.H;
+            const double e = std::max({ a - n.C[d], 0.0, n.C[d] - (a + g.H) });
+            d2 += e * e;
+          }
+          if (d2 < n.S2)
+          {
+            g.Sides[i + nx * (j + ny * k)] = 2;
+          }
+        }
+      }
+    }
+  }
+  // PASS 2: flood the free cells from the border (+1); PASS 3: the enclosed free cells
+  // (-1); PASS 4: the covered cells from their classified neighbours (breadth first, so
+  // each takes the side of a nearest classified cell).
+  std::vector<std::int64_t> queue;
+  auto neighbours = [&](std::int64_t c, auto&& visit)
+  {
+    const std::int64_t i = c % nx, j = (c / nx) % ny, k = c / (nx * ny);
+    if (i > 0)
+      visit(c - 1);
+    if (i + 1 < nx)
+      visit(c + 1);
+    if (j > 0)
+      visit(c - nx);
+    if (j + 1 < ny)
+      visit(c + nx);
+    if (k > 0)
+      visit(c - nx * ny);
+    if (k + 1 < nz)
+      visit(c + nx * ny);
+  };
+  for (std::int64_t c = 0; c < total; ++c)
+  {
+    const std::int64_t i = c % nx, j = (c / nx) % ny, k = c / (nx * ny);
+    const bool border = i == 0 || j == 0 || k == 0 || i == nx - 1 || j == ny - 1 || k == nz - 1;
+    if (border && g.Sides[c] == 0)
+    {
+      g.Sides[c] = 1;
+      queue.push_back(c);
+    }
+  }
+  for (size_t q = 0; q < queue.size(); ++q)
+  {
+    neighbours(queue[q],
+      [&](std::int64_t n)
+      {
+        if (g.Sides[n] == 0)
+        {
+          g.Sides[n] = 1;
+          queue.push_back(n);
+        }
+      });
+  }
+  queue.clear();
+  for (std::int64_t c = 0; c < total; ++c)
+  {
+    if (g.Sides[c] == 0)
+    {
+      g.Sides[c] = -1;
+    }
+    if (g.Sides[c] != 2)
+    {
+      queue.push_back(c);
+    }
+  }
+  for (size_t q = 0; q < queue.size(); ++q)
+  {
+    const signed char side = g.Sides[queue[q]];
+    neighbours(queue[q],
+      [&](std::int64_t n)
+      {
+        if (g.Sides[n] == 2)
+        {
+          g.Sides[n] = side;
+          queue.push_back(n);
+        }
+      });
+  }
+  // Covered cells out of reach of any free cell (a grid wholly covered): outside.
+  std::replace(
+    g.Sides.begin(), g.Sides.end(), static_cast<signed char>(2), static_cast<signed char>(1));
+}
+
+//------------------------------------------------------------------------------
+int vtkSLIMSupportIndex::FindSide(const double x[3]) const
+{
+  const NearestMap& g = this->NearestCells;
+  if (g.Sides.empty())
+  {
+    return 1;
+  }
+  std::int64_t ijk[3];
+  for (int d = 0; d < 3; ++d)
+  {
+    const double f = std::floor((x[d] - g.Origin[d]) * g.InvH);
+    if (!(f >= 0.0) || !(f < static_cast<double>(g.Dims[d])))
+    {
+      return 1; // beyond the support bounds (or NaN)
+    }
+    ijk[d] = static_cast<std::int64_t>(f);
+  }
+  return g.Sides[ijk[0] + g.Dims[0] * (ijk[1] + g.Dims[1] * ijk[2])];
 }

@@ -1,7 +1,9 @@
 """vtkSLIMPolygonizer on a fitted shared scan (../shared/data/models/xyzrgb_dragon.obj,
 skipped when absent): at 256 cells across, the mesh has as many connected pieces as the
 source mesh, and the 99th percentile of its vertices' distances to the source mesh is
-at most 0.3% of the diagonal."""
+at most 0.3% of the diagonal. The plain VTK route (vtkSampleFunction of
+vtkSLIMImplicitFunction over the support bounds, vtkFlyingEdges3D at 0) with
+OUTSIDE_CLASSIFIED has far fewer stray sheets than with the default outside mode."""
 
 import math
 import os
@@ -10,9 +12,10 @@ import time
 
 from vtkmodules.vtkCommonCore import reference
 from vtkmodules.vtkCommonDataModel import vtkStaticCellLocator
-from vtkmodules.vtkFiltersCore import vtkPolyDataConnectivityFilter
+from vtkmodules.vtkFiltersCore import vtkFlyingEdges3D, vtkPolyDataConnectivityFilter
+from vtkmodules.vtkImagingHybrid import vtkSampleFunction
 from vtkmodules.vtkIOGeometry import vtkOBJReader
-from vtkslim.vtkSLIMCore import vtkSLIMFitter, vtkSLIMPolygonizer
+from vtkslim.vtkSLIMCore import vtkSLIMFitter, vtkSLIMImplicitFunction, vtkSLIMPolygonizer
 from vtkslim.vtkSLIMIO import vtkSLIMPointCloudReader
 
 import slimtesting
@@ -39,6 +42,26 @@ def distance_quantiles(mesh, source, diagonal):
         d.append(math.sqrt(float(d2)))
     d.sort()
     return d[len(d) // 2] / diagonal, d[int(0.99 * (len(d) - 1))] / diagonal
+
+
+def plain_route(tree, classified):
+    """vtkSampleFunction (96^3 over the support bounds) and vtkFlyingEdges3D at 0."""
+    function = vtkSLIMImplicitFunction()
+    function.SetTree(tree)
+    if classified:
+        function.SetOutsideModeToClassified()
+    bounds = [0.0] * 6
+    function.GetSupportBounds(bounds)
+    sample = vtkSampleFunction()
+    sample.SetImplicitFunction(function)
+    sample.SetModelBounds(bounds)
+    sample.SetSampleDimensions(96, 96, 96)
+    sample.ComputeNormalsOff()
+    contour = vtkFlyingEdges3D()
+    contour.SetInputConnection(sample.GetOutputPort())
+    contour.SetValue(0, 0.0)
+    contour.Update()
+    return contour.GetOutput()
 
 
 def main():
@@ -78,6 +101,16 @@ def main():
     assert mesh.GetNumberOfPolys() > 50000, "too few triangles"
     assert mesh_pieces == source_pieces, "pieces: %d, source %d" % (mesh_pieces, source_pieces)
     assert q99 <= 0.003, "q99 distance %.5f of the diagonal" % q99
+
+    nearest = plain_route(tree, False)
+    classified = plain_route(tree, True)
+    n_pieces, c_pieces = pieces(nearest), pieces(classified)
+    n_median, _ = distance_quantiles(nearest, source, diagonal)
+    c_median, _ = distance_quantiles(classified, source, diagonal)
+    print("plain route, 96^3: nearest-node outside %d pieces, median %.5f; classified %d "
+          "pieces, median %.5f x diagonal" % (n_pieces, n_median, c_pieces, c_median))
+    assert c_pieces * 2 < n_pieces, "classified: %d pieces, nearest %d" % (c_pieces, n_pieces)
+    assert c_median < 0.001, "classified: median distance %.5f" % c_median
     return 0
 
 
