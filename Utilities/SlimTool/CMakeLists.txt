@@ -36,7 +36,9 @@ add_executable(slim
   SlimBenchTable.cxx
   SlimBenchTiming.cxx
   SlimTreeFile.h
-  SlimTreeFile.cxx)
+  SlimTreeFile.cxx
+  # Polygonization (vtkSLIMPolygonizer).
+  SlimPolygonize.cxx)
 
 # `slim compare`: the comparison with marching-cubes meshes (SlimCompare.h); its plots use
 # VTK's charts, its captions FreeType, its equal-memory mesh OpenMesh's decimater.

@@ -25,6 +25,9 @@ Command AddRenderCommand(CLI::App& app);
 Command AddBenchCommand(CLI::App& app);
 Command AddCompareCommand(CLI::App& app);
 
+// Polygonization (vtkSLIMPolygonizer).
+Command AddPolygonizeCommand(CLI::App& app);
+
 /// Print "slim: <message>" on stderr and return the failure exit status.
 int Fail(const std::string& message);
 }

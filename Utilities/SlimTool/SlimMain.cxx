@@ -58,6 +58,8 @@ int main(int argc, char* argv[])
   add(&slim::AddRenderCommand);
   add(&slim::AddBenchCommand);
   add(&slim::AddCompareCommand);
+  // Polygonization.
+  add(&slim::AddPolygonizeCommand);
 
   try
   {
