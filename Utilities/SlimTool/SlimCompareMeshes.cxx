@@ -278,6 +278,12 @@ vtkSmartPointer<vtkPolyData> DecimateToBytes(vtkPolyData* mesh,
 
 std::vector<double> DistancesToMesh(vtkPolyData* mesh, const std::vector<float>& points)
 {
+  // Built before the threads start: the cells' table (vtkPolyData::GetCell) and the
+  // locator; the queries then only read them.
+  if (mesh->NeedToBuildCells())
+  {
+    mesh->BuildCells();
+  }
   vtkNew<vtkStaticCellLocator> locator;
   locator->SetDataSet(mesh);
   locator->BuildLocator();
