@@ -91,20 +91,14 @@ void vtkSLIMPolygonizer::SetRelativeVoxelSize(double fraction)
 //------------------------------------------------------------------------------
 void vtkSLIMPolygonizer::SetImplicitFunction(vtkSLIMImplicitFunction* f)
 {
-  if (!f)
+  if (f)
   {
-    vtkErrorMacro(
-      "SetImplicitFunction: the implicit function cannot be null; kept the current one");
-    return;
+    vtkSetObjectBodyMacro(ImplicitFunction, vtkSLIMImplicitFunction, f);
   }
-  if (f == this->ImplicitFunction)
+  else
   {
-    return;
+    vtkErrorMacro("SetImplicitFunction: null; kept the current implicit function");
   }
-  f->Register(this);
-  this->ImplicitFunction->UnRegister(this);
-  this->ImplicitFunction = f;
-  this->Modified();
 }
 
 //------------------------------------------------------------------------------
