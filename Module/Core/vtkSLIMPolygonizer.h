@@ -18,11 +18,11 @@
  * that diagonal. The grid is cubic, anchored at the box of the blend spheres.
  *
  * Algorithm (every pass but the merge is threaded with vtkSMPTools):
- *  1. Blocks: the grid is cut into blocks of 16^3 cells; the blocks whose box meets the
- *     blend sphere of some selected node are listed (sorted, unique). F is defined only
- *     there (the weight sum is 0 elsewhere), so the rest of the box is never sampled and
- *     memory follows the surface's shell of supports, not the bounding volume.
- *  2. Sampling and marching cubes: per block, F at its 17^3 grid points, then VTK's
+ *  1. Blocks: the grid is cut into blocks of 8^3 cells (8 sampled faster than 16 and 4 on the
+ * fitted dragon); the blocks whose box meets the blend sphere of some selected node are listed
+ * (sorted, unique). F is defined only there (the weight sum is 0 elsewhere), so the rest of the box
+ * is never sampled and memory follows the surface's shell of supports, not the bounding volume.
+ *  2. Sampling and marching cubes: per block, F at its 9^3 grid points, then VTK's
  *     marching cubes case table (vtkMarchingCubesTriangleCases, the table of
  *     vtkMarchingCubes) on every cell with a corner inside some blend sphere. A corner
  *     outside every blend sphere takes the value of the nearest node's polynomial (as
@@ -59,7 +59,7 @@
  *
  * Memory: before anything is allocated, an upper bound of the block list (the sum over
  * the nodes of the blocks their sphere's box covers) and then, from the listed blocks,
- * an estimate of the mesh (16^2 x 3 triangles per block, with their keys and vertices)
+ * an estimate of the mesh (8^2 x 3 triangles per block, with their keys and vertices)
  * are compared with MaximumMemory; above it the filter refuses with one error line.
  *
  * Progress is reported while the blocks are processed (UpdateProgress), and an abort

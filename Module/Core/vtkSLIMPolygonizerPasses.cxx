@@ -551,7 +551,7 @@ std::vector<std::uint64_t> vtkSLIMPolygonizerPasses::ListBlocks(const vtkSLIMSup
 //------------------------------------------------------------------------------
 double vtkSLIMPolygonizerPasses::EstimatedBytesPerBlock()
 {
-  // At most about 3 x 16^2 triangles (corner keys and cells, 56 bytes) and half as many
+  // At most about 3 x BlockCells^2 triangles (corner keys and cells, 56 bytes) and half as many
   // vertices (records, merged copy, points and normals, 80 bytes) per block.
   return 3.0 * BlockCells * BlockCells * (56.0 + 0.5 * 80.0) + sizeof(BlockResult) + 8.0;
 }

@@ -19,7 +19,7 @@ class vtkSLIMSupportIndex;
 namespace vtkSLIMPolygonizerPasses
 {
 /// Cells along a block's edge; a block samples (BlockCells + 1)^3 grid points.
-constexpr int BlockCells = 16;
+constexpr int BlockCells = 8;
 /// Cells along an axis: grid points must fit in 20 bits (an edge key packs three).
 constexpr std::int64_t MaxAxisCells = (std::int64_t(1) << 20) - 2;
 

@@ -146,7 +146,7 @@ int Polygonize(const PolygonizeOptions& opt, const CLI::App& cmd)
     << reader->GetNumberOfLeaves() << " leaves)\n";
   s << "voxel size: " << polygonizer->GetLastVoxelSize() << " (grid " << cells[0] << " x "
     << cells[1] << " x " << cells[2] << " cells, " << polygonizer->GetLastNumberOfBlocks()
-    << " blocks of 16^3 sampled)\n";
+    << " blocks of 8^3 sampled)\n";
   s << "triangles:  " << mesh->GetNumberOfPolys() << " (" << mesh->GetNumberOfPoints()
     << " vertices; " << polygonizer->GetLastNumberOfGatedTriangles() << " gated)\n";
   s << "seconds:    " << seconds << " (" << vtkSMPTools::GetBackend() << ", "
