@@ -47,6 +47,7 @@ def make_torus_mesh(path):
     """A torus mesh (R 1, r 0.4; 96 x 48 quads as triangles) as PLY: a mesh model whose fit
     takes many nodes (no single quadric holds a torus)."""
     from vtkmodules.vtkCommonComputationalGeometry import vtkParametricTorus
+    from vtkmodules.vtkFiltersCore import vtkCleanPolyData
     from vtkmodules.vtkFiltersSources import vtkParametricFunctionSource
     from vtkmodules.vtkIOPLY import vtkPLYWriter
     torus = vtkParametricTorus()
@@ -57,8 +58,12 @@ def make_torus_mesh(path):
     source.SetUResolution(96)
     source.SetVResolution(48)
     source.GenerateTextureCoordinatesOff()
+    source.GenerateNormalsOff()
+    clean = vtkCleanPolyData()  # one point where the parametric seams meet (to rounding)
+    clean.SetTolerance(1e-6)
+    clean.SetInputConnection(source.GetOutputPort())
     writer = vtkPLYWriter()
-    writer.SetInputConnection(source.GetOutputPort())
+    writer.SetInputConnection(clean.GetOutputPort())
     writer.SetFileName(path)
     writer.Write()
 
