@@ -21,6 +21,7 @@
 #include "vtkTable.h"
 #include "vtkTextProperty.h"
 
+#include <algorithm>
 #include <functional>
 
 namespace slim
@@ -88,6 +89,7 @@ bool WritePlot(const ModelReport& report,
   y->SetTitle(yTitle + (logY ? " (log)" : ""));
   y->SetLogScale(logY);
   int plotted = 0;
+  double range[2][2] = { { 1e300, -1e300 }, { 1e300, -1e300 } }; // x, y
   for (const Series& s : SeriesOf(report))
   {
     vtkNew<vtkTable> table;
@@ -101,6 +103,10 @@ bool WritePlot(const ModelReport& report,
       {
         xs->InsertNextValue(row->Bytes);
         ys->InsertNextValue(v);
+        range[0][0] = std::min(range[0][0], row->Bytes);
+        range[0][1] = std::max(range[0][1], row->Bytes);
+        range[1][0] = std::min(range[1][0], v);
+        range[1][1] = std::max(range[1][1], v);
       }
     }
     if (xs->GetNumberOfTuples() == 0)
@@ -125,6 +131,20 @@ bool WritePlot(const ModelReport& report,
   {
     why = path + ": nothing to plot";
     return false;
+  }
+  // Fixed ranges with a margin (a factor 1.3 either side on a log axis), so that no
+  // point sits on the frame.
+  x->SetBehavior(vtkAxis::FIXED);
+  x->SetUnscaledRange(range[0][0] / 1.3, range[0][1] * 1.3);
+  y->SetBehavior(vtkAxis::FIXED);
+  if (logY)
+  {
+    y->SetUnscaledRange(range[1][0] / 1.3, range[1][1] * 1.3);
+  }
+  else
+  {
+    const double pad = 0.05 * (range[1][1] - range[1][0]) + 1e-12;
+    y->SetUnscaledRange(range[1][0] - pad, range[1][1] + pad);
   }
   // The first frame lays the chart out (axes, legend), the second draws it.
   win->Render();
