@@ -80,7 +80,10 @@ bool WritePlot(const ModelReport& report,
   chart->SetTitle(report.Name + ": " + title);
   chart->GetTitleProperties()->SetFontSize(14);
   chart->SetShowLegend(true);
-  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  // Error and frame rate fall with the bytes, time to the first image rises: the legend
+  // goes in the corner the data leave free.
+  chart->GetLegend()->SetHorizontalAlignment(
+    title.find("first image") != std::string::npos ? vtkChartLegend::LEFT : vtkChartLegend::RIGHT);
   chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
   vtkAxis* x = chart->GetAxis(vtkAxis::BOTTOM);
   x->SetTitle("bytes in memory (log)");
