@@ -20,7 +20,9 @@ cd "$(dirname "$0")/.."
 #   clang-format                                    the format check (SLIM::Format)
 #   qtbase5-dev libqt5opengl5-dev libvtk9-qt-dev    SLIM::Qt and slim-studio (Qt5 widgets,
 #                                                   QVTKOpenGLNativeWidget), their QtTests
-# OpenMesh is not installed: its IO failed the fuzz corpus (docs/dependencies.md).
+#   libopenmesh-dev                                 the decimater of `slim compare` (its
+#                                                   equal-memory mesh); OpenMesh's IO is not
+#                                                   used (docs/dependencies.md)
 packages="
   build-essential cmake ninja-build pkg-config
   libvtk9-dev vtk9 python3-vtk9
@@ -31,6 +33,7 @@ packages="
   python3-numpy
   clang-format
   qtbase5-dev libqt5opengl5-dev libvtk9-qt-dev
+  libopenmesh-dev
 "
 
 missing=""

@@ -91,20 +91,14 @@ void vtkSLIMPolygonizer::SetRelativeVoxelSize(double fraction)
 //------------------------------------------------------------------------------
 void vtkSLIMPolygonizer::SetImplicitFunction(vtkSLIMImplicitFunction* f)
 {
-  if (!f)
+  if (f)
   {
-    vtkErrorMacro(
-      "SetImplicitFunction: the implicit function cannot be null; kept the current one");
-    return;
+    vtkSetObjectBodyMacro(ImplicitFunction, vtkSLIMImplicitFunction, f);
   }
-  if (f == this->ImplicitFunction)
+  else
   {
-    return;
+    vtkErrorMacro("SetImplicitFunction: null; kept the current implicit function");
   }
-  f->Register(this);
-  this->ImplicitFunction->UnRegister(this);
-  this->ImplicitFunction = f;
-  this->Modified();
 }
 
 //------------------------------------------------------------------------------
@@ -243,7 +237,7 @@ int vtkSLIMPolygonizer::RequestData(vtkInformation*,
   const auto refuse = [this, h](double bytes)
   {
     std::ostringstream os;
-    os.precision(3);
+    os.precision(4);
     os << "the voxel size " << h << " needs about " << bytes / (1024.0 * 1024.0)
        << " MiB, more than the limit of " << this->MaximumMemory
        << " MiB (MaximumMemory): use a larger voxel size";

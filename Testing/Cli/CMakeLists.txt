@@ -555,3 +555,7 @@ if (EXISTS "${slim_fandisk}")
     FIXTURES_REQUIRED slim_fit_sharp ENVIRONMENT "SLIM_GL_BACKEND=egl;DISPLAY="
     PASS_REGULAR_EXPRESSION "slim: The tree has [0-9]+ sharp nodes [^\n]*GPU mapper does not evaluate yet: render it with the CPU reference")
 endif ()
+# `slim polygonize`.
+include("${CMAKE_CURRENT_SOURCE_DIR}/SlimPolygonizeTests.cmake")
+# `slim compare`.
+include("${CMAKE_CURRENT_SOURCE_DIR}/SlimCompareTests.cmake")
