@@ -6,7 +6,8 @@ set(classes
   vtkSLIMRayCaster
   vtkSLIMTorusSource
   vtkSLIMTree
-  vtkSLIMTreeCut)
+  vtkSLIMTreeCut
+  vtkSLIMTreePartition)
 
 set(headers
   vtkSLIMDisjointSets.h

@@ -1,0 +1,130 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkSLIMTreePartition
+ * @brief   Splits a SLIM tree into spatial pieces with ghost nodes, for distributed rendering.
+ *
+ * Compute() cuts the tree into subtrees ("units") of at most 1/(16 N) of its leaves each
+ * (a node with more leaves is replaced by its children), then bisects space recursively
+ * (a k-d split along the longest extent of the units' leaf centroids, at the plane between
+ * two units that best divides the leaf count in the ratio of the pieces on either side),
+ * so that each of the N pieces gets a box of space and the units whose leaf centroid lies
+ * in it, balanced by leaf count. The boxes tile space (the outer ones reach to infinity).
+ *
+ * ExtractPiece() returns a valid tree for one piece: its own units' nodes, plus, as ghosts,
+ * every leaf of another piece whose blend sphere (GhostRadiusFactor x its support radius)
+ * reaches into the piece's box grown by a margin (1e-3 of the surface's diagonal, so that a
+ * renderer that clips to the box grown by that margin never cuts a gap between pieces), plus the ancestors that connect those to their roots. With
+ * GhostRadiusFactor at least the mapper's BlendRadiusFactor, every leaf that can take part in
+ * the blend at a point of the box, or whose quadric can be the nearest hit there, is in the
+ * piece: with the LEAVES cut, the piece's surface inside its box is the whole tree's, node for
+ * node. (Coarser cuts are exact for the nodes the piece holds; an internal node of another
+ * piece none of whose leaves reaches the box is left out.) Outside its box a piece's blend
+ * lacks neighbours: a renderer clips each piece's surface to its box (vtkSLIMRegionClip in the
+ * ParaView plugin) before depth compositing.
+ *
+ * The piece carries point arrays `SLIMGhost` (unsigned char: OWNED, GHOST, or ANCESTOR for a
+ * node above the units, kept only to connect the tree), `SLIMOriginalId` (vtkIdType, the node
+ * in the whole tree), every other point array of the input, and field arrays
+ * `SLIMRegionBounds` (6 doubles: the box, +-VTK_DOUBLE_MAX for the open sides),
+ * `SLIMRegionMargin` (double: the margin), `SLIMPiece`
+ * and `SLIMNumberOfPieces` (int) and `SLIMGhostRadiusFactor` (double).
+ *
+ * @sa vtkSLIMTree vtkSLIMMapper
+ */
+#ifndef vtkSLIMTreePartition_h
+#define vtkSLIMTreePartition_h
+
+#include "vtkObject.h"
+#include "vtkSLIMCoreModule.h" // For export macro
+#include "vtkSmartPointer.h"   // For ExtractPiece's return
+
+#include <array>  // for the region boxes
+#include <string> // for the error message
+#include <vector> // for ivars
+
+class vtkPolyData;
+
+class VTKSLIMCORE_EXPORT vtkSLIMTreePartition : public vtkObject
+{
+public:
+  static vtkSLIMTreePartition* New();
+  vtkTypeMacro(vtkSLIMTreePartition, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** Values of the `SLIMGhost` array. */
+  enum GhostTypes
+  {
+    OWNED = 0,
+    GHOST = 1,
+    ANCESTOR = 2
+  };
+
+  static const char* GhostArrayName() { return "SLIMGhost"; }
+  static const char* OriginalIdArrayName() { return "SLIMOriginalId"; }
+  static const char* RegionBoundsArrayName() { return "SLIMRegionBounds"; }
+  static const char* RegionMarginArrayName() { return "SLIMRegionMargin"; }
+  static const char* PieceArrayName() { return "SLIMPiece"; }
+  static const char* NumberOfPiecesArrayName() { return "SLIMNumberOfPieces"; }
+  static const char* GhostRadiusFactorArrayName() { return "SLIMGhostRadiusFactor"; }
+
+  ///@{
+  /** Number of pieces (default 1). */
+  vtkSetClampMacro(NumberOfPieces, int, 1, 65536);
+  vtkGetMacro(NumberOfPieces, int);
+  ///@}
+
+  ///@{
+  /**
+   * Reach of a node for the ghost test, in support radii (default 1.5, vtkSLIMMapper's
+   * default BlendRadiusFactor; it must be at least the BlendRadiusFactor the pieces are
+   * drawn with).
+   */
+  vtkSetClampMacro(GhostRadiusFactor, double, 1.0, 10.0);
+  vtkGetMacro(GhostRadiusFactor, double);
+  ///@}
+
+  /**
+   * Partition a tree. Returns false, with the reason in GetErrorMessage(), for an invalid
+   * tree (vtkSLIMTree::Check) or more pieces than leaves.
+   */
+  bool Compute(vtkPolyData* tree);
+
+  /** The error of the last Compute(), empty when it succeeded. */
+  const std::string& GetErrorMessage() const { return this->ErrorMessage; }
+
+  /** The box of a piece after Compute() (xmin, xmax, ymin, ymax, zmin, zmax). */
+  void GetRegionBounds(int piece, double bounds[6]) const;
+
+  /** Leaves a piece owns after Compute(). */
+  vtkIdType GetNumberOfOwnedLeaves(int piece) const;
+
+  /** The piece that owns a node, -1 for a node above the units (after Compute()). */
+  int GetOwner(vtkIdType node) const;
+
+  /**
+   * The tree of one piece of the last Compute() (see the class comment); `tree` must be the
+   * tree given to Compute(). nullptr for a piece out of range or before Compute().
+   */
+  vtkSmartPointer<vtkPolyData> ExtractPiece(vtkPolyData* tree, int piece) const;
+
+protected:
+  vtkSLIMTreePartition();
+  ~vtkSLIMTreePartition() override;
+
+  int NumberOfPieces = 1;
+  double GhostRadiusFactor = 1.5;
+
+private:
+  vtkSLIMTreePartition(const vtkSLIMTreePartition&) = delete;
+  void operator=(const vtkSLIMTreePartition&) = delete;
+
+  std::string ErrorMessage;
+  std::vector<int> Owner;                   // per node: owning piece, -1 above the units
+  std::vector<std::array<double, 6>> Boxes; // per piece
+  std::vector<vtkIdType> OwnedLeaves;       // per piece
+  vtkIdType NumberOfNodes = 0;
+  double Margin = 0.0; // the ghost test's and the clip's growth of the boxes
+};
+
+#endif
