@@ -47,13 +47,14 @@ uniform vec2 slimViewportSize;
 //VTK::Output::Dec
 void main()
 {
-  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  // texCoord spans the viewport; the targets are in window pixels.
+  ivec2 pixel = ivec2(slimViewportOrigin + texCoord * slimViewportSize);
   float depth = texelFetch(slimClipDepth, pixel, 0).r;
   if (depth >= 1.0)
   {
     discard;
   }
-  vec2 ndc = (gl_FragCoord.xy - slimViewportOrigin) / slimViewportSize * 2.0 - 1.0;
+  vec2 ndc = texCoord * 2.0 - 1.0;
   vec4 world = slimNDCToWorld * vec4(ndc, 2.0 * depth - 1.0, 1.0);
   vec3 p = world.xyz / world.w;
   if (any(lessThan(p, slimBoxMin)) || any(greaterThan(p, slimBoxMax)))
