@@ -95,6 +95,8 @@ add_subdirectory(Utilities/SlimTool)
 add_subdirectory(Utilities/Benchmarks)
 if (BUILD_TESTING)
   add_subdirectory(Testing)
+  # The ParaView plugin's tests (built separately: Utilities/ParaView/build.sh, #15).
+  add_subdirectory(ParaView/Testing)
   set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")
   ExternalData_add_target(SLIMData)
 endif ()

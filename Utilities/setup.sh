@@ -54,3 +54,30 @@ cmake -S . -B build -G Ninja \
   "$@"
 cmake --build build --parallel "$jobs"
 echo "setup: built into build/ (run Utilities/test.sh to test)"
+
+# The ParaView plugin (#15, docs/paraview.md): Debian's ParaView 5.11 with its own VTK 9.2,
+# beside VTK 9.1. --no-install-recommends is required: with recommends apt removes
+# libvtk9-dev. python3-paraview conflicts with python3-vtk9 and is never installed:
+# Utilities/ParaView/pv-env.sh unpacks it privately. Where that environment cannot be made
+# (not root, no unshare) the plugin is not built and its tests skip.
+#   paraview paraview-dev                    ParaView 5.11 (pvbatch, pvserver; its CMake package)
+#   libqt5svg5-dev qttools5-dev qtxmlpatterns5-dev-tools   what find_package(ParaView) needs
+#   openmpi-bin                              mpiexec (ParaView's MPI is Open MPI)
+if [ "${SLIM_SKIP_PARAVIEW:-0}" != 1 ] && [ "$(id -u)" -eq 0 ] &&
+  unshare -m --propagation private true 2>/dev/null; then
+  pv_missing=""
+  for p in paraview paraview-dev libqt5svg5-dev qttools5-dev qtxmlpatterns5-dev-tools openmpi-bin; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+      pv_missing="$pv_missing $p"
+    fi
+  done
+  if [ -n "$pv_missing" ]; then
+    echo "setup: installing (ParaView plugin):$pv_missing"
+    env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+    # shellcheck disable=SC2086
+    env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $pv_missing
+  fi
+  Utilities/ParaView/build.sh
+else
+  echo "setup: ParaView plugin not built (needs root and unshare -m; SLIM_SKIP_PARAVIEW=1 skips it)"
+fi

@@ -9,6 +9,7 @@
 #include "vtkFieldData.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLCamera.h"
 #include "vtkOpenGLFramebufferObject.h"
@@ -16,6 +17,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkRenderer.h"
 #include "vtkSLIMMapper.h"
@@ -28,6 +30,9 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
 #include <map>
 
 vtkStandardNewMacro(vtkSLIMCompositeMapper);
@@ -323,6 +328,7 @@ void vtkSLIMCompositeMapper::Render(vtkRenderer* ren, vtkActor* act)
     return;
   }
   vtkOpenGLState* ostate = win->GetState();
+  const auto start = std::chrono::steady_clock::now();
   for (auto& entry : in.Leaves)
   {
     Leaf& leaf = entry.second;
@@ -410,6 +416,44 @@ void vtkSLIMCompositeMapper::Render(vtkRenderer* ren, vtkActor* act)
     in.Color->Deactivate();
     in.Depth->Deactivate();
   }
+  if (const char* stats = std::getenv("SLIM_PARAVIEW_STATS"))
+  {
+    this->WriteStatistics(stats,
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMCompositeMapper::WriteStatistics(const char* prefix, double milliseconds)
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const int rank = controller ? controller->GetLocalProcessId() : 0;
+  vtkIdType nodes = 0;
+  vtkIdType ghosts = 0;
+  for (const auto& entry : this->Internals->Leaves)
+  {
+    vtkPolyData* tree = entry.second.Data;
+    nodes += tree->GetNumberOfPoints();
+    if (vtkDataArray* kind =
+          tree->GetPointData()->GetArray(vtkSLIMTreePartition::GhostArrayName()))
+    {
+      for (vtkIdType i = 0; i < kind->GetNumberOfTuples(); ++i)
+      {
+        ghosts += kind->GetComponent(i, 0) == vtkSLIMTreePartition::GHOST;
+      }
+    }
+  }
+  std::ofstream out(std::string(prefix) + "." + std::to_string(rank), std::ios::app);
+  out << "{\"rank\": " << rank << ", \"leaves\": " << this->NumberOfLeaves
+      << ", \"nodes\": " << nodes << ", \"ghost_nodes\": " << ghosts
+      << ", \"drawn_nodes\": " << this->NumberOfDrawnNodes << ", \"cpu_ms\": " << milliseconds;
+  static const char* const names[] = { "hit", "blend", "resolve" };
+  for (int pass = 0; pass < 3; ++pass)
+  {
+    out << ", \"" << names[pass] << "_ms\": " << this->GetPassTime(pass) << ", \""
+        << names[pass] << "_fragments\": " << this->GetPassFragments(pass);
+  }
+  out << "}\n";
 }
 
 //------------------------------------------------------------------------------

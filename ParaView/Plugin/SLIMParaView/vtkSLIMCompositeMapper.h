@@ -18,7 +18,10 @@
  * clipped pieces tile the surface and IceT's depth compositing joins them without a seam.
  * The copy keeps the depth test, so the surface still composites with other geometry.
  *
- * Statistics sum over the leaves of the last frame.
+ * Statistics sum over the leaves of the last frame. With the environment variable
+ * SLIM_PARAVIEW_STATS set to a path prefix, each rank appends one JSON line per frame to
+ * PREFIX.RANK: leaves, nodes (and ghosts) held, nodes drawn, the CPU milliseconds of the
+ * frame's draws, and the passes' times and fragments (MeasurePasses); the benchmark reads them.
  *
  * @sa vtkSLIMMapper vtkSLIMTreePartition vtkSLIMSurfaceRepresentation
  */
@@ -109,6 +112,7 @@ private:
 
   int SyncLeaves(); // a configured vtkSLIMMapper per tree leaf; returns their number
   void Configure(vtkSLIMMapper* mapper);
+  void WriteStatistics(const char* prefix, double milliseconds);
 };
 
 #endif

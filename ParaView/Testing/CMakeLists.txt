@@ -1,0 +1,24 @@
+# The ParaView plugin's tests, registered from the main build (VTK 9.1) and run through
+# Utilities/ParaView/pv-env.sh (ParaView 5.11 in a private mount namespace) under a private
+# Xvfb. They skip (exit 77) where the environment cannot be made (not root, no unshare, no
+# ParaView packages) or the shared data are absent; a ParaView environment without a built
+# plugin fails. Label `paraview`.
+set(SLIM_PARAVIEW_PLUGIN
+  "${CMAKE_SOURCE_DIR}/build-paraview/build/lib/paraview-5.11/plugins/SLIMParaView/SLIMParaView.so"
+  CACHE FILEPATH "The SLIM ParaView plugin (Utilities/ParaView/build.sh builds it)")
+set(slim_pv_test "${CMAKE_CURRENT_SOURCE_DIR}/test_paraview.py")
+set(slim_pv_out "${CMAKE_CURRENT_BINARY_DIR}/images")
+
+function (slim_add_paraview_test name mode input ranks)
+  add_test(NAME SLIM::ParaView-${name}
+    COMMAND "${Python3_EXECUTABLE}" "${slim_pv_test}" ${mode} --plugin "${SLIM_PARAVIEW_PLUGIN}"
+      --input "${input}" --ranks ${ranks} --out "${slim_pv_out}/${name}")
+  # Each run is up to 3 pvbatch ranks: give it both cores.
+  set_tests_properties(SLIM::ParaView-${name} PROPERTIES
+    LABELS "paraview" SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 1500)
+endfunction ()
+
+slim_add_paraview_test(RanksTorus ranks "${CMAKE_SOURCE_DIR}/Data/torus.vtp" 1,2,3)
+slim_add_paraview_test(RanksMoai ranks "${SLIM_SHARED_DIR}/data/slim/moai_0.02.slim2" 1,2,3)
+slim_add_paraview_test(RanksPai ranks "${SLIM_SHARED_DIR}/data/slim/pai.slim2t" 1,2,3)
+slim_add_paraview_test(PVServerMoai pvserver "${SLIM_SHARED_DIR}/data/slim/moai_0.02.slim2" 2)

@@ -1,0 +1,193 @@
+"""The SLIM ParaView plugin's tests, run by ctest from the main build with /usr/bin/python3.
+
+    test_paraview.py ranks --input TREE --ranks 1,2,3 --out DIR
+        pvbatch on one rank and `mpiexec -n N pvbatch` on N: the images must match within
+        --threshold (largest channel difference), every rank must draw part of the tree and
+        none the whole (the tree is distributed); writes the images and difference images.
+    test_paraview.py pvserver --input TREE --ranks 2 --out DIR
+        `mpiexec -n 2 pvserver` and a pvpython client that loads the plugin on both sides and
+        renders on the server; the image must match pvbatch's on one rank.
+
+Exit 0 pass, 1 fail (one line saying why), 77 skip (the ParaView environment cannot be made
+here, or the input is absent): ctest's SKIP_RETURN_CODE.
+"""
+import argparse
+import glob
+import json
+import os
+import socket
+import subprocess
+import sys
+
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
+
+SKIP = 77
+HERE = os.path.dirname(os.path.abspath(__file__))
+SOURCE = os.path.dirname(os.path.dirname(HERE))
+ENV = os.path.join(SOURCE, "Utilities", "ParaView", "pv-env.sh")
+XVFB = [os.path.join(HERE, "with-xvfb.sh")]
+MPI = ["mpiexec", "--allow-run-as-root", "--oversubscribe"]
+
+
+class Failure(Exception):
+    pass
+
+
+def load_png(path):
+    r = vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    image = r.GetOutput()
+    w, h, _ = image.GetDimensions()
+    if w * h <= 1:
+        raise Failure("%s: not a readable PNG" % path)
+    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[..., :3].astype(int)
+
+
+def write_png(path, rgb):
+    image = vtkImageData()
+    image.SetDimensions(rgb.shape[1], rgb.shape[0], 1)
+    image.GetPointData().SetScalars(numpy_to_vtk(rgb.reshape(-1, 3).astype(np.uint8)))
+    w = vtkPNGWriter()
+    w.SetFileName(path)
+    w.SetInputData(image)
+    w.Write()
+
+
+def run(cmd, log, env=None, timeout=400):
+    with open(log, "w") as f:
+        p = subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT, env=env, timeout=timeout)
+    if p.returncode == SKIP:
+        with open(log) as f:
+            print(f.read().strip().splitlines()[-1])
+        sys.exit(SKIP)
+    if p.returncode != 0:
+        with open(log) as f:
+            tail = f.read().strip().splitlines()[-15:]
+        raise Failure("%s exited %d:\n%s" % (" ".join(cmd[:6]), p.returncode, "\n".join(tail)))
+
+
+def render_args(a, output):
+    return ["--plugin", a.plugin, "--input", a.input, "-o", output, "--size", a.size,
+            "--azimuth", str(a.azimuth), "--elevation", str(a.elevation)]
+
+
+def pvbatch(a, ranks, output, stats=None):
+    env = dict(os.environ)
+    if stats:
+        for old in glob.glob(stats + ".*"):
+            os.remove(old)
+        env["SLIM_PARAVIEW_STATS"] = stats
+    cmd = [ENV] + XVFB + MPI + ["-n", str(ranks), "pvbatch", os.path.join(HERE, "slim_render.py")]
+    run(cmd + render_args(a, output), output + ".log", env)
+
+
+def rank_stats(stats, ranks):
+    rows = []
+    for r in range(ranks):
+        path = "%s.%d" % (stats, r)
+        if not os.path.exists(path):
+            raise Failure("rank %d wrote no statistics (%s): it drew nothing" % (r, path))
+        with open(path) as f:
+            rows.append(json.loads(f.read().strip().splitlines()[-1]))
+    return rows
+
+
+def compare(a, reference, other, name):
+    ref = load_png(reference)
+    img = load_png(other)
+    if ref.shape != img.shape:
+        raise Failure("%s: size %s, one rank's %s" % (other, img.shape, ref.shape))
+    background = ref[0, 0]
+    covered = (np.abs(ref - background).max(axis=2) > 8).mean()
+    if covered < 0.05:
+        raise Failure("%s: the surface covers %.1f%% of the image" % (reference, 100 * covered))
+    diff = np.abs(ref - img).max(axis=2)
+    write_png(os.path.join(a.out, name + "-diff.png"),
+              np.repeat(np.minimum(diff * 16, 255)[..., None], 3, axis=2))
+    print("%s: largest difference %d, pixels > 1: %d of %d (surface %.0f%%)"
+          % (name, diff.max(), (diff > 1).sum(), diff.size, 100 * covered))
+    if diff.max() > a.threshold:
+        raise Failure("%s differs from one rank's image by %d > %d (%s)"
+                      % (other, diff.max(), a.threshold, name + "-diff.png"))
+
+
+def test_ranks(a):
+    base = os.path.splitext(os.path.basename(a.input))[0]
+    reference = os.path.join(a.out, "%s-1.png" % base)
+    stats = os.path.join(a.out, "%s-stats" % base)
+    pvbatch(a, 1, reference, stats + "-1")
+    total = rank_stats(stats + "-1", 1)[0]["drawn_nodes"]
+    for n in (int(r) for r in a.ranks.split(",") if int(r) > 1):
+        image = os.path.join(a.out, "%s-%d.png" % (base, n))
+        pvbatch(a, n, image, "%s-%d" % (stats, n))
+        rows = rank_stats("%s-%d" % (stats, n), n)
+        drawn = [row["drawn_nodes"] for row in rows]
+        print("%d ranks: nodes drawn per rank %s (one rank: %d)" % (n, drawn, total))
+        if min(drawn) <= 0 or max(drawn) >= total:
+            raise Failure("%d ranks: nodes drawn per rank %s, one rank %d: not distributed"
+                          % (n, drawn, total))
+        compare(a, reference, image, "%s-%d" % (base, n))
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("localhost", 0))
+        return s.getsockname()[1]
+
+
+def test_pvserver(a):
+    base = os.path.splitext(os.path.basename(a.input))[0]
+    reference = os.path.join(a.out, "%s-pvbatch-1.png" % base)
+    pvbatch(a, 1, reference)
+    image = os.path.join(a.out, "%s-pvserver-%s.png" % (base, a.ranks))
+    stats = os.path.join(a.out, "%s-pvserver-stats" % base)
+    env = dict(os.environ, SLIM_PARAVIEW_STATS=stats)
+    for old in glob.glob(stats + ".*"):
+        os.remove(old)
+    cmd = [ENV] + XVFB + [os.path.join(HERE, "run_pvserver.sh"), a.ranks, str(free_port()),
+                          os.path.join(a.out, "pvserver.log")]
+    run(cmd + render_args(a, image), image + ".log", env)
+    rows = rank_stats(stats, int(a.ranks))
+    print("pvserver on %s ranks: nodes drawn per rank %s"
+          % (a.ranks, [row["drawn_nodes"] for row in rows]))
+    compare(a, reference, image, "%s-pvserver-%s" % (base, a.ranks))
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("mode", choices=["ranks", "pvserver"])
+    p.add_argument("--plugin", required=True)
+    p.add_argument("--input", required=True)
+    p.add_argument("--ranks", default="1,2,3")
+    p.add_argument("--out", required=True)
+    p.add_argument("--size", default="200x200")
+    p.add_argument("--azimuth", type=float, default=30.0)
+    p.add_argument("--elevation", type=float, default=10.0)
+    p.add_argument("--threshold", type=int, default=4)
+    a = p.parse_args()
+    check = subprocess.run([ENV, "--check"], capture_output=True, text=True)
+    if check.returncode != 0:
+        print(check.stderr.strip() or "pv-env.sh --check failed")
+        return SKIP
+    if not os.path.exists(a.input):
+        print("skipped: %s is absent (shared data)" % a.input)
+        return SKIP
+    if not os.path.exists(a.plugin):
+        print("FAIL: the ParaView environment works here but %s is not built "
+              "(Utilities/setup.sh builds it)" % a.plugin)
+        return 1
+    os.makedirs(a.out, exist_ok=True)
+    try:
+        (test_ranks if a.mode == "ranks" else test_pvserver)(a)
+    except (Failure, subprocess.TimeoutExpired) as e:
+        print("FAIL: %s" % e)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
