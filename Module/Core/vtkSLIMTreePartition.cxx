@@ -74,10 +74,13 @@ void Bisect(std::vector<Unit>& units,
       axis = k;
     }
   }
-  std::sort(units.begin() + begin, units.begin() + end, [axis](const Unit& a, const Unit& b) {
-    return a.Centroid[axis] < b.Centroid[axis] ||
-      (a.Centroid[axis] == b.Centroid[axis] && a.Root < b.Root);
-  });
+  std::sort(units.begin() + begin,
+    units.begin() + end,
+    [axis](const Unit& a, const Unit& b)
+    {
+      return a.Centroid[axis] < b.Centroid[axis] ||
+        (a.Centroid[axis] == b.Centroid[axis] && a.Root < b.Root);
+    });
   const int left = count / 2;
   const double target = static_cast<double>(total) * left / count;
   // The split after unit `split - 1` whose left leaf count is nearest the target, between
@@ -123,12 +126,18 @@ double BoxDistance2(const double p[3], const std::array<double, 6>& box)
 bool IsSchemaArray(const char* name)
 {
   static const char* const schema[] = { vtkSLIMTree::RadiusArrayName(),
-    vtkSLIMTree::CoefficientsArrayName(), vtkSLIMTree::ParentArrayName(),
-    vtkSLIMTree::LevelArrayName(), vtkSLIMTree::FirstChildArrayName(),
-    vtkSLIMTree::ChildCountArrayName(), vtkSLIMTree::ErrorArrayName(),
-    vtkSLIMTreePartition::GhostArrayName(), vtkSLIMTreePartition::OriginalIdArrayName() };
-  return name && std::any_of(std::begin(schema), std::end(schema),
-                   [name](const char* s) { return std::string(s) == name; });
+    vtkSLIMTree::CoefficientsArrayName(),
+    vtkSLIMTree::ParentArrayName(),
+    vtkSLIMTree::LevelArrayName(),
+    vtkSLIMTree::FirstChildArrayName(),
+    vtkSLIMTree::ChildCountArrayName(),
+    vtkSLIMTree::ErrorArrayName(),
+    vtkSLIMTreePartition::GhostArrayName(),
+    vtkSLIMTreePartition::OriginalIdArrayName() };
+  return name &&
+    std::any_of(std::begin(schema),
+      std::end(schema),
+      [name](const char* s) { return std::string(s) == name; });
 }
 } // namespace
 
@@ -233,8 +242,15 @@ bool vtkSLIMTreePartition::Compute(vtkPolyData* tree)
   this->Boxes.assign(pieces, { -inf, inf, -inf, inf, -inf, inf });
   std::vector<int> unitPiece;
   std::vector<Unit> sorted;
-  Bisect(units, 0, units.size(), 0, pieces, { -inf, inf, -inf, inf, -inf, inf }, unitPiece,
-    sorted, this->Boxes);
+  Bisect(units,
+    0,
+    units.size(),
+    0,
+    pieces,
+    { -inf, inf, -inf, inf, -inf, inf },
+    unitPiece,
+    sorted,
+    this->Boxes);
 
   this->OwnedLeaves.assign(pieces, 0);
   for (size_t u = 0; u < sorted.size(); ++u)
@@ -266,9 +282,8 @@ void vtkSLIMTreePartition::GetRegionBounds(int piece, double bounds[6]) const
 {
   for (int k = 0; k < 6; ++k)
   {
-    bounds[k] = (piece >= 0 && piece < static_cast<int>(this->Boxes.size()))
-      ? this->Boxes[piece][k]
-      : 0.0;
+    bounds[k] =
+      (piece >= 0 && piece < static_cast<int>(this->Boxes.size())) ? this->Boxes[piece][k] : 0.0;
   }
 }
 

@@ -14,14 +14,14 @@
  * ExtractPiece() returns a valid tree for one piece: its own units' nodes, plus, as ghosts,
  * every leaf of another piece whose blend sphere (GhostRadiusFactor x its support radius)
  * reaches into the piece's box grown by a margin (1e-3 of the surface's diagonal, so that a
- * renderer that clips to the box grown by that margin never cuts a gap between pieces), plus the ancestors that connect those to their roots. With
- * GhostRadiusFactor at least the mapper's BlendRadiusFactor, every leaf that can take part in
- * the blend at a point of the box, or whose quadric can be the nearest hit there, is in the
- * piece: with the LEAVES cut, the piece's surface inside its box is the whole tree's, node for
- * node. (Coarser cuts are exact for the nodes the piece holds; an internal node of another
- * piece none of whose leaves reaches the box is left out.) Outside its box a piece's blend
- * lacks neighbours: a renderer clips each piece's surface to its box (vtkSLIMRegionClip in the
- * ParaView plugin) before depth compositing.
+ * renderer that clips to the box grown by that margin never cuts a gap between pieces), plus the
+ * ancestors that connect those to their roots. With GhostRadiusFactor at least the mapper's
+ * BlendRadiusFactor, every leaf that can take part in the blend at a point of the box, or whose
+ * quadric can be the nearest hit there, is in the piece: with the LEAVES cut, the piece's surface
+ * inside its box is the whole tree's, node for node. (Coarser cuts are exact for the nodes the
+ * piece holds; an internal node of another piece none of whose leaves reaches the box is left out.)
+ * Outside its box a piece's blend lacks neighbours: a renderer clips each piece's surface to its
+ * box (vtkSLIMRegionClip in the ParaView plugin) before depth compositing.
  *
  * The piece carries point arrays `SLIMGhost` (unsigned char: OWNED, GHOST, or ANCESTOR for a
  * node above the units, kept only to connect the tree), `SLIMOriginalId` (vtkIdType, the node

@@ -15,6 +15,7 @@ import argparse
 import glob
 import json
 import os
+import signal
 import socket
 import subprocess
 import sys
@@ -57,9 +58,18 @@ def write_png(path, rgb):
     w.Write()
 
 
-def run(cmd, log, env=None, timeout=400):
+def run(cmd, log, env=None, timeout=300):
     with open(log, "w") as f:
-        p = subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT, env=env, timeout=timeout)
+        # A session of its own, so that a run past its time is stopped whole (mpiexec, the
+        # ranks, Xvfb), not only the namespace's first process.
+        p = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, env=env,
+                             start_new_session=True)
+        try:
+            p.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            os.killpg(p.pid, signal.SIGKILL)
+            p.wait()
+            raise Failure("%s ran past %d s (log: %s)" % (" ".join(cmd[:8]), timeout, log))
     if p.returncode == SKIP:
         with open(log) as f:
             print(f.read().strip().splitlines()[-1])
@@ -183,7 +193,7 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     try:
         (test_ranks if a.mode == "ranks" else test_pvserver)(a)
-    except (Failure, subprocess.TimeoutExpired) as e:
+    except Failure as e:
         print("FAIL: %s" % e)
         return 1
     return 0

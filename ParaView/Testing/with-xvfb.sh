@@ -1,18 +1,32 @@
 #!/bin/sh
-# Run a command with DISPLAY on a private Xvfb. Xvfb picks a free display itself
-# (-displayfd), so that runs in parallel (ctest -j, other users of the machine) never race
-# for one the way `xvfb-run -a` can.
+# Run a command with DISPLAY on a private Xvfb, on a random display number in 2000-51999
+# (free of a lock file, retried if the server cannot take it): `xvfb-run -a` starts from :99
+# and counts up, so on a machine where several people run Xvfb at once two of them can pick
+# the same number, and the second server takes over the first one's socket.
 #   with-xvfb.sh COMMAND [ARG...]
 set -eu
-fifo=$(mktemp -u)
-mkfifo "$fifo"
-Xvfb -displayfd 3 -screen 0 640x480x24 -nolisten tcp 3>"$fifo" >/dev/null 2>&1 &
-xvfb=$!
-read -r display <"$fifo" || true
-rm -f "$fifo"
+tries=0
+while :; do
+  tries=$((tries + 1))
+  n=$(( $(od -An -N2 -tu2 /dev/urandom) % 50000 + 2000 ))
+  if [ -e "/tmp/.X$n-lock" ] || [ -e "/tmp/.X11-unix/X$n" ]; then
+    continue
+  fi
+  fifo=$(mktemp -u)
+  mkfifo "$fifo"
+  Xvfb ":$n" -displayfd 3 -screen 0 640x480x24 -nolisten tcp 3>"$fifo" >/dev/null 2>&1 &
+  xvfb=$!
+  display=""
+  read -r display <"$fifo" || true
+  rm -f "$fifo"
+  if [ "$display" = "$n" ]; then
+    break
+  fi
+  kill "$xvfb" 2>/dev/null || true
+  if [ "$tries" -ge 10 ]; then
+    echo "with-xvfb: Xvfb did not start" >&2
+    exit 1
+  fi
+done
 trap 'kill "$xvfb" 2>/dev/null || true' EXIT
-if [ -z "$display" ]; then
-  echo "with-xvfb: Xvfb did not start" >&2
-  exit 1
-fi
 DISPLAY=":$display" "$@"

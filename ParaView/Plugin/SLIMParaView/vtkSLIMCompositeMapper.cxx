@@ -226,7 +226,8 @@ int vtkSLIMCompositeMapper::SyncLeaves()
   vtkInternals& in = *this->Internals;
   std::map<unsigned int, Leaf> previous;
   previous.swap(in.Leaves);
-  auto add = [&](unsigned int index, vtkDataObject* obj) {
+  auto add = [&](unsigned int index, vtkDataObject* obj)
+  {
     vtkPolyData* tree = vtkPolyData::SafeDownCast(obj);
     if (!tree || tree->GetNumberOfPoints() == 0)
     {
@@ -391,9 +392,11 @@ void vtkSLIMCompositeMapper::Render(vtkRenderer* ren, vtkActor* act)
     program->SetUniformi("slimClipColor", in.Color->GetTextureUnit());
     program->SetUniformi("slimClipDepth", in.Depth->GetTextureUnit());
     program->SetUniformMatrix("slimNDCToWorld", dcwc);
-    const float boxMin[3] = { static_cast<float>(leaf.Box[0]), static_cast<float>(leaf.Box[2]),
+    const float boxMin[3] = { static_cast<float>(leaf.Box[0]),
+      static_cast<float>(leaf.Box[2]),
       static_cast<float>(leaf.Box[4]) };
-    const float boxMax[3] = { static_cast<float>(leaf.Box[1]), static_cast<float>(leaf.Box[3]),
+    const float boxMax[3] = { static_cast<float>(leaf.Box[1]),
+      static_cast<float>(leaf.Box[3]),
       static_cast<float>(leaf.Box[5]) };
     program->SetUniform3f("slimBoxMin", boxMin);
     program->SetUniform3f("slimBoxMax", boxMax);
@@ -434,8 +437,7 @@ void vtkSLIMCompositeMapper::WriteStatistics(const char* prefix, double millisec
   {
     vtkPolyData* tree = entry.second.Data;
     nodes += tree->GetNumberOfPoints();
-    if (vtkDataArray* kind =
-          tree->GetPointData()->GetArray(vtkSLIMTreePartition::GhostArrayName()))
+    if (vtkDataArray* kind = tree->GetPointData()->GetArray(vtkSLIMTreePartition::GhostArrayName()))
     {
       for (vtkIdType i = 0; i < kind->GetNumberOfTuples(); ++i)
       {
@@ -450,8 +452,8 @@ void vtkSLIMCompositeMapper::WriteStatistics(const char* prefix, double millisec
   static const char* const names[] = { "hit", "blend", "resolve" };
   for (int pass = 0; pass < 3; ++pass)
   {
-    out << ", \"" << names[pass] << "_ms\": " << this->GetPassTime(pass) << ", \""
-        << names[pass] << "_fragments\": " << this->GetPassFragments(pass);
+    out << ", \"" << names[pass] << "_ms\": " << this->GetPassTime(pass) << ", \"" << names[pass]
+        << "_fragments\": " << this->GetPassFragments(pass);
   }
   out << "}\n";
 }

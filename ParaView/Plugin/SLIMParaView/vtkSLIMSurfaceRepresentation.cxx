@@ -29,8 +29,8 @@ vtkSLIMCompositeMapper* vtkSLIMSurfaceRepresentation::GetSLIMMapper()
 }
 
 //------------------------------------------------------------------------------
-void vtkSLIMSurfaceRepresentation::ForEachMapper(
-  void (*apply)(vtkSLIMCompositeMapper*, double), double value)
+void vtkSLIMSurfaceRepresentation::ForEachMapper(void (*apply)(vtkSLIMCompositeMapper*, double),
+  double value)
 {
   for (vtkMapper* m : { this->Mapper, this->LODMapper })
   {

@@ -29,3 +29,10 @@ slim_add_tests_cxx(vtkSLIMCoreFitterCxxTests fitter_tests
   TestSLIMFitterShapes.cxx
   TestSLIMFitterThreads.cxx)
 slim_test_cxx_executable(vtkSLIMCoreFitterCxxTests fitter_tests)
+
+# vtkSLIMTreePartition: the ParaView plugin's distribution (own executable).
+set(partition_tests)
+slim_add_tests_cxx(vtkSLIMCorePartitionCxxTests partition_tests
+  NO_DATA NO_VALID NO_OUTPUT
+  TestSLIMTreePartition.cxx)
+slim_test_cxx_executable(vtkSLIMCorePartitionCxxTests partition_tests)

@@ -1,0 +1,169 @@
+// SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkSLIMTreePartition on the fitted bumpy torus: every leaf owned once, pieces balanced by
+// leaf count, each piece a valid tree, and the blend (vtkSLIMImplicitFunction, leaves, the
+// mapper's default blend radius) of a piece equal to the whole tree's at points of its box.
+// A ghost reach below the blend radius must break that equality (the check can fail).
+#include "vtkSLIMFitter.h"
+#include "vtkSLIMImplicitFunction.h"
+#include "vtkSLIMTorusSource.h"
+#include "vtkSLIMTree.h"
+#include "vtkSLIMTreePartition.h"
+
+#include "slimTestUtilities.h"
+
+#include "vtkDataArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+using slimtest::Expect;
+
+bool InBox(const double p[3], const double b[6])
+{
+  return p[0] >= b[0] && p[0] < b[1] && p[1] >= b[2] && p[1] < b[3] && p[2] >= b[4] && p[2] < b[5];
+}
+
+// Points near the surface: the leaf centres moved by +-0.3 of their radius along x, y, z.
+std::vector<std::array<double, 3>> SamplePoints(vtkPolyData* tree)
+{
+  std::vector<std::array<double, 3>> points;
+  vtkDataArray* radius = tree->GetPointData()->GetArray(vtkSLIMTree::RadiusArrayName());
+  vtkNew<vtkIdList> leaves;
+  vtkSLIMTree::GetLeaves(tree, leaves);
+  for (vtkIdType k = 0; k < leaves->GetNumberOfIds(); ++k)
+  {
+    const vtkIdType i = leaves->GetId(k);
+    double c[3];
+    tree->GetPoint(i, c);
+    const double r = radius->GetComponent(i, 0);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      for (double s : { -0.3, 0.3 })
+      {
+        std::array<double, 3> p = { c[0], c[1], c[2] };
+        p[axis] += s * r;
+        points.push_back(p);
+      }
+    }
+  }
+  return points;
+}
+
+// Points of piece boxes where the piece's blend differs from the whole tree's.
+int CountMismatches(vtkPolyData* tree, int pieces, double ghostFactor, double blendFactor)
+{
+  vtkNew<vtkSLIMTreePartition> partition;
+  partition->SetNumberOfPieces(pieces);
+  partition->SetGhostRadiusFactor(ghostFactor);
+  if (!Expect(partition->Compute(tree), "Compute() on the torus: " + partition->GetErrorMessage()))
+  {
+    return -1;
+  }
+  vtkNew<vtkSLIMImplicitFunction> whole;
+  whole->SetTree(tree);
+  whole->SetBlendRadiusFactor(blendFactor);
+  const std::vector<std::array<double, 3>> points = SamplePoints(tree);
+  int mismatches = 0;
+  for (int p = 0; p < pieces; ++p)
+  {
+    vtkSmartPointer<vtkPolyData> piece = partition->ExtractPiece(tree, p);
+    if (!Expect(piece && vtkSLIMTree::Check(piece).empty(), "piece is a valid tree"))
+    {
+      return -1;
+    }
+    vtkNew<vtkSLIMImplicitFunction> part;
+    part->SetTree(piece);
+    part->SetBlendRadiusFactor(blendFactor);
+    double box[6];
+    partition->GetRegionBounds(p, box);
+    for (const auto& x : points)
+    {
+      double q[3] = { x[0], x[1], x[2] };
+      if (!InBox(q, box))
+      {
+        continue;
+      }
+      const double a = whole->EvaluateFunction(q);
+      const double b = part->EvaluateFunction(q);
+      mismatches += std::abs(a - b) > 1e-9 * (1.0 + std::abs(a));
+    }
+  }
+  return mismatches;
+}
+} // namespace
+
+int TestSLIMTreePartition(int, char*[])
+{
+  vtkNew<vtkSLIMTorusSource> torus;
+  torus->SetNumberOfPoints(4000);
+  vtkNew<vtkSLIMFitter> fitter;
+  fitter->SetInputConnection(torus->GetOutputPort());
+  fitter->SetComputeBlendedError(false);
+  fitter->Update();
+  vtkPolyData* tree = fitter->GetOutput();
+  const vtkIdType leaves = vtkSLIMTree::GetNumberOfLeaves(tree);
+  Expect(leaves > 100, "the fitted torus has leaves");
+
+  for (int pieces : { 2, 3, 5 })
+  {
+    vtkNew<vtkSLIMTreePartition> partition;
+    partition->SetNumberOfPieces(pieces);
+    Expect(partition->Compute(tree), "Compute() succeeds");
+    vtkIdType sum = 0;
+    vtkIdType most = 0;
+    vtkIdType least = leaves;
+    for (int p = 0; p < pieces; ++p)
+    {
+      const vtkIdType owned = partition->GetNumberOfOwnedLeaves(p);
+      sum += owned;
+      most = std::max(most, owned);
+      least = std::min(least, owned);
+    }
+    Expect(sum == leaves, std::to_string(pieces) + " pieces own every leaf once");
+    const double mean = static_cast<double>(leaves) / pieces;
+    std::cout << pieces << " pieces: owned leaves " << least << " .. " << most << " (mean " << mean
+              << ")\n";
+    Expect(most <= 1.2 * mean && least >= 0.8 * mean,
+      std::to_string(pieces) + " pieces balanced within 20%");
+    // The piece trees hold their owned leaves, flagged OWNED.
+    vtkIdType flagged = 0;
+    for (int p = 0; p < pieces; ++p)
+    {
+      vtkSmartPointer<vtkPolyData> piece = partition->ExtractPiece(tree, p);
+      vtkDataArray* kind = piece->GetPointData()->GetArray(vtkSLIMTreePartition::GhostArrayName());
+      vtkNew<vtkIdList> pieceLeaves;
+      vtkSLIMTree::GetLeaves(piece, pieceLeaves);
+      for (vtkIdType k = 0; k < pieceLeaves->GetNumberOfIds(); ++k)
+      {
+        flagged += kind->GetComponent(pieceLeaves->GetId(k), 0) == vtkSLIMTreePartition::OWNED;
+      }
+    }
+    Expect(flagged == leaves, "the OWNED leaves of the pieces are the tree's leaves");
+  }
+
+  Expect(CountMismatches(tree, 3, 1.5, 1.5) == 0,
+    "3 pieces, ghost reach 1.5 = blend radius: each piece's blend is the whole tree's in its box");
+  Expect(CountMismatches(tree, 5, 2.0, 1.5) == 0,
+    "5 pieces, ghost reach 2 > blend radius: each piece's blend is the whole tree's in its box");
+  Expect(CountMismatches(tree, 3, 1.0, 1.5) > 0,
+    "3 pieces, ghost reach 1 < blend radius 1.5: the blend near borders differs (control)");
+
+  vtkNew<vtkSLIMTreePartition> bad;
+  bad->SetNumberOfPieces(leaves + 1);
+  Expect(!bad->Compute(tree) && !bad->GetErrorMessage().empty(), "more pieces than leaves refused");
+  vtkNew<vtkPolyData> empty;
+  Expect(!bad->Compute(empty) && bad->ExtractPiece(empty, 0) == nullptr,
+    "an invalid tree refused, no piece");
+  return slimtest::ExitCode();
+}
