@@ -1,8 +1,8 @@
 """The SLIM ParaView plugin's tests, run by ctest from the main build with /usr/bin/python3.
 
     test_paraview.py ranks --input TREE --ranks 1,2,3 --out DIR
-        pvbatch on one rank and `mpiexec -n N pvbatch` on N: the images must match within
-        --threshold (largest channel difference), every rank must draw part of the tree and
+        pvbatch on one rank and `mpiexec -n N pvbatch` on N: the images must match (at most
+        0.1% of the pixels more than 2 apart, none more than 48), every rank must draw part of the tree and
         none the whole (the tree is distributed); writes the images and difference images.
     test_paraview.py pvserver --input TREE --ranks 2 --out DIR
         `mpiexec -n 2 pvserver` and a pvpython client that loads the plugin on both sides and
@@ -118,11 +118,18 @@ def compare(a, reference, other, name):
     diff = np.abs(ref - img).max(axis=2)
     write_png(os.path.join(a.out, name + "-diff.png"),
               np.repeat(np.minimum(diff * 16, 255)[..., None], 3, axis=2))
-    print("%s: largest difference %d, pixels > 1: %d of %d (surface %.0f%%)"
-          % (name, diff.max(), (diff > 1).sum(), diff.size, 100 * covered))
-    if diff.max() > a.threshold:
-        raise Failure("%s differs from one rank's image by %d > %d (%s)"
-                      % (other, diff.max(), a.threshold, name + "-diff.png"))
+    off = int((diff > a.threshold).sum())
+    print("%s: largest difference %d, pixels > %d: %d of %d (surface %.0f%%)"
+          % (name, diff.max(), a.threshold, off, diff.size, 100 * covered))
+    # Equal within rounding, but for a few isolated pixels where two nodes' pass-1 hits tie
+    # within float precision and the ranks' different summation orders pick differently. A
+    # seam (pieces not clipped to their regions) is hundreds of pixels: 0.6% of the image
+    # for the moai on 3 ranks.
+    if off > a.max_pixels * diff.size or diff.max() > a.max_difference:
+        raise Failure("%s differs from one rank's image: %d pixels by more than %d (at most "
+                      "%.2f%% allowed), largest %d (at most %d) (%s)"
+                      % (other, off, a.threshold, 100 * a.max_pixels, diff.max(),
+                         a.max_difference, name + "-diff.png"))
 
 
 def test_ranks(a):
@@ -177,7 +184,10 @@ def main():
     p.add_argument("--size", default="200x200")
     p.add_argument("--azimuth", type=float, default=30.0)
     p.add_argument("--elevation", type=float, default=10.0)
-    p.add_argument("--threshold", type=int, default=4)
+    p.add_argument("--threshold", type=int, default=2, help="a pixel's allowed difference")
+    p.add_argument("--max-pixels", type=float, default=0.001,
+                   help="fraction of pixels allowed past --threshold")
+    p.add_argument("--max-difference", type=int, default=48)
     a = p.parse_args()
     check = subprocess.run([ENV, "--check"], capture_output=True, text=True)
     if check.returncode != 0:
