@@ -58,7 +58,22 @@ def write_png(path, rgb):
     w.Write()
 
 
-def run(cmd, log, env=None, timeout=300):
+def run(cmd, log, env=None, timeout=300, tries=3):
+    """Run cmd, its output in log. An X connection lost at start (seen on this shared
+    machine now and then, on a private Xvfb too) is the display's failure, not the
+    plugin's: tried again, at most `tries` times in all."""
+    for attempt in range(tries):
+        try:
+            return run_once(cmd, log, env, timeout)
+        except Failure:
+            with open(log) as f:
+                lost = "bad X server connection" in f.read()
+            if not lost or attempt + 1 == tries:
+                raise
+            print("X connection lost, run again: %s" % log)
+
+
+def run_once(cmd, log, env, timeout):
     with open(log, "w") as f:
         # A session of its own, so that a run past its time is stopped whole (mpiexec, the
         # ranks, Xvfb), not only the namespace's first process.
