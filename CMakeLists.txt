@@ -108,6 +108,8 @@ if (SLIM_BUILD_STUDIO)
 endif ()
 if (BUILD_TESTING)
   add_subdirectory(Testing)
+  # The ParaView plugin's tests (built separately: Utilities/ParaView/build.sh, #15).
+  add_subdirectory(ParaView/Testing)
   set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")
   ExternalData_add_target(SLIMData)
 endif ()

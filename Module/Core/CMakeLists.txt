@@ -7,7 +7,8 @@ set(classes
   vtkSLIMRayCaster
   vtkSLIMTorusSource
   vtkSLIMTree
-  vtkSLIMTreeCut)
+  vtkSLIMTreeCut
+  vtkSLIMTreePartition)
 
 set(headers
   vtkSLIMDisjointSets.h

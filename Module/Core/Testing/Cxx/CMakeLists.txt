@@ -37,3 +37,10 @@ slim_add_tests_cxx(vtkSLIMCorePolygonizerCxxTests polygonizer_tests
   NO_DATA NO_VALID NO_OUTPUT
   TestSLIMPolygonizer.cxx)
 slim_test_cxx_executable(vtkSLIMCorePolygonizerCxxTests polygonizer_tests)
+
+# vtkSLIMTreePartition: the ParaView plugin's distribution (own executable).
+set(partition_tests)
+slim_add_tests_cxx(vtkSLIMCorePartitionCxxTests partition_tests
+  NO_DATA NO_VALID NO_OUTPUT
+  TestSLIMTreePartition.cxx)
+slim_test_cxx_executable(vtkSLIMCorePartitionCxxTests partition_tests)
