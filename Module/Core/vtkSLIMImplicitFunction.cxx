@@ -266,11 +266,13 @@ bool vtkSLIMImplicitFunction::Defined(const vtkSLIMBlendAccumulator& acc, const 
   }
   // OUTSIDE_CLASSIFIED: only inside some node's support sphere (radius R).
   bool inSupport = false;
-  this->Internals->Index.ForEachCandidate(x,
-    [&inSupport, x](const vtkSLIMBlendNode& node)
+  const vtkSLIMSupportIndex& index = this->Internals->Index;
+  index.ForEachCandidate(x,
+    [&inSupport, &index, x](const vtkSLIMBlendNode& node)
     {
       const double y[3] = { x[0] - node.C[0], x[1] - node.C[1], x[2] - node.C[2] };
-      inSupport = inSupport || y[0] * y[0] + y[1] * y[1] + y[2] * y[2] <= node.R * node.R;
+      const double r = index.GetRadius(node);
+      inSupport = inSupport || y[0] * y[0] + y[1] * y[1] + y[2] * y[2] <= r * r;
     });
   return inSupport;
 }
