@@ -44,6 +44,9 @@ set(SLIM_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
 include("${CMAKE_SOURCE_DIR}/Testing/CMake/SLIMTesting.cmake")
 
 vtk_module_find_modules(slim_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Module")
+# Module/ParaView is the ParaView plugin's module: it builds against ParaView's own VTK 9.2
+# (Utilities/ParaView/build.sh), never in this VTK 9.1 build.
+list(FILTER slim_module_files EXCLUDE REGEX "/Module/ParaView/")
 vtk_module_scan(
   MODULE_FILES      ${slim_module_files}
   REQUEST_MODULES   SLIM::Core SLIM::Rendering SLIM::IO
@@ -109,7 +112,7 @@ endif ()
 if (BUILD_TESTING)
   add_subdirectory(Testing)
   # The ParaView plugin's tests (built separately: Utilities/ParaView/build.sh, #15).
-  add_subdirectory(ParaView/Testing)
+  add_subdirectory(Module/ParaView/Testing)
   set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")
   ExternalData_add_target(SLIMData)
 endif ()

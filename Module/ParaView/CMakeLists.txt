@@ -1,5 +1,5 @@
-# The SLIM ParaView plugin: the SLIM modules built from ../Module, unchanged, against
-# ParaView 5.11's own VTK 9.2, plus SLIM::ParaView (reader, representation, the region clip)
+# The SLIM ParaView plugin: the SLIM modules built from ../Core, ../IO and ../Rendering,
+# unchanged, against ParaView 5.11's own VTK 9.2, plus SLIM::ParaView (reader, representation, the region clip)
 # and the server-manager XML. A project of its own (ParaView's VTK and Debian's VTK 9.1
 # cannot share a build or a process): Utilities/ParaView/build.sh configures it in
 # build-paraview/ inside Utilities/ParaView/pv-env.sh.
@@ -25,7 +25,7 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(BUILD_SHARED_LIBS ON)
 
-get_filename_component(SLIM_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
+get_filename_component(SLIM_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
 set(SLIM_SOURCE_DIR "${SLIM_SOURCE_DIR}" CACHE INTERNAL "SLIM-VTK source tree")
 
 paraview_plugin_scan(
