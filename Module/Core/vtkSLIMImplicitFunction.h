@@ -55,6 +55,11 @@
  *   their own; there the side value holds instead (Evaluate() returns false with a zero
  *   weight sum). An open surface (a scan with holes) encloses nothing: everything
  *   outside the supports is then outside. docs/polygonizer.md gives the figures.
+ *   It is not a complete fix: on real scans it leaves a third of the default mode's
+ *   stray pieces, and on an analytic sphere tree (where the default mode gives one
+ *   sheet) it leaves small sheets near the rim of the supports, where the side of the
+ *   cells that meet a blend sphere is only guessed from the nearest classified cell.
+ *   For a clean mesh use vtkSLIMPolygonizer.
  *
  * The evaluation uses a static index over the support spheres: a hashed uniform grid per
  * radius class (the nodes of one class have blend radii within a factor 2, and the cell

@@ -159,6 +159,16 @@ void TestSphere()
   Expect(c.Regions >= 2 && c.MaxDistance > 0.5 * voxel,
     "sphere, constant outside value: the spurious inner sheet is there (" +
       std::to_string(c.Regions) + " regions)");
+  // OUTSIDE_CLASSIFIED: the enclosed space is negative, the rest positive.
+  f->SetOutsideModeToClassified();
+  f->BuildIndex();
+  const double centre[3] = { o[0], o[1], o[2] };
+  const double far[3] = { o[0] + 10.0, o[1], o[2] };
+  double value, g[3], w;
+  f->Evaluate(centre, value, g, w);
+  Expect(value == -1.0 && w == 0.0, "classified: the centre is inside (-1)");
+  f->Evaluate(far, value, g, w);
+  Expect(value == 1.0 && w == 0.0, "classified: far away is outside (+1)");
 }
 
 void TestTorus()
