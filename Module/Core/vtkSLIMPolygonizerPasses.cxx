@@ -272,7 +272,7 @@ struct MarchBlocks
           {
             continue;
           }
-          const EDGE_LIST* edges = this->Cases[index].edges;
+          const int* edges = this->Cases[index].edges;
           for (; edges[0] > -1; edges += 3)
           {
             // The table winds its triangles clockwise seen from F > 0: reversed, so that
