@@ -25,6 +25,7 @@ set(SLIM_VTK_COMPONENTS
   IOCore IOXML IOPLY IOGeometry IOImage IOLegacy
   ImagingCore ImagingHybrid
   RenderingCore RenderingOpenGL2 RenderingLOD InteractionStyle
+  RenderingAnnotation RenderingFreeType
   TestingCore TestingRendering
   WrappingPythonCore)
 find_package(VTK 9.1 REQUIRED

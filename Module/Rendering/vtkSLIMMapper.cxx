@@ -28,10 +28,12 @@
 #include "vtkFieldData.h"
 #include "vtkHardwareSelector.h"
 #include "vtkIdList.h"
+#include "vtkImageData.h"
 #include "vtkLODProp3D.h"
 #include "vtkMath.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLCamera.h"
 #include "vtkOpenGLFramebufferObject.h"
@@ -170,6 +172,65 @@ struct vtkSLIMMapper::vtkInternals
   std::map<const vtkOpenGLHelper*, int> ShaderKeys; // variant each billboard program has
   vtkOpenGLRenderWindow* LastWindow = nullptr;      // the context of the last frame
   bool LastFrameEmpty = false; // the last frame drew no node (its targets are stale)
+
+  // The depth display mode's range: the distances the frame's blended surface spans.
+  double DepthDisplayRange[2] = { 0.0, 1.0 };
+
+  /** The blended surface of the targets as they are now (the frame's passes 1 and 2). */
+  void ReadSurface(vtkOpenGLRenderWindow* win, double proximity, vtkImageData* buffers) const
+  {
+    const int w = this->Targets.GetWidth();
+    const int h = this->Targets.GetHeight();
+    const size_t n = static_cast<size_t>(w) * h;
+    const int oc = this->Targets.GetOffsetComponents();
+    std::vector<float> hit(2 * n), gradient(4 * n), offset(oc * n), curvature(oc == 4 ? 4 * n : 0);
+    win->MakeCurrent();
+    vtkOpenGLFramebufferObject* accum = this->Targets.Get(vtkSLIMRenderTargets::ACCUM_FBO);
+    this->Targets.Read(win, this->Targets.FramebufferOf(this->ResolveHit), 0, 2, hit.data());
+    this->Targets.Read(win, accum, 0, 4, gradient.data());
+    this->Targets.Read(win, accum, 1, oc, offset.data());
+    if (oc == 4)
+    {
+      this->Targets.Read(win, accum, 2, 4, curvature.data());
+    }
+    vtkSLIMSurfaceBuffers::Reconstruct(this->Frame,
+      w,
+      h,
+      hit.data(),
+      gradient.data(),
+      offset.data(),
+      oc,
+      oc == 4 ? curvature.data() : nullptr,
+      proximity,
+      buffers);
+  }
+
+  /** DepthDisplayRange from the frame's surface (the clipping range where nothing is hit). */
+  void UpdateDepthDisplayRange(vtkOpenGLRenderWindow* win, double proximity)
+  {
+    vtkNew<vtkImageData> surface;
+    this->ReadSurface(win, proximity, surface);
+    vtkNew<vtkMatrix4x4> worldToView;
+    vtkMatrix4x4::Invert(this->Frame.VCWC, worldToView);
+    vtkDataArray* position = surface->GetPointData()->GetArray("Position");
+    vtkDataArray* mask = surface->GetPointData()->GetArray("Mask");
+    double range[2] = { VTK_DOUBLE_MAX, 0.0 };
+    for (vtkIdType i = 0; i < mask->GetNumberOfTuples(); ++i)
+    {
+      if (mask->GetComponent(i, 0) != 0)
+      {
+        double p[4] = { 0.0, 0.0, 0.0, 1.0 };
+        position->GetTuple(i, p);
+        worldToView->MultiplyPoint(p, p);
+        const double d = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+        range[0] = std::min(range[0], d);
+        range[1] = std::max(range[1], d);
+      }
+    }
+    const bool hit = range[0] <= range[1];
+    this->DepthDisplayRange[0] = hit ? range[0] : this->Frame.DepthRange[0];
+    this->DepthDisplayRange[1] = hit ? range[1] : this->Frame.DepthRange[1];
+  }
 
   vtkInternals()
     : Cut(vtkSmartPointer<vtkSLIMTreeCut>::New())
@@ -624,8 +685,11 @@ void vtkSLIMMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO,
     const float colorRange[2] = { static_cast<float>(scalarRange[0]),
       static_cast<float>(scalarRange[1]) };
     program->SetUniform2f("slimScalarRange", colorRange);
-    const float range[2] = { static_cast<float>(in.Frame.DepthRange[0]),
-      static_cast<float>(in.Frame.DepthRange[1]) };
+    // The depth mode maps the distances its surface spans (not the clipping range, which
+    // frames the root's sphere and the hidden side too).
+    const double* depthRange =
+      this->DisplayMode == DEPTH ? in.DepthDisplayRange : in.Frame.DepthRange;
+    const float range[2] = { static_cast<float>(depthRange[0]), static_cast<float>(depthRange[1]) };
     program->SetUniform2f("slimDepthRange", range);
     SetMatrix(program, "slimRayOrigin", in.Frame.RayOrigin);
     SetMatrix(program, "slimRayDirection", in.Frame.RayDirection);
@@ -766,6 +830,11 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     return;
   }
 
+  if (this->DisplayMode == DEPTH)
+  {
+    // An inspection mode: the targets are read back to find the surface's depth range.
+    in.UpdateDepthDisplayRange(renWin, this->ProximityFactor);
+  }
   in.Timers.BeginPass(RESOLVE_PASS);
   this->RenderResolvePass(ren, act);
   in.Timers.EndPass(RESOLVE_PASS);
@@ -1160,32 +1229,13 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
   }
   const int w = empty ? in.Frame.ViewportSize[0] : targets.GetWidth();
   const int h = empty ? in.Frame.ViewportSize[1] : targets.GetHeight();
-  const size_t n = static_cast<size_t>(w) * h;
-  const int oc = targets.GetOffsetComponents();
-  std::vector<float> hit(2 * n), gradient(4 * n), offset(oc * n), curvature(oc == 4 ? 4 * n : 0);
-  if (!empty)
+  if (empty)
   {
-    vtkOpenGLRenderWindow* win = in.LastWindow;
-    win->MakeCurrent();
-    vtkOpenGLFramebufferObject* accum = targets.Get(vtkSLIMRenderTargets::ACCUM_FBO);
-    targets.Read(win, targets.FramebufferOf(in.ResolveHit), 0, 2, hit.data());
-    targets.Read(win, accum, 0, 4, gradient.data());
-    targets.Read(win, accum, 1, oc, offset.data());
-    if (oc == 4)
-    {
-      targets.Read(win, accum, 2, 4, curvature.data());
-    }
+    vtkSLIMSurfaceBuffers::Reconstruct(
+      in.Frame, w, h, nullptr, nullptr, nullptr, 1, nullptr, this->ProximityFactor, buffers);
+    return true;
   }
-  vtkSLIMSurfaceBuffers::Reconstruct(in.Frame,
-    w,
-    h,
-    hit.data(),
-    gradient.data(),
-    offset.data(),
-    oc,
-    oc == 4 ? curvature.data() : nullptr,
-    this->ProximityFactor,
-    buffers);
+  in.ReadSurface(in.LastWindow, this->ProximityFactor, buffers);
   return true;
 }
 

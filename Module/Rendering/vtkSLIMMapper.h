@@ -93,9 +93,9 @@ public:
   {
     SHADED = 0,
     NORMAL = 1,
-    DEPTH = 2,
+    DEPTH = 2, ///< distance to the eye, white to black over what the drawn spheres span
     NODE_ID = 3,
-    WEIGHT_SUM = 4,
+    WEIGHT_SUM = 4,      ///< sum S of the blend weights, grey S / (S + 1) (0.5 at S = 1)
     LEVEL = 5,           ///< tree depth of the node hit first, blue (roots) to red
     SUPPORT_SPHERES = 6, ///< the support spheres (radius R) of the drawn nodes, shaded
     BILLBOARDS = 7       ///< the pass-1 billboards, flat, coloured by node id

@@ -523,3 +523,12 @@ set_tests_properties(SLIM::Cli-RenderImageType-jpg SLIM::Cli-RenderImageType-JPE
   LABELS "cli" PASS_REGULAR_EXPRESSION "^ ff d8 ff [0-9a-f][0-9a-f]\n$")
 set_tests_properties(SLIM::Cli-RenderImageType-png PROPERTIES
   LABELS "cli" PASS_REGULAR_EXPRESSION "^ 89 50 4e 47\n$")
+
+# The inspection modes are readable (#16 item 6): --color-by's range over the drawn nodes,
+# printed, its legend, a vector array's component or magnitude named; weights not
+# saturated; depth over the surface's own range.
+add_test(NAME SLIM::Cli-InspectionModes
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/inspection_modes.py"
+    "$<TARGET_FILE:slim>" "${CMAKE_SOURCE_DIR}/Data/torus.vtp"
+    "${CMAKE_CURRENT_BINARY_DIR}/inspection-modes")
+set_tests_properties(SLIM::Cli-InspectionModes PROPERTIES LABELS "cli;egl;python")

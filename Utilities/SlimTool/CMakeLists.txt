@@ -50,7 +50,10 @@ target_link_libraries(slim PRIVATE
   VTK::IOPLY
   VTK::IOXML
   VTK::RenderingCore
-  VTK::RenderingOpenGL2)
+  VTK::RenderingOpenGL2
+  # render --color-by's legend (vtkScalarBarActor) and its text.
+  VTK::RenderingAnnotation
+  VTK::RenderingFreeType)
 target_compile_definitions(slim PRIVATE "SLIM_VERSION=\"${PROJECT_VERSION}\"")
-vtk_module_autoinit(TARGETS slim MODULES VTK::RenderingOpenGL2 SLIM::Rendering)
+vtk_module_autoinit(TARGETS slim MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType SLIM::Rendering)
 install(TARGETS slim RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -29,16 +29,20 @@
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkScalarBarActor.h"
 #include "vtkScalarsToColors.h"
 #include "vtkSmartPointer.h"
+#include "vtkTextProperty.h"
 #include "vtkXMLImageDataWriter.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -71,10 +75,99 @@ struct RenderOptions
   std::string Blend = "hits";
   int RefineIterations = 1;
   std::string ColorBy;
+  std::string ColorComponent = "magnitude";
   std::vector<double> ColorRange;
+  bool NoLegend = false;
   std::vector<double> Color = { 0.85, 0.75, 0.6 };
   std::vector<double> Background = { 0.1, 0.1, 0.15 };
 };
+
+/// --color-component of `values`: 0 .. n-1, or -1 for the magnitude (of a vector array;
+/// a one-component array is its component 0); false with the reason in `why`.
+bool ColorComponentOf(const std::string& choice,
+  vtkDataArray* values,
+  int& component,
+  std::string& why)
+{
+  const int n = values->GetNumberOfComponents();
+  if (choice == "magnitude")
+  {
+    component = n == 1 ? 0 : -1;
+    return true;
+  }
+  char* end = nullptr;
+  const long k = std::strtol(choice.c_str(), &end, 10);
+  if (choice.empty() || *end != '\0' || k < 0 || k >= n)
+  {
+    why = "--color-component: must be magnitude or an integer in [0, " + std::to_string(n - 1) +
+      "] for '" + values->GetName() + "' (" + std::to_string(n) + " component(s)), got " + choice;
+    return false;
+  }
+  component = static_cast<int>(k);
+  return true;
+}
+
+/// The value that colours node `id`: its component `component`, or its magnitude (-1).
+double ColorValue(vtkDataArray* values, vtkIdType id, int component)
+{
+  if (component >= 0)
+  {
+    return values->GetComponent(id, component);
+  }
+  double sum = 0.0;
+  for (int c = 0; c < values->GetNumberOfComponents(); ++c)
+  {
+    const double v = values->GetComponent(id, c);
+    sum += v * v;
+  }
+  return std::sqrt(sum);
+}
+
+/// The robust range of `values` (component or magnitude) over the nodes `ids`, or over
+/// every node when `ids` is empty: from the 1st to the 99th percentile of the finite values,
+/// so that a few outliers (a root's error) do not give every other node one colour; false
+/// if no value is finite.
+bool ColorRangeOf(vtkDataArray* values,
+  int component,
+  const std::vector<unsigned int>& ids,
+  double range[2])
+{
+  const vtkIdType n =
+    ids.empty() ? values->GetNumberOfTuples() : static_cast<vtkIdType>(ids.size());
+  std::vector<double> finite;
+  finite.reserve(static_cast<size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double v = ColorValue(values, ids.empty() ? i : ids[i], component);
+    if (std::isfinite(v))
+    {
+      finite.push_back(v);
+    }
+  }
+  if (finite.empty())
+  {
+    return false;
+  }
+  const size_t last = finite.size() - 1;
+  const size_t lo = last / 100;
+  const size_t hi = last - last / 100;
+  std::nth_element(finite.begin(), finite.begin() + lo, finite.end());
+  range[0] = finite[lo];
+  std::nth_element(finite.begin(), finite.begin() + hi, finite.end());
+  range[1] = finite[hi];
+  return true;
+}
+
+/// "Error", "Coefficients[2]" or "|Coefficients|": what --color-by colours.
+std::string ColorLabel(vtkDataArray* values, int component)
+{
+  const std::string name = values->GetName() ? values->GetName() : "?";
+  if (values->GetNumberOfComponents() == 1)
+  {
+    return name;
+  }
+  return component < 0 ? "|" + name + "|" : name + "[" + std::to_string(component) + "]";
+}
 
 /// The image writer for `path`'s extension: vtkPNGWriter for .png, vtkJPEGWriter for .jpg
 /// and .jpeg; nullptr for any other.
@@ -296,6 +389,8 @@ int Run(const RenderOptions& opt)
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(opt.Color[0], opt.Color[1], opt.Color[2]);
+  vtkDataArray* colorValues = nullptr; // --color-by
+  int colorComponent = 0;
   if (!opt.ColorBy.empty())
   {
     vtkDataArray* values = tree->GetPointData()->GetArray(opt.ColorBy.c_str());
@@ -314,20 +409,31 @@ int Run(const RenderOptions& opt)
     {
       return slim::Fail("--color-by colours the GPU rendering only (not --reference)");
     }
+    if (!ColorComponentOf(opt.ColorComponent, values, colorComponent, why))
+    {
+      return slim::Fail(why);
+    }
+    colorValues = values;
     mapper->ScalarVisibilityOn();
     mapper->SetScalarModeToUsePointFieldData();
     mapper->SelectColorArray(opt.ColorBy.c_str());
-    double range[2];
-    values->GetRange(range, values->GetNumberOfComponents() == 1 ? 0 : -1);
+    // Over every node until the first frame says which are drawn (below).
+    double range[2] = { 0.0, 1.0 };
+    ColorRangeOf(values, colorComponent, {}, range);
     if (opt.ColorRange.size() == 2)
     {
       range[0] = opt.ColorRange[0];
       range[1] = opt.ColorRange[1];
     }
     mapper->SetScalarRange(range);
-    if (values->GetNumberOfComponents() > 1)
+    if (colorComponent < 0)
     {
       mapper->GetLookupTable()->SetVectorModeToMagnitude();
+    }
+    else
+    {
+      mapper->GetLookupTable()->SetVectorModeToComponent();
+      mapper->GetLookupTable()->SetVectorComponent(colorComponent);
     }
   }
   actor->GetProperty()->SetSpecular(0.25);
@@ -335,6 +441,24 @@ int Run(const RenderOptions& opt)
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(opt.Background[0], opt.Background[1], opt.Background[2]);
   renderer->AddActor(actor);
+  vtkNew<vtkScalarBarActor> legend;
+  if (colorValues && !opt.NoLegend)
+  {
+    legend->SetLookupTable(mapper->GetLookupTable());
+    legend->SetTitle(ColorLabel(colorValues, colorComponent).c_str());
+    legend->SetNumberOfLabels(3);
+    legend->SetLabelFormat("%.3g");
+    legend->SetTextPositionToPrecedeScalarBar(); // labels left of the bar, inside the image
+    legend->SetPosition(0.74, 0.05);
+    legend->SetWidth(0.24);
+    legend->SetHeight(0.8);
+    legend->SetVerticalTitleSeparation(4);
+    legend->UnconstrainedFontSizeOn();
+    const int fontSize = std::max(8, std::min(size[0], size[1]) / 20);
+    legend->GetTitleTextProperty()->SetFontSize(fontSize);
+    legend->GetLabelTextProperty()->SetFontSize(fontSize);
+    renderer->AddActor2D(legend);
+  }
   renderer->ResetCamera();
   renderer->GetActiveCamera()->Azimuth(azimuth);
   renderer->GetActiveCamera()->Elevation(elevation);
@@ -378,8 +502,19 @@ int Run(const RenderOptions& opt)
     // would leave a blank or partial image: they fail the command instead.
     vtkNew<slim::MessageCatcher> mapperMessages;
     mapperMessages->Watch(mapper);
-    // A first frame builds the buffers and shaders; the second is timed.
+    // A first frame builds the buffers and shaders (and says which nodes are drawn); the
+    // second is timed.
     win->Render();
+    if (colorValues && opt.ColorRange.size() != 2)
+    {
+      // The drawn nodes' robust range: over every node, the root's error (say) would make
+      // every leaf the same colour.
+      double range[2];
+      if (ColorRangeOf(colorValues, colorComponent, mapper->GetTreeCut()->GetCut(), range))
+      {
+        mapper->SetScalarRange(range);
+      }
+    }
     mapper->SetMeasurePasses(opt.Stats);
     const auto start = std::chrono::steady_clock::now();
     win->Render();
@@ -426,6 +561,16 @@ int Run(const RenderOptions& opt)
     {
       return slim::Fail(CannotWrite("--buffers " + opt.Buffers, messages));
     }
+  }
+  if (colorValues)
+  {
+    const double* range = mapper->GetScalarRange();
+    std::cout << "colour: " << ColorLabel(colorValues, colorComponent) << " over ["
+              << std::setprecision(4) << range[0] << ", " << range[1] << "], "
+              << (opt.ColorRange.size() == 2 ? std::string("--color-range")
+                                             : "1st to 99th percentile of the " +
+                       std::to_string(mapper->GetNumberOfDrawnNodes()) + " drawn nodes")
+              << (opt.NoLegend ? "" : ", legend on the right") << "\n";
   }
   std::cout << "wrote " << opt.Output << " (" << size[0] << "x" << size[1] << ", "
             << (opt.Reference ? "CPU reference" : "vtkSLIMMapper") << ", "
@@ -538,10 +683,18 @@ slim::Command slim::AddRenderCommand(CLI::App& app)
   cmd->add_option("--color-by",
     opt->ColorBy,
     "Colour by a per-node point array of the tree (e.g. Level, Radius, Error) through VTK's "
-    "default lookup table, over the array's range");
+    "default lookup table, over the 1st to 99th percentile of the drawn nodes' values "
+    "(printed), with a legend");
+  cmd
+    ->add_option("--color-component",
+      opt->ColorComponent,
+      "--color-by an array of several components (e.g. Coefficients): magnitude, or the "
+      "component 0 .. n-1")
+    ->capture_default_str();
   cmd->add_option("--color-range", opt->ColorRange, "Range for --color-by: min max")
     ->expected(2)
     ->check(slim::Finite());
+  cmd->add_flag("--no-legend", opt->NoLegend, "--color-by without the colour legend");
   cmd->add_option("--background", opt->Background, "Background r g b in [0,1]")
     ->expected(3)
     ->check(slim::Range(0.0, 1.0));

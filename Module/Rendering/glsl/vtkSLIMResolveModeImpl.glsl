@@ -3,7 +3,7 @@
   {
     gl_FragData[0] = vec4(0.5 * normalVCVSOutput + 0.5, 1.0);
   }
-  else if (slimDisplayMode == 2) // depth
+  else if (slimDisplayMode == 2) // depth, white (near) to black (far) over slimDepthRange
   {
     float slimD = (length(vertexVC.xyz) - slimDepthRange.x) / max(slimDepthRange.y - slimDepthRange.x, 1e-30);
     gl_FragData[0] = vec4(vec3(1.0 - clamp(slimD, 0.0, 1.0)), 1.0);
@@ -25,7 +25,7 @@
     gl_FragData[0] = vec4(vec3(float(slimId & 255u), float((slimId >> 8u) & 255u),
       float((slimId >> 16u) & 255u)) / 255.0, 1.0);
   }
-  else if (slimDisplayMode == 4) // sum of weights
+  else if (slimDisplayMode == 4) // sum of weights S as S / (S + 1): 0.5 at S = 1, never white
   {
-    gl_FragData[0] = vec4(vec3(clamp(slimSums.w, 0.0, 1.0)), 1.0);
+    gl_FragData[0] = vec4(vec3(max(slimSums.w, 0.0) / (max(slimSums.w, 0.0) + 1.0)), 1.0);
   }
