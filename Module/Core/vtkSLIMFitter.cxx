@@ -43,12 +43,17 @@ namespace
 constexpr double OutlierRatio = 1e6;
 constexpr double FarDistance = 1e3;
 
-// Per axis, the 1st and 99th percentile (nearest rank) of the n points' coordinates.
+// Per axis, the 1st and 99th percentile (nearest rank) of the n points' coordinates; below
+// 101 points, the 2nd smallest and 2nd largest (else one far point among 50 would be its
+// own percentile).
 void PercentileBounds(const std::vector<double>& points, vtkIdType n, double box[6])
 {
   std::vector<double> values(static_cast<size_t>(n));
-  const auto lo = static_cast<std::ptrdiff_t>(std::floor(0.01 * static_cast<double>(n - 1)));
-  const auto hi = static_cast<std::ptrdiff_t>(std::ceil(0.99 * static_cast<double>(n - 1)));
+  const std::ptrdiff_t inner = n >= 3 ? 1 : 0;
+  const auto lo =
+    std::max(inner, static_cast<std::ptrdiff_t>(std::floor(0.01 * static_cast<double>(n - 1))));
+  const auto hi = std::min(static_cast<std::ptrdiff_t>(n - 1 - inner),
+    static_cast<std::ptrdiff_t>(std::ceil(0.99 * static_cast<double>(n - 1))));
   for (int k = 0; k < 3; ++k)
   {
     for (vtkIdType i = 0; i < n; ++i)

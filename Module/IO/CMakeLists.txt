@@ -8,7 +8,8 @@ set(sources
   vtkSLIMPLYParser.cxx
   vtkSLIMPointCloudParsers.cxx)
 set(private_headers
-  vtkSLIMPointCloudParsers.h)
+  vtkSLIMPointCloudParsers.h
+  vtkSLIMVTKMessage.h)
 
 vtk_module_add_module(SLIM::IO
   CLASSES ${classes}

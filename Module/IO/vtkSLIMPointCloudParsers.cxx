@@ -12,6 +12,7 @@
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkSLIMVTKMessage.h"
 #include "vtkSTLReader.h"
 
 #include <algorithm>
@@ -636,19 +637,30 @@ RawData ReadSTL(const std::string& path, const std::string& data)
   }
   vtkNew<vtkSTLReader> reader;
   reader->SetFileName(path.c_str());
+  // The reader's own messages, without VTK's header; the executive's ("Algorithm ...
+  // returned failure for request: <vtkInformation dump>") only when the reader said nothing.
   std::string messages;
+  std::string pipelineMessage;
   vtkNew<vtkCallbackCommand> collect;
   collect->SetClientData(&messages);
   collect->SetCallback(
     [](vtkObject*, unsigned long, void* client, void* call)
     {
       auto* text = static_cast<std::string*>(client);
-      *text += (text->empty() ? "" : "; ") + std::string(static_cast<const char*>(call));
+      *text += (text->empty() ? "" : "; ") + slimio::VTKMessageText(static_cast<const char*>(call));
     });
+  vtkNew<vtkCallbackCommand> pipeline;
+  pipeline->SetClientData(&pipelineMessage);
+  pipeline->SetCallback([](vtkObject*, unsigned long, void* client, void*)
+    { *static_cast<std::string*>(client) = "the reader failed"; });
   reader->AddObserver(vtkCommand::ErrorEvent, collect);
   reader->AddObserver(vtkCommand::WarningEvent, collect);
-  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, collect);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, pipeline);
   reader->Update();
+  if (messages.empty())
+  {
+    messages = pipelineMessage;
+  }
   vtkPolyData* mesh = reader->GetOutput();
   if (!messages.empty() || mesh->GetNumberOfPoints() == 0)
   {

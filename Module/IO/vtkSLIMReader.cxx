@@ -16,6 +16,7 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSLIMTree.h"
+#include "vtkSLIMVTKMessage.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkXMLPolyDataReader.h"
@@ -540,22 +541,7 @@ public:
   static MessageCollector* New() { return new MessageCollector; }
   void Execute(vtkObject*, unsigned long event, void* callData) override
   {
-    std::string text = callData ? static_cast<const char*>(callData) : "";
-    // "ERROR: In file, line N\nClass (0x...): message\n\n" -> "message"
-    if (text.compare(0, 10, "ERROR: In ") == 0 || text.compare(0, 12, "Warning: In ") == 0)
-    {
-      const size_t eol = text.find('\n');
-      text = eol == std::string::npos ? std::string() : text.substr(eol + 1);
-    }
-    const size_t colon = text.find("): ");
-    if (colon != std::string::npos && colon < text.find('\n'))
-    {
-      text = text.substr(colon + 3);
-    }
-    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
-    {
-      text.pop_back();
-    }
+    const std::string text = slimio::VTKMessageText(static_cast<const char*>(callData));
     (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings).push_back(text);
   }
   std::vector<std::string> Errors;

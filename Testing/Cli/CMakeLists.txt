@@ -532,3 +532,12 @@ add_test(NAME SLIM::Cli-InspectionModes
     "$<TARGET_FILE:slim>" "${CMAKE_SOURCE_DIR}/Data/torus.vtp"
     "${CMAKE_CURRENT_BINARY_DIR}/inspection-modes")
 set_tests_properties(SLIM::Cli-InspectionModes PROPERTIES LABELS "cli;egl;python")
+
+# The committed corpus of damaged inputs (Testing/Data/Damaged, #16 item 11), without the
+# shared data: each one gets its expected answer as one clean line.
+add_test(NAME SLIM::Cli-DamagedCorpus
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/damaged_corpus.py"
+    "$<TARGET_FILE:slim>" "${CMAKE_SOURCE_DIR}/Testing/Data/Damaged"
+    "${CMAKE_CURRENT_BINARY_DIR}/damaged-corpus")
+set_tests_properties(SLIM::Cli-DamagedCorpus PROPERTIES LABELS "cli"
+  PASS_REGULAR_EXPRESSION "damaged inputs, 0 failures")
