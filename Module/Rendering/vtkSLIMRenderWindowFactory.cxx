@@ -247,8 +247,11 @@ vtkRenderWindow* vtkSLIMRenderWindowFactory::CreateRenderWindow(const std::strin
   return win;
 #else
   why = "osmesa backend: this VTK was not built with OSMesa (VTK_OPENGL_HAS_OSMESA is off); "
-        "its OpenGL calls go through glvnd, which OSMesa contexts bypass, so an OSMesa "
-        "context cannot serve it. Use the egl backend for headless rendering.";
+        "its OpenGL calls go through glvnd and GLEW takes every entry point from "
+        "glXGetProcAddressARB, so under an OSMesa context glGetString(GL_VERSION) is NULL "
+        "and glewInit() fails ('Missing GL version'); resolving them to OSMesa's would take "
+        "the whole process, not one window (docs/user-guide.md). Use the egl backend for "
+        "headless rendering.";
   return nullptr;
 #endif
 }

@@ -102,8 +102,10 @@ int TestSLIMEGLRenderWindow(int, char*[])
   {
     none->Delete();
   }
-  else if (why.find("OSMesa") == std::string::npos)
+  else if (why.find("OSMesa") == std::string::npos ||
+    why.find("Missing GL version") == std::string::npos)
   {
+    // The reason measured on Debian's VTK 9.1 (docs/user-guide.md, #16 item 12).
     std::cerr << "osmesa failure does not say why: " << why << "\n";
     ok = false;
   }
