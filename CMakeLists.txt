@@ -11,6 +11,12 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif ()
 
+# AddressSanitizer + UndefinedBehaviorSanitizer build (Utilities/setup.sh: build-asan).
+option(SLIM_SANITIZE "Build and test with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if (SLIM_SANITIZE)
+  include("${CMAKE_SOURCE_DIR}/CMake/SLIMSanitizers.cmake")
+endif ()
+
 include(GNUInstallDirs)
 include(CTest)
 

@@ -54,3 +54,17 @@ cmake -S . -B build -G Ninja \
   "$@"
 cmake --build build --parallel "$jobs"
 echo "setup: built into build/ (run Utilities/test.sh to test)"
+
+# The same project and tests built with AddressSanitizer + UndefinedBehaviorSanitizer
+# (CMake/SLIMSanitizers.cmake) into build-asan/, which Utilities/test.sh runs too; egl
+# backend only (the x11 tests run the same code in another window). SLIM_SANITIZE_BUILD=0
+# skips it.
+if [ "${SLIM_SANITIZE_BUILD:-1}" != 0 ]; then
+  cmake -S . -B build-asan -G Ninja \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DPython3_EXECUTABLE=/usr/bin/python3 \
+    -DSLIM_SANITIZE=ON -DSLIM_TEST_BACKENDS=egl \
+    "$@"
+  cmake --build build-asan --parallel "$jobs"
+  echo "setup: built the sanitizer build into build-asan/"
+fi

@@ -129,7 +129,8 @@ function (slim_add_python_test prefix test_name)
   set(pyenv
     "PYTHONPATH=${CMAKE_BINARY_DIR}/${SLIM_PYTHON_DESTINATION}:${CMAKE_SOURCE_DIR}/Testing/Python"
     "SLIM_SHARED_DIR=${SLIM_SHARED_DIR}"
-    "SLIM_BUILD_DIR=${CMAKE_BINARY_DIR}")
+    "SLIM_BUILD_DIR=${CMAKE_BINARY_DIR}"
+    ${SLIM_PYTHON_TEST_ENVIRONMENT}) # SLIM_SANITIZE: libasan preloaded (CMake/SLIMSanitizers.cmake)
   if (NOT arg_RENDERING)
     set(name "${prefix}-${test_name}")
     add_test(NAME "${name}" COMMAND "${Python3_EXECUTABLE}" "${script}" ${arg_ARGS})

@@ -533,6 +533,11 @@ add_test(NAME SLIM::Cli-InspectionModes
     "${CMAKE_CURRENT_BINARY_DIR}/inspection-modes")
 set_tests_properties(SLIM::Cli-InspectionModes PROPERTIES LABELS "cli;egl;python")
 
+# The tests above that run vtkslim in Debian's (not instrumented) Python.
+set_property(TEST SLIM::Cli-RenderFitTorus SLIM::Python-ExampleRenderTree
+  SLIM::Python-ExampleRenderTreeRefinedColors APPEND PROPERTY
+  ENVIRONMENT ${SLIM_PYTHON_TEST_ENVIRONMENT})
+
 # The committed corpus of damaged inputs (Testing/Data/Damaged, #16 item 11), without the
 # shared data: each one gets its expected answer as one clean line.
 add_test(NAME SLIM::Cli-DamagedCorpus

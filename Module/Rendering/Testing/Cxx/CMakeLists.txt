@@ -15,6 +15,13 @@ slim_add_rendering_tests_cxx(vtkSLIMRenderingCxxTests tests
   TestSLIMMapperScalarColors.cxx,NO_VALID
   TestSLIMMapperTorus.cxx)
 slim_test_cxx_executable(vtkSLIMRenderingCxxTests tests RENDERING)
+if (SLIM_SANITIZE)
+  # It measures the process's memory: ASan's quarantine would hold what it frees.
+  foreach (backend IN LISTS SLIM_TEST_BACKENDS)
+    set_property(TEST "SLIM::RenderingCxx-${backend}-TestSLIMMapperLifecycle" APPEND PROPERTY
+      ENVIRONMENT ${SLIM_LOW_MEMORY_TEST_ENVIRONMENT})
+  endforeach ()
+endif ()
 
 # The mapper's math without OpenGL (own executable: no render window, no backend): the
 # frame geometry, the settings, and the shaders' math through GLM (vtkSLIMShaderMath.h).
