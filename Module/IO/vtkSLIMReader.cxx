@@ -549,6 +549,38 @@ public:
 };
 } // namespace
 
+namespace
+{
+// "" or the first NumberOfComponents attribute of the XML part of a .vtp (before its
+// appended data) that is not a positive integer. VTK 9.1's XML reader throws on a negative
+// one and leaks the array it was making (found by the sanitizer run): refused before.
+std::string BadComponentCount(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  const std::string key = "NumberOfComponents=\"";
+  std::string line;
+  while (std::getline(in, line, '>'))
+  {
+    if (line.find("<AppendedData") != std::string::npos)
+    {
+      break;
+    }
+    for (size_t at = line.find(key); at != std::string::npos; at = line.find(key, at + 1))
+    {
+      const size_t begin = at + key.size();
+      const std::string value = line.substr(begin, line.find('"', begin) - begin);
+      const bool digits = !value.empty() && value.size() < 10 &&
+        std::all_of(value.begin(), value.end(), [](char c) { return c >= '0' && c <= '9'; });
+      if (!digits || std::stol(value) < 1)
+      {
+        return "NumberOfComponents=\"" + value + "\" is not a positive integer";
+      }
+    }
+  }
+  return std::string();
+}
+} // namespace
+
 //------------------------------------------------------------------------------
 vtkSLIMReader::vtkSLIMReader()
 {
@@ -650,6 +682,12 @@ vtkSmartPointer<vtkPolyData> vtkSLIMReader::ReadXMLPolyData(const char* path,
     if (name.empty() || !xml->CanReadFile(name.c_str()))
     {
       why = "not a VTK XML PolyData (.vtp) file";
+      return nullptr;
+    }
+    const std::string components = BadComponentCount(name);
+    if (!components.empty())
+    {
+      why = "cannot be read as VTK XML PolyData: " + components;
       return nullptr;
     }
     // Errors of the reader, of its XML parser and of its executive are collected and

@@ -452,7 +452,7 @@ add_test(NAME SLIM::Cli-NegativeComponentsRender
 set_tests_properties(SLIM::Cli-NegativeComponentsInfo SLIM::Cli-NegativeComponentsConvert
   SLIM::Cli-NegativeComponentsFit SLIM::Cli-NegativeComponentsRender PROPERTIES LABELS "cli"
   FIXTURES_REQUIRED slim_negative_components
-  PASS_REGULAR_EXPRESSION "slim: [^\n]*negative-components.vtp: cannot be read as VTK XML PolyData: the reader failed \\(")
+  PASS_REGULAR_EXPRESSION "slim: [^\n]*negative-components.vtp: cannot be read as VTK XML PolyData: NumberOfComponents=\"-1\" is not a positive integer\n")
 
 # slim fit on generated unit spheres (Testing/Cli/make_points.py): too few points and one
 # damaged coordinate are refused in one line; 15 points (the minimum) are fitted.

@@ -377,8 +377,8 @@ void TestOther(Fixture& f, int argc, char* argv[])
   }
   const std::string vtp = slimiotest::ReadFile(f.Dir + "/tree.vtp");
   f.ExpectBad("truncated.vtp", vtp.substr(0, vtp.size() / 2), "cannot be read as VTK XML PolyData");
-  // NumberOfComponents="-1" makes VTK 9.1's XML reader throw std::length_error: an error
-  // of this reader, not an abort.
+  // NumberOfComponents="-1" makes VTK 9.1's XML reader throw std::length_error (and leak):
+  // refused before it reads, an error of this reader, not an abort.
   std::string negative = vtp;
   const std::string radius = "Name=\"Radius\"";
   const size_t at = negative.find(radius);
@@ -386,7 +386,8 @@ void TestOther(Fixture& f, int argc, char* argv[])
   if (at != std::string::npos)
   {
     negative.insert(at + radius.size(), " NumberOfComponents=\"-1\"");
-    f.ExpectBad("negativeComponents.vtp", negative, "the reader failed");
+    f.ExpectBad(
+      "negativeComponents.vtp", negative, "NumberOfComponents=\"-1\" is not a positive integer");
     std::string why;
     Expect(!vtkSLIMReader::ReadXMLPolyData((f.Dir + "/negativeComponents.vtp").c_str(), why) &&
         why.find("cannot be read as VTK XML PolyData") == 0,
