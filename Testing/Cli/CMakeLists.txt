@@ -393,6 +393,7 @@ add_test(NAME SLIM::Install-FindPackage
   COMMAND "${CMAKE_COMMAND}"
     "-DBUILD_DIR=${CMAKE_BINARY_DIR}" "-DSOURCE_DIR=${CMAKE_SOURCE_DIR}"
     "-DWORK_DIR=${install_check}" "-DTREE=${render_out}/torus.vtp"
+    "-DEXAMPLE_FLAGS=${SLIM_SANITIZER_LINK_FLAGS}"
     -P "${CMAKE_SOURCE_DIR}/Testing/CMake/CheckInstall.cmake")
 set_tests_properties(SLIM::Install-FindPackage PROPERTIES
   LABELS "install;egl"
