@@ -16,6 +16,7 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSLIMTree.h"
+#include "vtkSLIMVTKMessage.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkXMLPolyDataReader.h"
@@ -540,27 +541,44 @@ public:
   static MessageCollector* New() { return new MessageCollector; }
   void Execute(vtkObject*, unsigned long event, void* callData) override
   {
-    std::string text = callData ? static_cast<const char*>(callData) : "";
-    // "ERROR: In file, line N\nClass (0x...): message\n\n" -> "message"
-    if (text.compare(0, 10, "ERROR: In ") == 0 || text.compare(0, 12, "Warning: In ") == 0)
-    {
-      const size_t eol = text.find('\n');
-      text = eol == std::string::npos ? std::string() : text.substr(eol + 1);
-    }
-    const size_t colon = text.find("): ");
-    if (colon != std::string::npos && colon < text.find('\n'))
-    {
-      text = text.substr(colon + 3);
-    }
-    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
-    {
-      text.pop_back();
-    }
+    const std::string text = slimio::VTKMessageText(static_cast<const char*>(callData));
     (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings).push_back(text);
   }
   std::vector<std::string> Errors;
   std::vector<std::string> Warnings;
 };
+} // namespace
+
+namespace
+{
+// "" or the first NumberOfComponents attribute of the XML part of a .vtp (before its
+// appended data) that is not a positive integer. VTK 9.1's XML reader throws on a negative
+// one and leaks the array it was making (found by the sanitizer run): refused before.
+std::string BadComponentCount(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  const std::string key = "NumberOfComponents=\"";
+  std::string line;
+  while (std::getline(in, line, '>'))
+  {
+    if (line.find("<AppendedData") != std::string::npos)
+    {
+      break;
+    }
+    for (size_t at = line.find(key); at != std::string::npos; at = line.find(key, at + 1))
+    {
+      const size_t begin = at + key.size();
+      const std::string value = line.substr(begin, line.find('"', begin) - begin);
+      const bool digits = !value.empty() && value.size() < 10 &&
+        std::all_of(value.begin(), value.end(), [](char c) { return c >= '0' && c <= '9'; });
+      if (!digits || std::stol(value) < 1)
+      {
+        return "NumberOfComponents=\"" + value + "\" is not a positive integer";
+      }
+    }
+  }
+  return std::string();
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -664,6 +682,12 @@ vtkSmartPointer<vtkPolyData> vtkSLIMReader::ReadXMLPolyData(const char* path,
     if (name.empty() || !xml->CanReadFile(name.c_str()))
     {
       why = "not a VTK XML PolyData (.vtp) file";
+      return nullptr;
+    }
+    const std::string components = BadComponentCount(name);
+    if (!components.empty())
+    {
+      why = "cannot be read as VTK XML PolyData: " + components;
       return nullptr;
     }
     // Errors of the reader, of its XML parser and of its executive are collected and

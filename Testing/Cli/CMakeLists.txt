@@ -403,6 +403,7 @@ add_test(NAME SLIM::Install-FindPackage
   COMMAND "${CMAKE_COMMAND}"
     "-DBUILD_DIR=${CMAKE_BINARY_DIR}" "-DSOURCE_DIR=${CMAKE_SOURCE_DIR}"
     "-DWORK_DIR=${install_check}" "-DTREE=${render_out}/torus.vtp"
+    "-DEXAMPLE_FLAGS=${SLIM_SANITIZER_LINK_FLAGS}"
     -P "${CMAKE_SOURCE_DIR}/Testing/CMake/CheckInstall.cmake")
 set_tests_properties(SLIM::Install-FindPackage PROPERTIES
   LABELS "install;egl"
@@ -462,7 +463,7 @@ add_test(NAME SLIM::Cli-NegativeComponentsRender
 set_tests_properties(SLIM::Cli-NegativeComponentsInfo SLIM::Cli-NegativeComponentsConvert
   SLIM::Cli-NegativeComponentsFit SLIM::Cli-NegativeComponentsRender PROPERTIES LABELS "cli"
   FIXTURES_REQUIRED slim_negative_components
-  PASS_REGULAR_EXPRESSION "slim: [^\n]*negative-components.vtp: cannot be read as VTK XML PolyData: the reader failed \\(")
+  PASS_REGULAR_EXPRESSION "slim: [^\n]*negative-components.vtp: cannot be read as VTK XML PolyData: NumberOfComponents=\"-1\" is not a positive integer\n")
 
 # slim fit on generated unit spheres (Testing/Cli/make_points.py): too few points and one
 # damaged coordinate are refused in one line; 15 points (the minimum) are fitted.
@@ -559,3 +560,26 @@ endif ()
 include("${CMAKE_CURRENT_SOURCE_DIR}/SlimPolygonizeTests.cmake")
 # `slim compare`.
 include("${CMAKE_CURRENT_SOURCE_DIR}/SlimCompareTests.cmake")
+
+# The inspection modes are readable (#16 item 6): --color-by's range over the drawn nodes,
+# printed, its legend, a vector array's component or magnitude named; weights not
+# saturated; depth over the surface's own range.
+add_test(NAME SLIM::Cli-InspectionModes
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/inspection_modes.py"
+    "$<TARGET_FILE:slim>" "${CMAKE_SOURCE_DIR}/Data/torus.vtp"
+    "${CMAKE_CURRENT_BINARY_DIR}/inspection-modes")
+set_tests_properties(SLIM::Cli-InspectionModes PROPERTIES LABELS "cli;egl;python")
+
+# The tests above that run vtkslim in Debian's (not instrumented) Python.
+set_property(TEST SLIM::Cli-RenderFitTorus SLIM::Python-ExampleRenderTree
+  SLIM::Python-ExampleRenderTreeRefinedColors APPEND PROPERTY
+  ENVIRONMENT ${SLIM_PYTHON_TEST_ENVIRONMENT})
+
+# The committed corpus of damaged inputs (Testing/Data/Damaged, #16 item 11), without the
+# shared data: each one gets its expected answer as one clean line.
+add_test(NAME SLIM::Cli-DamagedCorpus
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/damaged_corpus.py"
+    "$<TARGET_FILE:slim>" "${CMAKE_SOURCE_DIR}/Testing/Data/Damaged"
+    "${CMAKE_CURRENT_BINARY_DIR}/damaged-corpus")
+set_tests_properties(SLIM::Cli-DamagedCorpus PROPERTIES LABELS "cli"
+  PASS_REGULAR_EXPRESSION "damaged inputs, 0 failures")
