@@ -27,7 +27,7 @@ from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
 
 SKIP = 77
 HERE = os.path.dirname(os.path.abspath(__file__))
-SOURCE = os.path.dirname(os.path.dirname(HERE))
+SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
 ENV = os.path.join(SOURCE, "Utilities", "ParaView", "pv-env.sh")
 XVFB = [os.path.join(HERE, "with-xvfb.sh")]
 MPI = ["mpiexec", "--allow-run-as-root", "--oversubscribe"]
