@@ -164,7 +164,8 @@ void FilterController::Done()
   this->ThePipeline->SetOutput(item, r.Output);
   if (first)
   {
-    this->ThePipeline->SetVisible(item->Parent, false); // ParaView's habit
+    // ParaView's habit: the input is hidden in the views that show the output.
+    this->ThePipeline->SetVisibleWhereShown(item->Parent, false, item);
   }
   const QString summary = this->Summary(item);
   this->Messages->Post(MessagesPanel::Info, summary);

@@ -530,11 +530,12 @@ void MainWindow::DeleteItem(PipelineItem* item)
   {
     this->Properties->SetItem(nullptr);
   }
-  this->ThePipeline->RemoveItem(item);
   if (parent)
   {
-    this->ThePipeline->SetVisible(parent, true);
+    // The input shows again where the filter showed.
+    this->ThePipeline->SetVisibleWhereShown(parent, true, item);
   }
+  this->ThePipeline->RemoveItem(item);
   this->OnSelectionChanged();
 }
 

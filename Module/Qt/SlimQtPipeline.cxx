@@ -90,7 +90,8 @@ PipelineItem* Pipeline::AddItem(const QString& name,
   this->beginInsertRows(parent ? this->IndexOf(parent) : QModelIndex(), row, row);
   siblings.push_back(std::move(item));
   this->endInsertRows();
-  // A filter's input is hidden once the filter shows something (ParaView's habit).
+  // The views show it in the active view only; a filter's input is hidden once the filter
+  // shows something (ParaView's habit, FilterController).
   emit this->itemAdded(raw);
   return raw;
 }
@@ -147,14 +148,64 @@ void Pipeline::SetFit(PipelineItem* item, const FitSettings& fit)
 
 void Pipeline::SetVisible(PipelineItem* item, bool visible)
 {
-  if (item->Visible == visible)
+  if (this->ActiveView)
+  {
+    this->ActiveView->SetItemVisible(item, visible);
+  }
+}
+
+bool Pipeline::IsVisible(PipelineItem* item) const
+{
+  return !this->ActiveView || this->ActiveView->IsItemVisible(item);
+}
+
+void Pipeline::SetActiveView(ItemVisibility* view)
+{
+  if (this->ActiveView == view)
   {
     return;
   }
-  item->Visible = visible;
-  const QModelIndex index = this->IndexOf(item);
-  emit this->dataChanged(index, index, { Qt::CheckStateRole });
-  emit this->itemChanged(item);
+  this->ActiveView = view;
+  for (PipelineItem* item : this->Items())
+  {
+    const QModelIndex index = this->IndexOf(item);
+    emit this->dataChanged(index, index, { Qt::CheckStateRole });
+  }
+}
+
+void Pipeline::AddView(ItemVisibility* view)
+{
+  this->Views.push_back(view);
+}
+
+void Pipeline::RemoveView(ItemVisibility* view)
+{
+  this->Views.erase(std::remove(this->Views.begin(), this->Views.end(), view), this->Views.end());
+  if (this->ActiveView == view)
+  {
+    this->SetActiveView(nullptr);
+  }
+}
+
+void Pipeline::SetVisibleWhereShown(PipelineItem* item, bool visible, PipelineItem* shown)
+{
+  for (ItemVisibility* view : this->Views)
+  {
+    if (view->IsItemVisible(shown))
+    {
+      view->SetItemVisible(item, visible);
+    }
+  }
+}
+
+void Pipeline::NotifyVisibilityChanged(ItemVisibility* view, PipelineItem* item)
+{
+  if (view == this->ActiveView)
+  {
+    const QModelIndex index = this->IndexOf(item);
+    emit this->dataChanged(index, index, { Qt::CheckStateRole });
+  }
+  emit this->visibilityChanged(view, item);
 }
 
 void Pipeline::Rename(PipelineItem* item, const QString& name)
@@ -259,7 +310,7 @@ QVariant Pipeline::data(const QModelIndex& index, int role) const
     case Qt::EditRole:
       return item->Name;
     case Qt::CheckStateRole:
-      return item->Visible ? Qt::Checked : Qt::Unchecked;
+      return this->IsVisible(item) ? Qt::Checked : Qt::Unchecked;
     case Qt::ToolTipRole:
       return KindName(item->Kind) + (item->FileName.isEmpty() ? QString() : ": " + item->FileName) +
         (item->HasOutput() ? QString() : QStringLiteral(" (not applied)"));

@@ -5,6 +5,9 @@
  * @brief The pipeline: sources (opened files) and filters (Fit SLIM, Polygonize), a tree model for
  * the pipeline browser (name, eye toggle as the check state, rename by editing).
  *
+ * Visibility is per view, as in ParaView: each view (an ItemVisibility) keeps it for its
+ * own representations, and the eye column shows and toggles the active view's.
+ *
  * Each item holds its output (a vtkPolyData: a SLIM tree, a mesh or a point cloud), its
  * applied display settings and, for filters, its applied parameters. Views listen to
  * itemChanged/itemAdded/itemRemoved and keep one representation per item.
@@ -43,7 +46,6 @@ struct SLIMQT_EXPORT PipelineItem
   ItemKind Kind = ItemKind::Tree;
   QString FileName; ///< sources read from a file
   vtkSmartPointer<vtkPolyData> Output;
-  bool Visible = true;
   DisplaySettings Display;
   FitSettings Fit;
   PolygonizeSettings Poly;
@@ -61,6 +63,15 @@ struct SLIMQT_EXPORT PipelineItem
 };
 
 QString SLIMQT_EXPORT KindName(ItemKind kind);
+
+/** A view's visibility of the items (RenderView); the pipeline's eye column shows one. */
+class SLIMQT_EXPORT ItemVisibility
+{
+public:
+  virtual ~ItemVisibility() = default;
+  virtual bool IsItemVisible(PipelineItem* item) const = 0;
+  virtual void SetItemVisible(PipelineItem* item, bool visible) = 0;
+};
 
 class SLIMQT_EXPORT Pipeline : public QAbstractItemModel
 {
@@ -83,7 +94,19 @@ public:
   void SetOutput(PipelineItem* item, vtkPolyData* output);
   void SetDisplay(PipelineItem* item, const DisplaySettings& display);
   void SetFit(PipelineItem* item, const FitSettings& fit);
+  /** Visibility in the active view (the eye column); without one, visible. */
   void SetVisible(PipelineItem* item, bool visible);
+  bool IsVisible(PipelineItem* item) const;
+  /** The view whose visibility the eye column shows and toggles (nullptr: none). */
+  void SetActiveView(ItemVisibility* view);
+  ItemVisibility* GetActiveView() const { return this->ActiveView; }
+  /** Views register themselves (RenderView's constructor and destructor). */
+  void AddView(ItemVisibility* view);
+  void RemoveView(ItemVisibility* view);
+  /** In every view that shows `shown`, shows or hides `item` (a filter's input). */
+  void SetVisibleWhereShown(PipelineItem* item, bool visible, PipelineItem* shown);
+  /** A view tells that its visibility of `item` changed (the eye column follows). */
+  void NotifyVisibilityChanged(ItemVisibility* view, PipelineItem* item);
   void Rename(PipelineItem* item, const QString& name);
 
   /** Every item, depth first (parents before children). */
@@ -106,8 +129,10 @@ signals:
   void itemAdded(slimqt::PipelineItem* item);
   /** Emitted before the item is deleted. */
   void itemRemoved(slimqt::PipelineItem* item);
-  /** Output, display, visibility or name changed. */
+  /** Output, display or name changed. */
   void itemChanged(slimqt::PipelineItem* item);
+  /** The item's visibility in `view` changed. */
+  void visibilityChanged(slimqt::ItemVisibility* view, slimqt::PipelineItem* item);
 
 private:
   std::vector<std::unique_ptr<PipelineItem>>& Siblings(PipelineItem* parent);
@@ -117,6 +142,8 @@ private:
 
   std::vector<std::unique_ptr<PipelineItem>> Roots;
   int NextId = 1;
+  ItemVisibility* ActiveView = nullptr;
+  std::vector<ItemVisibility*> Views;
 };
 } // namespace slimqt
 

@@ -25,8 +25,10 @@
 #include "vtkTextProperty.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <QFocusEvent>
 #include <QJsonArray>
 #include <QMouseEvent>
+#include <QPalette>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -97,7 +99,7 @@ RenderView::RenderView(Pipeline* pipeline, QWidget* parent)
   , Widget(new QVTKOpenGLNativeWidget(this))
 {
   auto* layout = new QVBoxLayout(this);
-  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setContentsMargins(2, 2, 2, 2); // the frame of the active view (SetHighlighted)
   layout->addWidget(this->Widget);
   // No multisampling: the SLIM surface is resolved per pixel, and on llvmpipe 8 samples
   // (VTK's default) cost the frame more than the edges of meshes gain.
@@ -134,12 +136,20 @@ RenderView::RenderView(Pipeline* pipeline, QWidget* parent)
     [this]() { emit this->cameraChanged(); });
   this->Widget->installEventFilter(this);
 
+  pipeline->AddView(this);
+  // A new view shows what there is; an item added later shows in the active view only.
   for (PipelineItem* item : pipeline->Items())
   {
-    this->AddItem(item);
+    this->AddItem(item, true);
   }
-  connect(
-    pipeline, &Pipeline::itemAdded, this, [this](PipelineItem* item) { this->AddItem(item); });
+  connect(pipeline,
+    &Pipeline::itemAdded,
+    this,
+    [this](PipelineItem* item)
+    {
+      ItemVisibility* active = this->ThePipeline->GetActiveView();
+      this->AddItem(item, !active || active == this);
+    });
   connect(
     pipeline, &Pipeline::itemRemoved, this, [this](PipelineItem* item) { this->RemoveItem(item); });
   connect(
@@ -149,6 +159,10 @@ RenderView::RenderView(Pipeline* pipeline, QWidget* parent)
 
 RenderView::~RenderView()
 {
+  if (this->ThePipeline)
+  {
+    this->ThePipeline->RemoveView(this);
+  }
   if (this->Axes)
   {
     this->Axes->SetEnabled(0);
@@ -175,10 +189,54 @@ Representation* RenderView::GetRepresentation(PipelineItem* item) const
   return it == this->Representations.end() ? nullptr : it->second.get();
 }
 
-void RenderView::AddItem(PipelineItem* item)
+bool RenderView::IsItemVisible(PipelineItem* item) const
+{
+  Representation* rep = this->GetRepresentation(item);
+  return rep && rep->GetVisible();
+}
+
+void RenderView::SetItemVisible(PipelineItem* item, bool visible)
+{
+  Representation* rep = this->GetRepresentation(item);
+  if (!rep || rep->GetVisible() == visible)
+  {
+    return;
+  }
+  rep->SetVisible(visible);
+  this->UpdateLegend();
+  this->RenderLater();
+  this->ThePipeline->NotifyVisibilityChanged(this, item);
+}
+
+std::vector<PipelineItem*> RenderView::GetVisibleItems() const
+{
+  std::vector<PipelineItem*> items;
+  for (PipelineItem* item : this->ThePipeline->Items())
+  {
+    Representation* rep = this->GetRepresentation(item);
+    if (rep && rep->GetActor()->GetVisibility())
+    {
+      items.push_back(item);
+    }
+  }
+  return items;
+}
+
+void RenderView::SetHighlighted(bool on)
+{
+  // The 2-pixel margin around the GL widget, filled with the highlight colour (the
+  // margin stays: the GL widget keeps its size when another view becomes active).
+  this->setAutoFillBackground(on);
+  QPalette palette = this->palette();
+  palette.setColor(QPalette::Window, on ? QColor(0x30, 0x70, 0xd0) : QColor());
+  this->setPalette(on ? palette : QPalette());
+}
+
+void RenderView::AddItem(PipelineItem* item, bool visible)
 {
   const bool first = this->Representations.empty();
   this->Representations[item] = std::make_unique<Representation>(this->Renderer, item);
+  this->Representations[item]->SetVisible(visible);
   this->UpdateItem(item); // the view's own settings (pass timers) on its mapper
   if (first && item->HasOutput())
   {
@@ -225,7 +283,7 @@ void RenderView::UpdateLegend()
   PipelineItem* item = this->LegendItem;
   Representation* rep = item ? this->GetRepresentation(item) : nullptr;
   auto* mapper = rep ? rep->GetActor()->GetMapper() : nullptr;
-  const bool show = mapper && item->Visible && item->Display.ShowLegend &&
+  const bool show = mapper && rep->GetVisible() && item->Display.ShowLegend &&
     mapper->GetScalarVisibility() && !item->Display.ColorArray.isEmpty();
   if (show)
   {
@@ -472,7 +530,16 @@ bool RenderView::eventFilter(QObject* watched, QEvent* event)
 {
   if (watched == this->Widget)
   {
-    if (event->type() == QEvent::MouseButtonPress)
+    const auto reason = event->type() == QEvent::FocusIn
+      ? static_cast<QFocusEvent*>(event)->reason()
+      : Qt::OtherFocusReason;
+    if (reason == Qt::TabFocusReason || reason == Qt::BacktabFocusReason)
+    {
+      // The last clicked or focused (by keyboard) view is the active one; not a focus
+      // coming back with the window.
+      emit this->activated(this);
+    }
+    else if (event->type() == QEvent::MouseButtonPress)
     {
       emit this->activated(this);
       auto* mouse = static_cast<QMouseEvent*>(event);

@@ -17,10 +17,12 @@
 #include "vtkSmartPointer.h"
 
 #include <QJsonObject>
+#include <QPointer>
 #include <QWidget>
 
 #include <map>
 #include <memory>
+#include <vector>
 
 class QVTKOpenGLNativeWidget;
 class vtkCamera;
@@ -56,7 +58,10 @@ struct SLIMQT_EXPORT PickResult
   QString Text;          ///< position, node id and the node's arrays, one per line
 };
 
-class SLIMQT_EXPORT RenderView : public QWidget
+/** A view; it keeps its own visibility of each item (ParaView's per-view visibility). */
+class SLIMQT_EXPORT RenderView
+  : public QWidget
+  , public ItemVisibility
 {
   Q_OBJECT
 public:
@@ -67,6 +72,14 @@ public:
   vtkRenderer* GetRenderer() const { return this->Renderer; }
   vtkGenericOpenGLRenderWindow* GetRenderWindow() const { return this->Window; }
   Representation* GetRepresentation(PipelineItem* item) const;
+
+  /** Whether `item` shows in this view (items added later: only in the active view). */
+  bool IsItemVisible(PipelineItem* item) const override;
+  void SetItemVisible(PipelineItem* item, bool visible) override;
+  /** The items shown in this view (with an output), in pipeline order. */
+  std::vector<PipelineItem*> GetVisibleItems() const;
+  /** A highlighted frame around the view (the active one among several). */
+  void SetHighlighted(bool on);
 
   void ResetCamera();
   /** 0..5: looking down +X, -X, +Y, -Y, +Z, -Z (ParaView's buttons). */
@@ -115,14 +128,14 @@ protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
-  void AddItem(PipelineItem* item);
+  void AddItem(PipelineItem* item, bool visible);
   void RemoveItem(PipelineItem* item);
   void UpdateItem(PipelineItem* item);
   void UpdateLegend();
   void CollectStats();
   void InitializeOrientationAxes();
 
-  Pipeline* ThePipeline;
+  QPointer<Pipeline> ThePipeline; ///< may go before the view (the window's children)
   QVTKOpenGLNativeWidget* Widget;
   vtkNew<vtkGenericOpenGLRenderWindow> Window;
   vtkNew<vtkRenderer> Renderer;

@@ -28,6 +28,12 @@ vtkSLIMMapper* Representation::GetSLIMMapper() const
   return vtkSLIMMapper::SafeDownCast(this->Actor->GetMapper());
 }
 
+void Representation::SetVisible(bool visible)
+{
+  this->Visible = visible;
+  this->Actor->SetVisibility(visible && this->Item->Output != nullptr);
+}
+
 void Representation::Update()
 {
   vtkPolyData* data = this->Item->Output;
@@ -51,7 +57,7 @@ void Representation::Update()
     this->Input = data;
     this->Tree = tree;
   }
-  this->Actor->SetVisibility(this->Item->Visible && data != nullptr);
+  this->Actor->SetVisibility(this->Visible && data != nullptr);
   this->Item->Display.Apply(this->Actor, data);
   if (!tree && data && data->GetNumberOfPolys() == 0)
   {

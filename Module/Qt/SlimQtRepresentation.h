@@ -28,8 +28,11 @@ public:
   Representation(const Representation&) = delete;
   Representation& operator=(const Representation&) = delete;
 
-  /** Takes the item's output, visibility and display settings. */
+  /** Takes the item's output and display settings, and this view's visibility. */
   void Update();
+  /** Visibility in this representation's view (shown once the item has an output). */
+  void SetVisible(bool visible);
+  bool GetVisible() const { return this->Visible; }
   vtkActor* GetActor() const { return this->Actor; }
   /** The SLIM mapper, or nullptr for a mesh or point cloud. */
   vtkSLIMMapper* GetSLIMMapper() const;
@@ -41,6 +44,7 @@ private:
   vtkSmartPointer<vtkActor> Actor;
   vtkPolyData* Input = nullptr;
   bool Tree = false;
+  bool Visible = true;
 };
 } // namespace slimqt
 

@@ -23,7 +23,8 @@ class vtkSLIMPolygonizer;
 
 namespace slimqt
 {
-/** Display properties of one pipeline item (all views show an item alike). */
+/** Display properties of one pipeline item (all views show an item alike; its visibility is per
+ * view, RenderView). */
 struct SLIMQT_EXPORT DisplaySettings
 {
   int BlendMode = 0;   ///< vtkSLIMMapper::BlendModes

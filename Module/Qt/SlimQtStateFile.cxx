@@ -12,6 +12,8 @@
 #include <QSaveFile>
 
 #include <map>
+#include <utility>
+#include <vector>
 
 namespace slimqt
 {
@@ -41,7 +43,15 @@ bool StateFile::Save(MainWindow* window, const QString& path, QString* error)
     o["parent"] = item->Parent ? item->Parent->Id : 0;
     o["type"] = KindKey(item->Kind);
     o["name"] = item->Name;
-    o["visible"] = item->Visible;
+    // Visibility per view (in the order of the views' states); "visible", the active
+    // view's, is what older files had, one for every view.
+    o["visible"] = window->GetPipeline()->IsVisible(item);
+    QJsonArray visibleIn;
+    for (RenderView* view : window->GetViews()->GetViews())
+    {
+      visibleIn.append(view->IsItemVisible(item));
+    }
+    o["visibleInViews"] = visibleIn;
     o["applied"] = item->HasOutput();
     if (!item->FileName.isEmpty())
     {
@@ -105,6 +115,7 @@ bool StateFile::Load(MainWindow* window, const QString& path, QString* error)
   Pipeline* pipeline = window->GetPipeline();
   pipeline->Clear();
   std::map<int, PipelineItem*> byId; // saved id -> new item (parents come first)
+  std::vector<std::pair<PipelineItem*, QJsonObject>> loaded;
   int selected = 0;
   for (const QJsonValue& value : root["pipeline"].toArray())
   {
@@ -151,7 +162,7 @@ bool StateFile::Load(MainWindow* window, const QString& path, QString* error)
     }
     pipeline->Rename(item, o["name"].toString(item->Name));
     pipeline->SetDisplay(item, DisplaySettings::FromJson(o["display"].toObject()));
-    pipeline->SetVisible(item, o["visible"].toBool(true));
+    loaded.emplace_back(item, o);
     byId[o["id"].toInt()] = item;
     if (o["id"].toInt() == root["selected"].toInt())
     {
@@ -159,6 +170,18 @@ bool StateFile::Load(MainWindow* window, const QString& path, QString* error)
     }
   }
   window->GetViews()->LoadState(root["views"].toObject());
+  const std::vector<RenderView*>& views = window->GetViews()->GetViews();
+  for (const auto& entry : loaded)
+  {
+    const QJsonArray visibleIn = entry.second["visibleInViews"].toArray();
+    const bool visible = entry.second["visible"].toBool(true);
+    for (size_t v = 0; v < views.size(); ++v)
+    {
+      views[v]->SetItemVisible(entry.first,
+        visibleIn.size() == static_cast<int>(views.size()) ? visibleIn[static_cast<int>(v)].toBool()
+                                                           : visible);
+    }
+  }
   window->Select(pipeline->FindItem(selected));
   return true;
 }

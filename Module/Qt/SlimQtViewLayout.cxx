@@ -63,15 +63,13 @@ void ViewLayout::SetActiveView(RenderView* view)
   {
     return;
   }
-  if (this->Active)
-  {
-    this->Active->setStyleSheet(QString());
-  }
   this->Active = view;
-  if (this->Views.size() > 1)
+  for (RenderView* v : this->Views)
   {
-    view->setStyleSheet(QStringLiteral("slimqt--RenderView { border: 2px solid #3070d0; }"));
+    v->SetHighlighted(v == view && this->Views.size() > 1);
   }
+  // The eye column shows and toggles this view's visibility.
+  this->ThePipeline->SetActiveView(view);
   emit this->activeViewChanged(view);
 }
 
@@ -84,8 +82,12 @@ RenderView* ViewLayout::Split(Qt::Orientation orientation)
   const int at = parentSplitter ? parentSplitter->indexOf(old) : -1;
   const QList<int> sizes = parentSplitter ? parentSplitter->sizes() : QList<int>();
   RenderView* view = this->NewView();
-  // The new view starts with the old one's camera and look.
+  // The new view starts with the old one's camera, look and visibility.
   view->LoadState(old->SaveState());
+  for (PipelineItem* item : this->ThePipeline->Items())
+  {
+    view->SetItemVisible(item, old->IsItemVisible(item));
+  }
   splitter->addWidget(old);
   splitter->addWidget(view);
   if (parentSplitter)
@@ -216,6 +218,7 @@ void ViewLayout::Reset()
 {
   this->Linked = false;
   this->Active = nullptr;
+  this->ThePipeline->SetActiveView(nullptr);
   std::vector<RenderView*> old = this->Views;
   this->Views.clear();
   QWidget* root = this->Root;

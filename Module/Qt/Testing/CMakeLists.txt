@@ -5,6 +5,11 @@ add_executable(TestSlimStudio TestSlimStudio.cxx slimStudioTestUtilities.h)
 target_link_libraries(TestSlimStudio PRIVATE SLIM::Qt Qt5::Test VTK::TestingRendering
   VTK::IOImage VTK::ImagingCore VTK::RenderingOpenGL2 VTK::GUISupportQt)
 target_include_directories(TestSlimStudio PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Cxx")
+# Per-view visibility (split views, the eye of the active view, state files).
+add_executable(TestSlimStudioViews TestSlimStudioViews.cxx slimStudioTestUtilities.h)
+target_link_libraries(TestSlimStudioViews PRIVATE SLIM::Qt Qt5::Test VTK::TestingRendering
+  VTK::IOImage VTK::ImagingCore VTK::RenderingOpenGL2 VTK::GUISupportQt)
+target_include_directories(TestSlimStudioViews PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Cxx")
 
 if (NOT SLIM_XVFB_RUN)
   message(WARNING "xvfb-run not found: the SLIM Studio tests (label qt) are not added")
@@ -28,11 +33,20 @@ set(functions
   ScreenshotAnySize
   AboutNamesVersions
   WindowLayout)
+set(TestSlimStudio_functions ${functions})
+set(TestSlimStudioViews_functions
+  PerViewVisibility
+  OlderStateOneVisibilityPerItem)
 set(out "${CMAKE_BINARY_DIR}/Testing/Temporary/studio")
 file(MAKE_DIRECTORY "${out}")
-foreach (f IN LISTS functions)
+foreach (f IN LISTS TestSlimStudio_functions TestSlimStudioViews_functions)
+  if (f IN_LIST TestSlimStudio_functions)
+    set(exe TestSlimStudio)
+  else ()
+    set(exe TestSlimStudioViews)
+  endif ()
   add_test(NAME "SlimStudio-${f}"
-    COMMAND "${SLIM_XVFB_RUN}" -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:TestSlimStudio> ${f})
+    COMMAND "${SLIM_XVFB_RUN}" -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:${exe}> ${f})
   set_tests_properties("SlimStudio-${f}" PROPERTIES
     LABELS "qt;x11"
     TIMEOUT 300

@@ -109,7 +109,7 @@ private:
              .arg(int(item->Kind))
              .arg(quintptr(item->Output.Get()))
              .arg(item->Output ? item->Output->GetNumberOfPoints() : 0)
-             .arg(item->Visible)
+             .arg(w->GetPipeline()->IsVisible(item))
              .arg(
                QString::fromUtf8(QJsonDocument(item->Fit.ToJson()).toJson(QJsonDocument::Compact)));
     }
@@ -294,7 +294,7 @@ private slots:
     QVERIFY(fit->IsTree());
     QCOMPARE(vtkSLIMTree::GetNumberOfNodes(fit->Output), vtkIdType(780)); // Data/README.md
     QCOMPARE(vtkSLIMTree::GetNumberOfLeaves(fit->Output), vtkIdType(560));
-    QVERIFY(!cloud->Visible);
+    QVERIFY(!w->GetPipeline()->IsVisible(cloud));
     QVERIFY(w->GetActiveView()->GetRepresentation(fit)->GetSLIMMapper());
     Spin(50);
     QVERIFY(CoveredPixels(w->GetActiveView()->Grab()) > 1000);
@@ -482,7 +482,7 @@ private slots:
       worst);
     QVERIFY(mean < 5e-3);
     QVERIFY(worst < 0.05);
-    QVERIFY(!tree->Visible);
+    QVERIFY(!w->GetPipeline()->IsVisible(tree));
     RenderView* view = w->GetActiveView();
     QVERIFY(!view->GetRepresentation(poly)->GetSLIMMapper());
     Spin(50);
@@ -536,7 +536,7 @@ private slots:
     QCOMPARE(fit2->Kind, ItemKind::FitFilter);
     QCOMPARE(fit2->Fit.Tolerance, 3e-3);
     QCOMPARE(vtkSLIMTree::GetNumberOfNodes(fit2->Output), vtkIdType(nodes));
-    QVERIFY(!fit2->Visible);
+    QVERIFY(!w2->GetPipeline()->IsVisible(fit2));
     // Damaged state files are refused with a message.
     const QString bad = OutputFile("bad-state.json");
     QFile f(bad);
