@@ -58,16 +58,19 @@ def write_png(path, rgb):
     w.Write()
 
 
-def run(cmd, log, env=None, timeout=300, tries=3):
-    """Run cmd, its output in log. An X connection lost at start (seen on this shared
-    machine now and then, on a private Xvfb too) is the display's failure, not the
-    plugin's: tried again, at most `tries` times in all."""
+def run(cmd, log, env=None, timeout=300, tries=3, server_log=None):
+    """Run cmd, its output in log (and a server's in server_log). An X connection lost at
+    start (seen on this shared machine now and then, on a private Xvfb too) is the
+    display's failure, not the plugin's: tried again, at most `tries` times in all."""
     for attempt in range(tries):
         try:
             return run_once(cmd, log, env, timeout)
         except Failure:
-            with open(log) as f:
-                lost = "bad X server connection" in f.read()
+            lost = False
+            for path in [log] + ([server_log] if server_log else []):
+                if os.path.exists(path):
+                    with open(path) as f:
+                        lost = lost or "bad X server connection" in f.read()
             if not lost or attempt + 1 == tries:
                 raise
             print("X connection lost, run again: %s" % log)
@@ -180,9 +183,10 @@ def test_pvserver(a):
     env = dict(os.environ, SLIM_PARAVIEW_STATS=stats)
     for old in glob.glob(stats + ".*"):
         os.remove(old)
+    server_log = os.path.join(a.out, "pvserver.log")
     cmd = [ENV] + XVFB + [os.path.join(HERE, "run_pvserver.sh"), a.ranks, str(free_port()),
-                          os.path.join(a.out, "pvserver.log")]
-    run(cmd + render_args(a, image), image + ".log", env)
+                          server_log]
+    run(cmd + render_args(a, image), image + ".log", env, server_log=server_log)
     rows = rank_stats(stats, int(a.ranks))
     print("pvserver on %s ranks: nodes drawn per rank %s"
           % (a.ranks, [row["drawn_nodes"] for row in rows]))
