@@ -118,8 +118,12 @@ if (SLIM_BUILD_STUDIO)
 endif ()
 if (BUILD_TESTING)
   add_subdirectory(Testing)
-  # The ParaView plugin's tests (built separately: Utilities/ParaView/build.sh, #15).
-  add_subdirectory(Module/ParaView/Testing)
+  # The ParaView plugin's tests (built separately: Utilities/ParaView/build.sh, #15). Not in
+  # the sanitizer build: the plugin and ParaView are not instrumented, so they would run the
+  # same binaries a second time.
+  if (NOT SLIM_SANITIZE)
+    add_subdirectory(Module/ParaView/Testing)
+  endif ()
   set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")
   ExternalData_add_target(SLIMData)
 endif ()

@@ -57,6 +57,16 @@ RenderView* ViewLayout::NewView()
   return view;
 }
 
+ViewLayout::~ViewLayout()
+{
+  // The views are child widgets, deleted by ~QWidget after this object's members are gone;
+  // their destroyed() connections to this layout go first, or they would edit a freed Views.
+  for (RenderView* view : this->Views)
+  {
+    disconnect(view, nullptr, this, nullptr);
+  }
+}
+
 void ViewLayout::SetActiveView(RenderView* view)
 {
   if (this->Active == view)

@@ -26,6 +26,7 @@ class SLIMQT_EXPORT ViewLayout : public QWidget
   Q_OBJECT
 public:
   explicit ViewLayout(Pipeline* pipeline, QWidget* parent = nullptr);
+  ~ViewLayout() override;
 
   RenderView* GetActiveView() const { return this->Active; }
   const std::vector<RenderView*>& GetViews() const { return this->Views; }
