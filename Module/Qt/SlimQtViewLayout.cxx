@@ -59,12 +59,17 @@ RenderView* ViewLayout::NewView()
 
 ViewLayout::~ViewLayout()
 {
-  // The views are child widgets, deleted by ~QWidget after this object's members are gone;
-  // their destroyed() connections to this layout go first, or they would edit a freed Views.
+  // The views are child widgets, which ~QWidget would delete after this object's members
+  // are gone, and their destroyed() connections edit Views: delete them here, while Views
+  // is alive (the sanitizer run found the use after free).
   for (RenderView* view : this->Views)
   {
     disconnect(view, nullptr, this, nullptr);
   }
+  this->Views.clear();
+  this->Active = nullptr;
+  delete this->Root;
+  this->Root = nullptr;
 }
 
 void ViewLayout::SetActiveView(RenderView* view)
