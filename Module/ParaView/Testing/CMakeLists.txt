@@ -15,7 +15,7 @@ function (slim_add_paraview_test name mode input ranks)
       --input "${input}" --ranks ${ranks} --out "${slim_pv_out}/${name}")
   # Each run is up to 3 pvbatch ranks: give it both cores.
   set_tests_properties(SLIM::ParaView-${name} PROPERTIES
-    LABELS "paraview" SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 1500)
+    LABELS "paraview" SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 1500 RUN_SERIAL ON)
 endfunction ()
 
 slim_add_paraview_test(RanksTorus ranks "${CMAKE_SOURCE_DIR}/Data/torus.vtp" 1,2,3)

@@ -58,7 +58,7 @@ def write_png(path, rgb):
     w.Write()
 
 
-def run(cmd, log, env=None, timeout=300, tries=3, server_log=None):
+def run(cmd, log, env=None, timeout=300, tries=5, server_log=None):
     """Run cmd, its output in log (and a server's in server_log). An X connection lost at
     start (seen on this shared machine now and then, on a private Xvfb too) is the
     display's failure, not the plugin's: tried again, at most `tries` times in all."""
