@@ -7,18 +7,16 @@
 #include "SlimBench.h"
 #include "SlimBenchFormat.h"
 #include "SlimCommands.h"
+#include "SlimScene.h"
 
 #include "vtkSLIMMapper.h"
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
-#include "vtkGenericCell.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
-#include "vtkSMPThreadLocalObject.h"
-#include "vtkSMPTools.h"
 #include "vtkStaticCellLocator.h"
 #include "vtksys/SystemTools.hxx"
 
@@ -90,33 +88,6 @@ long long EnclosedBackground(const std::vector<unsigned char>& mask, int w, int 
   return count;
 }
 
-/// Distance of each point to the mesh (closest point on its cells), in parallel.
-std::vector<double> MeshDistances(vtkPolyData* mesh, const std::vector<double>& points)
-{
-  vtkNew<vtkStaticCellLocator> locator;
-  locator->SetDataSet(mesh);
-  locator->BuildLocator();
-  const vtkIdType n = static_cast<vtkIdType>(points.size() / 3);
-  std::vector<double> out(static_cast<size_t>(n));
-  vtkSMPThreadLocalObject<vtkGenericCell> cells;
-  vtkSMPTools::For(0,
-    n,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      vtkGenericCell* cell = cells.Local();
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        double x[3] = { points[3 * i], points[3 * i + 1], points[3 * i + 2] };
-        double closest[3], d2;
-        vtkIdType cellId;
-        int subId;
-        locator->FindClosestPoint(x, closest, cell, cellId, subId, d2);
-        out[static_cast<size_t>(i)] = std::sqrt(d2);
-      }
-    });
-  return out;
-}
-
 double Quantile(std::vector<double>& v, double q)
 {
   if (v.empty())
@@ -182,7 +153,7 @@ int RunSurface(const BenchOptions& opt, const int size[2])
         vtkDataArray* mask = buffers->GetPointData()->GetArray("Mask");
         vtkDataArray* pos = buffers->GetPointData()->GetArray("Position");
         std::vector<unsigned char> covered(static_cast<size_t>(mask->GetNumberOfTuples()));
-        std::vector<double> points;
+        std::vector<float> points;
         for (vtkIdType i = 0; i < mask->GetNumberOfTuples(); ++i)
         {
           covered[static_cast<size_t>(i)] = mask->GetTuple1(i) > 0 ? 1 : 0;
@@ -195,7 +166,7 @@ int RunSurface(const BenchOptions& opt, const int size[2])
         std::string q[4] = { "-", "-", "-", "-" };
         if (mesh && !points.empty())
         {
-          std::vector<double> d = MeshDistances(mesh, points);
+          std::vector<double> d = DistancesToMesh(mesh, points);
           const double qs[4] = { 0.5, 0.9, 0.99, 1.0 };
           for (int k = 0; k < 4; ++k)
           {

@@ -13,6 +13,7 @@
 #include "SlimCommands.h"
 #include "SlimMessages.h"
 #include "SlimOptions.h"
+#include "SlimScene.h"
 #include "SlimTreeFile.h"
 
 #include "vtkSLIMOpenGLProbe.h"

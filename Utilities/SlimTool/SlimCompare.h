@@ -82,8 +82,8 @@ double Bytes(vtkPolyData* data);
 /// vtkPolyDataMapper draws every mesh here.
 vtkSmartPointer<vtkPolyData> WithNormals(vtkPolyData* mesh);
 
-/// Distances of `points` (x, y, z triples) to the surface of `mesh`, sorted.
-std::vector<double> DistancesToMesh(vtkPolyData* mesh, const std::vector<float>& points);
+/// DistancesToMesh (distances to the source mesh) is in SlimScene.h, shared with `slim bench
+/// surface`.
 
 // ----------------------------------------------------------------------------------
 // Images (SlimCompareImages.cxx).

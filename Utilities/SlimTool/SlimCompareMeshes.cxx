@@ -16,16 +16,12 @@
 #include "vtkCleanPolyData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
-#include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
-#include "vtkSMPThreadLocalObject.h"
-#include "vtkSMPTools.h"
-#include "vtkStaticCellLocator.h"
 #include "vtkTriangleFilter.h"
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
@@ -276,38 +272,5 @@ vtkSmartPointer<vtkPolyData> DecimateToBytes(vtkPolyData* mesh,
   return best;
 }
 
-std::vector<double> DistancesToMesh(vtkPolyData* mesh, const std::vector<float>& points)
-{
-  // Built before the threads start: the cells' table (vtkPolyData::GetCell) and the
-  // locator; the queries then only read them.
-  if (mesh->NeedToBuildCells())
-  {
-    mesh->BuildCells();
-  }
-  vtkNew<vtkStaticCellLocator> locator;
-  locator->SetDataSet(mesh);
-  locator->BuildLocator();
-  const vtkIdType n = static_cast<vtkIdType>(points.size() / 3);
-  std::vector<double> d(n);
-  vtkSMPThreadLocalObject<vtkGenericCell> cells;
-  // vtkStaticCellLocator's queries with a caller's vtkGenericCell are thread safe.
-  vtkSMPTools::For(0,
-    n,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      vtkGenericCell* cell = cells.Local();
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        double x[3] = { points[3 * i], points[3 * i + 1], points[3 * i + 2] };
-        double closest[3], dist2;
-        vtkIdType cellId;
-        int subId;
-        locator->FindClosestPoint(x, closest, cell, cellId, subId, dist2);
-        d[i] = std::sqrt(dist2);
-      }
-    });
-  std::sort(d.begin(), d.end());
-  return d;
-}
 }
 }

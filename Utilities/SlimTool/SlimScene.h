@@ -7,6 +7,8 @@
 
 #include "vtkSmartPointer.h" // for the returned objects
 
+#include <vector>
+
 class vtkActor;
 class vtkImageData;
 class vtkPolyData;
@@ -25,6 +27,10 @@ vtkSmartPointer<vtkSLIMRayCaster> NewReferenceCaster(vtkPolyData* tree,
 
 /// The RGB back buffer of `win`'s last frame (no new render).
 vtkSmartPointer<vtkImageData> GrabFrame(vtkRenderWindow* win);
+
+/// Distances of `points` (x, y, z triples) to the surface of `mesh` (closest point on its
+/// cells, vtkStaticCellLocator, threaded), sorted.
+std::vector<double> DistancesToMesh(vtkPolyData* mesh, const std::vector<float>& points);
 }
 
 #endif
