@@ -58,25 +58,8 @@ def write_png(path, rgb):
     w.Write()
 
 
-def run(cmd, log, env=None, timeout=300, tries=5, server_log=None):
-    """Run cmd, its output in log (and a server's in server_log). An X connection lost at
-    start (seen on this shared machine now and then, on a private Xvfb too) is the
-    display's failure, not the plugin's: tried again, at most `tries` times in all."""
-    for attempt in range(tries):
-        try:
-            return run_once(cmd, log, env, timeout)
-        except Failure:
-            lost = False
-            for path in [log] + ([server_log] if server_log else []):
-                if os.path.exists(path):
-                    with open(path) as f:
-                        lost = lost or "bad X server connection" in f.read()
-            if not lost or attempt + 1 == tries:
-                raise
-            print("X connection lost, run again: %s" % log)
-
-
-def run_once(cmd, log, env, timeout):
+def run(cmd, log, env=None, timeout=300):
+    """Run cmd, its output in log; Failure (with the log's tail) when it fails."""
     with open(log, "w") as f:
         # A session of its own, so that a run past its time is stopped whole (mpiexec, the
         # ranks, Xvfb), not only the namespace's first process.
@@ -186,7 +169,7 @@ def test_pvserver(a):
     server_log = os.path.join(a.out, "pvserver.log")
     cmd = [ENV] + XVFB + [os.path.join(HERE, "run_pvserver.sh"), a.ranks, str(free_port()),
                           server_log]
-    run(cmd + render_args(a, image), image + ".log", env, server_log=server_log)
+    run(cmd + render_args(a, image), image + ".log", env)
     rows = rank_stats(stats, int(a.ranks))
     print("pvserver on %s ranks: nodes drawn per rank %s"
           % (a.ranks, [row["drawn_nodes"] for row in rows]))
