@@ -4,12 +4,17 @@
  * @class   vtkSLIMTreePartition
  * @brief   Splits a SLIM tree into spatial pieces with ghost nodes, for distributed rendering.
  *
- * Compute() cuts the tree into subtrees ("units") of at most 1/(16 N) of its leaves each
- * (a node with more leaves is replaced by its children), then bisects space recursively
- * (a k-d split along the longest extent of the units' leaf centroids, at the plane between
- * two units that best divides the leaf count in the ratio of the pieces on either side),
- * so that each of the N pieces gets a box of space and the units whose leaf centroid lies
- * in it, balanced by leaf count. The boxes tile space (the outer ones reach to infinity).
+ * Compute() gives each leaf a weight (BalanceMode: 1 per leaf; its support's area R^2; or
+ * the fragments vtkSLIMMapper's billboards of it cover under a perspective camera at
+ * ViewPoint: the projected areas r^2 / (d^2 - r^2) of its support sphere (pass 1, r = R) and
+ * of its blend sphere (pass 2, r = GhostRadiusFactor R), each left out where the mapper
+ * culls it as facing away, for an oriented tree), cuts the tree into subtrees ("units")
+ * of at most 1/(16 N) of its leaves and of its weight each (a node with more is replaced by
+ * its children), then bisects space recursively (a k-d split along the longest extent of the
+ * units' leaf centroids, at the plane between two units that best divides the weight in the
+ * ratio of the pieces on either side), so that each of the N pieces gets a box of space and
+ * the units whose leaf centroid lies in it, balanced by weight. The boxes tile space (the
+ * outer ones reach to infinity).
  *
  * ExtractPiece() returns a valid tree for one piece: its own units' nodes, plus, as ghosts,
  * every leaf of another piece whose blend sphere (GhostRadiusFactor x its support radius)
@@ -27,6 +32,7 @@
  * node above the units, kept only to connect the tree), `SLIMOriginalId` (vtkIdType, the node
  * in the whole tree), every other point array of the input, and field arrays
  * `SLIMRegionBounds` (6 doubles: the box, +-VTK_DOUBLE_MAX for the open sides),
+ * `SLIMRegionFrame` (9 doubles: the rows of the frame the box is in, see GetRegionFrame()),
  * `SLIMRegionMargin` (double: the margin), `SLIMPiece`
  * and `SLIMNumberOfPieces` (int) and `SLIMGhostRadiusFactor` (double).
  *
@@ -44,6 +50,7 @@
 #include <vector> // for ivars
 
 class vtkPolyData;
+struct vtkSLIMNode;
 
 class VTKSLIMCORE_EXPORT vtkSLIMTreePartition : public vtkObject
 {
@@ -64,6 +71,7 @@ public:
   static const char* OriginalIdArrayName() { return "SLIMOriginalId"; }
   static const char* RegionBoundsArrayName() { return "SLIMRegionBounds"; }
   static const char* RegionMarginArrayName() { return "SLIMRegionMargin"; }
+  static const char* RegionFrameArrayName() { return "SLIMRegionFrame"; }
   static const char* PieceArrayName() { return "SLIMPiece"; }
   static const char* NumberOfPiecesArrayName() { return "SLIMNumberOfPieces"; }
   static const char* GhostRadiusFactorArrayName() { return "SLIMGhostRadiusFactor"; }
@@ -72,6 +80,29 @@ public:
   /** Number of pieces (default 1). */
   vtkSetClampMacro(NumberOfPieces, int, 1, 65536);
   vtkGetMacro(NumberOfPieces, int);
+  ///@}
+
+  /** How Compute() weighs the leaves it balances (see the class comment). */
+  enum BalanceModes
+  {
+    BALANCE_LEAVES = 0,
+    BALANCE_SUPPORT_AREA = 1,
+    BALANCE_VIEW_FOOTPRINT = 2
+  };
+
+  ///@{
+  /** The weight of a leaf (BalanceModes, default BALANCE_LEAVES). */
+  vtkSetClampMacro(BalanceMode, int, BALANCE_LEAVES, BALANCE_VIEW_FOOTPRINT);
+  vtkGetMacro(BalanceMode, int);
+  ///@}
+
+  ///@{
+  /**
+   * The camera position BALANCE_VIEW_FOOTPRINT weighs the leaves from (default the origin).
+   * Leaves nearer it than a 1000th of the surface's diagonal weigh as at that distance.
+   */
+  vtkSetVector3Macro(ViewPoint, double);
+  vtkGetVector3Macro(ViewPoint, double);
   ///@}
 
   ///@{
@@ -93,11 +124,25 @@ public:
   /** The error of the last Compute(), empty when it succeeded. */
   const std::string& GetErrorMessage() const { return this->ErrorMessage; }
 
-  /** The box of a piece after Compute() (xmin, xmax, ymin, ymax, zmin, zmax). */
+  /**
+   * The box of a piece after Compute() (xmin, xmax, ymin, ymax, zmin, zmax), in the
+   * coordinates of the region frame.
+   */
   void GetRegionBounds(int piece, double bounds[6]) const;
+
+  /**
+   * The frame the boxes are in after Compute(): three orthonormal rows (u, v, w); a point p
+   * has box coordinates (u.p, v.p, w.p). The identity but for BALANCE_VIEW_FOOTPRINT, which
+   * also tries the frame whose w is the view direction (planes splitting the screen) and
+   * keeps the better balanced.
+   */
+  void GetRegionFrame(double frame[9]) const;
 
   /** Leaves a piece owns after Compute(). */
   vtkIdType GetNumberOfOwnedLeaves(int piece) const;
+
+  /** The weight (BalanceMode) of the leaves a piece owns after Compute(). */
+  double GetOwnedWeight(int piece) const;
 
   /** The piece that owns a node, -1 for a node above the units (after Compute()). */
   int GetOwner(vtkIdType node) const;
@@ -114,17 +159,24 @@ protected:
 
   int NumberOfPieces = 1;
   double GhostRadiusFactor = 1.5;
+  int BalanceMode = BALANCE_LEAVES;
+  double ViewPoint[3] = { 0.0, 0.0, 0.0 };
 
 private:
   vtkSLIMTreePartition(const vtkSLIMTreePartition&) = delete;
   void operator=(const vtkSLIMTreePartition&) = delete;
 
+  double LeafWeight(const vtkSLIMNode& node, bool oriented) const; // BalanceMode's
+
   std::string ErrorMessage;
   std::vector<int> Owner;                   // per node: owning piece, -1 above the units
   std::vector<std::array<double, 6>> Boxes; // per piece
   std::vector<vtkIdType> OwnedLeaves;       // per piece
+  std::vector<double> OwnedWeight;          // per piece
   vtkIdType NumberOfNodes = 0;
-  double Margin = 0.0; // the ghost test's and the clip's growth of the boxes
+  double Margin = 0.0;   // the ghost test's and the clip's growth of the boxes
+  double NearView = 0.0; // BALANCE_VIEW_FOOTPRINT's least distance
+  std::array<double, 9> Frame = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }; // rows: the boxes' axes
 };
 
 #endif

@@ -32,6 +32,9 @@ def main():
     p.add_argument("--color-by", default="", help="point array to colour by (e.g. SLIMGhost)")
     p.add_argument("--measure", action="store_true", help="measure the mapper's passes")
     p.add_argument("--frames", type=int, default=1)
+    p.add_argument("--balance", choices=["leaves", "area", "view"], default="view",
+                   help="what the partition balances besides leaves: nothing, support area, "
+                   "or the projected area from the camera (re-partitions once it is set)")
     a = p.parse_args()
     w, h = (int(v) for v in a.size.split("x"))
 
@@ -43,7 +46,8 @@ def main():
     LoadPlugin(a.plugin, remote=False, ns=globals())
     if servermanager.ActiveConnection.IsRemote():
         LoadPlugin(a.plugin, remote=True, ns=globals())
-    reader = SLIMTreeReader(FileName=a.input)  # noqa: F821 (defined by LoadPlugin)
+    reader = SLIMTreeReader(FileName=a.input,  # noqa: F821 (defined by LoadPlugin)
+                            BalanceMode=0 if a.balance == "leaves" else 1)
     reader.UpdatePipeline()
     if reader.GetDataInformation().GetNumberOfPoints() == 0:
         raise RuntimeError("%s: no nodes read" % a.input)
@@ -79,6 +83,11 @@ def main():
     camera.Azimuth(a.azimuth)
     camera.Elevation(a.elevation)
     camera.Zoom(a.zoom)
+    if a.balance == "view":
+        # Partition for this camera: each rank's share of the projected support area (the
+        # fragments it shades) and of the leaves balanced; the reader runs again.
+        reader.BalanceMode = 2
+        reader.BalanceViewPoint = list(camera.GetPosition())
     Render(view)
     if a.frames > 1:
         start = time.perf_counter()

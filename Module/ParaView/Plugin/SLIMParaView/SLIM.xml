@@ -32,6 +32,19 @@
         <DoubleRangeDomain name="range" min="1" max="10" />
         <Documentation>Ghost reach in support radii; at least the representation's SLIMBlendRadiusFactor.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="BalanceMode" command="SetBalanceMode"
+        number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Leaves" />
+          <Entry value="1" text="Support Area" />
+          <Entry value="2" text="View Footprint" />
+        </EnumerationDomain>
+        <Documentation>What the partition balances besides the leaf count: nothing, the leaves' support area, or their projected area seen from BalanceViewPoint (set it to the camera position: the fragments each rank shades).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="BalanceViewPoint" command="SetBalanceViewPoint"
+        number_of_elements="3" default_values="0 0 0">
+        <Documentation>The camera position the View Footprint balance weighs the leaves from; setting it re-partitions.</Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <ReaderFactory extensions="slim2t slim2 vtp" file_description="SLIM tree" />
       </Hints>

@@ -47,6 +47,9 @@ uniform sampler2D slimClipDepth;
 uniform mat4 slimNDCToWorld;
 uniform vec3 slimBoxMin;
 uniform vec3 slimBoxMax;
+uniform vec3 slimFrameU; // the rows of the frame the box is in
+uniform vec3 slimFrameV;
+uniform vec3 slimFrameW;
 uniform vec2 slimViewportOrigin;
 uniform vec2 slimViewportSize;
 //VTK::Output::Dec
@@ -61,7 +64,8 @@ void main()
   }
   vec2 ndc = texCoord * 2.0 - 1.0;
   vec4 world = slimNDCToWorld * vec4(ndc, 2.0 * depth - 1.0, 1.0);
-  vec3 p = world.xyz / world.w;
+  vec3 w = world.xyz / world.w;
+  vec3 p = vec3(dot(slimFrameU, w), dot(slimFrameV, w), dot(slimFrameW, w));
   if (any(lessThan(p, slimBoxMin)) || any(greaterThan(p, slimBoxMax)))
   {
     discard;
@@ -76,11 +80,13 @@ struct Leaf
   vtkSmartPointer<vtkSLIMMapper> Mapper;
   vtkPolyData* Data = nullptr;
   bool Clip = false;
-  double Box[6] = { 0, 0, 0, 0, 0, 0 }; // grown by the margin
+  double Box[6] = { 0, 0, 0, 0, 0, 0 };            // grown by the margin
+  double Frame[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }; // the box's axes (rows)
 };
 
-// The region of a partitioned piece, grown by its margin; false for a whole tree.
-bool RegionOf(vtkPolyData* tree, double box[6])
+// The region of a partitioned piece, grown by its margin, and the frame its box is in (the
+// identity for a piece without one); false for a whole tree.
+bool RegionOf(vtkPolyData* tree, double box[6], double frame[9])
 {
   vtkFieldData* fd = tree->GetFieldData();
   vtkDataArray* bounds = fd->GetArray(vtkSLIMTreePartition::RegionBoundsArrayName());
@@ -89,6 +95,11 @@ bool RegionOf(vtkPolyData* tree, double box[6])
   if (!bounds || bounds->GetNumberOfValues() != 6 || !pieces || pieces->GetComponent(0, 0) < 2)
   {
     return false;
+  }
+  vtkDataArray* axes = fd->GetArray(vtkSLIMTreePartition::RegionFrameArrayName());
+  for (int k = 0; k < 9; ++k)
+  {
+    frame[k] = axes && axes->GetNumberOfValues() == 9 ? axes->GetComponent(k, 0) : (k % 4 == 0);
   }
   const double m = margin ? margin->GetComponent(0, 0) : 0.0;
   for (int k = 0; k < 3; ++k)
@@ -248,7 +259,7 @@ int vtkSLIMCompositeMapper::SyncLeaves()
     {
       leaf.Mapper->SetInputData(tree);
     }
-    leaf.Clip = this->ClipToRegion && RegionOf(tree, leaf.Box);
+    leaf.Clip = this->ClipToRegion && RegionOf(tree, leaf.Box, leaf.Frame);
     vtkDataArray* reach =
       tree->GetFieldData()->GetArray(vtkSLIMTreePartition::GhostRadiusFactorArrayName());
     if (leaf.Clip && reach && reach->GetComponent(0, 0) < this->BlendRadiusFactor &&
@@ -400,6 +411,14 @@ void vtkSLIMCompositeMapper::Render(vtkRenderer* ren, vtkActor* act)
       static_cast<float>(leaf.Box[5]) };
     program->SetUniform3f("slimBoxMin", boxMin);
     program->SetUniform3f("slimBoxMax", boxMax);
+    const char* const rows[3] = { "slimFrameU", "slimFrameV", "slimFrameW" };
+    for (int r = 0; r < 3; ++r)
+    {
+      const float row[3] = { static_cast<float>(leaf.Frame[3 * r]),
+        static_cast<float>(leaf.Frame[3 * r + 1]),
+        static_cast<float>(leaf.Frame[3 * r + 2]) };
+      program->SetUniform3f(rows[r], row);
+    }
     const float origin[2] = { static_cast<float>(vp[0]), static_cast<float>(vp[1]) };
     const float size[2] = { static_cast<float>(std::max(vp[2], 1)),
       static_cast<float>(std::max(vp[3], 1)) };

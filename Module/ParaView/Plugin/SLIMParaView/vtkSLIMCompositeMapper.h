@@ -13,7 +13,8 @@
  * more than one piece) is clipped to its region when ClipToRegion is on (default): the SLIM
  * mapper draws into an own framebuffer (colour and a float depth), and a full-screen pass
  * copies to the bound framebuffer, with its depth, only the pixels whose surface point
- * (unprojected from the depth) lies in the region grown by `SLIMRegionMargin`. Inside its
+ * (unprojected from the depth) lies in the region grown by `SLIMRegionMargin` (a box in the
+ * frame `SLIMRegionFrame`, the world's axes by default). Inside its
  * region a piece's blend is the whole tree's (its ghosts), outside it lacks neighbours; the
  * clipped pieces tile the surface and IceT's depth compositing joins them without a seam.
  * The copy keeps the depth test, so the surface still composites with other geometry.

@@ -90,12 +90,19 @@ int vtkSLIMDistributedReader::RequestData(vtkInformation*,
   std::ostringstream key;
   key << this->FileName << '\n'
       << this->Reader->GetMTime() << ' ' << tree->GetMTime() << ' ' << pieces << ' '
-      << this->GhostRadiusFactor;
+      << this->GhostRadiusFactor << ' ' << this->BalanceMode;
+  if (this->BalanceMode == vtkSLIMTreePartition::BALANCE_VIEW_FOOTPRINT)
+  {
+    key << ' ' << this->BalanceViewPoint[0] << ' ' << this->BalanceViewPoint[1] << ' '
+        << this->BalanceViewPoint[2];
+  }
   if (key.str() != this->PartitionKey)
   {
     this->PartitionKey.clear();
     this->Partition->SetNumberOfPieces(pieces);
     this->Partition->SetGhostRadiusFactor(this->GhostRadiusFactor);
+    this->Partition->SetBalanceMode(this->BalanceMode);
+    this->Partition->SetViewPoint(this->BalanceViewPoint);
     if (!this->Partition->Compute(tree))
     {
       vtkErrorMacro(<< this->FileName << ": cannot partition into " << pieces
@@ -130,4 +137,7 @@ void vtkSLIMDistributedReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Orientation: " << this->Orientation << "\n";
   os << indent << "Distribute: " << this->Distribute << "\n";
   os << indent << "GhostRadiusFactor: " << this->GhostRadiusFactor << "\n";
+  os << indent << "BalanceMode: " << this->BalanceMode << "\n";
+  os << indent << "BalanceViewPoint: " << this->BalanceViewPoint[0] << " "
+     << this->BalanceViewPoint[1] << " " << this->BalanceViewPoint[2] << "\n";
 }

@@ -6,11 +6,15 @@
  *
  * vtkSLIMReader reads the file on every rank; on a request for piece p of N (ParaView's
  * pvserver or pvbatch on N ranks), vtkSLIMTreePartition splits the tree into N boxes of
- * space balanced by leaf count and the output is piece p: its own subtrees plus, as ghosts,
- * the leaves of other pieces whose blend spheres (GhostRadiusFactor x support radius) reach
- * into its box (see vtkSLIMTreePartition for the arrays it adds). With one piece, or
- * Distribute off (piece 0 gets the whole tree, the others an empty output), the output is the
- * tree as read. The partition is kept while the file, the piece count and the factor stay.
+ * space balanced by leaf count and by the leaves' weight (BalanceMode: by default their
+ * support area; with BALANCE_VIEW_FOOTPRINT their projected area seen from BalanceViewPoint,
+ * which a client sets to the camera position so that the fragments each rank shades are
+ * balanced too; setting it again re-partitions, ghosts included) and the output is piece p: its own
+ * subtrees plus, as ghosts, the leaves of other pieces whose blend spheres (GhostRadiusFactor x
+ * support radius) reach into its box (see vtkSLIMTreePartition for the arrays it adds). With one
+ * piece, or Distribute off (piece 0 gets the whole tree, the others an empty output), the output is
+ * the tree as read. The partition is kept while the file, the piece count, the factor and the
+ * balance stay.
  *
  * A file that cannot be read fails the request with vtkSLIMReader's one-line message.
  *
@@ -63,6 +67,17 @@ public:
   vtkGetMacro(GhostRadiusFactor, double);
   ///@}
 
+  ///@{
+  /**
+   * vtkSLIMTreePartition's BalanceMode (default BALANCE_SUPPORT_AREA) and, for
+   * BALANCE_VIEW_FOOTPRINT, the camera position it weighs the leaves from.
+   */
+  vtkSetClampMacro(BalanceMode, int, 0, 2);
+  vtkGetMacro(BalanceMode, int);
+  vtkSetVector3Macro(BalanceViewPoint, double);
+  vtkGetVector3Macro(BalanceViewPoint, double);
+  ///@}
+
   /** Nodes of the whole tree and of the last piece, and the piece's ghosts. */
   vtkGetMacro(NumberOfTreeNodes, vtkIdType);
   vtkGetMacro(NumberOfPieceNodes, vtkIdType);
@@ -82,6 +97,8 @@ protected:
   int Orientation = 0;
   bool Distribute = true;
   double GhostRadiusFactor = 1.5;
+  int BalanceMode = 1;
+  double BalanceViewPoint[3] = { 0.0, 0.0, 0.0 };
   vtkIdType NumberOfTreeNodes = 0;
   vtkIdType NumberOfPieceNodes = 0;
   vtkIdType NumberOfGhostNodes = 0;
