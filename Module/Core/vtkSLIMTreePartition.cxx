@@ -61,9 +61,12 @@ struct KeyTable
   std::vector<std::pair<double, double>> Keys; // key, weight; sorted
   std::vector<double> Prefix;                  // Prefix[k]: weight of Keys[0, k)
 
-  void Build()
+  void Build(bool sorted)
   {
-    std::sort(this->Keys.begin(), this->Keys.end());
+    if (!sorted)
+    {
+      std::sort(this->Keys.begin(), this->Keys.end());
+    }
     this->Prefix.assign(this->Keys.size() + 1, 0.0);
     for (size_t k = 0; k < this->Keys.size(); ++k)
     {
@@ -84,6 +87,9 @@ struct Splitter
 {
   std::vector<Unit> Units;
   std::vector<LeafInfo> LeafTable; // each unit's leaves, from Unit::First
+  // Per axis, every leaf's two keys (see BestSplit) sorted once, with its leaf index.
+  std::vector<std::pair<double, size_t>> Presorted[3][2];
+  std::vector<char> InRange; // per leaf, for BestSplit
   bool LeavesOnly = true;
   std::vector<int> UnitPiece;
   std::vector<Unit> Sorted;
@@ -116,19 +122,50 @@ struct Splitter
     {
       leaves += static_cast<double>(this->Units[u].Leaves);
       weight += this->Units[u].Weight;
-      if (this->LeavesOnly)
+    }
+    // A large range takes its keys, in order, from the axis' presorted keys of all leaves;
+    // a small one sorts its own.
+    const bool filter = !this->LeavesOnly && 16.0 * leaves >= this->LeafTable.size();
+    if (filter && this->Presorted[axis][0].empty())
+    {
+      for (size_t i = 0; i < this->LeafTable.size(); ++i)
       {
-        continue;
+        const LeafInfo& leaf = this->LeafTable[i];
+        this->Presorted[axis][0].emplace_back(leaf.Center[axis] - leaf.Reach, i);
+        this->Presorted[axis][1].emplace_back(-(leaf.Center[axis] + leaf.Reach), i);
       }
+      std::sort(this->Presorted[axis][0].begin(), this->Presorted[axis][0].end());
+      std::sort(this->Presorted[axis][1].begin(), this->Presorted[axis][1].end());
+    }
+    this->InRange.assign(filter ? this->LeafTable.size() : 0, 0);
+    for (size_t u = begin; u < end && !this->LeavesOnly; ++u)
+    {
       for (vtkIdType k = 0; k < this->Units[u].Leaves; ++k)
       {
-        const LeafInfo& leaf = this->LeafTable[this->Units[u].First + k];
+        const size_t i = this->Units[u].First + k;
+        const LeafInfo& leaf = this->LeafTable[i];
+        if (filter)
+        {
+          this->InRange[i] = 1;
+          continue;
+        }
         below.Keys.emplace_back(leaf.Center[axis] - leaf.Reach, leaf.Weight);
         above.Keys.emplace_back(-(leaf.Center[axis] + leaf.Reach), leaf.Weight);
       }
     }
-    below.Build();
-    above.Build();
+    for (int side = 0; filter && side < 2; ++side)
+    {
+      KeyTable& table = side == 0 ? below : above;
+      for (const auto& key : this->Presorted[axis][side])
+      {
+        if (this->InRange[key.second])
+        {
+          table.Keys.emplace_back(key.first, this->LeafTable[key.second].Weight);
+        }
+      }
+    }
+    below.Build(filter);
+    above.Build(filter);
     size_t split = begin + 1;
     miss = VTK_DOUBLE_MAX;
     double leftLeaves = 0.0;
@@ -266,9 +303,23 @@ struct Splitter
   // ghosts included (ExtractPiece's test), for the last Run().
   double Imbalance() const
   {
+    std::vector<double> drawn;
+    std::vector<double> weight;
+    this->Measure(drawn, weight);
+    auto ratio = [](const std::vector<double>& v)
+    {
+      const auto range = std::minmax_element(v.begin(), v.end());
+      return *range.first > 0.0 ? *range.second / *range.first : VTK_DOUBLE_MAX;
+    };
+    return std::max(ratio(drawn), ratio(weight));
+  }
+
+  // The leaves and the weight each piece of the last Run() holds, its ghosts included.
+  void Measure(std::vector<double>& drawn, std::vector<double>& weight) const
+  {
     const size_t pieces = this->Boxes.size();
-    std::vector<double> drawn(pieces, 0.0);
-    std::vector<double> weight(pieces, 0.0);
+    drawn.assign(pieces, 0.0);
+    weight.assign(pieces, 0.0);
     for (size_t u = 0; u < this->Sorted.size(); ++u)
     {
       const Unit& unit = this->Sorted[u];
@@ -286,12 +337,6 @@ struct Splitter
         }
       }
     }
-    auto ratio = [](const std::vector<double>& v)
-    {
-      const auto range = std::minmax_element(v.begin(), v.end());
-      return *range.first > 0.0 ? *range.second / *range.first : VTK_DOUBLE_MAX;
-    };
-    return std::max(ratio(drawn), ratio(weight));
   }
 };
 
@@ -350,6 +395,8 @@ bool vtkSLIMTreePartition::Compute(vtkPolyData* tree)
   this->Boxes.clear();
   this->OwnedLeaves.clear();
   this->OwnedWeight.clear();
+  this->HeldLeaves.clear();
+  this->HeldWeight.clear();
   this->NumberOfNodes = 0;
   this->Margin = 0.0;
   this->ErrorMessage = vtkSLIMTree::Check(tree);
@@ -426,9 +473,12 @@ bool vtkSLIMTreePartition::Compute(vtkPolyData* tree)
     return false;
   }
 
-  // Units: subtrees of at most 1/(16 N) of the leaves and of the weight, or leaves.
-  const vtkIdType largest = std::max<vtkIdType>(1, totalLeaves / (16 * pieces));
-  const double heaviest = totalWeight / (16 * pieces);
+  // Units: subtrees of at most 1/(16 N) (weighted: 1/(64 N)) of the leaves and of the weight,
+  // or leaves.
+  // Finer units for the weighted modes: two criteria to meet at once.
+  const int grain = this->BalanceMode == BALANCE_LEAVES ? 16 : 64;
+  const vtkIdType largest = std::max<vtkIdType>(1, totalLeaves / (grain * pieces));
+  const double heaviest = totalWeight / (grain * pieces);
   // The partition in a frame (rows: its axes): unit centroids and leaf centres in frame
   // coordinates, the greedy bisection and, weighted, the search over the first two choices.
   auto partitionIn = [&](const std::array<double, 9>& frame, Splitter& splitter)
@@ -464,9 +514,9 @@ bool vtkSLIMTreePartition::Compute(vtkPolyData* tree)
       }
       toFrame(centroid, u.Centroid);
       splitter.Units.push_back(u);
-      // Its leaves, for the weighted split's ghost counts.
+      // Its leaves, for the ghost counts.
       below.assign(1, i);
-      while (!splitter.LeavesOnly && !below.empty())
+      while (!below.empty())
       {
         const vtkIdType j = below.back();
         below.pop_back();
@@ -549,6 +599,11 @@ bool vtkSLIMTreePartition::Compute(vtkPolyData* tree)
     }
   }
   Splitter& splitter = *chosen;
+  {
+    std::vector<double> held;
+    splitter.Measure(held, this->HeldWeight);
+    this->HeldLeaves.assign(held.begin(), held.end());
+  }
   this->Boxes = splitter.Boxes;
   std::vector<int> owner(n, -1);
   const std::vector<int>& unitPiece = splitter.UnitPiece;
@@ -628,6 +683,20 @@ void vtkSLIMTreePartition::GetRegionBounds(int piece, double bounds[6]) const
     bounds[k] =
       (piece >= 0 && piece < static_cast<int>(this->Boxes.size())) ? this->Boxes[piece][k] : 0.0;
   }
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkSLIMTreePartition::GetNumberOfHeldLeaves(int piece) const
+{
+  return (piece >= 0 && piece < static_cast<int>(this->HeldLeaves.size())) ? this->HeldLeaves[piece]
+                                                                           : 0;
+}
+
+//------------------------------------------------------------------------------
+double vtkSLIMTreePartition::GetHeldWeight(int piece) const
+{
+  return (piece >= 0 && piece < static_cast<int>(this->HeldWeight.size())) ? this->HeldWeight[piece]
+                                                                           : 0.0;
 }
 
 //------------------------------------------------------------------------------

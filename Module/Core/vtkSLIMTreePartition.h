@@ -8,13 +8,20 @@
  * the fragments vtkSLIMMapper's billboards of it cover under a perspective camera at
  * ViewPoint: the projected areas r^2 / (d^2 - r^2) of its support sphere (pass 1, r = R) and
  * of its blend sphere (pass 2, r = GhostRadiusFactor R), each left out where the mapper
- * culls it as facing away, for an oriented tree), cuts the tree into subtrees ("units")
- * of at most 1/(16 N) of its leaves and of its weight each (a node with more is replaced by
- * its children), then bisects space recursively (a k-d split along the longest extent of the
- * units' leaf centroids, at the plane between two units that best divides the weight in the
- * ratio of the pieces on either side), so that each of the N pieces gets a box of space and
- * the units whose leaf centroid lies in it, balanced by weight. The boxes tile space (the
+ * culls it as facing away, for an oriented tree), cuts the tree into subtrees ("units") of at
+ * most 1/(16 N) of its leaves and of its weight each (1/(64 N) when weighted; a node with more
+ * is replaced by its children), then bisects space recursively, so that each of the N pieces
+ * gets a box of space and the units whose leaf centroid lies in it. The boxes tile space (the
  * outer ones reach to infinity).
+ *
+ * BALANCE_LEAVES: a k-d split along the longest extent of the units' leaf centroids, at the
+ * plane between two units that best divides the leaf count in the ratio of the pieces on
+ * either side. Weighted modes: the plane (any axis, either share of an odd count) that best
+ * balances both the leaves and the weight each side holds, its ghosts included (the larger of
+ * the two misses); the first two bisections are searched over all such choices, each whole
+ * partition measured with its ghosts, and from a view point the boxes may lie in a frame
+ * whose third axis is the view direction (GetRegionFrame()), whichever balances better: the
+ * leaves a piece draws and the fragments it shades are then balanced both.
  *
  * ExtractPiece() returns a valid tree for one piece: its own units' nodes, plus, as ghosts,
  * every leaf of another piece whose blend sphere (GhostRadiusFactor x its support radius)
@@ -144,6 +151,15 @@ public:
   /** The weight (BalanceMode) of the leaves a piece owns after Compute(). */
   double GetOwnedWeight(int piece) const;
 
+  ///@{
+  /**
+   * The leaves a piece holds after Compute(), its ghost leaves included (what it draws with
+   * the LEAVES cut), and their weight: the weighted modes balance these.
+   */
+  vtkIdType GetNumberOfHeldLeaves(int piece) const;
+  double GetHeldWeight(int piece) const;
+  ///@}
+
   /** The piece that owns a node, -1 for a node above the units (after Compute()). */
   int GetOwner(vtkIdType node) const;
 
@@ -173,6 +189,8 @@ private:
   std::vector<std::array<double, 6>> Boxes; // per piece
   std::vector<vtkIdType> OwnedLeaves;       // per piece
   std::vector<double> OwnedWeight;          // per piece
+  std::vector<vtkIdType> HeldLeaves;        // per piece, ghosts included
+  std::vector<double> HeldWeight;           // per piece, ghosts included
   vtkIdType NumberOfNodes = 0;
   double Margin = 0.0;   // the ghost test's and the clip's growth of the boxes
   double NearView = 0.0; // BALANCE_VIEW_FOOTPRINT's least distance

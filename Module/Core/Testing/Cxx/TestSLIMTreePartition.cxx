@@ -4,6 +4,8 @@
 // leaf count, each piece a valid tree, and the blend (vtkSLIMImplicitFunction, leaves, the
 // mapper's default blend radius) of a piece equal to the whole tree's at points of its box.
 // A ghost reach below the blend radius must break that equality (the check can fail).
+// The view-footprint balance: pieces balanced by leaves and by weight, boxes in an
+// orthonormal frame, the same blend equality in them.
 #include "vtkSLIMFitter.h"
 #include "vtkSLIMImplicitFunction.h"
 #include "vtkSLIMTorusSource.h"
@@ -61,11 +63,21 @@ std::vector<std::array<double, 3>> SamplePoints(vtkPolyData* tree)
 }
 
 // Points of piece boxes where the piece's blend differs from the whole tree's.
-int CountMismatches(vtkPolyData* tree, int pieces, double ghostFactor, double blendFactor)
+int CountMismatches(vtkPolyData* tree,
+  int pieces,
+  double ghostFactor,
+  double blendFactor,
+  int balance = vtkSLIMTreePartition::BALANCE_LEAVES,
+  const double eye[3] = nullptr)
 {
   vtkNew<vtkSLIMTreePartition> partition;
   partition->SetNumberOfPieces(pieces);
   partition->SetGhostRadiusFactor(ghostFactor);
+  partition->SetBalanceMode(balance);
+  if (eye)
+  {
+    partition->SetViewPoint(eye[0], eye[1], eye[2]);
+  }
   if (!Expect(partition->Compute(tree), "Compute() on the torus: " + partition->GetErrorMessage()))
   {
     return -1;
@@ -87,10 +99,17 @@ int CountMismatches(vtkPolyData* tree, int pieces, double ghostFactor, double bl
     part->SetBlendRadiusFactor(blendFactor);
     double box[6];
     partition->GetRegionBounds(p, box);
+    double frame[9];
+    partition->GetRegionFrame(frame);
     for (const auto& x : points)
     {
       double q[3] = { x[0], x[1], x[2] };
-      if (!InBox(q, box))
+      double f[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        f[k] = frame[3 * k] * q[0] + frame[3 * k + 1] * q[1] + frame[3 * k + 2] * q[2];
+      }
+      if (!InBox(f, box))
       {
         continue;
       }
@@ -158,6 +177,56 @@ int TestSLIMTreePartition(int, char*[])
     "5 pieces, ghost reach 2 > blend radius: each piece's blend is the whole tree's in its box");
   Expect(CountMismatches(tree, 3, 1.0, 1.5) > 0,
     "3 pieces, ghost reach 1 < blend radius 1.5: the blend near borders differs (control)");
+
+  // The view-footprint balance from a camera off the axes: leaves and weight balanced within
+  // 20%, an orthonormal frame, and each piece's blend the whole tree's in its box.
+  double bounds[6];
+  tree->GetBounds(bounds);
+  const double eye[3] = { 3.0 * bounds[1], 0.5 * bounds[3], 2.0 * bounds[5] };
+  for (int pieces : { 2, 3 })
+  {
+    vtkNew<vtkSLIMTreePartition> view;
+    view->SetNumberOfPieces(pieces);
+    view->SetBalanceMode(vtkSLIMTreePartition::BALANCE_VIEW_FOOTPRINT);
+    view->SetViewPoint(eye[0], eye[1], eye[2]);
+    Expect(view->Compute(tree), "Compute() with the view-footprint balance");
+    double most[2] = { 0.0, 0.0 };
+    double least[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+    vtkIdType owned = 0;
+    for (int p = 0; p < pieces; ++p)
+    {
+      const double v[2] = { static_cast<double>(view->GetNumberOfHeldLeaves(p)),
+        view->GetHeldWeight(p) };
+      owned += view->GetNumberOfOwnedLeaves(p);
+      for (int k = 0; k < 2; ++k)
+      {
+        most[k] = std::max(most[k], v[k]);
+        least[k] = std::min(least[k], v[k]);
+      }
+    }
+    std::cout << pieces << " pieces, view footprint: held leaves (ghosts included) max/min "
+              << most[0] / least[0] << ", weight max/min " << most[1] / least[1] << "\n";
+    Expect(owned == leaves, "view balance: every leaf owned once");
+    Expect(least[1] > 0.0 && most[0] <= 1.2 * least[0] && most[1] <= 1.2 * least[1],
+      std::to_string(pieces) + " pieces, view balance: leaves and weight within 20%");
+    double frame[9];
+    view->GetRegionFrame(frame);
+    double worst = 0.0;
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const double dot = frame[3 * r] * frame[3 * c] + frame[3 * r + 1] * frame[3 * c + 1] +
+          frame[3 * r + 2] * frame[3 * c + 2];
+        worst = std::max(worst, std::abs(dot - (r == c ? 1.0 : 0.0)));
+      }
+    }
+    Expect(worst < 1e-12, "the region frame is orthonormal");
+  }
+  Expect(CountMismatches(tree, 3, 1.5, 1.5, vtkSLIMTreePartition::BALANCE_VIEW_FOOTPRINT, eye) == 0,
+    "3 pieces, view balance: each piece's blend is the whole tree's in its box (frame)");
+  Expect(CountMismatches(tree, 3, 1.0, 1.5, vtkSLIMTreePartition::BALANCE_VIEW_FOOTPRINT, eye) > 0,
+    "3 pieces, view balance, ghost reach 1 < blend radius 1.5: the blend differs (control)");
 
   vtkNew<vtkSLIMTreePartition> bad;
   bad->SetNumberOfPieces(leaves + 1);
