@@ -23,6 +23,15 @@ vtkStandardNewMacro(vtkSLIMTreePartition);
 
 namespace
 {
+// A point's coordinates in a frame (rows: its axes).
+void ToFrame(const std::array<double, 9>& frame, const double p[3], double q[3])
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    q[k] = frame[3 * k] * p[0] + frame[3 * k + 1] * p[1] + frame[3 * k + 2] * p[2];
+  }
+}
+
 // Squared distance from a point to a box.
 double BoxDistance2(const double p[3], const std::array<double, 6>& box)
 {
@@ -483,13 +492,6 @@ bool vtkSLIMTreePartition::Compute(vtkPolyData* tree)
   // coordinates, the greedy bisection and, weighted, the search over the first two choices.
   auto partitionIn = [&](const std::array<double, 9>& frame, Splitter& splitter)
   {
-    auto toFrame = [&frame](const double p[3], double q[3])
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        q[k] = frame[3 * k] * p[0] + frame[3 * k + 1] * p[1] + frame[3 * k + 2] * p[2];
-      }
-    };
     splitter.LeavesOnly = this->BalanceMode == BALANCE_LEAVES;
     std::vector<vtkIdType> work(roots.rbegin(), roots.rend());
     std::vector<vtkIdType> below;
@@ -512,7 +514,7 @@ bool vtkSLIMTreePartition::Compute(vtkPolyData* tree)
       {
         centroid[k] = sums[i][k] / static_cast<double>(leaves[i]);
       }
-      toFrame(centroid, u.Centroid);
+      ToFrame(frame, centroid, u.Centroid);
       splitter.Units.push_back(u);
       // Its leaves, for the ghost counts.
       below.assign(1, i);
@@ -524,7 +526,7 @@ bool vtkSLIMTreePartition::Compute(vtkPolyData* tree)
         if (children[j].empty())
         {
           LeafInfo leaf;
-          toFrame(nodes[j].Center, leaf.Center);
+          ToFrame(frame, nodes[j].Center, leaf.Center);
           leaf.Reach = this->GhostRadiusFactor * nodes[j].Radius + 1e-3 * diagonal;
           leaf.Weight = weights[j];
           splitter.LeafTable.push_back(leaf);
@@ -749,11 +751,7 @@ vtkSmartPointer<vtkPolyData> vtkSLIMTreePartition::ExtractPiece(vtkPolyData* tre
     {
       const double reach = this->GhostRadiusFactor * nodes[i].Radius + this->Margin;
       double c[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        c[k] = this->Frame[3 * k] * nodes[i].Center[0] +
-          this->Frame[3 * k + 1] * nodes[i].Center[1] + this->Frame[3 * k + 2] * nodes[i].Center[2];
-      }
+      ToFrame(this->Frame, nodes[i].Center, c);
       if (BoxDistance2(c, box) <= reach * reach)
       {
         kind[i] = GHOST;
