@@ -18,6 +18,8 @@ set(shader_files
   glsl/vtkSLIMRefineFS.glsl
   glsl/vtkSLIMRayQuadric.glsl
   glsl/vtkSLIMRayQuadricMath.glsl
+  glsl/vtkSLIMSharp.glsl
+  glsl/vtkSLIMSharpMath.glsl
   glsl/vtkSLIMResolveDec.glsl
   glsl/vtkSLIMResolveDepthImpl.glsl
   glsl/vtkSLIMResolveModeImpl.glsl

@@ -516,7 +516,7 @@ bool vtkSLIMMapper::UsesScalarColors()
 int vtkSLIMMapper::ShaderKey()
 {
   return this->BillboardGeometry() + (this->UsesFunctionBlend() ? 4 : 0) +
-    (this->UsesScalarColors() ? 8 : 0);
+    (this->UsesScalarColors() ? 8 : 0) + (this->Internals->Nodes.HasSharpNodes() ? 16 : 0);
 }
 
 //------------------------------------------------------------------------------
@@ -569,6 +569,7 @@ void vtkSLIMMapper::GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shad
       this->BillboardGeometry(),
       this->UsesFunctionBlend(),
       this->UsesScalarColors(),
+      in.Nodes.HasSharpNodes(),
       vs,
       gs,
       fs);
@@ -904,9 +905,26 @@ bool vtkSLIMMapper::DrawNodes(vtkOpenGLHelper& bo,
   {
     bo.Program->SetUniformi("slimHitStart", hits->GetTextureUnit());
   }
+  // Sharp nodes' extra quadrics (vtkSLIMSharp.glsl), for trees that have them.
+  vtkTextureObject* sharp[2] = { nullptr, nullptr };
+  if (in.Nodes.GetSharpTextures(
+        static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow()), sharp[0], sharp[1]))
+  {
+    sharp[0]->Activate();
+    sharp[1]->Activate();
+    bo.Program->SetUniformi("slimSharpIndex", sharp[0]->GetTextureUnit());
+    bo.Program->SetUniformi("slimSharpCoefficients", sharp[1]->GetTextureUnit());
+  }
   in.NearestHitBO.IBO->Bind();
   glDrawElements(GL_POINTS, static_cast<GLsizei>(in.Drawn.GetCount()), GL_UNSIGNED_INT, nullptr);
   in.NearestHitBO.IBO->Release();
+  for (vtkTextureObject* t : sharp)
+  {
+    if (t)
+    {
+      t->Deactivate();
+    }
+  }
   return true;
 }
 

@@ -25,6 +25,9 @@ struct vtkSLIMNodeBuffers::NodeArrays
 {
   vtkSmartPointer<vtkFloatArray> Centers, Radii, CoefA, CoefB, CoefC, Levels;
   vtkSmartPointer<vtkFloatArray> Zeros; // the colouring values when not colouring
+  // Trees with sharp nodes only (vtkSLIMSharp.glsl): per node its row in SharpCoefficients
+  // or -1; per sharp node six RGBA texels (f1: A, B, (C, kind, 0); f2: A, B, (C, 0, 0)).
+  vtkSmartPointer<vtkFloatArray> SharpIndex, SharpCoefficients;
   double Shift[3] = { 0.0, 0.0, 0.0 };
   float MaxLevel = 0.0f;
 
@@ -77,7 +80,50 @@ struct vtkSLIMNodeBuffers::NodeArrays
       arrays->Levels->SetValue(i, levels ? static_cast<float>(levels->GetComponent(i, 0)) : 0.0f);
     }
     arrays->MaxLevel = static_cast<float>(arrays->Levels->GetRange(0)[1]);
+    BuildSharp(tree, *arrays);
     return arrays;
+  }
+
+  // The sharp node arrays, when the tree has sharp nodes (both arrays, checked by Build).
+  static void BuildSharp(vtkPolyData* tree, NodeArrays& arrays)
+  {
+    const vtkIdType sharp = vtkSLIMTree::GetNumberOfSharpNodes(tree);
+    vtkDataArray* kinds = tree->GetPointData()->GetArray(vtkSLIMTree::SharpKindArrayName());
+    vtkDataArray* extra = tree->GetPointData()->GetArray(vtkSLIMTree::SharpCoefficientsArrayName());
+    if (sharp == 0 || !kinds || !extra)
+    {
+      return;
+    }
+    const vtkIdType n = tree->GetNumberOfPoints();
+    arrays.SharpIndex = vtkSmartPointer<vtkFloatArray>::New();
+    arrays.SharpIndex->SetNumberOfTuples(n);
+    arrays.SharpCoefficients = vtkSmartPointer<vtkFloatArray>::New();
+    arrays.SharpCoefficients->SetNumberOfComponents(4);
+    arrays.SharpCoefficients->SetNumberOfTuples(6 * sharp);
+    float* out = arrays.SharpCoefficients->GetPointer(0);
+    vtkIdType row = 0;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const int kind = static_cast<int>(kinds->GetComponent(i, 0));
+      if (kind == 0 || row == sharp)
+      {
+        arrays.SharpIndex->SetValue(i, -1.0f);
+        continue;
+      }
+      arrays.SharpIndex->SetValue(i, static_cast<float>(row));
+      float* texels = out + 24 * row++;
+      for (int f = 0; f < 2; ++f)
+      {
+        // Function f + 1: A (4), B (4), C (2) in three texels, as coefA, coefB, coefC.
+        float* t = texels + 12 * f;
+        for (int k = 0; k < 10; ++k)
+        {
+          t[k] = static_cast<float>(extra->GetComponent(i, 10 * f + k));
+        }
+        t[10] = f == 0 ? static_cast<float>(kind) : 0.0f;
+        t[11] = 0.0f;
+      }
+    }
   }
 
   // The arrays of `tree` as it is now (its MTime): those another mapper built, while one
@@ -122,15 +168,17 @@ bool vtkSLIMNodeBuffers::Build(vtkPolyData* tree,
     error = why.str();
     return false;
   }
-  if (const vtkIdType sharp = vtkSLIMTree::GetNumberOfSharpNodes(tree))
+  const bool sharpArrays = pd->GetArray(vtkSLIMTree::SharpKindArrayName()) ||
+    pd->GetArray(vtkSLIMTree::SharpCoefficientsArrayName());
+  if (sharpArrays)
   {
-    // Sharp nodes (docs/sharp-features.md): drawing their first function only would show
-    // wrong creases without a word.
-    why << "The tree has " << sharp
-        << " sharp nodes (edge and corner functions), which the GPU mapper does not evaluate "
-           "yet: render it with the CPU reference (vtkSLIMRayCaster, slim render --reference).";
-    error = why.str();
-    return false;
+    // Sharp nodes (docs/sharp-features.md) with bad arrays would be drawn with wrong creases.
+    const std::string invalid = vtkSLIMTree::Check(tree);
+    if (!invalid.empty())
+    {
+      error = invalid;
+      return false;
+    }
   }
   if (n > (vtkIdType(1) << 24))
   {
@@ -187,6 +235,11 @@ void vtkSLIMNodeBuffers::Reset()
   this->NumberOfNodes = 0;
   this->LevelTexture = nullptr;
   this->LevelBuffer = nullptr;
+  for (int k = 0; k < 2; ++k)
+  {
+    this->SharpTextures[k] = nullptr;
+    this->SharpBuffers[k] = nullptr;
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -197,8 +250,53 @@ void vtkSLIMNodeBuffers::ReleaseGraphicsResources(vtkWindow* win)
     this->LevelTexture->ReleaseGraphicsResources(win);
     this->LevelBuffer->ReleaseGraphicsResources();
   }
+  for (int k = 0; k < 2; ++k)
+  {
+    if (this->SharpTextures[k])
+    {
+      this->SharpTextures[k]->ReleaseGraphicsResources(win);
+      this->SharpBuffers[k]->ReleaseGraphicsResources();
+    }
+    this->SharpTextures[k] = nullptr;
+    this->SharpBuffers[k] = nullptr;
+  }
   this->LevelTexture = nullptr;
   this->LevelBuffer = nullptr;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSLIMNodeBuffers::HasSharpNodes() const
+{
+  return this->Nodes && this->Nodes->SharpIndex;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSLIMNodeBuffers::GetSharpTextures(vtkOpenGLRenderWindow* win,
+  vtkTextureObject*& index,
+  vtkTextureObject*& coefficients)
+{
+  if (!this->HasSharpNodes())
+  {
+    return false;
+  }
+  vtkFloatArray* arrays[2] = { this->Nodes->SharpIndex, this->Nodes->SharpCoefficients };
+  for (int k = 0; k < 2 && !this->SharpTextures[k]; ++k)
+  {
+    const int comps = arrays[k]->GetNumberOfComponents();
+    const vtkIdType tuples = arrays[k]->GetNumberOfTuples();
+    this->SharpBuffers[k] = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    this->SharpBuffers[k]->SetType(vtkOpenGLBufferObject::TextureBuffer);
+    this->SharpBuffers[k]->Upload(arrays[k]->GetPointer(0),
+      static_cast<size_t>(comps * tuples),
+      vtkOpenGLBufferObject::TextureBuffer);
+    this->SharpTextures[k] = vtkSmartPointer<vtkTextureObject>::New();
+    this->SharpTextures[k]->SetContext(win);
+    this->SharpTextures[k]->CreateTextureBuffer(
+      static_cast<unsigned int>(tuples), comps, VTK_FLOAT, this->SharpBuffers[k]);
+  }
+  index = this->SharpTextures[0];
+  coefficients = this->SharpTextures[1];
+  return true;
 }
 
 //------------------------------------------------------------------------------

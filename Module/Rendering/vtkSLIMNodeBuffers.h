@@ -10,7 +10,10 @@
  * draws a subset through an index list. The float copies are shared by all the mappers of
  * one tree object (vtkSLIMTreeDataCache, keyed by the tree and its MTime), and with them
  * the GPU buffers (the render window's VBO cache is keyed by array). The per-node levels
- * (the LEVEL display mode) are a buffer texture, created on first use.
+ * (the LEVEL display mode) are a buffer texture, created on first use. Trees with sharp
+ * nodes (docs/sharp-features.md) have two more buffer textures, created on first use:
+ * per node its row of sharp coefficients (-1: smooth), per sharp node its two extra
+ * quadrics and kind (vtkSLIMSharp.glsl); trees without sharp nodes have neither.
  *
  * @sa vtkSLIMMapper vtkSLIMTreeDataCache
  */
@@ -61,6 +64,16 @@ public:
   /** The level texture (a buffer texture of one float per node), created on first use. */
   vtkTextureObject* GetLevelTexture(vtkOpenGLRenderWindow* win);
 
+  /** Whether the built tree has sharp nodes (the billboard shaders need SLIM_SHARP). */
+  bool HasSharpNodes() const;
+  /**
+   * The sharp nodes' buffer textures (vtkSLIMSharp.glsl's slimSharpIndex and
+   * slimSharpCoefficients), created on first use; false for trees without sharp nodes.
+   */
+  bool GetSharpTextures(vtkOpenGLRenderWindow* win,
+    vtkTextureObject*& index,
+    vtkTextureObject*& coefficients);
+
   /**
    * Of the nodes `ids`: the box of their spheres and of their centres (shifted
    * coordinates), and their largest radius.
@@ -85,6 +98,8 @@ private:
   vtkSmartPointer<vtkFloatArray> NodeScalars;
   vtkSmartPointer<vtkOpenGLBufferObject> LevelBuffer;
   vtkSmartPointer<vtkTextureObject> LevelTexture;
+  vtkSmartPointer<vtkOpenGLBufferObject> SharpBuffers[2];
+  vtkSmartPointer<vtkTextureObject> SharpTextures[2];
   vtkIdType NumberOfNodes = 0;
 };
 

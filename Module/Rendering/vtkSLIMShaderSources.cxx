@@ -21,6 +21,8 @@
 #include "vtkSLIMResolveNormalImpl.h"
 #include "vtkSLIMResolvePositionImpl.h"
 #include "vtkSLIMResolveVS.h"
+#include "vtkSLIMSharp.h"
+#include "vtkSLIMSharpMath.h"
 
 #include <utility>
 
@@ -34,6 +36,8 @@ std::string vtkSLIMShaderSources::Expand(std::string source)
     { "//SLIM::MathMacros::Dec", vtkSLIMMathMacros },
     { "//SLIM::RayQuadric::Dec", vtkSLIMRayQuadric },
     { "//SLIM::RayQuadricMath::Dec", vtkSLIMRayQuadricMath },
+    { "//SLIM::Sharp::Dec", vtkSLIMSharp },
+    { "//SLIM::SharpMath::Dec", vtkSLIMSharpMath },
   };
   // Files include one another at most a few levels deep.
   for (int depth = 0, expanded = 1; expanded && depth < 8; ++depth)
@@ -53,19 +57,24 @@ void vtkSLIMShaderSources::Billboard(bool blend,
   int geometry,
   bool functionBlend,
   bool scalarColors,
+  bool sharp,
   std::string& vertex,
   std::string& geometryShader,
   std::string& fragment)
 {
   const std::string defines = "//VTK::System::Dec\n#define SLIM_GEOMETRY " +
     std::to_string(geometry) + "\n#define SLIM_BLEND_FUNCTIONS " + (functionBlend ? "1" : "0") +
-    "\n#define SLIM_SCALAR_COLORS " + (scalarColors ? "1" : "0");
+    "\n#define SLIM_SCALAR_COLORS " + (scalarColors ? "1" : "0") + "\n#define SLIM_SHARP " +
+    (sharp ? "1" : "0");
   fragment = blend ? vtkSLIMBlendFS : vtkSLIMNearestHitFS;
   vtkShaderProgram::Substitute(fragment, "//VTK::System::Dec", defines);
   fragment = Expand(fragment);
   // Point sprites come from the vertex shader alone; large nodes from the quad geometry
   // shader. Both vertex shaders decide which nodes are point sprites.
   vertex = vtkSLIMBillboardVS;
+  vtkShaderProgram::Substitute(vertex,
+    "//VTK::System::Dec",
+    std::string("//VTK::System::Dec\n#define SLIM_SHARP ") + (sharp ? "1" : "0"));
   geometryShader.clear();
   if (quads)
   {

@@ -31,14 +31,16 @@ public:
   /**
    * The program of a billboard pass: pass 1 (nearest hit) or 2 (`blend`), drawn as point
    * sprites or as quads (`quads`: vertex and geometry shader). `geometry`: 0 the quadrics,
-   * 1 the support spheres, 2 the billboards; the blend kind and the scalar colours are
-   * compiled in too (SIMD rasterizers run every side of a branch).
+   * 1 the support spheres, 2 the billboards; the blend kind, the scalar colours and
+   * `sharp` (the tree has sharp nodes: vtkSLIMSharp.glsl) are compiled in too (SIMD
+   * rasterizers run every side of a branch).
    */
   static void Billboard(bool blend,
     bool quads,
     int geometry,
     bool functionBlend,
     bool scalarColors,
+    bool sharp,
     std::string& vertex,
     std::string& geometryShader,
     std::string& fragment);

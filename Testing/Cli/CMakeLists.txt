@@ -547,14 +547,16 @@ if (EXISTS "${slim_fandisk}")
     PASS_REGULAR_EXPRESSION "leaves: +[0-9]+ \\([0-9]+ linear, [1-9][0-9]* sharp\\)\n.*written: [^\n]*\nabove tolerance: [0-9]+ points [^\n]*, the worst at \\([^\n]*\\), under [0-9]+ leaves")
   add_test(NAME SLIM::Cli-ConvertSharpToSlim2tRefused
     COMMAND "$<TARGET_FILE:slim>" convert "${fit_out}/fandisk-sharp.vtp" "${fit_out}/never-sharp.slim2t")
-  add_test(NAME SLIM::Cli-RenderSharpRefused
-    COMMAND "$<TARGET_FILE:slim>" render --size 32x32 "${fit_out}/fandisk-sharp.vtp" -o "${fit_out}/never-sharp.png")
+  # The GPU mapper draws sharp nodes (docs/sharp-features.md).
+  add_test(NAME SLIM::Cli-RenderSharp
+    COMMAND "$<TARGET_FILE:slim>" render --size 32x32 "${fit_out}/fandisk-sharp.vtp" -o "${fit_out}/fandisk-sharp.png")
   set_tests_properties(SLIM::Cli-ConvertSharpToSlim2tRefused PROPERTIES LABELS "cli"
     FIXTURES_REQUIRED slim_fit_sharp
     PASS_REGULAR_EXPRESSION "slim: [^\n]*never-sharp.slim2t: the tree has [0-9]+ sharp nodes [^\n]*write .vtp instead; nothing written")
-  set_tests_properties(SLIM::Cli-RenderSharpRefused PROPERTIES LABELS "cli;egl"
+  set_tests_properties(SLIM::Cli-RenderSharp PROPERTIES LABELS "cli;egl"
     FIXTURES_REQUIRED slim_fit_sharp ENVIRONMENT "SLIM_GL_BACKEND=egl;DISPLAY="
-    PASS_REGULAR_EXPRESSION "slim: The tree has [0-9]+ sharp nodes [^\n]*GPU mapper does not evaluate yet: render it with the CPU reference")
+    PASS_REGULAR_EXPRESSION "wrote [^\n]*fandisk-sharp.png \\(32x32, vtkSLIMMapper, [0-9]+ nodes"
+    FAIL_REGULAR_EXPRESSION "ERR|rror")
 endif ()
 # `slim polygonize`.
 include("${CMAKE_CURRENT_SOURCE_DIR}/SlimPolygonizeTests.cmake")

@@ -58,6 +58,11 @@ void AddCommonOptions(CLI::App* cmd, BenchOptions& opt)
   cmd->add_option("--tolerance", opt.Tolerance, "Fit tolerance of point and mesh models")
     ->check(slim::Tolerance())
     ->capture_default_str();
+  cmd->add_flag_function(
+    "--sharp,!--no-sharp",
+    [&opt](std::int64_t n) { opt.Sharp = n > 0 ? 1 : 0; },
+    "Fit point and mesh models with sharp nodes (edge and corner functions) or without "
+    "(default: vtkSLIMFitter's)");
   cmd->add_option("--generated-points", opt.GeneratedPoints, "Points of the generated torus")
     ->check(slim::IntegerRange(100, 100000000))
     ->capture_default_str();

@@ -70,6 +70,7 @@ struct BenchOptions
   double DenseTolerance = 1e-5;
   double DenseDetail = 0.02;
   std::string SaveTrees; // folder for each model's tree (.vtp), empty: none
+  int Sharp = -1;        // fits: vtkSLIMFitter::SharpFeatures 1 on, 0 off, -1 its default
 };
 
 /// A subcommand once its options are parsed: runs it at the --size given, returns the exit

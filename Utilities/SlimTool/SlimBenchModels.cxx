@@ -153,10 +153,14 @@ std::string DataDirectory(const BenchOptions& opt)
   return "../shared/data";
 }
 
-bool LoadTreeOrFit(const std::string& path, double tolerance, Model& model, std::string& why)
+bool LoadTreeOrFit(const std::string& path,
+  double tolerance,
+  int sharp,
+  Model& model,
+  std::string& why)
 {
   slim::LoadedSurface surface;
-  if (!slim::LoadTreeOrFit(path, tolerance, surface, why))
+  if (!slim::LoadTreeOrFit(path, tolerance, surface, why, sharp))
   {
     return false;
   }
@@ -234,7 +238,7 @@ bool LoadModelTree(const BenchOptions& opt,
         why = path + " is not there";
         return false;
       }
-      if (!LoadTreeOrFit(path, opt.Tolerance, model, why))
+      if (!LoadTreeOrFit(path, opt.Tolerance, opt.Sharp, model, why))
       {
         return false;
       }
@@ -275,7 +279,7 @@ bool LoadModelTree(const BenchOptions& opt,
     return false;
   }
   model.Name = vtksys::SystemTools::GetFilenameWithoutLastExtension(name);
-  if (!LoadTreeOrFit(name, opt.Tolerance, model, why))
+  if (!LoadTreeOrFit(name, opt.Tolerance, opt.Sharp, model, why))
   {
     return false;
   }

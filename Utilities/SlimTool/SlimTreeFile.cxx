@@ -72,7 +72,8 @@ bool slim::WriteTree(vtkPolyData* tree, const std::string& path, int format, std
 bool slim::LoadTreeOrFit(const std::string& path,
   double tolerance,
   LoadedSurface& out,
-  std::string& why)
+  std::string& why,
+  int sharp)
 {
   out = LoadedSurface();
   const int format = vtkSLIMReader::GetFormatFromFileName(path.c_str());
@@ -116,6 +117,10 @@ bool slim::LoadTreeOrFit(const std::string& path,
   messages->Watch(fitter);
   fitter->SetInputData(cloud);
   fitter->SetTolerance(tolerance);
+  if (sharp >= 0)
+  {
+    fitter->SetSharpFeatures(sharp != 0);
+  }
   fitter->ComputeBlendedErrorOff();
   const auto start = std::chrono::steady_clock::now();
   fitter->Update();

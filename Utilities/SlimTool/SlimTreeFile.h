@@ -36,8 +36,12 @@ struct LoadedSurface
 
 /// The SLIM tree in `path` (.slim2t, .slim2, a .vtp tree), or the tree vtkSLIMFitter fits at
 /// `tolerance` to the mesh or point cloud it holds (vtkSLIMPointCloudReader); false with
-/// the reason in `why`.
-bool LoadTreeOrFit(const std::string& path, double tolerance, LoadedSurface& out, std::string& why);
+/// the reason in `why`. `sharp`: vtkSLIMFitter::SharpFeatures (1 on, 0 off, -1 its default).
+bool LoadTreeOrFit(const std::string& path,
+  double tolerance,
+  LoadedSurface& out,
+  std::string& why,
+  int sharp = -1);
 
 /// Writes `tree` to `path` in `format` (vtkSLIMWriter::FORMAT_*); false with the reason.
 bool WriteTree(vtkPolyData* tree, const std::string& path, int format, std::string& why);

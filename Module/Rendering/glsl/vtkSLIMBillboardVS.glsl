@@ -28,6 +28,9 @@ in float scalarMC; // the node's colouring value (vtkSLIMMapper, ScalarVisibilit
 //SLIM::BillboardBound::Dec
 
 uniform float slimMaxPointSize;
+#if SLIM_SHARP
+uniform samplerBuffer slimSharpIndex; // per node: -1 smooth, else sharp (vtkSLIMSharp)
+#endif
 
 #ifdef SLIM_BILLBOARD_QUADS
 out vec4 centerMCVSOutput; // xyz centre, w radius
@@ -56,8 +59,14 @@ void main()
   vec2 hi;
   float depthNDC;
   float side;
-  bool visible = !slimFacesAway(center, coefA, coefB, coefC) &&
-    slimBillboardBound(center, lo, hi, depthNDC, side);
+#if SLIM_SHARP
+  // The back-facing bound holds for the node's quadric only, not for a sharp node.
+  bool away = texelFetch(slimSharpIndex, gl_VertexID).x < 0.0 &&
+    slimFacesAway(center, coefA, coefB, coefC);
+#else
+  bool away = slimFacesAway(center, coefA, coefB, coefC);
+#endif
+  bool visible = !away && slimBillboardBound(center, lo, hi, depthNDC, side);
 #ifdef SLIM_BILLBOARD_QUADS
   quadVSOutput = (visible && side > slimMaxPointSize) ? 1.0 : 0.0;
   centerMCVSOutput = center;

@@ -60,7 +60,9 @@ void main()
   float w = slimWeight(length(P), slimBlendFactor * R);
   w = slimWeightExponent == 2 ? w * w : w;
 #if SLIM_BLEND_FUNCTIONS
-  // The node's ray polynomial f(P + s D) = qa s^2 + qb s + qc and its gradient at P.
+  // The node's ray polynomial f(P + s D) = qa s^2 + qb s + qc and its gradient at P (a
+  // sharp node's: those of its quadric active at P).
+  slimNodeActiveQuadric(nodeGSOutput.x, P, A, B, C);
   vec3 g = vec3(B.z, B.w, C.x);
   vec3 gradientP = 2.0 * slimQuadraticTimes(P, A, B) + g;
   float qa = dot(D, slimQuadraticTimes(D, A, B));
@@ -75,8 +77,8 @@ void main()
 #else
   float s;
   vec3 gradient;
-  bool root = slimRootNear(
-    P, D, slimProximity * R * inversesqrt(dot(D, D)), slimOriented != 0, A, B, C, s, gradient);
+  bool root = slimNodeRootNear(nodeGSOutput.x, P, D, slimProximity * R * inversesqrt(dot(D, D)),
+    slimOriented != 0, A, B, C, s, gradient);
   bool contributes = nearest.y > 0.0 && w > 0.0 && root;
   vec4 sums = vec4(w * gradient, w);
   vec4 polynomial = w * vec4(s, SLIM_SCALAR_COLORS != 0 ? nodeGSOutput.y : 0.0, 0.0, 0.0);

@@ -63,8 +63,8 @@ void main()
   float tStart = 0.0;
 #endif
   float t;
-  bool hit =
-    slimFirstHit(O + tStart * D - centerMCGSOutput.xyz, D, R, slimOriented != 0, A, B, C, t);
+  bool hit = slimNodeFirstHit(nodeGSOutput.x, O + tStart * D - centerMCGSOutput.xyz, D, R,
+    slimOriented != 0, A, B, C, t);
   t += tStart;
   vec4 clip = MCDCMatrix * vec4(O + t * D, 1.0);
   float z = clip.z / clip.w;

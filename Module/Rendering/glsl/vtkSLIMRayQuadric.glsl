@@ -1,6 +1,7 @@
 // vtkSLIMRayQuadric: shared by the nearest-hit and blend fragment shaders (inserted at
 // their SLIM::RayQuadric::Dec tag): the pixel's eye ray, the displayed quadric, and the
-// ray-quadric roots of vtkSLIMRayQuadricMath (the same code the CPU tests run).
+// ray-quadric roots of vtkSLIMRayQuadricMath (the same code the CPU tests run), and sharp
+// nodes through vtkSLIMSharp (slimNode*: today's code for trees without sharp nodes).
 //
 // The eye ray of a pixel is O + t D in the tree's (shifted) model coordinates; O and D
 // are affine in the pixel position for perspective and parallel cameras, so the mapper
@@ -19,6 +20,7 @@ uniform mat3 slimRayDirection;
 uniform int slimOriented;
 
 //SLIM::RayQuadricMath::Dec
+//SLIM::Sharp::Dec
 
 // The quadric a fragment shader intersects: the node's own (coefficients A, B, C) or, in
 // the support-sphere display mode (SLIM_GEOMETRY 1), the sphere just inside its support R,

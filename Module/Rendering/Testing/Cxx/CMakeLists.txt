@@ -30,5 +30,6 @@ slim_add_tests_cxx(vtkSLIMRenderingMathCxxTests math_tests
   NO_DATA NO_VALID NO_OUTPUT
   TestSLIMFrameGeometry.cxx
   TestSLIMMapperSettings.cxx
-  TestSLIMShaderMath.cxx)
+  TestSLIMShaderMath.cxx
+  TestSLIMSharpShaderMath.cxx)
 slim_test_cxx_executable(vtkSLIMRenderingMathCxxTests math_tests)

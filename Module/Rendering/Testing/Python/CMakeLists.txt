@@ -7,3 +7,6 @@ slim_add_python_test(SLIM::RenderingPython TestSLIMMapperReference
 slim_add_python_test(SLIM::RenderingPython TestSLIMMapperSurfaceQuality
   SCRIPT TestSLIMMapperSurfaceQuality.py
   RENDERING)
+slim_add_python_test(SLIM::RenderingPython TestSLIMMapperSharp
+  SCRIPT TestSLIMMapperSharp.py
+  RENDERING)
