@@ -248,8 +248,9 @@ public:
    * Fit sharp edges, corners and thin walls with min/max combinations of two or three
    * functions (step 5b of the class description), with DegreePolicy ADAPTIVE only (the
    * forced policies keep every node one plane or one quadric). Default off: the GPU
-   * mapper does not evaluate sharp nodes yet (docs/sharp-features.md); the CPU reference
-   * (vtkSLIMRayCaster), vtkSLIMImplicitFunction and the .vtp format do.
+   * mapper, the CPU reference (vtkSLIMRayCaster), vtkSLIMImplicitFunction and the .vtp
+   * format evaluate and hold sharp nodes, the authors' formats do not, and the default
+   * change is pending (docs/sharp-features.md).
    */
   vtkSetMacro(SharpFeatures, bool);
   vtkGetMacro(SharpFeatures, bool);

@@ -291,8 +291,8 @@ slim::Command slim::AddFitCommand(CLI::App& app)
   sub->add_flag("--sharp",
     opt->Sharp,
     "Sharp nodes: edge and corner functions (min/max of 2 or 3 functions) at creases and "
-    "thin walls; rendered by the CPU reference and the implicit function, written to .vtp "
-    "only (docs/sharp-features.md)");
+    "thin walls; rendered by the GPU mapper, the CPU reference and the implicit function, "
+    "written to .vtp only (docs/sharp-features.md)");
   sub
     ->add_option("--sharp-angle",
       opt->SharpAngle,
