@@ -120,6 +120,12 @@ bool IntegerValue(vtkDataArray* a,
 } // namespace
 
 //------------------------------------------------------------------------------
+std::string vtkSLIMTree::CheckSharp(vtkPolyData* tree)
+{
+  return tree ? CheckSharpArrays(tree, tree->GetNumberOfPoints()) : "no tree (null vtkPolyData)";
+}
+
+//------------------------------------------------------------------------------
 std::string vtkSLIMTree::Check(vtkPolyData* tree)
 {
   if (!tree)

@@ -83,6 +83,11 @@ public:
    */
   static std::string Check(vtkPolyData* tree);
   static bool IsValid(vtkPolyData* tree) { return Check(tree).empty(); }
+  /**
+   * The part of Check() about the optional sharp arrays alone (both or neither, sizes,
+   * valid kinds, finite coefficients), for readers of a tree that need only them.
+   */
+  static std::string CheckSharp(vtkPolyData* tree);
 
   ///@{
   /** Counts over a valid tree (0 for nullptr). */

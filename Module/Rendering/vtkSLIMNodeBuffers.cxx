@@ -168,17 +168,12 @@ bool vtkSLIMNodeBuffers::Build(vtkPolyData* tree,
     error = why.str();
     return false;
   }
-  const bool sharpArrays = pd->GetArray(vtkSLIMTree::SharpKindArrayName()) ||
-    pd->GetArray(vtkSLIMTree::SharpCoefficientsArrayName());
-  if (sharpArrays)
+  // Sharp nodes (docs/sharp-features.md) with bad arrays would be drawn with wrong creases.
+  const std::string sharpProblem = vtkSLIMTree::CheckSharp(tree);
+  if (!sharpProblem.empty())
   {
-    // Sharp nodes (docs/sharp-features.md) with bad arrays would be drawn with wrong creases.
-    const std::string invalid = vtkSLIMTree::Check(tree);
-    if (!invalid.empty())
-    {
-      error = invalid;
-      return false;
-    }
+    error = "The tree's sharp node arrays are not valid: " + sharpProblem + ".";
+    return false;
   }
   if (n > (vtkIdType(1) << 24))
   {

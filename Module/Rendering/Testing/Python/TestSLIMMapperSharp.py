@@ -6,7 +6,8 @@ For every blend (hits, functions, refined) the mapper is compared with the CPU r
 vtkSLIMRayCaster on the same camera (depth within 0.2% of the diagonal, normals within 3
 degrees, coverage) and with the truth: the distance of every rendered point (Position) to
 the exact surface, and crisp creases (normals within 3 degrees of a face normal, no rounded
-band). Every display mode and the level and LOD cuts draw with no GL error. With the shared
+band). Every display mode and the level and LOD cuts draw with no GL error; damaged sharp
+arrays are refused with a message. With the shared
 CAD parts (skipped with a message when absent): regression images of fandisk and block,
 fitted with sharp nodes, in the default blend, where the creases show.
 """
@@ -133,7 +134,7 @@ def check_shape(name, boxes, log, failures):
     print("%s: %d points, %d nodes, %d sharp" % (name, len(points), tree.GetNumberOfPoints(), sharp))
     if sharp == 0:
         failures.append("%s: the fit has no sharp node" % name)
-        return
+        return tree
     lo = np.min([b[0] for b in boxes], axis=0)
     hi = np.max([b[1] for b in boxes], axis=0)
     diag = float(np.linalg.norm(hi - lo))
@@ -177,6 +178,7 @@ def check_shape(name, boxes, log, failures):
             failures.append("%s: normals not those of the faces (rounded creases)" % label)
         win.Finalize()
     check_modes(name, tree, log, failures)
+    return tree
 
 
 def covered_pixels(win):
@@ -216,6 +218,49 @@ def check_modes(name, tree, log, failures):
         failures.append("%s: VTK/GL errors: %s" % (name, log.GetOutput()[:400]))
 
 
+def check_bad_arrays(tree, failures):
+    """A tree whose sharp arrays are damaged (an invalid kind, a missing array) is refused
+    with a message naming the problem, and nothing is drawn: no wrong creases, no crash."""
+    bad = vtkPolyData()
+    bad.DeepCopy(tree)
+    kinds = bad.GetPointData().GetArray("SharpKind")
+    node = next(i for i in range(kinds.GetNumberOfTuples()) if kinds.GetValue(i) != 0)
+    kinds.SetValue(node, 3)
+    missing = vtkPolyData()
+    missing.DeepCopy(tree)
+    missing.GetPointData().RemoveArray("SharpCoefficients")
+    import vtkslim
+    from vtkmodules.util.misc import calldata_type
+    from vtkmodules.util.vtkConstants import VTK_STRING
+    from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
+    for label, damaged, expect in (("invalid kind", bad, "SharpKind 3 is not a valid kind"),
+                                   ("missing array", missing, "SharpCoefficients")):
+        messages = []
+
+        @calldata_type(VTK_STRING)
+        def on_error(obj, event, data):
+            messages.append(data)
+
+        mapper = vtkSLIMMapper()
+        # Caught here rather than printed (the test's output fails on VTK error lines).
+        mapper.AddObserver("ErrorEvent", on_error)
+        mapper.SetInputData(damaged)
+        actor = vtkActor()
+        actor.SetMapper(mapper)
+        renderer = vtkRenderer()
+        renderer.AddActor(actor)
+        win = vtkslim.create_render_window(size=SIZE)
+        win.AddRenderer(renderer)
+        renderer.ResetCamera()
+        win.Render()
+        drawn = covered_pixels(win)
+        win.Finalize()
+        said = [line for m in messages for line in m.splitlines() if "sharp node arrays" in line]
+        print("%s: %d pixels drawn; refused: %s" % (label, drawn, said[-1:]))
+        if drawn != 0 or not any(expect in m and "sharp node arrays" in m for m in messages):
+            failures.append("damaged sharp arrays (%s): not refused with a message" % label)
+
+
 def fit_shared(path):
     reader = vtkSLIMPointCloudReader()
     reader.SetFileName(path)
@@ -231,8 +276,9 @@ def main():
     log = vtkStringOutputWindow()
     vtkOutputWindow.SetInstance(log)
     failures = []
-    check_shape("cube", CUBE, log, failures)
+    cube = check_shape("cube", CUBE, log, failures)
     check_shape("L block", L_BLOCK, log, failures)
+    check_bad_arrays(cube, failures)
     status = 0
     shared = slimtesting.shared_dir()
     if shared is None:
