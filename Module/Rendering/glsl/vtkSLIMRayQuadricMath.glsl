@@ -35,11 +35,10 @@ SLIM_INLINE bool slimRoots(float qa, float qb, float qc, float span, SLIM_OUT(fl
   return linear ? qb != 0.0f : disc >= 0.0f;
 }
 
-// Pass 1: the first root of the quadric along o + t d (o node-local) inside the sphere
-// |x| <= R, facing the viewer when oriented; returns its t. Solved from the sphere entry
-// point for precision.
-SLIM_INLINE bool slimFirstHit(vec3 o, vec3 d, float R, bool oriented, vec4 A, vec4 B, vec2 C,
-  SLIM_OUT(float) tHit)
+// The part t0 <= t <= t1 (t0 >= 0) of the ray o + t d (o node-local) inside the sphere
+// |x| <= R; returns the discriminant (negative: the ray misses the sphere).
+SLIM_INLINE float slimSphereInterval(vec3 o, vec3 d, float R, SLIM_OUT(float) t0,
+  SLIM_OUT(float) t1)
 {
   // The sphere from the ray's point nearest to the centre: b^2 - a (|o|^2 - R^2) would
   // cancel to noise in float for a node far smaller than its distance to the eye (holes in
@@ -50,8 +49,20 @@ SLIM_INLINE bool slimFirstHit(vec3 o, vec3 d, float R, bool oriented, vec4 A, ve
   vec3 p = o + tc * d;
   float disc = R * R - dot(p, p);
   float s = sqrt(max(disc, 0.0f) * ia);
-  float t0 = max(tc - s, 0.0f);
-  float t1 = tc + s;
+  t0 = max(tc - s, 0.0f);
+  t1 = tc + s;
+  return disc;
+}
+
+// Pass 1: the first root of the quadric along o + t d (o node-local) inside the sphere
+// |x| <= R, facing the viewer when oriented; returns its t. Solved from the sphere entry
+// point for precision.
+SLIM_INLINE bool slimFirstHit(vec3 o, vec3 d, float R, bool oriented, vec4 A, vec4 B, vec2 C,
+  SLIM_OUT(float) tHit)
+{
+  float t0;
+  float t1;
+  float disc = slimSphereInterval(o, d, R, t0, t1);
   vec3 e = o + t0 * d;
   float span = t1 - t0;
   vec3 Md = slimQuadraticTimes(d, A, B);

@@ -96,14 +96,9 @@ SLIM_INLINE bool slimSharpFirstHit(vec3 o, vec3 d, float R, bool oriented, int k
   vec4 B0, vec2 C0, vec4 A1, vec4 B1, vec2 C1, vec4 A2, vec4 B2, vec2 C2, SLIM_OUT(float) tHit,
   SLIM_OUT(int) activeHit)
 {
-  float a = dot(d, d);
-  float ia = 1.0f / a;
-  float tc = -dot(o, d) * ia;
-  vec3 p = o + tc * d;
-  float disc = R * R - dot(p, p);
-  float s = sqrt(max(disc, 0.0f) * ia);
-  float t0 = max(tc - s, 0.0f);
-  float t1 = tc + s;
+  float t0;
+  float t1;
+  float disc = slimSphereInterval(o, d, R, t0, t1);
   vec3 e = o + t0 * d;
   float span = t1 - t0;
   float lo = -1e-6f * span;

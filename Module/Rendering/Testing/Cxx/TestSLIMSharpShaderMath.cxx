@@ -45,6 +45,60 @@ struct SharpNode
   vec2 C(int k) const { return vec2(F(k)[8], F(k)[9]); }
 };
 
+/// slimSharpFirstHit of `node` (its kind and three functions as the shaders take them).
+bool SharpFirstHit(const SharpNode& node,
+  vec3 o,
+  vec3 d,
+  float R,
+  bool oriented,
+  float& t,
+  int& active)
+{
+  return slimglsl::slimSharpFirstHit(o,
+    d,
+    R,
+    oriented,
+    node.Kind,
+    node.A(0),
+    node.B(0),
+    node.C(0),
+    node.A(1),
+    node.B(1),
+    node.C(1),
+    node.A(2),
+    node.B(2),
+    node.C(2),
+    t,
+    active);
+}
+
+/// slimSharpRootNear of `node`.
+bool SharpRootNear(const SharpNode& node,
+  vec3 P,
+  vec3 d,
+  float gate,
+  bool oriented,
+  float& s,
+  vec3& gradient)
+{
+  return slimglsl::slimSharpRootNear(P,
+    d,
+    gate,
+    oriented,
+    node.Kind,
+    node.A(0),
+    node.B(0),
+    node.C(0),
+    node.A(1),
+    node.B(1),
+    node.C(1),
+    node.A(2),
+    node.B(2),
+    node.C(2),
+    s,
+    gradient);
+}
+
 /// A curved plane n.x - offset + curvature terms, unit normal n at random.
 void RandomFunction(std::mt19937& rng, double curvature, double f[10])
 {
@@ -274,22 +328,8 @@ void TestFirstHit(std::mt19937& rng)
       : vtkSLIMSharp::IntersectRay(node.Kind, node.a, node.extra, o, d, t0, t1, t1, t, active);
     float tf = 0.0f;
     int activeGlsl = -1;
-    const bool hit = slimglsl::slimSharpFirstHit(vec3(o[0], o[1], o[2]),
-      vec3(d[0], d[1], d[2]),
-      float(R),
-      oriented,
-      node.Kind,
-      node.A(0),
-      node.B(0),
-      node.C(0),
-      node.A(1),
-      node.B(1),
-      node.C(1),
-      node.A(2),
-      node.B(2),
-      node.C(2),
-      tf,
-      activeGlsl);
+    const bool hit = SharpFirstHit(
+      node, vec3(o[0], o[1], o[2]), vec3(d[0], d[1], d[2]), float(R), oriented, tf, activeGlsl);
     ++compared;
     mismatches += hit != ref ? 1 : 0;
     if (hit && ref)
@@ -338,22 +378,8 @@ void TestRootNear(std::mt19937& rng)
     const int active = takeAhead ? af : ab;
     float sf = 0.0f;
     vec3 grad(0.0f);
-    const bool root = slimglsl::slimSharpRootNear(vec3(P[0], P[1], P[2]),
-      vec3(d[0], d[1], d[2]),
-      float(gate),
-      false,
-      node.Kind,
-      node.A(0),
-      node.B(0),
-      node.C(0),
-      node.A(1),
-      node.B(1),
-      node.C(1),
-      node.A(2),
-      node.B(2),
-      node.C(2),
-      sf,
-      grad);
+    const bool root = SharpRootNear(
+      node, vec3(P[0], P[1], P[2]), vec3(d[0], d[1], d[2]), float(gate), false, sf, grad);
     ++compared;
     mismatches += root != ref ? 1 : 0;
     if (root && ref)
@@ -385,7 +411,7 @@ void TestSmoothThroughSharp(std::mt19937& rng)
   int differ = 0, hits = 0;
   for (int i = 0; i < 20000; ++i)
   {
-    SharpNode node;
+    SharpNode node; // kind 0
     for (double& c : node.a)
     {
       c = u(rng);
@@ -398,22 +424,7 @@ void TestSmoothThroughSharp(std::mt19937& rng)
     int active = -1;
     const bool hit =
       slimglsl::slimFirstHit(o, d, 1.0f, oriented, node.A(0), node.B(0), node.C(0), t);
-    const bool hitSharp = slimglsl::slimSharpFirstHit(o,
-      d,
-      1.0f,
-      oriented,
-      0,
-      node.A(0),
-      node.B(0),
-      node.C(0),
-      node.A(1),
-      node.B(1),
-      node.C(1),
-      node.A(2),
-      node.B(2),
-      node.C(2),
-      ts,
-      active);
+    const bool hitSharp = SharpFirstHit(node, o, d, 1.0f, oriented, ts, active);
     differ += (hit != hitSharp || (hit && (t != ts || active != 0))) ? 1 : 0;
     hits += hit ? 1 : 0;
     const vec3 P(0.6 * u(rng), 0.6 * u(rng), 0.6 * u(rng));
@@ -421,22 +432,7 @@ void TestSmoothThroughSharp(std::mt19937& rng)
     vec3 g(0.0f), gs(0.0f);
     const bool root =
       slimglsl::slimRootNear(P, d, 0.3f, oriented, node.A(0), node.B(0), node.C(0), s, g);
-    const bool rootSharp = slimglsl::slimSharpRootNear(P,
-      d,
-      0.3f,
-      oriented,
-      0,
-      node.A(0),
-      node.B(0),
-      node.C(0),
-      node.A(1),
-      node.B(1),
-      node.C(1),
-      node.A(2),
-      node.B(2),
-      node.C(2),
-      ss,
-      gs);
+    const bool rootSharp = SharpRootNear(node, P, d, 0.3f, oriented, ss, gs);
     differ += (root != rootSharp || (root && (s != ss || glm::length(g - gs) > 1e-5f))) ? 1 : 0;
   }
   Expect(hits > 2000 && differ == 0, "kind 0 through the sharp code: slimFirstHit/slimRootNear");
@@ -454,59 +450,17 @@ void TestEdgeByHand()
   float t = 0.0f;
   int active = -1;
   // Along -x at y = -0.2 from x = 3: the face x = 0 (f1 = -0.2 < 0 there).
-  Expect(slimglsl::slimSharpFirstHit(vec3(3.0f, -0.2f, 0.0f),
-           vec3(-1.0f, 0.0f, 0.0f),
-           1.0f,
-           true,
-           node.Kind,
-           node.A(0),
-           node.B(0),
-           node.C(0),
-           node.A(1),
-           node.B(1),
-           node.C(1),
-           node.A(2),
-           node.B(2),
-           node.C(2),
-           t,
-           active) &&
+  Expect(
+    SharpFirstHit(node, vec3(3.0f, -0.2f, 0.0f), vec3(-1.0f, 0.0f, 0.0f), 1.0f, true, t, active) &&
       std::abs(t - 3.0f) < 1e-5f && active == 0,
     "edge: the face x = 0");
   // At y = +0.2 the ray is outside (f1 > 0) all along: no hit (a plane alone would hit).
-  Expect(!slimglsl::slimSharpFirstHit(vec3(3.0f, 0.2f, 0.0f),
-           vec3(-1.0f, 0.0f, 0.0f),
-           1.0f,
-           false,
-           node.Kind,
-           node.A(0),
-           node.B(0),
-           node.C(0),
-           node.A(1),
-           node.B(1),
-           node.C(1),
-           node.A(2),
-           node.B(2),
-           node.C(2),
-           t,
-           active),
+  Expect(
+    !SharpFirstHit(node, vec3(3.0f, 0.2f, 0.0f), vec3(-1.0f, 0.0f, 0.0f), 1.0f, false, t, active),
     "edge: outside the other face, no hit");
   // Diagonally at the crease from (1, 1): enters through y = 0 or x = 0 at the edge.
-  Expect(slimglsl::slimSharpFirstHit(vec3(1.0f, 0.5f, 0.0f),
-           vec3(-1.0f, -1.0f, 0.0f),
-           2.0f,
-           true,
-           node.Kind,
-           node.A(0),
-           node.B(0),
-           node.C(0),
-           node.A(1),
-           node.B(1),
-           node.C(1),
-           node.A(2),
-           node.B(2),
-           node.C(2),
-           t,
-           active) &&
+  Expect(
+    SharpFirstHit(node, vec3(1.0f, 0.5f, 0.0f), vec3(-1.0f, -1.0f, 0.0f), 2.0f, true, t, active) &&
       std::abs(t - 1.0f) < 1e-5f && active == 0,
     "edge: the diagonal ray enters through x = 0 at (0, -0.5)");
 }
