@@ -28,6 +28,10 @@ set(private_classes
   vtkSLIMPolygonizerPasses
   vtkSLIMSupportIndex)
 
+# The polygonizer's traced route (declared in vtkSLIMPolygonizerPasses.h).
+set(private_sources
+  vtkSLIMPolygonizerTrace.cxx)
+
 set(private_headers
   vtkSLIMBlendAccumulator.h
   vtkSLIMFitterMath.h)
@@ -36,6 +40,7 @@ vtk_module_add_module(SLIM::Core
   CLASSES ${classes}
   NOWRAP_HEADERS ${headers}
   PRIVATE_CLASSES ${private_classes}
+  SOURCES ${private_sources}
   PRIVATE_HEADERS ${private_headers})
 
 # Header-only third-party libraries (Debian: libeigen3-dev, libnanoflann-dev), private.

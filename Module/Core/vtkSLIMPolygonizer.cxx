@@ -250,7 +250,7 @@ int vtkSLIMPolygonizer::RequestData(vtkInformation*,
     return 1;
   }
 
-  // PASS 1: the blocks met by the blend spheres.
+  // PASS 1: the blocks met by the blend spheres, and the estimate of the mesh they can hold.
   const std::vector<std::uint64_t> keys = ListBlocks(index, grid);
   const vtkIdType numBlocks = static_cast<vtkIdType>(keys.size());
   this->LastNumberOfBlocks = numBlocks;
@@ -264,26 +264,51 @@ int vtkSLIMPolygonizer::RequestData(vtkInformation*,
   }
   this->UpdateProgress(0.05);
 
-  // PASSES 2 to 4: sampling and marching cubes, the edge-vertex table, the vertices.
-  Mesh mesh;
-  const bool done = Polygonize(
-    index,
-    grid,
-    keys,
-    this->ProximityGate,
-    this->ProximityFactor,
-    f->GetTreeOriented(),
-    [this](double fraction)
+  // PASS 2: the crossed cells, traced from the nodes' own zero sets (with the gate), or
+  // every cell of the listed blocks (without it: the sheets the gate removes have no
+  // seed); then the edge-vertex table, the vertices, normals and the gate.
+  const vtkSLIMPolygonizerPasses::Progress progress = [this](double fraction)
+  {
+    if (fraction >= 0.0)
     {
       this->UpdateProgress(0.05 + 0.9 * fraction);
-      return !this->GetAbortExecute();
-    },
-    mesh);
-  if (!done)
+    }
+    return !this->GetAbortExecute();
+  };
+  Mesh mesh;
+  std::vector<CellsResult> results;
+  if (this->ProximityGate)
+  {
+    std::vector<CrossedCell> cells;
+    double needed = 0.0;
+    if (!TraceSurface(index, grid, budget, progress, 0.5, cells, mesh, needed))
+    {
+      if (needed > budget)
+      {
+        refuse(needed);
+      }
+      return 1;
+    }
+    MarchCells(grid, cells, results);
+  }
+  else if (!MarchBlocks(index, grid, keys, progress, 0.85, results, mesh))
+  {
+    return 1;
+  }
+  if (!BuildMesh(index,
+        grid,
+        results,
+        this->ProximityGate,
+        this->ProximityFactor,
+        f->GetTreeOriented(),
+        progress,
+        this->ProximityGate ? 0.5 : 0.85,
+        mesh))
   {
     return 1;
   }
   this->LastNumberOfSamples = mesh.NumberOfSamples;
+  this->LastNumberOfBlocks = mesh.NumberOfBlocks;
   std::vector<vtkIdType>& corners = mesh.Corners;
   const std::vector<unsigned char>& keep = mesh.Keep;
   const vtkIdType numEdges = static_cast<vtkIdType>(keep.size());

@@ -21,8 +21,6 @@ namespace
 using namespace vtkSLIMPolygonizerPasses;
 using Terms = vtkSLIMBlendAccumulator::Terms;
 
-using Terms = vtkSLIMBlendAccumulator::Terms;
-
 constexpr int BlockPoints = BlockCells + 1;
 
 /// Hexahedron corner offsets in the order of vtkMarchingCubes' case table.
@@ -67,21 +65,6 @@ inline void DecodeEdgeKey(std::uint64_t key, std::int64_t ijk[3], int& axis)
   ijk[2] = static_cast<std::int64_t>(key >> 40);
 }
 
-/// A crossing edge: its key and F at its lower and upper end.
-struct EdgeVertex
-{
-  std::uint64_t Key;
-  double F0;
-  double F1;
-};
-
-/// What one block gives: triangle corners as edge keys, and its crossing edges.
-struct BlockResult
-{
-  std::vector<std::uint64_t> Corners;
-  std::vector<EdgeVertex> Edges;
-};
-
 /// Packed block keys (20 bits per block index).
 inline std::uint64_t BlockKey(const std::int64_t b[3])
 {
@@ -95,34 +78,6 @@ inline void DecodeBlock(std::uint64_t key, std::int64_t b[3])
   b[0] = static_cast<std::int64_t>(key & mask);
   b[1] = static_cast<std::int64_t>((key >> 20) & mask);
   b[2] = static_cast<std::int64_t>(key >> 40);
-}
-
-/// Value of F at x; NaN where no blend sphere holds x.
-inline double SampleF(const vtkSLIMSupportIndex& index, const double x[3])
-{
-  vtkSLIMBlendAccumulator acc;
-  index.Accumulate<Terms::Value>(x, acc);
-  return acc.Inside() ? acc.Value() : std::numeric_limits<double>::quiet_NaN();
-}
-
-/// F at x; outside every blend sphere, the polynomial of the nearest node (as
-/// vtkSLIMImplicitFunction's OUTSIDE_NEAREST_NODE), so that cells reaching out of the
-/// supports still get the sign of the surface near them.
-inline double SampleOrExtrapolate(const vtkSLIMSupportIndex& index,
-  const double x[3],
-  bool& defined)
-{
-  vtkSLIMBlendAccumulator acc;
-  index.Accumulate<Terms::Value>(x, acc);
-  defined = acc.Inside();
-  if (defined)
-  {
-    return acc.Value();
-  }
-  const vtkSLIMSupportIndex::Index j = index.FindNearest(x);
-  const vtkSLIMBlendNode& node = index.GetNodes()[j];
-  const double y[3] = { x[0] - node.C[0], x[1] - node.C[1], x[2] - node.C[2] };
-  return vtkSLIMQuadric::Evaluate(node.A, y);
 }
 
 /// PASS 1: the blocks met by the blend spheres, sorted and unique.
@@ -177,13 +132,66 @@ struct BlockLister
   void Reduce() {}
 };
 
-/// PASS 2: sample F over each block and run marching cubes on its cells.
-struct MarchBlocks
+/// Marching cubes on one cell whose lower corner is the grid point base, F at its corners
+/// s (case table order): its triangles' corners as edge keys, and its crossing edges.
+void EmitCell(const vtkMarchingCubesTriangleCases* cases,
+  const std::int64_t base[3],
+  const double s[8],
+  CellsResult& out)
+{
+  int index = 0;
+  for (int c = 0; c < 8; ++c)
+  {
+    index |= (s[c] >= 0.0) ? (1 << c) : 0;
+  }
+  if (index == 0 || index == 255)
+  {
+    return;
+  }
+  const int* edges = cases[index].edges;
+  for (; edges[0] > -1; edges += 3)
+  {
+    // The table winds its triangles clockwise seen from F > 0: reversed, so that they
+    // face the outside (+grad F), as the normals do.
+    for (int t = 2; t >= 0; --t)
+    {
+      const int e = edges[t];
+      const int a = EdgeCorners[e][0], c = EdgeCorners[e][1];
+      int axis = 0;
+      while (CornerOffset[a][axis] == CornerOffset[c][axis])
+      {
+        ++axis;
+      }
+      const std::uint64_t key = EdgeKey(base[0] + CornerOffset[a][0],
+        base[1] + CornerOffset[a][1],
+        base[2] + CornerOffset[a][2],
+        axis);
+      out.Corners.push_back(key);
+      out.Edges.push_back(EdgeVertex{ key, s[a], s[c] });
+    }
+  }
+}
+
+/// One record per crossing edge of a result.
+void UniqueEdges(CellsResult& out)
+{
+  std::sort(out.Edges.begin(),
+    out.Edges.end(),
+    [](const EdgeVertex& l, const EdgeVertex& r) { return l.Key < r.Key; });
+  out.Edges.erase(std::unique(out.Edges.begin(),
+                    out.Edges.end(),
+                    [](const EdgeVertex& l, const EdgeVertex& r) { return l.Key == r.Key; }),
+    out.Edges.end());
+  out.Edges.shrink_to_fit();
+}
+
+/// The dense route: sample F over each block and run marching cubes on its cells.
+struct BlockMarcher
 {
   const vtkSLIMSupportIndex& Index;
   const Grid& G;
   const std::vector<std::uint64_t>& Keys;
-  std::vector<BlockResult>& Results;
+  std::vector<CellsResult>& Results;
   /// Per thread: F at the block's grid points, and whether the blend is defined there.
   struct Scratch
   {
@@ -191,12 +199,12 @@ struct MarchBlocks
     std::vector<unsigned char> In;
   };
   vtkSMPThreadLocal<Scratch> Samples;
-  vtkMarchingCubesTriangleCases* Cases;
+  const vtkMarchingCubesTriangleCases* Cases;
 
-  MarchBlocks(const vtkSLIMSupportIndex& index,
+  BlockMarcher(const vtkSLIMSupportIndex& index,
     const Grid& g,
     const std::vector<std::uint64_t>& keys,
-    std::vector<BlockResult>& results)
+    std::vector<CellsResult>& results)
     : Index(index)
     , G(g)
     , Keys(keys)
@@ -249,7 +257,7 @@ struct MarchBlocks
     {
       return;
     }
-    BlockResult& out = this->Results[block];
+    CellsResult& out = this->Results[block];
     double s[8];
     for (std::int64_t k = 0; k < n[2]; ++k)
     {
@@ -257,7 +265,6 @@ struct MarchBlocks
       {
         for (std::int64_t i = 0; i < n[0]; ++i)
         {
-          int index = 0;
           bool defined = false;
           for (int c = 0; c < 8; ++c)
           {
@@ -265,52 +272,24 @@ struct MarchBlocks
               BlockPoints * ((j + CornerOffset[c][1]) + BlockPoints * (k + CornerOffset[c][2])));
             s[c] = v[at];
             defined = defined || in[at];
-            index |= (s[c] >= 0.0) ? (1 << c) : 0;
           }
           // A cell wholly outside the blend spheres has nothing to draw.
-          if (!defined || index == 0 || index == 255)
+          if (defined)
           {
-            continue;
-          }
-          const int* edges = this->Cases[index].edges;
-          for (; edges[0] > -1; edges += 3)
-          {
-            // The table winds its triangles clockwise seen from F > 0: reversed, so that
-            // they face the outside (+grad F), as the normals do.
-            for (int t = 2; t >= 0; --t)
-            {
-              const int e = edges[t];
-              const int a = EdgeCorners[e][0], c = EdgeCorners[e][1];
-              int axis = 0;
-              while (CornerOffset[a][axis] == CornerOffset[c][axis])
-              {
-                ++axis;
-              }
-              const std::uint64_t key = EdgeKey(base[0] + i + CornerOffset[a][0],
-                base[1] + j + CornerOffset[a][1],
-                base[2] + k + CornerOffset[a][2],
-                axis);
-              out.Corners.push_back(key);
-              out.Edges.push_back(EdgeVertex{ key, s[a], s[c] });
-            }
+            const std::int64_t cell[3] = { base[0] + i, base[1] + j, base[2] + k };
+            EmitCell(this->Cases, cell, s, out);
           }
         }
       }
     }
-    // One record per crossing edge of the block.
-    std::sort(out.Edges.begin(),
-      out.Edges.end(),
-      [](const EdgeVertex& l, const EdgeVertex& r) { return l.Key < r.Key; });
-    out.Edges.erase(std::unique(out.Edges.begin(),
-                      out.Edges.end(),
-                      [](const EdgeVertex& l, const EdgeVertex& r) { return l.Key == r.Key; }),
-      out.Edges.end());
-    out.Edges.shrink_to_fit();
+    UniqueEdges(out);
   }
 };
 
 /// The root t of node's f(y + t n) nearest to 0 with |t| <= reach, facing +n when
-/// oriented (the mapper's slimRootNear with the ray direction -n); false if none.
+/// oriented (the mapper's slimRootNear with the ray direction -n); false if none. A
+/// sharp node's roots are those of its combined function (vtkSLIMSharp::IntersectRay),
+/// searched on both sides of y.
 bool RootNear(const vtkSLIMBlendNode& node,
   const double y[3],
   const double n[3],
@@ -318,9 +297,82 @@ bool RootNear(const vtkSLIMBlendNode& node,
   bool oriented,
   double& t)
 {
+  if (node.Sharp)
+  {
+    const int kind = static_cast<int>(node.Sharp[0]);
+    const double* extra = node.Sharp + 1;
+    bool found = false;
+    for (int side = 0; side < 2; ++side)
+    {
+      const double sign = side == 0 ? 1.0 : -1.0;
+      const double d[3] = { sign * n[0], sign * n[1], sign * n[2] };
+      // The first side includes 0; each side takes its nearest root that faces +n.
+      double lo = side == 0 ? -1e-12 * reach : 0.0;
+      for (int tries = 0; tries < 6; ++tries)
+      {
+        double hit = 0.0;
+        int active = 0;
+        if (!vtkSLIMSharp::IntersectRay(
+              kind, node.A, extra, y, d, lo, reach * (1.0 + 1e-9), reach, hit, active))
+        {
+          break;
+        }
+        const double p[3] = { y[0] + hit * d[0], y[1] + hit * d[1], y[2] + hit * d[2] };
+        double g[3];
+        vtkSLIMQuadric::Gradient(vtkSLIMSharp::Function(node.A, extra, active), p, g);
+        if (!oriented || g[0] * n[0] + g[1] * n[1] + g[2] * n[2] >= 0.0)
+        {
+          if (!found || hit < std::abs(t))
+          {
+            t = sign * hit;
+            found = true;
+          }
+          break;
+        }
+        lo = hit;
+      }
+    }
+    return found;
+  }
   double qa, qb, qc, roots[2];
   vtkSLIMQuadric::RayPolynomial(node.A, y, n, qa, qb, qc);
   const int count = vtkSLIMQuadric::SolveQuadratic(qa, qb, qc, reach, roots);
+  bool found = false;
+  for (int r = 0; r < count; ++r)
+  {
+    const double s = roots[r];
+    if (std::abs(s) <= reach * (1.0 + 1e-9) && (!oriented || qb + 2.0 * qa * s >= 0.0) &&
+      (!found || std::abs(s) < std::abs(t)))
+    {
+      t = s;
+      found = true;
+    }
+  }
+  return found;
+}
+
+/// A node whose blend sphere holds a vertex x: what the normal's blend computed there,
+/// which the gate reuses.
+struct NearNode
+{
+  const vtkSLIMBlendNode* Node;
+  double Y[3]; ///< x - centre
+  double D2;   ///< |Y|^2
+  double F;    ///< the node's function at x (the active one for a sharp node)
+  double G[3]; ///< its gradient
+  double T;    ///< gate pass 1: the root nearest x along n (when Hit)
+  bool Hit;
+};
+
+/// The roots of a smooth node's f(y + t n) from the value and gradient at y (RootNear).
+bool RootNearFrom(const NearNode& m, const double n[3], double reach, bool oriented, double& t)
+{
+  const double* a = m.Node->A;
+  const double qa = a[0] * n[0] * n[0] + a[1] * n[1] * n[1] + a[2] * n[2] * n[2] +
+    a[3] * n[0] * n[1] + a[4] * n[1] * n[2] + a[5] * n[2] * n[0];
+  const double qb = m.G[0] * n[0] + m.G[1] * n[1] + m.G[2] * n[2];
+  double roots[2];
+  const int count = vtkSLIMQuadric::SolveQuadratic(qa, qb, m.F, reach, roots);
   bool found = false;
   for (int r = 0; r < count; ++r)
   {
@@ -344,8 +396,14 @@ bool RootNear(const vtkSLIMBlendNode& node,
  * within half the first node's reach of x: the mapper draws the surface there. On a
  * phantom sheet of F (where two quadrics extrapolated beyond their data blend to 0), the
  * nodes' own surfaces are far from x and the mapper draws them, not x.
+ *
+ * Pass 1 walks `near` (the nodes whose blend sphere holds x). When P is within a
+ * hundredth of the smallest of their blend radii from x, pass 2 reuses their roots
+ * (shifted to P) with the weights at P: a node whose sphere holds P but not x then
+ * weighs less than 1.2e-4 of a centre weight there. Farther, it queries the index at P.
  */
 bool PassesGate(const vtkSLIMSupportIndex& index,
+  std::vector<NearNode>& near,
   const double x[3],
   const double n[3],
   double factor,
@@ -354,31 +412,30 @@ bool PassesGate(const vtkSLIMSupportIndex& index,
   // Pass 1: the hit nearest the viewer (largest t).
   bool hit = false;
   bool inSupport = false;
-  double tP = 0.0, reachP = 0.0;
-  index.ForEachCandidate(x,
-    [&](const vtkSLIMBlendNode& node)
+  double tP = 0.0, reachP = 0.0, smallest = VTK_DOUBLE_MAX;
+  for (NearNode& m : near)
+  {
+    m.Hit = false;
+    const vtkSLIMBlendNode& node = *m.Node;
+    smallest = std::min(smallest, node.S);
+    const double r = index.GetRadius(node);
+    inSupport = inSupport || m.D2 <= r * r;
+    double t = 0.0;
+    m.Hit = node.Sharp ? RootNear(node, m.Y, n, factor * r, oriented, t)
+                       : RootNearFrom(m, n, factor * r, oriented, t);
+    if (!m.Hit)
     {
-      const double y[3] = { x[0] - node.C[0], x[1] - node.C[1], x[2] - node.C[2] };
-      const double d2 = y[0] * y[0] + y[1] * y[1] + y[2] * y[2];
-      const double r = index.GetRadius(node);
-      if (!(d2 < node.S2))
-      {
-        return;
-      }
-      inSupport = inSupport || d2 <= r * r;
-      double t;
-      if (!RootNear(node, y, n, factor * r, oriented, t))
-      {
-        return;
-      }
-      const double p[3] = { y[0] + t * n[0], y[1] + t * n[1], y[2] + t * n[2] };
-      if (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] <= r * r && (!hit || std::abs(t) < std::abs(tP)))
-      {
-        hit = true;
-        tP = t;
-        reachP = factor * r;
-      }
-    });
+      continue;
+    }
+    m.T = t;
+    const double p[3] = { m.Y[0] + t * n[0], m.Y[1] + t * n[1], m.Y[2] + t * n[2] };
+    if (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] <= r * r && (!hit || std::abs(t) < std::abs(tP)))
+    {
+      hit = true;
+      tP = t;
+      reachP = factor * r;
+    }
+  }
   if (!hit || !inSupport)
   {
     return false;
@@ -386,30 +443,51 @@ bool PassesGate(const vtkSLIMSupportIndex& index,
   // Pass 2: the blend of hits around P.
   const double P[3] = { x[0] + tP * n[0], x[1] + tP * n[1], x[2] + tP * n[2] };
   double sumW = 0.0, sumWS = 0.0;
-  index.ForEachCandidate(P,
-    [&](const vtkSLIMBlendNode& node)
+  if (std::abs(tP) <= 0.01 * smallest)
+  {
+    for (const NearNode& m : near)
     {
-      const double y[3] = { P[0] - node.C[0], P[1] - node.C[1], P[2] - node.C[2] };
+      const double y[3] = { m.Y[0] + tP * n[0], m.Y[1] + tP * n[1], m.Y[2] + tP * n[2] };
       const double d2 = y[0] * y[0] + y[1] * y[1] + y[2] * y[2];
-      const double r = index.GetRadius(node);
-      if (!(d2 < node.S2))
+      const double reach = factor * index.GetRadius(*m.Node);
+      if (m.Hit && d2 < m.Node->S2 && std::abs(m.T - tP) <= reach * (1.0 + 1e-9))
       {
-        return;
-      }
-      const double w = vtkSLIMQuadric::BSplineWeight(std::sqrt(d2), node.S);
-      double s;
-      if (w > 0.0 && RootNear(node, y, n, factor * r, oriented, s))
-      {
+        const double w = vtkSLIMQuadric::BSplineWeight(std::sqrt(d2), m.Node->S);
         sumW += w;
-        sumWS += w * s;
+        sumWS += w * (m.T - tP);
       }
-    });
+    }
+  }
+  else
+  {
+    index.ForEachCandidate(P,
+      [&](const vtkSLIMBlendNode& node)
+      {
+        const double y[3] = { P[0] - node.C[0], P[1] - node.C[1], P[2] - node.C[2] };
+        const double d2 = y[0] * y[0] + y[1] * y[1] + y[2] * y[2];
+        if (!(d2 < node.S2))
+        {
+          return;
+        }
+        const double w = vtkSLIMQuadric::BSplineWeight(std::sqrt(d2), node.S);
+        double s;
+        if (w > 0.0 && RootNear(node, y, n, factor * index.GetRadius(node), oriented, s))
+        {
+          sumW += w;
+          sumWS += w * s;
+        }
+      });
+  }
   // P itself contributes (its node's root is 0 at P), so sumW > 0.
   const double offset = sumW > 0.0 ? tP + sumWS / sumW : tP;
   return std::abs(offset) <= 0.5 * reachP;
 }
 
-/// PASS 4: vertex positions (zero of F on the edge), normals and the gate.
+/// Vertex positions (zero of F on the edge), normals and the gate. One index query per
+/// vertex gathers the nodes whose blend sphere holds its first estimate; the vertex then
+/// moves by a small fraction of a voxel along the edge (a node whose sphere it enters on
+/// the way weighs about (move / blend radius)^2 of a centre weight there, negligible),
+/// and everything else is computed from that list.
 struct PlaceVertices
 {
   const vtkSLIMSupportIndex& Index;
@@ -421,29 +499,79 @@ struct PlaceVertices
   float* Points;
   float* Normals;
   std::vector<unsigned char>& Keep;
-
-  void operator()(vtkIdType begin, vtkIdType end) const
+  struct Scratch
   {
+    std::vector<const vtkSLIMBlendNode*> Candidates;
+    std::vector<NearNode> Near;
+  };
+  vtkSMPThreadLocal<Scratch> Lists;
+
+  PlaceVertices(const vtkSLIMSupportIndex& index,
+    const Grid& g,
+    const std::vector<EdgeVertex>& edges,
+    bool gate,
+    double factor,
+    bool oriented,
+    Mesh& mesh)
+    : Index(index)
+    , G(g)
+    , Edges(edges)
+    , Gate(gate)
+    , Factor(factor)
+    , Oriented(oriented)
+    , Points(mesh.Points.data())
+    , Normals(mesh.Normals.data())
+    , Keep(mesh.Keep)
+  {
+  }
+  void Initialize() {}
+  void Reduce() {}
+
+  void operator()(vtkIdType begin, vtkIdType end)
+  {
+    Scratch& scratch = this->Lists.Local();
+    std::vector<const vtkSLIMBlendNode*>& candidates = scratch.Candidates;
+    std::vector<NearNode>& near = scratch.Near;
     for (vtkIdType v = begin; v < end; ++v)
     {
       const EdgeVertex& e = this->Edges[v];
       std::int64_t ijk[3];
       int axis;
       DecodeEdgeKey(e.Key, ijk, axis);
-      double p0[3];
+      double x[3];
       for (int d = 0; d < 3; ++d)
       {
-        p0[d] = this->G.Origin[d] + ijk[d] * this->G.H;
+        x[d] = this->G.Origin[d] + ijk[d] * this->G.H;
       }
-      // Regula falsi on [t0, t1] along the edge, from linear interpolation.
+      const double x0 = x[axis];
+      // From linear interpolation, two Newton steps along the edge on the exact derivative
+      // of F, kept inside the bracket [t0, t1] (regula falsi otherwise).
       double t0 = 0.0, t1 = 1.0, f0 = e.F0, f1 = e.F1;
       double t = f0 / (f0 - f1);
-      double x[3] = { p0[0], p0[1], p0[2] };
-      for (int it = 0; it < 2; ++it)
+      x[axis] = x0 + t * this->G.H;
+      candidates.clear();
+      this->Index.ForEachCandidate(x,
+        [&candidates, &x](const vtkSLIMBlendNode& node)
+        {
+          const double y[3] = { x[0] - node.C[0], x[1] - node.C[1], x[2] - node.C[2] };
+          if (y[0] * y[0] + y[1] * y[1] + y[2] * y[2] < node.S2)
+          {
+            candidates.push_back(&node);
+          }
+        });
+      for (int it = 0; it < 2 && !candidates.empty(); ++it)
       {
-        x[axis] = p0[axis] + t * this->G.H;
-        const double f = SampleF(this->Index, x);
-        if (std::isnan(f) || f == 0.0)
+        vtkSLIMBlendAccumulator acc;
+        for (const vtkSLIMBlendNode* node : candidates)
+        {
+          acc.Add<Terms::Exact>(*node, x);
+        }
+        if (!acc.Inside())
+        {
+          break;
+        }
+        const double f = acc.Value();
+        if (f == 0.0)
         {
           break;
         }
@@ -457,18 +585,52 @@ struct PlaceVertices
           t1 = t;
           f1 = f;
         }
-        t = t0 + (t1 - t0) * f0 / (f0 - f1);
+        double g[3];
+        acc.ExactGradient(f, g);
+        const double newton = t - f / (g[axis] * this->G.H);
+        t = newton > t0 && newton < t1 ? newton : t0 + (t1 - t0) * f0 / (f0 - f1);
+        x[axis] = x0 + t * this->G.H;
       }
-      x[axis] = p0[axis] + t * this->G.H;
-      vtkSLIMBlendAccumulator acc;
-      this->Index.Accumulate<Terms::Blended>(x, acc);
-      double g[3] = { 0.0, 0.0, 0.0 };
-      if (acc.Inside())
+      // The normal: the blended gradient at x, from the nodes whose sphere holds it.
+      near.clear();
+      double w = 0.0, g[3] = { 0.0, 0.0, 0.0 };
+      for (const vtkSLIMBlendNode* node : candidates)
       {
-        acc.BlendedGradient(g);
+        NearNode m;
+        m.Node = node;
+        for (int d = 0; d < 3; ++d)
+        {
+          m.Y[d] = x[d] - node->C[d];
+        }
+        m.D2 = m.Y[0] * m.Y[0] + m.Y[1] * m.Y[1] + m.Y[2] * m.Y[2];
+        if (!(m.D2 < node->S2))
+        {
+          continue;
+        }
+        const double wi = vtkSLIMQuadric::BSplineWeight(std::sqrt(m.D2), node->S);
+        if (!(wi > 0.0))
+        {
+          continue;
+        }
+        if (node->Sharp)
+        {
+          m.F = vtkSLIMSharp::EvaluateWithGradient(
+            static_cast<int>(node->Sharp[0]), node->A, node->Sharp + 1, m.Y, m.G);
+        }
+        else
+        {
+          m.F = vtkSLIMQuadric::Evaluate(node->A, m.Y);
+          vtkSLIMQuadric::Gradient(node->A, m.Y, m.G);
+        }
+        w += wi;
+        for (int d = 0; d < 3; ++d)
+        {
+          g[d] += wi * m.G[d];
+        }
+        near.push_back(m);
       }
       double len = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-      if (!(len > 0.0))
+      if (!(w > 0.0) || !(len > 0.0))
       {
         // A degenerate gradient: the edge direction, towards the positive end.
         g[0] = g[1] = g[2] = 0.0;
@@ -482,8 +644,8 @@ struct PlaceVertices
         this->Normals[3 * v + d] = static_cast<float>(g[d]);
       }
       // Only where the blend is defined, and (with the gate) where the mapper draws.
-      this->Keep[v] =
-        acc.Inside() && (!this->Gate || PassesGate(this->Index, x, g, this->Factor, this->Oriented))
+      this->Keep[v] = w > 0.0 &&
+          (!this->Gate || PassesGate(this->Index, near, x, g, this->Factor, this->Oriented))
         ? 1
         : 0;
     }
@@ -554,36 +716,58 @@ double vtkSLIMPolygonizerPasses::EstimatedBytesPerBlock()
 {
   // At most about 3 x BlockCells^2 triangles (corner keys and cells, 56 bytes) and half as many
   // vertices (records, merged copy, points and normals, 80 bytes) per block.
-  return 3.0 * BlockCells * BlockCells * (56.0 + 0.5 * 80.0) + sizeof(BlockResult) + 8.0;
+  return 3.0 * BlockCells * BlockCells * (56.0 + 0.5 * 80.0) + sizeof(CellsResult) + 8.0;
 }
 
 //------------------------------------------------------------------------------
-bool vtkSLIMPolygonizerPasses::Polygonize(const vtkSLIMSupportIndex& index,
+double vtkSLIMPolygonizerPasses::SampleOrExtrapolate(const vtkSLIMSupportIndex& index,
+  const double x[3],
+  bool& defined)
+{
+  vtkSLIMBlendAccumulator acc;
+  index.Accumulate<Terms::Value>(x, acc);
+  defined = acc.Inside();
+  if (defined)
+  {
+    return acc.Value();
+  }
+  const vtkSLIMSupportIndex::Index j = index.FindNearest(x);
+  const vtkSLIMBlendNode& node = index.GetNodes()[j];
+  const double y[3] = { x[0] - node.C[0], x[1] - node.C[1], x[2] - node.C[2] };
+  if (node.Sharp)
+  {
+    int active = 0;
+    return vtkSLIMSharp::Evaluate(
+      static_cast<int>(node.Sharp[0]), node.A, node.Sharp + 1, y, active);
+  }
+  return vtkSLIMQuadric::Evaluate(node.A, y);
+}
+
+//------------------------------------------------------------------------------
+bool vtkSLIMPolygonizerPasses::MarchBlocks(const vtkSLIMSupportIndex& index,
   const Grid& grid,
   const std::vector<std::uint64_t>& keys,
-  bool gate,
-  double proximityFactor,
-  bool oriented,
-  const std::function<bool(double)>& progress,
+  const Progress& progress,
+  double upTo,
+  std::vector<CellsResult>& results,
   Mesh& mesh)
 {
   const vtkIdType numBlocks = static_cast<vtkIdType>(keys.size());
-  // PASS 2: sampling and marching cubes, in batches for progress and abort.
-  std::vector<BlockResult> results(static_cast<size_t>(numBlocks));
+  // In batches for progress and abort.
+  results.assign(static_cast<size_t>(numBlocks), CellsResult());
+  BlockMarcher march(index, grid, keys, results);
+  const vtkIdType batch = std::max<vtkIdType>(64, numBlocks / 40);
+  for (vtkIdType b = 0; b < numBlocks; b += batch)
   {
-    MarchBlocks march(index, grid, keys, results);
-    const vtkIdType batch = std::max<vtkIdType>(64, numBlocks / 40);
-    for (vtkIdType b = 0; b < numBlocks; b += batch)
+    vtkSMPTools::For(b, std::min(numBlocks, b + batch), march);
+    if (!progress(upTo * static_cast<double>(std::min(numBlocks, b + batch)) /
+          static_cast<double>(numBlocks)))
     {
-      vtkSMPTools::For(b, std::min(numBlocks, b + batch), march);
-      if (!progress(0.85 * static_cast<double>(std::min(numBlocks, b + batch)) /
-            static_cast<double>(numBlocks)))
-      {
-        return false;
-      }
+      return false;
     }
   }
   mesh.NumberOfSamples = 0;
+  mesh.NumberOfBlocks = numBlocks;
   for (vtkIdType b = 0; b < numBlocks; ++b)
   {
     std::int64_t bijk[3];
@@ -596,8 +780,48 @@ bool vtkSLIMPolygonizerPasses::Polygonize(const vtkSLIMSupportIndex& index,
     }
     mesh.NumberOfSamples += count;
   }
+  return true;
+}
 
-  // PASS 3: the sparse edge-vertex table: every crossing edge once, sorted by key.
+//------------------------------------------------------------------------------
+void vtkSLIMPolygonizerPasses::MarchCells(const Grid&,
+  const std::vector<CrossedCell>& cells,
+  std::vector<CellsResult>& results)
+{
+  constexpr vtkIdType group = 256;
+  const vtkIdType numCells = static_cast<vtkIdType>(cells.size());
+  results.assign(static_cast<size_t>((numCells + group - 1) / group), CellsResult());
+  const vtkMarchingCubesTriangleCases* cases = vtkMarchingCubesTriangleCases::GetCases();
+  vtkSMPTools::For(0,
+    static_cast<vtkIdType>(results.size()),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType r = begin; r < end; ++r)
+      {
+        for (vtkIdType c = r * group; c < std::min(numCells, (r + 1) * group); ++c)
+        {
+          std::int64_t ijk[3];
+          UnpackIndex(cells[c].Key, ijk);
+          EmitCell(cases, ijk, cells[c].S, results[r]);
+        }
+        UniqueEdges(results[r]);
+      }
+    });
+}
+
+//------------------------------------------------------------------------------
+bool vtkSLIMPolygonizerPasses::BuildMesh(const vtkSLIMSupportIndex& index,
+  const Grid& grid,
+  std::vector<CellsResult>& results,
+  bool gate,
+  double proximityFactor,
+  bool oriented,
+  const Progress& progress,
+  double from,
+  Mesh& mesh)
+{
+  const vtkIdType numResults = static_cast<vtkIdType>(results.size());
+  // The sparse edge-vertex table: every crossing edge once, sorted by key.
   std::vector<vtkIdType> edgeOffsets(results.size() + 1, 0);
   std::vector<vtkIdType> cornerOffsets(results.size() + 1, 0);
   for (size_t b = 0; b < results.size(); ++b)
@@ -607,7 +831,7 @@ bool vtkSLIMPolygonizerPasses::Polygonize(const vtkSLIMSupportIndex& index,
   }
   std::vector<EdgeVertex> edges(static_cast<size_t>(edgeOffsets.back()));
   vtkSMPTools::For(0,
-    numBlocks,
+    numResults,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType b = begin; b < end; ++b)
@@ -626,7 +850,7 @@ bool vtkSLIMPolygonizerPasses::Polygonize(const vtkSLIMSupportIndex& index,
   std::vector<vtkIdType>& corners = mesh.Corners;
   corners.assign(static_cast<size_t>(cornerOffsets.back()), 0);
   vtkSMPTools::For(0,
-    numBlocks,
+    numResults,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType b = begin; b < end; ++b)
@@ -641,27 +865,26 @@ bool vtkSLIMPolygonizerPasses::Polygonize(const vtkSLIMSupportIndex& index,
         std::vector<std::uint64_t>().swap(results[b].Corners);
       }
     });
-  std::vector<BlockResult>().swap(results);
-  if (!progress(0.9))
+  std::vector<CellsResult>().swap(results);
+  if (!progress(from + 0.1 * (1.0 - from)))
   {
     return false;
   }
 
-  // PASS 4: vertices, normals and the gate.
+  // Vertices, normals and the gate, in batches for progress and abort.
   mesh.Points.assign(3 * static_cast<size_t>(numEdges), 0.0f);
   mesh.Normals.assign(3 * static_cast<size_t>(numEdges), 0.0f);
   mesh.Keep.assign(static_cast<size_t>(numEdges), 0);
-  PlaceVertices place{ index,
-    grid,
-    edges,
-    gate,
-    proximityFactor,
-    oriented,
-    mesh.Points.data(),
-    mesh.Normals.data(),
-    mesh.Keep };
-  vtkSMPTools::For(0, numEdges, place);
-  std::vector<EdgeVertex>().swap(edges);
-
+  PlaceVertices place(index, grid, edges, gate, proximityFactor, oriented, mesh);
+  const vtkIdType batch = std::max<vtkIdType>(4096, numEdges / 20);
+  for (vtkIdType v = 0; v < numEdges; v += batch)
+  {
+    vtkSMPTools::For(v, std::min(numEdges, v + batch), place);
+    const double done = static_cast<double>(std::min(numEdges, v + batch)) / numEdges;
+    if (!progress(from + (0.1 + 0.9 * done) * (1.0 - from)))
+    {
+      return false;
+    }
+  }
   return true;
 }

@@ -43,29 +43,109 @@ struct Mesh
   std::vector<unsigned char> Keep; ///< 1 where the vertex is drawn (blend defined, gate)
   std::vector<vtkIdType> Corners;  ///< three vertex ids per triangle, facing +grad F
   vtkIdType NumberOfSamples = 0;   ///< grid points evaluated
+  vtkIdType NumberOfBlocks = 0;    ///< blocks sampled (listed, or touched by the trace)
 };
+
+/** A crossing grid edge: its key (lower point and axis) and F at its lower and upper end. */
+struct EdgeVertex
+{
+  std::uint64_t Key;
+  double F0;
+  double F1;
+};
+
+/** What a group of cells gives: triangle corners as edge keys, and its crossing edges. */
+struct CellsResult
+{
+  std::vector<std::uint64_t> Corners;
+  std::vector<EdgeVertex> Edges;
+};
+
+/** A grid cell the surface crosses (found by the trace): packed (i, j, k), F at its corners. */
+struct CrossedCell
+{
+  std::uint64_t Key;
+  double S[8]; ///< in the corner order of vtkMarchingCubes' case table
+};
+
+/// Packed cell or point index (20 bits per axis).
+inline std::uint64_t PackIndex(std::int64_t i, std::int64_t j, std::int64_t k)
+{
+  return static_cast<std::uint64_t>(i) | (static_cast<std::uint64_t>(j) << 20) |
+    (static_cast<std::uint64_t>(k) << 40);
+}
+inline void UnpackIndex(std::uint64_t key, std::int64_t ijk[3])
+{
+  const std::uint64_t mask = (std::uint64_t(1) << 20) - 1;
+  ijk[0] = static_cast<std::int64_t>(key & mask);
+  ijk[1] = static_cast<std::int64_t>((key >> 20) & mask);
+  ijk[2] = static_cast<std::int64_t>(key >> 40);
+}
+
+/**
+ * F at x; outside every blend sphere (`defined` false), the polynomial of the nearest
+ * node (as vtkSLIMImplicitFunction's OUTSIDE_NEAREST_NODE), so that cells reaching out of
+ * the supports still get the sign of the surface near them.
+ */
+double SampleOrExtrapolate(const vtkSLIMSupportIndex& index, const double x[3], bool& defined);
 
 /** Upper bound of the block list: the blocks each blend sphere's box covers, summed. */
 double BlockListBound(const vtkSLIMSupportIndex& index, const Grid& grid);
 
-/** PASS 1: the blocks met by some blend sphere, sorted and unique (packed keys). */
+/** The blocks met by some blend sphere, sorted and unique (packed keys). */
 std::vector<std::uint64_t> ListBlocks(const vtkSLIMSupportIndex& index, const Grid& grid);
 
 /** The memory estimate of the mesh per listed block, in bytes. */
 double EstimatedBytesPerBlock();
 
+/// `progress(fraction)`, called between batches from the calling thread, returns false
+/// to abort.
+using Progress = std::function<bool(double)>;
+
 /**
- * PASSES 2 to 4 over the listed blocks. `progress(fraction)` is called between batches
- * of blocks from the calling thread and returns false to abort; Polygonize then returns
- * false with an empty mesh.
+ * Dense route (no gate): sampling and marching cubes of every listed block, one result
+ * per block. Progress goes from 0 to `upTo`.
  */
-bool Polygonize(const vtkSLIMSupportIndex& index,
+bool MarchBlocks(const vtkSLIMSupportIndex& index,
   const Grid& grid,
   const std::vector<std::uint64_t>& blocks,
+  const Progress& progress,
+  double upTo,
+  std::vector<CellsResult>& results,
+  Mesh& mesh);
+
+/**
+ * Traced route (vtkSLIMPolygonizerTrace.cxx): seeds on the nodes' own zero sets, grown
+ * through the cells the surface crosses; only their corners are sampled. The crossed
+ * cells come sorted by key. False on abort, or when the memory used passes `budget`
+ * bytes (then `needed` holds the bytes reached).
+ */
+bool TraceSurface(const vtkSLIMSupportIndex& index,
+  const Grid& grid,
+  double budget,
+  const Progress& progress,
+  double upTo,
+  std::vector<CrossedCell>& cells,
+  Mesh& mesh,
+  double& needed);
+
+/** Marching cubes on traced cells, in groups of cells (threaded). */
+void MarchCells(const Grid& grid,
+  const std::vector<CrossedCell>& cells,
+  std::vector<CellsResult>& results);
+
+/**
+ * The sparse edge-vertex table of the results (every crossing edge once, sorted by
+ * key), then the vertices, normals and the gate. Progress from `from` to 1.
+ */
+bool BuildMesh(const vtkSLIMSupportIndex& index,
+  const Grid& grid,
+  std::vector<CellsResult>& results,
   bool gate,
   double proximityFactor,
   bool oriented,
-  const std::function<bool(double)>& progress,
+  const Progress& progress,
+  double from,
   Mesh& mesh);
 } // namespace vtkSLIMPolygonizerPasses
 

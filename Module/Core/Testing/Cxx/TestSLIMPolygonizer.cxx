@@ -249,6 +249,7 @@ void TestGate()
   conn->SetExtractionModeToAllRegions();
   conn->Update();
   const int ungated = conn->GetNumberOfExtractedRegions();
+  const vtkIdType ungatedSamples = poly->GetLastNumberOfSamples();
   poly->SetProximityGate(true);
   poly->Update();
   conn->Update();
@@ -256,7 +257,10 @@ void TestGate()
   std::cout << "gate: " << ungated << " regions without the gate, " << gated << " with it ("
             << poly->GetLastNumberOfGatedTriangles() << " triangles gated)\n";
   Expect(ungated == 2, "without the gate the blend of the far pair makes a second sheet");
-  Expect(gated == 1 && poly->GetLastNumberOfGatedTriangles() > 0, "the gate removes it");
+  // With the gate, the cells are traced from the nodes' own zero sets: the sheet, where no
+  // node has a surface of its own, is never reached (nor sampled), so nothing is gated.
+  Expect(gated == 1, "the gate removes it");
+  Expect(poly->GetLastNumberOfSamples() < ungatedSamples / 2, "the traced route samples less");
   double b[6];
   poly->GetOutput()->GetBounds(b);
   Expect(b[1] < 1.1, "what is left is the sphere");
