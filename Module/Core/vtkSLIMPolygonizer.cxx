@@ -149,15 +149,6 @@ int vtkSLIMPolygonizer::RequestData(vtkInformation*,
     this->Fail("the input is not a valid SLIM tree: " + problem);
     return 1;
   }
-  if (const vtkIdType sharp = vtkSLIMTree::GetNumberOfSharpNodes(tree))
-  {
-    // The gate follows the mapper's passes, which do not evaluate sharp nodes yet
-    // (docs/sharp-features.md): refuse rather than gate with their first function only.
-    this->Fail("the tree has " + std::to_string(sharp) +
-      " sharp nodes (edge and corner functions), which the polygonizer's gate does not "
-      "evaluate yet; fit without --sharp");
-    return 1;
-  }
   vtkSLIMImplicitFunction* f = this->ImplicitFunction;
   f->SetTree(tree);
   f->BuildIndex();

@@ -544,8 +544,10 @@ struct PlaceVertices
         x[d] = this->G.Origin[d] + ijk[d] * this->G.H;
       }
       const double x0 = x[axis];
-      // From linear interpolation, two Newton steps along the edge on the exact derivative
-      // of F, kept inside the bracket [t0, t1] (regula falsi otherwise).
+      // From linear interpolation, Newton steps along the edge on the exact derivative of
+      // F, kept inside the bracket [t0, t1] (regula falsi with the Illinois rule
+      // otherwise), until a step is below 1e-7 voxel (two on smooth surfaces), at most
+      // eight (creases).
       double t0 = 0.0, t1 = 1.0, f0 = e.F0, f1 = e.F1;
       double t = f0 / (f0 - f1);
       x[axis] = x0 + t * this->G.H;
@@ -559,7 +561,8 @@ struct PlaceVertices
             candidates.push_back(&node);
           }
         });
-      for (int it = 0; it < 2 && !candidates.empty(); ++it)
+      int side = -1;
+      for (int it = 0; it < 8 && !candidates.empty(); ++it)
       {
         vtkSLIMBlendAccumulator acc;
         for (const vtkSLIMBlendNode* node : candidates)
@@ -575,21 +578,32 @@ struct PlaceVertices
         {
           break;
         }
+        // The bracket; the Illinois rule halves the value kept at the end that stays.
         if ((f < 0.0) == (f0 < 0.0))
         {
           t0 = t;
           f0 = f;
+          f1 *= side == 1 ? 0.5 : 1.0;
+          side = 1;
         }
         else
         {
           t1 = t;
           f1 = f;
+          f0 *= side == 0 ? 0.5 : 1.0;
+          side = 0;
         }
         double g[3];
         acc.ExactGradient(f, g);
         const double newton = t - f / (g[axis] * this->G.H);
-        t = newton > t0 && newton < t1 ? newton : t0 + (t1 - t0) * f0 / (f0 - f1);
+        const double next = newton > t0 && newton < t1 ? newton : t0 + (t1 - t0) * f0 / (f0 - f1);
+        const double step = next - t;
+        t = next;
         x[axis] = x0 + t * this->G.H;
+        if (std::abs(step) < 1e-7)
+        {
+          break;
+        }
       }
       // The normal: the blended gradient at x, from the nodes whose sphere holds it.
       near.clear();

@@ -8,6 +8,7 @@
 #include "vtkSLIMPolygonizer.h"
 
 #include "vtkSLIMImplicitFunction.h"
+#include "vtkSLIMSharpFunction.h"
 
 #include "slimSyntheticTrees.h"
 #include "slimTestUtilities.h"
@@ -26,6 +27,7 @@
 #include "vtkTestErrorObserver.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -266,6 +268,174 @@ void TestGate()
   Expect(b[1] < 1.1, "what is left is the sphere");
 }
 
+/// A synthetic sharp cube [-1, 1]^3, turned off the grid axes by a rotation Q: nodes on a
+/// grid of its faces (spacing 1/4, R 1/4),
+/// each with the max of the face planes its blend sphere meets (a smooth plane on a face,
+/// an edge function on an edge, a corner function at a corner): every node function has
+/// the sign of the cube's max(|p_k|) - 1 in its blend sphere and equals it near the
+/// surface, so F's zero set is the cube, with crisp creases.
+void TestSharpCube()
+{
+  const double step = 0.25, radius = 0.25;
+  // Q: 0.5 rad about (1, 2, 3); the cube's frame is p = Q^T x.
+  double Q[3][3];
+  {
+    double axis[3] = { 1.0, 2.0, 3.0 };
+    vtkMath::Normalize(axis);
+    const double c = std::cos(0.5), sn = std::sin(0.5);
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        Q[r][k] = (r == k ? c : 0.0) + (1.0 - c) * axis[r] * axis[k];
+      }
+    }
+    Q[0][1] -= sn * axis[2];
+    Q[0][2] += sn * axis[1];
+    Q[1][0] += sn * axis[2];
+    Q[1][2] -= sn * axis[0];
+    Q[2][0] -= sn * axis[1];
+    Q[2][1] += sn * axis[0];
+  }
+  const auto toCube = [&Q](const double* x, double* p)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      p[k] = Q[0][k] * x[0] + Q[1][k] * x[1] + Q[2][k] * x[2];
+    }
+  };
+  std::vector<vtkSLIMNode> nodes;
+  const int n = static_cast<int>(std::round(2.0 / step));
+  for (int i = 0; i <= n; ++i)
+  {
+    for (int j = 0; j <= n; ++j)
+    {
+      for (int k = 0; k <= n; ++k)
+      {
+        if (i != 0 && i != n && j != 0 && j != n && k != 0 && k != n)
+        {
+          continue; // inside the cube
+        }
+        const double p[3] = { -1.0 + i * step, -1.0 + j * step, -1.0 + k * step };
+        vtkSLIMNode node;
+        for (int r = 0; r < 3; ++r)
+        {
+          node.Center[r] = Q[r][0] * p[0] + Q[r][1] * p[1] + Q[r][2] * p[2];
+        }
+        node.Radius = radius;
+        std::vector<std::array<double, 10>> planes;
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          for (double sign : { -1.0, 1.0 })
+          {
+            // The plane sign p_axis = 1, in local coordinates: m . y + sign p_axis - 1 with
+            // m = sign Q e_axis.
+            if (1.0 - sign * p[axis] <= 1.5 * radius)
+            {
+              std::array<double, 10> a{};
+              for (int r = 0; r < 3; ++r)
+              {
+                a[6 + r] = sign * Q[r][axis];
+              }
+              a[9] = sign * p[axis] - 1.0;
+              planes.push_back(a);
+            }
+          }
+        }
+        std::copy(planes[0].begin(), planes[0].end(), node.Coefficients);
+        for (size_t p = 1; p < planes.size(); ++p)
+        {
+          std::copy(planes[p].begin(), planes[p].end(), node.Extra + 10 * (p - 1));
+        }
+        node.Kind = vtkSLIMSharp::MakeKind(static_cast<int>(planes.size()), true, true);
+        nodes.push_back(node);
+      }
+    }
+  }
+  auto tree = vtkSLIMTree::FromNodes(nodes, true);
+  Expect(vtkSLIMTree::GetNumberOfSharpNodes(tree) > 0, "sharp cube: the tree has sharp nodes");
+  auto dist = [&toCube](const double* x)
+  {
+    // Signed distance to the cube's surface.
+    double p[3];
+    toCube(x, p);
+    double outside = 0.0, inside = -1e300;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double e = std::abs(p[k]) - 1.0;
+      outside += e > 0.0 ? e * e : 0.0;
+      inside = std::max(inside, e);
+    }
+    return outside > 0.0 ? std::sqrt(outside) : inside;
+  };
+  auto grad = [&Q, &toCube](const double* x, double* g)
+  {
+    // The normal of the nearest face: sign Q e_axis.
+    double p[3];
+    toCube(x, p);
+    int axis = 0;
+    for (int k = 1; k < 3; ++k)
+    {
+      axis = std::abs(p[k]) > std::abs(p[axis]) ? k : axis;
+    }
+    for (int r = 0; r < 3; ++r)
+    {
+      g[r] = (p[axis] > 0.0 ? 1.0 : -1.0) * Q[r][axis];
+    }
+  };
+  vtkNew<vtkSLIMPolygonizer> poly;
+  poly->SetInputData(tree);
+  poly->SetNumberOfCellsAcrossDiagonal(64);
+  poly->Update();
+  Expect(std::string(poly->GetErrorMessage()).empty(), "sharp cube: no error");
+  const double voxel = poly->GetLastVoxelSize();
+  vtkPolyData* mesh = poly->GetOutput();
+  const MeshStats s = Measure(mesh, dist, grad);
+  Report("sharp cube, 64 cells", s, voxel);
+  // Closed as the smooth surfaces; but a vertex on a crease has the normal of one face
+  // while marching cubes' triangles cut across the crease, so a few crease vertices may
+  // have their normal beyond 90 degrees of the triangles around them.
+  Expect(s.Triangles > 1000, "sharp cube: a mesh");
+  Expect(s.NonManifoldEdges == 0, "sharp cube: watertight (every edge in two triangles)");
+  Expect(s.Misoriented == 0, "sharp cube: consistently oriented");
+  Expect(s.Regions == 1 && s.Euler() == 2, "sharp cube: one piece, Euler characteristic 2");
+  Expect(s.InwardNormals < s.Points / 100, "sharp cube: normals on the triangles' outer side");
+  Expect(s.MaxDistance < 1e-3 * voxel, "sharp cube: vertices on the cube (exact planes)");
+  Expect(poly->GetLastNumberOfGatedTriangles() == 0, "sharp cube: the gate drops nothing");
+  // Crisp: the vertices a voxel or more from every edge have the face normal.
+  vtkDataArray* normals = mesh->GetPointData()->GetNormals();
+  vtkIdType faceVertices = 0;
+  double worst = 0.0;
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double x[3], p[3], nrm[3], g[3];
+    mesh->GetPoint(i, x);
+    toCube(x, p);
+    int near = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      near += std::abs(p[k]) > 1.0 - voxel ? 1 : 0;
+    }
+    if (near != 1)
+    {
+      continue;
+    }
+    ++faceVertices;
+    normals->GetTuple(i, nrm);
+    grad(x, g);
+    worst = std::max(worst, 1.0 - vtkMath::Dot(nrm, g));
+  }
+  std::cout << "sharp cube: " << faceVertices << " face vertices, largest 1 - n.face normal "
+            << worst << "\n";
+  Expect(faceVertices > s.Points / 2, "sharp cube: most vertices on faces");
+  Expect(worst < 1e-6, "sharp cube: face vertices have the face normal (crisp creases)");
+  // The dense route (no gate) gives the same surface.
+  poly->SetProximityGate(false);
+  poly->Update();
+  Expect(
+    poly->GetOutput()->GetNumberOfPolys() == s.Triangles, "sharp cube: the same without the gate");
+}
+
 /// One error line, an empty output.
 void ExpectRefusal(vtkSLIMPolygonizer* poly, const std::string& what, const std::string& words)
 {
@@ -364,6 +534,7 @@ int TestSLIMPolygonizer(int, char*[])
   TestSphere();
   TestTorus();
   TestGate();
+  TestSharpCube();
   TestBadInput();
   TestAbort();
   return slimtest::ExitCode();
