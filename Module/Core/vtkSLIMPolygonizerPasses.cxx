@@ -527,6 +527,70 @@ struct PlaceVertices
   void Initialize() {}
   void Reduce() {}
 
+  /// The blend at x over the candidates: the records of the nodes whose sphere holds x
+  /// (near), the weight sum w, the blended gradient sum g (not normalized), F (in
+  /// `value`); returns the exact derivative of F along the axis.
+  static double Blend(const std::vector<const vtkSLIMBlendNode*>& candidates,
+    const double x[3],
+    int axis,
+    std::vector<NearNode>& near,
+    double& w,
+    double g[3],
+    double& value)
+  {
+    near.clear();
+    w = 0.0;
+    g[0] = g[1] = g[2] = 0.0;
+    double fw = 0.0, dw = 0.0, dfw = 0.0;
+    for (const vtkSLIMBlendNode* node : candidates)
+    {
+      NearNode m;
+      m.Node = node;
+      for (int d = 0; d < 3; ++d)
+      {
+        m.Y[d] = x[d] - node->C[d];
+      }
+      m.D2 = m.Y[0] * m.Y[0] + m.Y[1] * m.Y[1] + m.Y[2] * m.Y[2];
+      if (!(m.D2 < node->S2))
+      {
+        continue;
+      }
+      const double dist = std::sqrt(m.D2);
+      const double wi = vtkSLIMQuadric::BSplineWeight(dist, node->S);
+      if (!(wi > 0.0))
+      {
+        continue;
+      }
+      if (node->Sharp)
+      {
+        m.F = vtkSLIMSharp::EvaluateWithGradient(
+          static_cast<int>(node->Sharp[0]), node->A, node->Sharp + 1, m.Y, m.G);
+      }
+      else
+      {
+        m.F = vtkSLIMQuadric::Evaluate(node->A, m.Y);
+        vtkSLIMQuadric::Gradient(node->A, m.Y, m.G);
+      }
+      const double dwi = vtkSLIMQuadric::BSplineWeightDerivativeOverD(dist, node->S) * m.Y[axis];
+      w += wi;
+      fw += wi * m.F;
+      dw += dwi;
+      dfw += dwi * m.F;
+      for (int d = 0; d < 3; ++d)
+      {
+        g[d] += wi * m.G[d];
+      }
+      near.push_back(m);
+    }
+    if (!(w > 0.0))
+    {
+      value = 0.0;
+      return 0.0;
+    }
+    value = fw / w;
+    return (g[axis] + dfw - value * dw) / w;
+  }
+
   void operator()(vtkIdType begin, vtkIdType end)
   {
     Scratch& scratch = this->Lists.Local();
@@ -546,8 +610,9 @@ struct PlaceVertices
       const double x0 = x[axis];
       // From linear interpolation, Newton steps along the edge on the exact derivative of
       // F, kept inside the bracket [t0, t1] (regula falsi with the Illinois rule
-      // otherwise), until a step is below 1e-7 voxel (two on smooth surfaces), at most
-      // eight (creases).
+      // otherwise), until a step is below 1e-4 voxel (two on smooth surfaces), at most
+      // eight (creases). The normal and the gate's records are those of the last
+      // evaluation, at most 1e-4 voxel from the vertex.
       double t0 = 0.0, t1 = 1.0, f0 = e.F0, f1 = e.F1;
       double t = f0 / (f0 - f1);
       x[axis] = x0 + t * this->G.H;
@@ -562,18 +627,17 @@ struct PlaceVertices
           }
         });
       int side = -1;
+      double w = 0.0, g[3] = { 0.0, 0.0, 0.0 };
+      double at[3] = { x[0], x[1], x[2] };
       for (int it = 0; it < 8 && !candidates.empty(); ++it)
       {
-        vtkSLIMBlendAccumulator acc;
-        for (const vtkSLIMBlendNode* node : candidates)
-        {
-          acc.Add<Terms::Exact>(*node, x);
-        }
-        if (!acc.Inside())
+        double f = 0.0;
+        const double slope = Blend(candidates, x, axis, near, w, g, f);
+        std::copy_n(x, 3, at);
+        if (!(w > 0.0))
         {
           break;
         }
-        const double f = acc.Value();
         if (f == 0.0)
         {
           break;
@@ -593,55 +657,15 @@ struct PlaceVertices
           f0 *= side == 0 ? 0.5 : 1.0;
           side = 0;
         }
-        double g[3];
-        acc.ExactGradient(f, g);
-        const double newton = t - f / (g[axis] * this->G.H);
+        const double newton = t - f / (slope * this->G.H);
         const double next = newton > t0 && newton < t1 ? newton : t0 + (t1 - t0) * f0 / (f0 - f1);
         const double step = next - t;
         t = next;
         x[axis] = x0 + t * this->G.H;
-        if (std::abs(step) < 1e-7)
+        if (std::abs(step) < 1e-4)
         {
           break;
         }
-      }
-      // The normal: the blended gradient at x, from the nodes whose sphere holds it.
-      near.clear();
-      double w = 0.0, g[3] = { 0.0, 0.0, 0.0 };
-      for (const vtkSLIMBlendNode* node : candidates)
-      {
-        NearNode m;
-        m.Node = node;
-        for (int d = 0; d < 3; ++d)
-        {
-          m.Y[d] = x[d] - node->C[d];
-        }
-        m.D2 = m.Y[0] * m.Y[0] + m.Y[1] * m.Y[1] + m.Y[2] * m.Y[2];
-        if (!(m.D2 < node->S2))
-        {
-          continue;
-        }
-        const double wi = vtkSLIMQuadric::BSplineWeight(std::sqrt(m.D2), node->S);
-        if (!(wi > 0.0))
-        {
-          continue;
-        }
-        if (node->Sharp)
-        {
-          m.F = vtkSLIMSharp::EvaluateWithGradient(
-            static_cast<int>(node->Sharp[0]), node->A, node->Sharp + 1, m.Y, m.G);
-        }
-        else
-        {
-          m.F = vtkSLIMQuadric::Evaluate(node->A, m.Y);
-          vtkSLIMQuadric::Gradient(node->A, m.Y, m.G);
-        }
-        w += wi;
-        for (int d = 0; d < 3; ++d)
-        {
-          g[d] += wi * m.G[d];
-        }
-        near.push_back(m);
       }
       double len = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
       if (!(w > 0.0) || !(len > 0.0))
@@ -659,7 +683,7 @@ struct PlaceVertices
       }
       // Only where the blend is defined, and (with the gate) where the mapper draws.
       this->Keep[v] = w > 0.0 &&
-          (!this->Gate || PassesGate(this->Index, near, x, g, this->Factor, this->Oriented))
+          (!this->Gate || PassesGate(this->Index, near, at, g, this->Factor, this->Oriented))
         ? 1
         : 0;
     }

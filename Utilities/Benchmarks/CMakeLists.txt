@@ -12,3 +12,9 @@ target_include_directories(BenchImplicitFunction PRIVATE "${CMAKE_SOURCE_DIR}/Te
 add_executable(BenchFitter BenchFitter.cxx)
 target_link_libraries(BenchFitter PRIVATE
   CLI11::CLI11 slimBenchFormat SLIM::Core VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem)
+
+# vtkSLIMPolygonizer against vtkSampleFunction at the same voxel size (issue #12).
+add_executable(BenchPolygonizer BenchPolygonizer.cxx)
+target_link_libraries(BenchPolygonizer PRIVATE
+  CLI11::CLI11 slimBenchFormat SLIM::Core SLIM::IO VTK::CommonCore VTK::CommonDataModel
+  VTK::CommonSystem VTK::FiltersCore VTK::ImagingHybrid VTK::IOXML)
