@@ -398,9 +398,9 @@ bool RootNearFrom(const NearNode& m, const double n[3], double reach, bool orien
  * nodes' own surfaces are far from x and the mapper draws them, not x.
  *
  * Pass 1 walks `near` (the nodes whose blend sphere holds x). When P is within a
- * hundredth of the smallest of their blend radii from x, pass 2 reuses their roots
+ * twentieth of the smallest of their blend radii from x, pass 2 reuses their roots
  * (shifted to P) with the weights at P: a node whose sphere holds P but not x then
- * weighs less than 1.2e-4 of a centre weight there. Farther, it queries the index at P.
+ * weighs less than 0.4% of a centre weight there. Farther, it queries the index at P.
  */
 bool PassesGate(const vtkSLIMSupportIndex& index,
   std::vector<NearNode>& near,
@@ -443,7 +443,7 @@ bool PassesGate(const vtkSLIMSupportIndex& index,
   // Pass 2: the blend of hits around P.
   const double P[3] = { x[0] + tP * n[0], x[1] + tP * n[1], x[2] + tP * n[2] };
   double sumW = 0.0, sumWS = 0.0;
-  if (std::abs(tP) <= 0.01 * smallest)
+  if (std::abs(tP) <= 0.05 * smallest)
   {
     for (const NearNode& m : near)
     {
