@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSLIMPolygonizer
- * @brief   Watertight triangle mesh of a SLIM surface: sparse marching cubes over blocks
- *          that cover the supports, gated as the mapper gates its blend.
+ * @brief   Watertight triangle mesh of a SLIM surface: sparse marching cubes of the cells
+ *          the surface crosses, gated as the mapper gates its blend.
  *
  * Input port 0 is a SLIM tree (vtkPolyData, vtkSLIMTree schema), as vtkSLIMMapper and
  * vtkSLIMRayCaster take it; the output is a vtkPolyData of triangles with float points
@@ -17,31 +17,43 @@
  * vtkSLIMTree::GetSurfaceBounds()), an absolute VoxelSize, or a RelativeVoxelSize times
  * that diagonal. The grid is cubic, anchored at the box of the blend spheres.
  *
- * Algorithm (every pass but the merge is threaded with vtkSMPTools):
- *  1. Blocks: the grid is cut into blocks of 8^3 cells (8 sampled faster than 16 and 4 on the
- * fitted dragon); the blocks whose box meets the blend sphere of some selected node are listed
- * (sorted, unique). F is defined only there (the weight sum is 0 elsewhere), so the rest of the box
- * is never sampled and memory follows the surface's shell of supports, not the bounding volume.
- *  2. Sampling and marching cubes: per block, F at its 9^3 grid points, then VTK's
- *     marching cubes case table (vtkMarchingCubesTriangleCases, the table of
- *     vtkMarchingCubes) on every cell with a corner inside some blend sphere. A corner
- *     outside every blend sphere takes the value of the nearest node's polynomial (as
- *     vtkSLIMImplicitFunction's OUTSIDE_NEAREST_NODE), so a coarse cell that reaches out
- *     of the thin shell of supports still closes the surface. A triangle corner is named
- *     by its global grid edge (point index and axis, one 64-bit key), so the blocks that
- *     share a face name its edges alike and compute them from the same samples.
- *  3. Merge: the edge keys of all blocks are sorted and made unique (a sparse edge-vertex
- *     table), which gives shared vertices between cells and blocks: the mesh has no
- *     duplicated vertex and no crack at block borders, by construction rather than by a
- *     tolerance-based point merge afterwards. (vtkFlyingEdges3D per block followed by
- *     vtkStaticCleanPolyData would need a merge tolerance, and would meet the same
- *     vertices from both sides of a block face only up to rounding; one
- *     vtkFlyingEdges3D over a vtkImageData of the box is what the block list avoids.)
- *  4. Vertices: the zero of F on each edge, from linear interpolation refined by two
- *     regula falsi steps along the edge; its normal; the proximity gate. Only vertices
- *     where the blend is defined (some blend sphere holds them) and that pass the gate
- *     are drawn; triangles with another vertex are dropped, with the vertices only they
- *     used.
+ * Algorithm (every pass but the merge and the trace's bookkeeping is threaded with
+ * vtkSMPTools):
+ *  1. Blocks: the grid is cut into blocks of 8^3 cells; the blocks whose box meets the blend
+ * sphere of some selected node are listed (sorted, unique). F is defined only there (the weight
+ * sum is 0 elsewhere); the list bounds the memory (see below).
+ *  2. Cells. With the gate (the default), the cells the surface crosses are traced: each
+ *     node's own zero set near its centre (Newton steps on its function, sharp nodes
+ *     included) is moved onto F = 0 by two steps along the blended gradient; the cell
+ *     there starts the trace, which grows wave by wave through the faces of crossed cells
+ *     where F changes sign, so only the corners of the crossed cells and their neighbours
+ *     are sampled (seeds within a cell of the cells traced so far are skipped). A sheet
+ *     of F with no node's own surface on it is never reached; the gate would remove it
+ *     anyway. Without the gate, every cell of the listed blocks is sampled (F at each
+ *     block's 9^3 points), which keeps those sheets. Either way, VTK's marching cubes case
+ *     table (vtkMarchingCubesTriangleCases, the table of vtkMarchingCubes) runs on every
+ *     cell with a corner inside some blend sphere. A corner outside every blend sphere
+ *     takes the value of the nearest node's function (as vtkSLIMImplicitFunction's
+ *     OUTSIDE_NEAREST_NODE), so a coarse cell that reaches out of the thin shell of
+ *     supports still closes the surface. A triangle corner is named by its global grid
+ *     edge (point index and axis, one 64-bit key), so neighbouring cells name their
+ *     shared edges alike and compute them from the same samples.
+ *  3. Merge: the edge keys are sorted and made unique (a sparse edge-vertex table), which
+ *     gives shared vertices between cells: the mesh has no duplicated vertex and no crack,
+ *     by construction rather than by a tolerance-based point merge afterwards.
+ *     (vtkFlyingEdges3D per block followed by vtkStaticCleanPolyData would need a merge
+ *     tolerance; one vtkFlyingEdges3D over a vtkImageData of the box is the dense sampling
+ *     this avoids.)
+ *  4. Vertices: one index query per vertex lists the nodes whose blend sphere holds it;
+ *     from that list, Newton steps along the edge on the exact derivative of F (kept in
+ *     the edge's bracket, regula falsi with the Illinois rule otherwise) until a step is
+ *     below 1e-4 voxel, the normal, and the proximity gate. Only vertices where the blend
+ *     is defined (some blend sphere holds them) and that pass the gate are drawn;
+ *     triangles with another vertex are dropped, with the vertices only they used.
+ *
+ * Sharp nodes (edge and corner functions, vtkSLIMSharpFunction.h) are evaluated with their
+ * combined function everywhere: samples, Newton steps, normals (the gradient of the active
+ * function, so creases stay crisp in the normals) and the gate (vtkSLIMSharp::IntersectRay).
  *
  * Proximity gate (ProximityGate, on by default): the mapper draws a pixel only where its
  * first pass hits some node's own zero set inside that node's support sphere, and its
@@ -60,7 +72,8 @@
  * Memory: before anything is allocated, an upper bound of the block list (the sum over
  * the nodes of the blocks their sphere's box covers) and then, from the listed blocks,
  * an estimate of the mesh (8^2 x 3 triangles per block, with their keys and vertices)
- * are compared with MaximumMemory; above it the filter refuses with one error line.
+ * are compared with MaximumMemory; above it the filter refuses with one error line. The
+ * trace also stops and refuses if the blocks it touched and the cells it found pass it.
  *
  * Progress is reported while the blocks are processed (UpdateProgress), and an abort
  * request (SetAbortExecute) stops the execution with an empty output.
@@ -152,7 +165,8 @@ public:
   ///@{
   /**
    * Figures of the last execution: voxel size, grid cells along x, y, z, blocks
-   * sampled, grid points evaluated, triangles dropped by the gate, the memory estimate
+   * sampled (listed without the gate, touched by the trace with it), grid points
+   * evaluated, triangles dropped by the gate, the memory estimate
    * (bytes) the execution was checked against.
    */
   vtkGetMacro(LastVoxelSize, double);

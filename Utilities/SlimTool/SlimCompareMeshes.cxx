@@ -162,9 +162,9 @@ vtkSmartPointer<vtkPolyData> Decimate(vtkPolyData* mesh,
 
 std::string PolygonizerDescription()
 {
-  return "vtkSLIMPolygonizer (sparse marching cubes over the blocks that cover the leaves' "
-         "supports, with the mapper's proximity gate; normals: the blended gradient), N cells "
-         "across the diagonal of the leaves' support bounds";
+  return "vtkSLIMPolygonizer (sparse marching cubes of the cells the surface crosses, traced "
+         "from the leaves' own zero sets, with the mapper's proximity gate; normals: the "
+         "blended gradient), N cells across the diagonal of the leaves' support bounds";
 }
 
 vtkSmartPointer<vtkPolyData> PolygonizeTree(vtkPolyData* tree, int cellsAcross, std::string& why)
