@@ -47,7 +47,7 @@
  *  4. Vertices: one index query per vertex lists the nodes whose blend sphere holds it;
  *     from that list, Newton steps along the edge on the exact derivative of F (kept in
  *     the edge's bracket, regula falsi with the Illinois rule otherwise) until a step is
- *     below 1e-4 voxel, the normal, and the proximity gate. Only vertices where the blend
+ *     below 1e-3 voxel, the normal, and the proximity gate. Only vertices where the blend
  *     is defined (some blend sphere holds them) and that pass the gate are drawn;
  *     triangles with another vertex are dropped, with the vertices only they used.
  *

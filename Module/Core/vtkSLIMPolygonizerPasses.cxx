@@ -610,9 +610,9 @@ struct PlaceVertices
       const double x0 = x[axis];
       // From linear interpolation, Newton steps along the edge on the exact derivative of
       // F, kept inside the bracket [t0, t1] (regula falsi with the Illinois rule
-      // otherwise), until a step is below 1e-4 voxel (two on smooth surfaces), at most
+      // otherwise), until a step is below 1e-3 voxel (one or two on smooth surfaces), at most
       // eight (creases). The normal and the gate's records are those of the last
-      // evaluation, at most 1e-4 voxel from the vertex.
+      // evaluation, at most 1e-3 voxel from the vertex.
       double t0 = 0.0, t1 = 1.0, f0 = e.F0, f1 = e.F1;
       double t = f0 / (f0 - f1);
       x[axis] = x0 + t * this->G.H;
@@ -662,7 +662,7 @@ struct PlaceVertices
         const double step = next - t;
         t = next;
         x[axis] = x0 + t * this->G.H;
-        if (std::abs(step) < 1e-4)
+        if (std::abs(step) < 1e-3)
         {
           break;
         }
