@@ -182,6 +182,17 @@ void TestSphere()
   Expect(poly->GetResolutionMode() == vtkSLIMPolygonizer::RELATIVE_VOXEL_SIZE,
     "setting a size selects its mode");
 
+  // The traced route (with the gate) and the dense route over every listed block (without
+  // it) give the same mesh where the gate drops nothing; the trace samples far less.
+  const vtkIdType traced = poly->GetLastNumberOfSamples();
+  poly->SetProximityGate(false);
+  poly->Update();
+  Expect(poly->GetOutput()->GetNumberOfPolys() == s.Triangles &&
+      poly->GetOutput()->GetNumberOfPoints() == s.Points,
+    "sphere: the dense route gives the same mesh");
+  Expect(traced * 2 < poly->GetLastNumberOfSamples(), "sphere: the trace samples less");
+  poly->SetProximityGate(true);
+
   // A finer grid: still closed, the triangle count grows about as the square.
   poly->SetNumberOfCellsAcrossDiagonal(128);
   poly->Update();
@@ -266,6 +277,37 @@ void TestGate()
   double b[6];
   poly->GetOutput()->GetBounds(b);
   Expect(b[1] < 1.1, "what is left is the sphere");
+}
+
+/// Two disjoint spheres of different sizes in one tree: the trace seeds both (each
+/// component has nodes with their own surface on it), as the dense route finds both.
+void TestTwoSpheres()
+{
+  const double o1[3] = { 0.0, 0.0, 0.0 }, o2[3] = { 3.0, 0.5, 0.0 };
+  std::vector<vtkSLIMNode> nodes =
+    vtkSLIMTree::ToNodes(slimtest::MakeSphereTree(600, o1, 1.0, false));
+  for (const vtkSLIMNode& n : vtkSLIMTree::ToNodes(slimtest::MakeSphereTree(300, o2, 0.4, false)))
+  {
+    nodes.push_back(n);
+  }
+  auto tree = vtkSLIMTree::FromNodes(nodes, true);
+  vtkNew<vtkSLIMPolygonizer> poly;
+  poly->SetInputData(tree);
+  poly->SetNumberOfCellsAcrossDiagonal(96);
+  vtkNew<vtkPolyDataConnectivityFilter> conn;
+  conn->SetInputConnection(poly->GetOutputPort());
+  conn->SetExtractionModeToAllRegions();
+  conn->Update();
+  const int traced = conn->GetNumberOfExtractedRegions();
+  const vtkIdType tracedTriangles = poly->GetOutput()->GetNumberOfPolys();
+  poly->SetProximityGate(false);
+  conn->Update();
+  std::cout << "two spheres: " << traced << " regions, " << tracedTriangles << " triangles traced; "
+            << conn->GetNumberOfExtractedRegions() << " regions, "
+            << poly->GetOutput()->GetNumberOfPolys() << " triangles dense\n";
+  Expect(traced == 2, "two spheres: both traced");
+  Expect(tracedTriangles == poly->GetOutput()->GetNumberOfPolys(),
+    "two spheres: the same triangles as the dense route");
 }
 
 /// A synthetic sharp cube [-1, 1]^3, turned off the grid axes by a rotation Q: nodes on a
@@ -534,6 +576,7 @@ int TestSLIMPolygonizer(int, char*[])
   TestSphere();
   TestTorus();
   TestGate();
+  TestTwoSpheres();
   TestSharpCube();
   TestBadInput();
   TestAbort();
