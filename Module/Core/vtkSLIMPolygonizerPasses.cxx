@@ -23,15 +23,6 @@ using Terms = vtkSLIMBlendAccumulator::Terms;
 
 constexpr int BlockPoints = BlockCells + 1;
 
-/// Hexahedron corner offsets in the order of vtkMarchingCubes' case table.
-constexpr int CornerOffset[8][3] = { { 0, 0, 0 },
-  { 1, 0, 0 },
-  { 1, 1, 0 },
-  { 0, 1, 0 },
-  { 0, 0, 1 },
-  { 1, 0, 1 },
-  { 1, 1, 1 },
-  { 0, 1, 1 } };
 /// The table's edges as (lower corner, upper corner) along one axis.
 constexpr int EdgeCorners[12][2] = { { 0, 1 },
   { 1, 2 },
@@ -286,6 +277,26 @@ struct BlockMarcher
   }
 };
 
+/// The root s of qa s^2 + qb s + qc nearest to 0 with |s| <= reach, where the polynomial
+/// rises when oriented (a surface facing +n); false if none.
+bool NearestRoot(double qa, double qb, double qc, double reach, bool oriented, double& t)
+{
+  double roots[2];
+  const int count = vtkSLIMQuadric::SolveQuadratic(qa, qb, qc, reach, roots);
+  bool found = false;
+  for (int r = 0; r < count; ++r)
+  {
+    const double s = roots[r];
+    if (std::abs(s) <= reach * (1.0 + 1e-9) && (!oriented || qb + 2.0 * qa * s >= 0.0) &&
+      (!found || std::abs(s) < std::abs(t)))
+    {
+      t = s;
+      found = true;
+    }
+  }
+  return found;
+}
+
 /// The root t of node's f(y + t n) nearest to 0 with |t| <= reach, facing +n when
 /// oriented (the mapper's slimRootNear with the ray direction -n); false if none. A
 /// sharp node's roots are those of its combined function (vtkSLIMSharp::IntersectRay),
@@ -334,21 +345,9 @@ bool RootNear(const vtkSLIMBlendNode& node,
     }
     return found;
   }
-  double qa, qb, qc, roots[2];
+  double qa, qb, qc;
   vtkSLIMQuadric::RayPolynomial(node.A, y, n, qa, qb, qc);
-  const int count = vtkSLIMQuadric::SolveQuadratic(qa, qb, qc, reach, roots);
-  bool found = false;
-  for (int r = 0; r < count; ++r)
-  {
-    const double s = roots[r];
-    if (std::abs(s) <= reach * (1.0 + 1e-9) && (!oriented || qb + 2.0 * qa * s >= 0.0) &&
-      (!found || std::abs(s) < std::abs(t)))
-    {
-      t = s;
-      found = true;
-    }
-  }
-  return found;
+  return NearestRoot(qa, qb, qc, reach, oriented, t);
 }
 
 /// A node whose blend sphere holds a vertex x: what the normal's blend computed there,
@@ -371,20 +370,7 @@ bool RootNearFrom(const NearNode& m, const double n[3], double reach, bool orien
   const double qa = a[0] * n[0] * n[0] + a[1] * n[1] * n[1] + a[2] * n[2] * n[2] +
     a[3] * n[0] * n[1] + a[4] * n[1] * n[2] + a[5] * n[2] * n[0];
   const double qb = m.G[0] * n[0] + m.G[1] * n[1] + m.G[2] * n[2];
-  double roots[2];
-  const int count = vtkSLIMQuadric::SolveQuadratic(qa, qb, m.F, reach, roots);
-  bool found = false;
-  for (int r = 0; r < count; ++r)
-  {
-    const double s = roots[r];
-    if (std::abs(s) <= reach * (1.0 + 1e-9) && (!oriented || qb + 2.0 * qa * s >= 0.0) &&
-      (!found || std::abs(s) < std::abs(t)))
-    {
-      t = s;
-      found = true;
-    }
-  }
-  return found;
+  return NearestRoot(qa, qb, m.F, reach, oriented, t);
 }
 
 /**

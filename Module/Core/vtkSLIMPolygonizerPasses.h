@@ -23,6 +23,16 @@ constexpr int BlockCells = 8;
 /// Cells along an axis: grid points must fit in 20 bits (an edge key packs three).
 constexpr std::int64_t MaxAxisCells = (std::int64_t(1) << 20) - 2;
 
+/// Hexahedron corner offsets in the order of vtkMarchingCubes' case table.
+constexpr int CornerOffset[8][3] = { { 0, 0, 0 },
+  { 1, 0, 0 },
+  { 1, 1, 0 },
+  { 0, 1, 0 },
+  { 0, 0, 1 },
+  { 1, 0, 1 },
+  { 1, 1, 1 },
+  { 0, 1, 1 } };
+
 /** The sampled grid: origin, voxel size, cells and blocks per axis. */
 struct Grid
 {

@@ -23,16 +23,6 @@ namespace
 using namespace vtkSLIMPolygonizerPasses;
 using Terms = vtkSLIMBlendAccumulator::Terms;
 
-/// Hexahedron corner offsets in the order of vtkMarchingCubes' case table.
-constexpr int CornerOffset[8][3] = { { 0, 0, 0 },
-  { 1, 0, 0 },
-  { 1, 1, 0 },
-  { 0, 1, 0 },
-  { 0, 0, 1 },
-  { 1, 0, 1 },
-  { 1, 1, 1 },
-  { 0, 1, 1 } };
-
 constexpr int BlockSize = BlockCells * BlockCells * BlockCells;
 
 /// The samples and visited cells of one block of the grid (the points and cells whose
