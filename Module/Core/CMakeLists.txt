@@ -28,9 +28,10 @@ set(private_classes
   vtkSLIMPolygonizerPasses
   vtkSLIMSupportIndex)
 
-# The polygonizer's traced route (declared in vtkSLIMPolygonizerPasses.h).
+# The polygonizer's traced route and its vertex pass (declared in vtkSLIMPolygonizerPasses.h).
 set(private_sources
-  vtkSLIMPolygonizerTrace.cxx)
+  vtkSLIMPolygonizerTrace.cxx
+  vtkSLIMPolygonizerVertices.cxx)
 
 set(private_headers
   vtkSLIMBlendAccumulator.h

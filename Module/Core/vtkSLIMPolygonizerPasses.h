@@ -1,10 +1,11 @@
 // SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
 // SPDX-License-Identifier: BSD-3-Clause
 // Private to SLIM::Core (not installed, not wrapped): the passes of vtkSLIMPolygonizer
-// (see its class description) on the implicit function's support index: the block list,
-// then sampling and marching cubes per block, the sparse edge-vertex table, and the
-// vertices with their normals and the proximity gate. The filter keeps the checks, the
-// memory estimate and the assembly of the output.
+// (see its class description) on the implicit function's support index: the block list
+// and the dense route's marching cubes per block (vtkSLIMPolygonizerPasses.cxx), the
+// traced route (vtkSLIMPolygonizerTrace.cxx), and the sparse edge-vertex table with the
+// vertices, their normals and the proximity gate (vtkSLIMPolygonizerVertices.cxx). The
+// filter keeps the checks, the memory estimate and the assembly of the output.
 #ifndef vtkSLIMPolygonizerPasses_h
 #define vtkSLIMPolygonizerPasses_h
 
@@ -86,6 +87,25 @@ inline std::uint64_t PackIndex(std::int64_t i, std::int64_t j, std::int64_t k)
 }
 inline void UnpackIndex(std::uint64_t key, std::int64_t ijk[3])
 {
+  const std::uint64_t mask = (std::uint64_t(1) << 20) - 1;
+  ijk[0] = static_cast<std::int64_t>(key & mask);
+  ijk[1] = static_cast<std::int64_t>((key >> 20) & mask);
+  ijk[2] = static_cast<std::int64_t>(key >> 40);
+}
+
+/// A global grid edge: lower point (i, j, k) and axis, packed in 62 bits.
+inline std::uint64_t EdgeKey(std::int64_t i, std::int64_t j, std::int64_t k, int axis)
+{
+  return ((((static_cast<std::uint64_t>(k) << 20) | static_cast<std::uint64_t>(j)) << 20 |
+            static_cast<std::uint64_t>(i))
+           << 2) |
+    static_cast<std::uint64_t>(axis);
+}
+
+inline void DecodeEdgeKey(std::uint64_t key, std::int64_t ijk[3], int& axis)
+{
+  axis = static_cast<int>(key & 3u);
+  key >>= 2;
   const std::uint64_t mask = (std::uint64_t(1) << 20) - 1;
   ijk[0] = static_cast<std::int64_t>(key & mask);
   ijk[1] = static_cast<std::int64_t>((key >> 20) & mask);
