@@ -196,6 +196,13 @@ public:
 
   bool Visited(const std::int64_t c[3]) const
   {
+    for (int d = 0; d < 3; ++d)
+    {
+      if (c[d] < 0 || c[d] >= this->G.Cells[d])
+      {
+        return false;
+      }
+    }
     int local;
     const TraceBlock* b = this->Table.Find(BlockOf(c, local));
     return b && (b->Visited[local >> 6] & (std::uint64_t(1) << (local & 63)));
@@ -354,7 +361,9 @@ bool vtkSLIMPolygonizerPasses::TraceSurface(const vtkSLIMSupportIndex& index,
   {
     for (int d = 0; d < 3; ++d)
     {
-      c[d] = static_cast<std::int64_t>(std::floor((x[d] - grid.Origin[d]) / grid.H));
+      // Off the grid (or not finite): -1, which Visit and Visited refuse.
+      const double v = std::floor((x[d] - grid.Origin[d]) / grid.H);
+      c[d] = v >= 0.0 && v < static_cast<double>(grid.Cells[d]) ? static_cast<std::int64_t>(v) : -1;
     }
   };
 
