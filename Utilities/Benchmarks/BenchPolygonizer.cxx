@@ -12,7 +12,8 @@
 // from the tree: a fresh vtkSLIMImplicitFunction builds its spatial index inside the
 // timing) and "index built" (the same implicit function, its index built beforehand).
 // Wall and process CPU seconds (all threads): on a loaded machine the CPU time shows the
-// cost the wall time hides.
+// cost the wall time hides. The "dense" column is the polygonizer without its gate, which
+// samples every cell of the blocks that cover the supports (the route before the trace).
 #include "vtkSLIMFitter.h"
 #include "vtkSLIMImplicitFunction.h"
 #include "vtkSLIMPointCloudReader.h"
@@ -127,7 +128,15 @@ void Bench(vtkPolyData* tree, double cells, int runs)
         poly->GetImplicitFunction()->SetTree(tree);
         poly->GetImplicitFunction()->BuildIndex();
       }
+      // The dense route (every cell of the blocks that cover the supports, no gate), with
+      // the index built by the run above.
+      vtkNew<vtkSLIMPolygonizer> dense;
+      dense->SetInputData(tree);
+      dense->SetNumberOfCellsAcrossDiagonal(cells);
+      dense->SetProximityGate(false);
+      dense->SetImplicitFunction(poly->GetImplicitFunction());
       const Timing tp = Time([&]() { poly->Update(); });
+      const Timing td = Time([&]() { dense->Update(); });
       const double h = poly->GetLastVoxelSize();
       // vtkSampleFunction over the support box at the same voxel size.
       vtkNew<vtkSLIMImplicitFunction> f;
@@ -159,6 +168,8 @@ void Bench(vtkPolyData* tree, double cells, int runs)
         Fixed(ts.Wall, 3),
         Fixed(ts.Cpu, 3),
         Grouped(static_cast<long long>(points)),
+        Fixed(td.Cpu, 3),
+        Grouped(dense->GetLastNumberOfSamples()),
         Fixed(ts.Wall / tp.Wall, 2),
         Fixed(ts.Cpu / tp.Cpu, 2),
         Grouped(mesh->GetNumberOfPolys()),
@@ -174,6 +185,8 @@ void Bench(vtkPolyData* tree, double cells, int runs)
       "samples",
       "vtkSampleFunction s",
       "cpu s",
+      "samples",
+      "dense cpu s",
       "samples",
       "ratio",
       "cpu ratio",
