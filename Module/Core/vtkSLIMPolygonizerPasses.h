@@ -1,10 +1,11 @@
 // SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
 // SPDX-License-Identifier: BSD-3-Clause
 // Private to SLIM::Core (not installed, not wrapped): the passes of vtkSLIMPolygonizer
-// (see its class description) on the implicit function's support index: the block list,
-// then sampling and marching cubes per block, the sparse edge-vertex table, and the
-// vertices with their normals and the proximity gate. The filter keeps the checks, the
-// memory estimate and the assembly of the output.
+// (see its class description) on the implicit function's support index: the block list
+// and the dense route's marching cubes per block (vtkSLIMPolygonizerPasses.cxx), the
+// traced route (vtkSLIMPolygonizerTrace.cxx), and the sparse edge-vertex table with the
+// vertices, their normals and the proximity gate (vtkSLIMPolygonizerVertices.cxx). The
+// filter keeps the checks, the memory estimate and the assembly of the output.
 #ifndef vtkSLIMPolygonizerPasses_h
 #define vtkSLIMPolygonizerPasses_h
 
@@ -22,6 +23,16 @@ namespace vtkSLIMPolygonizerPasses
 constexpr int BlockCells = 8;
 /// Cells along an axis: grid points must fit in 20 bits (an edge key packs three).
 constexpr std::int64_t MaxAxisCells = (std::int64_t(1) << 20) - 2;
+
+/// Hexahedron corner offsets in the order of vtkMarchingCubes' case table.
+constexpr int CornerOffset[8][3] = { { 0, 0, 0 },
+  { 1, 0, 0 },
+  { 1, 1, 0 },
+  { 0, 1, 0 },
+  { 0, 0, 1 },
+  { 1, 0, 1 },
+  { 1, 1, 1 },
+  { 0, 1, 1 } };
 
 /** The sampled grid: origin, voxel size, cells and blocks per axis. */
 struct Grid
@@ -43,29 +54,128 @@ struct Mesh
   std::vector<unsigned char> Keep; ///< 1 where the vertex is drawn (blend defined, gate)
   std::vector<vtkIdType> Corners;  ///< three vertex ids per triangle, facing +grad F
   vtkIdType NumberOfSamples = 0;   ///< grid points evaluated
+  vtkIdType NumberOfBlocks = 0;    ///< blocks sampled (listed, or touched by the trace)
 };
+
+/** A crossing grid edge: its key (lower point and axis) and F at its lower and upper end. */
+struct EdgeVertex
+{
+  std::uint64_t Key;
+  double F0;
+  double F1;
+};
+
+/** What a group of cells gives: triangle corners as edge keys, and its crossing edges. */
+struct CellsResult
+{
+  std::vector<std::uint64_t> Corners;
+  std::vector<EdgeVertex> Edges;
+};
+
+/** A grid cell the surface crosses (found by the trace): packed (i, j, k), F at its corners. */
+struct CrossedCell
+{
+  std::uint64_t Key;
+  double S[8]; ///< in the corner order of vtkMarchingCubes' case table
+};
+
+/// Packed cell or point index (20 bits per axis).
+inline std::uint64_t PackIndex(std::int64_t i, std::int64_t j, std::int64_t k)
+{
+  return static_cast<std::uint64_t>(i) | (static_cast<std::uint64_t>(j) << 20) |
+    (static_cast<std::uint64_t>(k) << 40);
+}
+inline void UnpackIndex(std::uint64_t key, std::int64_t ijk[3])
+{
+  const std::uint64_t mask = (std::uint64_t(1) << 20) - 1;
+  ijk[0] = static_cast<std::int64_t>(key & mask);
+  ijk[1] = static_cast<std::int64_t>((key >> 20) & mask);
+  ijk[2] = static_cast<std::int64_t>(key >> 40);
+}
+
+/// A global grid edge: lower point (i, j, k) and axis, packed in 62 bits.
+inline std::uint64_t EdgeKey(std::int64_t i, std::int64_t j, std::int64_t k, int axis)
+{
+  return ((((static_cast<std::uint64_t>(k) << 20) | static_cast<std::uint64_t>(j)) << 20 |
+            static_cast<std::uint64_t>(i))
+           << 2) |
+    static_cast<std::uint64_t>(axis);
+}
+
+inline void DecodeEdgeKey(std::uint64_t key, std::int64_t ijk[3], int& axis)
+{
+  axis = static_cast<int>(key & 3u);
+  key >>= 2;
+  const std::uint64_t mask = (std::uint64_t(1) << 20) - 1;
+  ijk[0] = static_cast<std::int64_t>(key & mask);
+  ijk[1] = static_cast<std::int64_t>((key >> 20) & mask);
+  ijk[2] = static_cast<std::int64_t>(key >> 40);
+}
+
+/**
+ * F at x; outside every blend sphere (`defined` false), the polynomial of the nearest
+ * node (as vtkSLIMImplicitFunction's OUTSIDE_NEAREST_NODE), so that cells reaching out of
+ * the supports still get the sign of the surface near them.
+ */
+double SampleOrExtrapolate(const vtkSLIMSupportIndex& index, const double x[3], bool& defined);
 
 /** Upper bound of the block list: the blocks each blend sphere's box covers, summed. */
 double BlockListBound(const vtkSLIMSupportIndex& index, const Grid& grid);
 
-/** PASS 1: the blocks met by some blend sphere, sorted and unique (packed keys). */
+/** The blocks met by some blend sphere, sorted and unique (packed keys). */
 std::vector<std::uint64_t> ListBlocks(const vtkSLIMSupportIndex& index, const Grid& grid);
 
 /** The memory estimate of the mesh per listed block, in bytes. */
 double EstimatedBytesPerBlock();
 
+/// `progress(fraction)`, called between batches from the calling thread, returns false
+/// to abort.
+using Progress = std::function<bool(double)>;
+
 /**
- * PASSES 2 to 4 over the listed blocks. `progress(fraction)` is called between batches
- * of blocks from the calling thread and returns false to abort; Polygonize then returns
- * false with an empty mesh.
+ * Dense route (no gate): sampling and marching cubes of every listed block, one result
+ * per block. Progress goes from 0 to `upTo`.
  */
-bool Polygonize(const vtkSLIMSupportIndex& index,
+bool MarchBlocks(const vtkSLIMSupportIndex& index,
   const Grid& grid,
   const std::vector<std::uint64_t>& blocks,
+  const Progress& progress,
+  double upTo,
+  std::vector<CellsResult>& results,
+  Mesh& mesh);
+
+/**
+ * Traced route (vtkSLIMPolygonizerTrace.cxx): seeds on the nodes' own zero sets, grown
+ * through the cells the surface crosses; only their corners are sampled. The crossed
+ * cells come sorted by key. False on abort, or when the memory used passes `budget`
+ * bytes (then `needed` holds the bytes reached).
+ */
+bool TraceSurface(const vtkSLIMSupportIndex& index,
+  const Grid& grid,
+  double budget,
+  const Progress& progress,
+  double upTo,
+  std::vector<CrossedCell>& cells,
+  Mesh& mesh,
+  double& needed);
+
+/** Marching cubes on traced cells, in groups of cells (threaded). */
+void MarchCells(const Grid& grid,
+  const std::vector<CrossedCell>& cells,
+  std::vector<CellsResult>& results);
+
+/**
+ * The sparse edge-vertex table of the results (every crossing edge once, sorted by
+ * key), then the vertices, normals and the gate. Progress from `from` to 1.
+ */
+bool BuildMesh(const vtkSLIMSupportIndex& index,
+  const Grid& grid,
+  std::vector<CellsResult>& results,
   bool gate,
   double proximityFactor,
   bool oriented,
-  const std::function<bool(double)>& progress,
+  const Progress& progress,
+  double from,
   Mesh& mesh);
 } // namespace vtkSLIMPolygonizerPasses
 
