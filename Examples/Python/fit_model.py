@@ -31,6 +31,7 @@ def torus_points(count, seed=1):
 def read_points(path):
     reader = vtkSLIMPointCloudReader()
     reader.SetFileName(path)
+    reader.KeepFacesOn()  # a mesh's faces: the fitter samples them too (SampleFaces)
     reader.Update()
     if reader.GetOutput().GetNumberOfPoints() == 0:
         raise SystemExit("fit_model.py: could not read oriented points from %s" % path)
@@ -73,6 +74,9 @@ def main(argv=None):
     diagonal = fitter.GetBoundingBoxDiagonal()
     print("input:     %s (%d points)" % (args.input or "generated torus",
                                           cloud.GetNumberOfPoints()))
+    if fitter.GetNumberOfFaceSamples() > 0:
+        print("faces:     %d points sampled, spacing %.3g x diagonal"
+              % (fitter.GetNumberOfFaceSamples(), fitter.GetUsedFaceSampleSpacing() / diagonal))
     print("nodes:     %d" % fitter.GetNumberOfNodes())
     print("leaves:    %d (%d linear)" % (fitter.GetNumberOfLeaves(),
                                          fitter.GetNumberOfLinearLeaves()))

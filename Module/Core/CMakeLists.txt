@@ -22,6 +22,7 @@ set(headers
 # implicit function's spatial index, the polygonizer's passes, and the blend sums (the CPU mirror of the blend pass).
 set(private_classes
   vtkSLIMFitterCells
+  vtkSLIMFitterFaces
   vtkSLIMFitterSharp
   vtkSLIMNormalEstimationPasses
   vtkSLIMPhongShading

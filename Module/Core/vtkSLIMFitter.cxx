@@ -3,6 +3,7 @@
 #include "vtkSLIMFitter.h"
 
 #include "vtkSLIMFitterCells.h"
+#include "vtkSLIMFitterFaces.h"
 #include "vtkSLIMNode.h"
 #include "vtkSLIMQuadric.h"
 #include "vtkSLIMSharpFunction.h"
@@ -182,6 +183,10 @@ void vtkSLIMFitter::ResetResults()
   this->BlendedMaximumError = 0.0;
   this->BlendedUncoveredPoints = 0;
   this->BoundingBoxDiagonal = 0.0;
+  this->NumberOfFaceSamples = 0;
+  this->UsedFaceSampleSpacing = 0.0;
+  this->NumberOfCreaseFaces = 0;
+  this->NumberOfFittedPoints = 0;
   this->NumberOfNodes = 0;
   this->NumberOfLeaves = 0;
   this->NumberOfLinearLeaves = 0;
@@ -208,7 +213,7 @@ int vtkSLIMFitter::RequestData(vtkInformation*,
   }
   output->Initialize();
 
-  const vtkIdType numPoints = input->GetNumberOfPoints();
+  vtkIdType numPoints = input->GetNumberOfPoints();
   if (numPoints < 1 || !input->GetPoints())
   {
     vtkErrorMacro("The input has no points: nothing to fit.");
@@ -294,6 +299,29 @@ int vtkSLIMFitter::RequestData(vtkInformation*,
     return 1;
   }
   this->BoundingBoxDiagonal = diagonal;
+
+  // Step 0: a mesh's faces, sampled between its vertices (inside their bounding box).
+  if (this->SampleFaces && input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0)
+  {
+    const double relative =
+      this->FaceSampleSpacing > 0 ? this->FaceSampleSpacing : 0.5 * std::sqrt(this->Tolerance);
+    const slimfit::FaceSamples samples = slimfit::SampleFaces(input,
+      relative * diagonal,
+      std::cos(vtkMath::RadiansFromDegrees(0.5 * this->SharpAngle)),
+      this->MaximumFaceSamples,
+      points,
+      unitNormals);
+    this->NumberOfFaceSamples = samples.Count;
+    this->UsedFaceSampleSpacing = samples.Spacing;
+    this->NumberOfCreaseFaces = samples.CreaseFaces;
+    numPoints += samples.Count;
+    if (numPoints >= std::numeric_limits<int32_t>::max())
+    {
+      vtkErrorMacro("Too many points with the face samples (" << numPoints << ").");
+      return 1;
+    }
+  }
+  this->NumberOfFittedPoints = numPoints;
 
   // The root cube and every point's cell index at the finest level.
   FitContext ctx;
@@ -527,6 +555,13 @@ void vtkSLIMFitter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SharpAngle: " << this->SharpAngle << "\n";
   os << indent << "NumberOfSharpNodes: " << this->NumberOfSharpNodes << "\n";
   os << indent << "NumberOfSharpLeaves: " << this->NumberOfSharpLeaves << "\n";
+  os << indent << "SampleFaces: " << (this->SampleFaces ? "On" : "Off") << "\n";
+  os << indent << "FaceSampleSpacing: " << this->FaceSampleSpacing << "\n";
+  os << indent << "MaximumFaceSamples: " << this->MaximumFaceSamples << "\n";
+  os << indent << "NumberOfFaceSamples: " << this->NumberOfFaceSamples << "\n";
+  os << indent << "UsedFaceSampleSpacing: " << this->UsedFaceSampleSpacing << "\n";
+  os << indent << "NumberOfCreaseFaces: " << this->NumberOfCreaseFaces << "\n";
+  os << indent << "NumberOfFittedPoints: " << this->NumberOfFittedPoints << "\n";
   os << indent << "ComputeBlendedError: " << (this->ComputeBlendedError ? "On" : "Off") << "\n";
   os << indent << "BlendedRMSError: " << this->BlendedRMSError << "\n";
   os << indent << "BlendedMaximumError: " << this->BlendedMaximumError << "\n";

@@ -13,6 +13,9 @@
  * Surfaces with Applications to High Quality Rendering, Feature Extraction, and
  * Smoothing" (SGP 2005) and their multi-level partition of unity (MPU, SIGGRAPH 2003):
  *
+ * 0. A mesh (an input with polygons or strips) is sampled on its faces too, not only at
+ *    its vertices (SampleFaces, default on; vtkSLIMFitterFaces.h): large flat faces
+ *    between few vertices would otherwise be unconstrained, and the fit bulges there.
  * 1. An adaptive octree over the bounding cube of the points (the bounding box made
  *    cubic and enlarged by BoundingBoxPadding on each side).
  * 2. Every cell gets a support ball centred at the cell centre with radius
@@ -267,6 +270,46 @@ public:
 
   ///@{
   /**
+   * Fit points on a mesh's faces too, not only its vertices (step 0 of the class
+   * description): when the input has polygons or strips, about 2 area /
+   * FaceSampleSpacing^2 points are added inside each triangle (vtkPolyDataPointSampler,
+   * random mode with its own seed: area-weighted and the same at every run), with the
+   * interpolated vertex normals on smooth triangles and the face normal on crease
+   * triangles (a corner normal more than SharpAngle / 2 from the face normal); smooth
+   * triangles under FaceSampleSpacing^2 / 2 (dense scans) get none (vtkSLIMFitterFaces.h).
+   * Default on; inputs without faces (point clouds, vertex cells) are unaffected. The
+   * errors and the tolerance report count those points too.
+   */
+  vtkSetMacro(SampleFaces, bool);
+  vtkGetMacro(SampleFaces, bool);
+  vtkBooleanMacro(SampleFaces, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Spacing of the face samples relative to the bounding-box diagonal; 0 (the default)
+   * takes 0.5 sqrt(Tolerance), 1.6% of the diagonal at the default tolerance 1e-3. The
+   * square root follows the leaves: where the curvature kappa sets a leaf's error, its
+   * radius is about sqrt(2 Tolerance / kappa). The factor 0.5 was chosen by measurement
+   * (TestSLIMFitterFaceSamples, 2026-12-17: 1, 1.5 and 2 times this spacing gave block's
+   * q99 distance 0.39%, 0.57% and 0.79% of the diagonal for about 8, 4.6 and 3.3 times its
+   * vertices' point count).
+   */
+  vtkSetClampMacro(FaceSampleSpacing, double, 0.0, 1.0);
+  vtkGetMacro(FaceSampleSpacing, double);
+  ///@}
+
+  ///@{
+  /**
+   * Most face samples: when the spacing would give more, it grows until it does not
+   * (deterministically). Default 1,000,000.
+   */
+  vtkSetClampMacro(MaximumFaceSamples, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(MaximumFaceSamples, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
    * Evaluate the rendered blend of the leaves at every input point after the fit and
    * record its RMS and largest Taubin distance. Default on.
    */
@@ -297,6 +340,23 @@ public:
    */
   const char* GetBlendedWorstPointCause() const { return this->BlendedWorstPointCause.c_str(); }
   vtkGetMacro(BoundingBoxDiagonal, double);
+  ///@}
+
+  ///@{
+  /**
+   * Face samples of the last execution (SampleFaces): how many points were added to the
+   * input's, the spacing used (input units; larger than asked when MaximumFaceSamples
+   * bound it), and how many faces were sampled with their face normal. All points fitted:
+   * the input's plus the face samples.
+   */
+  vtkGetMacro(NumberOfFaceSamples, vtkIdType);
+  vtkGetMacro(UsedFaceSampleSpacing, double);
+  vtkGetMacro(NumberOfCreaseFaces, vtkIdType);
+  vtkGetMacro(NumberOfFittedPoints, vtkIdType);
+  ///@}
+
+  ///@{
+  /** Sizes of the last tree. */
   vtkGetMacro(NumberOfNodes, vtkIdType);
   vtkGetMacro(NumberOfLeaves, vtkIdType);
   vtkGetMacro(NumberOfLinearLeaves, vtkIdType);
@@ -324,6 +384,9 @@ protected:
   bool ComputeBlendedError = true;
   bool SharpFeatures = false;
   double SharpAngle = 25.0;
+  bool SampleFaces = true;
+  double FaceSampleSpacing = 0.0;
+  vtkIdType MaximumFaceSamples = 1000000;
 
   double BlendedRMSError = 0.0;
   double BlendedMaximumError = 0.0;
@@ -332,6 +395,10 @@ protected:
   double BlendedWorstPoint[3] = { 0, 0, 0 };
   std::string BlendedWorstPointCause;
   double BoundingBoxDiagonal = 0.0;
+  vtkIdType NumberOfFaceSamples = 0;
+  double UsedFaceSampleSpacing = 0.0;
+  vtkIdType NumberOfCreaseFaces = 0;
+  vtkIdType NumberOfFittedPoints = 0;
   vtkIdType NumberOfNodes = 0;
   vtkIdType NumberOfLeaves = 0;
   vtkIdType NumberOfLinearLeaves = 0;

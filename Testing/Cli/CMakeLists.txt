@@ -35,6 +35,8 @@ _slim_bad_argument_test(FitThreadsNegative "--threads: must be an integer in \\[
   fit points.xyz -o never.vtp --threads -1)
 _slim_bad_argument_test(FitSupportFactorNaN "--support-factor: must be a finite number in \\[0.5, 4\\], got nan"
   fit points.xyz -o never.vtp --support-factor nan)
+_slim_bad_argument_test(FitFaceSpacingTooLarge "--face-spacing: must be a finite number in \\[0, 1\\], got 2"
+  fit points.xyz -o never.vtp --face-spacing 2)
 _slim_bad_argument_test(RenderBlendFactorInf "--blend-factor: must be a finite number in \\[1, 4\\], got inf"
   render tree.vtp -o never.png --blend-factor inf)
 _slim_bad_argument_test(RenderColorNaN "--color: must be a finite number in \\[0, 1\\], got nan"
@@ -205,6 +207,29 @@ if (EXISTS "${slim_bunny_pts}")
   set_tests_properties(SLIM::Cli-FitTreeIsNotPoints PROPERTIES LABELS "cli"
     FIXTURES_REQUIRED slim_fit_bunny1
     PASS_REGULAR_EXPRESSION "^slim: [^\n]*bunny-1.vtp: the points have no 'Normals' array\n$")
+endif ()
+
+set(slim_block_off "${SLIM_SHARED_DIR}/data/models/block.off")
+if (EXISTS "${slim_block_off}")
+  # A mesh's faces are sampled (vtkSLIMFitter::SampleFaces): reported, the same tree with 1
+  # and 2 threads; --no-face-samples fits the 2,132 vertices alone.
+  foreach (threads IN ITEMS 1 2)
+    add_test(NAME SLIM::Cli-FitBlockFaces${threads}
+      COMMAND "$<TARGET_FILE:slim>" fit "${slim_block_off}" -o "${fit_out}/block-${threads}.vtp"
+        -q --threads ${threads})
+    set_tests_properties(SLIM::Cli-FitBlockFaces${threads} PROPERTIES LABELS "cli"
+      FIXTURES_SETUP slim_fit_block${threads}
+      PASS_REGULAR_EXPRESSION "\\(2132 points, [^\n]*\nfaces: +[0-9]+ points sampled on 4272 faces, spacing 0.01581 x diagonal")
+  endforeach ()
+  add_test(NAME SLIM::Cli-FitBlockFacesIdentical
+    COMMAND "${CMAKE_COMMAND}" -E compare_files "${fit_out}/block-1.vtp" "${fit_out}/block-2.vtp")
+  set_tests_properties(SLIM::Cli-FitBlockFacesIdentical PROPERTIES LABELS "cli"
+    FIXTURES_REQUIRED "slim_fit_block1;slim_fit_block2")
+  add_test(NAME SLIM::Cli-FitBlockVerticesOnly
+    COMMAND "$<TARGET_FILE:slim>" fit "${slim_block_off}" -o "${fit_out}/block-vertices.vtp"
+      -q --no-face-samples)
+  set_tests_properties(SLIM::Cli-FitBlockVerticesOnly PROPERTIES LABELS "cli"
+    PASS_REGULAR_EXPRESSION "\\(2132 points, [^\n]*\)\nnodes: " FAIL_REGULAR_EXPRESSION "faces:")
 endif ()
 
 # Data/: `slim fit Data/torus.xyz` writes Data/torus.vtp byte for byte, and the README's

@@ -1,10 +1,11 @@
 // SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
 // SPDX-License-Identifier: BSD-3-Clause
 // `slim fit INPUT -o OUT [--tolerance E] [--max-depth D] [--min-points N]
-// [--support-factor A] [--degree adaptive|linear|quadratic] [--threads T]`: fits a SLIM
-// tree to oriented points (vtkSLIMFitter). INPUT is anything vtkSLIMPointCloudReader
-// reads (.ply .obj .off .stl .xyz .npts .pwn) or a .vtp with a `Normals` point array;
-// OUT is a tree file (.vtp, .slim2t, .slim2). Progress on stderr, summary on stdout.
+// [--support-factor A] [--degree adaptive|linear|quadratic] [--threads T]
+// [--no-face-samples] [--face-spacing S]`: fits a SLIM tree to oriented points
+// (vtkSLIMFitter); a mesh's faces are sampled too, not only its vertices. INPUT is anything
+// vtkSLIMPointCloudReader reads (.ply .obj .off .stl .xyz .npts .pwn) or a .vtp with a `Normals`
+// point array; OUT is a tree file (.vtp, .slim2t, .slim2). Progress on stderr, summary on stdout.
 #include "SlimCommands.h"
 #include "SlimMessages.h"
 #include "SlimOptions.h"
@@ -49,6 +50,8 @@ struct FitOptions
   bool Quiet = false;
   bool Sharp = false;
   double SharpAngle = 25.0;
+  bool NoFaceSamples = false;
+  double FaceSpacing = 0.0;
 };
 
 /// A progress bar on stderr, redrawn when the percentage changes.
@@ -139,6 +142,7 @@ vtkSmartPointer<vtkPolyData> ReadCloud(const std::string& path,
   vtkNew<vtkSLIMPointCloudReader> reader;
   messages->Watch(reader);
   reader->SetFileName(path.c_str());
+  reader->KeepFacesOn(); // the fitter samples the faces (SampleFaces)
   reader->Update();
   if (!messages->Error.empty() || reader->GetOutput()->GetNumberOfPoints() == 0)
   {
@@ -185,6 +189,8 @@ int Fit(const FitOptions& opt)
   fitter->SetDegreePolicy(policy);
   fitter->SetSharpFeatures(opt.Sharp);
   fitter->SetSharpAngle(opt.SharpAngle);
+  fitter->SetSampleFaces(!opt.NoFaceSamples);
+  fitter->SetFaceSampleSpacing(opt.FaceSpacing);
   vtkNew<slim::MessageCatcher> messages;
   messages->Watch(fitter);
   vtkNew<ProgressBar> progress;
@@ -213,6 +219,13 @@ int Fit(const FitOptions& opt)
   s << std::setprecision(4);
   s << "input:      " << opt.Input << " (" << cloud->GetNumberOfPoints()
     << " points, normals: " << normalsFrom << ")\n";
+  if (fitter->GetNumberOfFaceSamples() > 0)
+  {
+    s << "faces:      " << fitter->GetNumberOfFaceSamples() << " points sampled on "
+      << cloud->GetNumberOfPolys() + cloud->GetNumberOfStrips() << " faces, spacing "
+      << fitter->GetUsedFaceSampleSpacing() / diag << " x diagonal ("
+      << fitter->GetNumberOfCreaseFaces() << " crease faces with their face normal)\n";
+  }
   s << "nodes:      " << fitter->GetNumberOfNodes() << "\n";
   s << "leaves:     " << fitter->GetNumberOfLeaves() << " (" << fitter->GetNumberOfLinearLeaves()
     << " linear";
@@ -240,7 +253,7 @@ int Fit(const FitOptions& opt)
     const double* w = fitter->GetBlendedWorstPoint();
     s << "above tolerance: " << fitter->GetBlendedPointsAboveTolerance() << " points ("
       << 100.0 * static_cast<double>(fitter->GetBlendedPointsAboveTolerance()) /
-        static_cast<double>(cloud->GetNumberOfPoints())
+        static_cast<double>(fitter->GetNumberOfFittedPoints())
       << "%), the worst at (" << w[0] << ", " << w[1] << ", " << w[2] << "), "
       << fitter->GetBlendedWorstPointCause() << "\n";
   }
@@ -298,6 +311,15 @@ slim::Command slim::AddFitCommand(CLI::App& app)
       opt->SharpAngle,
       "Crease angle in degrees between the normal clusters of a sharp node")
     ->check(slim::Range(1.0, 179.0))
+    ->capture_default_str();
+  sub->add_flag("--no-face-samples",
+    opt->NoFaceSamples,
+    "Fit a mesh's vertices only, not points sampled on its faces (docs/accuracy.md)");
+  sub
+    ->add_option("--face-spacing",
+      opt->FaceSpacing,
+      "Spacing of the face samples relative to the diagonal (0: 0.5 sqrt(tolerance))")
+    ->check(slim::Range(0.0, 1.0))
     ->capture_default_str();
   return [opt]() { return Fit(*opt); };
 }

@@ -72,7 +72,8 @@ bool slim::WriteTree(vtkPolyData* tree, const std::string& path, int format, std
 bool slim::LoadTreeOrFit(const std::string& path,
   double tolerance,
   LoadedSurface& out,
-  std::string& why)
+  std::string& why,
+  bool sampleFaces)
 {
   out = LoadedSurface();
   const int format = vtkSLIMReader::GetFormatFromFileName(path.c_str());
@@ -100,6 +101,7 @@ bool slim::LoadTreeOrFit(const std::string& path,
   vtkNew<vtkSLIMPointCloudReader> points;
   messages->Watch(points);
   points->SetFileName(path.c_str());
+  points->KeepFacesOn(); // as `slim fit`: the fitter samples a mesh's faces
   points->Update();
   vtkPolyData* cloud = points->GetOutput();
   if (!messages->Error.empty())
@@ -116,11 +118,12 @@ bool slim::LoadTreeOrFit(const std::string& path,
   messages->Watch(fitter);
   fitter->SetInputData(cloud);
   fitter->SetTolerance(tolerance);
+  fitter->SetSampleFaces(sampleFaces);
   fitter->ComputeBlendedErrorOff();
   const auto start = std::chrono::steady_clock::now();
   fitter->Update();
   out.FitSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  out.FittedPoints = cloud->GetNumberOfPoints();
+  out.FittedPoints = fitter->GetNumberOfFittedPoints();
   out.Tree = fitter->GetOutput();
   if (!messages->Error.empty() || !out.Tree || out.Tree->GetNumberOfPoints() == 0)
   {

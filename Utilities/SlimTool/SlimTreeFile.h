@@ -36,8 +36,13 @@ struct LoadedSurface
 
 /// The SLIM tree in `path` (.slim2t, .slim2, a .vtp tree), or the tree vtkSLIMFitter fits at
 /// `tolerance` to the mesh or point cloud it holds (vtkSLIMPointCloudReader); false with
-/// the reason in `why`.
-bool LoadTreeOrFit(const std::string& path, double tolerance, LoadedSurface& out, std::string& why);
+/// the reason in `why`. A mesh's faces are sampled too unless `sampleFaces` is false
+/// (vtkSLIMFitter::SampleFaces).
+bool LoadTreeOrFit(const std::string& path,
+  double tolerance,
+  LoadedSurface& out,
+  std::string& why,
+  bool sampleFaces = true);
 
 /// Writes `tree` to `path` in `format` (vtkSLIMWriter::FORMAT_*); false with the reason.
 bool WriteTree(vtkPolyData* tree, const std::string& path, int format, std::string& why);

@@ -17,6 +17,7 @@ slim_add_tests_cxx(vtkSLIMIOPointCloudCxxTests point_cloud_tests
   TestSLIMPointCloudReader.cxx
   TestSLIMPointCloudReaderBadInput.cxx
   TestSLIMPointCloudReaderModels.cxx
+  TestSLIMFitterFaceSamples.cxx
   TestSLIMFitterSharpModels.cxx
   TestSLIMPointCloudReaderPolicy.cxx)
 slim_test_cxx_executable(vtkSLIMIOPointCloudCxxTests point_cloud_tests)

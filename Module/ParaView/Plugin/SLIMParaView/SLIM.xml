@@ -118,6 +118,16 @@
         number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
       </IntVectorProperty>
+      <IntVectorProperty name="SampleFaces" command="SetSampleFaces"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Fit points sampled on a mesh's faces too, not only its vertices.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FaceSampleSpacing" command="SetFaceSampleSpacing"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Spacing of the face samples over the diagonal (0: 0.5 sqrt(Tolerance)).</Documentation>
+      </DoubleVectorProperty>
     </SourceProxy>
   </ProxyGroup>
 
