@@ -58,6 +58,9 @@ void AddCommonOptions(CLI::App* cmd, BenchOptions& opt)
   cmd->add_option("--tolerance", opt.Tolerance, "Fit tolerance of point and mesh models")
     ->check(slim::Tolerance())
     ->capture_default_str();
+  cmd->add_flag("--no-face-samples",
+    opt.NoFaceSamples,
+    "Fit mesh models from their vertices only, not points sampled on their faces");
   cmd->add_option("--generated-points", opt.GeneratedPoints, "Points of the generated torus")
     ->check(slim::IntegerRange(100, 100000000))
     ->capture_default_str();

@@ -64,6 +64,7 @@ struct BenchOptions
   std::string Backend;
   std::string Data;
   double Tolerance = 1e-3;
+  bool NoFaceSamples = false; // fit a mesh model's vertices only (vtkSLIMFitter::SampleFaces)
   int GeneratedPoints = 30000;
   // About the paper's lucy (691,978 leaves): 739k leaves, 21 s and 1.3 GB to fit here.
   int DensePoints = 4000000;
@@ -91,7 +92,8 @@ struct Model
   std::string Name;
   std::string Source; // what it was made from
   vtkSmartPointer<vtkPolyData> Tree;
-  std::string MeshPath; // polygonal source mesh, empty if none
+  std::string MeshPath;   // polygonal source mesh, empty if none
+  std::string FittedFrom; // the file the tree was fitted from, empty if it was read
 };
 
 /// The polygons of a mesh file (ply, obj, off, stl), or nullptr.

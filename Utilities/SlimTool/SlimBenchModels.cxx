@@ -153,14 +153,15 @@ std::string DataDirectory(const BenchOptions& opt)
   return "../shared/data";
 }
 
-bool LoadTreeOrFit(const std::string& path, double tolerance, Model& model, std::string& why)
+bool LoadTreeOrFit(const std::string& path, const BenchOptions& opt, Model& model, std::string& why)
 {
   slim::LoadedSurface surface;
-  if (!slim::LoadTreeOrFit(path, tolerance, surface, why))
+  if (!slim::LoadTreeOrFit(path, opt.Tolerance, surface, why, !opt.NoFaceSamples))
   {
     return false;
   }
   model.Tree = surface.Tree;
+  model.FittedFrom = surface.FittedPoints > 0 ? path : std::string();
   const std::string file = vtksys::SystemTools::GetFilenameName(path);
   if (surface.FittedPoints == 0)
   {
@@ -168,12 +169,12 @@ bool LoadTreeOrFit(const std::string& path, double tolerance, Model& model, std:
     return true;
   }
   std::cerr << "slim bench: fitted " << file << ": " << Grouped(surface.FittedPoints)
-            << " points, tolerance " << tolerance << " -> "
+            << " points, tolerance " << opt.Tolerance << " -> "
             << Grouped(model.Tree->GetNumberOfPoints()) << " nodes ("
             << Grouped(vtkSLIMTree::GetNumberOfLeaves(model.Tree)) << " leaves) in "
             << Fixed(surface.FitSeconds, 1) << " s\n";
   std::ostringstream s;
-  s << file << " fitted, tolerance " << tolerance;
+  s << file << " fitted, tolerance " << opt.Tolerance;
   model.Source = s.str();
   return true;
 }
@@ -234,7 +235,7 @@ bool LoadModelTree(const BenchOptions& opt,
         why = path + " is not there";
         return false;
       }
-      if (!LoadTreeOrFit(path, opt.Tolerance, model, why))
+      if (!LoadTreeOrFit(path, opt, model, why))
       {
         return false;
       }
@@ -275,7 +276,7 @@ bool LoadModelTree(const BenchOptions& opt,
     return false;
   }
   model.Name = vtksys::SystemTools::GetFilenameWithoutLastExtension(name);
-  if (!LoadTreeOrFit(name, opt.Tolerance, model, why))
+  if (!LoadTreeOrFit(name, opt, model, why))
   {
     return false;
   }

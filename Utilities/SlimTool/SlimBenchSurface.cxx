@@ -122,12 +122,14 @@ int RunSurface(const BenchOptions& opt, const int size[2])
         (b[5] - b[4]) * (b[5] - b[4]));
       // A built-in tree and its mesh may come from different sources (the authors' moai is
       // placed and scaled otherwise than moai.off): no distance unless their boxes agree.
+      // A tree fitted from the mesh itself is where the mesh is, though the centres of its
+      // coarse data-resolution leaves may lie beyond the mesh's box (casting, counter).
       double mb[6] = { 0, 0, 0, 0, 0, 0 };
-      if (mesh)
+      if (mesh && model.FittedFrom != model.MeshPath)
       {
         mesh->GetBounds(mb);
       }
-      for (int k = 0; mesh && k < 6; ++k)
+      for (int k = 0; mesh && model.FittedFrom != model.MeshPath && k < 6; ++k)
       {
         if (std::abs(mb[k] - b[k]) > 0.02 * diag)
         {
