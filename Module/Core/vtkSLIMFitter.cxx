@@ -307,7 +307,7 @@ int vtkSLIMFitter::RequestData(vtkInformation*,
       this->FaceSampleSpacing > 0 ? this->FaceSampleSpacing : 0.5 * std::sqrt(this->Tolerance);
     const slimfit::FaceSamples samples = slimfit::SampleFaces(input,
       relative * diagonal,
-      std::cos(vtkMath::RadiansFromDegrees(0.5 * this->SharpAngle)),
+      std::cos(vtkMath::RadiansFromDegrees(this->SharpAngle)),
       this->MaximumFaceSamples,
       points,
       unitNormals);

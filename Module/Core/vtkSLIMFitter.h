@@ -275,7 +275,7 @@ public:
    * FaceSampleSpacing^2 points are added inside each triangle (vtkPolyDataPointSampler,
    * random mode with its own seed: area-weighted and the same at every run), with the
    * interpolated vertex normals on smooth triangles and the face normal on crease
-   * triangles (a corner normal more than SharpAngle / 2 from the face normal); smooth
+   * triangles (a corner normal more than SharpAngle from the face normal); smooth
    * triangles under FaceSampleSpacing^2 / 2 (dense scans) get none (vtkSLIMFitterFaces.h).
    * Default on; inputs without faces (point clouds, vertex cells) are unaffected. The
    * errors and the tolerance report count those points too.

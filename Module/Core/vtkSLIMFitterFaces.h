@@ -12,16 +12,22 @@
  * triangle whatever its shape (area-weighted; the regular mode's grid follows two edges
  * and gave skinny CAD triangles up to 12 times that), from the sampler's own seeded
  * sequence, so the same points at every run. The normals:
- * - on a *smooth* triangle (every corner normal within the crease angle of the face
- *   normal), the corner normals interpolated (the curved surface the vertex normals
- *   describe); smooth triangles smaller than spacing^2 / 2 (a dense scan's) get none:
- *   their vertices sample them already;
+ * - on a *smooth* triangle (every corner normal within the crease angle, the fitter's
+ *   SharpAngle, of the face normal), the corner normals interpolated (the curved surface the vertex
+ * normals describe); smooth triangles smaller than spacing^2 / 2 (a dense scan's) get none: their
+ * vertices sample them already;
  * - on a *crease* triangle (a corner normal farther: the vertex is on a crease and its
  *   normal the average of both sides'), the face normal, oriented like the corner
  *   normals, on every crease triangle however small (the random mode gives each at least
  *   one point): the averaged vertex normals tilt the gradient across the whole face.
- *   Measured (TestSLIMFitterFaceSamples): leaving the small ones out took fandisk's q99
- *   distance from 0.31% back to 0.55% of the diagonal.
+ *   Measured (TestSLIMFitterFaceSamples and `slim fit`, 2026-12-17): leaving the small
+ *   ones out took fandisk's q99 distance from 0.31% back to 0.55% of the diagonal, and
+ *   leaving out those under spacing^2 / 16 made the dragon scan's largest error worse
+ *   (2.4% against 1.1% with its vertices alone, 0.45% with all). The crease angle is
+ *   SharpAngle rather than half of it (the averaged normal of a crease vertex lies half
+ *   the dihedral angle off each face) because scans' noisy normals made 12.5 degrees
+ *   too many crease triangles: 24,000 samples on the dragon, 2.5 times its fit time, 25
+ *   degrees 14,700 and 2.0 times, the CAD parts' q99 changing by 10% at most.
  * Degenerate triangles (zero area) get no samples. Not installed, not wrapped.
  */
 #ifndef vtkSLIMFitterFaces_h

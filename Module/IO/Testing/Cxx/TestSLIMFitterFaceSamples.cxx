@@ -9,8 +9,8 @@
 // of the bounding-box diagonal. With the faces sampled, q99 must stay under bounds set near
 // the measured figures (2026-12-17), which the vertex-only fits exceed on every part (up to
 // 40 times on featuretype), and no part may get worse. The bunny's triangles are smaller
-// than the spacing: only its crease faces (a vertex normal more than 12.5 degrees from the
-// face normal, 8,602 of 69,451) get a sample, with their face normal.
+// than the spacing: only its crease faces (a vertex normal more than 25 degrees from the
+// face normal, 1,680 of 69,451) get a sample, with their face normal.
 #include "vtkSLIMFitter.h"
 #include "vtkSLIMImplicitFunction.h"
 #include "vtkSLIMPointCloudReader.h"
@@ -138,8 +138,9 @@ int TestSLIMFitterFaceSamples(int, char*[])
     double Bound; // q99 with the faces sampled, x diagonal
   };
   // Bounds about 1.3x the q99 measured on 2026-12-17 with the faces sampled (docs/accuracy.md);
-  // vertices only: fandisk 0.0055, block 0.0118, casting 0.0144, featuretype 0.235, counter
-  // 0.0326, bunny 0.00079, each above its bound.
+  // measured: fandisk 0.0032, block 0.0039, casting 0.0036, featuretype 0.0058, counter
+  // 0.0048, bunny 0.00065; vertices only: fandisk 0.0055, block 0.0118, casting 0.0144,
+  // featuretype 0.235, counter 0.0326, bunny 0.00079, each above its bound.
   const Part parts[] = { { "fandisk.obj", 4e-3 },
     { "block.off", 5e-3 },
     { "casting.off", 4.8e-3 },
