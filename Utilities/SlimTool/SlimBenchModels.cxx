@@ -213,7 +213,8 @@ bool LoadModelTree(const BenchOptions& opt,
     const char* Mesh;
   };
   // Point sets with native normals where the data has them, else the mesh (fitted from
-  // its vertices and their area-weighted normals). igea.ply's triangles are strips, which
+  // its vertices, with their area-weighted normals, and points sampled on its faces unless
+  // --no-face-samples: vtkSLIMFitter::SampleFaces). igea.ply's triangles are strips, which
   // vtkPLYReader does not read, so it has no polygon comparison.
   static const Shared shared[] = { { "moai", "slim/moai_0.02.slim2", "models/moai.off" },
     { "dino", "models/dino.off", "models/dino.off" },
