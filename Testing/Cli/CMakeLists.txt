@@ -229,7 +229,7 @@ if (EXISTS "${slim_block_off}")
     COMMAND "$<TARGET_FILE:slim>" fit "${slim_block_off}" -o "${fit_out}/block-vertices.vtp"
       -q --no-face-samples)
   set_tests_properties(SLIM::Cli-FitBlockVerticesOnly PROPERTIES LABELS "cli"
-    PASS_REGULAR_EXPRESSION "\\(2132 points, [^\n]*\)\nnodes: " FAIL_REGULAR_EXPRESSION "faces:")
+    PASS_REGULAR_EXPRESSION "\\(2132 points, [^\n]*\\)\nnodes: " FAIL_REGULAR_EXPRESSION "faces:")
 endif ()
 
 # Data/: `slim fit Data/torus.xyz` writes Data/torus.vtp byte for byte, and the README's
