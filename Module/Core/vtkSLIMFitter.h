@@ -72,13 +72,15 @@
  * sparse: a leaf covers many points wherever a plane or a quadric is accurate enough.
  * Measured with the 1e-3 default: the Stanford bunny (`bunny.ply`, 34,834 points after
  * merging duplicates, mesh vertex normals) gives 18,600 nodes and 13,211 leaves with an
- * RMS blended error of 2.9e-4 of the diagonal and a largest one of 3.9e-3 (`slim fit`,
- * 2026-12-17); a 1,000,000 point bumpy sphere about 4,500 nodes.
+ * RMS blended error of 2.9e-4 of the diagonal and a largest one of 3.9e-3 from its
+ * vertices alone (`slim fit --no-face-samples`, 2026-12-17); with its faces sampled (1,680
+ * samples on its crease triangles) 19,072 nodes and 13,525 leaves, RMS 2.7e-4, largest
+ * 2.7e-3 over all 36,514 points; a 1,000,000 point bumpy sphere about 4,500 nodes.
  *
  * @warning Tolerance is the target of each local fit (step 5), not a bound on the
  * blended surface's error: the blend of overlapping leaves, and leaves left at the
  * sampling resolution where no fit meets the tolerance, can lie farther from the points
- * (the bunny above: largest blended error 3.9 x the tolerance). GetBlendedMaximumError()
+ * (the bunny above: largest blended error 2.7 to 3.9 x the tolerance). GetBlendedMaximumError()
  * reports the largest distance actually reached. Where the data cannot be fitted to the tolerance
  * (scan noise, parts thinner than the ball at the sampling resolution, e.g. ears and
  * fingers) the leaves sit at the sampling resolution and there hold a few points each.
