@@ -304,7 +304,10 @@ public:
   ///@{
   /**
    * Most face samples: when the spacing would give more, it grows until it does not
-   * (deterministically). Default 1,000,000.
+   * (deterministically; checked on the faces' area before sampling, so that a tiny
+   * spacing cannot exhaust memory). The random sampler gives every crease triangle at
+   * least one point: where those alone exceed the bound, no face samples are added.
+   * Default 1,000,000.
    */
   vtkSetClampMacro(MaximumFaceSamples, vtkIdType, 0, VTK_ID_MAX);
   vtkGetMacro(MaximumFaceSamples, vtkIdType);

@@ -16,6 +16,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkTriangleFilter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -30,7 +31,8 @@ vtkSmartPointer<vtkPolyData> SamplingMesh(vtkPolyData* mesh,
   double minimumArea,
   const std::vector<double>& points,
   const std::vector<double>& normals,
-  vtkIdType& creaseFaces)
+  vtkIdType& creaseFaces,
+  double& sampledArea)
 {
   const vtkIdType numPoints = mesh->GetNumberOfPoints();
   vtkNew<vtkPoints> xyz;
@@ -48,6 +50,7 @@ vtkSmartPointer<vtkPolyData> SamplingMesh(vtkPolyData* mesh,
   vtkNew<vtkCellArray> polys;
   vtkNew<vtkIdList> corners;
   creaseFaces = 0;
+  sampledArea = 0;
   vtkNew<vtkPolyData> faces;
   faces->SetPoints(mesh->GetPoints());
   faces->SetPolys(mesh->GetPolys());
@@ -95,10 +98,12 @@ vtkSmartPointer<vtkPolyData> SamplingMesh(vtkPolyData* mesh,
       if (area >= minimumArea) // else about no sample expected: its vertices sample it
       {
         polys->InsertNextCell(size, ids);
+        sampledArea += area;
       }
       continue;
     }
     ++creaseFaces;
+    sampledArea += area;
     const double oriented[3] = { sign * face[0], sign * face[1], sign * face[2] };
     corners->SetNumberOfIds(size);
     for (vtkIdType c = 0; c < size; ++c)
@@ -130,8 +135,18 @@ slimfit::FaceSamples slimfit::SampleFaces(vtkPolyData* mesh,
   }
   // The random mode gives a face about 2 area / spacing^2 points but at least one: faces
   // below half a spacing squared (dense scans' triangles) are left to their vertices.
-  vtkSmartPointer<vtkPolyData> sampling =
-    SamplingMesh(mesh, creaseCosine, 0.5 * spacing * spacing, points, normals, result.CreaseFaces);
+  double area = 0;
+  vtkSmartPointer<vtkPolyData> sampling = SamplingMesh(
+    mesh, creaseCosine, 0.5 * spacing * spacing, points, normals, result.CreaseFaces, area);
+  // Bound the count before sampling (a tiny spacing would ask the sampler for more points
+  // than memory holds): about 2 area / spacing^2, and at least one per crease triangle.
+  const double expected = 2.0 * area / (spacing * spacing);
+  const double room = static_cast<double>(
+    maximumSamples - std::min(maximumSamples, static_cast<vtkIdType>(result.CreaseFaces)));
+  if (!(expected <= room))
+  {
+    spacing *= std::sqrt(expected / std::max(1.0, room));
+  }
   vtkNew<vtkPolyDataPointSampler> sampler;
   sampler->SetInputData(sampling);
   // Random mode: about 2 area / spacing^2 points per face whatever its shape (the regular
