@@ -63,6 +63,9 @@ void AddCommonOptions(CLI::App* cmd, BenchOptions& opt)
     [&opt](std::int64_t n) { opt.Sharp = n > 0 ? 1 : 0; },
     "Fit point and mesh models with sharp nodes (edge and corner functions) or without "
     "(default: vtkSLIMFitter's)");
+  cmd->add_flag("--no-face-samples",
+    opt.NoFaceSamples,
+    "Fit mesh models from their vertices only, not points sampled on their faces");
   cmd->add_option("--generated-points", opt.GeneratedPoints, "Points of the generated torus")
     ->check(slim::IntegerRange(100, 100000000))
     ->capture_default_str();

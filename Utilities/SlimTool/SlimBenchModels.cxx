@@ -153,18 +153,18 @@ std::string DataDirectory(const BenchOptions& opt)
   return "../shared/data";
 }
 
-bool LoadTreeOrFit(const std::string& path,
-  double tolerance,
-  int sharp,
-  Model& model,
-  std::string& why)
+bool LoadTreeOrFit(const std::string& path, const BenchOptions& opt, Model& model, std::string& why)
 {
   slim::LoadedSurface surface;
-  if (!slim::LoadTreeOrFit(path, tolerance, surface, why, sharp))
+  slim::FitChoices fit;
+  fit.Sharp = opt.Sharp;
+  fit.SampleFaces = !opt.NoFaceSamples;
+  if (!slim::LoadTreeOrFit(path, opt.Tolerance, surface, why, fit))
   {
     return false;
   }
   model.Tree = surface.Tree;
+  model.FittedFrom = surface.FittedPoints > 0 ? path : std::string();
   const std::string file = vtksys::SystemTools::GetFilenameName(path);
   if (surface.FittedPoints == 0)
   {
@@ -172,12 +172,12 @@ bool LoadTreeOrFit(const std::string& path,
     return true;
   }
   std::cerr << "slim bench: fitted " << file << ": " << Grouped(surface.FittedPoints)
-            << " points, tolerance " << tolerance << " -> "
+            << " points, tolerance " << opt.Tolerance << " -> "
             << Grouped(model.Tree->GetNumberOfPoints()) << " nodes ("
             << Grouped(vtkSLIMTree::GetNumberOfLeaves(model.Tree)) << " leaves) in "
             << Fixed(surface.FitSeconds, 1) << " s\n";
   std::ostringstream s;
-  s << file << " fitted, tolerance " << tolerance;
+  s << file << " fitted, tolerance " << opt.Tolerance;
   model.Source = s.str();
   return true;
 }
@@ -216,7 +216,8 @@ bool LoadModelTree(const BenchOptions& opt,
     const char* Mesh;
   };
   // Point sets with native normals where the data has them, else the mesh (fitted from
-  // its vertices and their area-weighted normals). igea.ply's triangles are strips, which
+  // its vertices, with their area-weighted normals, and points sampled on its faces unless
+  // --no-face-samples: vtkSLIMFitter::SampleFaces). igea.ply's triangles are strips, which
   // vtkPLYReader does not read, so it has no polygon comparison.
   static const Shared shared[] = { { "moai", "slim/moai_0.02.slim2", "models/moai.off" },
     { "dino", "models/dino.off", "models/dino.off" },
@@ -238,7 +239,7 @@ bool LoadModelTree(const BenchOptions& opt,
         why = path + " is not there";
         return false;
       }
-      if (!LoadTreeOrFit(path, opt.Tolerance, opt.Sharp, model, why))
+      if (!LoadTreeOrFit(path, opt, model, why))
       {
         return false;
       }
@@ -279,7 +280,7 @@ bool LoadModelTree(const BenchOptions& opt,
     return false;
   }
   model.Name = vtksys::SystemTools::GetFilenameWithoutLastExtension(name);
-  if (!LoadTreeOrFit(name, opt.Tolerance, opt.Sharp, model, why))
+  if (!LoadTreeOrFit(name, opt, model, why))
   {
     return false;
   }

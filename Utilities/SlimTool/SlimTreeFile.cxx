@@ -73,7 +73,7 @@ bool slim::LoadTreeOrFit(const std::string& path,
   double tolerance,
   LoadedSurface& out,
   std::string& why,
-  int sharp)
+  const FitChoices& fit)
 {
   out = LoadedSurface();
   const int format = vtkSLIMReader::GetFormatFromFileName(path.c_str());
@@ -101,6 +101,7 @@ bool slim::LoadTreeOrFit(const std::string& path,
   vtkNew<vtkSLIMPointCloudReader> points;
   messages->Watch(points);
   points->SetFileName(path.c_str());
+  points->KeepFacesOn(); // as `slim fit`: the fitter samples a mesh's faces
   points->Update();
   vtkPolyData* cloud = points->GetOutput();
   if (!messages->Error.empty())
@@ -117,15 +118,16 @@ bool slim::LoadTreeOrFit(const std::string& path,
   messages->Watch(fitter);
   fitter->SetInputData(cloud);
   fitter->SetTolerance(tolerance);
-  if (sharp >= 0)
+  if (fit.Sharp >= 0)
   {
-    fitter->SetSharpFeatures(sharp != 0);
+    fitter->SetSharpFeatures(fit.Sharp != 0);
   }
+  fitter->SetSampleFaces(fit.SampleFaces);
   fitter->ComputeBlendedErrorOff();
   const auto start = std::chrono::steady_clock::now();
   fitter->Update();
   out.FitSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  out.FittedPoints = cloud->GetNumberOfPoints();
+  out.FittedPoints = fitter->GetNumberOfFittedPoints();
   out.Tree = fitter->GetOutput();
   if (!messages->Error.empty() || !out.Tree || out.Tree->GetNumberOfPoints() == 0)
   {

@@ -34,14 +34,23 @@ struct LoadedSurface
   double FitSeconds = 0.0;
 };
 
+/// How LoadTreeOrFit() fits a mesh or a point cloud: vtkSLIMFitter's SharpFeatures (1 on,
+/// 0 off, -1 the fitter's default) and SampleFaces (a mesh's faces sampled too, not only its
+/// vertices).
+struct FitChoices
+{
+  int Sharp = -1;
+  bool SampleFaces = true;
+};
+
 /// The SLIM tree in `path` (.slim2t, .slim2, a .vtp tree), or the tree vtkSLIMFitter fits at
 /// `tolerance` to the mesh or point cloud it holds (vtkSLIMPointCloudReader); false with
-/// the reason in `why`. `sharp`: vtkSLIMFitter::SharpFeatures (1 on, 0 off, -1 its default).
+/// the reason in `why`. `fit` chooses the fitter's options (FitChoices).
 bool LoadTreeOrFit(const std::string& path,
   double tolerance,
   LoadedSurface& out,
   std::string& why,
-  int sharp = -1);
+  const FitChoices& fit = FitChoices());
 
 /// Writes `tree` to `path` in `format` (vtkSLIMWriter::FORMAT_*); false with the reason.
 bool WriteTree(vtkPolyData* tree, const std::string& path, int format, std::string& why);
