@@ -21,16 +21,17 @@ def main():
     parser.add_argument("models", nargs="+", metavar="MODEL")
     parser.add_argument("-o", "--output", required=True, help="folder for the report")
     parser.add_argument("--resolutions", default="64,128,256", help="cells across, e.g. 64,128")
-    parser.add_argument("--size", default="256x256", type=vtkslim.parse_image_size, help="WxH")
+    parser.add_argument("--size", default="256x256", help="WxH")
     parser.add_argument("--views", type=int, default=3)
     args = parser.parse_args()
     try:
+        width, height = (int(v) for v in args.size.split("x"))
         resolutions = [int(r) for r in args.resolutions.split(",")]
     except ValueError:
-        sys.exit("compare_surfaces.py: --resolutions must be a list of integers, e.g. 64,128")
+        sys.exit("compare_surfaces.py: --size is WxH and --resolutions a list of integers")
     try:
         result = vtkslim.compare.compare(args.models, args.output, resolutions=resolutions,
-                                         size=args.size, views=args.views,
+                                         size=(width, height), views=args.views,
                                          progress=lambda line: print(line, file=sys.stderr))
     except vtkslim.compare.CompareError as e:
         sys.exit("compare_surfaces.py: %s" % e)

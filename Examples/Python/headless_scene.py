@@ -18,10 +18,10 @@ import vtkslim
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--backend", default="", help="egl, x or osmesa (default: auto)")
-    parser.add_argument("--size", default="640x480", type=vtkslim.parse_image_size, help="WxH")
+    parser.add_argument("--size", default="640x480", help="WxH")
     parser.add_argument("-o", "--output", default="scene.png")
     args = parser.parse_args()
-    width, height = args.size
+    width, height = (int(v) for v in args.size.lower().split("x"))
 
     win = vtkslim.create_render_window(args.backend, size=(width, height), multisamples=4)
     renderer = vtkRenderer()

@@ -44,12 +44,12 @@ def main():
     parser.add_argument("-o", "--output", default="side_by_side.png")
     parser.add_argument("--cells", type=float, default=64,
                         help="polygonizer cells across the diagonal (default 64)")
-    parser.add_argument("--size", default="800x400", type=vtkslim.parse_image_size, help="WxH of the whole picture")
+    parser.add_argument("--size", default="800x400", help="WxH of the whole picture")
     parser.add_argument("--backend", default="", help="egl, x (default: auto)")
     parser.add_argument("--edges", action="store_true", help="draw the triangles' edges")
     parser.add_argument("--no-labels", action="store_true", help="no text in the picture")
     args = parser.parse_args()
-    width, height = args.size
+    width, height = (int(v) for v in args.size.lower().split("x"))
 
     reader = vtkSLIMReader()
     reader.SetFileName(args.tree)

@@ -37,7 +37,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("tree", help="SLIM tree: .slim2t, .slim2 or .vtp")
     parser.add_argument("-o", "--output", default="tree.png")
-    parser.add_argument("--size", default="512x512", type=vtkslim.parse_image_size, help="WxH")
+    parser.add_argument("--size", default="512x512", help="WxH")
     parser.add_argument("--backend", default="", help="egl, x (default: auto)")
     parser.add_argument("--lod", action="store_true", help="screen-radius level of detail")
     parser.add_argument("--blend", choices=("hits", "functions", "refined"), default="hits",
@@ -47,7 +47,7 @@ def main():
     parser.add_argument("--reference", action="store_true",
                         help="also render with the CPU reference and compare depths")
     args = parser.parse_args()
-    width, height = args.size
+    width, height = (int(v) for v in args.size.lower().split("x"))
 
     reader = vtkSLIMReader()
     reader.SetFileName(args.tree)

@@ -105,8 +105,11 @@ void SetMatrix(vtkShaderProgram* program, const char* name, const double m[3][3]
 
 const float Zero[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
 // Function blend: how many times pass 1 and the blend run again behind the hits that the
-// blend rejected (RenderPeelPass). One removes nearly all pinholes (docs/accuracy.md).
-constexpr int FunctionBlendPeels = 1;
+// blend rejected (RenderPeelPass), and how far behind each rejected hit the next ray
+// starts, x its reach (ProximityFactor times the nodes' weighted support radius).
+// Measured on pai and fitted scans (docs/accuracy.md).
+constexpr int FunctionBlendPeels = 2;
+constexpr float FunctionBlendPeelStep = 0.25f;
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -116,6 +119,8 @@ struct vtkSLIMMapper::vtkInternals
   // square would exceed the largest point size, as a quad (the *QuadBO programs).
   vtkOpenGLHelper NearestHitBO;                    // pass 1
   vtkOpenGLHelper NearestHitQuadBO;                // pass 1, large nodes
+  vtkOpenGLHelper PeelBO;                          // pass 1 of the function blend's peel
+  vtkOpenGLHelper PeelQuadBO;                      // the same, large nodes
   vtkOpenGLHelper BlendBO;                         // pass 2
   vtkOpenGLHelper BlendQuadBO;                     // pass 2, large nodes
   vtkOpenGLHelper ResolveBO;                       // pass 3
@@ -124,7 +129,11 @@ struct vtkSLIMMapper::vtkInternals
   bool IsBillboardPass(const vtkOpenGLHelper* bo) const
   {
     return bo == &this->NearestHitBO || bo == &this->NearestHitQuadBO || bo == &this->BlendBO ||
-      bo == &this->BlendQuadBO;
+      bo == &this->BlendQuadBO || this->IsPeelPass(bo);
+  }
+  bool IsPeelPass(const vtkOpenGLHelper* bo) const
+  {
+    return bo == &this->PeelBO || bo == &this->PeelQuadBO;
   }
   bool IsBlendPass(const vtkOpenGLHelper* bo) const
   {
@@ -132,12 +141,14 @@ struct vtkSLIMMapper::vtkInternals
   }
   bool IsQuadPass(const vtkOpenGLHelper* bo) const
   {
-    return bo == &this->NearestHitQuadBO || bo == &this->BlendQuadBO;
+    return bo == &this->NearestHitQuadBO || bo == &this->BlendQuadBO || bo == &this->PeelQuadBO;
   }
   std::vector<vtkOpenGLHelper*> Helpers()
   {
     return { &this->NearestHitBO,
       &this->NearestHitQuadBO,
+      &this->PeelBO,
+      &this->PeelQuadBO,
       &this->BlendBO,
       &this->BlendQuadBO,
       &this->ResolveBO };
@@ -145,6 +156,7 @@ struct vtkSLIMMapper::vtkInternals
 
   vtkSLIMRenderTargets Targets;
   vtkTextureObject* ResolveHit = nullptr; // what the resolve reads: HIT or REFINED_HIT
+  int PeelStage = 1;                      // the peel's pass-1 draw (vtkSLIMNearestHitFS)
   vtkSLIMNodeBuffers Nodes;
   vtkSLIMFrameGeometry Frame;
   vtkSLIMPassTimers Timers;
@@ -569,6 +581,7 @@ void vtkSLIMMapper::GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shad
       this->BillboardGeometry(),
       this->UsesFunctionBlend(),
       this->UsesScalarColors(),
+      in.IsPeelPass(this->LastBoundBO),
       vs,
       gs,
       fs);
@@ -801,6 +814,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     // Passes 1 and 2 draw into the mapper's own targets, over the whole target.
     vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
     vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
+    vtkOpenGLState::ScopedglScissor scissorBoxSaver(ostate); // the refine quads set it
     vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
     vtkOpenGLState::ScopedglEnableDisable depthTestSaver(ostate, GL_DEPTH_TEST);
     vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(ostate);
@@ -815,8 +829,8 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     const GLboolean programPointSize = glIsEnabled(GL_PROGRAM_POINT_SIZE);
     glEnable(GL_PROGRAM_POINT_SIZE);
 
-    // The function blend's pass 1 starts its rays at REFINED_HIT's t (see RenderPeelPass):
-    // 0 for the first.
+    // The function blend's peel and refinement write REFINED_HIT (PrepareRefinement binds
+    // its framebuffer when it creates it: the bindings are restored).
     const bool functions = this->UsesFunctionBlend();
     bool peel = functions && FunctionBlendPeels > 0;
     if (functions)
@@ -840,7 +854,7 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
 
     in.Timers.BeginPass(BLEND_PASS);
     in.ResolveHit = in.Targets.Get(vtkSLIMRenderTargets::HIT);
-    ready = ready && this->RenderBlendPass(ren, act, in.ResolveHit, true);
+    ready = ready && this->RenderBlendPass(ren, act, in.ResolveHit, true, true);
     ready = ready && (!peel || this->RenderPeelPass(ren, act));
     if (ready && functions && this->FunctionBlendRefinement)
     {
@@ -900,9 +914,17 @@ bool vtkSLIMMapper::DrawNodes(vtkOpenGLHelper& bo,
   {
     bo.Program->SetUniformi("slimNearestHit", hits->GetTextureUnit());
   }
-  else if (hits)
+  else if (in.IsPeelPass(&bo))
   {
+    // RenderPeelPass activates the starts, and in stage 2 the nearest t (stage 1 draws
+    // into it).
     bo.Program->SetUniformi("slimHitStart", hits->GetTextureUnit());
+    bo.Program->SetUniformi("slimPeelStage", in.PeelStage);
+    if (in.PeelStage == 2)
+    {
+      bo.Program->SetUniformi(
+        "slimPeelNearest", in.Targets.Get(vtkSLIMRenderTargets::ACCUM_GRADIENT)->GetTextureUnit());
+    }
   }
   in.NearestHitBO.IBO->Bind();
   glDrawElements(GL_POINTS, static_cast<GLsizei>(in.Drawn.GetCount()), GL_UNSIGNED_INT, nullptr);
@@ -928,19 +950,8 @@ bool vtkSLIMMapper::RenderNearestHitPass(vtkRenderer* ren, vtkActor* act)
   ostate->vtkglDisable(GL_BLEND);
   ostate->vtkglEnable(GL_DEPTH_TEST);
   ostate->vtkglDepthFunc(GL_LESS);
-  // The function blend's rays start at REFINED_HIT's t (RenderPeelPass).
-  vtkTextureObject* start =
-    this->UsesFunctionBlend() ? in.Targets.Get(vtkSLIMRenderTargets::REFINED_HIT) : nullptr;
-  if (start)
-  {
-    start->Activate();
-  }
-  const bool drawn = this->DrawNodes(in.NearestHitBO, ren, act, start) &&
-    (!in.DrawQuads[0] || this->DrawNodes(in.NearestHitQuadBO, ren, act, start));
-  if (start)
-  {
-    start->Deactivate();
-  }
+  const bool drawn = this->DrawNodes(in.NearestHitBO, ren, act, nullptr) &&
+    (!in.DrawQuads[0] || this->DrawNodes(in.NearestHitQuadBO, ren, act, nullptr));
   ostate->PopFramebufferBindings();
   return drawn;
 }
@@ -950,10 +961,12 @@ bool vtkSLIMMapper::RenderNearestHitPass(vtkRenderer* ren, vtkActor* act)
 // holds the hit, into the ACCUM_* targets. Around pass 1's hits, the depth test against
 // pass 1's depth (no writes) rejects nodes whose reach lies wholly behind the hit; around
 // refined hits, which may lie in front of that depth, there is none (`depthTest` false).
+// Without `clear`, the sums add to what the peel's mask left (RenderPeelPass).
 bool vtkSLIMMapper::RenderBlendPass(vtkRenderer* ren,
   vtkActor* act,
   vtkTextureObject* hits,
-  bool depthTest)
+  bool depthTest,
+  bool clear)
 {
   auto& in = *this->Internals;
   vtkOpenGLState* ostate = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow())->GetState();
@@ -962,7 +975,7 @@ bool vtkSLIMMapper::RenderBlendPass(vtkRenderer* ren,
   ostate->PushFramebufferBindings();
   fbo->Bind();
   fbo->ActivateDrawBuffers(targets);
-  for (unsigned int k = 0; k < targets; ++k)
+  for (unsigned int k = 0; clear && k < targets; ++k)
   {
     glClearBufferfv(GL_COLOR, static_cast<GLint>(k), Zero);
   }
@@ -989,14 +1002,17 @@ bool vtkSLIMMapper::RenderBlendPass(vtkRenderer* ren,
 
 //------------------------------------------------------------------------------
 // The refinement's quad program (vtkSLIMRefineFS) over the whole target, reading the hits
-// `from` and the accumulation targets, writing `to`: the refined hits, or with `peel` the
-// ray parameters pass 1 starts from again. Null when it did not build. The refinement's
-// target must be prepared.
+// `from` and the accumulation targets, writing the first `drawBuffers` colour targets of
+// `to`: the refined hits (`peel` 0), the peel's starts (1), or its mask (2: `from` is the
+// starts; zeros and depth 1 where a pixel is peeled, nothing elsewhere). False when it did
+// not build. The refinement's target must be prepared.
 bool vtkSLIMMapper::RenderRefineQuad(vtkRenderer* ren,
   vtkTextureObject* from,
-  vtkTextureObject* to,
-  bool peel,
-  bool keepRejected)
+  vtkOpenGLFramebufferObject* to,
+  unsigned int drawBuffers,
+  int peel,
+  bool keepRejected,
+  float maskValue)
 {
   auto& in = *this->Internals;
   auto* renWin = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow());
@@ -1020,38 +1036,78 @@ bool vtkSLIMMapper::RenderRefineQuad(vtkRenderer* ren,
   vtkTextureObject* gradient = in.Targets.Get(vtkSLIMRenderTargets::ACCUM_GRADIENT);
   vtkTextureObject* offset = in.Targets.Get(vtkSLIMRenderTargets::ACCUM_OFFSET);
   vtkTextureObject* curvature = in.Targets.Get(vtkSLIMRenderTargets::ACCUM_CURVATURE);
-  vtkOpenGLFramebufferObject* toFBO = in.Targets.FramebufferOf(to);
-  toFBO->Bind();
-  toFBO->ActivateDrawBuffers(1);
+  to->Bind();
+  to->ActivateDrawBuffers(drawBuffers);
   ostate->vtkglDisable(GL_BLEND);
-  ostate->vtkglDisable(GL_DEPTH_TEST);
+  if (peel == 2)
+  {
+    // The mask writes depth 1 where it draws (a depth write needs the test on).
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthFunc(GL_ALWAYS);
+    ostate->vtkglDepthMask(GL_TRUE);
+  }
+  else
+  {
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+  }
+  // The mask reads only `from` (and may draw into the accumulators: not bound then).
+  const bool sums = peel != 2;
   from->Activate();
-  gradient->Activate();
-  offset->Activate();
-  curvature->Activate();
-  refine->SetUniformi("slimNearestHit", from->GetTextureUnit());
-  refine->SetUniformi("slimAccumGradient", gradient->GetTextureUnit());
-  refine->SetUniformi("slimAccumOffset", offset->GetTextureUnit());
-  refine->SetUniformi("slimAccumCurvature", curvature->GetTextureUnit());
+  if (sums)
+  {
+    gradient->Activate();
+    offset->Activate();
+    curvature->Activate();
+  }
+  const int fromUnit = from->GetTextureUnit();
+  refine->SetUniformi("slimNearestHit", fromUnit);
+  refine->SetUniformi("slimAccumGradient", sums ? gradient->GetTextureUnit() : fromUnit);
+  refine->SetUniformi("slimAccumOffset", sums ? offset->GetTextureUnit() : fromUnit);
+  refine->SetUniformi("slimAccumCurvature", sums ? curvature->GetTextureUnit() : fromUnit);
   refine->SetUniformf("slimReachFactor", static_cast<float>(this->ProximityFactor));
-  refine->SetUniformi("slimPeel", peel ? 1 : 0);
+  refine->SetUniformi("slimPeel", peel);
+  refine->SetUniformf("slimPeelStep", FunctionBlendPeelStep);
+  refine->SetUniformf("slimMaskValue", maskValue);
   refine->SetUniformi("slimKeepRejected", keepRejected ? 1 : 0);
   SetMatrix(refine, "slimRayDirection", in.Frame.RayDirection);
+  // Only the screen bound of the drawn spheres can hold hits: the rest keeps what it has
+  // (no hit, or a start that the depth 0 there makes unused), so that the quad's cost
+  // follows the model's size on screen rather than the viewport's.
+  const int w = in.Frame.ViewportSize[0];
+  const int h = in.Frame.ViewportSize[1];
+  const float* r = in.ResolveRect;
+  const int x0 = std::max(0, static_cast<int>(std::floor(0.5f * (r[0] + 1.0f) * w)) - 1);
+  const int y0 = std::max(0, static_cast<int>(std::floor(0.5f * (r[1] + 1.0f) * h)) - 1);
+  const int x1 = std::min(w, static_cast<int>(std::ceil(0.5f * (r[2] + 1.0f) * w)) + 1);
+  const int y1 = std::min(h, static_cast<int>(std::ceil(0.5f * (r[3] + 1.0f) * h)) + 1);
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  ostate->vtkglScissor(x0, y0, std::max(x1 - x0, 0), std::max(y1 - y0, 0));
   in.RefineQuad->Render();
-  curvature->Deactivate();
-  offset->Deactivate();
-  gradient->Deactivate();
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  if (sums)
+  {
+    curvature->Deactivate();
+    offset->Deactivate();
+    gradient->Deactivate();
+  }
   from->Deactivate();
+  to->DeactivateDrawBuffers();
   return true;
 }
 
 //------------------------------------------------------------------------------
-// Function blend peel: where the first blend found no root of the summed polynomial
-// within reach of pass 1's hit, that hit is a node's quadric where the blended surface is
-// not (beyond a crease or a rim, inside its support): pass 1 runs again from one reach
-// behind it (the refine quad writes the start into REFINED_HIT; 0 elsewhere, which gives
-// the same hits again) and the nodes are blended around the new hits. Without it such
-// pixels were pinholes wherever the blended surface lies behind. FunctionBlendPeels times.
+// Function blend peel: where the blend found no root of the summed polynomial within
+// reach of pass 1's hit, that hit is a node's quadric where the blended surface is not
+// (beyond a crease or a rim, inside its support): pass 1 runs again from behind it and the
+// nodes are blended around the new hit. Without it such pixels were pinholes wherever the
+// blended surface lies behind. Only those pixels are drawn again, so that the peel costs
+// a fraction of passes 1 and 2: the refine quad writes the starts into REFINED_HIT ((t, 1)
+// behind a rejected hit, (0, 0) where the pixel is done); its mask sets the depth 1 on the
+// pixels to peel and leaves it 0 on the others, where the early depth test then rejects
+// every fragment of the peel's pass 1 (PeelBO: no depth writes, the nearest hit taken by
+// GL_MIN blending into ACCUM_GRADIENT and a second draw that writes the hit there) and of
+// the blend, which adds to the sums the mask cleared. FunctionBlendPeels times: a pixel may
+// lie behind several spurious hits (docs/accuracy.md).
 bool vtkSLIMMapper::RenderPeelPass(vtkRenderer* ren, vtkActor* act)
 {
   auto& in = *this->Internals;
@@ -1059,16 +1115,66 @@ bool vtkSLIMMapper::RenderPeelPass(vtkRenderer* ren, vtkActor* act)
   vtkOpenGLState* ostate = renWin->GetState();
   vtkTextureObject* hit = in.Targets.Get(vtkSLIMRenderTargets::HIT);
   vtkTextureObject* start = in.Targets.Get(vtkSLIMRenderTargets::REFINED_HIT);
+  vtkTextureObject* nearest = in.Targets.Get(vtkSLIMRenderTargets::ACCUM_GRADIENT);
+  vtkOpenGLFramebufferObject* hitFBO = in.Targets.Get(vtkSLIMRenderTargets::HIT_FBO);
+  vtkOpenGLFramebufferObject* accumFBO = in.Targets.Get(vtkSLIMRenderTargets::ACCUM_FBO);
+  const unsigned int accumTargets = in.Targets.GetNumberOfAccumulationTargets();
+  const float zeroDepth = 0.0f;
   for (int peel = 0; peel < FunctionBlendPeels; ++peel)
   {
+    // The starts, then the mask: nearest t "none" (3e38) and depth 1 where peeled.
     ostate->PushFramebufferBindings();
-    const bool marked = this->RenderRefineQuad(ren, hit, start, true, false);
-    ostate->PopFramebufferBindings();
+    bool marked = this->RenderRefineQuad(
+      ren, hit, in.Targets.Get(vtkSLIMRenderTargets::REFINE_FBO), 1, 1, false, 0.0f);
+    if (marked)
+    {
+      accumFBO->Bind();
+      ostate->vtkglDepthMask(GL_TRUE);
+      glClearBufferfv(GL_DEPTH, 0, &zeroDepth);
+      marked = this->RenderRefineQuad(ren, start, accumFBO, 1, 2, false, 3.0e38f);
+    }
     if (!marked)
     {
+      ostate->PopFramebufferBindings();
       return true; // the refine program did not build: the unpeeled blend stands
     }
-    if (!this->RenderNearestHitPass(ren, act) || !this->RenderBlendPass(ren, act, hit, true))
+    // Pass 1 from the starts: the nearest t into ACCUM_GRADIENT's x, then the hit at it
+    // into HIT (where none is found, the rejected hit stays and is rejected again).
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthFunc(GL_LESS);
+    ostate->vtkglDepthMask(GL_FALSE);
+    ostate->vtkglEnable(GL_BLEND);
+    start->Activate();
+    bool drawn = true;
+    for (int stage = 1; stage <= 2 && drawn; ++stage)
+    {
+      in.PeelStage = stage;
+      if (stage == 1)
+      {
+        accumFBO->Bind();
+        accumFBO->ActivateDrawBuffers(1);
+        ostate->vtkglBlendEquation(GL_MIN);
+        ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+      }
+      else
+      {
+        hitFBO->Bind();
+        hitFBO->ActivateDrawBuffers(1);
+        ostate->vtkglBlendEquation(GL_FUNC_ADD);
+        ostate->vtkglBlendFuncSeparate(
+          GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        nearest->Activate();
+      }
+      drawn = this->DrawNodes(in.PeelBO, ren, act, start) &&
+        (!in.DrawQuads[0] || this->DrawNodes(in.PeelQuadBO, ren, act, start));
+    }
+    nearest->Deactivate();
+    start->Deactivate();
+    ostate->vtkglBlendEquation(GL_FUNC_ADD);
+    // The sums of the peeled pixels cleared, and the nodes blended there.
+    marked = drawn && this->RenderRefineQuad(ren, start, accumFBO, accumTargets, 2, false, 0.0f);
+    ostate->PopFramebufferBindings();
+    if (!drawn || !marked || !this->RenderBlendPass(ren, act, hit, true, false))
     {
       return false;
     }
@@ -1092,12 +1198,12 @@ bool vtkSLIMMapper::RenderRefinePass(vtkRenderer* ren, vtkActor* act)
     vtkTextureObject* refined = in.Targets.Get(vtkSLIMRenderTargets::REFINED_HIT);
     vtkTextureObject* from = iteration % 2 ? refined : hit;
     vtkTextureObject* to = iteration % 2 ? hit : refined;
-    if (!this->RenderRefineQuad(ren, from, to, false, iteration > 0))
+    if (!this->RenderRefineQuad(ren, from, in.Targets.FramebufferOf(to), 1, 0, iteration > 0, 0.0f))
     {
       ostate->PopFramebufferBindings();
       return true; // the refinement did not build: the unrefined blend stands
     }
-    if (!this->RenderBlendPass(ren, act, to, false))
+    if (!this->RenderBlendPass(ren, act, to, false, true))
     {
       ostate->PopFramebufferBindings();
       return false;
@@ -1295,6 +1401,8 @@ bool vtkSLIMMapper::UpdateCut(vtkActor* act)
   // Non-zero counts make the base bind the VAO of every pass (and attributes).
   const size_t count = in.Drawn.GetCount();
   in.NearestHitQuadBO.IBO->IndexCount = count;
+  in.PeelBO.IBO->IndexCount = count;
+  in.PeelQuadBO.IBO->IndexCount = count;
   in.BlendBO.IBO->IndexCount = count;
   in.BlendQuadBO.IBO->IndexCount = count;
   in.ResolveBO.IBO->IndexCount = 4;

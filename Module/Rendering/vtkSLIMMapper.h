@@ -77,6 +77,7 @@ class vtkIdList;
 class vtkImageData;
 class vtkDataArray;
 class vtkLODProp3D;
+class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
 class vtkProperty;
 class vtkTextureObject;
@@ -372,14 +373,20 @@ protected:
    * false when its programs did not build.
    */
   bool RenderNearestHitPass(vtkRenderer* ren, vtkActor* act);
-  bool RenderBlendPass(vtkRenderer* ren, vtkActor* act, vtkTextureObject* hits, bool depthTest);
+  bool RenderBlendPass(vtkRenderer* ren,
+    vtkActor* act,
+    vtkTextureObject* hits,
+    bool depthTest,
+    bool clear);
   bool RenderRefinePass(vtkRenderer* ren, vtkActor* act);
   bool RenderPeelPass(vtkRenderer* ren, vtkActor* act);
   bool RenderRefineQuad(vtkRenderer* ren,
     vtkTextureObject* from,
-    vtkTextureObject* to,
-    bool peel,
-    bool keepRejected);
+    vtkOpenGLFramebufferObject* to,
+    unsigned int drawBuffers,
+    int peel,
+    bool keepRejected,
+    float maskValue);
   bool RefinedHits() { return this->UsesFunctionBlend() && this->FunctionBlendRefinement; }
   bool RenderResolvePass(vtkRenderer* ren, vtkActor* act);
   ///@}

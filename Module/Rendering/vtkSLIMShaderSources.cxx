@@ -53,13 +53,15 @@ void vtkSLIMShaderSources::Billboard(bool blend,
   int geometry,
   bool functionBlend,
   bool scalarColors,
+  bool peel,
   std::string& vertex,
   std::string& geometryShader,
   std::string& fragment)
 {
   const std::string defines = "//VTK::System::Dec\n#define SLIM_GEOMETRY " +
     std::to_string(geometry) + "\n#define SLIM_BLEND_FUNCTIONS " + (functionBlend ? "1" : "0") +
-    "\n#define SLIM_SCALAR_COLORS " + (scalarColors ? "1" : "0");
+    "\n#define SLIM_SCALAR_COLORS " + (scalarColors ? "1" : "0") + "\n#define SLIM_PEEL " +
+    (peel ? "1" : "0");
   fragment = blend ? vtkSLIMBlendFS : vtkSLIMNearestHitFS;
   vtkShaderProgram::Substitute(fragment, "//VTK::System::Dec", defines);
   fragment = Expand(fragment);

@@ -32,13 +32,15 @@ public:
    * The program of a billboard pass: pass 1 (nearest hit) or 2 (`blend`), drawn as point
    * sprites or as quads (`quads`: vertex and geometry shader). `geometry`: 0 the quadrics,
    * 1 the support spheres, 2 the billboards; the blend kind and the scalar colours are
-   * compiled in too (SIMD rasterizers run every side of a branch).
+   * compiled in too (SIMD rasterizers run every side of a branch). `peel`: pass 1 of the
+   * function blend's peel (no depth writes, see vtkSLIMNearestHitFS).
    */
   static void Billboard(bool blend,
     bool quads,
     int geometry,
     bool functionBlend,
     bool scalarColors,
+    bool peel,
     std::string& vertex,
     std::string& geometryShader,
     std::string& fragment);

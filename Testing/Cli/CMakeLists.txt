@@ -431,18 +431,6 @@ set_tests_properties(SLIM::Python-ExampleRenderTreeRefinedColors PROPERTIES
   FIXTURES_REQUIRED slim_render_torus
   PASS_REGULAR_EXPRESSION "depths within 0.2% of the diagonal on (99|100)\\.[0-9]+%")
 
-# A malformed --size in a Python example is argparse's one clean line (exit 2), through
-# vtkslim.parse_image_size, not a ValueError traceback.
-add_test(NAME SLIM::Python-ExampleBadSize
-  COMMAND "${CMAKE_COMMAND}" -E env
-    "PYTHONPATH=${CMAKE_BINARY_DIR}/${SLIM_PYTHON_DESTINATION}" SLIM_GL_BACKEND=egl DISPLAY=
-    "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Examples/Python/render_tree.py"
-    "${CMAKE_SOURCE_DIR}/Data/torus.vtp" -o "${CMAKE_CURRENT_BINARY_DIR}/bad-size.png" --size 160by120)
-set_tests_properties(SLIM::Python-ExampleBadSize PROPERTIES
-  LABELS "python"
-  PASS_REGULAR_EXPRESSION "argument --size: image size must be WxH with two whole numbers, got '160by120'"
-  FAIL_REGULAR_EXPRESSION "Traceback")
-
 # A tree the project fitted, written as .slim2t, reads back without warnings about its
 # own structure (#16 item 4): nesting is reported by slim info, not warned about.
 add_test(NAME SLIM::Cli-Slim2tOwnTreeNoWarnings
@@ -584,7 +572,7 @@ set_tests_properties(SLIM::Cli-InspectionModes PROPERTIES LABELS "cli;egl;python
 
 # The tests above that run vtkslim in Debian's (not instrumented) Python.
 set_property(TEST SLIM::Cli-RenderFitTorus SLIM::Python-ExampleRenderTree
-  SLIM::Python-ExampleRenderTreeRefinedColors SLIM::Python-ExampleBadSize APPEND PROPERTY
+  SLIM::Python-ExampleRenderTreeRefinedColors APPEND PROPERTY
   ENVIRONMENT ${SLIM_PYTHON_TEST_ENVIRONMENT})
 
 # The committed corpus of damaged inputs (Testing/Data/Damaged, #16 item 11), without the

@@ -14,21 +14,17 @@ if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
 else
   files=$(find Module Utilities Testing Examples -name '*.h' -o -name '*.cxx')
 fi
+if [ "${1:-}" = "--fix" ]; then
+  # shellcheck disable=SC2086
+  clang-format -i $files
+  exit 0
+fi
 bad=""
 for f in $files; do
   if ! clang-format --dry-run --Werror "$f" >/dev/null 2>&1; then
     bad="$bad $f"
   fi
 done
-if [ "${1:-}" = "--fix" ]; then
-  # Only the files that differ, so that the others keep their times and are not rebuilt.
-  if [ -n "$bad" ]; then
-    # shellcheck disable=SC2086
-    clang-format -i $bad
-    echo "check-format: formatted$bad"
-  fi
-  exit 0
-fi
 if [ -n "$bad" ]; then
   echo "check-format: not formatted (run Utilities/Testing/check-format.sh --fix):$bad" >&2
   exit 1

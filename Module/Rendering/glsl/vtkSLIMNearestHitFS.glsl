@@ -11,11 +11,16 @@
 // SLIM_GEOMETRY (defined by the mapper): 0 the node's quadric, 1 its support sphere,
 // 2 its billboard. Uniforms: MCDCMatrix, DCVCMatrix, VCMCMatrix, slimViewportSize and
 // those of vtkSLIMRayQuadric.
-// SLIM_BLEND_FUNCTIONS: the ray starts at the pixel's t of slimHitStart (R of an RG32F
-// target; 0 in the first pass): the mapper's peel pass (vtkSLIMRefineFS with
-// slimPeel) sets it behind the hits that the function blend rejected, so that the
-// surface behind a node's spurious hit (its quadric beyond a crease or rim, inside its
-// support) is found rather than left a hole.
+// SLIM_PEEL (the function blend's peel, vtkSLIMMapper::RenderPeelPass): the ray starts at
+// the pixel's t of slimHitStart (R of an RG32F target), which the mapper's peel
+// (vtkSLIMRefineFS with slimPeel) sets behind the hits that the function blend rejected,
+// so that the surface behind a node's spurious hit (its quadric beyond a crease or rim,
+// inside its support) is found rather than left a hole. Only those pixels are to be drawn
+// again, so this variant writes no depth: the early depth test against the peel's mask
+// (depth 0 where a pixel is done) rejects the rest before the shader runs. The nearest
+// hit is taken in two draws instead (slimPeelStage): 1 writes (t, 0, 0, 0), or 3e38 for
+// a miss, for GL_MIN blending into slimPeelNearest's target; 2 writes (t, node id + 1, 0,
+// 1) where t is that nearest, alpha 0 elsewhere (blended SRC_ALPHA, ONE_MINUS_SRC_ALPHA).
 
 //SLIM::RayQuadric::Dec
 
@@ -23,8 +28,10 @@ uniform mat4 MCDCMatrix;
 uniform mat4 DCVCMatrix;
 uniform mat4 VCMCMatrix;
 uniform vec2 slimViewportSize;
-#if SLIM_BLEND_FUNCTIONS
+#if SLIM_PEEL
 uniform sampler2D slimHitStart;
+uniform sampler2D slimPeelNearest;
+uniform int slimPeelStage;
 #endif
 
 flat in vec4 centerMCGSOutput;
@@ -35,7 +42,7 @@ flat in vec2 nodeGSOutput;
 
 //VTK::Output::Dec
 
-#ifdef GL_ARB_conservative_depth
+#if defined(GL_ARB_conservative_depth) && !SLIM_PEEL
 // The hit lies behind the billboard (the sphere's front point).
 layout(depth_greater) out float gl_FragDepth;
 #endif
@@ -57,7 +64,7 @@ void main()
   vec4 B;
   vec2 C;
   slimDisplayedQuadric(R, coefAGSOutput, coefBGSOutput, coefCGSOutput, A, B, C);
-#if SLIM_BLEND_FUNCTIONS
+#if SLIM_PEEL
   float tStart = texelFetch(slimHitStart, ivec2(px), 0).x;
 #else
   float tStart = 0.0;
@@ -69,7 +76,22 @@ void main()
   vec4 clip = MCDCMatrix * vec4(O + t * D, 1.0);
   float z = clip.z / clip.w;
   hit = hit && z >= -1.0 && z <= 1.0;
+#if SLIM_PEEL
+  // The same t in both stages (the same code on the same inputs); the tolerance only
+  // guards against a compiler that evaluates it differently.
+  if (slimPeelStage == 1)
+  {
+    gl_FragData[0] = vec4(hit ? t : 3.0e38, 0.0, 0.0, 0.0);
+  }
+  else
+  {
+    float nearestT = texelFetch(slimPeelNearest, ivec2(px), 0).x;
+    bool nearest = hit && t <= nearestT + 1e-6 * abs(nearestT);
+    gl_FragData[0] = nearest ? vec4(t, nodeGSOutput.x + 1.0, 0.0, 1.0) : vec4(0.0);
+  }
+#else
   gl_FragDepth = hit ? 0.5 * z + 0.5 : 1.0;
   gl_FragData[0] = vec4(t, nodeGSOutput.x + 1.0, 0.0, 0.0);
+#endif
 #endif
 }

@@ -14,8 +14,10 @@ measured figures so that a regression still fails: the torus with the blend of h
 (98.6% / 98.9%: where neighbouring patches disagree, the mean of their hits is not the zero
 of their blend) and the authors' pai (one plane per triangle: at its creases the weights
 vary fast along the ray; normals within 3 degrees on ~85% with the blend of hits, ~91%
-with the function blend, ~98% refined; depth on 96-99%, 99.06% refined). Refined four
-times (FunctionBlendRefinementIterations 4), pai meets the targets too (99.4% / 99.1%).
+with the function blend, 97-98% refined; depth on 96-98.5%). Before the function blend's
+peel (which covers the pixels behind spurious hits, issue 16) pai refined four times met
+the targets (99.4% / 99.1%); its newly covered pixels hold it at 98.5% / 98.1% now (see
+the comments at its rows).
 """
 
 import math
@@ -179,15 +181,26 @@ def main():
                 ("moai_0.02.slim2", 10, 30, SPEC, vtkSLIMMapper.BLEND_HITS, 0),
                 ("moai_0.02.slim2", 10, 30, SPEC, functions, 0),
                 ("moai_0.02.slim2", 10, 30, SPEC, functions, 1),
+                # Pai (one plane per triangle): measured 96.4% / 84.7% / 0.16% with the
+                # blend of hits, 97.85% / 90.8% / 0.11% with the function blend (llvmpipe,
+                # 2026-12-17); at its creases the weights change fast along the ray.
                 ("pai.slim2t", 30, 40, (0.95, 0.82, 0.005), vtkSLIMMapper.BLEND_HITS, 0),
-                ("pai.slim2t", 30, 40, (0.97, 0.89, 0.005), functions, 0),
-                # Refined: the hits that the peel pass finds behind rejected ones and the
-                # refined hits kept without a root (no pinholes, coverage differs 0.13%
-                # instead of 0.28%) agree less in depth (98.4% instead of 99.1-99.4%).
-                ("pai.slim2t", 30, 40, (0.98, 0.97, 0.005), functions, 1),
+                ("pai.slim2t", 30, 40, (0.975, 0.90, 0.002), functions, 0),
+                # Refined, measured 98.44% / 97.25% / 0.114%; x2 98.50% / 97.84%; x4
+                # 98.54% / 98.13% (same coverage). Before the peel (pixels behind spurious
+                # hits were holes) depth agreed on 99.1-99.4% and normals on 97.9-99.1%,
+                # with coverage differing on 0.28%: about 110 pixels the reference covers
+                # are covered now, and of the ~110 both-covered pixels whose depth is
+                # beyond 0.2% of the diagonal (median 0.9%), 30 lie behind the
+                # reference's first root (the peel skipped it) and ~80 in front (a root of
+                # the sum with the weights frozen at the hit, or a refined hit kept without
+                # a root, where the implicit has none): the truth is the reference here
+                # (it casts the blended implicit), so these are held at their measured
+                # figures, each within 0.15% (about 10 of pai's 7,260 pixels).
+                ("pai.slim2t", 30, 40, (0.983, 0.971, 0.002), functions, 1),
                 # Each iteration takes the weights nearer the blended implicit's zero.
-                ("pai.slim2t", 30, 40, (0.98, 0.975, 0.005), functions, 2),
-                ("pai.slim2t", 30, 40, (0.98, 0.975, 0.005), functions, 4)):
+                ("pai.slim2t", 30, 40, (0.984, 0.977, 0.002), functions, 2),
+                ("pai.slim2t", 30, 40, (0.984, 0.980, 0.002), functions, 4)):
             reader = vtkSLIMReader()
             reader.SetFileName(os.path.join(shared, "data", "slim", fname))
             reader.Update()
