@@ -109,7 +109,7 @@ const float Zero[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
 // starts, x its reach (ProximityFactor times the nodes' weighted support radius).
 // Measured on pai and fitted scans (docs/accuracy.md).
 constexpr int FunctionBlendPeels = 2;
-constexpr float FunctionBlendPeelStep = 0.25f;
+constexpr float FunctionBlendPeelStep = 0.5f;
 } // namespace
 
 //------------------------------------------------------------------------------

@@ -145,9 +145,10 @@ public:
      * the two agree where neighbouring nodes disagree (creases, coarse patches). Oriented
      * trees only (the signs of unoriented quadrics do not add up); unoriented trees are
      * drawn with BLEND_HITS. Where the sum has no root within reach of P (P is a node's
-     * quadric beyond an edge), passes 1 and 2 run again from behind P (a peel; about
-     * twice the frame time of BLEND_HITS on llvmpipe), so that the surface behind is found
-     * rather than left a pinhole. The choice for CAD parts (no fringes at silhouettes).
+     * quadric beyond an edge), passes 1 and 2 run again from behind P on those pixels only
+     * (two peels; in all about twice the frame time of BLEND_HITS on llvmpipe, see
+     * docs/accuracy.md), so that the surface behind is found rather than left a pinhole.
+     * The choice for CAD parts (no fringes at silhouettes).
      */
     BLEND_FUNCTIONS = 1
   };

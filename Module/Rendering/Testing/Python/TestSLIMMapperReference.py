@@ -182,12 +182,12 @@ def main():
                 ("moai_0.02.slim2", 10, 30, SPEC, functions, 0),
                 ("moai_0.02.slim2", 10, 30, SPEC, functions, 1),
                 # Pai (one plane per triangle): measured 96.4% / 84.7% / 0.16% with the
-                # blend of hits, 97.85% / 90.8% / 0.11% with the function blend (llvmpipe,
+                # blend of hits, 97.85% / 90.8% / 0.12% with the function blend (llvmpipe,
                 # 2026-12-17); at its creases the weights change fast along the ray.
                 ("pai.slim2t", 30, 40, (0.95, 0.82, 0.005), vtkSLIMMapper.BLEND_HITS, 0),
                 ("pai.slim2t", 30, 40, (0.975, 0.90, 0.002), functions, 0),
-                # Refined, measured 98.44% / 97.25% / 0.114%; x2 98.50% / 97.84%; x4
-                # 98.54% / 98.13% (same coverage). Before the peel (pixels behind spurious
+                # Refined, measured 98.46% / 97.26% / 0.116%; x2 98.50% / 97.85%; x4
+                # 98.54% / 98.14% (same coverage). Before the peel (pixels behind spurious
                 # hits were holes) depth agreed on 99.1-99.4% and normals on 97.9-99.1%,
                 # with coverage differing on 0.28%: about 110 pixels the reference covers
                 # are covered now, and of the ~110 both-covered pixels whose depth is

@@ -101,13 +101,13 @@ def main():
     # Enclosed background pixels per blend (the CPU reference's beside). Before the peel
     # pass and the kept refined hits (2026-12-17, this camera): pai 0 / 416 / 535 / 627.
     # One peel one reach behind each rejected hit: pai 0 / 55 / 55 / 55 (CPU reference 1),
-    # bunny 1 / 3 / 3 / 3 (CPU 1), fandisk 7 / 112 / 112 / 112. Two peels a quarter reach
-    # behind (docs/accuracy.md): pai 0 / 30 / 30 / 30, bunny 1 / 3 / 3 / 3, fandisk
-    # 7 / 81 / 81 / 81 (CPU 255: the fitted fandisk's blended implicit has extra sheets
-    # near its thin parts and edges, issue 14). Pai's 30 lie in short runs along its
+    # bunny 1 / 3 / 3 / 3 (CPU 1), fandisk 7 / 112 / 112 / 112. Two peels half a reach
+    # behind (docs/accuracy.md): pai 0 / 31 / 31 / 31, bunny 1 / 2 / 2 / 2, fandisk
+    # 7 / 64 / 64 / 64 (CPU 255: the fitted fandisk's blended implicit has extra sheets
+    # near its thin parts and edges, issue 14). Pai's 31 lie in short runs along its
     # silhouettes, all covered by the CPU reference (likely rays that graze the blended
     # surface, where the weights frozen at the hit give the sum no root within reach).
-    hole_bounds = {"pai": (5, 40, 40, 40), "bunny": (5, 6, 6, 6), "fandisk": (15, 100, 100, 100)}
+    hole_bounds = {"pai": (5, 40, 40, 40), "bunny": (5, 5, 5, 5), "fandisk": (15, 85, 85, 85)}
     # q99 distance to the mesh, x diagonal, per blend (fitted models only). Measured:
     # bunny 0.00068 / 0.00066 / 0.00063 / 0.00063, fandisk 0.0066 / 0.0046 / 0.0042 / 0.0043.
     q99_bounds = {"bunny": (0.001, 0.001, 0.001, 0.001),
