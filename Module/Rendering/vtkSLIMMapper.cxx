@@ -7,7 +7,7 @@
 //   1. RenderNearestHitPass  glsl/vtkSLIMNearestHitFS.glsl   into HIT (vtkSLIMRenderTargets)
 //   2. RenderBlendPass       glsl/vtkSLIMBlendFS.glsl        into the ACCUM_* targets
 //      RenderPeelPass        glsl/vtkSLIMRefineFS.glsl       (function blend: passes 1 and 2
-//                                                         again behind rejected hits)
+//                            and vtkSLIMNearestHitFS (SLIM_PEEL), again behind rejected hits)
 //      RenderRefinePass      glsl/vtkSLIMRefineFS.glsl       (function blend, optional)
 //   3. RenderResolvePass     glsl/vtkSLIMResolve*.glsl       into the bound framebuffer
 // Passes 1 and 2 draw every node of the cut as a billboard (glsl/vtkSLIMBillboardVS.glsl,
@@ -16,7 +16,7 @@
 // Why this file is longer than the project's 900 lines: it is one class, the
 // vtkOpenGLPolyDataMapper subclass, and holds only what must be its methods: the pipeline
 // and buffer overrides, the shader-variant and uniform overrides that the base calls back
-// (a program per pass: five helpers), the four passes and the frame that orders them.
+// (a program per pass: seven helpers), the passes and the frame that orders them.
 // Every part that stands alone is a class of its own: vtkSLIMFrameGeometry (matrices, rays,
 // bounds; pure math), vtkSLIMRenderTargets (textures and FBOs), vtkSLIMNodeBuffers (node
 // arrays, VBOs, level texture), vtkSLIMDrawnNodes (the cut or ids, index upload),
