@@ -77,6 +77,7 @@ class vtkIdList;
 class vtkImageData;
 class vtkDataArray;
 class vtkLODProp3D;
+class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
 class vtkProperty;
 class vtkTextureObject;
@@ -144,9 +145,10 @@ public:
      * the two agree where neighbouring nodes disagree (creases, coarse patches). Oriented
      * trees only (the signs of unoriented quadrics do not add up); unoriented trees are
      * drawn with BLEND_HITS. Where the sum has no root within reach of P (P is a node's
-     * quadric beyond an edge), passes 1 and 2 run again from behind P (a peel; about
-     * twice the frame time of BLEND_HITS on llvmpipe), so that the surface behind is found
-     * rather than left a pinhole. The choice for CAD parts (no fringes at silhouettes).
+     * quadric beyond an edge), passes 1 and 2 run again from behind P on those pixels only
+     * (two peels; in all about twice the frame time of BLEND_HITS on llvmpipe, see
+     * docs/accuracy.md), so that the surface behind is found rather than left a pinhole.
+     * The choice for CAD parts (no fringes at silhouettes).
      */
     BLEND_FUNCTIONS = 1
   };
@@ -372,14 +374,20 @@ protected:
    * false when its programs did not build.
    */
   bool RenderNearestHitPass(vtkRenderer* ren, vtkActor* act);
-  bool RenderBlendPass(vtkRenderer* ren, vtkActor* act, vtkTextureObject* hits, bool depthTest);
+  bool RenderBlendPass(vtkRenderer* ren,
+    vtkActor* act,
+    vtkTextureObject* hits,
+    bool depthTest,
+    bool clear);
   bool RenderRefinePass(vtkRenderer* ren, vtkActor* act);
   bool RenderPeelPass(vtkRenderer* ren, vtkActor* act);
   bool RenderRefineQuad(vtkRenderer* ren,
     vtkTextureObject* from,
-    vtkTextureObject* to,
-    bool peel,
-    bool keepRejected);
+    vtkOpenGLFramebufferObject* to,
+    unsigned int drawBuffers,
+    int peel,
+    bool keepRejected,
+    float maskValue);
   bool RefinedHits() { return this->UsesFunctionBlend() && this->FunctionBlendRefinement; }
   bool RenderResolvePass(vtkRenderer* ren, vtkActor* act);
   ///@}

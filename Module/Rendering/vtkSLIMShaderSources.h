@@ -33,7 +33,8 @@ public:
    * sprites or as quads (`quads`: vertex and geometry shader). `geometry`: 0 the quadrics,
    * 1 the support spheres, 2 the billboards; the blend kind, the scalar colours and
    * `sharp` (the tree has sharp nodes: vtkSLIMSharp.glsl) are compiled in too (SIMD
-   * rasterizers run every side of a branch).
+   * rasterizers run every side of a branch). `peel`: pass 1 of the function blend's peel
+   * (no depth writes, see vtkSLIMNearestHitFS).
    */
   static void Billboard(bool blend,
     bool quads,
@@ -41,6 +42,7 @@ public:
     bool functionBlend,
     bool scalarColors,
     bool sharp,
+    bool peel,
     std::string& vertex,
     std::string& geometryShader,
     std::string& fragment);
