@@ -264,6 +264,7 @@ def check_bad_arrays(tree, failures):
 def fit_shared(path):
     reader = vtkSLIMPointCloudReader()
     reader.SetFileName(path)
+    reader.KeepFacesOn()  # as `slim fit PART --sharp`: the fitter samples the faces too
     fitter = vtkSLIMFitter()
     fitter.SetInputConnection(reader.GetOutputPort())
     fitter.SetSharpFeatures(True)
