@@ -296,6 +296,11 @@ void FitContext::Fit(const Cell& cell, CellResult& out, Scratch& scratch) const
     sp.Rho = radius / h;
     sp.MaximumFitPoints = this->MaximumFitPoints;
     sp.Reject = error;
+    // A cell that subdivides anyway keeps a sharp function only where it meets the
+    // tolerance: its children fit the crease otherwise (no coarse sharp nodes where a
+    // smooth surface curves, and the attempt stops sooner).
+    const bool leaf = cell.Level >= this->MaximumDepth || (grown && this->StopAtDataResolution);
+    sp.Limit = leaf ? error : this->Tolerance;
     if (FitSharp(local.data(), used, sp, scratch.Sharp, sharpFit))
     {
       sharp = true;

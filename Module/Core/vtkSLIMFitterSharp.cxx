@@ -15,6 +15,23 @@ namespace
 constexpr int MaximumClusters = 3;
 constexpr int LloydIterations = 6;
 constexpr vtkIdType ClusterSample = 1024;
+constexpr vtkIdType SeedSample = 256;
+// The selection: a cell gets a sharp function only where its data hold a real crease,
+// corner or thin wall, and the attempt stops early where they cannot:
+// - SeedBand: before the k-means, at most this share of the normals (SeedSample of them)
+//   lies in the middle half of the arcs between the extreme normals (Band); a scan's
+//   noisy normals fill that band, a crease's leave it empty but for the crease vertices;
+// - OffArcShare: after it, each cluster tight: at most this share of its normals lies
+//   off the arcs to the other centres (Band::OffArc);
+// - InterleavedFraction: the clusters lie apart, a crease between them: at most this
+//   share of the support's points sits where another cluster's function is the active
+//   one beyond the tolerance;
+// - Gain: the combination beats the smooth fit's error by this factor.
+// Measured on the shared scans and CAD parts (docs/sharp-features.md, "Selection").
+constexpr double SeedBand = 0.5;
+constexpr double OffArcShare = 0.5;
+constexpr double InterleavedFraction = 0.1;
+constexpr double Gain = 1.2;
 
 inline double Dot(const double* a, const double* b)
 {
@@ -60,6 +77,145 @@ vtkIdType Farthest(const double* local,
   }
   return best;
 }
+
+/// The middle half of the arcs between cluster centres: a normal lies in it when its
+/// angles to its two nearest centres differ by less than half the angle between them.
+/// A crease's normals leave it empty but for the averaged normals of the crease
+/// vertices (which lie on both sheets); a scan's noisy normals, or a rounded ridge's,
+/// fill it.
+struct Band
+{
+  const double (*Centres)[3];
+  int Count;
+  double Between[MaximumClusters][MaximumClusters];
+  double HalfCos[MaximumClusters][MaximumClusters];
+  double HalfSin[MaximumClusters][MaximumClusters];
+
+  Band(const double (*centres)[3], int count)
+    : Centres(centres)
+    , Count(count)
+  {
+    for (int i = 0; i < count; ++i)
+    {
+      for (int j = 0; j < count; ++j)
+      {
+        this->Between[i][j] = Angle(centres[i], centres[j]);
+        this->HalfCos[i][j] = std::cos(0.5 * this->Between[i][j]);
+        this->HalfSin[i][j] = std::sin(0.5 * this->Between[i][j]);
+      }
+    }
+  }
+
+  static double Angle(const double* a, const double* b)
+  {
+    return std::acos(std::max(-1.0, std::min(1.0, Dot(a, b))));
+  }
+
+  /// True when `n` lies in the band; `first`, `second`: its two nearest centres. With
+  /// a, b the angles to them and d half the angle between them, b - a < d is
+  /// cos b > cos(a + d) (no acos per row).
+  bool Inside(const double* n, int& first, int& second) const
+  {
+    double cosine[MaximumClusters];
+    for (int j = 0; j < this->Count; ++j)
+    {
+      cosine[j] = std::max(-1.0, std::min(1.0, Dot(n, this->Centres[j])));
+    }
+    first = 0;
+    second = 1;
+    if (cosine[second] > cosine[first])
+    {
+      std::swap(first, second);
+    }
+    if (this->Count == 3 && cosine[2] > cosine[second])
+    {
+      second = 2;
+      if (cosine[second] > cosine[first])
+      {
+        std::swap(first, second);
+      }
+    }
+    const double c = this->HalfCos[first][second];
+    if (cosine[first] <= -c)
+    {
+      return true; // a + d >= pi
+    }
+    const double sine = std::sqrt(1.0 - cosine[first] * cosine[first]);
+    return cosine[second] > cosine[first] * c - sine * this->HalfSin[first][second];
+  }
+
+  /// Weighted share of the (sampled) rows of each cluster whose normal lies off the arcs
+  /// from its centre to the others by more than the sine of a quarter of the angle to
+  /// the nearest other centre: the averaged normals of crease vertices, and the normals
+  /// of a face curved across the crease (a cylinder meeting a plane), lie on those arcs,
+  /// a scan's noise spreads off them as much as along them. The largest share.
+  double OffArc(const double* local, vtkIdType used, const std::vector<int>& label) const
+  {
+    double axis[MaximumClusters][MaximumClusters][3];
+    double limit[MaximumClusters];
+    for (int i = 0; i < this->Count; ++i)
+    {
+      double nearest = 4.0;
+      for (int j = 0; j < this->Count; ++j)
+      {
+        if (i != j)
+        {
+          const double* a = this->Centres[i];
+          const double* b = this->Centres[j];
+          double* m = axis[i][j];
+          m[0] = a[1] * b[2] - a[2] * b[1];
+          m[1] = a[2] * b[0] - a[0] * b[2];
+          m[2] = a[0] * b[1] - a[1] * b[0];
+          if (!Normalize(m))
+          {
+            m[0] = m[1] = m[2] = 0.0; // opposite centres: every normal is on an arc
+          }
+          nearest = std::min(nearest, this->Between[i][j]);
+        }
+      }
+      limit[i] = std::sin(0.25 * nearest);
+    }
+    const vtkIdType stride = std::max<vtkIdType>(1, (used + ClusterSample - 1) / ClusterSample);
+    double off[MaximumClusters] = { 0, 0, 0 };
+    double all[MaximumClusters] = { 0, 0, 0 };
+    for (vtkIdType k = 0; k < used; k += stride)
+    {
+      const double* l = local + 7 * k;
+      const int i = label[k];
+      double distance = 2.0;
+      for (int j = 0; j < this->Count; ++j)
+      {
+        if (i != j)
+        {
+          distance = std::min(distance, std::abs(Dot(l + 3, axis[i][j])));
+        }
+      }
+      all[i] += l[6];
+      off[i] += distance > limit[i] ? l[6] : 0.0;
+    }
+    double share = 0;
+    for (int i = 0; i < this->Count; ++i)
+    {
+      share = std::max(share, all[i] > 0 ? off[i] / all[i] : 1.0);
+    }
+    return share;
+  }
+
+  /// Weighted share of the (sampled: at most SeedSample) rows in the band.
+  double Share(const double* local, vtkIdType used) const
+  {
+    const vtkIdType stride = std::max<vtkIdType>(1, (used + SeedSample - 1) / SeedSample);
+    double inside = 0, all = 0;
+    int first, second;
+    for (vtkIdType k = 0; k < used; k += stride)
+    {
+      const double* l = local + 7 * k;
+      all += l[6];
+      inside += this->Inside(l + 3, first, second) ? l[6] : 0.0;
+    }
+    return all > 0 ? inside / all : 1.0;
+  }
+};
 
 /// Lloyd iterations of spherical k-means; returns the weighted count of each cluster's
 /// points in `counts`.
@@ -283,6 +439,20 @@ bool FitSharp(const double* local,
       return false; // one smooth sheet of normals
     }
     std::copy(local + 7 * b + 3, local + 7 * b + 6, centres[1]);
+    // Early out before the k-means: the normals of a crease or corner gather around the
+    // extreme ones (two, or three where some normal lies beyond the crease angle from
+    // both); a scan's noisy normals spread between them.
+    int seeds = 2;
+    const vtkIdType c = Farthest(local, used, centres, 2, cosine);
+    if (cosine < p.CosAngle)
+    {
+      std::copy(local + 7 * c + 3, local + 7 * c + 6, centres[2]);
+      seeds = 3;
+    }
+    if (Band(centres, seeds).Share(local, used) > SeedBand)
+    {
+      return false;
+    }
   }
   std::vector<int>& label = scratch.Label;
   int counts[MaximumClusters] = { 0, 0, 0 };
@@ -309,6 +479,10 @@ bool FitSharp(const double* local,
   }
   if (std::min(counts[0], counts[1]) < p.MinimumClusterPoints ||
     !(Dot(centres[0], centres[1]) < p.CosAngle))
+  {
+    return false;
+  }
+  if (Band(centres, count).OffArc(local, used, label) > OffArcShare)
   {
     return false;
   }
@@ -371,9 +545,15 @@ bool FitSharp(const double* local,
     std::fill(out.Q[j], out.Q[j] + 10, 0.0);
   }
 
-  // The error of the combination over the support ball.
+  // The error of the combination over the support ball, which must beat the smooth fit
+  // by Gain; and the clusters must lie apart (a crease line between them), not
+  // interleaved: a point's own cluster function is the active one, or within the
+  // tolerance of it.
   MaxTaubin worst;
-  const double reject2 = (p.Reject / p.Scale) * (p.Reject / p.Scale);
+  const double reject = std::min(p.Reject / Gain, p.Limit);
+  const double reject2 = (reject / p.Scale) * (reject / p.Scale);
+  const double margin = p.Tolerance / p.Scale;
+  double interleaved = 0, weight = 0;
   for (vtkIdType k = 0; k < used; ++k)
   {
     const double* l = local + 7 * k;
@@ -387,8 +567,10 @@ bool FitSharp(const double* local,
     {
       break;
     }
+    weight += l[6];
+    interleaved += std::abs(value - vtkSLIMQuadric::Evaluate(q[label[k]], l)) > margin ? l[6] : 0.0;
   }
   out.Error = worst.Get(p.Scale, p.Cap);
-  return out.Error < p.Reject;
+  return out.Error < reject && interleaved <= InterleavedFraction * weight;
 }
 } // namespace slimfit

@@ -50,7 +50,8 @@ struct SharpParameters
   double Scale = 1.0;       ///< the frame's unit h (input units)
   double Cap = 1.0;         ///< the blend radius, the error cap (input units)
   double Rho = 1.0;         ///< support radius, frame units (second-sheet test)
-  double Reject = 1e300;    ///< input units: give up once the error reaches it
+  double Reject = 1e300;    ///< input units: the smooth fit's error (to beat by a factor)
+  double Limit = 1e300;     ///< input units: give up once the error reaches it
   int MinimumClusterPoints = 4;
   vtkIdType MaximumFitPoints = 4096;
 };
@@ -73,8 +74,9 @@ struct SharpScratch
 /**
  * The sharp fit of the `used` rows of `local` (7 doubles each: frame-unit position,
  * normal in the frame, weight). False when the normals do not form two or three
- * clusters, a cluster fit fails, or the error reaches parameters.Reject (the smooth
- * fit's).
+ * clusters, these are no crease (the selection in vtkSLIMFitterSharp.cxx), a cluster
+ * fit fails, or the error does not beat parameters.Reject (the smooth fit's) by a clear
+ * factor or reaches parameters.Limit.
  */
 bool FitSharp(const double* local,
   vtkIdType used,

@@ -18,6 +18,7 @@
 #include "vtkCamera.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -257,6 +258,54 @@ void CheckCreases(const std::string& name, const std::vector<Box>& boxes, bool w
   Expect(anyMin == wantMin, name + (wantMin ? ": min (concave) edges" : ": no min edge"));
 }
 
+/// A smooth surface with noise (a torus, points jittered along the normal and normals
+/// tilted, as a scan's): SharpFeatures must not turn the noise into creases. No sharp
+/// node at all, and a fit as accurate as the smooth one (the sharp attempts cost little).
+void CheckNoisyTorus()
+{
+  const double major = 1.0, minor = 0.4;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::uniform_real_distribution<double> angle(0.0, 2.0 * vtkMath::Pi());
+  std::vector<Sample> samples;
+  for (int i = 0; i < 40000; ++i)
+  {
+    const double u = angle(rng), v = angle(rng);
+    // Area-uniform on the torus: accept v with probability (R + r cos v) / (R + r).
+    if (std::uniform_real_distribution<double>(0.0, 1.0)(rng) * (major + minor) >
+      major + minor * std::cos(v))
+    {
+      continue;
+    }
+    Sample s;
+    s.N[0] = std::cos(v) * std::cos(u);
+    s.N[1] = std::cos(v) * std::sin(u);
+    s.N[2] = std::sin(v);
+    const double offset = 0.002 * noise(rng); // 0.07% of the diagonal
+    for (int k = 0; k < 3; ++k)
+    {
+      const double centre = k < 2 ? major * (k == 0 ? std::cos(u) : std::sin(u)) : 0.0;
+      s.P[k] = centre + (minor + offset) * s.N[k];
+      s.N[k] += 0.1 * noise(rng); // about 6 degrees of tilt
+    }
+    vtkMath::Normalize(s.N);
+    samples.push_back(s);
+  }
+  auto cloud = ToCloud(samples);
+  const double tolerance = 1e-3;
+  const Fit sharp = RunFit(cloud, tolerance, true);
+  const Fit smooth = RunFit(cloud, tolerance, false);
+  const vtkIdType sharpNodes = vtkSLIMTree::GetNumberOfSharpNodes(sharp.Tree);
+  std::cout << "noisy torus (" << samples.size() << " points): sharp fit "
+            << vtkSLIMTree::GetNumberOfNodes(sharp.Tree) << " nodes, " << sharpNodes
+            << " sharp (" << sharp.SharpLeaves << " leaves), blended max " << sharp.MaxBlended / sharp.Diagonal << "; smooth fit "
+            << vtkSLIMTree::GetNumberOfNodes(smooth.Tree) << " nodes, blended max "
+            << smooth.MaxBlended / smooth.Diagonal << " x diag\n";
+  Expect(sharpNodes == 0, "noisy torus: no sharp node on a smooth surface");
+  Expect(sharp.MaxBlended <= 1.0000001 * smooth.MaxBlended,
+    "noisy torus: the sharp fit as accurate as the smooth one");
+}
+
 /// A slab thinner than the supports at the sampling resolution: the blend must keep two
 /// sheets, F < 0 between them and > 0 outside, with the zeros at +-t.
 void CheckThinSlab()
@@ -412,6 +461,7 @@ int TestSLIMFitterSharp(int, char*[])
   CheckCreases(
     "L block", { Box{ { -1, -1, -1 }, { 1, 0, 1 } }, Box{ { -1, -1, -1 }, { 0, 1, 1 } } }, true);
   CheckThinSlab();
+  CheckNoisyTorus();
   CheckCubeImage();
   return slimtest::ExitCode();
 }
