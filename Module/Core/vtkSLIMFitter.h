@@ -59,8 +59,10 @@
  * 5b. Sharp features (SharpFeatures, default off; with DegreePolicy ADAPTIVE): a cell whose smooth
  * fit misses the tolerance and whose normals form two or three clusters more than SharpAngle apart
  *    gets MPU's edge or corner function instead, a plane or quadric per cluster combined
- *    by max (convex edges, both sides of a thin wall) or min (concave edges), when that
- *    is more accurate (vtkSLIMFitterSharp.h, vtkSLIMSharpFunction.h,
+ *    by max (convex edges, both sides of a thin wall) or min (concave edges), when the
+ *    normals show a real crease (not a scan's noise or a rounded ridge) and that is clearly
+ *    more accurate (a cell that subdivides anyway: within the tolerance)
+ *    (vtkSLIMFitterSharp.h, vtkSLIMSharpFunction.h,
  *    docs/sharp-features.md). Such nodes carry the tree's `SharpKind` and
  *    `SharpCoefficients` arrays (vtkSLIMTree).
  * 6. Optionally (ComputeBlendedError, default on) the blend of the leaves, exactly as

@@ -28,7 +28,11 @@
  *    from the other two is the inner one.
  * 4. The error: the largest Taubin distance of the combination over every point of the
  *    support ball, as for smooth nodes. The caller keeps the sharp fit when it is
- *    smaller than the smooth one.
+ *    smaller than the smooth one by a clear factor (and within SharpParameters::Limit).
+ * 5. Selection: only where the data hold a real crease, corner or thin wall: few normals
+ *    between the extreme ones (an early out before the k-means), tight clusters, clusters
+ *    apart in space (not interleaved); the tests and their measured thresholds are at
+ *    the top of vtkSLIMFitterSharp.cxx (docs/sharp-features.md, "Selection").
  */
 #ifndef vtkSLIMFitterSharp_h
 #define vtkSLIMFitterSharp_h

@@ -297,10 +297,10 @@ void CheckNoisyTorus()
   const Fit smooth = RunFit(cloud, tolerance, false);
   const vtkIdType sharpNodes = vtkSLIMTree::GetNumberOfSharpNodes(sharp.Tree);
   std::cout << "noisy torus (" << samples.size() << " points): sharp fit "
-            << vtkSLIMTree::GetNumberOfNodes(sharp.Tree) << " nodes, " << sharpNodes
-            << " sharp (" << sharp.SharpLeaves << " leaves), blended max " << sharp.MaxBlended / sharp.Diagonal << "; smooth fit "
-            << vtkSLIMTree::GetNumberOfNodes(smooth.Tree) << " nodes, blended max "
-            << smooth.MaxBlended / smooth.Diagonal << " x diag\n";
+            << vtkSLIMTree::GetNumberOfNodes(sharp.Tree) << " nodes, " << sharpNodes << " sharp ("
+            << sharp.SharpLeaves << " leaves), blended max " << sharp.MaxBlended / sharp.Diagonal
+            << "; smooth fit " << vtkSLIMTree::GetNumberOfNodes(smooth.Tree)
+            << " nodes, blended max " << smooth.MaxBlended / smooth.Diagonal << " x diag\n";
   Expect(sharpNodes == 0, "noisy torus: no sharp node on a smooth surface");
   Expect(sharp.MaxBlended <= 1.0000001 * smooth.MaxBlended,
     "noisy torus: the sharp fit as accurate as the smooth one");
