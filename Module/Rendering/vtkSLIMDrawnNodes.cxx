@@ -91,9 +91,16 @@ size_t vtkSLIMDrawnNodes::Select(vtkSLIMTreeCut* cut,
   {
     this->Uploaded = *ids;
     nodes.ComputeBounds(*ids, this->SphereBounds, this->CenterBounds, this->MaxRadius);
+    this->SmoothCount = ids->size();
+    std::vector<unsigned int> ordered; // smooth nodes first, for trees with sharp nodes
+    if (nodes.HasSharpNodes())
+    {
+      ordered = *ids;
+      this->SmoothCount = nodes.SmoothNodesFirst(ordered);
+    }
     if (!ids->empty())
     {
-      ibo->Upload(*ids, vtkOpenGLBufferObject::ElementArrayBuffer);
+      ibo->Upload(ordered.empty() ? *ids : ordered, vtkOpenGLBufferObject::ElementArrayBuffer);
     }
     ibo->IndexCount = ids->size();
     this->UploadValid = true;

@@ -59,6 +59,8 @@ public:
 
   /** Number of nodes uploaded. */
   size_t GetCount() const { return this->Uploaded.size(); }
+  /** Of them, the smooth nodes: the first ones in the index buffer (all without sharp). */
+  size_t GetNumberOfSmoothNodes() const { return this->SmoothCount; }
   /** Of the last cut computed: CPU time (ms) and statistics; 0 with explicit ids. */
   double GetCutTime() const { return this->CutMilliseconds; }
   vtkIdType GetNumberOfCulledNodes() const { return this->Culled; }
@@ -75,7 +77,8 @@ private:
 
   bool UseNodeIds = false;
   std::vector<unsigned int> NodeIds;
-  std::vector<unsigned int> Uploaded; // what the index buffer holds
+  std::vector<unsigned int> Uploaded; // what the index buffer holds (before the partition)
+  size_t SmoothCount = 0;
   bool UploadValid = false;
   unsigned long UploadedCut = 0; // the tree cut's CutTime of the uploaded indices (0: none)
   double CutMilliseconds = 0.0;

@@ -125,33 +125,58 @@ struct vtkSLIMMapper::vtkInternals
   vtkOpenGLHelper BlendQuadBO;                     // pass 2, large nodes
   vtkOpenGLHelper ResolveBO;                       // pass 3
   std::unique_ptr<vtkOpenGLQuadHelper> RefineQuad; // refinement (function blend)
+  // Trees with sharp nodes: the six billboard helpers above draw the smooth nodes with the
+  // smooth programs, these the sharp nodes with the SLIM_SHARP programs, in the same order
+  // (SplitSharpNodes off: the helpers above draw every node with the sharp programs).
+  vtkOpenGLHelper SharpBOs[6];
 
-  bool IsBillboardPass(const vtkOpenGLHelper* bo) const
-  {
-    return bo == &this->NearestHitBO || bo == &this->NearestHitQuadBO || bo == &this->BlendBO ||
-      bo == &this->BlendQuadBO || this->IsPeelPass(bo);
-  }
-  bool IsPeelPass(const vtkOpenGLHelper* bo) const
-  {
-    return bo == &this->PeelBO || bo == &this->PeelQuadBO;
-  }
-  bool IsBlendPass(const vtkOpenGLHelper* bo) const
-  {
-    return bo == &this->BlendBO || bo == &this->BlendQuadBO;
-  }
-  bool IsQuadPass(const vtkOpenGLHelper* bo) const
-  {
-    return bo == &this->NearestHitQuadBO || bo == &this->BlendQuadBO || bo == &this->PeelQuadBO;
-  }
-  std::vector<vtkOpenGLHelper*> Helpers()
+  // The billboard helper `bo` is, or draws the sharp nodes of, Billboards()[k].
+  std::vector<vtkOpenGLHelper*> Billboards()
   {
     return { &this->NearestHitBO,
       &this->NearestHitQuadBO,
       &this->PeelBO,
       &this->PeelQuadBO,
       &this->BlendBO,
-      &this->BlendQuadBO,
-      &this->ResolveBO };
+      &this->BlendQuadBO };
+  }
+  int BillboardIndex(const vtkOpenGLHelper* bo)
+  {
+    const std::vector<vtkOpenGLHelper*> b = this->Billboards();
+    for (int k = 0; k < 6; ++k)
+    {
+      if (bo == b[k] || bo == &this->SharpBOs[k])
+      {
+        return k;
+      }
+    }
+    return -1;
+  }
+  bool IsSharpVariant(const vtkOpenGLHelper* bo) const
+  {
+    return bo >= this->SharpBOs && bo < this->SharpBOs + 6;
+  }
+  vtkOpenGLHelper& SharpVariant(const vtkOpenGLHelper* bo)
+  {
+    return this->SharpBOs[this->BillboardIndex(bo)];
+  }
+  bool IsBillboardPass(const vtkOpenGLHelper* bo) { return this->BillboardIndex(bo) >= 0; }
+  bool IsPeelPass(const vtkOpenGLHelper* bo)
+  {
+    const int k = this->BillboardIndex(bo);
+    return k == 2 || k == 3;
+  }
+  bool IsBlendPass(const vtkOpenGLHelper* bo) { return this->BillboardIndex(bo) >= 4; }
+  bool IsQuadPass(const vtkOpenGLHelper* bo) { return this->BillboardIndex(bo) % 2 == 1; }
+  std::vector<vtkOpenGLHelper*> Helpers()
+  {
+    std::vector<vtkOpenGLHelper*> all = this->Billboards();
+    for (vtkOpenGLHelper& bo : this->SharpBOs)
+    {
+      all.push_back(&bo);
+    }
+    all.push_back(&this->ResolveBO);
+    return all;
   }
 
   vtkSLIMRenderTargets Targets;
@@ -525,10 +550,17 @@ bool vtkSLIMMapper::UsesScalarColors()
 }
 
 //------------------------------------------------------------------------------
-int vtkSLIMMapper::ShaderKey()
+int vtkSLIMMapper::ShaderKey(const vtkOpenGLHelper* bo)
 {
   return this->BillboardGeometry() + (this->UsesFunctionBlend() ? 4 : 0) +
-    (this->UsesScalarColors() ? 8 : 0) + (this->Internals->Nodes.HasSharpNodes() ? 16 : 0);
+    (this->UsesScalarColors() ? 8 : 0) + (this->UsesSharpProgram(bo) ? 16 : 0);
+}
+
+//------------------------------------------------------------------------------
+bool vtkSLIMMapper::UsesSharpProgram(const vtkOpenGLHelper* bo)
+{
+  auto& in = *this->Internals;
+  return in.Nodes.HasSharpNodes() && (in.IsSharpVariant(bo) || !this->SplitSharpNodes);
 }
 
 //------------------------------------------------------------------------------
@@ -556,7 +588,7 @@ bool vtkSLIMMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO,
   const bool billboards = this->Internals->IsBillboardPass(&cellBO);
   if (billboards || &cellBO == &this->Internals->ResolveBO)
   {
-    const int key = billboards ? this->ShaderKey() : this->ResolveShaderKey();
+    const int key = billboards ? this->ShaderKey(&cellBO) : this->ResolveShaderKey();
     auto it = keys.find(&cellBO);
     if (it == keys.end() || it->second != key)
     {
@@ -574,14 +606,14 @@ void vtkSLIMMapper::GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shad
   auto& in = *this->Internals;
   if (in.IsBillboardPass(this->LastBoundBO))
   {
-    in.ShaderKeys[this->LastBoundBO] = this->ShaderKey();
+    in.ShaderKeys[this->LastBoundBO] = this->ShaderKey(this->LastBoundBO);
     std::string vs, gs, fs;
     vtkSLIMShaderSources::Billboard(in.IsBlendPass(this->LastBoundBO),
       in.IsQuadPass(this->LastBoundBO),
       this->BillboardGeometry(),
       this->UsesFunctionBlend(),
       this->UsesScalarColors(),
-      in.Nodes.HasSharpNodes(),
+      this->UsesSharpProgram(this->LastBoundBO),
       in.IsPeelPass(this->LastBoundBO),
       vs,
       gs,
@@ -905,6 +937,30 @@ bool vtkSLIMMapper::DrawNodes(vtkOpenGLHelper& bo,
   vtkActor* act,
   vtkTextureObject* hits)
 {
+  // Trees with sharp nodes: the smooth nodes (the first ones) with the smooth program, the
+  // sharp ones with the sharp program. Each pass's result does not depend on the order of
+  // its nodes (pass 1: the depth test; the blend: sums; the peel: GL_MIN, then the node at
+  // that t), so the split draws what one draw of every node with the sharp program draws.
+  auto& in = *this->Internals;
+  const size_t count = in.Drawn.GetCount();
+  if (!in.Nodes.HasSharpNodes() || !this->SplitSharpNodes)
+  {
+    return this->DrawNodeRange(bo, ren, act, hits, 0, count);
+  }
+  const size_t smooth = in.Drawn.GetNumberOfSmoothNodes();
+  return (smooth == 0 || this->DrawNodeRange(bo, ren, act, hits, 0, smooth)) &&
+    (smooth == count ||
+      this->DrawNodeRange(in.SharpVariant(&bo), ren, act, hits, smooth, count - smooth));
+}
+
+//------------------------------------------------------------------------------
+bool vtkSLIMMapper::DrawNodeRange(vtkOpenGLHelper& bo,
+  vtkRenderer* ren,
+  vtkActor* act,
+  vtkTextureObject* hits,
+  size_t first,
+  size_t count)
+{
   auto& in = *this->Internals;
   this->UpdateShaders(bo, ren, act);
   if (!bo.Program)
@@ -929,8 +985,9 @@ bool vtkSLIMMapper::DrawNodes(vtkOpenGLHelper& bo,
   }
   // Sharp nodes' extra quadrics (vtkSLIMSharp.glsl), for trees that have them.
   vtkTextureObject* sharp[2] = { nullptr, nullptr };
-  if (in.Nodes.GetSharpTextures(
-        static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow()), sharp[0], sharp[1]))
+  if (this->UsesSharpProgram(&bo) &&
+    in.Nodes.GetSharpTextures(
+      static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow()), sharp[0], sharp[1]))
   {
     sharp[0]->Activate();
     sharp[1]->Activate();
@@ -938,7 +995,10 @@ bool vtkSLIMMapper::DrawNodes(vtkOpenGLHelper& bo,
     bo.Program->SetUniformi("slimSharpCoefficients", sharp[1]->GetTextureUnit());
   }
   in.NearestHitBO.IBO->Bind();
-  glDrawElements(GL_POINTS, static_cast<GLsizei>(in.Drawn.GetCount()), GL_UNSIGNED_INT, nullptr);
+  glDrawElements(GL_POINTS,
+    static_cast<GLsizei>(count),
+    GL_UNSIGNED_INT,
+    reinterpret_cast<const void*>(first * sizeof(GLuint)));
   in.NearestHitBO.IBO->Release();
   for (vtkTextureObject* t : sharp)
   {
@@ -1418,12 +1478,13 @@ bool vtkSLIMMapper::UpdateCut(vtkActor* act)
   this->NumberOfVisitedNodes = in.Drawn.GetNumberOfVisitedNodes();
   // Non-zero counts make the base bind the VAO of every pass (and attributes).
   const size_t count = in.Drawn.GetCount();
-  in.NearestHitQuadBO.IBO->IndexCount = count;
-  in.PeelBO.IBO->IndexCount = count;
-  in.PeelQuadBO.IBO->IndexCount = count;
-  in.BlendBO.IBO->IndexCount = count;
-  in.BlendQuadBO.IBO->IndexCount = count;
-  in.ResolveBO.IBO->IndexCount = 4;
+  for (vtkOpenGLHelper* bo : in.Helpers())
+  {
+    if (bo != &in.NearestHitBO)
+    {
+      bo->IBO->IndexCount = bo == &in.ResolveBO ? 4 : count;
+    }
+  }
   return count > 0;
 }
 
@@ -1506,5 +1567,6 @@ void vtkSLIMMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastFrameTime: " << this->LastFrameTime << " s\n";
   os << indent << "NumberOfDrawnNodes: " << this->NumberOfDrawnNodes << "\n";
   os << indent << "MeasurePasses: " << (this->MeasurePasses ? "On" : "Off") << "\n";
+  os << indent << "SplitSharpNodes: " << (this->SplitSharpNodes ? "On" : "Off") << "\n";
   os << indent << "MaximumPointSpriteSize: " << this->MaximumPointSpriteSize << "\n";
 }

@@ -298,6 +298,18 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Trees with sharp nodes: when on (the default), each billboard pass draws the smooth
+   * nodes with the smooth program and only the sharp nodes with the sharp one (which costs
+   * more per fragment); off, every node goes through the sharp program. Both draw the same
+   * image (a check and a measure of the split; docs/sharp-features.md).
+   */
+  vtkSetMacro(SplitSharpNodes, bool);
+  vtkGetMacro(SplitSharpNodes, bool);
+  vtkBooleanMacro(SplitSharpNodes, bool);
+  ///@}
+
+  ///@{
   /** Measurements of the last frame (MeasurePasses on): milliseconds, fragments (-1: n/a). */
   double GetPassTime(int pass) const;
   vtkIdType GetPassFragments(int pass) const;
@@ -347,8 +359,11 @@ protected:
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   /** Whether pass 2 uses the function blend (BLEND_FUNCTIONS, oriented tree, surface modes). */
   bool UsesFunctionBlend();
-  /** The compiled-in variant of the billboard programs (geometry, blend, colours). */
-  int ShaderKey();
+  /** The compiled-in variant of the billboard program of `bo` (geometry, blend, colours,
+   * sharp). */
+  int ShaderKey(const vtkOpenGLHelper* bo);
+  /** Whether `bo`'s billboard program is the sharp one (SLIM_SHARP). */
+  bool UsesSharpProgram(const vtkOpenGLHelper* bo);
   /** What the billboard passes draw: 0 the quadrics, 1 the support spheres, 2 the
    * billboards (the display mode's geometry). */
   int BillboardGeometry() const;
@@ -393,6 +408,13 @@ protected:
   ///@}
   /** One draw of the cut's nodes as billboards with `bo`'s program (points or quads). */
   bool DrawNodes(vtkOpenGLHelper& bo, vtkRenderer* ren, vtkActor* act, vtkTextureObject* hits);
+  /** The draw of the `count` nodes from `first` in the index buffer, with `bo`'s program. */
+  bool DrawNodeRange(vtkOpenGLHelper& bo,
+    vtkRenderer* ren,
+    vtkActor* act,
+    vtkTextureObject* hits,
+    size_t first,
+    size_t count);
 
   int DisplayMode = SHADED;
   double BlendRadiusFactor = 1.5;
@@ -403,6 +425,7 @@ protected:
   int FunctionBlendRefinementIterations = 1;
   int Orientation = -1;
   bool MeasurePasses = false;
+  bool SplitSharpNodes = true;
   double MaximumPointSpriteSize = 0.0;
   bool AdaptPixelThreshold = true;
   double MaximumPixelThreshold = 64.0;

@@ -295,6 +295,19 @@ bool vtkSLIMNodeBuffers::GetSharpTextures(vtkOpenGLRenderWindow* win,
 }
 
 //------------------------------------------------------------------------------
+size_t vtkSLIMNodeBuffers::SmoothNodesFirst(std::vector<unsigned int>& ids) const
+{
+  if (!this->HasSharpNodes())
+  {
+    return ids.size();
+  }
+  const float* row = this->Nodes->SharpIndex->GetPointer(0);
+  const auto sharp = std::stable_partition(
+    ids.begin(), ids.end(), [row](unsigned int id) { return row[id] < 0.0f; });
+  return static_cast<size_t>(sharp - ids.begin());
+}
+
+//------------------------------------------------------------------------------
 vtkTextureObject* vtkSLIMNodeBuffers::GetLevelTexture(vtkOpenGLRenderWindow* win)
 {
   if (!this->LevelTexture && this->Nodes)

@@ -73,6 +73,12 @@ public:
   bool GetSharpTextures(vtkOpenGLRenderWindow* win,
     vtkTextureObject*& index,
     vtkTextureObject*& coefficients);
+  /**
+   * Reorder the node ids `ids` smooth nodes first, sharp nodes after them, each in their
+   * order (a stable partition), so that each kind is one range drawn with its own program;
+   * returns the number of smooth nodes (all of them for trees without sharp nodes).
+   */
+  size_t SmoothNodesFirst(std::vector<unsigned int>& ids) const;
 
   /**
    * Of the nodes `ids`: the box of their spheres and of their centres (shifted
