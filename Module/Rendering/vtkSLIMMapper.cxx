@@ -16,7 +16,8 @@
 // Why this file is longer than the project's 900 lines: it is one class, the
 // vtkOpenGLPolyDataMapper subclass, and holds only what must be its methods: the pipeline
 // and buffer overrides, the shader-variant and uniform overrides that the base calls back
-// (a program per pass: seven helpers), the passes and the frame that orders them.
+// (a program per pass: seven helpers, and for trees with sharp nodes a sharp twin of each
+// billboard helper that draws the sharp nodes), the passes and the frame that orders them.
 // Every part that stands alone is a class of its own: vtkSLIMFrameGeometry (matrices, rays,
 // bounds; pure math), vtkSLIMRenderTargets (textures and FBOs), vtkSLIMNodeBuffers (node
 // arrays, VBOs, level texture), vtkSLIMDrawnNodes (the cut or ids, index upload),
@@ -140,12 +141,17 @@ struct vtkSLIMMapper::vtkInternals
       &this->BlendBO,
       &this->BlendQuadBO };
   }
-  int BillboardIndex(const vtkOpenGLHelper* bo)
+  int BillboardIndex(const vtkOpenGLHelper* bo) const
   {
-    const std::vector<vtkOpenGLHelper*> b = this->Billboards();
+    const vtkOpenGLHelper* const billboards[6] = { &this->NearestHitBO,
+      &this->NearestHitQuadBO,
+      &this->PeelBO,
+      &this->PeelQuadBO,
+      &this->BlendBO,
+      &this->BlendQuadBO };
     for (int k = 0; k < 6; ++k)
     {
-      if (bo == b[k] || bo == &this->SharpBOs[k])
+      if (bo == billboards[k] || bo == &this->SharpBOs[k])
       {
         return k;
       }
@@ -160,14 +166,14 @@ struct vtkSLIMMapper::vtkInternals
   {
     return this->SharpBOs[this->BillboardIndex(bo)];
   }
-  bool IsBillboardPass(const vtkOpenGLHelper* bo) { return this->BillboardIndex(bo) >= 0; }
-  bool IsPeelPass(const vtkOpenGLHelper* bo)
+  bool IsBillboardPass(const vtkOpenGLHelper* bo) const { return this->BillboardIndex(bo) >= 0; }
+  bool IsPeelPass(const vtkOpenGLHelper* bo) const
   {
     const int k = this->BillboardIndex(bo);
     return k == 2 || k == 3;
   }
-  bool IsBlendPass(const vtkOpenGLHelper* bo) { return this->BillboardIndex(bo) >= 4; }
-  bool IsQuadPass(const vtkOpenGLHelper* bo) { return this->BillboardIndex(bo) % 2 == 1; }
+  bool IsBlendPass(const vtkOpenGLHelper* bo) const { return this->BillboardIndex(bo) >= 4; }
+  bool IsQuadPass(const vtkOpenGLHelper* bo) const { return this->BillboardIndex(bo) % 2 == 1; }
   std::vector<vtkOpenGLHelper*> Helpers()
   {
     std::vector<vtkOpenGLHelper*> all = this->Billboards();
