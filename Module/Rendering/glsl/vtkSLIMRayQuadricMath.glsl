@@ -54,6 +54,33 @@ SLIM_INLINE float slimSphereInterval(vec3 o, vec3 d, float R, SLIM_OUT(float) t0
   return disc;
 }
 
+// The quadric along e + r d as the polynomial qa r^2 + qb r + qc (pass 1, from the sphere's
+// entry point e).
+SLIM_INLINE void slimRayPolynomialFrom(vec3 e, vec3 d, vec4 A, vec4 B, vec2 C,
+  SLIM_OUT(float) qa, SLIM_OUT(float) qb, SLIM_OUT(float) qc)
+{
+  vec3 Md = slimQuadraticTimes(d, A, B);
+  vec3 Me = slimQuadraticTimes(e, A, B);
+  vec3 g = vec3(B.z, B.w, C.x);
+  qa = dot(d, Md);
+  qb = 2.0f * dot(e, Md) + dot(g, d);
+  qc = dot(e, Me) + dot(g, e) + C.y;
+}
+
+// The quadric along P + s d as qa s^2 + qb s + qc, from its gradient at P (pass 2, near a
+// pass-1 hit); also M d and that gradient, for the gradient at a root: gradP + 2 s Md.
+SLIM_INLINE void slimRayPolynomialNear(vec3 P, vec3 d, vec4 A, vec4 B, vec2 C,
+  SLIM_OUT(vec3) Md, SLIM_OUT(vec3) gradP, SLIM_OUT(float) qa, SLIM_OUT(float) qb,
+  SLIM_OUT(float) qc)
+{
+  Md = slimQuadraticTimes(d, A, B);
+  vec3 g = vec3(B.z, B.w, C.x);
+  gradP = 2.0f * slimQuadraticTimes(P, A, B) + g;
+  qa = dot(d, Md);
+  qb = dot(gradP, d);
+  qc = 0.5f * dot(P, gradP + g) + C.y;
+}
+
 // Pass 1: the first root of the quadric along o + t d (o node-local) inside the sphere
 // |x| <= R, facing the viewer when oriented; returns its t. Solved from the sphere entry
 // point for precision.
@@ -65,12 +92,10 @@ SLIM_INLINE bool slimFirstHit(vec3 o, vec3 d, float R, bool oriented, vec4 A, ve
   float disc = slimSphereInterval(o, d, R, t0, t1);
   vec3 e = o + t0 * d;
   float span = t1 - t0;
-  vec3 Md = slimQuadraticTimes(d, A, B);
-  vec3 Me = slimQuadraticTimes(e, A, B);
-  vec3 g = vec3(B.z, B.w, C.x);
-  float qa = dot(d, Md);
-  float qb = 2.0f * dot(e, Md) + dot(g, d);
-  float qc = dot(e, Me) + dot(g, e) + C.y;
+  float qa;
+  float qb;
+  float qc;
+  slimRayPolynomialFrom(e, d, A, B, C, qa, qb, qc);
   float ra;
   float rb;
   bool real = slimRoots(qa, qb, qc, span, ra, rb);
@@ -90,12 +115,12 @@ SLIM_INLINE bool slimFirstHit(vec3 o, vec3 d, float R, bool oriented, vec4 A, ve
 SLIM_INLINE bool slimRootNear(vec3 P, vec3 d, float gate, bool oriented, vec4 A, vec4 B,
   vec2 C, SLIM_OUT(float) sHit, SLIM_OUT(vec3) gradHit)
 {
-  vec3 Md = slimQuadraticTimes(d, A, B);
-  vec3 g = vec3(B.z, B.w, C.x);
-  vec3 gradP = 2.0f * slimQuadraticTimes(P, A, B) + g;
-  float qa = dot(d, Md);
-  float qb = dot(gradP, d);
-  float qc = 0.5f * dot(P, gradP + g) + C.y;
+  vec3 Md;
+  vec3 gradP;
+  float qa;
+  float qb;
+  float qc;
+  slimRayPolynomialNear(P, d, A, B, C, Md, gradP, qa, qb, qc);
   float ra;
   float rb;
   bool real = slimRoots(qa, qb, qc, gate, ra, rb);

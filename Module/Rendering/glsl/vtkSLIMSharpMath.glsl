@@ -65,27 +65,37 @@ SLIM_INLINE void slimSharpKeep(bool ok, float r, bool absolute, int k, SLIM_INOU
   found = found || better;
 }
 
-// The roots of function k (A, B, C) along e + r d with r in [lo, hi], facing the viewer when
-// oriented, that are roots of the combination: offered to slimSharpKeep.
+// The roots r in [lo, hi] of function k's polynomial qa r^2 + qb r + qc along x + r d
+// (`span` bounds them for slimRoots), facing the viewer when oriented, that are roots of the
+// combination: offered to slimSharpKeep (nearest to 0 when `absolute`, else the smallest).
+SLIM_INLINE void slimSharpOfferRoots(int kind, int k, vec3 x, vec3 d, float qa, float qb,
+  float qc, float span, float lo, float hi, bool absolute, bool oriented, vec4 A0, vec4 B0,
+  vec2 C0, vec4 A1, vec4 B1, vec2 C1, vec4 A2, vec4 B2, vec2 C2, SLIM_INOUT(bool) found,
+  SLIM_INOUT(float) best, SLIM_INOUT(int) bestK)
+{
+  float ra;
+  float rb;
+  bool real = slimRoots(qa, qb, qc, span, ra, rb) && k <= (kind & 3);
+  bool okA = real && ra >= lo && ra <= hi && (!oriented || qb + 2.0f * qa * ra <= 0.0f) &&
+    slimSharpActiveAt(kind, k, x + ra * d, A0, B0, C0, A1, B1, C1, A2, B2, C2);
+  bool okB = real && rb >= lo && rb <= hi && (!oriented || qb + 2.0f * qa * rb <= 0.0f) &&
+    slimSharpActiveAt(kind, k, x + rb * d, A0, B0, C0, A1, B1, C1, A2, B2, C2);
+  slimSharpKeep(okA, ra, absolute, k, found, best, bestK);
+  slimSharpKeep(okB, rb, absolute, k, found, best, bestK);
+}
+
+// Pass 1's roots of function k (A, B, C) along e + r d with r in [lo, hi].
 SLIM_INLINE void slimSharpFirstRoots(int kind, int k, vec3 e, vec3 d, float span, float lo,
   float hi, bool oriented, vec4 A, vec4 B, vec2 C, vec4 A0, vec4 B0, vec2 C0, vec4 A1, vec4 B1,
   vec2 C1, vec4 A2, vec4 B2, vec2 C2, SLIM_INOUT(bool) found, SLIM_INOUT(float) best,
   SLIM_INOUT(int) bestK)
 {
-  vec3 Md = slimQuadraticTimes(d, A, B);
-  vec3 g = vec3(B.z, B.w, C.x);
-  float qa = dot(d, Md);
-  float qb = 2.0f * dot(e, Md) + dot(g, d);
-  float qc = dot(e, slimQuadraticTimes(e, A, B)) + dot(g, e) + C.y;
-  float ra;
-  float rb;
-  bool real = slimRoots(qa, qb, qc, span, ra, rb) && k <= (kind & 3);
-  bool okA = real && ra >= lo && ra <= hi && (!oriented || qb + 2.0f * qa * ra <= 0.0f) &&
-    slimSharpActiveAt(kind, k, e + ra * d, A0, B0, C0, A1, B1, C1, A2, B2, C2);
-  bool okB = real && rb >= lo && rb <= hi && (!oriented || qb + 2.0f * qa * rb <= 0.0f) &&
-    slimSharpActiveAt(kind, k, e + rb * d, A0, B0, C0, A1, B1, C1, A2, B2, C2);
-  slimSharpKeep(okA, ra, false, k, found, best, bestK);
-  slimSharpKeep(okB, rb, false, k, found, best, bestK);
+  float qa;
+  float qb;
+  float qc;
+  slimRayPolynomialFrom(e, d, A, B, C, qa, qb, qc);
+  slimSharpOfferRoots(kind, k, e, d, qa, qb, qc, span, lo, hi, false, oriented, A0, B0, C0, A1,
+    B1, C1, A2, B2, C2, found, best, bestK);
 }
 
 // Pass 1 for a sharp node: slimFirstHit for the combination of f0 (A0, B0, C0), f1, f2 by
@@ -116,28 +126,20 @@ SLIM_INLINE bool slimSharpFirstHit(vec3 o, vec3 d, float R, bool oriented, int k
   return disc >= 0.0f && t1 >= 0.0f && found;
 }
 
-// The roots of function k along P + s d with |s| <= gate (slimRootNear's), facing the
-// viewer when oriented, that are roots of the combination: offered to slimSharpKeep.
+// Pass 2's roots of function k (A, B, C) along P + s d with |s| <= gate (slimRootNear's).
 SLIM_INLINE void slimSharpNearRoots(int kind, int k, vec3 P, vec3 d, float gate, bool oriented,
   vec4 A, vec4 B, vec2 C, vec4 A0, vec4 B0, vec2 C0, vec4 A1, vec4 B1, vec2 C1, vec4 A2,
   vec4 B2, vec2 C2, SLIM_INOUT(bool) found, SLIM_INOUT(float) best, SLIM_INOUT(int) bestK)
 {
-  vec3 Md = slimQuadraticTimes(d, A, B);
-  vec3 g = vec3(B.z, B.w, C.x);
-  vec3 gradP = 2.0f * slimQuadraticTimes(P, A, B) + g;
-  float qa = dot(d, Md);
-  float qb = dot(gradP, d);
-  float qc = 0.5f * dot(P, gradP + g) + C.y;
-  float ra;
-  float rb;
-  bool real = slimRoots(qa, qb, qc, gate, ra, rb) && k <= (kind & 3);
+  vec3 Md;
+  vec3 gradP;
+  float qa;
+  float qb;
+  float qc;
+  slimRayPolynomialNear(P, d, A, B, C, Md, gradP, qa, qb, qc);
   float lim = gate * (1.0f + 1e-6f);
-  bool okA = real && abs(ra) <= lim && (!oriented || qb + 2.0f * qa * ra <= 0.0f) &&
-    slimSharpActiveAt(kind, k, P + ra * d, A0, B0, C0, A1, B1, C1, A2, B2, C2);
-  bool okB = real && abs(rb) <= lim && (!oriented || qb + 2.0f * qa * rb <= 0.0f) &&
-    slimSharpActiveAt(kind, k, P + rb * d, A0, B0, C0, A1, B1, C1, A2, B2, C2);
-  slimSharpKeep(okA, ra, true, k, found, best, bestK);
-  slimSharpKeep(okB, rb, true, k, found, best, bestK);
+  slimSharpOfferRoots(kind, k, P, d, qa, qb, qc, gate, -lim, lim, true, oriented, A0, B0, C0,
+    A1, B1, C1, A2, B2, C2, found, best, bestK);
 }
 
 // Pass 2 (blend of hits) for a sharp node: slimRootNear for the combination: the root
