@@ -46,7 +46,9 @@ foreach (f IN LISTS TestSlimStudio_functions TestSlimStudioViews_functions)
     set(exe TestSlimStudioViews)
   endif ()
   add_test(NAME "SlimStudio-${f}"
-    COMMAND "${SLIM_XVFB_RUN}" -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:${exe}> ${f})
+    # run-x11.sh: a private Xvfb with -noreset (one that resets when its last client leaves
+    # refuses a connection made meanwhile) on a display number no parallel test races for.
+    COMMAND "${SLIM_X11_TEST_WRAPPER}" $<TARGET_FILE:${exe}> ${f})
   set_tests_properties("SlimStudio-${f}" PROPERTIES
     LABELS "qt;x11"
     TIMEOUT 300
