@@ -27,7 +27,8 @@ set(private_classes
   vtkSLIMNormalEstimationPasses
   vtkSLIMPhongShading
   vtkSLIMPolygonizerPasses
-  vtkSLIMSupportIndex)
+  vtkSLIMSupportIndex
+  vtkSLIMSurfaceSides)
 
 # The polygonizer's traced route and its vertex pass (declared in vtkSLIMPolygonizerPasses.h).
 set(private_sources

@@ -9,8 +9,10 @@
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 #include "vtkSLIMBlendAccumulator.h"
+#include "vtkSLIMPolygonizerPasses.h"
 #include "vtkSLIMQuadric.h"
 #include "vtkSLIMSupportIndex.h"
+#include "vtkSLIMSurfaceSides.h"
 #include "vtkSLIMTree.h"
 #include "vtkSLIMTreeCut.h"
 #include "vtkSMPTools.h"
@@ -29,6 +31,24 @@ vtkCxxSetObjectMacro(vtkSLIMImplicitFunction, NodeIds, vtkIdList);
 namespace
 {
 using Terms = vtkSLIMBlendAccumulator::Terms;
+using Sides = vtkSLIMSurfaceSides;
+
+/// Memory the side classification of OUTSIDE_CLASSIFIED may use (bytes).
+constexpr double SidesBudget = 1024.0 * 1024.0 * 1024.0;
+
+bool IsSide(int code)
+{
+  return code == Sides::Inside || code == Sides::Outside;
+}
+bool IsRing(int code)
+{
+  return code == Sides::RingInside || code == Sides::RingOutside;
+}
+/// +1 on the outside, -1 on the inside.
+double SignOf(int code)
+{
+  return code > 0 ? 1.0 : -1.0;
+}
 
 /// Sorted unique ids, dropping those outside [0, n); returns the number dropped and the
 /// first of them.
@@ -64,6 +84,7 @@ struct vtkSLIMImplicitFunction::vtkInternals
   std::atomic<vtkMTimeType> BuildTime{ 0 };
   vtkTimeStamp BuildStamp;
   vtkSLIMSupportIndex Index;
+  vtkSLIMSurfaceSides Sides; ///< OUTSIDE_CLASSIFIED
 };
 
 //------------------------------------------------------------------------------
@@ -182,9 +203,18 @@ void vtkSLIMImplicitFunction::EnsureIndex()
   std::vector<vtkIdType> ids;
   this->SelectNodes(ids);
   I.Index.Build(ids, this->Tree, this->BlendRadiusFactor);
-  if (this->OutsideMode == OUTSIDE_CLASSIFIED)
+  I.Sides.Clear();
+  if (this->OutsideMode == OUTSIDE_CLASSIFIED && !I.Index.GetNodes().empty())
   {
-    I.Index.BuildSides();
+    // Built lazily from a vtkSMPTools thread (vtkSampleFunction), the trace runs on this
+    // thread alone: see vtkSLIMPolygonizerPasses::SerialScope.
+    const vtkSLIMPolygonizerPasses::SerialScope serial(vtkSMPTools::IsParallelScope());
+    std::string error;
+    const double h = vtkSLIMSurfaceSides::ChooseVoxelSize(I.Index, SidesBudget);
+    if (!I.Sides.Build(I.Index, vtkSLIMTree::IsOriented(this->Tree), h, SidesBudget, error))
+    {
+      vtkErrorMacro("OUTSIDE_CLASSIFIED: " << error << "; F is the nearest-node mode's");
+    }
   }
   I.BuildStamp.Modified();
   I.BuildTime.store(I.BuildStamp.GetMTime(), std::memory_order_release);
@@ -233,48 +263,79 @@ bool vtkSLIMImplicitFunction::GetTreeOriented()
 }
 
 //------------------------------------------------------------------------------
+double vtkSLIMImplicitFunction::GetClassificationVoxelSize()
+{
+  this->EnsureIndex();
+  const vtkSLIMSurfaceSides& sides = this->Internals->Sides;
+  return sides.IsBuilt() ? sides.GetVoxelSize() : 0.0;
+}
+
+//------------------------------------------------------------------------------
+double vtkSLIMImplicitFunction::GetClassificationMemorySize()
+{
+  this->EnsureIndex();
+  const vtkSLIMSurfaceSides& sides = this->Internals->Sides;
+  return sides.IsBuilt() ? sides.GetMemorySize() : 0.0;
+}
+
+//------------------------------------------------------------------------------
+int vtkSLIMImplicitFunction::SideCode(const double x[3]) const
+{
+  return this->OutsideMode == OUTSIDE_CLASSIFIED ? this->Internals->Sides.Find(x)
+                                                 : vtkSLIMSurfaceSides::Crossed;
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMImplicitFunction::SideValue(int code,
+  const double x[3],
+  double& value,
+  double gradient[3]) const
+{
+  // The nearest node's polynomial where it has the side's sign: a contour edge between
+  // a side sample and a blend sample (or two side samples, when the sampling is coarser
+  // than the classification) then finds its vertex near the surface.
+  this->EvaluateOutside(x, value, gradient);
+  if (!(value * SignOf(code) > 0.0))
+  {
+    value = SignOf(code) * std::abs(this->OutsideValue);
+    gradient[0] = gradient[1] = gradient[2] = 0.0;
+  }
+}
+
+//------------------------------------------------------------------------------
 bool vtkSLIMImplicitFunction::Evaluate(const double x[3],
   double& value,
   double blendedGradient[3],
   double& weightSum) const
 {
-  const vtkSLIMSupportIndex& index = this->Internals->Index;
+  weightSum = 0.0;
+  const int code = this->SideCode(x);
+  if (IsSide(code))
+  {
+    this->SideValue(code, x, value, blendedGradient);
+    return false;
+  }
   vtkSLIMBlendAccumulator acc;
-  index.Accumulate<Terms::Blended>(x, acc);
-  weightSum = acc.W;
-  if (this->Defined(acc, x))
+  this->Internals->Index.Accumulate<Terms::Blended>(x, acc);
+  if (acc.Inside())
   {
     value = acc.Value();
+    if (IsRing(code) && !(value * SignOf(code) > 0.0))
+    {
+      this->SideValue(code, x, value, blendedGradient);
+      return false;
+    }
+    weightSum = acc.W;
     acc.BlendedGradient(blendedGradient);
     return true;
   }
-  this->EvaluateOutside(x, value, blendedGradient);
-  weightSum = 0.0;
-  return false;
-}
-
-//------------------------------------------------------------------------------
-bool vtkSLIMImplicitFunction::Defined(const vtkSLIMBlendAccumulator& acc, const double x[3]) const
-{
-  if (!acc.Inside())
+  if (IsRing(code))
   {
+    this->SideValue(code, x, value, blendedGradient);
     return false;
   }
-  if (this->OutsideMode != OUTSIDE_CLASSIFIED)
-  {
-    return true;
-  }
-  // OUTSIDE_CLASSIFIED: only inside some node's support sphere (radius R).
-  bool inSupport = false;
-  const vtkSLIMSupportIndex& index = this->Internals->Index;
-  index.ForEachCandidate(x,
-    [&inSupport, &index, x](const vtkSLIMBlendNode& node)
-    {
-      const double y[3] = { x[0] - node.C[0], x[1] - node.C[1], x[2] - node.C[2] };
-      const double r = index.GetRadius(node);
-      inSupport = inSupport || y[0] * y[0] + y[1] * y[1] + y[2] * y[2] <= r * r;
-    });
-  return inSupport;
+  this->EvaluateOutside(x, value, blendedGradient);
+  return false;
 }
 
 //------------------------------------------------------------------------------
@@ -283,14 +344,10 @@ void vtkSLIMImplicitFunction::EvaluateOutside(const double x[3],
   double gradient[3]) const
 {
   const vtkSLIMSupportIndex& index = this->Internals->Index;
-  if (this->OutsideMode == OUTSIDE_CLASSIFIED && !index.GetNodes().empty())
-  {
-    value = index.FindSide(x) * std::abs(this->OutsideValue);
-    gradient[0] = gradient[1] = gradient[2] = 0.0;
-    return;
-  }
+  // OUTSIDE_CLASSIFIED comes here only in crossed cells (or when the classification
+  // failed): there the polygonizer also extrapolates the nearest node's polynomial.
   const vtkSLIMSupportIndex::Index j =
-    this->OutsideMode == OUTSIDE_NEAREST_NODE ? index.FindNearest(x) : vtkSLIMSupportIndex::NoNode;
+    this->OutsideMode != OUTSIDE_CONSTANT ? index.FindNearest(x) : vtkSLIMSupportIndex::NoNode;
   if (j == vtkSLIMSupportIndex::NoNode)
   {
     value = this->OutsideValue;
@@ -314,12 +371,28 @@ void vtkSLIMImplicitFunction::EvaluateWithGradient(const double x[3],
   double& value,
   double gradient[3]) const
 {
+  const int code = this->SideCode(x);
+  if (IsSide(code))
+  {
+    this->SideValue(code, x, value, gradient);
+    return;
+  }
   vtkSLIMBlendAccumulator acc;
   this->Internals->Index.Accumulate<Terms::Exact>(x, acc);
-  if (this->Defined(acc, x))
+  if (acc.Inside())
   {
     value = acc.Value();
+    if (IsRing(code) && !(value * SignOf(code) > 0.0))
+    {
+      this->SideValue(code, x, value, gradient);
+      return;
+    }
     acc.ExactGradient(value, gradient);
+    return;
+  }
+  if (IsRing(code))
+  {
+    this->SideValue(code, x, value, gradient);
     return;
   }
   this->EvaluateOutside(x, value, gradient);
@@ -329,13 +402,29 @@ void vtkSLIMImplicitFunction::EvaluateWithGradient(const double x[3],
 double vtkSLIMImplicitFunction::EvaluateFunction(double x[3])
 {
   this->EnsureIndex();
+  double value, g[3];
+  const int code = this->SideCode(x);
+  if (IsSide(code))
+  {
+    this->SideValue(code, x, value, g);
+    return value;
+  }
   vtkSLIMBlendAccumulator acc;
   this->Internals->Index.Accumulate<Terms::Value>(x, acc);
-  if (this->Defined(acc, x))
+  if (acc.Inside())
   {
-    return acc.Value();
+    value = acc.Value();
+    if (IsRing(code) && !(value * SignOf(code) > 0.0))
+    {
+      this->SideValue(code, x, value, g);
+    }
+    return value;
   }
-  double value, g[3];
+  if (IsRing(code))
+  {
+    this->SideValue(code, x, value, g);
+    return value;
+  }
   this->EvaluateOutside(x, value, g);
   return value;
 }
@@ -434,4 +523,10 @@ void vtkSLIMImplicitFunction::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Index: " << I.Index.GetTreeIds().size() << " selected nodes, "
      << I.Index.GetNumberOfRadiusClasses() << " radius classes, " << I.Index.GetNumberOfBVHNodes()
      << " BVH nodes" << (I.BuildTime.load() ? "" : " (not built)") << "\n";
+  if (I.Sides.IsBuilt())
+  {
+    os << indent << "Classification: voxel " << I.Sides.GetVoxelSize() << ", "
+       << I.Sides.GetNumberOfCrossedCells() << " crossed cells, " << I.Sides.GetNumberOfBandBlocks()
+       << " band blocks, " << I.Sides.GetMemorySize() << " bytes\n";
+  }
 }

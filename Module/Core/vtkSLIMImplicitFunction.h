@@ -40,26 +40,34 @@
  *   use OUTSIDE_CONSTANT where only the supports matter.
  * - OUTSIDE_CONSTANT: OutsideValue and a zero gradient (OutsideValue is also the value
  *   when no node is selected).
- * - OUTSIDE_CLASSIFIED: +|OutsideValue| outside the surface and -|OutsideValue| inside it,
- *   with a zero gradient. The side comes from the nearest-node grid: its cells that meet
- *   no blend sphere are flooded from the border of the support bounds (outside); the
- *   cells the flood cannot reach are enclosed by the shell of supports (inside); cells
- *   that meet a sphere take the side of the nearest classified cell. Every 0-contour then
- *   lies where F is defined: use this mode to contour the function with
- *   vtkSampleFunction and vtkFlyingEdges3D / vtkContourFilter over the bounding box of
- *   a real scan (the other modes make sheets there: the nearest node's polynomial jumps
- *   between the grid's cells, and a constant has one sign on both sides). In this mode
- *   the blend counts only inside some node's support sphere (radius R, not the blend
- *   radius): in the rim between R and BlendRadiusFactor x R, where no node has data,
- *   two quadrics extrapolated beyond their data can blend to 0 and make a sheet of
- *   their own; there the side value holds instead (Evaluate() returns false with a zero
- *   weight sum). An open surface (a scan with holes) encloses nothing: everything
- *   outside the supports is then outside. docs/polygonizer.md gives the figures.
- *   It is not a complete fix: on real scans it leaves a third of the default mode's
- *   stray pieces, and on an analytic sphere tree (where the default mode gives one
- *   sheet) it leaves small sheets near the rim of the supports, where the side of the
- *   cells that meet a blend sphere is only guessed from the nearest classified cell.
- *   For a clean mesh use vtkSLIMPolygonizer.
+ * - OUTSIDE_CLASSIFIED: for the plain VTK route (vtkSampleFunction and vtkFlyingEdges3D
+ *   or vtkContourFilter over the bounding box of a real scan; the other modes make stray
+ *   sheets there: the nearest node's polynomial jumps between the grid's cells, a
+ *   constant has one sign on both sides, and near the rim of the supports two quadrics
+ *   extrapolated beyond their data can blend to 0 where the mapper draws nothing).
+ *   BuildIndex() runs vtkSLIMPolygonizer's traced, gated route at a voxel size tied to
+ *   the support radii (half their 5th percentile, within 1/1024 and 1/64 of the diagonal
+ *   of the blend spheres' box; GetClassificationVoxelSize()) and keeps the cells that hold
+ *   a triangle the proximity gate keeps ("crossed"); with their 26 neighbours (the
+ *   "ring") they form a band. The cells off the band are flooded through their faces
+ *   from the border of the box (outside); those the flood cannot reach are enclosed
+ *   (inside); each ring cell takes the side of a nearest classified cell (vtkSLIMSurfaceSides:
+ *   sparse, blocks of 8^3 cells, a code per cell only in the blocks of the band). Then
+ *   F is the blend in the crossed cells (the nearest node's polynomial where no blend
+ *   sphere holds x, as the polygonizer samples), the blend in the ring where it has the
+ *   ring cell's side, and elsewhere the nearest node's polynomial where it has the
+ *   side's sign, else +|OutsideValue| outside and -|OutsideValue| inside (with a zero
+ *   gradient). Every sign change of F thus lies in the band, within a cell of the gated
+ *   surface: the contour has the gated surface's pieces wherever the sampling resolves
+ *   them (no stray sheet at any sampling), its vertices are as accurate as the blend's
+ *   where the sampling is finer than the classification voxel, and the nearest node's
+ *   polynomial keeps them close to the surface at coarser samplings. The build costs
+ *   about one polygonizer run at that voxel size (0.5 s for the 9,871 leaves of the
+ *   fitted dragon on 2 cores), and memory in proportion to the surface
+ *   (docs/polygonizer.md gives the figures). Built lazily from vtkSampleFunction's
+ *   threads, it runs on one thread (call BuildIndex() first to use all). An open
+ *   surface (the gate keeps a surface with holes) encloses nothing: the contour is then
+ *   a thin closed shell around it. Evaluate() returns true only where F is the blend.
  *
  * The evaluation uses a static index over the support spheres: a hashed uniform grid per
  * radius class (the nodes of one class have blend radii within a factor 2, and the cell
@@ -232,6 +240,16 @@ public:
    */
   bool GetSupportBounds(double bounds[6]);
 
+  /**
+   * OUTSIDE_CLASSIFIED: the voxel size of the side classification (see the class
+   * description); sample finer than this. 0 in the other modes or when it failed.
+   * Builds the index if needed.
+   */
+  double GetClassificationVoxelSize();
+
+  /** OUTSIDE_CLASSIFIED: bytes the side classification holds (0 otherwise). */
+  double GetClassificationMemorySize();
+
   /** Whether the tree declares its gradients consistently outward (SLIMOriented). */
   bool GetTreeOriented();
 
@@ -257,9 +275,11 @@ private:
 
   void EnsureIndex();
   void SelectNodes(std::vector<vtkIdType>& ids);
-  /// Whether F is the blend at x: some blend sphere holds x (and, for OUTSIDE_CLASSIFIED,
-  /// some support sphere).
-  bool Defined(const vtkSLIMBlendAccumulator& acc, const double x[3]) const;
+  /// OUTSIDE_CLASSIFIED: the code of x (vtkSLIMSurfaceSides::Code); Crossed otherwise.
+  int SideCode(const double x[3]) const;
+  /// F where the side of `code` holds: the nearest node's polynomial where it has that
+  /// side's sign, else +|OutsideValue| or -|OutsideValue| with a zero gradient.
+  void SideValue(int code, const double x[3], double& value, double gradient[3]) const;
   /// Value and gradient where x lies in no support (OutsideMode).
   void EvaluateOutside(const double x[3], double& value, double gradient[3]) const;
 

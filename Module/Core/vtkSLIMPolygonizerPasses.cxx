@@ -292,6 +292,30 @@ double vtkSLIMPolygonizerPasses::BlockListBound(const vtkSLIMSupportIndex& index
   return bound;
 }
 
+namespace
+{
+thread_local bool SerialPasses = false;
+} // namespace
+
+//------------------------------------------------------------------------------
+bool vtkSLIMPolygonizerPasses::IsSerial()
+{
+  return SerialPasses;
+}
+
+//------------------------------------------------------------------------------
+vtkSLIMPolygonizerPasses::SerialScope::SerialScope(bool serial)
+  : Previous(SerialPasses)
+{
+  SerialPasses = SerialPasses || serial;
+}
+
+//------------------------------------------------------------------------------
+vtkSLIMPolygonizerPasses::SerialScope::~SerialScope()
+{
+  SerialPasses = this->Previous;
+}
+
 //------------------------------------------------------------------------------
 std::vector<std::uint64_t> vtkSLIMPolygonizerPasses::ListBlocks(const vtkSLIMSupportIndex& index,
   const Grid& grid)
@@ -300,7 +324,7 @@ std::vector<std::uint64_t> vtkSLIMPolygonizerPasses::ListBlocks(const vtkSLIMSup
   std::vector<std::uint64_t> keys;
   {
     BlockLister list(nodes, grid);
-    vtkSMPTools::For(0, static_cast<vtkIdType>(nodes.size()), list);
+    vtkSLIMPolygonizerPasses::For(0, static_cast<vtkIdType>(nodes.size()), list);
     size_t total = 0;
     for (const auto& v : list.Local)
     {
@@ -312,7 +336,7 @@ std::vector<std::uint64_t> vtkSLIMPolygonizerPasses::ListBlocks(const vtkSLIMSup
       keys.insert(keys.end(), v.begin(), v.end());
     }
   }
-  vtkSMPTools::Sort(keys.begin(), keys.end());
+  vtkSLIMPolygonizerPasses::Sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
 
   return keys;
@@ -366,7 +390,7 @@ bool vtkSLIMPolygonizerPasses::MarchBlocks(const vtkSLIMSupportIndex& index,
   const vtkIdType batch = std::max<vtkIdType>(64, numBlocks / 40);
   for (vtkIdType b = 0; b < numBlocks; b += batch)
   {
-    vtkSMPTools::For(b, std::min(numBlocks, b + batch), march);
+    vtkSLIMPolygonizerPasses::For(b, std::min(numBlocks, b + batch), march);
     if (!progress(upTo * static_cast<double>(std::min(numBlocks, b + batch)) /
           static_cast<double>(numBlocks)))
     {
@@ -399,7 +423,7 @@ void vtkSLIMPolygonizerPasses::MarchCells(const Grid&,
   const vtkIdType numCells = static_cast<vtkIdType>(cells.size());
   results.assign(static_cast<size_t>((numCells + group - 1) / group), CellsResult());
   const vtkMarchingCubesTriangleCases* cases = vtkMarchingCubesTriangleCases::GetCases();
-  vtkSMPTools::For(0,
+  vtkSLIMPolygonizerPasses::For(0,
     static_cast<vtkIdType>(results.size()),
     [&](vtkIdType begin, vtkIdType end)
     {

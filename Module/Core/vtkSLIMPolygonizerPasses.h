@@ -9,8 +9,10 @@
 #ifndef vtkSLIMPolygonizerPasses_h
 #define vtkSLIMPolygonizerPasses_h
 
-#include "vtkType.h" // for vtkIdType
+#include "vtkSMPTools.h" // for vtkSMPTools::For, vtkSMPTools::Sort
+#include "vtkType.h"     // for vtkIdType
 
+#include <algorithm>  // for std::sort, std::max
 #include <cstdint>    // for std::int64_t, std::uint64_t
 #include <functional> // for std::function
 #include <vector>     // for std::vector
@@ -19,6 +21,49 @@ class vtkSLIMSupportIndex;
 
 namespace vtkSLIMPolygonizerPasses
 {
+/// Whether the passes called from this thread run on it alone (see SerialScope).
+bool IsSerial();
+
+/**
+ * While alive, with `serial` true, the passes called from this thread run on it alone
+ * (For() in one chunk, Sort() by std::sort). For a lazy build from inside a vtkSMPTools
+ * loop (vtkSLIMImplicitFunction's OUTSIDE_CLASSIFIED under vtkSampleFunction): the
+ * build holds a lock, and a thread waiting on nested tasks could steal an outer task
+ * that waits for that lock.
+ */
+class SerialScope
+{
+public:
+  explicit SerialScope(bool serial);
+  ~SerialScope();
+  SerialScope(const SerialScope&) = delete;
+  SerialScope& operator=(const SerialScope&) = delete;
+
+private:
+  bool Previous;
+};
+
+/// vtkSMPTools::For, in one chunk on this thread inside a SerialScope.
+template<typename Functor>
+void For(vtkIdType first, vtkIdType last, Functor&& f)
+{
+  vtkSMPTools::For(first, last, IsSerial() ? std::max<vtkIdType>(1, last - first) : 0, f);
+}
+
+/// vtkSMPTools::Sort, or std::sort inside a SerialScope.
+template<typename Iterator, typename... Compare>
+void Sort(Iterator begin, Iterator end, Compare... comp)
+{
+  if (IsSerial())
+  {
+    std::sort(begin, end, comp...);
+  }
+  else
+  {
+    vtkSMPTools::Sort(begin, end, comp...);
+  }
+}
+
 /// Cells along a block's edge; a block samples (BlockCells + 1)^3 grid points.
 constexpr int BlockCells = 8;
 /// Cells along an axis: grid points must fit in 20 bits (an edge key packs three).

@@ -234,7 +234,7 @@ public:
         }
       }
       this->Samples += static_cast<vtkIdType>(this->Requests.size());
-      vtkSMPTools::For(0,
+      vtkSLIMPolygonizerPasses::For(0,
         static_cast<vtkIdType>(this->Requests.size()),
         [this](vtkIdType begin, vtkIdType end)
         {
@@ -339,7 +339,7 @@ bool vtkSLIMPolygonizerPasses::TraceSurface(const vtkSLIMSupportIndex& index,
   // Seeds: a point of each node's own zero set inside its support sphere.
   std::vector<double> seeds(3 * nodes.size());
   std::vector<unsigned char> hasSeed(nodes.size(), 0);
-  vtkSMPTools::For(0,
+  vtkSLIMPolygonizerPasses::For(0,
     numNodes,
     [&](vtkIdType begin, vtkIdType end)
     {
@@ -400,7 +400,7 @@ bool vtkSLIMPolygonizerPasses::TraceSurface(const vtkSLIMSupportIndex& index,
         batchSeeds.push_back(n);
       }
     }
-    vtkSMPTools::For(0,
+    vtkSLIMPolygonizerPasses::For(0,
       static_cast<vtkIdType>(batchSeeds.size()),
       [&](vtkIdType begin, vtkIdType end)
       {
@@ -447,7 +447,7 @@ bool vtkSLIMPolygonizerPasses::TraceSurface(const vtkSLIMSupportIndex& index,
     }
   }
   cells.swap(tracer.Cells);
-  vtkSMPTools::Sort(cells.begin(),
+  vtkSLIMPolygonizerPasses::Sort(cells.begin(),
     cells.end(),
     [](const CrossedCell& l, const CrossedCell& r) { return l.Key < r.Key; });
   mesh.NumberOfSamples = tracer.Samples;

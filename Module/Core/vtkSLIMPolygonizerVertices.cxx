@@ -443,7 +443,7 @@ bool vtkSLIMPolygonizerPasses::BuildMesh(const vtkSLIMSupportIndex& index,
     cornerOffsets[b + 1] = cornerOffsets[b] + static_cast<vtkIdType>(results[b].Corners.size());
   }
   std::vector<EdgeVertex> edges(static_cast<size_t>(edgeOffsets.back()));
-  vtkSMPTools::For(0,
+  vtkSLIMPolygonizerPasses::For(0,
     numResults,
     [&](vtkIdType begin, vtkIdType end)
     {
@@ -454,7 +454,7 @@ bool vtkSLIMPolygonizerPasses::BuildMesh(const vtkSLIMSupportIndex& index,
       }
     });
   const auto byKey = [](const EdgeVertex& l, const EdgeVertex& r) { return l.Key < r.Key; };
-  vtkSMPTools::Sort(edges.begin(), edges.end(), byKey);
+  vtkSLIMPolygonizerPasses::Sort(edges.begin(), edges.end(), byKey);
   edges.erase(std::unique(edges.begin(),
                 edges.end(),
                 [](const EdgeVertex& l, const EdgeVertex& r) { return l.Key == r.Key; }),
@@ -462,7 +462,7 @@ bool vtkSLIMPolygonizerPasses::BuildMesh(const vtkSLIMSupportIndex& index,
   const vtkIdType numEdges = static_cast<vtkIdType>(edges.size());
   std::vector<vtkIdType>& corners = mesh.Corners;
   corners.assign(static_cast<size_t>(cornerOffsets.back()), 0);
-  vtkSMPTools::For(0,
+  vtkSLIMPolygonizerPasses::For(0,
     numResults,
     [&](vtkIdType begin, vtkIdType end)
     {
@@ -492,7 +492,7 @@ bool vtkSLIMPolygonizerPasses::BuildMesh(const vtkSLIMSupportIndex& index,
   const vtkIdType batch = std::max<vtkIdType>(4096, numEdges / 20);
   for (vtkIdType v = 0; v < numEdges; v += batch)
   {
-    vtkSMPTools::For(v, std::min(numEdges, v + batch), place);
+    vtkSLIMPolygonizerPasses::For(v, std::min(numEdges, v + batch), place);
     const double done = static_cast<double>(std::min(numEdges, v + batch)) / numEdges;
     if (!progress(from + (0.1 + 0.9 * done) * (1.0 - from)))
     {

@@ -93,18 +93,6 @@ public:
   Index FindNearest(const double x[3]) const { return this->NearestCells.Find(x); }
 
   /**
-   * Classify the space outside the supports (for OUTSIDE_CLASSIFIED): the cells of the
-   * nearest-node grid that meet no blend sphere are flooded from the grid's border
-   * (outside, +1); those the flood does not reach are enclosed (inside, -1); cells that
-   * meet a sphere take the side of the nearest classified cell (a second flood). Call
-   * after Build(), from one thread.
-   */
-  void BuildSides();
-  /// +1 outside, -1 inside the surface for a point outside every support (BuildSides());
-  /// +1 beyond the support bounds or before BuildSides().
-  int FindSide(const double x[3]) const;
-
-  /**
    * Call visit(node, t0, t1, oc) for every blend sphere that the ray origin + t direction
    * crosses on an interval [t0, t1] of positive length within [tMin, tMax]; oc is
    * origin - centre. Spheres come in no particular order. `stack` is scratch storage.
@@ -171,7 +159,6 @@ private:
   struct NearestMap : GridGeometry
   {
     std::vector<Index> Cells;
-    std::vector<signed char> Sides; ///< BuildSides(): +1 outside, -1 inside
 
     Index Find(const double x[3]) const;
     void Build(const std::vector<vtkSLIMBlendNode>& nodes, const double lo[3], const double hi[3]);

@@ -2,8 +2,9 @@
 skipped when absent): at 256 cells across, the mesh has as many connected pieces as the
 source mesh, and the 99th percentile of its vertices' distances to the source mesh is
 at most 0.3% of the diagonal. The plain VTK route (vtkSampleFunction of
-vtkSLIMImplicitFunction over the support bounds, vtkFlyingEdges3D at 0) with
-OUTSIDE_CLASSIFIED has far fewer stray sheets than with the default outside mode."""
+vtkSLIMImplicitFunction over the support bounds at 128^3, vtkFlyingEdges3D at 0) with
+OUTSIDE_CLASSIFIED gives as many pieces as the source mesh, closed, within the same q99
+distance; the default outside mode gives stray sheets there."""
 
 import math
 import os
@@ -12,7 +13,11 @@ import time
 
 from vtkmodules.vtkCommonCore import reference
 from vtkmodules.vtkCommonDataModel import vtkStaticCellLocator
-from vtkmodules.vtkFiltersCore import vtkFlyingEdges3D, vtkPolyDataConnectivityFilter
+from vtkmodules.vtkFiltersCore import (
+    vtkFeatureEdges,
+    vtkFlyingEdges3D,
+    vtkPolyDataConnectivityFilter,
+)
 from vtkmodules.vtkImagingHybrid import vtkSampleFunction
 from vtkmodules.vtkIOGeometry import vtkOBJReader
 from vtkslim.vtkSLIMCore import vtkSLIMFitter, vtkSLIMImplicitFunction, vtkSLIMPolygonizer
@@ -27,6 +32,18 @@ def pieces(mesh):
     connectivity.SetExtractionModeToAllRegions()
     connectivity.Update()
     return connectivity.GetNumberOfExtractedRegions()
+
+
+def open_edges(mesh):
+    """Edges not shared by exactly two polygons."""
+    edges = vtkFeatureEdges()
+    edges.SetInputData(mesh)
+    edges.BoundaryEdgesOn()
+    edges.NonManifoldEdgesOn()
+    edges.FeatureEdgesOff()
+    edges.ManifoldEdgesOff()
+    edges.Update()
+    return edges.GetOutput().GetNumberOfLines()
 
 
 def distance_quantiles(mesh, source, diagonal):
@@ -45,7 +62,7 @@ def distance_quantiles(mesh, source, diagonal):
 
 
 def plain_route(tree, classified):
-    """vtkSampleFunction (96^3 over the support bounds) and vtkFlyingEdges3D at 0."""
+    """vtkSampleFunction (128^3 over the support bounds) and vtkFlyingEdges3D at 0."""
     function = vtkSLIMImplicitFunction()
     function.SetTree(tree)
     if classified:
@@ -55,7 +72,7 @@ def plain_route(tree, classified):
     sample = vtkSampleFunction()
     sample.SetImplicitFunction(function)
     sample.SetModelBounds(bounds)
-    sample.SetSampleDimensions(96, 96, 96)
+    sample.SetSampleDimensions(128, 128, 128)
     sample.ComputeNormalsOff()
     contour = vtkFlyingEdges3D()
     contour.SetInputConnection(sample.GetOutputPort())
@@ -105,12 +122,16 @@ def main():
     nearest = plain_route(tree, False)
     classified = plain_route(tree, True)
     n_pieces, c_pieces = pieces(nearest), pieces(classified)
-    n_median, _ = distance_quantiles(nearest, source, diagonal)
-    c_median, _ = distance_quantiles(classified, source, diagonal)
-    print("plain route, 96^3: nearest-node outside %d pieces, median %.5f; classified %d "
-          "pieces, median %.5f x diagonal" % (n_pieces, n_median, c_pieces, c_median))
-    assert c_pieces * 2 < n_pieces, "classified: %d pieces, nearest %d" % (c_pieces, n_pieces)
-    assert c_median < 0.001, "classified: median distance %.5f" % c_median
+    c_open = open_edges(classified)
+    c_median, c_q99 = distance_quantiles(classified, source, diagonal)
+    print("plain route, 128^3: nearest-node outside %d pieces; classified %d pieces, %d open "
+          "edges, %d triangles, distance to the source median %.5f q99 %.5f x diagonal"
+          % (n_pieces, c_pieces, c_open, classified.GetNumberOfPolys(), c_median, c_q99))
+    assert n_pieces > 10 * source_pieces, "nearest-node outside: only %d pieces" % n_pieces
+    assert c_pieces == source_pieces, "classified: %d pieces, source %d" % (c_pieces, source_pieces)
+    assert c_open == 0, "classified: %d open edges" % c_open
+    assert classified.GetNumberOfPolys() > 50000, "classified: too few triangles"
+    assert c_q99 <= 0.003, "classified: q99 distance %.5f of the diagonal" % c_q99
     return 0
 
 

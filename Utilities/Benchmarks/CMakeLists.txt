@@ -18,3 +18,10 @@ add_executable(BenchPolygonizer BenchPolygonizer.cxx)
 target_link_libraries(BenchPolygonizer PRIVATE
   CLI11::CLI11 slimBenchFormat SLIM::Core SLIM::IO VTK::CommonCore VTK::CommonDataModel
   VTK::CommonSystem VTK::FiltersCore VTK::ImagingHybrid VTK::IOXML)
+
+# The plain VTK route (vtkSampleFunction + vtkFlyingEdges3D) per outside mode (issue #12).
+add_executable(BenchPlainRoute BenchPlainRoute.cxx)
+target_link_libraries(BenchPlainRoute PRIVATE
+  CLI11::CLI11 slimBenchFormat SLIM::Core SLIM::IO VTK::CommonCore VTK::CommonDataModel
+  VTK::CommonSystem VTK::FiltersCore VTK::ImagingHybrid VTK::IOGeometry VTK::IOPLY VTK::IOXML)
+target_include_directories(BenchPlainRoute PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Cxx")

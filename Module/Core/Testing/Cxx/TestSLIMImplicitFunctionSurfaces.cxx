@@ -166,9 +166,9 @@ void TestSphere()
   const double far[3] = { o[0] + 10.0, o[1], o[2] };
   double value, g[3], w;
   f->Evaluate(centre, value, g, w);
-  Expect(value == -1.0 && w == 0.0, "classified: the centre is inside (-1)");
+  Expect(value < 0.0 && w == 0.0, "classified: the centre is inside");
   f->Evaluate(far, value, g, w);
-  Expect(value == 1.0 && w == 0.0, "classified: far away is outside (+1)");
+  Expect(value > 0.0 && w == 0.0, "classified: far away is outside");
 }
 
 void TestTorus()
