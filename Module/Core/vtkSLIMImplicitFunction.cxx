@@ -303,6 +303,32 @@ void vtkSLIMImplicitFunction::SideValue(int code,
 }
 
 //------------------------------------------------------------------------------
+bool vtkSLIMImplicitFunction::OffBlend(int code,
+  const double x[3],
+  const vtkSLIMBlendAccumulator& acc,
+  double& value,
+  double gradient[3]) const
+{
+  if (acc.Inside())
+  {
+    value = acc.Value();
+    if (!IsRing(code) || value * SignOf(code) > 0.0)
+    {
+      return false;
+    }
+  }
+  if (code != Sides::Crossed)
+  {
+    this->SideValue(code, x, value, gradient);
+  }
+  else
+  {
+    this->EvaluateOutside(x, value, gradient);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool vtkSLIMImplicitFunction::Evaluate(const double x[3],
   double& value,
   double blendedGradient[3],
@@ -310,32 +336,18 @@ bool vtkSLIMImplicitFunction::Evaluate(const double x[3],
 {
   weightSum = 0.0;
   const int code = this->SideCode(x);
-  if (IsSide(code))
-  {
-    this->SideValue(code, x, value, blendedGradient);
-    return false;
-  }
   vtkSLIMBlendAccumulator acc;
-  this->Internals->Index.Accumulate<Terms::Blended>(x, acc);
-  if (acc.Inside())
+  if (!IsSide(code))
   {
-    value = acc.Value();
-    if (IsRing(code) && !(value * SignOf(code) > 0.0))
-    {
-      this->SideValue(code, x, value, blendedGradient);
-      return false;
-    }
-    weightSum = acc.W;
-    acc.BlendedGradient(blendedGradient);
-    return true;
+    this->Internals->Index.Accumulate<Terms::Blended>(x, acc);
   }
-  if (IsRing(code))
+  if (this->OffBlend(code, x, acc, value, blendedGradient))
   {
-    this->SideValue(code, x, value, blendedGradient);
     return false;
   }
-  this->EvaluateOutside(x, value, blendedGradient);
-  return false;
+  weightSum = acc.W;
+  acc.BlendedGradient(blendedGradient);
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -372,60 +384,29 @@ void vtkSLIMImplicitFunction::EvaluateWithGradient(const double x[3],
   double gradient[3]) const
 {
   const int code = this->SideCode(x);
-  if (IsSide(code))
-  {
-    this->SideValue(code, x, value, gradient);
-    return;
-  }
   vtkSLIMBlendAccumulator acc;
-  this->Internals->Index.Accumulate<Terms::Exact>(x, acc);
-  if (acc.Inside())
+  if (!IsSide(code))
   {
-    value = acc.Value();
-    if (IsRing(code) && !(value * SignOf(code) > 0.0))
-    {
-      this->SideValue(code, x, value, gradient);
-      return;
-    }
+    this->Internals->Index.Accumulate<Terms::Exact>(x, acc);
+  }
+  if (!this->OffBlend(code, x, acc, value, gradient))
+  {
     acc.ExactGradient(value, gradient);
-    return;
   }
-  if (IsRing(code))
-  {
-    this->SideValue(code, x, value, gradient);
-    return;
-  }
-  this->EvaluateOutside(x, value, gradient);
 }
 
 //------------------------------------------------------------------------------
 double vtkSLIMImplicitFunction::EvaluateFunction(double x[3])
 {
   this->EnsureIndex();
-  double value, g[3];
   const int code = this->SideCode(x);
-  if (IsSide(code))
-  {
-    this->SideValue(code, x, value, g);
-    return value;
-  }
   vtkSLIMBlendAccumulator acc;
-  this->Internals->Index.Accumulate<Terms::Value>(x, acc);
-  if (acc.Inside())
+  if (!IsSide(code))
   {
-    value = acc.Value();
-    if (IsRing(code) && !(value * SignOf(code) > 0.0))
-    {
-      this->SideValue(code, x, value, g);
-    }
-    return value;
+    this->Internals->Index.Accumulate<Terms::Value>(x, acc);
   }
-  if (IsRing(code))
-  {
-    this->SideValue(code, x, value, g);
-    return value;
-  }
-  this->EvaluateOutside(x, value, g);
+  double value, g[3];
+  this->OffBlend(code, x, acc, value, g);
   return value;
 }
 

@@ -280,6 +280,13 @@ private:
   /// F where the side of `code` holds: the nearest node's polynomial where it has that
   /// side's sign, else +|OutsideValue| or -|OutsideValue| with a zero gradient.
   void SideValue(int code, const double x[3], double& value, double gradient[3]) const;
+  /// F where the blend `acc` at x (side `code`) does not hold: value and gradient, and
+  /// true; false, with `value` the blend, where it holds (the caller adds the gradient).
+  bool OffBlend(int code,
+    const double x[3],
+    const vtkSLIMBlendAccumulator& acc,
+    double& value,
+    double gradient[3]) const;
   /// Value and gradient where x lies in no support (OutsideMode).
   void EvaluateOutside(const double x[3], double& value, double gradient[3]) const;
 

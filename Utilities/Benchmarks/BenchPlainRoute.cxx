@@ -23,13 +23,11 @@
 
 #include "slimSyntheticTrees.h"
 
+#include "BenchTiming.h"
 #include "SlimBenchFormat.h"
 
 #include <CLI/CLI.hpp>
 
-#include "vtkCellArray.h"
-#include "vtkCellArrayIterator.h"
-#include "vtkCellLocator.h"
 #include "vtkFeatureEdges.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkGenericCell.h"
@@ -38,51 +36,30 @@
 #include "vtkOBJReader.h"
 #include "vtkPLYReader.h"
 #include "vtkPolyData.h"
-#include "vtkPolyDataConnectivityFilter.h"
 #include "vtkSMPTools.h"
 #include "vtkSampleFunction.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticCellLocator.h"
-#include "vtkTimerLog.h"
 #include "vtkXMLPolyDataReader.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <ctime>
 #include <fstream>
 #include <functional>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 namespace
 {
+using slim::bench::EndsWith;
 using slim::bench::Fixed;
 using slim::bench::Grouped;
-
-struct Timing
-{
-  double Wall = 0.0;
-  double Cpu = 0.0;
-};
-
-Timing Time(const std::function<void()>& fn)
-{
-  vtkNew<vtkTimerLog> timer;
-  const std::clock_t c0 = std::clock();
-  timer->StartTimer();
-  fn();
-  timer->StopTimer();
-  return { timer->GetElapsedTime(), static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC };
-}
-
-bool EndsWith(const std::string& s, const std::string& tail)
-{
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
+using slim::bench::Pieces;
+using slim::bench::Time;
+using slim::bench::Timing;
 
 /// What is measured: a tree and the distance of a point to the truth.
 struct Case
@@ -93,15 +70,6 @@ struct Case
   bool Analytic = false;                         ///< max distance, else q99
   vtkSmartPointer<vtkPolyData> Source;           ///< scans: the source mesh
 };
-
-int Pieces(vtkPolyData* mesh)
-{
-  vtkNew<vtkPolyDataConnectivityFilter> connectivity;
-  connectivity->SetInputData(mesh);
-  connectivity->SetExtractionModeToAllRegions();
-  connectivity->Update();
-  return connectivity->GetNumberOfExtractedRegions();
-}
 
 vtkIdType OpenEdges(vtkPolyData* mesh)
 {

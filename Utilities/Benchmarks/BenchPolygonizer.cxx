@@ -19,6 +19,7 @@
 #include "vtkSLIMPointCloudReader.h"
 #include "vtkSLIMPolygonizer.h"
 
+#include "BenchTiming.h"
 #include "SlimBenchFormat.h"
 
 #include <CLI/CLI.hpp>
@@ -45,34 +46,15 @@
 
 namespace
 {
-struct Timing
-{
-  double Wall = 0.0;
-  double Cpu = 0.0;
-};
-
-Timing Time(const std::function<void()>& fn)
-{
-  vtkNew<vtkTimerLog> timer;
-  const std::clock_t c0 = std::clock();
-  timer->StartTimer();
-  fn();
-  timer->StopTimer();
-  Timing t;
-  t.Wall = timer->GetElapsedTime();
-  t.Cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-  return t;
-}
+using slim::bench::EndsWith;
+using slim::bench::Pieces;
+using slim::bench::Time;
+using slim::bench::Timing;
 
 double Median(std::vector<double> v)
 {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
-bool EndsWith(const std::string& s, const std::string& tail)
-{
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
 /// The tree of `path`: read (.vtp) or fitted; null with a message when it cannot be.
@@ -97,15 +79,6 @@ vtkSmartPointer<vtkPolyData> LoadTree(const std::string& path, std::string& what
   fitter->Update();
   what = "fitted at the default tolerance";
   return fitter->GetOutput()->GetNumberOfPoints() > 0 ? fitter->GetOutput() : nullptr;
-}
-
-int Pieces(vtkPolyData* mesh)
-{
-  vtkNew<vtkPolyDataConnectivityFilter> connectivity;
-  connectivity->SetInputData(mesh);
-  connectivity->SetExtractionModeToAllRegions();
-  connectivity->Update();
-  return connectivity->GetNumberOfExtractedRegions();
 }
 
 /// Alternating runs of both on one tree; prints a table and the median ratios.

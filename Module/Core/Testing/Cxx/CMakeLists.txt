@@ -2,7 +2,6 @@ set(tests)
 slim_add_tests_cxx(vtkSLIMCoreCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestSLIMImplicitFunction.cxx
-  TestSLIMImplicitFunctionClassified.cxx
   TestSLIMImplicitFunctionSurfaces.cxx
   TestSLIMRayCaster.cxx
   TestSLIMTorusSource.cxx

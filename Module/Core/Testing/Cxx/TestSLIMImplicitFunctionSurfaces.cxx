@@ -2,12 +2,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkSLIMImplicitFunction on many-node trees: the zero set of a sphere and a torus tree
 // lies on the true surface, and marching cubes over a vtkSampleFunction of the bounding
-// box gives one clean sheet (no spurious sheets at the inner edge of the supports).
+// box gives one clean sheet (no spurious sheets at the inner edge of the supports); with
+// OUTSIDE_CLASSIFIED, one closed sheet with the right Euler characteristic at any sampling.
 #include "vtkSLIMImplicitFunction.h"
 
 #include "slimSyntheticTrees.h"
 #include "slimTestUtilities.h"
 
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -18,7 +21,9 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <string>
+#include <utility>
 
 namespace
 {
@@ -60,18 +65,23 @@ double RootAlongNormal(vtkSLIMImplicitFunction* f,
 struct ContourStats
 {
   vtkIdType Points = 0;
-  double MaxDistance = 0.0; ///< largest |signed distance| of a contour point
+  vtkIdType Triangles = 0;
+  vtkIdType Edges = 0;
+  vtkIdType OpenEdges = 0; ///< edges not in exactly two triangles
   int Regions = 0;
+  double MaxDistance = 0.0; ///< largest |signed distance| of a vertex
+  long Euler() const { return static_cast<long>(Points - Edges + Triangles); }
 };
 
+/// vtkSampleFunction of f over `box` at res^3 and vtkFlyingEdges3D at 0, measured.
 ContourStats Contour(vtkSLIMImplicitFunction* f,
-  const double bounds[6],
+  const double box[6],
   int res,
   const std::function<double(const double*)>& distance)
 {
   vtkNew<vtkSampleFunction> sample;
   sample->SetImplicitFunction(f);
-  sample->SetModelBounds(bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]);
+  sample->SetModelBounds(box[0], box[1], box[2], box[3], box[4], box[5]);
   sample->SetSampleDimensions(res, res, res);
   sample->ComputeNormalsOff();
   sample->SetOutputScalarTypeToDouble();
@@ -79,22 +89,43 @@ ContourStats Contour(vtkSLIMImplicitFunction* f,
   mc->SetInputConnection(sample->GetOutputPort());
   mc->SetValue(0, 0.0);
   mc->ComputeNormalsOff();
-  vtkNew<vtkPolyDataConnectivityFilter> conn;
-  conn->SetInputConnection(mc->GetOutputPort());
-  conn->SetExtractionModeToAllRegions();
-  conn->Update();
-  ContourStats s;
+  mc->Update();
   vtkPolyData* out = mc->GetOutput();
+  ContourStats s;
   s.Points = out->GetNumberOfPoints();
+  s.Triangles = out->GetNumberOfPolys();
   for (vtkIdType i = 0; i < s.Points; ++i)
   {
     double x[3];
     out->GetPoint(i, x);
     s.MaxDistance = std::max(s.MaxDistance, std::abs(distance(x)));
   }
+  std::map<std::pair<vtkIdType, vtkIdType>, int> edges;
+  auto it = vtk::TakeSmartPointer(out->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      const vtkIdType u = ids[k], v = ids[(k + 1) % n];
+      ++edges[std::make_pair(std::min(u, v), std::max(u, v))];
+    }
+  }
+  s.Edges = static_cast<vtkIdType>(edges.size());
+  for (const auto& e : edges)
+  {
+    s.OpenEdges += e.second != 2 ? 1 : 0;
+  }
+  vtkNew<vtkPolyDataConnectivityFilter> conn;
+  conn->SetInputData(out);
+  conn->SetExtractionModeToAllRegions();
+  conn->Update();
   s.Regions = conn->GetNumberOfExtractedRegions();
-  std::cout << "  contour " << res << "^3: " << s.Points << " points, " << s.Regions
-            << " region(s), max |distance| " << s.MaxDistance << "\n";
+  std::cout << "  contour " << res << "^3: " << s.Triangles << " triangles, " << s.Regions
+            << " region(s), " << s.OpenEdges << " open edges, Euler " << s.Euler()
+            << ", max |distance| " << s.MaxDistance << "\n";
   return s;
 }
 
@@ -105,6 +136,35 @@ void Pad(const double in[6], double out[6], double fraction)
     const double e = fraction * (in[2 * d + 1] - in[2 * d]);
     out[2 * d] = in[2 * d] - e;
     out[2 * d + 1] = in[2 * d + 1] + e;
+  }
+}
+
+/// The plain route at several sample counts: one closed sheet with Euler characteristic
+/// `euler`, its vertices within a tenth of a sample spacing of the surface.
+void CheckRoute(const std::string& what,
+  vtkSLIMImplicitFunction* f,
+  const std::function<double(const double*)>& distance,
+  long euler,
+  std::initializer_list<int> resolutions)
+{
+  double b[6], box[6];
+  f->GetSupportBounds(b);
+  Pad(b, box, 0.05);
+  const double h = f->GetClassificationVoxelSize();
+  std::cout << what << ": classification voxel " << h << "\n";
+  Expect(h > 0.0, what + ": the classification is built");
+  for (int res : resolutions)
+  {
+    const double spacing = (box[1] - box[0]) / (res - 1);
+    const ContourStats s = Contour(f, box, res, distance);
+    const std::string at = what + " " + std::to_string(res) + "^3 (spacing " +
+      std::to_string(spacing / h) + " classification voxels): ";
+    Expect(s.Triangles > 500, at + "a mesh");
+    Expect(s.Regions == 1, at + "one piece (" + std::to_string(s.Regions) + ")");
+    Expect(s.OpenEdges == 0, at + "closed (" + std::to_string(s.OpenEdges) + " open edges)");
+    Expect(s.Euler() == euler, at + "Euler characteristic " + std::to_string(s.Euler()));
+    Expect(s.MaxDistance < 0.1 * spacing,
+      at + "on the surface (max distance " + std::to_string(s.MaxDistance / spacing) + " spacing)");
   }
 }
 
@@ -222,11 +282,88 @@ void TestTorus()
     "torus level 10: one sheet (" + std::to_string(l.Regions) + " regions, max distance " +
       std::to_string(l.MaxDistance) + ")");
 }
+// OUTSIDE_CLASSIFIED, the plain VTK route: one closed sheet on the surface at sample
+// spacings finer and coarser than the classification's voxel, with and without
+// BuildIndex() first (the lazy build from vtkSampleFunction's threads).
+void TestSphereClassified()
+{
+  const double o[3] = { 0.3, -0.2, 0.1 };
+  const double r = 1.0;
+  auto tree = slimtest::MakeSphereTree(1500, o, r, true);
+  auto dist = [o, r](const double* x)
+  {
+    return std::sqrt((x[0] - o[0]) * (x[0] - o[0]) + (x[1] - o[1]) * (x[1] - o[1]) +
+             (x[2] - o[2]) * (x[2] - o[2])) -
+      r;
+  };
+  // Lazily built from vtkSampleFunction's threads first.
+  vtkNew<vtkSLIMImplicitFunction> f;
+  f->SetTree(tree);
+  f->SetOutsideModeToClassified();
+  double b[6], box[6];
+  f->GetSupportBounds(b); // builds the index, not the classification's use
+  Pad(b, box, 0.05);
+  f->Modified();
+  const ContourStats lazy = Contour(f, box, 48, dist);
+  Expect(lazy.Regions == 1 && lazy.OpenEdges == 0,
+    "sphere, built from vtkSampleFunction's threads: one closed sheet");
+  CheckRoute("sphere", f, dist, 2, { 16, 40, 64 });
+
+  // The side values: the centre inside, far away outside (the nearest node's polynomial,
+  // which has the right sign there).
+  double value, g[3], w;
+  f->Evaluate(o, value, g, w);
+  Expect(value < 0.0 && w == 0.0, "sphere: the centre is inside");
+  const double far[3] = { o[0] + 10.0, o[1], o[2] };
+  f->Evaluate(far, value, g, w);
+  Expect(value > 0.0 && w == 0.0, "sphere: far away is outside");
+  // Off the surface by a few classification voxels, inside and outside: the sign of the
+  // distance everywhere.
+  const double h = f->GetClassificationVoxelSize();
+  const std::vector<double> dirs = slimtest::FibonacciSphere(400);
+  int wrong = 0;
+  for (size_t i = 0; i < dirs.size() / 3; ++i)
+  {
+    for (double t : { -4.0 * h, -2.5 * h, 2.5 * h, 4.0 * h, 0.3 })
+    {
+      double x[3];
+      for (int d = 0; d < 3; ++d)
+      {
+        x[d] = o[d] + (r + t) * dirs[3 * i + d];
+      }
+      wrong += (f->EvaluateFunction(x) > 0.0) != (t > 0.0) ? 1 : 0;
+    }
+  }
+  Expect(wrong == 0,
+    "sphere: F has the sign of the distance off the surface (" + std::to_string(wrong) + " wrong)");
+}
+
+void TestTorusClassified()
+{
+  slimtest::Torus torus;
+  torus.Center[0] = 0.1;
+  torus.Center[2] = -0.2;
+  auto tree = slimtest::MakeTorusTree(torus, 120, 48, true);
+  auto dist = [&torus](const double* x) { return torus.Distance(x); };
+  vtkNew<vtkSLIMImplicitFunction> f;
+  f->SetTree(tree);
+  f->SetOutsideModeToClassified();
+  f->BuildIndex();
+  CheckRoute("torus", f, dist, 0, { 24, 48, 80 });
+  // The hole of the torus is outside, the tube's core inside.
+  double value, g[3], w;
+  f->Evaluate(torus.Center, value, g, w);
+  Expect(value > 0.0, "torus: the centre of the hole is outside");
+  double core[3] = { torus.Center[0] + torus.R, torus.Center[1], torus.Center[2] };
+  Expect(f->EvaluateFunction(core) < 0.0, "torus: the tube's core is inside");
+}
 } // namespace
 
 int TestSLIMImplicitFunctionSurfaces(int, char*[])
 {
   TestSphere();
   TestTorus();
+  TestSphereClassified();
+  TestTorusClassified();
   return slimtest::ExitCode();
 }
