@@ -281,8 +281,11 @@ double vtkSLIMImplicitFunction::GetClassificationMemorySize()
 //------------------------------------------------------------------------------
 int vtkSLIMImplicitFunction::SideCode(const double x[3]) const
 {
-  return this->OutsideMode == OUTSIDE_CLASSIFIED ? this->Internals->Sides.Find(x)
-                                                 : vtkSLIMSurfaceSides::Crossed;
+  // Without a classification (another mode, or its build failed) F is the blend, and
+  // the nearest node's polynomial outside the supports.
+  const vtkSLIMSurfaceSides& sides = this->Internals->Sides;
+  return this->OutsideMode == OUTSIDE_CLASSIFIED && sides.IsBuilt() ? sides.Find(x)
+                                                                    : vtkSLIMSurfaceSides::Crossed;
 }
 
 //------------------------------------------------------------------------------

@@ -498,6 +498,12 @@ void TestBadInput()
     "invalid tree: error names the node");
   Expect(f->EvaluateFunction(x) == 1.0, "invalid tree: OutsideValue");
   errors->Clear();
+  f->SetOutsideModeToClassified();
+  Expect(f->EvaluateFunction(x) == 1.0 && f->GetClassificationVoxelSize() == 0.0 &&
+      f->GetClassificationMemorySize() == 0.0 && errors->GetError(),
+    "invalid tree, OUTSIDE_CLASSIFIED: the error again, OutsideValue, no classification");
+  f->SetOutsideModeToNearestNode();
+  errors->Clear();
 
   f->SetTree(tree);
   f->SetNodeSelectionToNodeIds();
@@ -527,6 +533,9 @@ void TestBadInput()
   fresh->SetTree(tree);
   double v, g[3], w;
   Expect(!fresh->Evaluate(x, v, g, w) && v == 1.0 && w == 0.0, "const Evaluate before BuildIndex");
+  fresh->SetOutsideModeToClassified();
+  Expect(!fresh->Evaluate(x, v, g, w) && v == 1.0 && w == 0.0,
+    "const Evaluate before BuildIndex, OUTSIDE_CLASSIFIED");
 }
 } // namespace
 
