@@ -111,6 +111,11 @@ const float Zero[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
 // Measured on pai and fitted scans (docs/accuracy.md).
 constexpr int FunctionBlendPeels = 2;
 constexpr float FunctionBlendPeelStep = 0.5f;
+// Where the rejected hit lies inside the blended surface (the sum of the node polynomials
+// negative there), the surface is in front of it: a peel instead takes the point this
+// many reaches in front as the hit and blends there (pai's grazing rays along its
+// silhouettes; 0.25 measured best among 0.1-1, docs/accuracy.md).
+constexpr float FunctionBlendInsideStep = 0.25f;
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -1151,6 +1156,7 @@ bool vtkSLIMMapper::RenderRefineQuad(vtkRenderer* ren,
   refine->SetUniformf("slimReachFactor", static_cast<float>(this->ProximityFactor));
   refine->SetUniformi("slimPeel", peel);
   refine->SetUniformf("slimPeelStep", FunctionBlendPeelStep);
+  refine->SetUniformf("slimInsideStep", FunctionBlendInsideStep);
   refine->SetUniformf("slimMaskValue", maskValue);
   refine->SetUniformi("slimKeepRejected", keepRejected ? 1 : 0);
   SetMatrix(refine, "slimRayDirection", in.Frame.RayDirection);
@@ -1191,7 +1197,10 @@ bool vtkSLIMMapper::RenderRefineQuad(vtkRenderer* ren,
 // every fragment of the peel's pass 1 (PeelBO: no depth writes, the nearest hit taken by
 // GL_MIN blending into ACCUM_GRADIENT and a second draw that writes the hit there) and of
 // the blend, which adds to the sums the mask cleared. FunctionBlendPeels times: a pixel may
-// lie behind several spurious hits (docs/accuracy.md).
+// lie behind several spurious hits (docs/accuracy.md). A rejected hit that lies inside the
+// blended surface (a grazing ray: the surface is in front of it, where no quadric is hit)
+// is moved FunctionBlendInsideStep reaches in front instead: the starts mark it 2, and
+// the peel's pass 1 writes that start as its hit (vtkSLIMRefineFS, vtkSLIMNearestHitFS).
 bool vtkSLIMMapper::RenderPeelPass(vtkRenderer* ren, vtkActor* act)
 {
   auto& in = *this->Internals;

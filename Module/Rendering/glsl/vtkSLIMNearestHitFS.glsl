@@ -21,6 +21,8 @@
 // hit is taken in two draws instead (slimPeelStage): 1 writes (t, 0, 0, 0), or 3e38 for
 // a miss, for GL_MIN blending into slimPeelNearest's target; 2 writes (t, node id + 1, 0,
 // 1) where t is that nearest, alpha 0 elsewhere (blended SRC_ALPHA, ONE_MINUS_SRC_ALPHA).
+// A start marked 2 (a rejected hit inside the blended surface, moved in front of it) is
+// the new hit itself: stage 2 writes (its t, node id + 1, 0, 1) from every node drawn there.
 
 //SLIM::RayQuadric::Dec
 
@@ -65,7 +67,8 @@ void main()
   vec2 C;
   slimDisplayedQuadric(R, coefAGSOutput, coefBGSOutput, coefCGSOutput, A, B, C);
 #if SLIM_PEEL
-  float tStart = texelFetch(slimHitStart, ivec2(px), 0).x;
+  vec2 start = texelFetch(slimHitStart, ivec2(px), 0).xy;
+  float tStart = start.x;
 #else
   float tStart = 0.0;
 #endif
@@ -87,7 +90,9 @@ void main()
   {
     float nearestT = texelFetch(slimPeelNearest, ivec2(px), 0).x;
     bool nearest = hit && t <= nearestT + 1e-6 * abs(nearestT);
-    gl_FragData[0] = nearest ? vec4(t, nodeGSOutput.x + 1.0, 0.0, 1.0) : vec4(0.0);
+    bool moved = start.y > 1.5;
+    gl_FragData[0] = moved ? vec4(tStart, nodeGSOutput.x + 1.0, 0.0, 1.0)
+                           : (nearest ? vec4(t, nodeGSOutput.x + 1.0, 0.0, 1.0) : vec4(0.0));
   }
 #else
   gl_FragDepth = hit ? 0.5 * z + 0.5 : 1.0;

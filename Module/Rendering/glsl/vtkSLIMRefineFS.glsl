@@ -8,7 +8,12 @@
 // of the summed polynomial within reach: the hit is a node's quadric where the blended
 // surface is not), (t', 1) with t' the ray parameter slimPeelStep reaches behind the hit,
 // from which pass 1 starts again (vtkSLIMNearestHitFS's slimHitStart under SLIM_PEEL);
-// (0, 0) elsewhere: the pixel is done.
+// (0, 0) elsewhere: the pixel is done. Where the rejected hit lies inside the blended
+// surface (sum w f < 0 there; the function blend needs an oriented tree), the surface is
+// in front of it, where no node's quadric is hit (a ray grazing a silhouette, whose
+// weights change fast along it: the root with the weights frozen at the hit lies beyond
+// reach): (t'', 2) instead, t'' slimInsideStep reaches in front of the hit, which the
+// peel takes as the new hit itself (no ray cast) to blend the nodes there (0: never).
 // slimPeel 2 (the peel's mask, reading those starts as slimNearestHit): on the pixels to
 // peel, (slimMaskValue, 0, 0, 0) into the first colour target bound and zeros into the
 // others (the accumulators), and depth 1, so that pass 1 and the blend start afresh there;
@@ -23,6 +28,7 @@ uniform mat3 slimRayDirection;
 uniform float slimReachFactor; // x the weighted support radius: how far the blend may move P
 uniform int slimPeel; // 0 refine, 1 peel start, 2 peel mask
 uniform float slimPeelStep; // peel: how far behind the rejected hit, x its reach
+uniform float slimInsideStep; // peel: how far in front of a rejected hit inside, x its reach
 uniform float slimMaskValue; // peel mask: the first target's first component
 uniform int slimKeepRejected; // 1 after the first iteration: the hits are roots already
 //SLIM::BlendMath::Dec
@@ -52,8 +58,11 @@ void main()
   bool covered = hit.y > 0.0 && sums.w > 0.0 && root;
   float reach = slimReachFactor * weightedRadius / max(sums.w, 1e-30) * inversesqrt(dot(D, D));
   bool rejected = hit.y > 0.0 && !covered;
-  vec4 peel = rejected ? vec4(hit.x + max(slimPeelStep * reach, 1e-6 * abs(hit.x)), 1.0, 0.0, 0.0)
-                       : vec4(0.0);
+  bool inside = slimInsideStep > 0.0 && p.z < 0.0;
+  float step = inside ? -slimInsideStep * reach : slimPeelStep * reach;
+  vec4 peel = rejected
+    ? vec4(hit.x + sign(step) * max(abs(step), 1e-6 * abs(hit.x)), inside ? 2.0 : 1.0, 0.0, 0.0)
+    : vec4(0.0);
   // A hit that an earlier iteration moved to a root stays where it is when no root lies
   // within reach of it any more (the weights changed under it): it is a point of the
   // previous blend, not a miss (dropping it left pinholes).

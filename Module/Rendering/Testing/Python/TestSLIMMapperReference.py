@@ -185,22 +185,29 @@ def main():
                 # blend of hits, 97.85% / 90.8% / 0.12% with the function blend (llvmpipe,
                 # 2026-12-17); at its creases the weights change fast along the ray.
                 ("pai.slim2t", 30, 40, (0.95, 0.82, 0.005), vtkSLIMMapper.BLEND_HITS, 0),
-                ("pai.slim2t", 30, 40, (0.975, 0.90, 0.002), functions, 0),
-                # Refined, measured 98.46% / 97.26% / 0.116%; x2 98.50% / 97.85%; x4
-                # 98.54% / 98.14% (same coverage). Before the peel (pixels behind spurious
-                # hits were holes) depth agreed on 99.1-99.4% and normals on 97.9-99.1%,
-                # with coverage differing on 0.28%: about 110 pixels the reference covers
-                # are covered now, and of the ~110 both-covered pixels whose depth is
-                # beyond 0.2% of the diagonal (median 0.9%), 30 lie behind the
-                # reference's first root (the peel skipped it) and ~80 in front (a root of
-                # the sum with the weights frozen at the hit, or a refined hit kept without
-                # a root, where the implicit has none): the truth is the reference here
-                # (it casts the blended implicit), so these are held at their measured
-                # figures, each within 0.15% (about 10 of pai's 7,260 pixels).
-                ("pai.slim2t", 30, 40, (0.983, 0.971, 0.002), functions, 1),
+                # Coverage: 0.090% with the peel's step in front of hits inside the
+                # blended surface (the 17 grazing pixels along the silhouettes that were
+                # pinholes, issue 16); 0.116% before, which the bound 0.10% fails.
+                ("pai.slim2t", 30, 40, (0.975, 0.90, 0.001), functions, 0),
+                # Refined, measured 98.45% / 97.20% / 0.090%; x2 98.47% / 97.75%; x4
+                # 98.53% / 98.02% (same coverage; before the step in front: 98.46% /
+                # 97.26%, 98.50% / 97.85%, 98.54% / 98.14% of 17 fewer pixels: of those
+                # 17, 16 have their depth within 0.2% of the diagonal, and 12 / 8 their
+                # normals within 3 degrees refined once / four times). Before the peel
+                # (pixels behind spurious hits were holes) depth agreed on 99.1-99.4% and
+                # normals on 97.9-99.1%, with coverage differing on 0.28%: about 110
+                # pixels the reference covers are covered now, and of the ~110
+                # both-covered pixels whose depth is beyond 0.2% of the diagonal (median
+                # 0.9%), 30 lie behind the reference's first root (the peel skipped it)
+                # and ~80 in front (a root of the sum with the weights frozen at the hit,
+                # or a refined hit kept without a root, where the implicit has none): the
+                # truth is the reference here (it casts the blended implicit), so these
+                # are held at their measured figures, each within 0.15% (about 10 of
+                # pai's 7,276 pixels).
+                ("pai.slim2t", 30, 40, (0.983, 0.971, 0.001), functions, 1),
                 # Each iteration takes the weights nearer the blended implicit's zero.
-                ("pai.slim2t", 30, 40, (0.984, 0.977, 0.002), functions, 2),
-                ("pai.slim2t", 30, 40, (0.984, 0.980, 0.002), functions, 4)):
+                ("pai.slim2t", 30, 40, (0.984, 0.976, 0.001), functions, 2),
+                ("pai.slim2t", 30, 40, (0.984, 0.979, 0.001), functions, 4)):
             reader = vtkSLIMReader()
             reader.SetFileName(os.path.join(shared, "data", "slim", fname))
             reader.Update()

@@ -98,16 +98,21 @@ def main():
     if shared is None:
         slimtesting.skip("../shared absent: pai and the shared models are needed")
     failures = []
-    # Enclosed background pixels per blend (the CPU reference's beside). Before the peel
-    # pass and the kept refined hits (2026-12-17, this camera): pai 0 / 416 / 535 / 627.
-    # One peel one reach behind each rejected hit: pai 0 / 55 / 55 / 55 (CPU reference 1),
-    # bunny 1 / 3 / 3 / 3 (CPU 1), fandisk 7 / 112 / 112 / 112. Two peels half a reach
-    # behind (docs/accuracy.md): pai 0 / 31 / 31 / 31, bunny 1 / 2 / 2 / 2, fandisk
-    # 7 / 64 / 64 / 64 (CPU 255: the fitted fandisk's blended implicit has extra sheets
-    # near its thin parts and edges, issue 14). Pai's 31 lie in short runs along its
-    # silhouettes, all covered by the CPU reference (likely rays that graze the blended
-    # surface, where the weights frozen at the hit give the sum no root within reach).
-    hole_bounds = {"pai": (5, 40, 40, 40), "bunny": (5, 5, 5, 5), "fandisk": (15, 85, 85, 85)}
+    # Enclosed background pixels per blend (the CPU reference's beside; docs/accuracy.md
+    # has the history). Before the peel pass and the kept refined hits (2026-12-17, this
+    # camera): pai 0 / 416 / 535 / 627. Two peels half a reach behind each rejected hit:
+    # pai 0 / 31 / 31 / 31 (CPU reference 1), bunny 1 / 2 / 2 / 2, fandisk 7 / 64 / 64 / 64.
+    # Pai's 31 were grazing rays whose pass-1 hit lies inside the blended surface (the
+    # surface in front of it, where no node's quadric is hit) and whose root with the
+    # weights frozen at the hit lies beyond reach. With the peel's step in front of such
+    # hits (FunctionBlendInsideStep): pai 0 / 2 / 2 / 2, bunny 1 / 2 / 2 / 2, fandisk
+    # 7 / 39 / 39 / 39 (CPU reference 255 at 512x512: the fitted fandisk's blended
+    # implicit has extra sheets near its thin parts and edges, issue 14). Bounds: those
+    # figures plus a few pixels (pai's function blends: 5, of which the reference has 1;
+    # main's 31 fail; fandisk's: 48, main's 64 fail). The blend of hits shows the
+    # spurious hit itself (issue 14's fringes), so it has next to no pinholes: 2, 3 and 10
+    # hold it near its 0, 1 and 7.
+    hole_bounds = {"pai": (2, 5, 5, 5), "bunny": (3, 4, 4, 4), "fandisk": (10, 48, 48, 48)}
     # q99 distance to the mesh, x diagonal, per blend (fitted models only). Measured:
     # bunny 0.00068 / 0.00066 / 0.00063 / 0.00063, fandisk 0.0066 / 0.0046 / 0.0042 / 0.0043.
     q99_bounds = {"bunny": (0.001, 0.001, 0.001, 0.001),
