@@ -16,7 +16,7 @@ of their blend) and the authors' pai (one plane per triangle: at its creases the
 vary fast along the ray; normals within 3 degrees on ~85% with the blend of hits, ~91%
 with the function blend, 97-98% refined; depth on 96-98.5%). Before the function blend's
 peel (which covers the pixels behind spurious hits, issue 16) pai refined four times met
-the targets (99.4% / 99.1%); its newly covered pixels hold it at 98.5% / 98.1% now (see
+the targets (99.4% / 99.1%); its newly covered pixels hold it at 98.5% / 98.0% now (see
 the comments at its rows).
 """
 

@@ -108,10 +108,10 @@ def main():
     # hits (FunctionBlendInsideStep): pai 0 / 2 / 2 / 2, bunny 1 / 2 / 2 / 2, fandisk
     # 7 / 39 / 39 / 39 (CPU reference 255 at 512x512: the fitted fandisk's blended
     # implicit has extra sheets near its thin parts and edges, issue 14). Bounds: those
-    # figures plus a few pixels (pai's function blends: 5, of which the reference has 1;
-    # main's 31 fail; fandisk's: 48, main's 64 fail). The blend of hits shows the
-    # spurious hit itself (issue 14's fringes), so it has next to no pinholes: 2, 3 and 10
-    # hold it near its 0, 1 and 7.
+    # figures plus a few pixels: pai's function blends 5 (measured 2, the reference 1;
+    # the 31 of two peels alone fail), the bunny's 4 (measured 2), fandisk's 48 (measured
+    # 39; 64 fail). The blend of hits shows the spurious hit itself (issue 14's fringes),
+    # so it has next to no pinholes: 2, 3 and 10 hold it near its 0, 1 and 7.
     hole_bounds = {"pai": (2, 5, 5, 5), "bunny": (3, 4, 4, 4), "fandisk": (10, 48, 48, 48)}
     # q99 distance to the mesh, x diagonal, per blend (fitted models only). Measured:
     # bunny 0.00068 / 0.00066 / 0.00063 / 0.00063, fandisk 0.0066 / 0.0046 / 0.0042 / 0.0043.
