@@ -27,10 +27,15 @@ constexpr vtkIdType SeedSample = 256;
 //   share of the support's points sits where another cluster's function is the active
 //   one beyond the tolerance;
 // - Gain: the combination beats the smooth fit's error by this factor.
-// Measured on the shared scans and CAD parts (docs/sharp-features.md, "Selection").
-constexpr double SeedBand = 0.5;
+// Measured on the shared scans and CAD parts (docs/sharp-features.md, "Selection" and
+// "Sharp fitting by default"): SeedBand 0.7 and InterleavedFraction 0.2, rather than 0.5
+// and 0.1, take the default blend's q99 on casting from 0.60% to 0.42% of the diagonal,
+// featuretype 0.91% to 0.76% (the bunny: 751 sharp leaves instead of 503, within twice
+// the smooth fit's time); no early out (SeedBand 1) gains little more and gives the noisy
+// torus of TestSLIMFitterSharp a sharp node.
+constexpr double SeedBand = 0.7;
 constexpr double OffArcShare = 0.5;
-constexpr double InterleavedFraction = 0.1;
+constexpr double InterleavedFraction = 0.2;
 constexpr double Gain = 1.2;
 
 inline double Dot(const double* a, const double* b)
