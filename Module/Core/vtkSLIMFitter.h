@@ -56,10 +56,10 @@
  *    With StopAtDataResolution (default on) a cell whose ball had to grow is a leaf:
  *    its children would only refit the same points. Every node keeps its own fit, and
  *    its Error array entry is that error (input units).
- * 5b. Sharp features (SharpFeatures, default off; with DegreePolicy ADAPTIVE): a cell whose smooth
- * fit misses the tolerance and whose normals form two or three clusters more than SharpAngle apart
- *    gets MPU's edge or corner function instead, a plane or quadric per cluster combined
- *    by max (convex edges, both sides of a thin wall) or min (concave edges), when the
+ * 5b. Sharp features (SharpFeatures, default on; with DegreePolicy ADAPTIVE): a cell whose
+ *    smooth fit misses the tolerance and whose normals form two or three clusters more than
+ *    SharpAngle apart gets MPU's edge or corner function instead, a plane or quadric per cluster
+ * combined by max (convex edges, both sides of a thin wall) or min (concave edges), when the
  *    normals show a real crease (not a scan's noise or a rounded ridge) and that is clearly
  *    more accurate (a cell that subdivides anyway: within the tolerance)
  *    (vtkSLIMFitterSharp.h, vtkSLIMSharpFunction.h,
@@ -254,10 +254,12 @@ public:
   /**
    * Fit sharp edges, corners and thin walls with min/max combinations of two or three
    * functions (step 5b of the class description), with DegreePolicy ADAPTIVE only (the
-   * forced policies keep every node one plane or one quadric). Default off: the GPU
-   * mapper, the CPU reference (vtkSLIMRayCaster), vtkSLIMImplicitFunction and the .vtp
-   * format evaluate and hold sharp nodes, the authors' formats do not, and the default
-   * change is pending (docs/sharp-features.md).
+   * forced policies keep every node one plane or one quadric). Default on: the GPU
+   * mapper, the CPU reference (vtkSLIMRayCaster), vtkSLIMImplicitFunction,
+   * vtkSLIMPolygonizer and the .vtp format evaluate and hold sharp nodes. The authors'
+   * formats (.slim2t, .slim2) cannot hold them: turn it off (SharpFeaturesOff(), `slim fit
+   * --no-sharp`) for a tree meant for them, or for the smooth fits of before
+   * (docs/sharp-features.md).
    */
   vtkSetMacro(SharpFeatures, bool);
   vtkGetMacro(SharpFeatures, bool);
@@ -390,7 +392,7 @@ protected:
   double BoundingBoxPadding = 0.05;
   bool StopAtDataResolution = true;
   bool ComputeBlendedError = true;
-  bool SharpFeatures = false;
+  bool SharpFeatures = true;
   double SharpAngle = 25.0;
   bool SampleFaces = true;
   double FaceSampleSpacing = 0.0;

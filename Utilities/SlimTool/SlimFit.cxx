@@ -1,11 +1,14 @@
 // SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
 // SPDX-License-Identifier: BSD-3-Clause
 // `slim fit INPUT -o OUT [--tolerance E] [--max-depth D] [--min-points N]
-// [--support-factor A] [--degree adaptive|linear|quadratic] [--threads T]
+// [--support-factor A] [--degree adaptive|linear|quadratic] [--threads T] [--sharp|--no-sharp]
 // [--no-face-samples] [--face-spacing S]`: fits a SLIM tree to oriented points
-// (vtkSLIMFitter); a mesh's faces are sampled too, not only its vertices. INPUT is anything
-// vtkSLIMPointCloudReader reads (.ply .obj .off .stl .xyz .npts .pwn) or a .vtp with a `Normals`
-// point array; OUT is a tree file (.vtp, .slim2t, .slim2). Progress on stderr, summary on stdout.
+// (vtkSLIMFitter); a mesh's faces are sampled too, not only its vertices. Sharp nodes are on
+// by default (vtkSLIMFitter::SharpFeatures); an output in the authors' formats, which cannot
+// hold them, fits without them (said in one line), or is refused up front with --sharp. INPUT is
+// anything vtkSLIMPointCloudReader reads (.ply .obj .off .stl .xyz .npts .pwn) or a .vtp with a
+// `Normals` point array; OUT is a tree file (.vtp, .slim2t, .slim2). Progress on stderr, summary on
+// stdout.
 #include "SlimCommands.h"
 #include "SlimMessages.h"
 #include "SlimOptions.h"
@@ -48,7 +51,7 @@ struct FitOptions
   std::string Degree = "adaptive";
   int Threads = 0;
   bool Quiet = false;
-  bool Sharp = false;
+  int Sharp = -1; // --sharp 1, --no-sharp 0, neither -1 (the fitter's default: on)
   double SharpAngle = 25.0;
   bool NoFaceSamples = false;
   double FaceSpacing = 0.0;
@@ -170,6 +173,33 @@ int Fit(const FitOptions& opt)
   {
     return slim::Fail(why);
   }
+  // Sharp nodes: the fitter's default (on) unless told; before anything is read, so that
+  // no fit is made that then cannot be written.
+  int sharp = opt.Sharp;
+  if (sharp == 1 && policy != vtkSLIMFitter::ADAPTIVE)
+  {
+    return slim::Fail("--sharp needs --degree adaptive (--degree " + opt.Degree +
+      " keeps every node one polynomial)");
+  }
+  const std::string outExt =
+    vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(opt.Output));
+  if (outExt == ".slim2t" || outExt == ".slim2")
+  {
+    if (sharp == 1)
+    {
+      return slim::Fail("-o " + opt.Output + ": " + outExt +
+        " cannot hold sharp nodes (one polynomial per ball): write .vtp, or fit with --no-sharp; "
+        "nothing fitted");
+    }
+    if (sharp < 0 && policy == vtkSLIMFitter::ADAPTIVE)
+    {
+      std::cerr << "slim: " << outExt
+                << " cannot hold sharp nodes: fitting without them (as --no-sharp; write .vtp "
+                   "for sharp edges and corners)"
+                << std::endl;
+    }
+    sharp = 0;
+  }
   vtkSmartPointer<vtkPolyData> cloud = ReadCloud(opt.Input, why, normalsFrom);
   if (!cloud)
   {
@@ -187,7 +217,10 @@ int Fit(const FitOptions& opt)
   fitter->SetMinimumPoints(opt.MinimumPoints);
   fitter->SetSupportFactor(opt.SupportFactor);
   fitter->SetDegreePolicy(policy);
-  fitter->SetSharpFeatures(opt.Sharp);
+  if (sharp >= 0)
+  {
+    fitter->SetSharpFeatures(sharp != 0);
+  }
   fitter->SetSharpAngle(opt.SharpAngle);
   fitter->SetSampleFaces(!opt.NoFaceSamples);
   fitter->SetFaceSampleSpacing(opt.FaceSpacing);
@@ -229,7 +262,7 @@ int Fit(const FitOptions& opt)
   s << "nodes:      " << fitter->GetNumberOfNodes() << "\n";
   s << "leaves:     " << fitter->GetNumberOfLeaves() << " (" << fitter->GetNumberOfLinearLeaves()
     << " linear";
-  if (opt.Sharp)
+  if (fitter->GetSharpFeatures() && policy == vtkSLIMFitter::ADAPTIVE)
   {
     s << ", " << fitter->GetNumberOfSharpLeaves() << " sharp";
   }
@@ -301,11 +334,20 @@ slim::Command slim::AddFitCommand(CLI::App& app)
     ->check(slim::IntegerRange(0, 1024))
     ->capture_default_str();
   sub->add_flag("-q,--quiet", opt->Quiet, "No progress bar");
-  sub->add_flag("--sharp",
-    opt->Sharp,
-    "Sharp nodes: edge and corner functions (min/max of 2 or 3 functions) at creases and "
-    "thin walls; rendered by the GPU mapper, the CPU reference and the implicit function, "
-    "written to .vtp only (docs/sharp-features.md)");
+  sub->add_flag_function(
+    "--sharp,!--no-sharp",
+    [opt](std::int64_t n)
+    {
+      if (n == 0)
+      {
+        throw CLI::ValidationError("--sharp", "and --no-sharp both given");
+      }
+      opt->Sharp = n > 0 ? 1 : 0;
+    },
+    "Sharp nodes (default on): edge and corner functions (min/max of 2 or 3 functions) at "
+    "creases and thin walls, drawn by the GPU mapper, the CPU reference and the implicit "
+    "function, held by .vtp only: -o .slim2t/.slim2 fits without them. --no-sharp: smooth "
+    "nodes only (docs/sharp-features.md)");
   sub
     ->add_option("--sharp-angle",
       opt->SharpAngle,
