@@ -4,8 +4,10 @@
 """`slim compare` end to end at small sizes, and the sanity of what it writes.
 
     check_compare.py run SLIM OUTDIR TREE     run slim compare on TREE (a SLIM tree) and on a
-                                              torus mesh made here (fitted, the truth), then
-                                              check the CSV, report.md, PNGs and progress lines
+                                              torus mesh made here (fitted smooth, the truth),
+                                              then check the CSV, report.md, PNGs and progress
+                                              lines; then the mesh fitted by default (sharp
+                                              nodes), kept as .vtp when it has any
     check_compare.py decimated OUTDIR         the decimated rows of OUTDIR/comparison.csv:
                                               bytes within 10% of the tree's
 
@@ -144,9 +146,11 @@ def run(slim, outdir, tree):
     ring = os.path.join(outdir, "ring.ply")
     make_torus_mesh(ring)
     out = os.path.join(outdir, "report")
+    # --no-sharp: the ring is smooth (the default fit gives it a few sharp nodes, whose
+    # arrays would make the tree bigger than the mesh, so there would be no decimated row).
     cmd = [slim, "compare", tree, ring, "-o", out, "--resolutions",
            ",".join(str(r) for r in RESOLUTIONS), "--size", "128x128", "--views", "2",
-           "--frames", "2", "--warmup", "1", "--max-seconds", "1"]
+           "--frames", "2", "--warmup", "1", "--max-seconds", "1", "--no-sharp"]
     done = subprocess.run(cmd, capture_output=True, text=True, check=False)
     sys.stdout.write(done.stdout)
     sys.stdout.write(done.stderr)
@@ -166,7 +170,32 @@ def run(slim, outdir, tree):
                  "](torus-zoom.png)", "](ring-error-vs-bytes.png)"):
         if text not in md:
             fail("report.md lacks " + repr(text))
+    if not os.path.isfile(os.path.join(out, "ring.slim2t")):
+        fail("the smooth fit of the ring is not kept as ring.slim2t")
+    check_sharp_default(slim, outdir, ring)
     ok("report.md has both models, their tables, references and pictures")
+
+
+def check_sharp_default(slim, outdir, ring):
+    """The default fit (sharp nodes on): a tree with sharp nodes is kept as .vtp, which holds
+    them, and the report says so; one without any as .slim2t."""
+    out = os.path.join(outdir, "report-default")
+    cmd = [slim, "compare", ring, "-o", out, "--resolutions", "32", "--size", "64x64",
+           "--views", "1", "--frames", "1", "--warmup", "0", "--max-seconds", "1",
+           "--no-decimate"]
+    done = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    if done.returncode != 0:
+        fail("slim compare (default fit) exited with %d:\n%s" % (done.returncode, done.stderr))
+    sharp = "sharp) written to" in done.stderr
+    with open(os.path.join(out, "report.md")) as f:
+        md = f.read()
+    if sharp != os.path.isfile(os.path.join(out, "ring.vtp")) or \
+            sharp == os.path.isfile(os.path.join(out, "ring.slim2t")):
+        fail("default fit: sharp nodes %s, but the files are %s" % (sharp, os.listdir(out)))
+    if sharp != ("so the tree is kept as .vtp (.slim2t cannot hold them)" in md):
+        fail("default fit: the report does not say how the tree is kept")
+    ok("default fit of the ring: %s" % ("sharp nodes, kept as ring.vtp" if sharp
+                                         else "no sharp node, kept as ring.slim2t"))
 
 
 def decimated(outdir):

@@ -96,12 +96,20 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
 
 namespace
 {
-/// Fits oriented points (default options but the tolerance); prints what it did.
-vtkSmartPointer<vtkPolyData> Fit(vtkPolyData* points, double tolerance, const std::string& what)
+/// Fits oriented points (default options but the tolerance and, unless -1, SharpFeatures);
+/// prints what it did.
+vtkSmartPointer<vtkPolyData> Fit(vtkPolyData* points,
+  double tolerance,
+  int sharp,
+  const std::string& what)
 {
   vtkNew<vtkSLIMFitter> fitter;
   fitter->SetInputData(points);
   fitter->SetTolerance(tolerance);
+  if (sharp >= 0)
+  {
+    fitter->SetSharpFeatures(sharp != 0);
+  }
   fitter->ComputeBlendedErrorOff();
   const auto start = std::chrono::steady_clock::now();
   fitter->Update();
@@ -257,7 +265,7 @@ bool LoadModelTree(const BenchOptions& opt,
     const int n = dense ? opt.DensePoints : opt.GeneratedPoints;
     const double tolerance = dense ? opt.DenseTolerance : opt.Tolerance;
     vtkSmartPointer<vtkPolyData> cloud = GeneratedPoints(n, dense ? opt.DenseDetail : 0.0);
-    model.Tree = Fit(cloud, tolerance, "bumpy torus");
+    model.Tree = Fit(cloud, tolerance, opt.Sharp, "bumpy torus");
     if (!model.Tree)
     {
       why = "fitting the generated torus gave no tree";

@@ -369,14 +369,24 @@ bool CompareModel(const CompareOptions& opt,
         " (" + bench::Grouped(s.Mesh->GetNumberOfPolys()) + " triangles)";
     }
   }
-  // The tree as the mapper's users keep it: a .slim2t file, read back for the timed row.
-  const std::string treeFile = opt.Output + "/" + model.Name + ".slim2t";
-  if (!WriteTree(model.Tree, treeFile, vtkSLIMWriter::FORMAT_SLIM2T, why))
+  // The tree as the mapper's users keep it: a .slim2t file, read back for the timed row; a
+  // .vtp when it has sharp nodes, which the authors' format cannot hold.
+  const vtkIdType sharpNodes = vtkSLIMTree::GetNumberOfSharpNodes(model.Tree);
+  const std::string treeFile = opt.Output + "/" + model.Name + (sharpNodes ? ".vtp" : ".slim2t");
+  if (!WriteTree(model.Tree,
+        treeFile,
+        sharpNodes ? vtkSLIMWriter::FORMAT_VTP : vtkSLIMWriter::FORMAT_SLIM2T,
+        why))
   {
     return false;
   }
+  const std::string sharpNote = sharpNodes ? "; " + bench::Grouped(sharpNodes) +
+      " sharp nodes, so the tree is kept as .vtp (.slim2t cannot hold them)"
+                                           : std::string();
   Progress(model.Name,
-    "tree " + bench::Grouped(model.Tree->GetNumberOfPoints()) + " nodes written to " + treeFile);
+    "tree " + bench::Grouped(model.Tree->GetNumberOfPoints()) + " nodes" +
+      (sharpNodes ? " (" + bench::Grouped(sharpNodes) + " sharp)" : std::string()) +
+      " written to " + treeFile);
 
   // The marching-cubes meshes first: the finest frames the views when there is no mesh.
   struct Polygonized
@@ -415,6 +425,7 @@ bool CompareModel(const CompareOptions& opt,
       vtksys::SystemTools::GetFilenameName(model.MeshPath) +
       " is left out: it does not lie where the tree's surface does";
   }
+  report.Source += sharpNote;
   if (s.Mesh)
   {
     s.Mesh->GetBounds(bounds);
@@ -525,6 +536,7 @@ int Run(const CompareOptions& opt)
   }
   bench::BenchOptions load;
   load.Tolerance = opt.Tolerance;
+  load.Sharp = opt.Sharp;
   load.Data = opt.Data;
   bench::Machine machine;
   machine.Cpu = bench::CpuModel();
@@ -632,6 +644,11 @@ Command AddCompareCommand(CLI::App& app)
   cmd->add_option("--tolerance", opt->Tolerance, "Fit tolerance of mesh and point models")
     ->check(Tolerance())
     ->capture_default_str();
+  cmd->add_flag_function(
+    "--sharp,!--no-sharp",
+    [opt](std::int64_t n) { opt->Sharp = n > 0 ? 1 : 0; },
+    "Fit mesh and point models with sharp nodes (default; the tree is then kept as .vtp) or "
+    "without (kept as .slim2t)");
   cmd->add_option("--backend", opt->Backend, "OpenGL backend: egl, x (default: auto)");
   cmd->add_option("--data",
     opt->Data,

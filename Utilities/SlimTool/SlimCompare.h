@@ -51,6 +51,7 @@ struct CompareOptions
   int Zoom = 8;
   bool Decimate = true;
   double Tolerance = 1e-3;
+  int Sharp = -1; ///< fits: vtkSLIMFitter::SharpFeatures 1 on, 0 off, -1 its default (on)
   std::string Backend;
   std::string Data;
 };
