@@ -193,6 +193,9 @@ void PropertiesPanel::BuildFitGroup()
     this->AddCheck(f, tr("Stop at data resolution"), tr("A cell whose ball had to grow is a leaf"));
   this->ComputeBlendedError = this->AddCheck(
     f, tr("Compute blended error"), tr("Evaluate the blended surface at every input point"));
+  this->SharpFeatures = this->AddCheck(f,
+    tr("Sharp features"),
+    tr("Edge and corner nodes at creases and thin walls (adaptive degree; .vtp only)"));
 }
 
 void PropertiesPanel::BuildPolygonizeGroup()
@@ -444,6 +447,7 @@ void PropertiesPanel::Show(const DisplaySettings& d,
   this->BoundingBoxPadding->setValue(f.BoundingBoxPadding);
   this->StopAtDataResolution->setChecked(f.StopAtDataResolution);
   this->ComputeBlendedError->setChecked(f.ComputeBlendedError);
+  this->SharpFeatures->setChecked(f.SharpFeatures);
   this->CellsAcrossDiagonal->setValue(p.CellsAcrossDiagonal);
   this->ProximityGate->setChecked(p.ProximityGate);
   this->PolyProximityFactor->setValue(p.ProximityFactor);
@@ -513,6 +517,7 @@ FitSettings PropertiesPanel::EditedFit() const
   f.BoundingBoxPadding = this->BoundingBoxPadding->value();
   f.StopAtDataResolution = this->StopAtDataResolution->isChecked();
   f.ComputeBlendedError = this->ComputeBlendedError->isChecked();
+  f.SharpFeatures = this->SharpFeatures->isChecked();
   return f;
 }
 

@@ -82,6 +82,7 @@ public:
   QDoubleSpinBox* BoundingBoxPadding = nullptr;
   QCheckBox* StopAtDataResolution = nullptr;
   QCheckBox* ComputeBlendedError = nullptr;
+  QCheckBox* SharpFeatures = nullptr;
 
   QDoubleSpinBox* CellsAcrossDiagonal = nullptr;
   QCheckBox* ProximityGate = nullptr;

@@ -210,6 +210,7 @@ FitSettings FitSettings::Defaults()
   s.BoundingBoxPadding = f->GetBoundingBoxPadding();
   s.StopAtDataResolution = f->GetStopAtDataResolution();
   s.ComputeBlendedError = f->GetComputeBlendedError();
+  s.SharpFeatures = f->GetSharpFeatures();
   return s;
 }
 
@@ -227,6 +228,7 @@ QJsonObject FitSettings::ToJson() const
   o["boundingBoxPadding"] = this->BoundingBoxPadding;
   o["stopAtDataResolution"] = this->StopAtDataResolution;
   o["computeBlendedError"] = this->ComputeBlendedError;
+  o["sharpFeatures"] = this->SharpFeatures;
   return o;
 }
 
@@ -244,6 +246,7 @@ FitSettings FitSettings::FromJson(const QJsonObject& o)
   s.BoundingBoxPadding = o["boundingBoxPadding"].toDouble(s.BoundingBoxPadding);
   s.StopAtDataResolution = o["stopAtDataResolution"].toBool(s.StopAtDataResolution);
   s.ComputeBlendedError = o["computeBlendedError"].toBool(s.ComputeBlendedError);
+  s.SharpFeatures = o["sharpFeatures"].toBool(s.SharpFeatures);
   return s;
 }
 
@@ -260,6 +263,7 @@ void FitSettings::Apply(vtkSLIMFitter* f) const
   f->SetBoundingBoxPadding(this->BoundingBoxPadding);
   f->SetStopAtDataResolution(this->StopAtDataResolution);
   f->SetComputeBlendedError(this->ComputeBlendedError);
+  f->SetSharpFeatures(this->SharpFeatures);
 }
 
 QJsonObject PolygonizeSettings::ToJson() const

@@ -69,6 +69,7 @@ struct SLIMQT_EXPORT FitSettings
   double BoundingBoxPadding = 0.05;
   bool StopAtDataResolution = true;
   bool ComputeBlendedError = true;
+  bool SharpFeatures = true; ///< edge and corner nodes (vtkSLIMFitter::SharpFeatures)
 
   QJsonObject ToJson() const;
   static FitSettings FromJson(const QJsonObject& json);

@@ -32,6 +32,7 @@
 #include "vtkTrivialProducer.h"
 #include "vtkVersion.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -264,7 +265,8 @@ private slots:
     QVERIFY(w->GetActiveView()->GetLastStats().DrawnNodes > 0);
   }
 
-  // Fit SLIM on Data/torus.xyz: progress reaches 100%, the tree is Data/torus.vtp's.
+  // Fit SLIM on Data/torus.xyz: progress reaches 100%; with sharp features off (on by
+  // default, as vtkSLIMFitter's) the tree is Data/torus.vtp's.
   void FitTorusReachesFullProgress()
   {
     MainWindow* w = this->NewWindow();
@@ -274,6 +276,11 @@ private slots:
     QVERIFY(fit);
     QVERIFY(!fit->HasOutput());
     QCOMPARE(w->GetSelectedItem(), fit);
+    QVERIFY(fit->Fit.SharpFeatures);
+    QVERIFY(w->GetProperties()->SharpFeatures->isChecked());
+    slimqt::FitSettings smooth = fit->Fit;
+    smooth.SharpFeatures = false; // Data/torus.vtp is the smooth fit (Data/README.md)
+    w->GetProperties()->Edit(smooth);
     QVERIFY(w->GetProperties()->ApplyButton->isEnabled());
     double highest = -1.0;
     int reports = 0;

@@ -141,6 +141,12 @@
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>Spacing of the face samples over the diagonal (0: 0.5 sqrt(Tolerance)).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="SharpFeatures" command="SetSharpFeatures"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Edge and corner nodes at creases and thin walls (adaptive degree only);
+          the authors' formats (.slim2t, .slim2) cannot hold them: write .vtp, or turn this off.</Documentation>
+      </IntVectorProperty>
     </SourceProxy>
   </ProxyGroup>
 
