@@ -7,8 +7,10 @@
 
 torus.xyz is vtkSLIMTorusSource's torus (major radius 1, minor 0.35, 2,000 points
 uniform in area, seed 1) as text; torus.vtp is that file read back by
-vtkSLIMPointCloudReader and fitted by vtkSLIMFitter with the defaults of `slim fit`, so
-`slim fit Data/torus.xyz -o torus.vtp` writes the same bytes. Byte-for-byte equality holds
+vtkSLIMPointCloudReader and fitted by vtkSLIMFitter with the defaults of `slim fit` but
+sharp features off (the torus is smooth: the default sharp fit gives it a few spurious edge
+nodes and a larger error, docs/sharp-features.md), so
+`slim fit Data/torus.xyz --no-sharp -o torus.vtp` writes the same bytes. Byte-for-byte equality holds
 with the libraries of Debian 12 (libstdc++'s random distributions, zlib's compression of
 the .vtp); another platform may need a regeneration.
 """
@@ -49,6 +51,7 @@ def write_tree(points_path, path):
     reader.SetFileName(points_path)
     fitter = vtkSLIMFitter()
     fitter.SetInputConnection(reader.GetOutputPort())
+    fitter.SetSharpFeatures(False)  # a smooth surface; `slim fit --no-sharp`
     fitter.Update()
     tree = fitter.GetOutput()
     if not vtkSLIMTree.IsValid(tree):

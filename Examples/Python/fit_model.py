@@ -7,10 +7,14 @@
 Without ``-i`` the input is a generated torus (major radius 1, minor 0.35) sampled with
 exact outward normals (vtkSLIMTorusSource); with ``-i`` any point file vtkSLIMPointCloudReader reads (.ply,
 .obj, .off, .stl, .xyz, ...). The tree is written by vtkSLIMWriter (.vtp, .slim2t or
-.slim2 by extension) and the fit's figures are printed.
+.slim2 by extension) and the fit's figures are printed. Sharp nodes (edge and corner
+functions, vtkSLIMFitter's SharpFeatures) are on by default, as in `slim fit`; the authors'
+formats cannot hold them, so ``-o X.slim2t`` fits without them (said in one line) and
+``--sharp`` with such an output is refused before fitting.
 """
 
 import argparse
+import os
 import sys
 import time
 
@@ -49,7 +53,20 @@ def main(argv=None):
                         help="tolerance relative to the bounding-box diagonal")
     parser.add_argument("--degree", choices=("adaptive", "linear", "quadratic"),
                         default="adaptive")
+    sharp = parser.add_mutually_exclusive_group()
+    sharp.add_argument("--sharp", dest="sharp", action="store_const", const=True,
+                       help="edge and corner nodes (the default; .vtp only)")
+    sharp.add_argument("--no-sharp", dest="sharp", action="store_const", const=False,
+                       help="smooth nodes only")
     args = parser.parse_args(argv)
+    authors_format = os.path.splitext(args.output)[1].lower() in (".slim2t", ".slim2")
+    if authors_format and args.sharp:
+        raise SystemExit("fit_model.py: %s cannot hold sharp nodes: write .vtp, or fit with "
+                         "--no-sharp; nothing fitted" % args.output)
+    if authors_format and args.sharp is None:
+        print("fit_model.py: %s cannot hold sharp nodes: fitting without them (as --no-sharp)"
+              % args.output, file=sys.stderr)
+        args.sharp = False
 
     cloud = read_points(args.input) if args.input else torus_points(args.points)
 
@@ -58,6 +75,8 @@ def main(argv=None):
     fitter.SetTolerance(args.tolerance)
     fitter.SetDegreePolicy({"adaptive": vtkSLIMFitter.ADAPTIVE, "linear": vtkSLIMFitter.LINEAR,
                             "quadratic": vtkSLIMFitter.QUADRATIC}[args.degree])
+    if args.sharp is not None:
+        fitter.SetSharpFeatures(args.sharp)
     start = time.perf_counter()
     fitter.Update()
     seconds = time.perf_counter() - start
@@ -78,8 +97,9 @@ def main(argv=None):
         print("faces:     %d points sampled, spacing %.3g x diagonal"
               % (fitter.GetNumberOfFaceSamples(), fitter.GetUsedFaceSampleSpacing() / diagonal))
     print("nodes:     %d" % fitter.GetNumberOfNodes())
-    print("leaves:    %d (%d linear)" % (fitter.GetNumberOfLeaves(),
-                                         fitter.GetNumberOfLinearLeaves()))
+    print("leaves:    %d (%d linear, %d sharp)" % (fitter.GetNumberOfLeaves(),
+                                                   fitter.GetNumberOfLinearLeaves(),
+                                                   fitter.GetNumberOfSharpLeaves()))
     print("depth:     %d" % fitter.GetDepth())
     print("RMS error: %.3g x diagonal" % (fitter.GetBlendedRMSError() / diagonal))
     print("max error: %.3g x diagonal" % (fitter.GetBlendedMaximumError() / diagonal))

@@ -193,7 +193,7 @@ if (EXISTS "${slim_bunny_pts}")
         --tolerance 2e-3 --threads ${threads})
     set_tests_properties(SLIM::Cli-FitBunnyThreads${threads} PROPERTIES LABELS "cli"
       FIXTURES_SETUP slim_fit_bunny${threads}
-      PASS_REGULAR_EXPRESSION "input: +[^\n]*bunny_pts.xyz \\(34835 points, normals: [^\n]*\\)\nnodes: +[0-9]+\nleaves: +[0-9]+ \\([0-9]+ linear\\)\ndepth: +[0-9]+\ntolerance: +0.002 [^\n]*\nRMS error: +[0-9.e-]+ x diagonal[^\n]*\nmax error: [^\n]*\nseconds: [^\n]*, ${threads} threads\\)\nwritten: ")
+      PASS_REGULAR_EXPRESSION "input: +[^\n]*bunny_pts.xyz \\(34835 points, normals: [^\n]*\\)\nnodes: +[0-9]+\nleaves: +[0-9]+ \\([0-9]+ linear, [0-9]+ sharp\\)\ndepth: +[0-9]+\ntolerance: +0.002 [^\n]*\nRMS error: +[0-9.e-]+ x diagonal[^\n]*\nmax error: [^\n]*\nseconds: [^\n]*, ${threads} threads\\)\nwritten: ")
   endforeach ()
   add_test(NAME SLIM::Cli-FitBunnyIdentical
     COMMAND "${CMAKE_COMMAND}" -E compare_files "${fit_out}/bunny-1.vtp" "${fit_out}/bunny-2.vtp")
@@ -232,13 +232,14 @@ if (EXISTS "${slim_block_off}")
     PASS_REGULAR_EXPRESSION "\\(2132 points, [^\n]*\\)\nnodes: " FAIL_REGULAR_EXPRESSION "faces:")
 endif ()
 
-# Data/: `slim fit Data/torus.xyz` writes Data/torus.vtp byte for byte, and the README's
-# first run renders that tree headless.
+# Data/: `slim fit Data/torus.xyz --no-sharp` writes Data/torus.vtp byte for byte (the
+# smooth torus is fitted without sharp nodes, Data/README.md), and the README's first run
+# renders that tree headless.
 set(data_out "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-data")
 file(MAKE_DIRECTORY "${data_out}")
 add_test(NAME SLIM::Cli-FitData
   COMMAND "$<TARGET_FILE:slim>" fit "${CMAKE_SOURCE_DIR}/Data/torus.xyz"
-    -o "${data_out}/torus.vtp" -q)
+    -o "${data_out}/torus.vtp" -q --no-sharp)
 add_test(NAME SLIM::Cli-FitDataIdentical
   COMMAND "${CMAKE_COMMAND}" -E compare_files "${CMAKE_SOURCE_DIR}/Data/torus.vtp"
     "${data_out}/torus.vtp")
@@ -582,6 +583,31 @@ if (EXISTS "${slim_fandisk}")
     FIXTURES_REQUIRED slim_fit_sharp ENVIRONMENT "SLIM_GL_BACKEND=egl;DISPLAY="
     PASS_REGULAR_EXPRESSION "wrote [^\n]*fandisk-sharp.png \\(32x32, vtkSLIMMapper, [0-9]+ nodes"
     FAIL_REGULAR_EXPRESSION "ERR|rror")
+endif ()
+# Sharp nodes are the default (vtkSLIMFitter::SharpFeatures); the authors' formats cannot
+# hold them: `fit -o X.slim2t` fits without them and says so in one line (the Data torus:
+# Data/torus.vtp's 780 nodes), and --sharp with such an output, or with a forced degree, is
+# refused before anything is read.
+_slim_bad_argument_test(FitSharpSlim2tRefused
+  "-o never.slim2t: .slim2t cannot hold sharp nodes [^\n]*write .vtp, or fit with --no-sharp; nothing fitted"
+  fit points.xyz -o never.slim2t --sharp)
+_slim_bad_argument_test(FitSharpSlim2Refused "-o never.slim2: .slim2 cannot hold sharp nodes [^\n]*"
+  fit points.xyz -o never.slim2 --sharp)
+_slim_bad_argument_test(FitSharpLinearRefused "--sharp needs --degree adaptive [^\n]*"
+  fit points.xyz -o never.vtp --sharp --degree linear)
+_slim_bad_argument_test(FitSharpAndNoSharp "--sharp: and --no-sharp both given[^\n]*"
+  fit points.xyz -o never.vtp --sharp --no-sharp)
+add_test(NAME SLIM::Cli-FitSlim2tWithoutSharp
+  COMMAND "$<TARGET_FILE:slim>" fit "${CMAKE_SOURCE_DIR}/Data/torus.xyz"
+    -o "${data_out}/torus-fit.slim2t" -q)
+set_tests_properties(SLIM::Cli-FitSlim2tWithoutSharp PROPERTIES LABELS "cli"
+  PASS_REGULAR_EXPRESSION "slim: .slim2t cannot hold sharp nodes: fitting without them [^\n]*\n.*nodes: +780\nleaves: +560 \\(0 linear\\)\n.*written: [^\n]*torus-fit.slim2t")
+if (EXISTS "${slim_fandisk}")
+  # Without --sharp, fandisk's fit has sharp leaves: the default.
+  add_test(NAME SLIM::Cli-FitDefaultSharp
+    COMMAND "$<TARGET_FILE:slim>" fit -q "${slim_fandisk}" -o "${fit_out}/fandisk-default.vtp")
+  set_tests_properties(SLIM::Cli-FitDefaultSharp PROPERTIES LABELS "cli"
+    PASS_REGULAR_EXPRESSION "leaves: +[0-9]+ \\([0-9]+ linear, [1-9][0-9]* sharp\\)\n")
 endif ()
 # `slim polygonize`.
 include("${CMAKE_CURRENT_SOURCE_DIR}/SlimPolygonizeTests.cmake")

@@ -49,6 +49,22 @@ def main():
         assert int(figures["nodes"]) == tree.GetNumberOfPoints(), figures
         assert float(figures["RMS error"]) <= 1e-3, figures
 
+        # The authors' formats cannot hold sharp nodes (on by default): -o .slim2t fits
+        # without them and says so; --sharp with it is refused before anything is fitted.
+        out = os.path.join(tmp, "torus.slim2t")
+        result = subprocess.run([sys.executable, EXAMPLE, "-o", out, "--points", "3000"],
+                                capture_output=True, text=True, timeout=120)
+        assert result.returncode == 0, result.stdout + result.stderr
+        assert "cannot hold sharp nodes: fitting without them" in result.stderr, result.stderr
+        assert re.search(r"^leaves: +[0-9]+ \([0-9]+ linear, 0 sharp\)$", result.stdout,
+                         re.M), result.stdout
+        assert os.path.exists(out), "no .slim2t written"
+        refused = os.path.join(tmp, "refused.slim2t")
+        result = subprocess.run([sys.executable, EXAMPLE, "-o", refused, "--sharp"],
+                                capture_output=True, text=True, timeout=120)
+        assert result.returncode != 0 and "cannot hold sharp nodes" in result.stderr, result
+        assert "nodes:" not in result.stdout and not os.path.exists(refused), result.stdout
+
         shared = slimtesting.shared_dir()
         bunny = shared and os.path.join(shared, "data", "models", "bunny_pts.xyz")
         if bunny and os.path.exists(bunny):
