@@ -111,6 +111,10 @@ const float Zero[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
 // Measured on pai and fitted scans (docs/accuracy.md).
 constexpr int FunctionBlendPeels = 2;
 constexpr float FunctionBlendPeelStep = 0.5f;
+// The blend of hits' gate (HitsBlendGate): its peels, and the step behind a rejected hit,
+// x the reach of the node hit (ProximityFactor times its support radius).
+constexpr int HitsBlendPeels = 2;
+constexpr float HitsBlendPeelStep = 0.5f;
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -228,6 +232,7 @@ struct vtkSLIMMapper::vtkInternals
   void ReadSurface(vtkOpenGLRenderWindow* win,
     double proximity,
     bool refinedHits,
+    double hitsGate,
     vtkImageData* buffers) const
   {
     const int w = this->Targets.GetWidth();
@@ -254,14 +259,18 @@ struct vtkSLIMMapper::vtkInternals
       oc == 4 ? curvature.data() : nullptr,
       proximity,
       buffers,
-      oc == 4 && refinedHits);
+      oc == 4 && refinedHits,
+      oc == 4 ? 0.0 : hitsGate);
   }
 
   /** DepthDisplayRange from the frame's surface (the clipping range where nothing is hit). */
-  void UpdateDepthDisplayRange(vtkOpenGLRenderWindow* win, double proximity, bool refinedHits)
+  void UpdateDepthDisplayRange(vtkOpenGLRenderWindow* win,
+    double proximity,
+    bool refinedHits,
+    double hitsGate)
   {
     vtkNew<vtkImageData> surface;
-    this->ReadSurface(win, proximity, refinedHits, surface);
+    this->ReadSurface(win, proximity, refinedHits, hitsGate, surface);
     vtkNew<vtkMatrix4x4> worldToView;
     vtkMatrix4x4::Invert(this->Frame.VCWC, worldToView);
     vtkDataArray* position = surface->GetPointData()->GetArray("Position");
@@ -570,6 +579,12 @@ bool vtkSLIMMapper::UsesSharpProgram(const vtkOpenGLHelper* bo)
 }
 
 //------------------------------------------------------------------------------
+double vtkSLIMMapper::HitsGate()
+{
+  return this->UsesFunctionBlend() || this->BillboardGeometry() != 0 ? 0.0 : this->HitsBlendGate;
+}
+
+//------------------------------------------------------------------------------
 int vtkSLIMMapper::BillboardGeometry() const
 {
   return this->DisplayMode == SUPPORT_SPHERES ? 1 : (this->DisplayMode == BILLBOARDS ? 2 : 0);
@@ -743,6 +758,7 @@ void vtkSLIMMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO,
     program->SetUniform4f("slimResolveRect", in.ResolveRect);
     program->SetUniformf("slimReachFactor", static_cast<float>(this->ProximityFactor));
     program->SetUniformi("slimRefinedHits", this->RefinedHits() ? 1 : 0);
+    program->SetUniformf("slimHitsGate", static_cast<float>(this->HitsGate()));
     const double* scalarRange = in.ColorTable.GetRange();
     const float colorRange[2] = { static_cast<float>(scalarRange[0]),
       static_cast<float>(scalarRange[1]) };
@@ -871,8 +887,9 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
     // The function blend's peel and refinement write REFINED_HIT (PrepareRefinement binds
     // its framebuffer when it creates it: the bindings are restored).
     const bool functions = this->UsesFunctionBlend();
-    bool peel = functions && FunctionBlendPeels > 0;
-    if (functions)
+    const bool gated = this->HitsGate() > 0.0; // the blend of hits' gate and its peel
+    bool peel = (functions && FunctionBlendPeels > 0) || (gated && HitsBlendPeels > 0);
+    if (functions || gated)
     {
       ostate->PushFramebufferBindings();
       ready = in.Targets.PrepareRefinement(renWin);
@@ -916,7 +933,8 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
   if (this->DisplayMode == DEPTH)
   {
     // An inspection mode: the targets are read back to find the surface's depth range.
-    in.UpdateDepthDisplayRange(renWin, this->ProximityFactor, this->RefinedHits());
+    in.UpdateDepthDisplayRange(
+      renWin, this->ProximityFactor, this->RefinedHits(), this->HitsGate());
   }
   in.Timers.BeginPass(RESOLVE_PASS);
   this->RenderResolvePass(ren, act);
@@ -1120,6 +1138,15 @@ bool vtkSLIMMapper::RenderRefineQuad(vtkRenderer* ren,
   vtkTextureObject* gradient = in.Targets.Get(vtkSLIMRenderTargets::ACCUM_GRADIENT);
   vtkTextureObject* offset = in.Targets.Get(vtkSLIMRenderTargets::ACCUM_OFFSET);
   vtkTextureObject* curvature = in.Targets.Get(vtkSLIMRenderTargets::ACCUM_CURVATURE);
+  // The blend of hits' gate: its peel steps by the reach of the node hit (its radius from
+  // the radius texture); the blend of hits has no curvature target. Every sampler is
+  // bound (one left on a unit that holds a texture of another type makes the draw invalid).
+  const double hitsGate = this->HitsGate();
+  vtkTextureObject* radii = in.Nodes.GetRadiusTexture(renWin);
+  if (!radii)
+  {
+    return false;
+  }
   to->Bind();
   to->ActivateDrawBuffers(drawBuffers);
   ostate->vtkglDisable(GL_BLEND);
@@ -1136,21 +1163,28 @@ bool vtkSLIMMapper::RenderRefineQuad(vtkRenderer* ren,
   }
   // The mask reads only `from` (and may draw into the accumulators: not bound then).
   const bool sums = peel != 2;
+  const bool withCurvature = sums && curvature;
   from->Activate();
+  radii->Activate();
   if (sums)
   {
     gradient->Activate();
     offset->Activate();
+  }
+  if (withCurvature)
+  {
     curvature->Activate();
   }
   const int fromUnit = from->GetTextureUnit();
   refine->SetUniformi("slimNearestHit", fromUnit);
   refine->SetUniformi("slimAccumGradient", sums ? gradient->GetTextureUnit() : fromUnit);
   refine->SetUniformi("slimAccumOffset", sums ? offset->GetTextureUnit() : fromUnit);
-  refine->SetUniformi("slimAccumCurvature", sums ? curvature->GetTextureUnit() : fromUnit);
+  refine->SetUniformi("slimAccumCurvature", withCurvature ? curvature->GetTextureUnit() : fromUnit);
+  refine->SetUniformi("slimRadii", radii->GetTextureUnit());
+  refine->SetUniformf("slimHitsGate", static_cast<float>(hitsGate));
   refine->SetUniformf("slimReachFactor", static_cast<float>(this->ProximityFactor));
   refine->SetUniformi("slimPeel", peel);
-  refine->SetUniformf("slimPeelStep", FunctionBlendPeelStep);
+  refine->SetUniformf("slimPeelStep", hitsGate > 0.0 ? HitsBlendPeelStep : FunctionBlendPeelStep);
   refine->SetUniformf("slimMaskValue", maskValue);
   refine->SetUniformi("slimKeepRejected", keepRejected ? 1 : 0);
   SetMatrix(refine, "slimRayDirection", in.Frame.RayDirection);
@@ -1168,12 +1202,16 @@ bool vtkSLIMMapper::RenderRefineQuad(vtkRenderer* ren,
   ostate->vtkglScissor(x0, y0, std::max(x1 - x0, 0), std::max(y1 - y0, 0));
   in.RefineQuad->Render();
   ostate->vtkglDisable(GL_SCISSOR_TEST);
-  if (sums)
+  if (withCurvature)
   {
     curvature->Deactivate();
+  }
+  if (sums)
+  {
     offset->Deactivate();
     gradient->Deactivate();
   }
+  radii->Deactivate();
   from->Deactivate();
   to->DeactivateDrawBuffers();
   return true;
@@ -1204,7 +1242,8 @@ bool vtkSLIMMapper::RenderPeelPass(vtkRenderer* ren, vtkActor* act)
   vtkOpenGLFramebufferObject* accumFBO = in.Targets.Get(vtkSLIMRenderTargets::ACCUM_FBO);
   const unsigned int accumTargets = in.Targets.GetNumberOfAccumulationTargets();
   const float zeroDepth = 0.0f;
-  for (int peel = 0; peel < FunctionBlendPeels; ++peel)
+  const int peels = this->HitsGate() > 0.0 ? HitsBlendPeels : FunctionBlendPeels;
+  for (int peel = 0; peel < peels; ++peel)
   {
     // The starts, then the mask: nearest t "none" (3e38) and depth 1 where peeled.
     ostate->PushFramebufferBindings();
@@ -1515,7 +1554,8 @@ bool vtkSLIMMapper::GetSurfaceBuffers(vtkImageData* buffers)
       in.Frame, w, h, nullptr, nullptr, nullptr, 1, nullptr, this->ProximityFactor, buffers);
     return true;
   }
-  in.ReadSurface(in.LastWindow, this->ProximityFactor, this->RefinedHits(), buffers);
+  in.ReadSurface(
+    in.LastWindow, this->ProximityFactor, this->RefinedHits(), this->HitsGate(), buffers);
   return true;
 }
 
@@ -1553,6 +1593,7 @@ void vtkSLIMMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DisplayMode: " << modes[this->DisplayMode] << "\n";
   os << indent << "BlendRadiusFactor: " << this->BlendRadiusFactor << "\n";
   os << indent << "ProximityFactor: " << this->ProximityFactor << "\n";
+  os << indent << "HitsBlendGate: " << this->HitsBlendGate << "\n";
   os << indent << "WeightExponent: " << this->WeightExponent << "\n";
   os << indent << "FunctionBlendRefinement: " << (this->FunctionBlendRefinement ? "On" : "Off")
      << "\n";

@@ -129,6 +129,22 @@ public:
   ///@}
 
   ///@{
+  /**
+   * The blend of hits' gate (issue 14): a pixel whose pass-1 hit P gathers a sum of weights
+   * below this from the nodes that have their own root near P (the blend's sum w) is
+   * taken for a node's quadric where the blended surface is not (beyond a crease or a rim,
+   * near the edge of its support, where no neighbour agrees), and pass 1 and the blend run
+   * again behind it (the function blend's peel, RenderPeelPass); a pixel still below it
+   * after the peels has no surface. 0 turns the gate off (the paper's blend, every pass-1
+   * hit kept). Weights are the B-spline of vtkSLIMBlendMath (0.75 at a node's centre,
+   * 0.125 at its support radius). Ignored by the function blend, which has its own gate.
+   * Default: see docs/accuracy.md ("A gate for the blend of hits").
+   */
+  vtkSetClampMacro(HitsBlendGate, double, 0.0, 10.0);
+  vtkGetMacro(HitsBlendGate, double);
+  ///@}
+
+  ///@{
   /** Blend with w (1, default) or w^2 (2, what the authors' GPU blend state did). */
   vtkSetClampMacro(WeightExponent, int, 1, 2);
   vtkGetMacro(WeightExponent, int);
@@ -359,6 +375,9 @@ protected:
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   /** Whether pass 2 uses the function blend (BLEND_FUNCTIONS, oriented tree, surface modes). */
   bool UsesFunctionBlend();
+  /** The gate of the blend of hits that applies to this frame (HitsBlendGate, or 0 for the
+   * function blend and the support-sphere and billboard modes). */
+  double HitsGate();
   /** The compiled-in variant of the billboard program of `bo` (geometry, blend, colours,
    * sharp). */
   int ShaderKey(const vtkOpenGLHelper* bo);
@@ -419,6 +438,7 @@ protected:
   int DisplayMode = SHADED;
   double BlendRadiusFactor = 1.5;
   double ProximityFactor = 1.0;
+  double HitsBlendGate = 0.0;
   int WeightExponent = 1;
   int BlendMode = BLEND_HITS;
   bool FunctionBlendRefinement = false;

@@ -230,6 +230,8 @@ void vtkSLIMNodeBuffers::Reset()
   this->NumberOfNodes = 0;
   this->LevelTexture = nullptr;
   this->LevelBuffer = nullptr;
+  this->RadiusTexture = nullptr;
+  this->RadiusBuffer = nullptr;
   for (int k = 0; k < 2; ++k)
   {
     this->SharpTextures[k] = nullptr;
@@ -245,6 +247,11 @@ void vtkSLIMNodeBuffers::ReleaseGraphicsResources(vtkWindow* win)
     this->LevelTexture->ReleaseGraphicsResources(win);
     this->LevelBuffer->ReleaseGraphicsResources();
   }
+  if (this->RadiusTexture)
+  {
+    this->RadiusTexture->ReleaseGraphicsResources(win);
+    this->RadiusBuffer->ReleaseGraphicsResources();
+  }
   for (int k = 0; k < 2; ++k)
   {
     if (this->SharpTextures[k])
@@ -257,6 +264,8 @@ void vtkSLIMNodeBuffers::ReleaseGraphicsResources(vtkWindow* win)
   }
   this->LevelTexture = nullptr;
   this->LevelBuffer = nullptr;
+  this->RadiusTexture = nullptr;
+  this->RadiusBuffer = nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -308,22 +317,41 @@ size_t vtkSLIMNodeBuffers::SmoothNodesFirst(std::vector<unsigned int>& ids) cons
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// A buffer texture of one float per node, from `values` (created once).
+vtkTextureObject* NodeFloatTexture(vtkOpenGLRenderWindow* win,
+  vtkFloatArray* values,
+  vtkSmartPointer<vtkOpenGLBufferObject>& buffer,
+  vtkSmartPointer<vtkTextureObject>& texture)
+{
+  if (!texture && values)
+  {
+    buffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    buffer->SetType(vtkOpenGLBufferObject::TextureBuffer);
+    buffer->Upload(values->GetPointer(0),
+      static_cast<size_t>(values->GetNumberOfTuples()),
+      vtkOpenGLBufferObject::TextureBuffer);
+    texture = vtkSmartPointer<vtkTextureObject>::New();
+    texture->SetContext(win);
+    texture->CreateTextureBuffer(
+      static_cast<unsigned int>(values->GetNumberOfTuples()), 1, VTK_FLOAT, buffer);
+  }
+  return texture;
+}
+} // namespace
+
 vtkTextureObject* vtkSLIMNodeBuffers::GetLevelTexture(vtkOpenGLRenderWindow* win)
 {
-  if (!this->LevelTexture && this->Nodes)
-  {
-    vtkFloatArray* levels = this->Nodes->Levels;
-    this->LevelBuffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
-    this->LevelBuffer->SetType(vtkOpenGLBufferObject::TextureBuffer);
-    this->LevelBuffer->Upload(levels->GetPointer(0),
-      static_cast<size_t>(levels->GetNumberOfTuples()),
-      vtkOpenGLBufferObject::TextureBuffer);
-    this->LevelTexture = vtkSmartPointer<vtkTextureObject>::New();
-    this->LevelTexture->SetContext(win);
-    this->LevelTexture->CreateTextureBuffer(
-      static_cast<unsigned int>(levels->GetNumberOfTuples()), 1, VTK_FLOAT, this->LevelBuffer);
-  }
-  return this->LevelTexture;
+  return NodeFloatTexture(
+    win, this->Nodes ? this->Nodes->Levels.Get() : nullptr, this->LevelBuffer, this->LevelTexture);
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkSLIMNodeBuffers::GetRadiusTexture(vtkOpenGLRenderWindow* win)
+{
+  return NodeFloatTexture(
+    win, this->Nodes ? this->Nodes->Radii.Get() : nullptr, this->RadiusBuffer, this->RadiusTexture);
 }
 
 //------------------------------------------------------------------------------

@@ -58,11 +58,14 @@ public:
 
   /** Forget the built tree (the next frame builds again). */
   void Reset();
-  /** Free the level texture. */
+  /** Free the level and radius textures. */
   void ReleaseGraphicsResources(vtkWindow* win);
 
   /** The level texture (a buffer texture of one float per node), created on first use. */
   vtkTextureObject* GetLevelTexture(vtkOpenGLRenderWindow* win);
+  /** The radius texture (a buffer texture of each node's support radius R, in the
+   * uploaded coordinates), created on first use: the blend of hits' peel (vtkSLIMRefineFS). */
+  vtkTextureObject* GetRadiusTexture(vtkOpenGLRenderWindow* win);
 
   /** Whether the built tree has sharp nodes (the billboard shaders need SLIM_SHARP). */
   bool HasSharpNodes() const;
@@ -104,6 +107,8 @@ private:
   vtkSmartPointer<vtkFloatArray> NodeScalars;
   vtkSmartPointer<vtkOpenGLBufferObject> LevelBuffer;
   vtkSmartPointer<vtkTextureObject> LevelTexture;
+  vtkSmartPointer<vtkOpenGLBufferObject> RadiusBuffer;
+  vtkSmartPointer<vtkTextureObject> RadiusTexture;
   vtkSmartPointer<vtkOpenGLBufferObject> SharpBuffers[2];
   vtkSmartPointer<vtkTextureObject> SharpTextures[2];
   vtkIdType NumberOfNodes = 0;

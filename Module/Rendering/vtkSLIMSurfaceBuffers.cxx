@@ -39,7 +39,8 @@ void vtkSLIMSurfaceBuffers::Reconstruct(const vtkSLIMFrameGeometry& frame,
   const float* curvature,
   double proximity,
   vtkImageData* buffers,
-  bool refinedHits)
+  bool refinedHits,
+  double hitsGate)
 {
   const size_t n = static_cast<size_t>(w) * h;
   buffers->Initialize();
@@ -47,6 +48,11 @@ void vtkSLIMSurfaceBuffers::Reconstruct(const vtkSLIMFrameGeometry& frame,
   auto depth = MakeFloatArray("Depth", 1, static_cast<vtkIdType>(n));
   auto pos = MakeFloatArray("Position", 3, static_cast<vtkIdType>(n));
   auto normal = MakeFloatArray("Normal", 3, static_cast<vtkIdType>(n));
+  // The pass-1 hit under the blended point, for diagnostics: its node (-1: none), the
+  // blend's weight sum there and the hit's world position.
+  auto node = MakeFloatArray("HitNode", 1, static_cast<vtkIdType>(n));
+  auto weight = MakeFloatArray("WeightSum", 1, static_cast<vtkIdType>(n));
+  auto hitPos = MakeFloatArray("HitPosition", 3, static_cast<vtkIdType>(n));
   vtkNew<vtkUnsignedCharArray> mask;
   mask->SetName("Mask");
   mask->SetNumberOfTuples(static_cast<vtkIdType>(n));
@@ -84,10 +90,25 @@ void vtkSLIMSurfaceBuffers::Reconstruct(const vtkSLIMFrameGeometry& frame,
     }
     else if (covered)
     {
+      // The blend of hits, and its gate (the resolve's slimHitsGate).
       shift = offset[oc * i] / gp[3];
+      covered = gp[3] >= static_cast<float>(hitsGate);
     }
     const vtkIdType id = static_cast<vtkIdType>(i);
     mask->SetValue(id, covered ? 1 : 0);
+    node->SetValue(id, hp[1] - 1.0f);
+    weight->SetValue(id, gp[3]);
+    {
+      double pc[4] = { 0.0, 0.0, 0.0, 1.0 };
+      for (int k = 0; k < 3; ++k)
+      {
+        pc[k] = origin[k] + static_cast<double>(hp[0]) * direction[k];
+      }
+      double pv[4], pw[4];
+      frame.MCVC->MultiplyPoint(pc, pv);
+      frame.VCWC->MultiplyPoint(pv, pw);
+      hitPos->SetTuple3(id, pw[0] / pw[3], pw[1] / pw[3], pw[2] / pw[3]);
+    }
     if (!covered)
     {
       depth->SetValue(id, nan);
@@ -141,4 +162,7 @@ void vtkSLIMSurfaceBuffers::Reconstruct(const vtkSLIMFrameGeometry& frame,
   buffers->GetPointData()->AddArray(pos);
   buffers->GetPointData()->AddArray(normal);
   buffers->GetPointData()->AddArray(mask);
+  buffers->GetPointData()->AddArray(node);
+  buffers->GetPointData()->AddArray(weight);
+  buffers->GetPointData()->AddArray(hitPos);
 }

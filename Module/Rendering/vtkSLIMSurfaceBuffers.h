@@ -9,7 +9,10 @@
  * its normal, as point arrays of an image of the viewport's size: `Depth` (float; distance
  * along the ray from the eye, or from the near-plane point under parallel projection; NaN
  * where no hit), `Position` (3 floats, world), `Normal` (3 floats, world, toward the
- * viewer), `Mask` (unsigned char, 1 where hit), the layout of vtkSLIMRayCaster's output.
+ * viewer), `Mask` (unsigned char, 1 where hit), the layout of vtkSLIMRayCaster's output;
+ * and, for diagnostics, the pass-1 hit under each pixel: `HitNode` (float, its node id, -1
+ * where none), `WeightSum` (float, the blend's sum of weights there) and `HitPosition` (3
+ * floats, world; the ray's start where none).
  *
  * @sa vtkSLIMMapper vtkSLIMFrameGeometry vtkSLIMRenderTargets
  */
@@ -31,7 +34,8 @@ public:
    * polynomial's a, b, c), `curvature` (4, function blend only, else nullptr: sum w M D,
    * sum w R); `proximity` the mapper's ProximityFactor. Null `hit` means no hit anywhere.
    * `refinedHits`: the hits are refined ones (roots of a blend already), kept where no root
-   * lies within reach (the resolve's slimRefinedHits).
+   * lies within reach (the resolve's slimRefinedHits). `hitsGate`: the blend of hits' gate
+   * (vtkSLIMMapper::HitsBlendGate): no surface where sum w is below it.
    */
   static void Reconstruct(const vtkSLIMFrameGeometry& frame,
     int w,
@@ -43,7 +47,8 @@ public:
     const float* curvature,
     double proximity,
     vtkImageData* buffers,
-    bool refinedHits = false);
+    bool refinedHits = false,
+    double hitsGate = 0.0);
 };
 
 #endif

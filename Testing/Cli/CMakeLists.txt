@@ -314,6 +314,15 @@ add_test(NAME SLIM::Cli-RenderRefineWithoutRefined
 set_tests_properties(SLIM::Cli-RenderRefineWithoutRefined PROPERTIES
   LABELS "cli" FIXTURES_REQUIRED slim_render_torus
   PASS_REGULAR_EXPRESSION "--refine-iterations applies to --blend refined")
+# The blend of hits' gate (issue 14; docs/accuracy.md) and its misuse.
+_slim_egl_render_test(RenderHitsGate torus-gate.png "wrote [^\n]*100x100, vtkSLIMMapper"
+  --size 100x100 --hits-gate 0.5)
+add_test(NAME SLIM::Cli-RenderHitsGateWithFunctions
+  COMMAND "$<TARGET_FILE:slim>" render "${render_out}/torus.vtp" -o "${render_out}/x.png"
+    --blend functions --hits-gate 0.5)
+set_tests_properties(SLIM::Cli-RenderHitsGateWithFunctions PROPERTIES
+  LABELS "cli" FIXTURES_REQUIRED slim_render_torus
+  PASS_REGULAR_EXPRESSION "--hits-gate applies to --blend hits")
 _slim_egl_render_test(RenderColorBy torus-level.png "wrote [^\n]*100x100, vtkSLIMMapper"
   --size 100x100 --color-by Level)
 add_test(NAME SLIM::Cli-RenderColorByMissing

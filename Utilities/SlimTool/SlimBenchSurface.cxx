@@ -35,12 +35,14 @@ struct Blend
 {
   const char* Name;
   int Mode;
-  int Iterations; // 0: not refined
+  int Iterations;  // 0: not refined
+  double HitsGate; // vtkSLIMMapper::HitsBlendGate
 };
-const Blend Blends[] = { { "hits", vtkSLIMMapper::BLEND_HITS, 0 },
-  { "functions", vtkSLIMMapper::BLEND_FUNCTIONS, 0 },
-  { "refined", vtkSLIMMapper::BLEND_FUNCTIONS, 1 },
-  { "refined x4", vtkSLIMMapper::BLEND_FUNCTIONS, 4 } };
+const Blend Blends[] = { { "hits", vtkSLIMMapper::BLEND_HITS, 0, 0.0 },
+  { "hits gated 0.5", vtkSLIMMapper::BLEND_HITS, 0, 0.5 },
+  { "functions", vtkSLIMMapper::BLEND_FUNCTIONS, 0, 0.0 },
+  { "refined", vtkSLIMMapper::BLEND_FUNCTIONS, 1, 0.0 },
+  { "refined x4", vtkSLIMMapper::BLEND_FUNCTIONS, 4, 0.0 } };
 
 /// Background pixels (mask 0) not 4-connected to the image border.
 long long EnclosedBackground(const std::vector<unsigned char>& mask, int w, int h)
@@ -145,6 +147,7 @@ int RunSurface(const BenchOptions& opt, const int size[2])
         mapper->SetBlendMode(blend.Mode);
         mapper->SetFunctionBlendRefinement(blend.Iterations > 0);
         mapper->SetFunctionBlendRefinementIterations(std::max(blend.Iterations, 1));
+        mapper->SetHitsBlendGate(blend.HitsGate);
         const FrameTimes times = TimeFrames(scene.Window, opt.Frames, opt.Warmup, opt.MaxSeconds);
         vtkNew<vtkImageData> buffers;
         if (!mapper->GetSurfaceBuffers(buffers))

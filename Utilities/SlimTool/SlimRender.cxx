@@ -74,6 +74,7 @@ struct RenderOptions
   double Proximity = 1.0;
   std::string Blend = "hits";
   int RefineIterations = 1;
+  double HitsGate = 0.0;
   std::string ColorBy;
   std::string ColorComponent = "magnitude";
   std::vector<double> ColorRange;
@@ -344,6 +345,10 @@ int Run(const RenderOptions& opt)
   {
     return slim::Fail("--refine-iterations applies to --blend refined");
   }
+  if (opt.HitsGate != 0.0 && opt.Blend != "hits")
+  {
+    return slim::Fail("--hits-gate applies to --blend hits");
+  }
   if (opt.Reference && mode->second != vtkSLIMMapper::SHADED)
   {
     return slim::Fail("--reference renders the shaded mode only");
@@ -386,6 +391,7 @@ int Run(const RenderOptions& opt)
     opt.Blend == "hits" ? vtkSLIMMapper::BLEND_HITS : vtkSLIMMapper::BLEND_FUNCTIONS);
   mapper->SetFunctionBlendRefinement(opt.Blend == "refined");
   mapper->SetFunctionBlendRefinementIterations(opt.RefineIterations);
+  mapper->SetHitsBlendGate(opt.HitsGate);
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(opt.Color[0], opt.Color[1], opt.Color[2]);
@@ -653,6 +659,14 @@ slim::Command slim::AddRenderCommand(CLI::App& app)
       "--blend refined: how many times the hits move to the zero and the nodes are blended "
       "again (each one more blend pass; more converge closer at creases)")
     ->check(slim::IntegerRange(1, 8))
+    ->capture_default_str();
+  cmd
+    ->add_option("--hits-gate",
+      opt->HitsGate,
+      "--blend hits: redraw behind, or drop, pass-1 hits whose blend weight sum is below this "
+      "(0: off; 0.5 removes most fringes on CAD parts at about the function blend's cost; "
+      "docs/accuracy.md)")
+    ->check(slim::Range(0.0, 10.0))
     ->capture_default_str();
   cmd
     ->add_option("--cut",

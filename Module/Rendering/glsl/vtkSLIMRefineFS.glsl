@@ -14,6 +14,10 @@
 // others (the accumulators), and depth 1, so that pass 1 and the blend start afresh there;
 // the other pixels are discarded: they keep their sums and the depth (0, cleared by the
 // mapper), which the early depth test of every later fragment there fails.
+// slimHitsGate > 0 (the blend of hits' gate, vtkSLIMMapper::HitsBlendGate; peel only): the
+// sums are the blend of hits', and a hit is rejected where their sum of weights is below
+// the gate; the step behind it is slimPeelStep times the reach of the node hit
+// (slimReachFactor times its radius, from slimRadii).
 in vec2 texCoord;
 uniform sampler2D slimNearestHit;
 uniform sampler2D slimAccumGradient;
@@ -25,6 +29,8 @@ uniform int slimPeel; // 0 refine, 1 peel start, 2 peel mask
 uniform float slimPeelStep; // peel: how far behind the rejected hit, x its reach
 uniform float slimMaskValue; // peel mask: the first target's first component
 uniform int slimKeepRejected; // 1 after the first iteration: the hits are roots already
+uniform float slimHitsGate; // > 0: the blend of hits, gated (see above)
+uniform samplerBuffer slimRadii; // per node its support radius, indexed by node id
 //SLIM::BlendMath::Dec
 //VTK::Output::Dec
 void main()
@@ -52,6 +58,13 @@ void main()
   bool covered = hit.y > 0.0 && sums.w > 0.0 && root;
   float reach = slimReachFactor * weightedRadius / max(sums.w, 1e-30) * inversesqrt(dot(D, D));
   bool rejected = hit.y > 0.0 && !covered;
+  if (slimHitsGate > 0.0)
+  {
+    // Uniform: one side runs.
+    rejected = hit.y > 0.0 && sums.w < slimHitsGate;
+    float radius = texelFetch(slimRadii, int(max(hit.y - 1.0, 0.0))).r;
+    reach = slimReachFactor * radius * inversesqrt(dot(D, D));
+  }
   vec4 peel = rejected ? vec4(hit.x + max(slimPeelStep * reach, 1e-6 * abs(hit.x)), 1.0, 0.0, 0.0)
                        : vec4(0.0);
   // A hit that an earlier iteration moved to a root stays where it is when no root lies

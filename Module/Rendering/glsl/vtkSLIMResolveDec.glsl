@@ -7,6 +7,7 @@ uniform sampler2D slimAccumCurvature; // function blend: sum w M D
 // SLIM_SCALAR_COLORS: 1 when the surface is coloured by the blended node values.
 uniform float slimReachFactor;       // function blend: how far (x R) the blend may move P
 uniform int slimRefinedHits;         // 1: the hits are refined (roots of a blend already)
+uniform float slimHitsGate;          // blend of hits: no surface where sum w is below it (0: off)
 //SLIM::BlendMath::Dec
 #if SLIM_SCALAR_COLORS
 uniform sampler2D slimColorTable;    // the lookup table, 256 samples over slimScalarRange

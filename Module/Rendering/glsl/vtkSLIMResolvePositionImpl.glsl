@@ -17,8 +17,10 @@
   slimShift = slimRoot ? slimShift : 0.0;
   slimCovered = slimCovered && (slimRoot || slimRefinedHits != 0);
 #else
-  // The blend of hits: sum w s / sum w.
+  // The blend of hits: sum w s / sum w; its gate (vtkSLIMMapper::HitsBlendGate): a hit whose
+  // sum of weights stayed below it after the peels has no surface.
   float slimShift = slimOffsets.x / slimSums.w;
+  slimCovered = slimCovered && slimSums.w >= slimHitsGate;
 #endif
   float slimT = slimHit.x + (slimCovered ? slimShift : 0.0);
 #if SLIM_SCALAR_COLORS

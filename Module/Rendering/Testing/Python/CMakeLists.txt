@@ -10,3 +10,6 @@ slim_add_python_test(SLIM::RenderingPython TestSLIMMapperSurfaceQuality
 slim_add_python_test(SLIM::RenderingPython TestSLIMMapperSharp
   SCRIPT TestSLIMMapperSharp.py
   RENDERING)
+slim_add_python_test(SLIM::RenderingPython TestSLIMMapperHitsGate
+  SCRIPT TestSLIMMapperHitsGate.py
+  RENDERING)
