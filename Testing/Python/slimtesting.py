@@ -84,3 +84,39 @@ def reference_image(tree, size, renderer, camera):
     caster.SetCamera(camera)
     caster.Update()
     return caster.GetOutput()
+
+
+def enclosed_background(mask):
+    """Background pixels (mask 0) not 4-connected to the image border."""
+    from collections import deque
+    import numpy as np
+    h, w = mask.shape
+    reached = np.zeros(mask.shape, dtype=bool)
+    queue = deque()
+    for y in range(h):
+        for x in range(w):
+            if (y in (0, h - 1) or x in (0, w - 1)) and not mask[y, x]:
+                reached[y, x] = True
+                queue.append((y, x))
+    while queue:
+        y, x = queue.popleft()
+        for yy, xx in ((y + 1, x), (y - 1, x), (y, x + 1), (y, x - 1)):
+            if 0 <= yy < h and 0 <= xx < w and not mask[yy, xx] and not reached[yy, xx]:
+                reached[yy, xx] = True
+                queue.append((yy, xx))
+    return int((~mask & ~reached).sum())
+
+
+def mesh_distances(points, mesh):
+    """Unsigned distance of each point (an n x 3 array) to the mesh surface
+    (vtkImplicitPolyDataDistance, whose closest-cell search is a vtkStaticCellLocator)."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+    from vtkmodules.vtkFiltersCore import vtkImplicitPolyDataDistance
+    distance = vtkImplicitPolyDataDistance()
+    distance.SetInput(mesh)
+    out = vtkDoubleArray()
+    distance.FunctionValue(numpy_to_vtk(np.ascontiguousarray(points, dtype=np.float64), deep=True),
+                           out)
+    return np.abs(vtk_to_numpy(out))

@@ -18,13 +18,10 @@ regression fails. Skipped when ../shared is absent.
 import math
 import os
 import sys
-from collections import deque
 
 import numpy as np
-from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from vtkmodules.vtkCommonCore import vtkDoubleArray
+from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkFiltersCore import vtkImplicitPolyDataDistance
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkWindowToImageFilter
 
 from vtkslim.vtkSLIMCore import vtkSLIMFitter
@@ -34,25 +31,6 @@ import slimtesting
 
 SIZE = (512, 512)
 GATE = 0.5
-
-
-def enclosed_background(mask):
-    """Background pixels (mask 0) not 4-connected to the image border."""
-    h, w = mask.shape
-    reached = np.zeros(mask.shape, dtype=bool)
-    queue = deque()
-    for y in range(h):
-        for x in range(w):
-            if (y in (0, h - 1) or x in (0, w - 1)) and not mask[y, x]:
-                reached[y, x] = True
-                queue.append((y, x))
-    while queue:
-        y, x = queue.popleft()
-        for yy, xx in ((y + 1, x), (y - 1, x), (y, x + 1), (y, x - 1)):
-            if 0 <= yy < h and 0 <= xx < w and not mask[yy, xx] and not reached[yy, xx]:
-                reached[yy, xx] = True
-                queue.append((yy, xx))
-    return int((~mask & ~reached).sum())
 
 
 def grow(mask):
@@ -87,15 +65,6 @@ def fit_part(path):
     fitter.Update()
     reader.Update()
     return fitter.GetOutput(), reader.GetOutput()
-
-
-def distances(points, mesh):
-    distance = vtkImplicitPolyDataDistance()
-    distance.SetInput(mesh)
-    out = vtkDoubleArray()
-    distance.FunctionValue(numpy_to_vtk(np.ascontiguousarray(points, dtype=np.float64), deep=True),
-                           out)
-    return np.abs(vtk_to_numpy(out))
 
 
 def main():
@@ -143,8 +112,8 @@ def main():
             truth = depth_covered(win)
             fringe = int((mask & ~grow(truth)).sum())
             holes = int((~mask & ~grow(~truth)).sum())
-            q99 = np.percentile(distances(pos, mesh), 99) / diag
-            figures[gate] = (q99, fringe, holes, enclosed_background(mask))
+            q99 = np.percentile(slimtesting.mesh_distances(pos, mesh), 99) / diag
+            figures[gate] = (q99, fringe, holes, slimtesting.enclosed_background(mask))
             print("%-8s gate %.1f: covered %6d px (mesh %6d), q99 distance %.5f x diag, fringe "
                   "%4d px, holes %3d px, enclosed background %4d px" % (
                       name, gate, mask.sum(), truth.sum(), *figures[gate]))

@@ -13,13 +13,10 @@ Skipped when ../shared is absent.
 import math
 import os
 import sys
-from collections import deque
 
 import numpy as np
-from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from vtkmodules.vtkCommonCore import vtkDoubleArray
+from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkFiltersCore import vtkImplicitPolyDataDistance
 
 from vtkslim.vtkSLIMCore import vtkSLIMFitter
 from vtkslim.vtkSLIMIO import vtkSLIMPointCloudReader, vtkSLIMReader
@@ -30,34 +27,12 @@ SIZE = (512, 512)
 BLENDS = (("hits", 0, 0), ("functions", 1, 0), ("refined", 1, 1), ("refined x4", 1, 4))
 
 
-def enclosed_background(mask):
-    """Background pixels (mask 0) not 4-connected to the image border."""
-    h, w = mask.shape
-    reached = np.zeros(mask.shape, dtype=bool)
-    queue = deque()
-    for y in range(h):
-        for x in range(w):
-            if (y in (0, h - 1) or x in (0, w - 1)) and not mask[y, x]:
-                reached[y, x] = True
-                queue.append((y, x))
-    while queue:
-        y, x = queue.popleft()
-        for yy, xx in ((y + 1, x), (y - 1, x), (y, x + 1), (y, x - 1)):
-            if 0 <= yy < h and 0 <= xx < w and not mask[yy, xx] and not reached[yy, xx]:
-                reached[yy, xx] = True
-                queue.append((yy, xx))
-    return int((~mask & ~reached).sum())
+# Background pixels (mask 0) not 4-connected to the image border.
+enclosed_background = slimtesting.enclosed_background
 
 
-def distances(points, mesh):
-    """Unsigned distance of each point to the mesh surface (vtkImplicitPolyDataDistance,
-    whose closest-cell search is a vtkStaticCellLocator)."""
-    distance = vtkImplicitPolyDataDistance()
-    distance.SetInput(mesh)
-    out = vtkDoubleArray()
-    distance.FunctionValue(numpy_to_vtk(np.ascontiguousarray(points, dtype=np.float64), deep=True),
-                           out)
-    return np.abs(vtk_to_numpy(out))
+# Unsigned distance of each point to the mesh surface.
+distances = slimtesting.mesh_distances
 
 
 def render(tree, blend, refine, elevation=30, azimuth=40, reference=False):
