@@ -32,7 +32,9 @@
  *     the rim), raised to WeightExponent: 1 by default (the authors' GPU blend state
  *     squared it by accident; against the CPU reference on the moai, w gives normals
  *     within 3 degrees on 99.2% of pixels, w^2 on 98.5%). The depth test (no writes)
- *     against pass 1's depth skips nodes whose reach lies wholly behind P.
+ *     against pass 1's depth skips nodes whose reach lies wholly behind P. With
+ *     HitsBlendGate on (off by default), a pixel whose sum w is below it is drawn again
+ *     from behind P (the function blend's peels), or left empty.
  *  3. **Resolve**: divide, normalize the gradient, shade with VTK's own lighting code
  *     (the renderer's lights and the actor's vtkProperty), write the depth of the blended
  *     point so the surface composites with other opaque geometry in either order. Pixels
