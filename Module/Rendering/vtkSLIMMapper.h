@@ -32,7 +32,9 @@
  *     the rim), raised to WeightExponent: 1 by default (the authors' GPU blend state
  *     squared it by accident; against the CPU reference on the moai, w gives normals
  *     within 3 degrees on 99.2% of pixels, w^2 on 98.5%). The depth test (no writes)
- *     against pass 1's depth skips nodes whose reach lies wholly behind P.
+ *     against pass 1's depth skips nodes whose reach lies wholly behind P. With
+ *     HitsBlendGate on (off by default), a pixel whose sum w is below it is drawn again
+ *     from behind P (the function blend's peels), or left empty.
  *  3. **Resolve**: divide, normalize the gradient, shade with VTK's own lighting code
  *     (the renderer's lights and the actor's vtkProperty), write the depth of the blended
  *     point so the surface composites with other opaque geometry in either order. Pixels
@@ -126,6 +128,22 @@ public:
   /** Blend-pass hits farther than this times R from the pass-1 hit are rejected (k). */
   vtkSetClampMacro(ProximityFactor, double, 0.0, 100.0);
   vtkGetMacro(ProximityFactor, double);
+  ///@}
+
+  ///@{
+  /**
+   * The blend of hits' gate (issue 14): a pixel whose pass-1 hit P gathers a sum of weights
+   * below this from the nodes that have their own root near P (the blend's sum w) is
+   * taken for a node's quadric where the blended surface is not (beyond a crease or a rim,
+   * near the edge of its support, where no neighbour agrees), and pass 1 and the blend run
+   * again behind it (the function blend's peel, RenderPeelPass); a pixel still below it
+   * after the peels has no surface. 0 turns the gate off (the paper's blend, every pass-1
+   * hit kept). Weights are the B-spline of vtkSLIMBlendMath (0.75 at a node's centre,
+   * 0.125 at its support radius). Ignored by the function blend, which has its own gate.
+   * Default: see docs/accuracy.md ("A gate for the blend of hits").
+   */
+  vtkSetClampMacro(HitsBlendGate, double, 0.0, 10.0);
+  vtkGetMacro(HitsBlendGate, double);
   ///@}
 
   ///@{
@@ -359,6 +377,9 @@ protected:
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   /** Whether pass 2 uses the function blend (BLEND_FUNCTIONS, oriented tree, surface modes). */
   bool UsesFunctionBlend();
+  /** The gate of the blend of hits that applies to this frame (HitsBlendGate, or 0 for the
+   * function blend and the support-sphere and billboard modes). */
+  double HitsGate();
   /** The compiled-in variant of the billboard program of `bo` (geometry, blend, colours,
    * sharp). */
   int ShaderKey(const vtkOpenGLHelper* bo);
@@ -419,6 +440,7 @@ protected:
   int DisplayMode = SHADED;
   double BlendRadiusFactor = 1.5;
   double ProximityFactor = 1.0;
+  double HitsBlendGate = 0.0;
   int WeightExponent = 1;
   int BlendMode = BLEND_HITS;
   bool FunctionBlendRefinement = false;

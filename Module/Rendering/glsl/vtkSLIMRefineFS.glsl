@@ -19,6 +19,10 @@
 // others (the accumulators), and depth 1, so that pass 1 and the blend start afresh there;
 // the other pixels are discarded: they keep their sums and the depth (0, cleared by the
 // mapper), which the early depth test of every later fragment there fails.
+// slimHitsGate > 0 (the blend of hits' gate, vtkSLIMMapper::HitsBlendGate; peel only): the
+// sums are the blend of hits', and a hit is rejected where their sum of weights is below
+// the gate; the step behind it is slimPeelStep times the reach of the node hit
+// (slimReachFactor times its radius, from slimRadii).
 in vec2 texCoord;
 uniform sampler2D slimNearestHit;
 uniform sampler2D slimAccumGradient;
@@ -31,6 +35,8 @@ uniform float slimPeelStep; // peel: how far behind the rejected hit, x its reac
 uniform float slimInsideStep; // peel: how far in front of a rejected hit inside, x its reach
 uniform float slimMaskValue; // peel mask: the first target's first component
 uniform int slimKeepRejected; // 1 after the first iteration: the hits are roots already
+uniform float slimHitsGate; // > 0: the blend of hits, gated (see above)
+uniform samplerBuffer slimRadii; // per node its support radius, indexed by node id
 //SLIM::BlendMath::Dec
 //VTK::Output::Dec
 void main()
@@ -59,6 +65,13 @@ void main()
   float reach = slimReachFactor * weightedRadius / max(sums.w, 1e-30) * inversesqrt(dot(D, D));
   bool rejected = hit.y > 0.0 && !covered;
   bool inside = slimInsideStep > 0.0 && p.z < 0.0;
+  if (slimHitsGate > 0.0)
+  {
+    // Uniform: one side runs. (The blend of hits sums no polynomial: slimInsideStep is 0.)
+    rejected = hit.y > 0.0 && sums.w < slimHitsGate;
+    float radius = texelFetch(slimRadii, int(max(hit.y - 1.0, 0.0))).r;
+    reach = slimReachFactor * radius * inversesqrt(dot(D, D));
+  }
   float step = inside ? -slimInsideStep * reach : slimPeelStep * reach;
   vec4 peel = rejected
     ? vec4(hit.x + sign(step) * max(abs(step), 1e-6 * abs(hit.x)), inside ? 2.0 : 1.0, 0.0, 0.0)
