@@ -72,11 +72,13 @@ def main():
     shared = slimtesting.shared_dir()
     if shared is None:
         slimtesting.skip("../shared absent: the shared meshes are needed")
-    # Measured (2026-12-17, AMD EPYC VM, llvmpipe), gate off / 0.5: casting q99 0.00604 /
-    # 0.00197 x diag, fringe 304 / 41 px, holes 0 / 3, enclosed 11 / 1; bunny q99 0.00057 /
-    # 0.00054, fringe 33 / 2, holes 0 / 0, enclosed 0 / 0.
+    # Measured (2026-12-17, AMD EPYC VM, llvmpipe), gate off / 0.5, with the sharp selection's
+    # thresholds 0.7 / 0.2 (sharp fits by default): casting q99 0.00418 / 0.00150 x diag,
+    # fringe 191 / 8 px, holes 0 / 1, enclosed 1 / 1; bunny q99 0.00056 / 0.00054, fringe
+    # 28 / 0, holes 0 / 0, enclosed 0 / 0. (With the thresholds 0.5 / 0.1 before: casting
+    # 0.00604 / 0.00197, fringe 304 / 41, holes 0 / 3, enclosed 11 / 1.)
     bounds = {  # gated: q99, fringe, holes, enclosed; ungated q99 at least (the gate's work)
-        "casting": (0.0024, 70, 8, 4, 0.005),
+        "casting": (0.0020, 30, 6, 4, 0.0035),
         "bunny": (0.0007, 8, 2, 0, 0.0005),
     }
     failures = []
