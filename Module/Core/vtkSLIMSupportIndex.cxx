@@ -84,11 +84,8 @@ void vtkSLIMSupportIndex::Build(const std::vector<vtkIdType>& ids, vtkPolyData* 
   vtkDataArray* radius = tree->GetPointData()->GetArray(vtkSLIMTree::RadiusArrayName());
   vtkDataArray* coeffs = tree->GetPointData()->GetArray(vtkSLIMTree::CoefficientsArrayName());
   vtkDataArray* kinds = tree->GetPointData()->GetArray(vtkSLIMTree::SharpKindArrayName());
-  vtkDataArray* extras = tree->GetPointData()->GetArray(vtkSLIMTree::SharpCoefficientsArrayName());
-  if (!kinds || !extras)
-  {
-    kinds = extras = nullptr;
-  }
+  vtkDataArray* extras = vtkSLIMTree::GetSharpCoefficients(tree);
+  const std::vector<vtkIdType> sharpRows = vtkSLIMTree::GetSharpRows(tree);
   const size_t m = ids.size();
 
   // Radius classes: blend radii within a factor 2 of each other.
@@ -135,13 +132,13 @@ void vtkSLIMSupportIndex::Build(const std::vector<vtkIdType>& ids, vtkPolyData* 
     p.S = s[src];
     this->Radii[k] = radius->GetComponent(id, 0);
     p.Sharp = nullptr;
-    if (kinds && kinds->GetComponent(id, 0) != 0)
+    if (!sharpRows.empty() && sharpRows[id] >= 0)
     {
       sharpNodes.push_back(k);
       this->SharpData.push_back(kinds->GetComponent(id, 0));
       for (int c = 0; c < vtkSLIMSharp::NumberOfExtraCoefficients; ++c)
       {
-        this->SharpData.push_back(extras->GetComponent(id, c));
+        this->SharpData.push_back(extras->GetComponent(sharpRows[id], c));
       }
     }
     for (int d = 0; d < 3; ++d)

@@ -31,41 +31,82 @@ vtkDataArray* GetArray(vtkPolyData* tree, const char* name)
 
 std::string CheckArray(vtkPolyData* tree, const char* name, int comps, vtkIdType n);
 
-// The optional sharp arrays: both or neither, sizes, valid kinds, finite coefficients.
+vtkDataArray* GetFieldArray(vtkPolyData* tree, const char* name)
+{
+  return tree ? tree->GetFieldData()->GetArray(name) : nullptr;
+}
+
+// A SharpKind value as a valid kind code, else the one-line problem naming node i.
+bool KindValue(vtkDataArray* kind, vtkIdType i, int& value, std::string& problem)
+{
+  const double k = kind->GetComponent(i, 0);
+  if (!(k >= 0 && k <= 15) || k != std::floor(k) || !vtkSLIMSharp::IsValidKind(static_cast<int>(k)))
+  {
+    std::ostringstream s;
+    s << "node " << i << ": SharpKind " << k << " is not a valid kind code";
+    problem = s.str();
+    return false;
+  }
+  value = static_cast<int>(k);
+  return true;
+}
+
+// The optional sharp arrays (compact layout, vtkSLIMTree.h): both or neither, sizes, valid
+// kinds, one finite row per sharp node.
 std::string CheckSharpArrays(vtkPolyData* tree, vtkIdType n)
 {
+  const char* name = vtkSLIMTree::SharpCoefficientsArrayName();
+  if (GetArray(tree, name))
+  {
+    return std::string("point-data array '") + name +
+      "' is the dense per-node layout of older files: read the file with vtkSLIMReader or call "
+      "vtkSLIMTree::CompactSharpArrays";
+  }
   vtkDataArray* kind = GetArray(tree, vtkSLIMTree::SharpKindArrayName());
-  vtkDataArray* extra = GetArray(tree, vtkSLIMTree::SharpCoefficientsArrayName());
+  vtkDataArray* extra = GetFieldArray(tree, name);
   if (!kind && !extra)
   {
     return std::string();
   }
   std::string problem = CheckArray(tree, vtkSLIMTree::SharpKindArrayName(), 1, n);
-  if (problem.empty())
+  if (problem.empty() && !extra)
   {
-    problem = CheckArray(
-      tree, vtkSLIMTree::SharpCoefficientsArrayName(), vtkSLIMSharp::NumberOfExtraCoefficients, n);
+    problem = std::string("missing field-data array '") + name + "'";
   }
   if (!problem.empty())
   {
     return problem + " (the sharp arrays come together)";
   }
+  vtkIdType sharp = 0;
   for (vtkIdType i = 0; i < n; ++i)
   {
-    const double k = kind->GetComponent(i, 0);
-    if (!(k >= 0 && k <= 15) || k != std::floor(k) ||
-      !vtkSLIMSharp::IsValidKind(static_cast<int>(k)))
+    int k = 0;
+    if (!KindValue(kind, i, k, problem))
     {
-      std::ostringstream s;
-      s << "node " << i << ": SharpKind " << k << " is not a valid kind code";
-      return s.str();
+      return problem;
     }
+    sharp += k != 0 ? 1 : 0;
+  }
+  std::ostringstream s;
+  if (extra->GetNumberOfComponents() != vtkSLIMSharp::NumberOfExtraCoefficients)
+  {
+    s << "field-data array '" << name << "' has " << extra->GetNumberOfComponents()
+      << " components, expected " << vtkSLIMSharp::NumberOfExtraCoefficients;
+    return s.str();
+  }
+  if (extra->GetNumberOfTuples() != sharp)
+  {
+    s << "field-data array '" << name << "' has " << extra->GetNumberOfTuples()
+      << " tuples, expected " << sharp << " (one per node with SharpKind != 0)";
+    return s.str();
+  }
+  for (vtkIdType r = 0; r < sharp; ++r)
+  {
     for (int c = 0; c < vtkSLIMSharp::NumberOfExtraCoefficients; ++c)
     {
-      if (!std::isfinite(extra->GetComponent(i, c)))
+      if (!std::isfinite(extra->GetComponent(r, c)))
       {
-        std::ostringstream s;
-        s << "node " << i << ": sharp coefficient " << c << " is not finite";
+        s << "sharp row " << r << ": sharp coefficient " << c << " is not finite";
         return s.str();
       }
     }
@@ -551,17 +592,25 @@ vtkSmartPointer<vtkPolyData> vtkSLIMTree::FromNodes(const std::vector<vtkSLIMNod
   if (std::any_of(
         nodes.begin(), nodes.end(), [](const vtkSLIMNode& node) { return node.Kind != 0; }))
   {
+    // Compact layout: a kind per node, a row of extra quadrics per sharp node only.
     vtkNew<vtkIntArray> kind;
     kind->SetName(SharpKindArrayName());
     kind->SetNumberOfTuples(n);
-    auto extra = makeDouble(SharpCoefficientsArrayName(), vtkSLIMSharp::NumberOfExtraCoefficients);
+    vtkNew<vtkDoubleArray> extra;
+    extra->SetName(SharpCoefficientsArrayName());
+    extra->SetNumberOfComponents(vtkSLIMSharp::NumberOfExtraCoefficients);
     for (vtkIdType k = 0; k < n; ++k)
     {
-      kind->SetValue(k, nodes[order[k]].Kind);
-      extra->SetTypedTuple(k, nodes[order[k]].Extra);
+      const vtkSLIMNode& node = nodes[order[k]];
+      kind->SetValue(k, node.Kind);
+      if (node.Kind != 0)
+      {
+        extra->InsertNextTypedTuple(node.Extra);
+      }
     }
+    extra->Squeeze();
     pd->AddArray(kind);
-    pd->AddArray(extra);
+    tree->GetFieldData()->AddArray(extra);
   }
   vtkNew<vtkIntArray> version;
   version->SetName(SchemaVersionArrayName());
@@ -587,11 +636,8 @@ std::vector<vtkSLIMNode> vtkSLIMTree::ToNodes(vtkPolyData* tree)
   vtkDataArray* parent = GetArray(tree, ParentArrayName());
   vtkDataArray* error = GetArray(tree, ErrorArrayName());
   vtkDataArray* kind = GetArray(tree, SharpKindArrayName());
-  vtkDataArray* extra = GetArray(tree, SharpCoefficientsArrayName());
-  if (!kind || !extra)
-  {
-    kind = extra = nullptr;
-  }
+  vtkDataArray* extra = GetSharpCoefficients(tree);
+  const std::vector<vtkIdType> rows = GetSharpRows(tree);
   if (!radius || !coeffs || !parent)
   {
     return nodes;
@@ -606,10 +652,10 @@ std::vector<vtkSLIMNode> vtkSLIMTree::ToNodes(vtkPolyData* tree)
     coeffs->GetTuple(i, node.Coefficients);
     node.Parent = static_cast<vtkIdType>(parent->GetComponent(i, 0));
     node.Error = error ? error->GetComponent(i, 0) : 0.0;
-    if (kind)
+    if (!rows.empty() && rows[i] >= 0)
     {
       node.Kind = static_cast<int>(kind->GetComponent(i, 0));
-      extra->GetTuple(i, node.Extra);
+      extra->GetTuple(rows[i], node.Extra);
     }
   }
   return nodes;
@@ -618,17 +664,85 @@ std::vector<vtkSLIMNode> vtkSLIMTree::ToNodes(vtkPolyData* tree)
 //------------------------------------------------------------------------------
 vtkIdType vtkSLIMTree::GetNumberOfSharpNodes(vtkPolyData* tree)
 {
+  vtkDataArray* extra = GetSharpCoefficients(tree);
+  return GetArray(tree, SharpKindArrayName()) && extra ? extra->GetNumberOfTuples() : 0;
+}
+
+//------------------------------------------------------------------------------
+vtkDataArray* vtkSLIMTree::GetSharpCoefficients(vtkPolyData* tree)
+{
+  return GetFieldArray(tree, SharpCoefficientsArrayName());
+}
+
+//------------------------------------------------------------------------------
+std::vector<vtkIdType> vtkSLIMTree::GetSharpRows(vtkPolyData* tree)
+{
+  std::vector<vtkIdType> rows;
   vtkDataArray* kind = GetArray(tree, SharpKindArrayName());
-  if (!kind || !GetArray(tree, SharpCoefficientsArrayName()))
+  vtkDataArray* extra = GetSharpCoefficients(tree);
+  if (!kind || !extra || extra->GetNumberOfComponents() != vtkSLIMSharp::NumberOfExtraCoefficients)
   {
-    return 0;
+    return rows;
   }
-  vtkIdType count = 0;
-  for (vtkIdType i = 0; i < kind->GetNumberOfTuples(); ++i)
+  const vtkIdType n = kind->GetNumberOfTuples();
+  rows.resize(static_cast<size_t>(n));
+  vtkIdType row = 0;
+  for (vtkIdType i = 0; i < n; ++i)
   {
-    count += kind->GetComponent(i, 0) != 0 ? 1 : 0;
+    rows[i] = kind->GetComponent(i, 0) != 0 ? row++ : -1;
   }
-  return count;
+  if (row != extra->GetNumberOfTuples())
+  {
+    rows.clear(); // not the compact layout (CheckSharp says why)
+  }
+  return rows;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkSLIMTree::CompactSharpArrays(vtkPolyData* tree)
+{
+  const char* name = SharpCoefficientsArrayName();
+  vtkDataArray* dense = GetArray(tree, name);
+  if (!dense)
+  {
+    return std::string();
+  }
+  if (GetFieldArray(tree, name))
+  {
+    return std::string("both a point-data and a field-data array '") + name + "'";
+  }
+  const vtkIdType n = tree->GetNumberOfPoints();
+  std::string problem = CheckArray(tree, SharpKindArrayName(), 1, n);
+  if (problem.empty())
+  {
+    problem = CheckArray(tree, name, vtkSLIMSharp::NumberOfExtraCoefficients, n);
+  }
+  if (!problem.empty())
+  {
+    return problem + " (the dense sharp arrays come together)";
+  }
+  vtkDataArray* kind = GetArray(tree, SharpKindArrayName());
+  vtkNew<vtkDoubleArray> extra;
+  extra->SetName(name);
+  extra->SetNumberOfComponents(vtkSLIMSharp::NumberOfExtraCoefficients);
+  std::vector<double> tuple(vtkSLIMSharp::NumberOfExtraCoefficients);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    int k = 0;
+    if (!KindValue(kind, i, k, problem))
+    {
+      return problem;
+    }
+    if (k != 0)
+    {
+      dense->GetTuple(i, tuple.data());
+      extra->InsertNextTypedTuple(tuple.data());
+    }
+  }
+  extra->Squeeze();
+  tree->GetPointData()->RemoveArray(name);
+  tree->GetFieldData()->AddArray(extra);
+  return std::string();
 }
 
 //------------------------------------------------------------------------------

@@ -21,12 +21,18 @@
  * with f = a0x^2+a1y^2+a2z^2+a3xy+a4yz+a5zx+a6x+a7y+a8z+a9.
  *
  * Optional, both or neither (sharp nodes, vtkSLIMSharpFunction.h; written only when some
- * node is sharp):
+ * node is sharp), in a compact layout: a kind per node, extra quadrics for sharp nodes only.
  *
- * | array               | comp. | type   | meaning                                     |
- * |---------------------|-------|--------|---------------------------------------------|
- * | `SharpKind`         | 1     | int    | 0: one quadric; else min/max of 2 or 3       |
- * | `SharpCoefficients` | 20    | double | the second and third quadrics (0 if unused)  |
+ * | array               | where      | comp. | type   | tuples and meaning                 |
+ * |---------------------|------------|-------|--------|------------------------------------|
+ * | `SharpKind`         | point data | 1     | int    | per node; 0: one quadric; else     |
+ * |                     |            |       |        | min/max of 2 or 3                  |
+ * | `SharpCoefficients` | field data | 20    | double | one per sharp node, in node order: |
+ * |                     |            |       |        | the second and third quadrics      |
+ *
+ * The k-th node with SharpKind != 0 owns row k of SharpCoefficients (GetSharpRows()). Files
+ * of the older dense layout (SharpCoefficients as a 20-component point-data array, zeros for
+ * smooth nodes) are converted by CompactSharpArrays() (vtkSLIMReader does it).
  *
  * Field data: `SLIMSchemaVersion` (int, currently 1) and `SLIMOriented` (int, 1 when the
  * gradients are consistently outward).
@@ -49,6 +55,7 @@
 #include <string> // for std::string
 #include <vector> // for std::vector
 
+class vtkDataArray;
 class vtkIdList;
 class vtkPolyData;
 
@@ -84,10 +91,30 @@ public:
   static std::string Check(vtkPolyData* tree);
   static bool IsValid(vtkPolyData* tree) { return Check(tree).empty(); }
   /**
-   * The part of Check() about the optional sharp arrays alone (both or neither, sizes,
-   * valid kinds, finite coefficients), for readers of a tree that need only them.
+   * The part of Check() about the optional sharp arrays alone (both or neither, a kind per
+   * node, valid kinds, one finite coefficient row per sharp node, no dense point-data
+   * SharpCoefficients left), for readers of a tree that need only them.
    */
   static std::string CheckSharp(vtkPolyData* tree);
+
+  ///@{
+  /**
+   * The compact sharp layout. GetSharpCoefficients(): the field-data array of the sharp
+   * nodes' extra quadrics (nullptr when absent). GetSharpRows(): per node its row in it, -1
+   * for a smooth node, in one pass; empty when the tree has no sharp arrays or they do not
+   * match (CheckSharp() says why).
+   */
+  static vtkDataArray* GetSharpCoefficients(vtkPolyData* tree);
+  VTK_WRAPEXCLUDE
+  static std::vector<vtkIdType> GetSharpRows(vtkPolyData* tree);
+  ///@}
+
+  /**
+   * Convert the dense layout of older files (a 20-component point-data SharpCoefficients,
+   * one tuple per node) to the compact one in place; nothing to do without it. Returns an
+   * empty string on success, else the one-line problem (the tree is then left unchanged).
+   */
+  static std::string CompactSharpArrays(vtkPolyData* tree);
 
   ///@{
   /** Counts over a valid tree (0 for nullptr). */

@@ -384,6 +384,7 @@ bool IsSchemaArray(const char* name)
     vtkSLIMTree::FirstChildArrayName(),
     vtkSLIMTree::ChildCountArrayName(),
     vtkSLIMTree::ErrorArrayName(),
+    vtkSLIMTree::SharpKindArrayName(),
     vtkSLIMTreePartition::GhostArrayName(),
     vtkSLIMTreePartition::OriginalIdArrayName() };
   return name &&
@@ -831,8 +832,10 @@ vtkSmartPointer<vtkPolyData> vtkSLIMTreePartition::ExtractPiece(vtkPolyData* tre
   vtkFieldData* outFD = out->GetFieldData();
   for (int a = 0; a < inFD->GetNumberOfArrays(); ++a)
   {
+    // The sharp rows follow the piece's nodes (FromNodes), never the whole tree's.
     vtkAbstractArray* in = inFD->GetAbstractArray(a);
-    if (in && in->GetName() && !outFD->HasArray(in->GetName()))
+    if (in && in->GetName() && !outFD->HasArray(in->GetName()) &&
+      std::string(in->GetName()) != vtkSLIMTree::SharpCoefficientsArrayName())
     {
       outFD->AddArray(in);
     }

@@ -788,7 +788,12 @@ int vtkSLIMReader::ReadFile(vtkPolyData* output)
     {
       return this->Fail(output, problem);
     }
-    problem = vtkSLIMTree::Check(xml);
+    // Files of the dense sharp layout (one SharpCoefficients row per node) are read compact.
+    problem = vtkSLIMTree::CompactSharpArrays(xml);
+    if (problem.empty())
+    {
+      problem = vtkSLIMTree::Check(xml);
+    }
     if (!problem.empty())
     {
       return this->Fail(output, "not a valid SLIM tree: " + problem);

@@ -89,8 +89,9 @@ struct vtkSLIMNodeBuffers::NodeArrays
   {
     const vtkIdType sharp = vtkSLIMTree::GetNumberOfSharpNodes(tree);
     vtkDataArray* kinds = tree->GetPointData()->GetArray(vtkSLIMTree::SharpKindArrayName());
-    vtkDataArray* extra = tree->GetPointData()->GetArray(vtkSLIMTree::SharpCoefficientsArrayName());
-    if (sharp == 0 || !kinds || !extra)
+    vtkDataArray* extra = vtkSLIMTree::GetSharpCoefficients(tree);
+    const std::vector<vtkIdType> rows = vtkSLIMTree::GetSharpRows(tree);
+    if (sharp == 0 || rows.empty())
     {
       return;
     }
@@ -101,24 +102,23 @@ struct vtkSLIMNodeBuffers::NodeArrays
     arrays.SharpCoefficients->SetNumberOfComponents(4);
     arrays.SharpCoefficients->SetNumberOfTuples(6 * sharp);
     float* out = arrays.SharpCoefficients->GetPointer(0);
-    vtkIdType row = 0;
     for (vtkIdType i = 0; i < n; ++i)
     {
-      const int kind = static_cast<int>(kinds->GetComponent(i, 0));
-      if (kind == 0 || row == sharp)
+      const vtkIdType row = rows[i];
+      arrays.SharpIndex->SetValue(i, static_cast<float>(row));
+      if (row < 0)
       {
-        arrays.SharpIndex->SetValue(i, -1.0f);
         continue;
       }
-      arrays.SharpIndex->SetValue(i, static_cast<float>(row));
-      float* texels = out + 24 * row++;
+      const int kind = static_cast<int>(kinds->GetComponent(i, 0));
+      float* texels = out + 24 * row;
       for (int f = 0; f < 2; ++f)
       {
         // Function f + 1: A (4), B (4), C (2) in three texels, as coefA, coefB, coefC.
         float* t = texels + 12 * f;
         for (int k = 0; k < 10; ++k)
         {
-          t[k] = static_cast<float>(extra->GetComponent(i, 10 * f + k));
+          t[k] = static_cast<float>(extra->GetComponent(row, 10 * f + k));
         }
         t[10] = f == 0 ? static_cast<float>(kind) : 0.0f;
         t[11] = 0.0f;
