@@ -56,6 +56,10 @@ bool KindValue(vtkDataArray* kind, vtkIdType i, int& value, std::string& problem
 std::string CheckSharpArrays(vtkPolyData* tree, vtkIdType n)
 {
   const char* name = vtkSLIMTree::SharpCoefficientsArrayName();
+  if (GetArray(tree, name) && GetFieldArray(tree, name))
+  {
+    return std::string("both a point-data and a field-data array '") + name + "'";
+  }
   if (GetArray(tree, name))
   {
     return std::string("point-data array '") + name +

@@ -12,6 +12,7 @@
 #include "vtkSLIMTree.h"
 #include "vtkSLIMTreePartition.h"
 
+#include "slimCubeCloud.h"
 #include "slimTestUtilities.h"
 
 #include "vtkDataArray.h"
@@ -120,10 +121,69 @@ int CountMismatches(vtkPolyData* tree,
   }
   return mismatches;
 }
+// A tree with sharp nodes (a cube's edges and corners): each piece keeps the sharp rows
+// of the nodes it holds (ghosts included), in its own node order, and its blend is the
+// whole tree's in its box.
+void CheckSharpPieces()
+{
+  vtkNew<vtkSLIMFitter> fitter;
+  fitter->SetInputData(slimtest::CubeCloud(24));
+  fitter->SetComputeBlendedError(false);
+  fitter->Update();
+  vtkPolyData* tree = fitter->GetOutput();
+  const vtkIdType sharp = vtkSLIMTree::GetNumberOfSharpNodes(tree);
+  std::cout << "cube: " << tree->GetNumberOfPoints() << " nodes, " << sharp << " sharp\n";
+  if (!Expect(sharp > 0 && vtkSLIMTree::IsValid(tree), "the fitted cube has sharp nodes"))
+  {
+    return;
+  }
+  const std::vector<vtkSLIMNode> whole = vtkSLIMTree::ToNodes(tree);
+  for (int pieces : { 3, 5 })
+  {
+    vtkNew<vtkSLIMTreePartition> partition;
+    partition->SetNumberOfPieces(pieces);
+    partition->SetGhostRadiusFactor(1.5);
+    Expect(partition->Compute(tree), "Compute() on the cube");
+    vtkIdType wrong = 0, held = 0;
+    for (int p = 0; p < pieces; ++p)
+    {
+      vtkSmartPointer<vtkPolyData> piece = partition->ExtractPiece(tree, p);
+      if (!Expect(piece && vtkSLIMTree::IsValid(piece),
+            "sharp piece is a valid tree: " + vtkSLIMTree::Check(piece)))
+      {
+        return;
+      }
+      vtkDataArray* original =
+        piece->GetPointData()->GetArray(vtkSLIMTreePartition::OriginalIdArrayName());
+      const std::vector<vtkSLIMNode> nodes = vtkSLIMTree::ToNodes(piece);
+      for (size_t j = 0; j < nodes.size(); ++j)
+      {
+        const vtkSLIMNode& a = nodes[j];
+        const vtkSLIMNode& b = whole[static_cast<size_t>(original->GetComponent(j, 0))];
+        held += a.Kind != 0;
+        bool same = a.Kind == b.Kind;
+        for (int c = 0; same && c < 20; ++c)
+        {
+          same = a.Extra[c] == b.Extra[c];
+        }
+        wrong += !same;
+      }
+    }
+    std::cout << pieces << " cube pieces: " << held << " sharp nodes held (ghosts included)\n";
+    Expect(wrong == 0 && held >= sharp,
+      std::to_string(pieces) + " pieces: every node keeps its kind and sharp coefficients");
+  }
+  Expect(CountMismatches(tree, 3, 1.5, 1.5) == 0,
+    "3 pieces of a sharp tree: each piece's blend is the whole tree's in its box");
+  Expect(CountMismatches(tree, 5, 2.0, 1.5) == 0,
+    "5 pieces of a sharp tree: each piece's blend is the whole tree's in its box");
+}
 } // namespace
 
 int TestSLIMTreePartition(int, char*[])
 {
+  CheckSharpPieces();
+
   vtkNew<vtkSLIMTorusSource> torus;
   torus->SetNumberOfPoints(4000);
   vtkNew<vtkSLIMFitter> fitter;

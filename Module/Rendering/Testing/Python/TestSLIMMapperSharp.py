@@ -324,7 +324,7 @@ def check_bad_arrays(tree, failures):
     kinds.SetValue(node, 3)
     missing = vtkPolyData()
     missing.DeepCopy(tree)
-    missing.GetPointData().RemoveArray("SharpCoefficients")
+    missing.GetFieldData().RemoveArray("SharpCoefficients")
     import vtkslim
     from vtkmodules.util.misc import calldata_type
     from vtkmodules.util.vtkConstants import VTK_STRING
