@@ -20,6 +20,7 @@
 #include "vtkSLIMImplicitFunction.h"
 #include "vtkSLIMPointCloudReader.h"
 #include "vtkSLIMPolygonizer.h"
+#include "vtkSLIMTree.h"
 
 #include "slimSyntheticTrees.h"
 
@@ -195,6 +196,7 @@ bool LoadCase(const std::string& path, Case& c)
     reader->SetFileName(path.c_str());
     reader->Update();
     c.Tree = reader->GetOutput();
+    vtkSLIMTree::CompactSharpArrays(c.Tree); // files of the dense sharp layout
     c.Distance = [](const double*) { return 0.0; };
     c.Name += " (tree, no source: distances 0)";
     return c.Tree->GetNumberOfPoints() > 0;

@@ -18,6 +18,7 @@
 #include "vtkSLIMImplicitFunction.h"
 #include "vtkSLIMPointCloudReader.h"
 #include "vtkSLIMPolygonizer.h"
+#include "vtkSLIMTree.h"
 
 #include "BenchTiming.h"
 #include "SlimBenchFormat.h"
@@ -66,6 +67,7 @@ vtkSmartPointer<vtkPolyData> LoadTree(const std::string& path, std::string& what
     reader->SetFileName(path.c_str());
     reader->Update();
     what = "tree";
+    vtkSLIMTree::CompactSharpArrays(reader->GetOutput()); // files of the dense sharp layout
     return reader->GetOutput()->GetNumberOfPoints() > 0 ? reader->GetOutput() : nullptr;
   }
   if (!vtkSLIMPointCloudReader::CanReadFile(path.c_str()))
