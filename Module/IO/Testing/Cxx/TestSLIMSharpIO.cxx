@@ -106,6 +106,17 @@ vtkSmartPointer<vtkPolyData> Dense(vtkPolyData* tree)
   return dense;
 }
 
+// A SharpCoefficients array one component short: `tuples` rows of 19 zeros.
+vtkSmartPointer<vtkDoubleArray> Narrow(vtkIdType tuples)
+{
+  auto narrow = vtkSmartPointer<vtkDoubleArray>::New();
+  narrow->SetName(vtkSLIMTree::SharpCoefficientsArrayName());
+  narrow->SetNumberOfComponents(19);
+  narrow->SetNumberOfTuples(tuples);
+  narrow->Fill(0.0);
+  return narrow;
+}
+
 // Points near every leaf (inside and outside, on both sides of creases) where the
 // evaluations of two trees differ.
 int Mismatches(vtkPolyData* a, vtkPolyData* b)
@@ -217,12 +228,7 @@ void CheckFittedLayouts(const std::string& dir)
   std::cout << "cube .vtp bytes: compact " << a.tellg() << ", dense " << b.tellg() << "\n";
   // A dense array of the wrong width cannot be converted: the reader says so.
   auto narrowDense = Dense(tree);
-  vtkNew<vtkDoubleArray> narrow;
-  narrow->SetName(vtkSLIMTree::SharpCoefficientsArrayName());
-  narrow->SetNumberOfComponents(19);
-  narrow->SetNumberOfTuples(n);
-  narrow->Fill(0.0);
-  narrowDense->GetPointData()->AddArray(narrow); // replaces the array of the same name
+  narrowDense->GetPointData()->AddArray(Narrow(n)); // replaces the array of the same name
   WriteRaw(narrowDense, dir + "/cube-dense-narrow.vtp");
   std::string error;
   auto refused = Read(dir + "/cube-dense-narrow.vtp", &error);
@@ -260,12 +266,7 @@ void CheckFittedLayouts(const std::string& dir)
     }
     else if (which == "19 components")
     {
-      vtkNew<vtkDoubleArray> narrow;
-      narrow->SetName(vtkSLIMTree::SharpCoefficientsArrayName());
-      narrow->SetNumberOfComponents(19);
-      narrow->SetNumberOfTuples(sharp);
-      narrow->Fill(0.0);
-      bad->GetFieldData()->AddArray(narrow); // replaces the array of the same name
+      bad->GetFieldData()->AddArray(Narrow(sharp)); // replaces the array of the same name
     }
     else if (which == "a NaN" || which == "an infinity")
     {
@@ -326,22 +327,7 @@ int TestSLIMSharpIO(int argc, char* argv[])
   reader->Update();
   vtkPolyData* back = reader->GetOutput();
   Expect(vtkSLIMTree::IsValid(back), "read back valid: " + vtkSLIMTree::Check(back));
-  const auto a = vtkSLIMTree::ToNodes(tree);
-  const auto b = vtkSLIMTree::ToNodes(back);
-  bool same = a.size() == b.size();
-  for (size_t i = 0; same && i < a.size(); ++i)
-  {
-    same = a[i].Kind == b[i].Kind;
-    for (int c = 0; same && c < 20; ++c)
-    {
-      same = a[i].Extra[c] == b[i].Extra[c];
-    }
-    for (int c = 0; same && c < 10; ++c)
-    {
-      same = a[i].Coefficients[c] == b[i].Coefficients[c];
-    }
-  }
-  Expect(same, ".vtp round trip keeps kinds and every coefficient exactly");
+  Expect(SameNodes(tree, back), ".vtp round trip keeps kinds and every coefficient exactly");
 
   // The authors' formats: refused, nothing written.
   for (const char* ext : { ".slim2t", ".slim2" })
