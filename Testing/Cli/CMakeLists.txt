@@ -559,6 +559,42 @@ _slim_bad_argument_test(InfoTextVtp "[^\n]*text.vtp: not a VTK XML PolyData \\(.
   info "${messages_out}/text.vtp")
 _slim_bad_argument_test(RenderTextVtp "[^\n]*text.vtp: not a VTK XML PolyData \\(.vtp\\) file"
   render "${messages_out}/text.vtp" -o "${messages_out}/never.png")
+# A .vtp that parses but is not a valid tree: a damaged tree (it has a tree's arrays) keeps
+# the reader's reason, in render and compare as in info (it said "unknown extension '.vtp'");
+# points with normals are fitted, as `slim fit` takes them; points without are refused.
+file(WRITE "${messages_out}/radius-only.vtp" "<?xml version=\"1.0\"?>
+<VTKFile type=\"PolyData\" version=\"0.1\"><PolyData><Piece NumberOfPoints=\"2\">
+<PointData><DataArray type=\"Float64\" Name=\"Radius\" format=\"ascii\">1 1</DataArray></PointData>
+<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0</DataArray></Points>
+</Piece></PolyData></VTKFile>
+")
+string(REPLACE "Name=\"Radius\" " "Name=\"Weight\" " _no_normals_vtp
+  "<?xml version=\"1.0\"?>
+<VTKFile type=\"PolyData\" version=\"0.1\"><PolyData><Piece NumberOfPoints=\"2\">
+<PointData><DataArray type=\"Float64\" Name=\"Radius\" format=\"ascii\">1 1</DataArray></PointData>
+<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0</DataArray></Points>
+</Piece></PolyData></VTKFile>
+")
+file(WRITE "${messages_out}/no-normals.vtp" "${_no_normals_vtp}")
+set(_damaged_tree "[^\n]*radius-only.vtp: not a valid SLIM tree: missing point-data array '[A-Za-z]+'")
+_slim_bad_argument_test(RenderDamagedTreeVtp "${_damaged_tree}"
+  render "${messages_out}/radius-only.vtp" -o "${messages_out}/never.png")
+_slim_bad_argument_test(CompareDamagedTreeVtp "${_damaged_tree}"
+  compare "${messages_out}/radius-only.vtp" -o "${messages_out}/never-compare")
+_slim_bad_argument_test(RenderVtpWithoutNormals
+  "[^\n]*no-normals.vtp: not a valid SLIM tree: [^\n]*; nor oriented points \\(no points or no 'Normals' point array\\)"
+  render "${messages_out}/no-normals.vtp" -o "${messages_out}/never.png")
+add_test(NAME SLIM::Cli-RenderVtpPointsMake
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/make_points.py"
+    "${messages_out}/sphere-points.vtp" 500)
+set_tests_properties(SLIM::Cli-RenderVtpPointsMake PROPERTIES LABELS "cli"
+  FIXTURES_SETUP slim_vtp_points)
+add_test(NAME SLIM::Cli-RenderVtpPoints
+  COMMAND "$<TARGET_FILE:slim>" render "${messages_out}/sphere-points.vtp"
+    -o "${messages_out}/sphere-points.png" --size 64x64)
+set_tests_properties(SLIM::Cli-RenderVtpPoints PROPERTIES LABELS "cli;egl"
+  FIXTURES_REQUIRED slim_vtp_points ENVIRONMENT "SLIM_GL_BACKEND=egl;DISPLAY="
+  PASS_REGULAR_EXPRESSION "fitted 500 points -> 1 nodes[^\n]*\n.*wrote [^\n]*sphere-points.png \\(64x64")
 # JPEG for .jpg / .jpeg (checked by its magic bytes), PNG for .png.
 foreach (ext IN ITEMS jpg JPEG png)
   add_test(NAME SLIM::Cli-RenderImageType-${ext}

@@ -9,7 +9,10 @@
 #include "vtkSLIMWriter.h"
 
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSLIMTree.h"
+#include "vtkSmartPointer.h"
 
 #include <chrono>
 #include <iostream>
@@ -77,6 +80,9 @@ bool slim::LoadTreeOrFit(const std::string& path,
 {
   out = LoadedSurface();
   const int format = vtkSLIMReader::GetFormatFromFileName(path.c_str());
+  // Errors as one line, not VTK's log (the reader's and the fitter's).
+  vtkNew<slim::MessageCatcher> messages;
+  vtkSmartPointer<vtkPolyData> cloud;
   if (format != vtkSLIMReader::FORMAT_AUTO)
   {
     vtkNew<vtkSLIMReader> reader;
@@ -94,20 +100,36 @@ bool slim::LoadTreeOrFit(const std::string& path,
       why = readWhy;
       return false;
     }
-    // A .vtp that is not a tree: points to fit.
+    // A .vtp that is not a tree: oriented points to fit (as `slim fit` takes them), unless
+    // it carries a tree's arrays (a damaged tree: the reader's reason, not "no normals").
+    std::string xmlWhy;
+    cloud = vtkSLIMReader::ReadXMLPolyData(path.c_str(), xmlWhy);
+    vtkPointData* pd = cloud ? cloud->GetPointData() : nullptr;
+    if (!pd || pd->GetAbstractArray(vtkSLIMTree::RadiusArrayName()) ||
+      pd->GetAbstractArray(vtkSLIMTree::CoefficientsArrayName()))
+    {
+      why = readWhy;
+      return false;
+    }
+    if (cloud->GetNumberOfPoints() == 0 || (!pd->GetArray("Normals") && !pd->GetNormals()))
+    {
+      why = readWhy + "; nor oriented points (no points or no 'Normals' point array)";
+      return false;
+    }
   }
-  // Errors as one line, not VTK's log (the reader's and the fitter's).
-  vtkNew<slim::MessageCatcher> messages;
-  vtkNew<vtkSLIMPointCloudReader> points;
-  messages->Watch(points);
-  points->SetFileName(path.c_str());
-  points->KeepFacesOn(); // as `slim fit`: the fitter samples a mesh's faces
-  points->Update();
-  vtkPolyData* cloud = points->GetOutput();
-  if (!messages->Error.empty())
+  else
   {
-    why = slim::AboutFile(path, messages->Error);
-    return false;
+    vtkNew<vtkSLIMPointCloudReader> points;
+    messages->Watch(points);
+    points->SetFileName(path.c_str());
+    points->KeepFacesOn(); // as `slim fit`: the fitter samples a mesh's faces
+    points->Update();
+    cloud = points->GetOutput();
+    if (!messages->Error.empty())
+    {
+      why = slim::AboutFile(path, messages->Error);
+      return false;
+    }
   }
   if (!cloud || cloud->GetNumberOfPoints() == 0)
   {
