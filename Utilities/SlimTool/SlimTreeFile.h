@@ -46,7 +46,8 @@ struct FitChoices
 /// The SLIM tree in `path` (.slim2t, .slim2, a .vtp tree), or the tree vtkSLIMFitter fits at
 /// `tolerance` to the mesh or point cloud it holds (vtkSLIMPointCloudReader, or a .vtp of
 /// points with a 'Normals' array, as `slim fit` takes them); false with the reason in `why`
-/// (a damaged .vtp tree keeps the reader's reason). `fit` chooses the fitter's options (FitChoices).
+/// (a damaged .vtp tree keeps the reader's reason). `fit` chooses the fitter's options
+/// (FitChoices).
 bool LoadTreeOrFit(const std::string& path,
   double tolerance,
   LoadedSurface& out,
