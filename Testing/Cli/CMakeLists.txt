@@ -562,19 +562,14 @@ _slim_bad_argument_test(RenderTextVtp "[^\n]*text.vtp: not a VTK XML PolyData \\
 # A .vtp that parses but is not a valid tree: a damaged tree (it has a tree's arrays) keeps
 # the reader's reason, in render and compare as in info (it said "unknown extension '.vtp'");
 # points with normals are fitted, as `slim fit` takes them; points without are refused.
-file(WRITE "${messages_out}/radius-only.vtp" "<?xml version=\"1.0\"?>
+set(_radius_only_vtp "<?xml version=\"1.0\"?>
 <VTKFile type=\"PolyData\" version=\"0.1\"><PolyData><Piece NumberOfPoints=\"2\">
 <PointData><DataArray type=\"Float64\" Name=\"Radius\" format=\"ascii\">1 1</DataArray></PointData>
 <Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0</DataArray></Points>
 </Piece></PolyData></VTKFile>
 ")
-string(REPLACE "Name=\"Radius\" " "Name=\"Weight\" " _no_normals_vtp
-  "<?xml version=\"1.0\"?>
-<VTKFile type=\"PolyData\" version=\"0.1\"><PolyData><Piece NumberOfPoints=\"2\">
-<PointData><DataArray type=\"Float64\" Name=\"Radius\" format=\"ascii\">1 1</DataArray></PointData>
-<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0</DataArray></Points>
-</Piece></PolyData></VTKFile>
-")
+file(WRITE "${messages_out}/radius-only.vtp" "${_radius_only_vtp}")
+string(REPLACE "Name=\"Radius\" " "Name=\"Weight\" " _no_normals_vtp "${_radius_only_vtp}")
 file(WRITE "${messages_out}/no-normals.vtp" "${_no_normals_vtp}")
 set(_damaged_tree "[^\n]*radius-only.vtp: not a valid SLIM tree: missing point-data array '[A-Za-z]+'")
 _slim_bad_argument_test(RenderDamagedTreeVtp "${_damaged_tree}"
