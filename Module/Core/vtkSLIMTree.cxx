@@ -171,6 +171,40 @@ std::string vtkSLIMTree::CheckSharp(vtkPolyData* tree)
 }
 
 //------------------------------------------------------------------------------
+std::string vtkSLIMTree::CheckSchemaVersion(vtkPolyData* tree)
+{
+  if (!tree)
+  {
+    return "no tree (null vtkPolyData)";
+  }
+  vtkDataArray* version = GetFieldArray(tree, SchemaVersionArrayName());
+  if (!version)
+  {
+    return std::string();
+  }
+  std::ostringstream s;
+  if (version->GetNumberOfComponents() != 1 || version->GetNumberOfTuples() != 1)
+  {
+    s << "field data '" << SchemaVersionArrayName() << "' has " << version->GetNumberOfTuples()
+      << " tuples of " << version->GetNumberOfComponents() << " components, expected one value";
+    return s.str();
+  }
+  const double v = version->GetComponent(0, 0);
+  if (!(v >= 1) || v != std::floor(v))
+  {
+    s << "schema version " << v << " is not a version number (1 to " << GetSchemaVersion() << ")";
+    return s.str();
+  }
+  if (v > GetSchemaVersion())
+  {
+    s << "schema version " << v << " is newer than this build reads (up to " << GetSchemaVersion()
+      << "): written by a newer SLIM-VTK";
+    return s.str();
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
 std::string vtkSLIMTree::Check(vtkPolyData* tree)
 {
   if (!tree)
@@ -181,6 +215,11 @@ std::string vtkSLIMTree::Check(vtkPolyData* tree)
   if (n < 1)
   {
     return "the tree has no nodes";
+  }
+  std::string versionProblem = CheckSchemaVersion(tree);
+  if (!versionProblem.empty())
+  {
+    return versionProblem;
   }
   for (const char* name : { RadiusArrayName(),
          ParentArrayName(),
@@ -746,6 +785,10 @@ std::string vtkSLIMTree::CompactSharpArrays(vtkPolyData* tree)
   extra->Squeeze();
   tree->GetPointData()->RemoveArray(name);
   tree->GetFieldData()->AddArray(extra);
+  vtkNew<vtkIntArray> version;
+  version->SetName(SchemaVersionArrayName());
+  version->InsertNextValue(GetSchemaVersion());
+  tree->GetFieldData()->AddArray(version); // replaces the older version's array
   return std::string();
 }
 

@@ -34,8 +34,10 @@
  * of the older dense layout (SharpCoefficients as a 20-component point-data array, zeros for
  * smooth nodes) are converted by CompactSharpArrays() (vtkSLIMReader does it).
  *
- * Field data: `SLIMSchemaVersion` (int, currently 1) and `SLIMOriented` (int, 1 when the
- * gradients are consistently outward).
+ * Field data: `SLIMSchemaVersion` (int, currently 2) and `SLIMOriented` (int, 1 when the
+ * gradients are consistently outward). Version 1 held SharpCoefficients dense, in point
+ * data (read and converted); version 2 holds it compact, as above. A tree whose version is
+ * newer than GetSchemaVersion() is refused, naming both versions (a newer SLIM-VTK wrote it).
  *
  * Order: breadth first. Roots come first, then level by level, and the children of a
  * node are contiguous and follow their parents' order; therefore every parent id is
@@ -79,7 +81,7 @@ public:
   static const char* SharpCoefficientsArrayName() { return "SharpCoefficients"; }
   static const char* SchemaVersionArrayName() { return "SLIMSchemaVersion"; }
   static const char* OrientedArrayName() { return "SLIMOriented"; }
-  static int GetSchemaVersion() { return 1; }
+  static int GetSchemaVersion() { return 2; }
   ///@}
 
   /**
@@ -96,6 +98,12 @@ public:
    * SharpCoefficients left), for readers of a tree that need only them.
    */
   static std::string CheckSharp(vtkPolyData* tree);
+  /**
+   * The part of Check() about the optional `SLIMSchemaVersion` field (absent: read as
+   * version 1): one integer from 1 to GetSchemaVersion(). Readers call it before they
+   * convert an older layout, so a newer file is refused rather than misread.
+   */
+  static std::string CheckSchemaVersion(vtkPolyData* tree);
 
   ///@{
   /**
@@ -111,8 +119,9 @@ public:
 
   /**
    * Convert the dense layout of older files (a 20-component point-data SharpCoefficients,
-   * one tuple per node) to the compact one in place; nothing to do without it. Returns an
-   * empty string on success, else the one-line problem (the tree is then left unchanged).
+   * one tuple per node) to the compact one in place, and mark the tree with the current
+   * schema version; nothing to do without it. Returns an empty string on success, else the
+   * one-line problem (the tree is then left unchanged).
    */
   static std::string CompactSharpArrays(vtkPolyData* tree);
 

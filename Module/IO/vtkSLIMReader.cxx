@@ -788,8 +788,13 @@ int vtkSLIMReader::ReadFile(vtkPolyData* output)
     {
       return this->Fail(output, problem);
     }
-    // Files of the dense sharp layout (one SharpCoefficients row per node) are read compact.
-    problem = vtkSLIMTree::CompactSharpArrays(xml);
+    // Files of the dense sharp layout (one SharpCoefficients row per node) are read compact;
+    // a file of a newer schema is refused before anything is converted.
+    problem = vtkSLIMTree::CheckSchemaVersion(xml);
+    if (problem.empty())
+    {
+      problem = vtkSLIMTree::CompactSharpArrays(xml);
+    }
     if (problem.empty())
     {
       problem = vtkSLIMTree::Check(xml);

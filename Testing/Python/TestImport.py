@@ -11,7 +11,7 @@ from vtkslim.vtkSLIMRendering import vtkSLIMRenderWindowFactory
 
 def main():
     assert vtkslim.__version__, "no version"
-    assert vtkSLIMTree.GetSchemaVersion() == 1
+    assert vtkSLIMTree.GetSchemaVersion() == 2
     assert vtkSLIMTree.RadiusArrayName() == "Radius"
     names = list(vtkSLIMRenderWindowFactory.GetBackendNames())
     assert names == ["egl", "x", "osmesa"], names

@@ -88,6 +88,22 @@ void WriteRaw(vtkPolyData* tree, const std::string& path)
   Expect(xml->Write() == 1, "raw write of " + path);
 }
 
+// The tree's SLIMSchemaVersion field set to `version`.
+void SetSchemaVersion(vtkPolyData* tree, double version)
+{
+  vtkNew<vtkDoubleArray> value;
+  value->SetName(vtkSLIMTree::SchemaVersionArrayName());
+  value->InsertNextValue(version);
+  tree->GetFieldData()->AddArray(value); // replaces the array of the same name
+}
+
+// The tree's SLIMSchemaVersion, -1 when absent.
+double SchemaVersion(vtkPolyData* tree)
+{
+  vtkDataArray* value = tree->GetFieldData()->GetArray(vtkSLIMTree::SchemaVersionArrayName());
+  return value && value->GetNumberOfTuples() == 1 ? value->GetComponent(0, 0) : -1.0;
+}
+
 // The older dense layout of `tree`: SharpCoefficients as a point-data row per node.
 vtkSmartPointer<vtkPolyData> Dense(vtkPolyData* tree)
 {
@@ -103,6 +119,7 @@ vtkSmartPointer<vtkPolyData> Dense(vtkPolyData* tree)
   }
   dense->GetFieldData()->RemoveArray(vtkSLIMTree::SharpCoefficientsArrayName());
   dense->GetPointData()->AddArray(rows);
+  SetSchemaVersion(dense, 1); // as the builds of the dense layout wrote it
   return dense;
 }
 
@@ -223,6 +240,10 @@ void CheckFittedLayouts(const std::string& dir)
       !converted->GetPointData()->GetArray(vtkSLIMTree::SharpCoefficientsArrayName()),
     "dense .vtp read as compact: " + vtkSLIMTree::Check(converted));
   Expect(Mismatches(tree, converted) == 0, "dense .vtp: identical evaluation");
+  Expect(SchemaVersion(converted) == vtkSLIMTree::GetSchemaVersion(),
+    "dense .vtp (version 1) read as the current version: " +
+      std::to_string(SchemaVersion(converted)));
+  Expect(SchemaVersion(tree) == vtkSLIMTree::GetSchemaVersion(), "fitted tree: current version");
   std::ifstream a(compact, std::ios::binary | std::ios::ate),
     b(old, std::ios::binary | std::ios::ate);
   std::cout << "cube .vtp bytes: compact " << a.tellg() << ", dense " << b.tellg() << "\n";
@@ -234,6 +255,34 @@ void CheckFittedLayouts(const std::string& dir)
   auto refused = Read(dir + "/cube-dense-narrow.vtp", &error);
   Expect(refused->GetNumberOfPoints() == 0 && OneLine(error, "components, expected 20"),
     "dense rows of the wrong width refused on reading: " + error);
+
+  // A newer schema (or no version number) is refused in memory and on reading, before a dense
+  // layout is converted: a newer SLIM-VTK may store the arrays differently.
+  const int newer = vtkSLIMTree::GetSchemaVersion() + 1;
+  struct BadVersion
+  {
+    vtkSmartPointer<vtkPolyData> Tree;
+    double Version;
+    const char* Expect;
+  };
+  for (const BadVersion& bad : { BadVersion{ tree, double(newer), "newer than this build" },
+         BadVersion{ dense, double(newer), "newer than this build" },
+         BadVersion{ tree, 0.0, "not a version number" },
+         BadVersion{ tree, 1.5, "not a version number" } })
+  {
+    auto marked = vtkSmartPointer<vtkPolyData>::New();
+    marked->DeepCopy(bad.Tree);
+    SetSchemaVersion(marked, bad.Version);
+    const std::string what = "schema version " + std::to_string(bad.Version);
+    Expect(OneLine(vtkSLIMTree::Check(marked), bad.Expect),
+      what + ": Check refuses it: " + vtkSLIMTree::Check(marked));
+    const std::string path = dir + "/cube-version.vtp";
+    WriteRaw(marked, path);
+    std::string versionError;
+    auto read = Read(path, &versionError);
+    Expect(read->GetNumberOfPoints() == 0 && OneLine(versionError, bad.Expect),
+      what + ": the reader refuses it: " + versionError);
+  }
 
   // Damaged compact rows: each refused by Check and by the reader, with one line.
   struct Damage
