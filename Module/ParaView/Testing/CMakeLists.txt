@@ -22,3 +22,7 @@ slim_add_paraview_test(RanksTorus ranks "${CMAKE_SOURCE_DIR}/Data/torus.vtp" 1,2
 slim_add_paraview_test(RanksMoai ranks "${SLIM_SHARED_DIR}/data/slim/moai_0.02.slim2" 1,2,3)
 slim_add_paraview_test(RanksPai ranks "${SLIM_SHARED_DIR}/data/slim/pai.slim2t" 1,2,3)
 slim_add_paraview_test(PVServerMoai pvserver "${SLIM_SHARED_DIR}/data/slim/moai_0.02.slim2" 2)
+# The way from points to a tree through the plugin's proxies (and its XML loads cleanly).
+slim_add_paraview_test(FitTorus fit "${CMAKE_SOURCE_DIR}/Data/torus.xyz" 1)
+set_tests_properties(SLIM::ParaView-FitTorus PROPERTIES ENVIRONMENT
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/${SLIM_PYTHON_DESTINATION}")

@@ -7,6 +7,11 @@
     test_paraview.py pvserver --input TREE --ranks 2 --out DIR
         `mpiexec -n 2 pvserver` and a pvpython client that loads the plugin on both sides and
         renders on the server; the image must match pvbatch's on one rank.
+    test_paraview.py fit --input POINTS --out DIR
+        pvbatch fits the points through the plugin's proxies (slim_fit.py); the tree it writes
+        must be a valid SLIM tree (read back with this build's vtkSLIMReader).
+
+Every run fails when ParaView logs an element of the plugin's XML that it could not create.
 
 Exit 0 pass, 1 fail (one line saying why), 77 skip (the ParaView environment cannot be made
 here, or the input is absent): ctest's SKIP_RETURN_CODE.
@@ -15,6 +20,7 @@ import argparse
 import glob
 import json
 import os
+import re
 import signal
 import socket
 import subprocess
@@ -58,6 +64,10 @@ def write_png(path, rgb):
     w.Write()
 
 
+# What vtkSMProxy logs for an element of the plugin's XML that names no known class.
+PROXY_ERROR = "Could not create object of type"
+
+
 def run(cmd, log, env=None, timeout=300):
     """Run cmd, its output in log; Failure (with the log's tail) when it fails."""
     with open(log, "w") as f:
@@ -79,6 +89,14 @@ def run(cmd, log, env=None, timeout=300):
         with open(log) as f:
             tail = f.read().strip().splitlines()[-15:]
         raise Failure("%s exited %d:\n%s" % (" ".join(cmd[:6]), p.returncode, "\n".join(tail)))
+    # The plugin's XML must load whole: ParaView only logs a property or domain it cannot
+    # make (the run goes on without it).
+    with open(log) as f:
+        broken = [re.sub(r"\x1b\[[0-9;]*m", "", line).strip() for line in f
+                  if PROXY_ERROR in line]
+    if broken:
+        raise Failure("%s: the plugin did not load cleanly: %s (log: %s)"
+                      % (" ".join(cmd[:6]), broken[0], log))
 
 
 def render_args(a, output):
@@ -176,9 +194,30 @@ def test_pvserver(a):
     compare(a, reference, image, "%s-pvserver-%s" % (base, a.ranks))
 
 
+def test_fit(a):
+    tree = os.path.join(a.out, "fitted.vtp")
+    if os.path.exists(tree):
+        os.remove(tree)
+    cmd = [ENV] + XVFB + MPI + ["-n", "1", "pvbatch", os.path.join(HERE, "slim_fit.py"),
+                                "--plugin", a.plugin, "--input", a.input, "-o", tree]
+    run(cmd, tree + ".log")
+    # This build's module (VTK 9.1; ctest sets PYTHONPATH).
+    from vtkslim.vtkSLIMCore import vtkSLIMTree
+    from vtkslim.vtkSLIMIO import vtkSLIMReader
+    reader = vtkSLIMReader()
+    reader.SetFileName(tree)
+    reader.Update()
+    problem = vtkSLIMTree.Check(reader.GetOutput())
+    if problem:
+        raise Failure("the tree written through ParaView is not valid: %s" % problem)
+    print("fit through ParaView: %d nodes, %d leaves"
+          % (vtkSLIMTree.GetNumberOfNodes(reader.GetOutput()),
+             vtkSLIMTree.GetNumberOfLeaves(reader.GetOutput())))
+
+
 def main():
     p = argparse.ArgumentParser()
-    p.add_argument("mode", choices=["ranks", "pvserver"])
+    p.add_argument("mode", choices=["ranks", "pvserver", "fit"])
     p.add_argument("--plugin", required=True)
     p.add_argument("--input", required=True)
     p.add_argument("--ranks", default="1,2,3")
@@ -204,7 +243,7 @@ def main():
         return 1
     os.makedirs(a.out, exist_ok=True)
     try:
-        (test_ranks if a.mode == "ranks" else test_pvserver)(a)
+        {"ranks": test_ranks, "pvserver": test_pvserver, "fit": test_fit}[a.mode](a)
     except Failure as e:
         print("FAIL: %s" % e)
         return 1

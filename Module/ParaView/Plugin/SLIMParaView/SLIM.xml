@@ -95,10 +95,13 @@
         default_values="15">
         <IntRangeDomain name="range" min="1" max="100000" />
       </IntVectorProperty>
-      <IdTypeVectorProperty name="MaximumFitPoints" command="SetMaximumFitPoints"
+      <!-- An IntVectorProperty for the vtkIdType setter, as ParaView's own vtkPointSource
+           NumberOfPoints: ParaView has no IdTypeRangeDomain ("Could not create object of
+           type: vtkSMIdTypeRangeDomain" on loading the plugin). -->
+      <IntVectorProperty name="MaximumFitPoints" command="SetMaximumFitPoints"
         number_of_elements="1" default_values="4096">
-        <IdTypeRangeDomain name="range" min="64" />
-      </IdTypeVectorProperty>
+        <IntRangeDomain name="range" min="64" max="2147483647" />
+      </IntVectorProperty>
       <DoubleVectorProperty name="SupportFactor" command="SetSupportFactor" number_of_elements="1"
         default_values="0.75">
         <DoubleRangeDomain name="range" min="0.5" max="4" />
