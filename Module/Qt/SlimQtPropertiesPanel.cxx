@@ -255,6 +255,13 @@ void PropertiesPanel::BuildDisplayGroup()
     tr("Blend mode"),
     { tr("Hits"), tr("Functions") },
     tr("Blend the nodes' hit points (authors) or their functions"));
+  this->HitsBlendGate = this->AddDouble(t,
+    tr("Hits gate"),
+    0.0,
+    10.0,
+    false,
+    tr("Blend of hits: draw again behind pixels whose sum of weights is below this, drop "
+       "those still below (0: off; 0.5 removes the fringes of CAD parts)"));
   this->DisplayMode = this->AddCombo(t,
     tr("Display mode"),
     { tr("Shaded"),
@@ -384,6 +391,7 @@ void PropertiesPanel::UpdateVisibility()
     (this->Item->IsTree() || (this->Item->Kind == ItemKind::FitFilter && !this->Item->HasOutput()));
   this->TreeGroup->setVisible(tree);
   this->PointSize->setEnabled(!tree);
+  this->HitsBlendGate->setEnabled(this->BlendMode->currentIndex() == 0);
   const int mode = this->CutMode->currentIndex();
   this->Level->setEnabled(mode == 1);
   this->ErrorThreshold->setEnabled(mode == 2);
@@ -426,6 +434,7 @@ void PropertiesPanel::Show(const DisplaySettings& d,
   this->SpecularPower->setValue(d.SpecularPower);
   this->PointSize->setValue(d.PointSize);
   this->BlendMode->setCurrentIndex(d.BlendMode);
+  this->HitsBlendGate->setValue(d.HitsBlendGate);
   this->DisplayMode->setCurrentIndex(d.DisplayMode);
   this->CutMode->setCurrentIndex(d.CutMode);
   this->Level->setValue(d.Level);
@@ -492,6 +501,7 @@ DisplaySettings PropertiesPanel::EditedDisplay() const
   d.SpecularPower = this->SpecularPower->value();
   d.PointSize = this->PointSize->value();
   d.BlendMode = this->BlendMode->currentIndex();
+  d.HitsBlendGate = this->HitsBlendGate->value();
   d.DisplayMode = this->DisplayMode->currentIndex();
   d.CutMode = this->CutMode->currentIndex();
   d.Level = this->Level->value();

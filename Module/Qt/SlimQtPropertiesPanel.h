@@ -53,6 +53,7 @@ public:
 
   // The editors, for tests and the state file.
   QComboBox* BlendMode = nullptr;
+  QDoubleSpinBox* HitsBlendGate = nullptr;
   QComboBox* DisplayMode = nullptr;
   QComboBox* ColorArray = nullptr;
   QComboBox* ColorMap = nullptr;

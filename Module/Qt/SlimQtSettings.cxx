@@ -92,6 +92,7 @@ QJsonObject DisplaySettings::ToJson() const
 {
   QJsonObject o;
   o["blendMode"] = this->BlendMode;
+  o["hitsBlendGate"] = this->HitsBlendGate;
   o["displayMode"] = this->DisplayMode;
   o["colorArray"] = this->ColorArray;
   o["colorMap"] = this->ColorMap;
@@ -116,6 +117,7 @@ DisplaySettings DisplaySettings::FromJson(const QJsonObject& o)
 {
   DisplaySettings d;
   d.BlendMode = o["blendMode"].toInt(d.BlendMode);
+  d.HitsBlendGate = o["hitsBlendGate"].toDouble(d.HitsBlendGate);
   d.DisplayMode = o["displayMode"].toInt(d.DisplayMode);
   d.ColorArray = o["colorArray"].toString(d.ColorArray);
   d.ColorMap = o["colorMap"].toString(d.ColorMap);
@@ -184,6 +186,7 @@ void DisplaySettings::Apply(vtkActor* actor, vtkPolyData* data) const
     return;
   }
   slim->SetBlendMode(this->BlendMode);
+  slim->SetHitsBlendGate(this->HitsBlendGate);
   slim->SetDisplayMode(this->DisplayMode);
   slim->SetAdaptPixelThreshold(this->InteractiveLOD);
   vtkSLIMTreeCut* cut = slim->GetTreeCut();

@@ -27,9 +27,10 @@ namespace slimqt
  * view, RenderView). */
 struct SLIMQT_EXPORT DisplaySettings
 {
-  int BlendMode = 0;   ///< vtkSLIMMapper::BlendModes
-  int DisplayMode = 0; ///< vtkSLIMMapper::DisplayModes
-  QString ColorArray;  ///< node (point) array to colour by; empty: solid colour
+  int BlendMode = 0;          ///< vtkSLIMMapper::BlendModes
+  double HitsBlendGate = 0.0; ///< vtkSLIMMapper::HitsBlendGate (the blend of hits; 0: off)
+  int DisplayMode = 0;        ///< vtkSLIMMapper::DisplayModes
+  QString ColorArray;         ///< node (point) array to colour by; empty: solid colour
   QString ColorMap = QStringLiteral("Cool to Warm");
   double Color[3] = { 0.9, 0.9, 0.9 };
   double Ambient = 0.1;

@@ -257,6 +257,19 @@ private slots:
     QVERIFY(mapper->GetScalarVisibility());
     QCOMPARE(QString(mapper->GetArrayName()), QString("Error"));
     QCOMPARE(mapper->GetTreeCut()->GetLevel(), 2);
+    // The blend of hits' gate: applied to the mapper, kept in the settings (the state file's
+    // JSON), and only editable for the blend of hits.
+    QCOMPARE(mapper->GetHitsBlendGate(), 0.0);
+    QVERIFY(panel->HitsBlendGate->isEnabled());
+    panel->HitsBlendGate->setValue(0.5);
+    QVERIFY(panel->HasPendingChanges());
+    panel->ApplyButton->click();
+    QCOMPARE(mapper->GetHitsBlendGate(), 0.5);
+    QCOMPARE(slimqt::DisplaySettings::FromJson(tree->Display.ToJson()).HitsBlendGate, 0.5);
+    panel->BlendMode->setCurrentIndex(vtkSLIMMapper::BLEND_FUNCTIONS);
+    QVERIFY(!panel->HitsBlendGate->isEnabled());
+    panel->Reset();
+    QVERIFY(panel->HitsBlendGate->isEnabled());
     panel->SetAutoApply(true);
     panel->DisplayMode->setCurrentIndex(vtkSLIMMapper::SHADED);
     QVERIFY(!panel->HasPendingChanges());
