@@ -28,6 +28,7 @@ def main():
     p.add_argument("--zoom", type=float, default=1.0)
     p.add_argument("--display-mode", type=int, default=0)
     p.add_argument("--blend-mode", type=int, default=0)
+    p.add_argument("--hits-gate", type=float, help="the blend of hits' gate (SLIMHitsBlendGate)")
     p.add_argument("--no-clip", action="store_true")
     p.add_argument("--color-by", default="", help="point array to colour by (e.g. SLIMGhost)")
     p.add_argument("--measure", action="store_true", help="measure the mapper's passes")
@@ -63,6 +64,8 @@ def main():
     display.SetRepresentationType("SLIM Surface")
     display.SLIMDisplayMode = a.display_mode
     display.SLIMBlendMode = a.blend_mode
+    if a.hits_gate is not None:
+        display.SLIMHitsBlendGate = a.hits_gate
     display.SLIMClipToRegion = 0 if a.no_clip else 1
     display.SLIMMeasurePasses = 1 if a.measure else 0
     if a.color_by:

@@ -99,19 +99,21 @@ def run(cmd, log, env=None, timeout=300):
                       % (" ".join(cmd[:6]), broken[0], log))
 
 
-def render_args(a, output):
-    return ["--plugin", a.plugin, "--input", a.input, "-o", output, "--size", a.size,
-            "--azimuth", str(a.azimuth), "--elevation", str(a.elevation)]
+def render_args(a, output, hits_gate=None):
+    gate = a.hits_gate if hits_gate is None else hits_gate
+    return (["--plugin", a.plugin, "--input", a.input, "-o", output, "--size", a.size,
+             "--azimuth", str(a.azimuth), "--elevation", str(a.elevation)]
+            + ([] if gate is None else ["--hits-gate", str(gate)]))
 
 
-def pvbatch(a, ranks, output, stats=None):
+def pvbatch(a, ranks, output, stats=None, hits_gate=None):
     env = dict(os.environ)
     if stats:
         for old in glob.glob(stats + ".*"):
             os.remove(old)
         env["SLIM_PARAVIEW_STATS"] = stats
     cmd = [ENV] + XVFB + MPI + ["-n", str(ranks), "pvbatch", os.path.join(HERE, "slim_render.py")]
-    run(cmd + render_args(a, output), output + ".log", env)
+    run(cmd + render_args(a, output, hits_gate), output + ".log", env)
 
 
 def rank_stats(stats, ranks):
@@ -157,6 +159,16 @@ def test_ranks(a):
     stats = os.path.join(a.out, "%s-stats" % base)
     pvbatch(a, 1, reference, stats + "-1")
     total = rank_stats(stats + "-1", 1)[0]["drawn_nodes"]
+    if a.hits_gate:
+        # The representation's SLIMHitsBlendGate must reach the mappers: one rank without it
+        # draws the tree's fringe pixels that the gate drops.
+        ungated = os.path.join(a.out, "%s-1-ungated.png" % base)
+        pvbatch(a, 1, ungated, hits_gate=0.0)
+        changed = int((np.abs(load_png(reference) - load_png(ungated)).max(axis=2) > 0).sum())
+        print("hits gate %g: %d pixels differ from the ungated image" % (a.hits_gate, changed))
+        if changed < 50:
+            raise Failure("SLIMHitsBlendGate %g changed %d pixels (at least 50 expected on %s)"
+                          % (a.hits_gate, changed, a.input))
     for n in (int(r) for r in a.ranks.split(",") if int(r) > 1):
         image = os.path.join(a.out, "%s-%d.png" % (base, n))
         pvbatch(a, n, image, "%s-%d" % (stats, n))
@@ -225,6 +237,7 @@ def main():
     p.add_argument("--size", default="200x200")
     p.add_argument("--azimuth", type=float, default=30.0)
     p.add_argument("--elevation", type=float, default=10.0)
+    p.add_argument("--hits-gate", type=float, help="the representation's SLIMHitsBlendGate")
     p.add_argument("--threshold", type=int, default=2, help="a pixel's allowed difference")
     p.add_argument("--max-pixels", type=float, default=0.001,
                    help="fraction of pixels allowed past --threshold")

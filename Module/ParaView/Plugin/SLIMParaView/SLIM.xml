@@ -184,6 +184,13 @@
         number_of_elements="1" default_values="1.5">
         <DoubleRangeDomain name="range" min="1" max="4" />
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="SLIMHitsBlendGate" command="SetSLIMHitsBlendGate"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="10" />
+        <Documentation>The blend of hits' gate (vtkSLIMMapper::HitsBlendGate): pixels whose sum
+        of weights is below it are drawn again behind, and dropped when still below (0: off;
+        0.5 removes the fringes of fitted CAD parts).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="SLIMCutMode" command="SetSLIMCutMode" number_of_elements="1"
         default_values="0">
         <EnumerationDomain name="enum">
@@ -224,6 +231,7 @@
           <Property name="SLIMDisplayMode" />
           <Property name="SLIMBlendMode" />
           <Property name="SLIMBlendRadiusFactor" />
+          <Property name="SLIMHitsBlendGate" />
           <Property name="SLIMCutMode" />
           <Property name="SLIMCutThreshold" />
           <Property name="SLIMClipToRegion" />

@@ -196,6 +196,7 @@ void vtkSLIMCompositeMapper::Configure(vtkSLIMMapper* m)
   m->SetDisplayMode(this->DisplayMode);
   m->SetBlendMode(this->BlendMode);
   m->SetBlendRadiusFactor(this->BlendRadiusFactor);
+  m->SetHitsBlendGate(this->HitsBlendGate);
   m->SetMeasurePasses(this->MeasurePasses);
   vtkSLIMTreeCut* cut = m->GetTreeCut();
   cut->SetMode(this->CutMode);
@@ -521,6 +522,7 @@ void vtkSLIMCompositeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DisplayMode: " << this->DisplayMode << "\n";
   os << indent << "BlendMode: " << this->BlendMode << "\n";
   os << indent << "BlendRadiusFactor: " << this->BlendRadiusFactor << "\n";
+  os << indent << "HitsBlendGate: " << this->HitsBlendGate << "\n";
   os << indent << "CutMode: " << this->CutMode << "\n";
   os << indent << "CutThreshold: " << this->CutThreshold << "\n";
   os << indent << "ClipToRegion: " << this->ClipToRegion << "\n";

@@ -51,6 +51,8 @@ public:
   vtkGetMacro(BlendMode, int);
   vtkSetClampMacro(BlendRadiusFactor, double, 1.0, 4.0);
   vtkGetMacro(BlendRadiusFactor, double);
+  vtkSetClampMacro(HitsBlendGate, double, 0.0, 10.0);
+  vtkGetMacro(HitsBlendGate, double);
   vtkSetMacro(MeasurePasses, bool);
   vtkGetMacro(MeasurePasses, bool);
   ///@}
@@ -97,6 +99,7 @@ protected:
   int DisplayMode = 0;
   int BlendMode = 0;
   double BlendRadiusFactor = 1.5;
+  double HitsBlendGate = 0.0;
   bool MeasurePasses = false;
   int CutMode = 0;
   double CutThreshold = 2.0;

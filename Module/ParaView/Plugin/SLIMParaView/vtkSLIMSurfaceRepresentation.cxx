@@ -60,6 +60,11 @@ void vtkSLIMSurfaceRepresentation::SetSLIMBlendRadiusFactor(double factor)
     [](vtkSLIMCompositeMapper* m, double v) { m->SetBlendRadiusFactor(v); }, factor);
 }
 
+void vtkSLIMSurfaceRepresentation::SetSLIMHitsBlendGate(double gate)
+{
+  this->ForEachMapper([](vtkSLIMCompositeMapper* m, double v) { m->SetHitsBlendGate(v); }, gate);
+}
+
 void vtkSLIMSurfaceRepresentation::SetSLIMCutMode(int mode)
 {
   this->ForEachMapper(

@@ -33,6 +33,7 @@ public:
   void SetSLIMDisplayMode(int mode);
   void SetSLIMBlendMode(int mode);
   void SetSLIMBlendRadiusFactor(double factor);
+  void SetSLIMHitsBlendGate(double gate);
   void SetSLIMCutMode(int mode);
   void SetSLIMCutThreshold(double threshold);
   void SetSLIMClipToRegion(bool clip);
