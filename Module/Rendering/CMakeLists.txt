@@ -14,6 +14,7 @@ set(shader_files
   glsl/vtkSLIMBlendMath.glsl
   glsl/vtkSLIMMathMacros.glsl
   glsl/vtkSLIMNearestHitFS.glsl
+  glsl/vtkSLIMPeelMaskFS.glsl
   glsl/vtkSLIMProbeBlendFS.glsl
   glsl/vtkSLIMRefineFS.glsl
   glsl/vtkSLIMRayQuadric.glsl
@@ -45,6 +46,7 @@ set(mapper_parts
   vtkSLIMFrameGeometry
   vtkSLIMNodeBuffers
   vtkSLIMPassTimers
+  vtkSLIMPeelMask
   vtkSLIMRenderTargets
   vtkSLIMShaderSources
   vtkSLIMSurfaceBuffers)

@@ -54,6 +54,7 @@
 #include "vtkSLIMFrameGeometry.h"
 #include "vtkSLIMNodeBuffers.h"
 #include "vtkSLIMPassTimers.h"
+#include "vtkSLIMPeelMask.h"
 #include "vtkSLIMRenderTargets.h"
 #include "vtkSLIMShaderSources.h"
 #include "vtkSLIMSurfaceBuffers.h"
@@ -133,12 +134,14 @@ struct vtkSLIMMapper::vtkInternals
   vtkOpenGLHelper PeelQuadBO;                      // the same, large nodes
   vtkOpenGLHelper BlendBO;                         // pass 2
   vtkOpenGLHelper BlendQuadBO;                     // pass 2, large nodes
+  vtkOpenGLHelper PeelBlendBO;                     // pass 2 of the peel (culled, SLIM_PEEL_CULL)
+  vtkOpenGLHelper PeelBlendQuadBO;                 // the same, large nodes
   vtkOpenGLHelper ResolveBO;                       // pass 3
   std::unique_ptr<vtkOpenGLQuadHelper> RefineQuad; // refinement (function blend)
-  // Trees with sharp nodes: the six billboard helpers above draw the smooth nodes with the
+  // Trees with sharp nodes: the eight billboard helpers above draw the smooth nodes with the
   // smooth programs, these the sharp nodes with the SLIM_SHARP programs, in the same order
   // (SplitSharpNodes off: the helpers above draw every node with the sharp programs).
-  vtkOpenGLHelper SharpBOs[6];
+  vtkOpenGLHelper SharpBOs[8];
 
   // The billboard helper `bo` is, or draws the sharp nodes of, Billboards()[k].
   std::vector<vtkOpenGLHelper*> Billboards()
@@ -148,17 +151,21 @@ struct vtkSLIMMapper::vtkInternals
       &this->PeelBO,
       &this->PeelQuadBO,
       &this->BlendBO,
-      &this->BlendQuadBO };
+      &this->BlendQuadBO,
+      &this->PeelBlendBO,
+      &this->PeelBlendQuadBO };
   }
   int BillboardIndex(const vtkOpenGLHelper* bo) const
   {
-    const vtkOpenGLHelper* const billboards[6] = { &this->NearestHitBO,
+    const vtkOpenGLHelper* const billboards[8] = { &this->NearestHitBO,
       &this->NearestHitQuadBO,
       &this->PeelBO,
       &this->PeelQuadBO,
       &this->BlendBO,
-      &this->BlendQuadBO };
-    for (int k = 0; k < 6; ++k)
+      &this->BlendQuadBO,
+      &this->PeelBlendBO,
+      &this->PeelBlendQuadBO };
+    for (int k = 0; k < 8; ++k)
     {
       if (bo == billboards[k] || bo == &this->SharpBOs[k])
       {
@@ -169,7 +176,7 @@ struct vtkSLIMMapper::vtkInternals
   }
   bool IsSharpVariant(const vtkOpenGLHelper* bo) const
   {
-    return bo >= this->SharpBOs && bo < this->SharpBOs + 6;
+    return bo >= this->SharpBOs && bo < this->SharpBOs + 8;
   }
   vtkOpenGLHelper& SharpVariant(const vtkOpenGLHelper* bo)
   {
@@ -182,6 +189,12 @@ struct vtkSLIMMapper::vtkInternals
     return k == 2 || k == 3;
   }
   bool IsBlendPass(const vtkOpenGLHelper* bo) const { return this->BillboardIndex(bo) >= 4; }
+  // A peel's draws (pass 1 and the blend), which cull by the peel mask.
+  bool IsCullPass(const vtkOpenGLHelper* bo) const
+  {
+    const int k = this->BillboardIndex(bo);
+    return k == 2 || k == 3 || k >= 6;
+  }
   bool IsQuadPass(const vtkOpenGLHelper* bo) const { return this->BillboardIndex(bo) % 2 == 1; }
   std::vector<vtkOpenGLHelper*> Helpers()
   {
@@ -197,6 +210,11 @@ struct vtkSLIMMapper::vtkInternals
   vtkSLIMRenderTargets Targets;
   vtkTextureObject* ResolveHit = nullptr; // what the resolve reads: HIT or REFINED_HIT
   int PeelStage = 1;                      // the peel's pass-1 draw (vtkSLIMNearestHitFS)
+  // Where a peel draws (vtkSLIMPeelMask), and what the last frame's peels drew
+  // (MeasurePasses: primitives past clipping, -1 when not counted).
+  vtkSLIMPeelMask PeelMask;
+  unsigned int PeelQuery = 0;
+  vtkIdType PeelPrimitives = -1;
   vtkSLIMNodeBuffers Nodes;
   vtkSLIMFrameGeometry Frame;
   vtkSLIMPassTimers Timers;
@@ -349,6 +367,7 @@ void vtkSLIMMapper::ReleaseGraphicsResources(vtkWindow* win)
     in.RefineQuad->ReleaseGraphicsResources(win);
   }
   in.RefineQuad.reset();
+  in.PeelMask.ReleaseGraphicsResources(win);
   in.ColorTable.ReleaseGraphicsResources(win);
   in.Nodes.ReleaseGraphicsResources(win);
   in.LastWindow = nullptr;
@@ -357,7 +376,12 @@ void vtkSLIMMapper::ReleaseGraphicsResources(vtkWindow* win)
   {
     static_cast<vtkOpenGLRenderWindow*>(win)->MakeCurrent();
     in.Timers.ReleaseGraphicsResources();
+    if (in.PeelQuery)
+    {
+      glDeleteQueries(1, &in.PeelQuery);
+    }
   }
+  in.PeelQuery = 0;
   in.Drawn.Invalidate();
   in.BuildTime = vtkTimeStamp();
   in.BuiltInput = nullptr;
@@ -641,6 +665,7 @@ void vtkSLIMMapper::GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shad
       this->UsesScalarColors(),
       this->UsesSharpProgram(this->LastBoundBO),
       in.IsPeelPass(this->LastBoundBO),
+      in.IsCullPass(this->LastBoundBO),
       vs,
       gs,
       fs);
@@ -869,6 +894,16 @@ void vtkSLIMMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
   vtkOpenGLState::ScopedglEnableDisable cullSaver(ostate, GL_CULL_FACE);
   ostate->vtkglDisable(GL_CULL_FACE);
   in.Timers.BeginFrame(this->MeasurePasses);
+  // Measured frames count what the peels draw (GetPeelPrimitives).
+  in.PeelPrimitives = -1;
+  if (this->MeasurePasses && GLEW_ARB_pipeline_statistics_query)
+  {
+    if (!in.PeelQuery)
+    {
+      glGenQueries(1, &in.PeelQuery);
+    }
+    in.PeelPrimitives = 0;
+  }
   bool ready = true;
   {
     // Passes 1 and 2 draw into the mapper's own targets, over the whole target.
@@ -1012,6 +1047,15 @@ bool vtkSLIMMapper::DrawNodeRange(vtkOpenGLHelper& bo,
         "slimPeelNearest", in.Targets.Get(vtkSLIMRenderTargets::ACCUM_GRADIENT)->GetTextureUnit());
     }
   }
+  if (in.IsCullPass(&bo))
+  {
+    // RenderPeelPass activates the mask.
+    vtkTextureObject* mask = in.PeelMask.GetTexture();
+    bo.Program->SetUniformi("slimPeelMask", mask->GetTextureUnit());
+    bo.Program->SetUniformi("slimPeelTile", vtkSLIMPeelMask::Tile);
+    bo.Program->SetUniformi("slimPeelTopLevel", in.PeelMask.GetTopLevel());
+    bo.Program->SetUniform2i("slimPeelBaseSize", in.PeelMask.GetBaseSize());
+  }
   // Sharp nodes' extra quadrics (vtkSLIMSharp.glsl), for trees that have them.
   vtkTextureObject* sharp[2] = { nullptr, nullptr };
   if (this->UsesSharpProgram(&bo) &&
@@ -1023,12 +1067,26 @@ bool vtkSLIMMapper::DrawNodeRange(vtkOpenGLHelper& bo,
     bo.Program->SetUniformi("slimSharpIndex", sharp[0]->GetTextureUnit());
     bo.Program->SetUniformi("slimSharpCoefficients", sharp[1]->GetTextureUnit());
   }
+  // Measured passes count what a peel's draws pass to the rasterizer (the culled nodes
+  // are clipped away whole): the test of the culling (vtkSLIMMapper::GetPeelPrimitives).
+  const bool countPeel = in.PeelPrimitives >= 0 && in.IsCullPass(&bo);
+  if (countPeel)
+  {
+    glBeginQuery(GL_CLIPPING_OUTPUT_PRIMITIVES_ARB, in.PeelQuery);
+  }
   in.NearestHitBO.IBO->Bind();
   glDrawElements(GL_POINTS,
     static_cast<GLsizei>(count),
     GL_UNSIGNED_INT,
     reinterpret_cast<const void*>(first * sizeof(GLuint)));
   in.NearestHitBO.IBO->Release();
+  if (countPeel)
+  {
+    glEndQuery(GL_CLIPPING_OUTPUT_PRIMITIVES_ARB);
+    GLuint64 primitives = 0;
+    glGetQueryObjectui64v(in.PeelQuery, GL_QUERY_RESULT, &primitives);
+    in.PeelPrimitives += static_cast<vtkIdType>(primitives);
+  }
   for (vtkTextureObject* t : sharp)
   {
     if (t)
@@ -1068,12 +1126,14 @@ bool vtkSLIMMapper::RenderNearestHitPass(vtkRenderer* ren, vtkActor* act)
 // holds the hit, into the ACCUM_* targets. Around pass 1's hits, the depth test against
 // pass 1's depth (no writes) rejects nodes whose reach lies wholly behind the hit; around
 // refined hits, which may lie in front of that depth, there is none (`depthTest` false).
-// Without `clear`, the sums add to what the peel's mask left (RenderPeelPass).
+// Without `clear`, the sums add to what the peel's mask left (RenderPeelPass); `peel`: a
+// peel's blend, culled by its mask.
 bool vtkSLIMMapper::RenderBlendPass(vtkRenderer* ren,
   vtkActor* act,
   vtkTextureObject* hits,
   bool depthTest,
-  bool clear)
+  bool clear,
+  bool peel)
 {
   auto& in = *this->Internals;
   vtkOpenGLState* ostate = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow())->GetState();
@@ -1088,8 +1148,11 @@ bool vtkSLIMMapper::RenderBlendPass(vtkRenderer* ren,
   }
   if (depthTest)
   {
+    // A peel's blend: LESS, so that a billboard at depth 0 (its sphere reaches the near
+    // plane: the depth bound is clamped there) adds nothing to the finished pixels, whose
+    // depth the peel's mask left at 0 (with LEQUAL it did; the peeled pixels are at 1).
     ostate->vtkglEnable(GL_DEPTH_TEST);
-    ostate->vtkglDepthFunc(GL_LEQUAL);
+    ostate->vtkglDepthFunc(peel ? GL_LESS : GL_LEQUAL);
     ostate->vtkglDepthMask(GL_FALSE);
   }
   else
@@ -1099,8 +1162,11 @@ bool vtkSLIMMapper::RenderBlendPass(vtkRenderer* ren,
   ostate->vtkglEnable(GL_BLEND);
   ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
   hits->Activate();
-  const bool drawn = this->DrawNodes(in.BlendBO, ren, act, hits) &&
-    (!in.DrawQuads[1] || this->DrawNodes(in.BlendQuadBO, ren, act, hits));
+  // A peel's blend culls by the peel mask (RenderPeelPass activates it).
+  vtkOpenGLHelper& points = peel ? in.PeelBlendBO : in.BlendBO;
+  vtkOpenGLHelper& quads = peel ? in.PeelBlendQuadBO : in.BlendQuadBO;
+  const bool drawn = this->DrawNodes(points, ren, act, hits) &&
+    (!in.DrawQuads[1] || this->DrawNodes(quads, ren, act, hits));
   hits->Deactivate();
   fbo->DeactivateDrawBuffers();
   ostate->PopFramebufferBindings();
@@ -1259,6 +1325,11 @@ bool vtkSLIMMapper::RenderPeelPass(vtkRenderer* ren, vtkActor* act)
     ostate->PushFramebufferBindings();
     bool marked = this->RenderRefineQuad(
       ren, hit, in.Targets.Get(vtkSLIMRenderTargets::REFINE_FBO), 1, 1, false, 0.0f);
+    // Where this peel draws: the pyramid of its starts (PeelCulling off: everywhere).
+    marked = marked &&
+      in.PeelMask.Build(
+        renWin, start, in.Frame.ViewportSize[0], in.Frame.ViewportSize[1], !this->PeelCulling);
+    ostate->vtkglViewport(0, 0, in.Frame.ViewportSize[0], in.Frame.ViewportSize[1]);
     if (marked)
     {
       accumFBO->Bind();
@@ -1278,6 +1349,7 @@ bool vtkSLIMMapper::RenderPeelPass(vtkRenderer* ren, vtkActor* act)
     ostate->vtkglDepthMask(GL_FALSE);
     ostate->vtkglEnable(GL_BLEND);
     start->Activate();
+    in.PeelMask.GetTexture()->Activate();
     bool drawn = true;
     for (int stage = 1; stage <= 2 && drawn; ++stage)
     {
@@ -1307,7 +1379,9 @@ bool vtkSLIMMapper::RenderPeelPass(vtkRenderer* ren, vtkActor* act)
     // The sums of the peeled pixels cleared, and the nodes blended there.
     marked = drawn && this->RenderRefineQuad(ren, start, accumFBO, accumTargets, 2, false, 0.0f);
     ostate->PopFramebufferBindings();
-    if (!drawn || !marked || !this->RenderBlendPass(ren, act, hit, true, false))
+    drawn = drawn && marked && this->RenderBlendPass(ren, act, hit, true, false, true);
+    in.PeelMask.GetTexture()->Deactivate();
+    if (!drawn)
     {
       return false;
     }
@@ -1582,6 +1656,12 @@ vtkIdType vtkSLIMMapper::GetPassFragments(int pass) const
 }
 
 //------------------------------------------------------------------------------
+vtkIdType vtkSLIMMapper::GetPeelPrimitives() const
+{
+  return this->Internals->PeelPrimitives;
+}
+
+//------------------------------------------------------------------------------
 double vtkSLIMMapper::GetEffectivePointSpriteSize() const
 {
   return this->Internals->MaxPointSize;
@@ -1624,6 +1704,7 @@ void vtkSLIMMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastFrameTime: " << this->LastFrameTime << " s\n";
   os << indent << "NumberOfDrawnNodes: " << this->NumberOfDrawnNodes << "\n";
   os << indent << "MeasurePasses: " << (this->MeasurePasses ? "On" : "Off") << "\n";
+  os << indent << "PeelCulling: " << (this->PeelCulling ? "On" : "Off") << "\n";
   os << indent << "SplitSharpNodes: " << (this->SplitSharpNodes ? "On" : "Off") << "\n";
   os << indent << "MaximumPointSpriteSize: " << this->MaximumPointSpriteSize << "\n";
 }

@@ -328,6 +328,26 @@ public:
   ///@}
 
   ///@{
+  /**
+   * The peels (the function blend's, and the blend of hits' with HitsBlendGate on) redraw
+   * passes 1 and 2 behind the rejected pixels only. When on (the default), their draws
+   * cull, in the vertex shader, every node that covers no such pixel, by a max pyramid of
+   * those pixels (vtkSLIMPeelMask); the image is the same as with it off, which draws
+   * every node (and is there to check and measure that).
+   */
+  vtkSetMacro(PeelCulling, bool);
+  vtkGetMacro(PeelCulling, bool);
+  vtkBooleanMacro(PeelCulling, bool);
+  ///@}
+
+  /**
+   * With MeasurePasses on (and ARB_pipeline_statistics_query), the primitives the last
+   * frame's peels passed to the rasterizer, over all their node draws (a point sprite is
+   * one, a quad two; culled nodes none); 0 when no peel ran, -1 when not measured.
+   */
+  vtkIdType GetPeelPrimitives() const;
+
+  ///@{
   /** Measurements of the last frame (MeasurePasses on): milliseconds, fragments (-1: n/a). */
   double GetPassTime(int pass) const;
   vtkIdType GetPassFragments(int pass) const;
@@ -414,7 +434,8 @@ protected:
     vtkActor* act,
     vtkTextureObject* hits,
     bool depthTest,
-    bool clear);
+    bool clear,
+    bool peel = false);
   bool RenderRefinePass(vtkRenderer* ren, vtkActor* act);
   bool RenderPeelPass(vtkRenderer* ren, vtkActor* act);
   bool RenderRefineQuad(vtkRenderer* ren,
@@ -448,6 +469,7 @@ protected:
   int Orientation = -1;
   bool MeasurePasses = false;
   bool SplitSharpNodes = true;
+  bool PeelCulling = true;
   double MaximumPointSpriteSize = 0.0;
   bool AdaptPixelThreshold = true;
   double MaximumPixelThreshold = 64.0;

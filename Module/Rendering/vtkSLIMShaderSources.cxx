@@ -12,6 +12,7 @@
 #include "vtkSLIMBlendMath.h"
 #include "vtkSLIMMathMacros.h"
 #include "vtkSLIMNearestHitFS.h"
+#include "vtkSLIMPeelMaskFS.h"
 #include "vtkSLIMRayQuadric.h"
 #include "vtkSLIMRayQuadricMath.h"
 #include "vtkSLIMRefineFS.h"
@@ -59,6 +60,7 @@ void vtkSLIMShaderSources::Billboard(bool blend,
   bool scalarColors,
   bool sharp,
   bool peel,
+  bool cull,
   std::string& vertex,
   std::string& geometryShader,
   std::string& fragment)
@@ -75,7 +77,8 @@ void vtkSLIMShaderSources::Billboard(bool blend,
   vertex = vtkSLIMBillboardVS;
   vtkShaderProgram::Substitute(vertex,
     "//VTK::System::Dec",
-    std::string("//VTK::System::Dec\n#define SLIM_SHARP ") + (sharp ? "1" : "0"));
+    std::string("//VTK::System::Dec\n#define SLIM_SHARP ") + (sharp ? "1" : "0") +
+      "\n#define SLIM_PEEL_CULL " + (cull ? "1" : "0"));
   geometryShader.clear();
   if (quads)
   {
@@ -142,4 +145,10 @@ void vtkSLIMShaderSources::PickingIds(std::string& vs, std::string& fs, bool low
 std::string vtkSLIMShaderSources::Refine()
 {
   return Expand(vtkSLIMRefineFS);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkSLIMShaderSources::PeelMask()
+{
+  return vtkSLIMPeelMaskFS;
 }

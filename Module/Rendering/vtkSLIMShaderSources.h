@@ -34,7 +34,9 @@ public:
    * 1 the support spheres, 2 the billboards; the blend kind, the scalar colours and
    * `sharp` (the tree has sharp nodes: vtkSLIMSharp.glsl) are compiled in too (SIMD
    * rasterizers run every side of a branch). `peel`: pass 1 of the function blend's peel
-   * (no depth writes, see vtkSLIMNearestHitFS).
+   * (no depth writes, see vtkSLIMNearestHitFS). `cull`: a peel's draw (its pass 1 or its
+   * blend), whose vertex shader culls the nodes that cover no pixel to peel
+   * (vtkSLIMPeelMask).
    */
   static void Billboard(bool blend,
     bool quads,
@@ -43,6 +45,7 @@ public:
     bool scalarColors,
     bool sharp,
     bool peel,
+    bool cull,
     std::string& vertex,
     std::string& geometryShader,
     std::string& fragment);
@@ -63,6 +66,9 @@ public:
 
   /** The refinement's full-screen fragment shader (vtkOpenGLQuadHelper). */
   static std::string Refine();
+
+  /** One level of the peel mask's pyramid (vtkSLIMPeelMask, vtkOpenGLQuadHelper). */
+  static std::string PeelMask();
 };
 
 #endif

@@ -28,6 +28,43 @@ in float scalarMC; // the node's colouring value (vtkSLIMMapper, ScalarVisibilit
 //SLIM::BillboardBound::Dec
 
 uniform float slimMaxPointSize;
+#if SLIM_PEEL_CULL
+// A peel's draws (vtkSLIMMapper::RenderPeelPass): the max pyramid of the pixels to peel
+// (vtkSLIMPeelMask: level 0 one texel per slimPeelTile^2 pixels, each level above the
+// maximum of 2 x 2 below, up to 1 x 1 at slimPeelTopLevel).
+uniform sampler2D slimPeelMask;
+uniform int slimPeelTile;
+uniform int slimPeelTopLevel;
+uniform ivec2 slimPeelBaseSize; // level 0's size (a power of two each way)
+
+// True when a pixel to peel may lie under the node's point sprite or quad: the square of
+// side `side` pixels centred on the bound [lo, hi] (the point sprite; it holds the quad),
+// widened to whole pixels, is looked up at the lowest level where it spans at most 2 x 2
+// texels. Conservative: a node it culls draws no fragment on a pixel to peel.
+bool slimUnderPeel(vec2 lo, vec2 hi, float side)
+{
+  vec2 centre = (0.25 * (lo + hi) + 0.5) * slimViewportSize;
+  ivec2 last = ivec2(slimViewportSize) - 1;
+  ivec2 p0 = clamp(ivec2(floor(centre - 0.5 * side - 0.5)), ivec2(0), last);
+  ivec2 p1 = clamp(ivec2(ceil(centre + 0.5 * side - 0.5)), ivec2(0), last);
+  ivec2 t0 = p0 / slimPeelTile;
+  ivec2 t1 = p1 / slimPeelTile;
+  int extent = max(t1.x - t0.x, t1.y - t0.y);
+  // 2^level > extent, so that t0 and t1 fall in neighbouring texels at that level (the
+  // + 0.5 keeps log2 clear of the powers of two).
+  int level = extent > 0 ? int(floor(log2(float(extent) + 0.5))) + 1 : 0;
+  level = min(level, slimPeelTopLevel);
+  // The level's size from level 0's: textureSize at a per-vertex level gave wrong sizes
+  // on llvmpipe (Mesa 22.3), which culled nodes that draw.
+  ivec2 top = max(slimPeelBaseSize >> level, ivec2(1)) - 1;
+  ivec2 a = min(t0 >> level, top);
+  ivec2 b = min(a + 1, top);
+  float any = max(max(texelFetch(slimPeelMask, a, level).r,
+                    texelFetch(slimPeelMask, ivec2(b.x, a.y), level).r),
+    max(texelFetch(slimPeelMask, ivec2(a.x, b.y), level).r, texelFetch(slimPeelMask, b, level).r));
+  return any > 0.0;
+}
+#endif
 #if SLIM_SHARP
 uniform samplerBuffer slimSharpIndex; // per node: -1 smooth, else sharp (vtkSLIMSharp)
 #endif
@@ -67,6 +104,9 @@ void main()
   bool away = slimFacesAway(center, coefA, coefB, coefC);
 #endif
   bool visible = !away && slimBillboardBound(center, lo, hi, depthNDC, side);
+#if SLIM_PEEL_CULL
+  visible = visible && slimUnderPeel(lo, hi, side);
+#endif
 #ifdef SLIM_BILLBOARD_QUADS
   quadVSOutput = (visible && side > slimMaxPointSize) ? 1.0 : 0.0;
   centerMCVSOutput = center;
