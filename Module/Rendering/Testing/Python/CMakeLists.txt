@@ -13,3 +13,6 @@ slim_add_python_test(SLIM::RenderingPython TestSLIMMapperSharp
 slim_add_python_test(SLIM::RenderingPython TestSLIMMapperHitsGate
   SCRIPT TestSLIMMapperHitsGate.py
   RENDERING)
+slim_add_python_test(SLIM::RenderingPython TestSLIMMapperPeelCulling
+  SCRIPT TestSLIMMapperPeelCulling.py
+  RENDERING)
