@@ -16,13 +16,14 @@
 // Why this file is longer than the project's 900 lines: it is one class, the
 // vtkOpenGLPolyDataMapper subclass, and holds only what must be its methods: the pipeline
 // and buffer overrides, the shader-variant and uniform overrides that the base calls back
-// (a program per pass: seven helpers, and for trees with sharp nodes a sharp twin of each
+// (a program per pass: nine helpers, and for trees with sharp nodes a sharp twin of each
 // billboard helper that draws the sharp nodes), the passes and the frame that orders them.
 // Every part that stands alone is a class of its own: vtkSLIMFrameGeometry (matrices, rays,
 // bounds; pure math), vtkSLIMRenderTargets (textures and FBOs), vtkSLIMNodeBuffers (node
 // arrays, VBOs, level texture), vtkSLIMDrawnNodes (the cut or ids, index upload),
-// vtkSLIMShaderSources (the GLSL programs), vtkSLIMColorTable, vtkSLIMSurfaceBuffers (the
-// surface read back) and vtkSLIMPassTimers (GPU timing).
+// vtkSLIMShaderSources (the GLSL programs), vtkSLIMPeelMask (where the peels draw),
+// vtkSLIMColorTable, vtkSLIMSurfaceBuffers (the surface read back) and vtkSLIMPassTimers
+// (GPU timing).
 #include "vtkSLIMMapper.h"
 
 #include "vtkActor.h"
