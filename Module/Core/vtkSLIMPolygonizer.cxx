@@ -268,11 +268,12 @@ int vtkSLIMPolygonizer::RequestData(vtkInformation*,
   };
   Mesh mesh;
   std::vector<CellsResult> results;
+  BlockNodeLists lists;
   if (this->ProximityGate)
   {
     std::vector<CrossedCell> cells;
     double needed = 0.0;
-    if (!TraceSurface(index, grid, budget, progress, 0.5, cells, mesh, needed))
+    if (!TraceSurface(index, grid, budget, progress, 0.5, cells, mesh, needed, &lists))
     {
       if (needed > budget)
       {
@@ -294,7 +295,8 @@ int vtkSLIMPolygonizer::RequestData(vtkInformation*,
         f->GetTreeOriented(),
         progress,
         this->ProximityGate ? 0.5 : 0.85,
-        mesh))
+        mesh,
+        this->ProximityGate ? &lists : nullptr))
   {
     return 1;
   }

@@ -362,6 +362,13 @@ double vtkSLIMPolygonizerPasses::SampleOrExtrapolate(const vtkSLIMSupportIndex& 
   {
     return acc.Value();
   }
+  return NearestNodeValue(index, x);
+}
+
+//------------------------------------------------------------------------------
+double vtkSLIMPolygonizerPasses::NearestNodeValue(const vtkSLIMSupportIndex& index,
+  const double x[3])
+{
   const vtkSLIMSupportIndex::Index j = index.FindNearest(x);
   const vtkSLIMBlendNode& node = index.GetNodes()[j];
   const double y[3] = { x[0] - node.C[0], x[1] - node.C[1], x[2] - node.C[2] };
@@ -372,6 +379,71 @@ double vtkSLIMPolygonizerPasses::SampleOrExtrapolate(const vtkSLIMSupportIndex& 
       static_cast<int>(node.Sharp[0]), node.A, node.Sharp + 1, y, active);
   }
   return vtkSLIMQuadric::Evaluate(node.A, y);
+}
+
+//------------------------------------------------------------------------------
+double vtkSLIMPolygonizerPasses::SampleOrExtrapolate(const vtkSLIMSupportIndex& index,
+  const NodeList& list,
+  const double x[3],
+  bool& defined)
+{
+  // vtkSLIMBlendAccumulator::Add<Value>, with the weight's scale 1.5 / s from the list.
+  double w = 0.0, fw = 0.0;
+  list.ForEachContaining(x,
+    [&w, &fw, x](const vtkSLIMBlendNode& node, double k)
+    {
+      const double y[3] = { x[0] - node.C[0], x[1] - node.C[1], x[2] - node.C[2] };
+      const double u = k * std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]);
+      double wi;
+      if (u < 0.5)
+      {
+        wi = 0.75 - u * u;
+      }
+      else if (u < 1.5)
+      {
+        wi = 0.5 * (1.5 - u) * (1.5 - u);
+      }
+      else
+      {
+        return;
+      }
+      int active = 0;
+      const double f = node.Sharp
+        ? vtkSLIMSharp::Evaluate(static_cast<int>(node.Sharp[0]), node.A, node.Sharp + 1, y, active)
+        : vtkSLIMQuadric::Evaluate(node.A, y);
+      w += wi;
+      fw += wi * f;
+    });
+  defined = w > 0.0;
+  if (defined)
+  {
+    return fw / w;
+  }
+  return NearestNodeValue(index, x);
+}
+
+//------------------------------------------------------------------------------
+void vtkSLIMPolygonizerPasses::NodeList::Gather(const vtkSLIMSupportIndex& index,
+  const double lo[3],
+  const double hi[3],
+  std::vector<std::uint32_t>& scratch,
+  std::vector<unsigned char>& marks)
+{
+  index.GatherInBox(lo, hi, scratch, marks);
+  const size_t n = scratch.size();
+  const std::vector<vtkSLIMBlendNode>& nodes = index.GetNodes();
+  this->Data.resize(5 * n);
+  this->Nodes.resize(n);
+  for (size_t k = 0; k < n; ++k)
+  {
+    const vtkSLIMBlendNode& node = nodes[scratch[k]];
+    this->Nodes[k] = &node;
+    this->Data[k] = node.C[0];
+    this->Data[n + k] = node.C[1];
+    this->Data[2 * n + k] = node.C[2];
+    this->Data[3 * n + k] = node.S2;
+    this->Data[4 * n + k] = 1.5 / node.S;
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -18,6 +18,7 @@
 #include <vector>     // for std::vector
 
 class vtkSLIMSupportIndex;
+struct vtkSLIMBlendNode;
 
 namespace vtkSLIMPolygonizerPasses
 {
@@ -158,11 +159,110 @@ inline void DecodeEdgeKey(std::uint64_t key, std::int64_t ijk[3], int& axis)
 }
 
 /**
+ * The nodes whose blend sphere meets a box of the grid (vtkSLIMSupportIndex::GatherInBox),
+ * with their centres and squared blend radii stored per coordinate. A point of the box
+ * finds the nodes that hold it by a branch-free scan of this short, contiguous list
+ * (about the nodes of one index cell, without the hash look-ups and the scattered loads of
+ * an index query): the traced route's samples and vertices, whose points crowd the blocks
+ * that the surface crosses.
+ */
+class NodeList
+{
+public:
+  /// The nodes whose sphere meets [lo, hi]; `scratch` and `marks` are reused storage
+  /// (vtkSLIMSupportIndex::GatherInBox).
+  void Gather(const vtkSLIMSupportIndex& index,
+    const double lo[3],
+    const double hi[3],
+    std::vector<std::uint32_t>& scratch,
+    std::vector<unsigned char>& marks);
+
+  size_t Size() const { return this->Nodes.size(); }
+  double Bytes() const
+  {
+    return static_cast<double>(this->Nodes.size()) * (5 * sizeof(double) + sizeof(void*));
+  }
+
+  /// visit(node, k) for every listed node whose blend sphere holds x (the test of
+  /// vtkSLIMBlendAccumulator::Add, so the same nodes as an index query at x in the box),
+  /// k = 1.5 / its blend radius (as vtkSLIMQuadric::BSplineWeight scales the distance).
+  template<typename Visit>
+  void ForEachContaining(const double x[3], Visit&& visit) const
+  {
+    const size_t n = this->Nodes.size();
+    const double* cx = this->Data.data();
+    const double* cy = cx + n;
+    const double* cz = cy + n;
+    const double* s2 = cz + n;
+    const double* k = s2 + n;
+    for (size_t k0 = 0; k0 < n; k0 += 64)
+    {
+      // A mask of the chunk's hits first (no branch, no dependence between entries).
+      const size_t count = std::min<size_t>(64, n - k0);
+      std::uint64_t mask = 0;
+      for (size_t i = 0; i < count; ++i)
+      {
+        const double y0 = x[0] - cx[k0 + i];
+        const double y1 = x[1] - cy[k0 + i];
+        const double y2 = x[2] - cz[k0 + i];
+        mask |= static_cast<std::uint64_t>(y0 * y0 + y1 * y1 + y2 * y2 < s2[k0 + i]) << i;
+      }
+      while (mask)
+      {
+        const size_t i = k0 + LowestBit(mask);
+        mask &= mask - 1;
+        visit(*this->Nodes[i], k[i]);
+      }
+    }
+  }
+
+private:
+  static int LowestBit(std::uint64_t mask)
+  {
+#if defined(__GNUC__) || defined(__clang__)
+    return __builtin_ctzll(mask);
+#else
+    int i = 0;
+    for (; !(mask & 1); mask >>= 1)
+    {
+      ++i;
+    }
+    return i;
+#endif
+  }
+
+  /// centre x, y, z, squared blend radius and 1.5 / blend radius, Size() of each
+  std::vector<double> Data;
+  std::vector<const vtkSLIMBlendNode*> Nodes;
+};
+
+/** The node lists of the blocks a trace sampled, by block key (sorted). */
+struct BlockNodeLists
+{
+  std::vector<std::uint64_t> Keys;
+  std::vector<NodeList> Lists;
+
+  /// The list of the block `key`, or nullptr.
+  const NodeList* Find(std::uint64_t key) const
+  {
+    const auto it = std::lower_bound(this->Keys.begin(), this->Keys.end(), key);
+    return it != this->Keys.end() && *it == key ? &this->Lists[it - this->Keys.begin()] : nullptr;
+  }
+};
+
+/**
  * F at x; outside every blend sphere (`defined` false), the polynomial of the nearest
  * node (as vtkSLIMImplicitFunction's OUTSIDE_NEAREST_NODE), so that cells reaching out of
  * the supports still get the sign of the surface near them.
  */
 double SampleOrExtrapolate(const vtkSLIMSupportIndex& index, const double x[3], bool& defined);
+/// The polynomial of the node nearest to x (the value outside every blend sphere).
+double NearestNodeValue(const vtkSLIMSupportIndex& index, const double x[3]);
+/// The same, the nodes holding x taken from `list` (x in its box).
+double SampleOrExtrapolate(const vtkSLIMSupportIndex& index,
+  const NodeList& list,
+  const double x[3],
+  bool& defined);
 
 /** Upper bound of the block list: the blocks each blend sphere's box covers, summed. */
 double BlockListBound(const vtkSLIMSupportIndex& index, const Grid& grid);
@@ -193,7 +293,8 @@ bool MarchBlocks(const vtkSLIMSupportIndex& index,
  * Traced route (vtkSLIMPolygonizerTrace.cxx): seeds on the nodes' own zero sets, grown
  * through the cells the surface crosses; only their corners are sampled. The crossed
  * cells come sorted by key. False on abort, or when the memory used passes `budget`
- * bytes (then `needed` holds the bytes reached).
+ * bytes (then `needed` holds the bytes reached). Each sampled block's samples scan the
+ * block's NodeList, returned in `lists` when given (for BuildMesh).
  */
 bool TraceSurface(const vtkSLIMSupportIndex& index,
   const Grid& grid,
@@ -202,7 +303,8 @@ bool TraceSurface(const vtkSLIMSupportIndex& index,
   double upTo,
   std::vector<CrossedCell>& cells,
   Mesh& mesh,
-  double& needed);
+  double& needed,
+  BlockNodeLists* lists = nullptr);
 
 /** Marching cubes on traced cells, in groups of cells (threaded). */
 void MarchCells(const Grid& grid,
@@ -211,7 +313,8 @@ void MarchCells(const Grid& grid,
 
 /**
  * The sparse edge-vertex table of the results (every crossing edge once, sorted by
- * key), then the vertices, normals and the gate. Progress from `from` to 1.
+ * key), then the vertices, normals and the gate. Progress from `from` to 1. With
+ * `lists` (a trace's), a vertex takes its nodes from the list of its edge's block.
  */
 bool BuildMesh(const vtkSLIMSupportIndex& index,
   const Grid& grid,
@@ -221,7 +324,8 @@ bool BuildMesh(const vtkSLIMSupportIndex& index,
   bool oriented,
   const Progress& progress,
   double from,
-  Mesh& mesh);
+  Mesh& mesh,
+  const BlockNodeLists* lists = nullptr);
 } // namespace vtkSLIMPolygonizerPasses
 
 #endif

@@ -33,6 +33,9 @@ struct TraceBlock
   /// 0: not sampled; 1: sampled (or requested), outside every blend sphere; 2: inside one.
   unsigned char State[BlockSize];
   std::uint64_t Visited[BlockSize / 64];
+  std::uint64_t Key;
+  /// Its node list in Tracer::Lists once sampled, else -1.
+  std::int64_t List;
 };
 
 /// Blocks by packed block index: open addressing, grown at half load.
@@ -78,10 +81,13 @@ public:
     TraceBlock* b = this->Blocks.back().get();
     std::fill_n(b->State, BlockSize, static_cast<unsigned char>(0));
     std::fill_n(b->Visited, BlockSize / 64, std::uint64_t(0));
+    b->Key = key;
+    b->List = -1;
     return b;
   }
 
   size_t Size() const { return this->Blocks.size(); }
+  const TraceBlock* At(size_t i) const { return this->Blocks[i].get(); }
 
 private:
   static constexpr std::uint64_t Empty = ~std::uint64_t(0);
@@ -230,10 +236,44 @@ public:
           {
             b->State[local] = 1;
             this->Requests.push_back(Request{ b, local, PackIndex(p[0], p[1], p[2]) });
+            if (b->List < 0)
+            {
+              b->List = static_cast<std::int64_t>(this->Lists.size());
+              this->Lists.emplace_back();
+              this->NewLists.push_back(b);
+            }
           }
         }
       }
       this->Samples += static_cast<vtkIdType>(this->Requests.size());
+      // The node lists of the blocks sampled for the first time: the box of the block's
+      // cells (its points and the far faces, where its vertices' edges end).
+      vtkSLIMPolygonizerPasses::For(0,
+        static_cast<vtkIdType>(this->NewLists.size()),
+        [this](vtkIdType begin, vtkIdType end)
+        {
+          std::vector<std::uint32_t> scratch;
+          std::vector<unsigned char> marks;
+          for (vtkIdType l = begin; l < end; ++l)
+          {
+            const TraceBlock* b = this->NewLists[l];
+            std::int64_t ijk[3];
+            UnpackIndex(b->Key, ijk);
+            double lo[3], hi[3];
+            for (int d = 0; d < 3; ++d)
+            {
+              const double size = BlockCells * this->G.H;
+              lo[d] = this->G.Origin[d] + ijk[d] * size - 1e-6 * this->G.H;
+              hi[d] = this->G.Origin[d] + (ijk[d] + 1) * size + 1e-6 * this->G.H;
+            }
+            this->Lists[b->List].Gather(this->Index, lo, hi, scratch, marks);
+          }
+        });
+      for (const TraceBlock* b : this->NewLists)
+      {
+        this->ListBytes += this->Lists[b->List].Bytes();
+      }
+      this->NewLists.clear();
       vtkSLIMPolygonizerPasses::For(0,
         static_cast<vtkIdType>(this->Requests.size()),
         [this](vtkIdType begin, vtkIdType end)
@@ -247,7 +287,8 @@ public:
               this->G.Origin[1] + p[1] * this->G.H,
               this->G.Origin[2] + p[2] * this->G.H };
             bool defined;
-            q.Block->F[q.Local] = SampleOrExtrapolate(this->Index, x, defined);
+            q.Block->F[q.Local] =
+              SampleOrExtrapolate(this->Index, this->Lists[q.Block->List], x, defined);
             q.Block->State[q.Local] = defined ? 2 : 1;
           }
         });
@@ -297,7 +338,7 @@ public:
           }
         }
       }
-      needed = static_cast<double>(this->Table.Size()) * sizeof(TraceBlock) +
+      needed = static_cast<double>(this->Table.Size()) * sizeof(TraceBlock) + this->ListBytes +
         static_cast<double>(this->Cells.size()) * (sizeof(CrossedCell) + 3.0 * 2 * 96.0);
       if (needed > budget || !keepGoing())
       {
@@ -319,6 +360,9 @@ public:
     std::uint64_t Point;
   };
   std::vector<Request> Requests;
+  std::vector<NodeList> Lists;
+  std::vector<const TraceBlock*> NewLists;
+  double ListBytes = 0.0;
   std::vector<CrossedCell> Cells;
   vtkIdType Samples = 0;
 };
@@ -332,7 +376,8 @@ bool vtkSLIMPolygonizerPasses::TraceSurface(const vtkSLIMSupportIndex& index,
   double upTo,
   std::vector<CrossedCell>& cells,
   Mesh& mesh,
-  double& needed)
+  double& needed,
+  BlockNodeLists* lists)
 {
   const std::vector<vtkSLIMBlendNode>& nodes = index.GetNodes();
   const vtkIdType numNodes = static_cast<vtkIdType>(nodes.size());
@@ -450,6 +495,28 @@ bool vtkSLIMPolygonizerPasses::TraceSurface(const vtkSLIMSupportIndex& index,
   vtkSLIMPolygonizerPasses::Sort(cells.begin(),
     cells.end(),
     [](const CrossedCell& l, const CrossedCell& r) { return l.Key < r.Key; });
+  if (lists)
+  {
+    // By block key, for the vertices.
+    std::vector<std::pair<std::uint64_t, std::int64_t>> order;
+    order.reserve(tracer.Lists.size());
+    for (size_t t = 0; t < tracer.Table.Size(); ++t)
+    {
+      const TraceBlock* b = tracer.Table.At(t);
+      if (b->List >= 0)
+      {
+        order.emplace_back(b->Key, b->List);
+      }
+    }
+    std::sort(order.begin(), order.end());
+    lists->Keys.resize(order.size());
+    lists->Lists.resize(order.size());
+    for (size_t k = 0; k < order.size(); ++k)
+    {
+      lists->Keys[k] = order[k].first;
+      lists->Lists[k] = std::move(tracer.Lists[order[k].second]);
+    }
+  }
   mesh.NumberOfSamples = tracer.Samples;
   mesh.NumberOfBlocks = static_cast<vtkIdType>(tracer.Table.Size());
   return true;

@@ -230,6 +230,7 @@ struct PlaceVertices
   float* Points;
   float* Normals;
   std::vector<unsigned char>& Keep;
+  const BlockNodeLists* BlockLists;
   struct Scratch
   {
     std::vector<const vtkSLIMBlendNode*> Candidates;
@@ -243,7 +244,8 @@ struct PlaceVertices
     bool gate,
     double factor,
     bool oriented,
-    Mesh& mesh)
+    Mesh& mesh,
+    const BlockNodeLists* lists)
     : Index(index)
     , G(g)
     , Edges(edges)
@@ -253,6 +255,7 @@ struct PlaceVertices
     , Points(mesh.Points.data())
     , Normals(mesh.Normals.data())
     , Keep(mesh.Keep)
+    , BlockLists(lists)
   {
   }
   void Initialize() {}
@@ -327,6 +330,8 @@ struct PlaceVertices
     Scratch& scratch = this->Lists.Local();
     std::vector<const vtkSLIMBlendNode*>& candidates = scratch.Candidates;
     std::vector<NearNode>& near = scratch.Near;
+    std::uint64_t listKey = ~std::uint64_t(0);
+    const NodeList* list = nullptr;
     for (vtkIdType v = begin; v < end; ++v)
     {
       const EdgeVertex& e = this->Edges[v];
@@ -348,15 +353,35 @@ struct PlaceVertices
       double t = f0 / (f0 - f1);
       x[axis] = x0 + t * this->G.H;
       candidates.clear();
-      this->Index.ForEachCandidate(x,
-        [&candidates, &x](const vtkSLIMBlendNode& node)
+      // The nodes of the edge's block (the edge lies in its box; consecutive edges share
+      // blocks), else an index query.
+      if (this->BlockLists)
+      {
+        const std::uint64_t key =
+          PackIndex(ijk[0] / BlockCells, ijk[1] / BlockCells, ijk[2] / BlockCells);
+        if (key != listKey)
         {
-          const double y[3] = { x[0] - node.C[0], x[1] - node.C[1], x[2] - node.C[2] };
-          if (y[0] * y[0] + y[1] * y[1] + y[2] * y[2] < node.S2)
+          listKey = key;
+          list = this->BlockLists->Find(key);
+        }
+      }
+      if (list)
+      {
+        list->ForEachContaining(
+          x, [&candidates](const vtkSLIMBlendNode& node, double) { candidates.push_back(&node); });
+      }
+      else
+      {
+        this->Index.ForEachCandidate(x,
+          [&candidates, &x](const vtkSLIMBlendNode& node)
           {
-            candidates.push_back(&node);
-          }
-        });
+            const double y[3] = { x[0] - node.C[0], x[1] - node.C[1], x[2] - node.C[2] };
+            if (y[0] * y[0] + y[1] * y[1] + y[2] * y[2] < node.S2)
+            {
+              candidates.push_back(&node);
+            }
+          });
+      }
       int side = -1;
       double w = 0.0, g[3] = { 0.0, 0.0, 0.0 };
       double at[3] = { x[0], x[1], x[2] };
@@ -431,7 +456,8 @@ bool vtkSLIMPolygonizerPasses::BuildMesh(const vtkSLIMSupportIndex& index,
   bool oriented,
   const Progress& progress,
   double from,
-  Mesh& mesh)
+  Mesh& mesh,
+  const BlockNodeLists* lists)
 {
   const vtkIdType numResults = static_cast<vtkIdType>(results.size());
   // The sparse edge-vertex table: every crossing edge once, sorted by key.
@@ -488,7 +514,7 @@ bool vtkSLIMPolygonizerPasses::BuildMesh(const vtkSLIMSupportIndex& index,
   mesh.Points.assign(3 * static_cast<size_t>(numEdges), 0.0f);
   mesh.Normals.assign(3 * static_cast<size_t>(numEdges), 0.0f);
   mesh.Keep.assign(static_cast<size_t>(numEdges), 0);
-  PlaceVertices place(index, grid, edges, gate, proximityFactor, oriented, mesh);
+  PlaceVertices place(index, grid, edges, gate, proximityFactor, oriented, mesh, lists);
   const vtkIdType batch = std::max<vtkIdType>(4096, numEdges / 20);
   for (vtkIdType v = 0; v < numEdges; v += batch)
   {

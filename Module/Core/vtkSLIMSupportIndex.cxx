@@ -175,6 +175,88 @@ void vtkSLIMSupportIndex::Build(const std::vector<vtkIdType>& ids, vtkPolyData* 
 }
 
 //------------------------------------------------------------------------------
+void vtkSLIMSupportIndex::GatherInBox(const double lo[3],
+  const double hi[3],
+  std::vector<Index>& out,
+  std::vector<unsigned char>& marks) const
+{
+  out.clear();
+  marks.resize(this->Nodes.size(), 0);
+  for (const GridClass& g : this->Classes)
+  {
+    // The class's cells that meet the box; each lists the nodes whose sphere meets it.
+    std::int64_t a[3], b[3];
+    bool empty = g.Slots.empty();
+    for (int d = 0; d < 3 && !empty; ++d)
+    {
+      const double fa = std::floor((lo[d] - g.Origin[d]) * g.InvH);
+      const double fb = std::floor((hi[d] - g.Origin[d]) * g.InvH);
+      const double last = static_cast<double>(g.Dims[d] - 1);
+      empty = !(fb >= 0.0) || !(fa <= last);
+      a[d] = static_cast<std::int64_t>(std::max(0.0, std::min(fa, last)));
+      b[d] = static_cast<std::int64_t>(std::max(0.0, std::min(fb, last)));
+    }
+    if (empty)
+    {
+      continue;
+    }
+    std::int64_t ijk[3];
+    for (ijk[2] = a[2]; ijk[2] <= b[2]; ++ijk[2])
+    {
+      for (ijk[1] = a[1]; ijk[1] <= b[1]; ++ijk[1])
+      {
+        for (ijk[0] = a[0]; ijk[0] <= b[0]; ++ijk[0])
+        {
+          const std::uint64_t key = g.Key(ijk);
+          for (std::uint64_t h = HashKey(key) & g.Mask;; h = (h + 1) & g.Mask)
+          {
+            const Slot& s = g.Slots[h];
+            if (s.Key == key)
+            {
+              // Each node once (a sphere meets several cells).
+              for (Index e = s.Begin; e < s.Begin + s.Count; ++e)
+              {
+                const Index k = g.Entries[e];
+                if (!marks[k])
+                {
+                  marks[k] = 1;
+                  out.push_back(k);
+                }
+              }
+              break;
+            }
+            if (s.Key == EmptyKey)
+            {
+              break;
+            }
+          }
+        }
+      }
+    }
+  }
+  for (Index k : out)
+  {
+    marks[k] = 0;
+  }
+  // Only the spheres that meet the box itself (with a relative margin for rounding).
+  out.erase(std::remove_if(out.begin(),
+              out.end(),
+              [this, lo, hi](Index k)
+              {
+                const Node& n = this->Nodes[k];
+                double d2 = 0.0;
+                for (int d = 0; d < 3; ++d)
+                {
+                  const double e = std::max({ lo[d] - n.C[d], 0.0, n.C[d] - hi[d] });
+                  d2 += e * e;
+                }
+                return !(d2 <= n.S2 * (1.0 + 1e-9));
+              }),
+    out.end());
+  std::sort(out.begin(), out.end());
+}
+
+//------------------------------------------------------------------------------
 void vtkSLIMSupportIndex::NearestMap::Build(const std::vector<Node>& nodes,
   const double lo[3],
   const double hi[3])

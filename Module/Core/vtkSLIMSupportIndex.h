@@ -88,6 +88,18 @@ public:
   template<typename Visit>
   void ForEachCandidate(const double x[3], Visit&& visit) const;
 
+  /**
+   * The nodes whose blend sphere meets the box [lo, hi] (a superset of the nodes that
+   * hold some point of it), by internal index, ascending, into `out` (cleared first):
+   * for callers that evaluate many points of one small box against one list
+   * (vtkSLIMPolygonizer's traced blocks). `marks` is scratch storage, all zero between
+   * calls (grown here to one byte per node).
+   */
+  void GatherInBox(const double lo[3],
+    const double hi[3],
+    std::vector<Index>& out,
+    std::vector<unsigned char>& marks) const;
+
   /// The node for the value outside every support (see the class description), or NoNode
   /// when the index is empty.
   Index FindNearest(const double x[3]) const { return this->NearestCells.Find(x); }
