@@ -231,9 +231,15 @@ struct PlaceVertices
   float* Normals;
   std::vector<unsigned char>& Keep;
   const BlockNodeLists* BlockLists;
+  /// A node whose blend sphere holds a vertex's first estimate, with k = 1.5 / s.
+  struct Candidate
+  {
+    const vtkSLIMBlendNode* Node;
+    double K;
+  };
   struct Scratch
   {
-    std::vector<const vtkSLIMBlendNode*> Candidates;
+    std::vector<Candidate> Candidates;
     std::vector<NearNode> Near;
   };
   vtkSMPThreadLocal<Scratch> Lists;
@@ -262,9 +268,11 @@ struct PlaceVertices
   void Reduce() {}
 
   /// The blend at x over the candidates: the records of the nodes whose sphere holds x
-  /// (near), the weight sum w, the blended gradient sum g (not normalized), F (in
-  /// `value`); returns the exact derivative of F along the axis.
-  static double Blend(const std::vector<const vtkSLIMBlendNode*>& candidates,
+  /// (near, written in place), the weight sum w, the blended gradient sum g (not
+  /// normalized), F (in `value`); returns the exact derivative of F along the axis. The
+  /// weight and its derivative are vtkSLIMQuadric::BSplineWeight and
+  /// BSplineWeightDerivativeOverD with the candidate's scale k = 1.5 / s.
+  static double Blend(const std::vector<Candidate>& candidates,
     const double x[3],
     int axis,
     std::vector<NearNode>& near,
@@ -272,13 +280,15 @@ struct PlaceVertices
     double g[3],
     double& value)
   {
-    near.clear();
+    near.resize(candidates.size());
+    NearNode* out = near.data();
     w = 0.0;
     g[0] = g[1] = g[2] = 0.0;
     double fw = 0.0, dw = 0.0, dfw = 0.0;
-    for (const vtkSLIMBlendNode* node : candidates)
+    for (const Candidate& c : candidates)
     {
-      NearNode m;
+      NearNode& m = *out;
+      const vtkSLIMBlendNode* node = c.Node;
       m.Node = node;
       for (int d = 0; d < 3; ++d)
       {
@@ -290,7 +300,22 @@ struct PlaceVertices
         continue;
       }
       const double dist = std::sqrt(m.D2);
-      const double wi = vtkSLIMQuadric::BSplineWeight(dist, node->S);
+      const double u = c.K * dist;
+      double wi, dwOverD;
+      if (u < 0.5)
+      {
+        wi = 0.75 - u * u;
+        dwOverD = -2.0 * c.K * c.K;
+      }
+      else if (u < 1.5)
+      {
+        wi = 0.5 * (1.5 - u) * (1.5 - u);
+        dwOverD = -(1.5 - u) * c.K / dist;
+      }
+      else
+      {
+        continue;
+      }
       if (!(wi > 0.0))
       {
         continue;
@@ -305,7 +330,7 @@ struct PlaceVertices
         m.F = vtkSLIMQuadric::Evaluate(node->A, m.Y);
         vtkSLIMQuadric::Gradient(node->A, m.Y, m.G);
       }
-      const double dwi = vtkSLIMQuadric::BSplineWeightDerivativeOverD(dist, node->S) * m.Y[axis];
+      const double dwi = dwOverD * m.Y[axis];
       w += wi;
       fw += wi * m.F;
       dw += dwi;
@@ -314,8 +339,9 @@ struct PlaceVertices
       {
         g[d] += wi * m.G[d];
       }
-      near.push_back(m);
+      ++out;
     }
+    near.resize(static_cast<size_t>(out - near.data()));
     if (!(w > 0.0))
     {
       value = 0.0;
@@ -328,7 +354,7 @@ struct PlaceVertices
   void operator()(vtkIdType begin, vtkIdType end)
   {
     Scratch& scratch = this->Lists.Local();
-    std::vector<const vtkSLIMBlendNode*>& candidates = scratch.Candidates;
+    std::vector<Candidate>& candidates = scratch.Candidates;
     std::vector<NearNode>& near = scratch.Near;
     std::uint64_t listKey = ~std::uint64_t(0);
     const NodeList* list = nullptr;
@@ -367,8 +393,10 @@ struct PlaceVertices
       }
       if (list)
       {
-        list->ForEachContaining(
-          x, [&candidates](const vtkSLIMBlendNode& node, double) { candidates.push_back(&node); });
+        list->ForEachContaining(x,
+          [&candidates](const vtkSLIMBlendNode& node, double k) {
+            candidates.push_back(Candidate{ &node, k });
+          });
       }
       else
       {
@@ -378,7 +406,7 @@ struct PlaceVertices
             const double y[3] = { x[0] - node.C[0], x[1] - node.C[1], x[2] - node.C[2] };
             if (y[0] * y[0] + y[1] * y[1] + y[2] * y[2] < node.S2)
             {
-              candidates.push_back(&node);
+              candidates.push_back(Candidate{ &node, 1.5 / node.S });
             }
           });
       }

@@ -121,7 +121,8 @@ bool vtkSLIMSurfaceSides::Build(const vtkSLIMSupportIndex& index,
   {
     std::vector<CrossedCell> cells;
     double needed = 0.0;
-    if (!TraceSurface(index, g, budget, none, 0.5, cells, mesh, needed))
+    BlockNodeLists lists;
+    if (!TraceSurface(index, g, budget, none, 0.5, cells, mesh, needed, &lists))
     {
       error = "the side classification's trace needs about " + MiB(needed) +
         ", more than the memory limit";
@@ -130,7 +131,7 @@ bool vtkSLIMSurfaceSides::Build(const vtkSLIMSupportIndex& index,
     std::vector<CellsResult> results;
     MarchCells(g, cells, results);
     std::vector<CrossedCell>().swap(cells);
-    BuildMesh(index, g, results, true, 1.0, oriented, none, 0.5, mesh);
+    BuildMesh(index, g, results, true, 1.0, oriented, none, 0.5, mesh, &lists);
   }
   this->NumberOfSamples = mesh.NumberOfSamples;
 
