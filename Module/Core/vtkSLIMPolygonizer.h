@@ -44,10 +44,13 @@
  *     (vtkFlyingEdges3D per block followed by vtkStaticCleanPolyData would need a merge
  *     tolerance; one vtkFlyingEdges3D over a vtkImageData of the box is the dense sampling
  *     this avoids.)
- *  4. Vertices: one index query per vertex lists the nodes whose blend sphere holds it;
- *     from that list, Newton steps along the edge on the exact derivative of F (kept in
- *     the edge's bracket, regula falsi with the Illinois rule otherwise) until a step is
- *     below 1e-3 voxel, the normal, and the proximity gate. Only vertices where the blend
+ *  4. Vertices: the nodes whose blend sphere holds a vertex come from the node list of
+ *     its edge's block (with the gate: the traced route gathers, once per sampled block,
+ *     the nodes whose sphere meets the block, and its samples scan that short list
+ *     instead of querying the spatial index), else from one index query; from them,
+ *     Newton steps along the edge on the exact derivative of F (kept in the edge's
+ *     bracket, regula falsi with the Illinois rule otherwise) until a step is below 1e-3
+ *     voxel, the normal, and the proximity gate. Only vertices where the blend
  *     is defined (some blend sphere holds them) and that pass the gate are drawn;
  *     triangles with another vertex are dropped, with the vertices only they used.
  *

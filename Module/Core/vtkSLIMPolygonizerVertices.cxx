@@ -57,6 +57,15 @@ bool RootNear(const vtkSLIMBlendNode& node,
   {
     const int kind = static_cast<int>(node.Sharp[0]);
     const double* extra = node.Sharp + 1;
+    const int count = vtkSLIMSharp::Count(kind);
+    const double tMax = reach * (1.0 + 1e-9);
+    // The ray polynomial of each function along +n; along -n it is (A, -B, C), exactly.
+    double qa[3], qb[3], qc[3];
+    for (int k = 0; k < count; ++k)
+    {
+      vtkSLIMQuadric::RayPolynomial(
+        vtkSLIMSharp::Function(node.A, extra, k), y, n, qa[k], qb[k], qc[k]);
+    }
     bool found = false;
     for (int side = 0; side < 2; ++side)
     {
@@ -64,18 +73,57 @@ bool RootNear(const vtkSLIMBlendNode& node,
       const double d[3] = { sign * n[0], sign * n[1], sign * n[2] };
       // The first side includes 0; each side takes its nearest root that faces +n.
       double lo = side == 0 ? -1e-12 * reach : 0.0;
+      // The roots on the combined surface in (lo, tMax), in the order
+      // vtkSLIMSharp::IntersectRay meets them (which returns the smallest, the first on
+      // ties): computed once for the tries below, which each call it did.
+      double roots[6];
+      int actives[6];
+      int m = 0;
+      for (int k = 0; k < count; ++k)
+      {
+        double r[2];
+        const int nk = vtkSLIMQuadric::SolveQuadratic(qa[k], sign * qb[k], qc[k], reach, r);
+        for (int i = 0; i < nk; ++i)
+        {
+          const double root = r[i];
+          if (!(root > lo && root < tMax))
+          {
+            continue;
+          }
+          const double x[3] = { y[0] + root * d[0], y[1] + root * d[1], y[2] + root * d[2] };
+          double v[3];
+          for (int j = 0; j < count; ++j)
+          {
+            v[j] =
+              j == k ? 0.0 : vtkSLIMQuadric::Evaluate(vtkSLIMSharp::Function(node.A, extra, j), x);
+          }
+          int active = 0;
+          if (vtkSLIMSharp::Combine(kind, v, active) == 0.0)
+          {
+            roots[m] = root;
+            actives[m] = k;
+            ++m;
+          }
+        }
+      }
       for (int tries = 0; tries < 6; ++tries)
       {
-        double hit = 0.0;
-        int active = 0;
-        if (!vtkSLIMSharp::IntersectRay(
-              kind, node.A, extra, y, d, lo, reach * (1.0 + 1e-9), reach, hit, active))
+        int best = -1;
+        for (int i = 0; i < m; ++i)
+        {
+          if (roots[i] > lo && (best < 0 || roots[i] < roots[best]))
+          {
+            best = i;
+          }
+        }
+        if (best < 0)
         {
           break;
         }
+        const double hit = roots[best];
         const double p[3] = { y[0] + hit * d[0], y[1] + hit * d[1], y[2] + hit * d[2] };
         double g[3];
-        vtkSLIMQuadric::Gradient(vtkSLIMSharp::Function(node.A, extra, active), p, g);
+        vtkSLIMQuadric::Gradient(vtkSLIMSharp::Function(node.A, extra, actives[best]), p, g);
         if (!oriented || g[0] * n[0] + g[1] * n[1] + g[2] * n[2] >= 0.0)
         {
           if (!found || hit < std::abs(t))
