@@ -57,6 +57,15 @@ bool RootNear(const vtkSLIMBlendNode& node,
   {
     const int kind = static_cast<int>(node.Sharp[0]);
     const double* extra = node.Sharp + 1;
+    const int count = vtkSLIMSharp::Count(kind);
+    const double tMax = reach * (1.0 + 1e-9);
+    // The ray polynomial of each function along +n; along -n it is (A, -B, C), exactly.
+    double qa[3], qb[3], qc[3];
+    for (int k = 0; k < count; ++k)
+    {
+      vtkSLIMQuadric::RayPolynomial(
+        vtkSLIMSharp::Function(node.A, extra, k), y, n, qa[k], qb[k], qc[k]);
+    }
     bool found = false;
     for (int side = 0; side < 2; ++side)
     {
@@ -64,18 +73,57 @@ bool RootNear(const vtkSLIMBlendNode& node,
       const double d[3] = { sign * n[0], sign * n[1], sign * n[2] };
       // The first side includes 0; each side takes its nearest root that faces +n.
       double lo = side == 0 ? -1e-12 * reach : 0.0;
+      // The roots on the combined surface in (lo, tMax), in the order
+      // vtkSLIMSharp::IntersectRay meets them (which returns the smallest, the first on
+      // ties): computed once for the tries below, which each call it did.
+      double roots[6];
+      int actives[6];
+      int m = 0;
+      for (int k = 0; k < count; ++k)
+      {
+        double r[2];
+        const int nk = vtkSLIMQuadric::SolveQuadratic(qa[k], sign * qb[k], qc[k], reach, r);
+        for (int i = 0; i < nk; ++i)
+        {
+          const double root = r[i];
+          if (!(root > lo && root < tMax))
+          {
+            continue;
+          }
+          const double x[3] = { y[0] + root * d[0], y[1] + root * d[1], y[2] + root * d[2] };
+          double v[3];
+          for (int j = 0; j < count; ++j)
+          {
+            v[j] =
+              j == k ? 0.0 : vtkSLIMQuadric::Evaluate(vtkSLIMSharp::Function(node.A, extra, j), x);
+          }
+          int active = 0;
+          if (vtkSLIMSharp::Combine(kind, v, active) == 0.0)
+          {
+            roots[m] = root;
+            actives[m] = k;
+            ++m;
+          }
+        }
+      }
       for (int tries = 0; tries < 6; ++tries)
       {
-        double hit = 0.0;
-        int active = 0;
-        if (!vtkSLIMSharp::IntersectRay(
-              kind, node.A, extra, y, d, lo, reach * (1.0 + 1e-9), reach, hit, active))
+        int best = -1;
+        for (int i = 0; i < m; ++i)
+        {
+          if (roots[i] > lo && (best < 0 || roots[i] < roots[best]))
+          {
+            best = i;
+          }
+        }
+        if (best < 0)
         {
           break;
         }
+        const double hit = roots[best];
         const double p[3] = { y[0] + hit * d[0], y[1] + hit * d[1], y[2] + hit * d[2] };
         double g[3];
-        vtkSLIMQuadric::Gradient(vtkSLIMSharp::Function(node.A, extra, active), p, g);
+        vtkSLIMQuadric::Gradient(vtkSLIMSharp::Function(node.A, extra, actives[best]), p, g);
         if (!oriented || g[0] * n[0] + g[1] * n[1] + g[2] * n[2] >= 0.0)
         {
           if (!found || hit < std::abs(t))
@@ -230,9 +278,16 @@ struct PlaceVertices
   float* Points;
   float* Normals;
   std::vector<unsigned char>& Keep;
+  const BlockNodeLists* BlockLists;
+  /// A node whose blend sphere holds a vertex's first estimate, with k = 1.5 / s.
+  struct Candidate
+  {
+    const vtkSLIMBlendNode* Node;
+    double K;
+  };
   struct Scratch
   {
-    std::vector<const vtkSLIMBlendNode*> Candidates;
+    std::vector<Candidate> Candidates;
     std::vector<NearNode> Near;
   };
   vtkSMPThreadLocal<Scratch> Lists;
@@ -243,7 +298,8 @@ struct PlaceVertices
     bool gate,
     double factor,
     bool oriented,
-    Mesh& mesh)
+    Mesh& mesh,
+    const BlockNodeLists* lists)
     : Index(index)
     , G(g)
     , Edges(edges)
@@ -253,15 +309,18 @@ struct PlaceVertices
     , Points(mesh.Points.data())
     , Normals(mesh.Normals.data())
     , Keep(mesh.Keep)
+    , BlockLists(lists)
   {
   }
   void Initialize() {}
   void Reduce() {}
 
   /// The blend at x over the candidates: the records of the nodes whose sphere holds x
-  /// (near), the weight sum w, the blended gradient sum g (not normalized), F (in
-  /// `value`); returns the exact derivative of F along the axis.
-  static double Blend(const std::vector<const vtkSLIMBlendNode*>& candidates,
+  /// (near, written in place), the weight sum w, the blended gradient sum g (not
+  /// normalized), F (in `value`); returns the exact derivative of F along the axis. The
+  /// weight and its derivative are vtkSLIMQuadric::BSplineWeight and
+  /// BSplineWeightDerivativeOverD with the candidate's scale k = 1.5 / s.
+  static double Blend(const std::vector<Candidate>& candidates,
     const double x[3],
     int axis,
     std::vector<NearNode>& near,
@@ -269,13 +328,15 @@ struct PlaceVertices
     double g[3],
     double& value)
   {
-    near.clear();
+    near.resize(candidates.size());
+    NearNode* out = near.data();
     w = 0.0;
     g[0] = g[1] = g[2] = 0.0;
     double fw = 0.0, dw = 0.0, dfw = 0.0;
-    for (const vtkSLIMBlendNode* node : candidates)
+    for (const Candidate& c : candidates)
     {
-      NearNode m;
+      NearNode& m = *out;
+      const vtkSLIMBlendNode* node = c.Node;
       m.Node = node;
       for (int d = 0; d < 3; ++d)
       {
@@ -287,7 +348,22 @@ struct PlaceVertices
         continue;
       }
       const double dist = std::sqrt(m.D2);
-      const double wi = vtkSLIMQuadric::BSplineWeight(dist, node->S);
+      const double u = c.K * dist;
+      double wi, dwOverD;
+      if (u < 0.5)
+      {
+        wi = 0.75 - u * u;
+        dwOverD = -2.0 * c.K * c.K;
+      }
+      else if (u < 1.5)
+      {
+        wi = 0.5 * (1.5 - u) * (1.5 - u);
+        dwOverD = -(1.5 - u) * c.K / dist;
+      }
+      else
+      {
+        continue;
+      }
       if (!(wi > 0.0))
       {
         continue;
@@ -302,7 +378,7 @@ struct PlaceVertices
         m.F = vtkSLIMQuadric::Evaluate(node->A, m.Y);
         vtkSLIMQuadric::Gradient(node->A, m.Y, m.G);
       }
-      const double dwi = vtkSLIMQuadric::BSplineWeightDerivativeOverD(dist, node->S) * m.Y[axis];
+      const double dwi = dwOverD * m.Y[axis];
       w += wi;
       fw += wi * m.F;
       dw += dwi;
@@ -311,8 +387,9 @@ struct PlaceVertices
       {
         g[d] += wi * m.G[d];
       }
-      near.push_back(m);
+      ++out;
     }
+    near.resize(static_cast<size_t>(out - near.data()));
     if (!(w > 0.0))
     {
       value = 0.0;
@@ -325,8 +402,10 @@ struct PlaceVertices
   void operator()(vtkIdType begin, vtkIdType end)
   {
     Scratch& scratch = this->Lists.Local();
-    std::vector<const vtkSLIMBlendNode*>& candidates = scratch.Candidates;
+    std::vector<Candidate>& candidates = scratch.Candidates;
     std::vector<NearNode>& near = scratch.Near;
+    std::uint64_t listKey = ~std::uint64_t(0);
+    const NodeList* list = nullptr;
     for (vtkIdType v = begin; v < end; ++v)
     {
       const EdgeVertex& e = this->Edges[v];
@@ -348,15 +427,37 @@ struct PlaceVertices
       double t = f0 / (f0 - f1);
       x[axis] = x0 + t * this->G.H;
       candidates.clear();
-      this->Index.ForEachCandidate(x,
-        [&candidates, &x](const vtkSLIMBlendNode& node)
+      // The nodes of the edge's block (the edge lies in its box; consecutive edges share
+      // blocks), else an index query.
+      if (this->BlockLists)
+      {
+        const std::uint64_t key =
+          PackIndex(ijk[0] / BlockCells, ijk[1] / BlockCells, ijk[2] / BlockCells);
+        if (key != listKey)
         {
-          const double y[3] = { x[0] - node.C[0], x[1] - node.C[1], x[2] - node.C[2] };
-          if (y[0] * y[0] + y[1] * y[1] + y[2] * y[2] < node.S2)
+          listKey = key;
+          list = this->BlockLists->Find(key);
+        }
+      }
+      if (list)
+      {
+        list->ForEachContaining(x,
+          [&candidates](const vtkSLIMBlendNode& node, double k) {
+            candidates.push_back(Candidate{ &node, k });
+          });
+      }
+      else
+      {
+        this->Index.ForEachCandidate(x,
+          [&candidates, &x](const vtkSLIMBlendNode& node)
           {
-            candidates.push_back(&node);
-          }
-        });
+            const double y[3] = { x[0] - node.C[0], x[1] - node.C[1], x[2] - node.C[2] };
+            if (y[0] * y[0] + y[1] * y[1] + y[2] * y[2] < node.S2)
+            {
+              candidates.push_back(Candidate{ &node, 1.5 / node.S });
+            }
+          });
+      }
       int side = -1;
       double w = 0.0, g[3] = { 0.0, 0.0, 0.0 };
       double at[3] = { x[0], x[1], x[2] };
@@ -431,7 +532,8 @@ bool vtkSLIMPolygonizerPasses::BuildMesh(const vtkSLIMSupportIndex& index,
   bool oriented,
   const Progress& progress,
   double from,
-  Mesh& mesh)
+  Mesh& mesh,
+  const BlockNodeLists* lists)
 {
   const vtkIdType numResults = static_cast<vtkIdType>(results.size());
   // The sparse edge-vertex table: every crossing edge once, sorted by key.
@@ -488,7 +590,7 @@ bool vtkSLIMPolygonizerPasses::BuildMesh(const vtkSLIMSupportIndex& index,
   mesh.Points.assign(3 * static_cast<size_t>(numEdges), 0.0f);
   mesh.Normals.assign(3 * static_cast<size_t>(numEdges), 0.0f);
   mesh.Keep.assign(static_cast<size_t>(numEdges), 0);
-  PlaceVertices place(index, grid, edges, gate, proximityFactor, oriented, mesh);
+  PlaceVertices place(index, grid, edges, gate, proximityFactor, oriented, mesh, lists);
   const vtkIdType batch = std::max<vtkIdType>(4096, numEdges / 20);
   for (vtkIdType v = 0; v < numEdges; v += batch)
   {
