@@ -414,6 +414,7 @@ int vtkSLIMFitter::RequestData(vtkInformation*,
   ctx.StopAtDataResolution = this->StopAtDataResolution;
   ctx.SharpFeatures = this->SharpFeatures && this->DegreePolicy == ADAPTIVE;
   ctx.SharpCosAngle = std::cos(vtkMath::RadiansFromDegrees(this->SharpAngle));
+  ctx.SharpPreview = this->SharpPreview;
 
   // Level by level: fit the cells of a level in parallel, then number the nodes and
   // create the next level's cells serially, in cell order (deterministic ids).
@@ -553,6 +554,7 @@ void vtkSLIMFitter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StopAtDataResolution: " << (this->StopAtDataResolution ? "On" : "Off") << "\n";
   os << indent << "SharpFeatures: " << (this->SharpFeatures ? "On" : "Off") << "\n";
   os << indent << "SharpAngle: " << this->SharpAngle << "\n";
+  os << indent << "SharpPreview: " << (this->SharpPreview ? "On" : "Off") << "\n";
   os << indent << "NumberOfSharpNodes: " << this->NumberOfSharpNodes << "\n";
   os << indent << "NumberOfSharpLeaves: " << this->NumberOfSharpLeaves << "\n";
   os << indent << "SampleFaces: " << (this->SampleFaces ? "On" : "Off") << "\n";

@@ -277,6 +277,21 @@ public:
 
   ///@{
   /**
+   * Preview the sharp attempt of a large cell that subdivides anyway (more than 512
+   * points in its support): such a cell keeps a sharp fit only where it meets the
+   * tolerance, which the coarse levels' cells almost never do, so the attempt first runs
+   * on an even subset of 256 of its points and goes on to every point only when that
+   * passes. Default on: about a third less fit time on the shared CAD parts for the same
+   * accuracy (docs/sharp-features.md, "Fit time"); off is the attempt on every point, as
+   * before, for comparison (TestSLIMFitterFaceSamples).
+   */
+  vtkSetMacro(SharpPreview, bool);
+  vtkGetMacro(SharpPreview, bool);
+  vtkBooleanMacro(SharpPreview, bool);
+  ///@}
+
+  ///@{
+  /**
    * Fit points on a mesh's faces too, not only its vertices (step 0 of the class
    * description): when the input has polygons or strips, about 2 area /
    * FaceSampleSpacing^2 points are added inside each triangle (vtkPolyDataPointSampler,
@@ -394,6 +409,7 @@ protected:
   bool ComputeBlendedError = true;
   bool SharpFeatures = true;
   double SharpAngle = 25.0;
+  bool SharpPreview = true;
   bool SampleFaces = true;
   double FaceSampleSpacing = 0.0;
   vtkIdType MaximumFaceSamples = 1000000;

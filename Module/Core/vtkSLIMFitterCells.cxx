@@ -301,6 +301,7 @@ void FitContext::Fit(const Cell& cell, CellResult& out, Scratch& scratch) const
     // smooth surface curves, and the attempt stops sooner).
     const bool leaf = cell.Level >= this->MaximumDepth || (grown && this->StopAtDataResolution);
     sp.Limit = leaf ? error : this->Tolerance;
+    sp.Preview = this->SharpPreview && !leaf;
     if (FitSharp(local.data(), used, sp, scratch.Sharp, sharpFit))
     {
       sharp = true;

@@ -225,6 +225,7 @@ struct FitContext
   bool StopAtDataResolution = true;
   bool SharpFeatures = true;
   double SharpCosAngle = 0.9; ///< cosine of the crease angle
+  bool SharpPreview = true;   ///< vtkSLIMFitter::SharpPreview
 
   void Fit(const Cell& cell, CellResult& out, Scratch& scratch) const;
 };

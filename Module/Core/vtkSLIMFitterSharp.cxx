@@ -37,6 +37,14 @@ constexpr double SeedBand = 0.7;
 constexpr double OffArcShare = 0.5;
 constexpr double InterleavedFraction = 0.2;
 constexpr double Gain = 1.2;
+// A cell that subdivides anyway keeps a sharp fit only where it meets the tolerance, which
+// the large cells of the coarse levels almost never do (featuretype.stl: 2,556 of 3,572
+// such attempts fail, holding 93% of the points the attempts see, the largest part of the
+// fit time). In such a cell of more than 2 PreviewPoints points the attempt first runs on
+// an even subset of PreviewPoints of them (every stride-th in Morton order, spread over
+// the ball) and stops there when that fails; when it passes, the attempt on every point
+// decides, so an accepted sharp fit is what it was (docs/sharp-features.md, "Fit time").
+constexpr vtkIdType PreviewPoints = 256;
 
 inline double Dot(const double* a, const double* b)
 {
@@ -259,9 +267,12 @@ void Lloyd(const double* local,
       changed = changed || label[k] != best;
       label[k] = best;
       ++counts[best];
-      for (int i = 0; i < 3; ++i)
+      if (!last) // the final assignment moves no centre
       {
-        sums[best][i] += l[6] * l[3 + i];
+        for (int i = 0; i < 3; ++i)
+        {
+          sums[best][i] += l[6] * l[3 + i];
+        }
       }
     }
     if (last)
@@ -314,25 +325,61 @@ bool FitCluster(const double* local,
     // A normal beyond the crease angle from its cluster (an averaged vertex normal on
     // the crease) keeps only its position.
     const bool normal = Dot(nl, centre) >= p.CosAngle;
-    Vector10 mono;
-    mono << u[0] * u[0], u[1] * u[1], u[2] * u[2], u[0] * u[1], u[1] * u[2], u[2] * u[0], u[0],
-      u[1], u[2], 1.0;
-    m.noalias() += w * mono * mono.transpose();
+    const double mono[10] = { u[0] * u[0],
+      u[1] * u[1],
+      u[2] * u[2],
+      u[0] * u[1],
+      u[1] * u[2],
+      u[2] * u[0],
+      u[0],
+      u[1],
+      u[2],
+      1.0 };
+    // The lower triangle of the symmetric rank-one terms (mirrored below): half the
+    // products of the full outer products.
     if (normal)
     {
-      Vector10 t;
-      t << 2 * u[0] * nl[0], 2 * u[1] * nl[1], 2 * u[2] * nl[2], u[1] * nl[0] + u[0] * nl[1],
-        u[2] * nl[1] + u[1] * nl[2], u[2] * nl[0] + u[0] * nl[2], nl[0], nl[1], nl[2], 0.0;
-      m.noalias() -= (w * p.Lambda) * t * t.transpose();
-      moments += (w * p.Lambda) * mono;
-      v += w * t;
+      const double t[10] = { 2 * u[0] * nl[0],
+        2 * u[1] * nl[1],
+        2 * u[2] * nl[2],
+        u[1] * nl[0] + u[0] * nl[1],
+        u[2] * nl[1] + u[1] * nl[2],
+        u[2] * nl[0] + u[0] * nl[2],
+        nl[0],
+        nl[1],
+        nl[2],
+        0.0 };
+      const double wl = w * p.Lambda;
+      for (int a = 0; a < 10; ++a)
+      {
+        const double wm = w * mono[a];
+        const double wt = wl * t[a];
+        for (int b = 0; b <= a; ++b)
+        {
+          m(a, b) += wm * mono[b] - wt * t[b];
+        }
+        moments(a) += wl * mono[a];
+        v(a) += w * t[a];
+      }
       weightSum += w;
+    }
+    else
+    {
+      for (int a = 0; a < 10; ++a)
+      {
+        const double wm = w * mono[a];
+        for (int b = 0; b <= a; ++b)
+        {
+          m(a, b) += wm * mono[b];
+        }
+      }
     }
   }
   if (!(weightSum > 0))
   {
     return false;
   }
+  m.triangularView<Eigen::StrictlyUpper>() = m.transpose();
   AddGradientGram(moments, 1.0, m);
 
   // The cluster's own error (its points in the support ball).
@@ -406,10 +453,9 @@ bool FitCluster(const double* local,
   }
   return linearError < p.Cap || quadric;
 }
-} // namespace
 
-//------------------------------------------------------------------------------
-bool FitSharp(const double* local,
+/// The sharp fit of `used` rows (FitSharp without the preview).
+bool FitRows(const double* local,
   vtkIdType used,
   const SharpParameters& p,
   SharpScratch& scratch,
@@ -470,15 +516,20 @@ bool FitSharp(const double* local,
     {
       double saved[2][3];
       std::copy(&centres[0][0], &centres[0][0] + 6, &saved[0][0]);
+      const int savedCounts[2] = { counts[0], counts[1] };
+      scratch.EdgeLabel.swap(label);
       std::copy(local + 7 * c + 3, local + 7 * c + 6, centres[2]);
       count = 3;
       Lloyd(local, used, count, centres, label, counts);
       if (*std::min_element(counts, counts + 3) < p.MinimumClusterPoints)
       {
-        // The third cluster is too small to fit: back to an edge.
+        // The third cluster is too small to fit: back to the edge's clusters.
         std::copy(&saved[0][0], &saved[0][0] + 6, &centres[0][0]);
         count = 2;
-        Lloyd(local, used, count, centres, label, counts);
+        label.swap(scratch.EdgeLabel);
+        counts[0] = savedCounts[0];
+        counts[1] = savedCounts[1];
+        counts[2] = 0;
       }
     }
   }
@@ -577,5 +628,31 @@ bool FitSharp(const double* local,
   }
   out.Error = worst.Get(p.Scale, p.Cap);
   return out.Error < reject && interleaved <= InterleavedFraction * weight;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool FitSharp(const double* local,
+  vtkIdType used,
+  const SharpParameters& p,
+  SharpScratch& scratch,
+  SharpFit& out)
+{
+  // A large cell that subdivides anyway is previewed (PreviewPoints).
+  if (p.Preview && used > 2 * PreviewPoints)
+  {
+    const vtkIdType stride = used / PreviewPoints;
+    std::vector<double>& preview = scratch.Preview;
+    preview.clear();
+    for (vtkIdType k = 0; k < used; k += stride)
+    {
+      preview.insert(preview.end(), local + 7 * k, local + 7 * k + 7);
+    }
+    if (!FitRows(preview.data(), static_cast<vtkIdType>(preview.size() / 7), p, scratch, out))
+    {
+      return false;
+    }
+  }
+  return FitRows(local, used, p, scratch, out);
 }
 } // namespace slimfit

@@ -33,6 +33,10 @@
  *    between the extreme ones (an early out before the k-means), tight clusters, clusters
  *    apart in space (not interleaved); the tests and their measured thresholds are at
  *    the top of vtkSLIMFitterSharp.cxx (docs/sharp-features.md, "Selection").
+ * 6. Preview (SharpParameters::Preview, a cell that subdivides anyway, which keeps the
+ *    sharp fit only where it meets the tolerance): in a cell of more than 512 points the
+ *    attempt first runs on an even subset of 256 of them and stops when that fails; an
+ *    accepted fit is always the attempt on every point (docs/sharp-features.md, "Fit time").
  */
 #ifndef vtkSLIMFitterSharp_h
 #define vtkSLIMFitterSharp_h
@@ -56,6 +60,7 @@ struct SharpParameters
   double Rho = 1.0;         ///< support radius, frame units (second-sheet test)
   double Reject = 1e300;    ///< input units: the smooth fit's error (to beat by a factor)
   double Limit = 1e300;     ///< input units: give up once the error reaches it
+  bool Preview = false;     ///< a cell that subdivides anyway: preview a large one
   int MinimumClusterPoints = 4;
   vtkIdType MaximumFitPoints = 4096;
 };
@@ -73,6 +78,8 @@ struct SharpFit
 struct SharpScratch
 {
   std::vector<int> Label;
+  std::vector<int> EdgeLabel;  ///< the edge's clusters while a corner is tried
+  std::vector<double> Preview; ///< rows of the preview of a large cell (FitSharp)
 };
 
 /**

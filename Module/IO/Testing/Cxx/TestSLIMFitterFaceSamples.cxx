@@ -10,7 +10,9 @@
 // the measured figures (2026-12-17), which the vertex-only fits exceed on every part (up to
 // 40 times on featuretype), and no part may get worse. The bunny's triangles are smaller
 // than the spacing: only its crease faces (a vertex normal more than 25 degrees from the
-// face normal, 1,680 of 69,451) get a sample, with their face normal.
+// face normal, 1,680 of 69,451) get a sample, with their face normal. Each mesh is also
+// fitted with the sharp preview off (vtkSLIMFitter::SharpPreview, a speed-up): the default
+// fit must keep that fit's accuracy and about its node count.
 #include "vtkSLIMFitter.h"
 #include "vtkSLIMImplicitFunction.h"
 #include "vtkSLIMPointCloudReader.h"
@@ -39,6 +41,12 @@
 namespace
 {
 using slimtest::Expect;
+
+// The sharp preview against the attempts on every point (bounds about twice the largest
+// change measured on the six meshes).
+constexpr double PreviewQ99 = 1.02;
+constexpr double PreviewQ90 = 1.05;
+constexpr double PreviewNodes = 0.05;
 
 /// `count` points on the triangles (fans of the polygons) of `mesh`, area-weighted.
 std::vector<double> MeshSamples(vtkPolyData* mesh, int count)
@@ -93,11 +101,15 @@ struct Figures
   vtkIdType Samples = 0, Nodes = 0;
 };
 
-Figures FitAndMeasure(vtkPolyData* mesh, bool sampleFaces, const std::vector<double>& truth)
+Figures FitAndMeasure(vtkPolyData* mesh,
+  bool sampleFaces,
+  const std::vector<double>& truth,
+  bool sharpPreview = true)
 {
   vtkNew<vtkSLIMFitter> fitter;
   fitter->SetInputData(mesh);
   fitter->SetSampleFaces(sampleFaces);
+  fitter->SetSharpPreview(sharpPreview);
   fitter->ComputeBlendedErrorOff();
   const auto start = std::chrono::steady_clock::now();
   fitter->Update();
@@ -166,15 +178,27 @@ int TestSLIMFitterFaceSamples(int, char*[])
     const std::vector<double> truth = MeshSamples(mesh, 40000);
     const Figures vertices = FitAndMeasure(mesh, false, truth);
     const Figures faces = FitAndMeasure(mesh, true, truth);
+    const Figures full = FitAndMeasure(mesh, true, truth, false);
     std::cout << std::setprecision(3) << name << " (" << mesh->GetNumberOfPoints()
               << " vertices), distance of the mesh to the fit x diagonal, q50 / q90 / q99:"
               << " vertices only " << vertices.Q50 << " / " << vertices.Q90 << " / " << vertices.Q99
               << " (" << vertices.Nodes << " nodes, " << vertices.Seconds << " s); faces sampled (+"
               << faces.Samples << " points) " << faces.Q50 << " / " << faces.Q90 << " / "
               << faces.Q99 << " (" << faces.Nodes << " nodes, " << faces.Seconds << " s, x"
-              << faces.Seconds / vertices.Seconds << ")\n";
+              << faces.Seconds / vertices.Seconds << "); without the sharp preview " << full.Q50
+              << " / " << full.Q90 << " / " << full.Q99 << " (" << full.Nodes << " nodes, "
+              << full.Seconds << " s)\n";
     Expect(faces.Q99 <= part.Bound, name + ": q99 with the faces sampled within its bound");
     Expect(faces.Q99 <= 1.05 * vertices.Q99, name + ": sampling the faces makes nothing worse");
+    // The preview of large cells' sharp attempts (vtkSLIMFitter::SharpPreview) is a speed-up
+    // only: against the attempts on every point the same accuracy (measured 2026-12-17: q99
+    // within 1%, q90 within 3%) and about as many nodes (within 3%: a wrongly stopped
+    // attempt subdivides).
+    Expect(faces.Q99 <= PreviewQ99 * full.Q99 && faces.Q90 <= PreviewQ90 * full.Q90,
+      name + ": the sharp preview keeps the accuracy of the attempts on every point");
+    Expect(std::abs(static_cast<double>(faces.Nodes - full.Nodes)) <=
+        PreviewNodes * static_cast<double>(full.Nodes),
+      name + ": the sharp preview keeps about the nodes of the attempts on every point");
   }
   if (found == 0)
   {
