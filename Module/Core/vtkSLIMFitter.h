@@ -281,9 +281,9 @@ public:
    * points in its support): such a cell keeps a sharp fit only where it meets the
    * tolerance, which the coarse levels' cells almost never do, so the attempt first runs
    * on an even subset of 256 of its points and goes on to every point only when that
-   * passes. Default on: about a third less fit time on the shared CAD parts for the same
-   * accuracy (docs/sharp-features.md, "Fit time"); off is the attempt on every point, as
-   * before, for comparison (TestSLIMFitterFaceSamples).
+   * passes. Default on: 8-19% less CPU time for `slim fit` on the shared CAD parts and
+   * scans, with the same accuracy (docs/sharp-features.md, "Fit time"); off is the
+   * attempt on every point, as before, for comparison (TestSLIMFitterFaceSamples).
    */
   vtkSetMacro(SharpPreview, bool);
   vtkGetMacro(SharpPreview, bool);

@@ -150,27 +150,9 @@ void FitContext::Fit(const Cell& cell, CellResult& out, Scratch& scratch) const
     const double* u = l;
     const double* nl = l + 3;
     const double w = l[6] * static_cast<double>(stride);
-    const double mono[10] = { u[0] * u[0],
-      u[1] * u[1],
-      u[2] * u[2],
-      u[0] * u[1],
-      u[1] * u[2],
-      u[2] * u[0],
-      u[0],
-      u[1],
-      u[2],
-      1.0 };
-    // t = n^T G with the gradient rows G: d/dx = (2x, 0, 0, y, 0, z, 1, 0, 0, 0), etc.
-    const double t[10] = { 2 * u[0] * nl[0],
-      2 * u[1] * nl[1],
-      2 * u[2] * nl[2],
-      u[1] * nl[0] + u[0] * nl[1],
-      u[2] * nl[1] + u[1] * nl[2],
-      u[2] * nl[0] + u[0] * nl[2],
-      nl[0],
-      nl[1],
-      nl[2],
-      0.0 };
+    double mono[10], t[10];
+    Monomials(u, mono);
+    NormalDerivatives(u, nl, t); // t = n^T G
     const double sw = std::sqrt(w);
     const double swl = std::sqrt(w * lambda);
     for (int i = 0; i < 10; ++i)

@@ -24,6 +24,37 @@ using Vector10 = Eigen::Matrix<double, 10, 1>;
 using Matrix4 = Eigen::Matrix<double, 4, 4>;
 using Vector4 = Eigen::Matrix<double, 4, 1>;
 
+/// The monomials of u in the authors' order (x^2 y^2 z^2 xy yz zx x y z 1).
+inline void Monomials(const double u[3], double mono[10])
+{
+  mono[0] = u[0] * u[0];
+  mono[1] = u[1] * u[1];
+  mono[2] = u[2] * u[2];
+  mono[3] = u[0] * u[1];
+  mono[4] = u[1] * u[2];
+  mono[5] = u[2] * u[0];
+  mono[6] = u[0];
+  mono[7] = u[1];
+  mono[8] = u[2];
+  mono[9] = 1.0;
+}
+
+/// t = n^T G(u), the derivatives of the monomials along n, with the gradient rows G:
+/// d/dx = (2x, 0, 0, y, 0, z, 1, 0, 0, 0), etc.
+inline void NormalDerivatives(const double u[3], const double n[3], double t[10])
+{
+  t[0] = 2 * u[0] * n[0];
+  t[1] = 2 * u[1] * n[1];
+  t[2] = 2 * u[2] * n[2];
+  t[3] = u[1] * n[0] + u[0] * n[1];
+  t[4] = u[2] * n[1] + u[1] * n[2];
+  t[5] = u[2] * n[0] + u[0] * n[2];
+  t[6] = n[0];
+  t[7] = n[1];
+  t[8] = n[2];
+  t[9] = 0.0;
+}
+
 /// m += lambda sum_k w_k G(u_k)^T G(u_k), G the 3 x 10 gradient matrix of the
 /// monomials, from the moments `moments` = sum_k w_k m(u_k): every entry of G^T G is a
 /// monomial of degree <= 2. Rows of G: (column, coefficient, linear factor 1/x/y/z).

@@ -325,30 +325,14 @@ bool FitCluster(const double* local,
     // A normal beyond the crease angle from its cluster (an averaged vertex normal on
     // the crease) keeps only its position.
     const bool normal = Dot(nl, centre) >= p.CosAngle;
-    const double mono[10] = { u[0] * u[0],
-      u[1] * u[1],
-      u[2] * u[2],
-      u[0] * u[1],
-      u[1] * u[2],
-      u[2] * u[0],
-      u[0],
-      u[1],
-      u[2],
-      1.0 };
+    double mono[10];
+    Monomials(u, mono);
     // The lower triangle of the symmetric rank-one terms (mirrored below): half the
     // products of the full outer products.
     if (normal)
     {
-      const double t[10] = { 2 * u[0] * nl[0],
-        2 * u[1] * nl[1],
-        2 * u[2] * nl[2],
-        u[1] * nl[0] + u[0] * nl[1],
-        u[2] * nl[1] + u[1] * nl[2],
-        u[2] * nl[0] + u[0] * nl[2],
-        nl[0],
-        nl[1],
-        nl[2],
-        0.0 };
+      double t[10];
+      NormalDerivatives(u, nl, t);
       const double wl = w * p.Lambda;
       for (int a = 0; a < 10; ++a)
       {
