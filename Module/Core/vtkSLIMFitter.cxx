@@ -187,6 +187,7 @@ void vtkSLIMFitter::ResetResults()
   this->UsedFaceSampleSpacing = 0.0;
   this->NumberOfCreaseFaces = 0;
   this->NumberOfFittedPoints = 0;
+  this->UsedMinimumPoints = 0;
   this->NumberOfNodes = 0;
   this->NumberOfLeaves = 0;
   this->NumberOfLinearLeaves = 0;
@@ -322,6 +323,14 @@ int vtkSLIMFitter::RequestData(vtkInformation*,
     }
   }
   this->NumberOfFittedPoints = numPoints;
+  // A coarse mesh (its faces hold many samples each, exact points on the faces): smaller
+  // balls hold. The sampler gives every crease face one sample whatever its size, which is
+  // all a dense scan's small triangles get: those are not counted.
+  const vtkIdType areaSamples =
+    std::max<vtkIdType>(0, this->NumberOfFaceSamples - this->NumberOfCreaseFaces);
+  this->UsedMinimumPoints = 4 * areaSamples >= numPoints
+    ? static_cast<int>(std::min<vtkIdType>(this->FaceSampledMinimumPoints, numPoints))
+    : this->MinimumPoints;
 
   // The root cube and every point's cell index at the finest level.
   FitContext ctx;
@@ -404,7 +413,7 @@ int vtkSLIMFitter::RequestData(vtkInformation*,
   ctx.Keys = keys.data();
   ctx.Index = &index;
   ctx.SupportFactor = this->SupportFactor;
-  ctx.MinimumPoints = this->MinimumPoints;
+  ctx.MinimumPoints = this->UsedMinimumPoints;
   ctx.MaximumFitPoints = this->MaximumFitPoints;
   ctx.MaximumDepth = this->MaximumDepth;
   ctx.DegreePolicy = this->DegreePolicy;
@@ -545,6 +554,8 @@ void vtkSLIMFitter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "MaximumDepth: " << this->MaximumDepth << "\n";
   os << indent << "MinimumPoints: " << this->MinimumPoints << "\n";
+  os << indent << "FaceSampledMinimumPoints: " << this->FaceSampledMinimumPoints << "\n";
+  os << indent << "UsedMinimumPoints: " << this->UsedMinimumPoints << "\n";
   os << indent << "MaximumFitPoints: " << this->MaximumFitPoints << "\n";
   os << indent << "SupportFactor: " << this->SupportFactor << "\n";
   os << indent << "DegreePolicy: " << this->GetDegreePolicyAsString() << "\n";

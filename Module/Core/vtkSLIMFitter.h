@@ -20,9 +20,10 @@
  *    cubic and enlarged by BoundingBoxPadding on each side).
  * 2. Every cell gets a support ball centred at the cell centre with radius
  *    R = SupportFactor x cell diagonal. If the ball holds fewer than MinimumPoints
- *    points, R grows to the distance of the MinimumPoints-th nearest point (at most
- *    25 times): growing to exactly that radius, rather than in 1.5x steps, keeps the
- *    leaves at the sampling resolution as small, hence as accurate, as N_min allows.
+ *    points (FaceSampledMinimumPoints on coarse meshes' face samples), R grows
+ *    to the distance of the MinimumPoints-th nearest point (at most 25 times): growing
+ *    to exactly that radius, rather than in 1.5x steps, keeps the leaves at the
+ *    sampling resolution as small, hence as accurate, as N_min allows.
  *    Cells are kept only where they hold points; balls holding more than
  *    MaximumFitPoints points are fitted to an even subset (errors still use all).
  * 3. A local polynomial is fitted by weighted least squares to the points within the
@@ -170,6 +171,26 @@ public:
    */
   vtkSetClampMacro(MinimumPoints, int, 1, 100000);
   vtkGetMacro(MinimumPoints, int);
+  ///@}
+
+  ///@{
+  /**
+   * N_min of the fit of a coarse mesh, used instead of MinimumPoints when the face samples
+   * (SampleFaces) beyond the one every crease face gets are at least a quarter of the
+   * fitted points. Default 8. Such samples lie exactly on the mesh's faces, with no scan
+   * noise for 15 points to average, and on coarse CAD meshes balls grown to 15 of them
+   * span small steps of the part (both treads and the riser in one ball, which neither a
+   * quadric nor a sharp node fits). Dense meshes keep MinimumPoints: their triangles are
+   * smaller than the spacing and get no sample but the crease faces' one. Measured
+   * (2026-12-17, docs/sharp-features.md, "Featuretype's q99"): 54-80% of the fitted points
+   * on block, casting and featuretype; 0-9% on fandisk, counter, bunny.ply and
+   * xyzrgb_dragon.obj, whose trees are unchanged. 8 takes casting's rendered q99 (default
+   * blend, 512x512) from 0.42% to 0.13% of the diagonal and featuretype's from 0.76% to
+   * 0.50%, for 7-12% more nodes and the same fit time; 10 and 6 did worse on one of them.
+   * The fit's value is UsedMinimumPoints.
+   */
+  vtkSetClampMacro(FaceSampledMinimumPoints, int, 1, 100000);
+  vtkGetMacro(FaceSampledMinimumPoints, int);
   ///@}
 
   /**
@@ -380,6 +401,12 @@ public:
   vtkGetMacro(NumberOfFittedPoints, vtkIdType);
   ///@}
 
+  /**
+   * N_min of the last execution: FaceSampledMinimumPoints where the mesh was coarse (see
+   * there), else MinimumPoints (0 before an execution).
+   */
+  vtkGetMacro(UsedMinimumPoints, int);
+
   ///@{
   /** Sizes of the last tree. */
   vtkGetMacro(NumberOfNodes, vtkIdType);
@@ -399,6 +426,7 @@ protected:
   double Tolerance = 1e-3;
   int MaximumDepth = 12;
   int MinimumPoints = 15;
+  int FaceSampledMinimumPoints = 8;
   vtkIdType MaximumFitPoints = 4096;
   double SupportFactor = 0.75;
   int DegreePolicy = ADAPTIVE;
@@ -425,6 +453,7 @@ protected:
   double UsedFaceSampleSpacing = 0.0;
   vtkIdType NumberOfCreaseFaces = 0;
   vtkIdType NumberOfFittedPoints = 0;
+  int UsedMinimumPoints = 0;
   vtkIdType NumberOfNodes = 0;
   vtkIdType NumberOfLeaves = 0;
   vtkIdType NumberOfLinearLeaves = 0;

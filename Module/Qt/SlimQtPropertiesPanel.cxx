@@ -174,6 +174,11 @@ void PropertiesPanel::BuildFitGroup()
   this->MaximumDepth = this->AddInt(f, tr("Maximum depth"), 0, 20, tr("Octree levels at most"));
   this->MinimumPoints =
     this->AddInt(f, tr("Minimum points"), 1, 100000, tr("Points a support ball must hold"));
+  this->FaceSampledMinimumPoints = this->AddInt(f,
+    tr("Minimum points (face-sampled)"),
+    1,
+    100000,
+    tr("Points a support ball must hold on coarse meshes (many samples per face)"));
   this->MaximumFitPoints = this->AddInt(f,
     tr("Maximum fit points"),
     64,
@@ -447,6 +452,7 @@ void PropertiesPanel::Show(const DisplaySettings& d,
   this->Tolerance->setValue(f.Tolerance);
   this->MaximumDepth->setValue(f.MaximumDepth);
   this->MinimumPoints->setValue(f.MinimumPoints);
+  this->FaceSampledMinimumPoints->setValue(f.FaceSampledMinimumPoints);
   this->MaximumFitPoints->setValue(
     static_cast<int>(std::min<long long>(f.MaximumFitPoints, 100000000)));
   this->SupportFactor->setValue(f.SupportFactor);
@@ -519,6 +525,7 @@ FitSettings PropertiesPanel::EditedFit() const
   f.Tolerance = this->Tolerance->value();
   f.MaximumDepth = this->MaximumDepth->value();
   f.MinimumPoints = this->MinimumPoints->value();
+  f.FaceSampledMinimumPoints = this->FaceSampledMinimumPoints->value();
   f.MaximumFitPoints = this->MaximumFitPoints->value();
   f.SupportFactor = this->SupportFactor->value();
   f.DegreePolicy = this->DegreePolicy->currentIndex();

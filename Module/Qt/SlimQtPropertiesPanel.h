@@ -75,6 +75,7 @@ public:
   QDoubleSpinBox* Tolerance = nullptr;
   QSpinBox* MaximumDepth = nullptr;
   QSpinBox* MinimumPoints = nullptr;
+  QSpinBox* FaceSampledMinimumPoints = nullptr;
   QSpinBox* MaximumFitPoints = nullptr;
   QDoubleSpinBox* SupportFactor = nullptr;
   QComboBox* DegreePolicy = nullptr;

@@ -205,6 +205,7 @@ FitSettings FitSettings::Defaults()
   s.Tolerance = f->GetTolerance();
   s.MaximumDepth = f->GetMaximumDepth();
   s.MinimumPoints = f->GetMinimumPoints();
+  s.FaceSampledMinimumPoints = f->GetFaceSampledMinimumPoints();
   s.MaximumFitPoints = f->GetMaximumFitPoints();
   s.SupportFactor = f->GetSupportFactor();
   s.DegreePolicy = f->GetDegreePolicy();
@@ -223,6 +224,7 @@ QJsonObject FitSettings::ToJson() const
   o["tolerance"] = this->Tolerance;
   o["maximumDepth"] = this->MaximumDepth;
   o["minimumPoints"] = this->MinimumPoints;
+  o["faceSampledMinimumPoints"] = this->FaceSampledMinimumPoints;
   o["maximumFitPoints"] = double(this->MaximumFitPoints);
   o["supportFactor"] = this->SupportFactor;
   o["degreePolicy"] = this->DegreePolicy;
@@ -241,6 +243,7 @@ FitSettings FitSettings::FromJson(const QJsonObject& o)
   s.Tolerance = o["tolerance"].toDouble(s.Tolerance);
   s.MaximumDepth = o["maximumDepth"].toInt(s.MaximumDepth);
   s.MinimumPoints = o["minimumPoints"].toInt(s.MinimumPoints);
+  s.FaceSampledMinimumPoints = o["faceSampledMinimumPoints"].toInt(s.FaceSampledMinimumPoints);
   s.MaximumFitPoints = static_cast<long long>(o["maximumFitPoints"].toDouble(s.MaximumFitPoints));
   s.SupportFactor = o["supportFactor"].toDouble(s.SupportFactor);
   s.DegreePolicy = o["degreePolicy"].toInt(s.DegreePolicy);
@@ -258,6 +261,7 @@ void FitSettings::Apply(vtkSLIMFitter* f) const
   f->SetTolerance(this->Tolerance);
   f->SetMaximumDepth(this->MaximumDepth);
   f->SetMinimumPoints(this->MinimumPoints);
+  f->SetFaceSampledMinimumPoints(this->FaceSampledMinimumPoints);
   f->SetMaximumFitPoints(static_cast<vtkIdType>(this->MaximumFitPoints));
   f->SetSupportFactor(this->SupportFactor);
   f->SetDegreePolicy(this->DegreePolicy);

@@ -62,6 +62,7 @@ struct SLIMQT_EXPORT FitSettings
   double Tolerance = 1e-3;
   int MaximumDepth = 12;
   int MinimumPoints = 15;
+  int FaceSampledMinimumPoints = 8;
   long long MaximumFitPoints = 4096;
   double SupportFactor = 0.75;
   int DegreePolicy = 0;

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: Copyright (c) SLIM-VTK developers
 // SPDX-License-Identifier: BSD-3-Clause
-// `slim fit INPUT -o OUT [--tolerance E] [--max-depth D] [--min-points N]
+// `slim fit INPUT -o OUT [--tolerance E] [--max-depth D] [--min-points N] [--face-min-points N]
 // [--support-factor A] [--degree adaptive|linear|quadratic] [--threads T] [--sharp|--no-sharp]
 // [--no-face-samples] [--face-spacing S]`: fits a SLIM tree to oriented points
 // (vtkSLIMFitter); a mesh's faces are sampled too, not only its vertices. Sharp nodes are on
@@ -47,6 +47,7 @@ struct FitOptions
   double Tolerance = 1e-3;
   int MaximumDepth = 12;
   int MinimumPoints = 15;
+  int FaceSampledMinimumPoints = 8;
   double SupportFactor = 0.75;
   std::string Degree = "adaptive";
   int Threads = 0;
@@ -215,6 +216,7 @@ int Fit(const FitOptions& opt)
   fitter->SetTolerance(opt.Tolerance);
   fitter->SetMaximumDepth(opt.MaximumDepth);
   fitter->SetMinimumPoints(opt.MinimumPoints);
+  fitter->SetFaceSampledMinimumPoints(opt.FaceSampledMinimumPoints);
   fitter->SetSupportFactor(opt.SupportFactor);
   fitter->SetDegreePolicy(policy);
   if (sharp >= 0)
@@ -259,6 +261,10 @@ int Fit(const FitOptions& opt)
       << fitter->GetUsedFaceSampleSpacing() / diag << " x diagonal ("
       << fitter->GetNumberOfCreaseFaces() << " crease faces with their face normal)\n";
   }
+  s << "min points: " << fitter->GetUsedMinimumPoints()
+    << (fitter->GetUsedMinimumPoints() == opt.MinimumPoints
+           ? "\n"
+           : " (coarse mesh: --face-min-points)\n");
   s << "nodes:      " << fitter->GetNumberOfNodes() << "\n";
   s << "leaves:     " << fitter->GetNumberOfLeaves() << " (" << fitter->GetNumberOfLinearLeaves()
     << " linear";
@@ -320,6 +326,13 @@ slim::Command slim::AddFitCommand(CLI::App& app)
     ->add_option("--min-points",
       opt->MinimumPoints,
       "Points a support ball must hold (N_min); smaller balls grow")
+    ->check(slim::IntegerRange(1, 100000))
+    ->capture_default_str();
+  sub
+    ->add_option("--face-min-points",
+      opt->FaceSampledMinimumPoints,
+      "N_min of coarse meshes (face samples beyond one per crease face at least a quarter of the "
+      "points)")
     ->check(slim::IntegerRange(1, 100000))
     ->capture_default_str();
   sub

@@ -12,7 +12,9 @@
 // than the spacing: only its crease faces (a vertex normal more than 25 degrees from the
 // face normal, 1,680 of 69,451) get a sample, with their face normal. Each mesh is also
 // fitted with the sharp preview off (vtkSLIMFitter::SharpPreview, a speed-up): the default
-// fit must keep that fit's accuracy and about its node count.
+// fit must keep that fit's accuracy and about its node count; and with
+// FaceSampledMinimumPoints at MinimumPoints (15): the coarse meshes (block, casting,
+// featuretype) must fit closer with the default 8, the others not change.
 #include "vtkSLIMFitter.h"
 #include "vtkSLIMImplicitFunction.h"
 #include "vtkSLIMPointCloudReader.h"
@@ -99,17 +101,23 @@ struct Figures
 {
   double Q50 = 0, Q90 = 0, Q99 = 0, Seconds = 0;
   vtkIdType Samples = 0, Nodes = 0;
+  int MinimumPoints = 0; // vtkSLIMFitter::GetUsedMinimumPoints
 };
 
 Figures FitAndMeasure(vtkPolyData* mesh,
   bool sampleFaces,
   const std::vector<double>& truth,
-  bool sharpPreview = true)
+  bool sharpPreview = true,
+  bool faceSampledMinimum = true)
 {
   vtkNew<vtkSLIMFitter> fitter;
   fitter->SetInputData(mesh);
   fitter->SetSampleFaces(sampleFaces);
   fitter->SetSharpPreview(sharpPreview);
+  if (!faceSampledMinimum)
+  {
+    fitter->SetFaceSampledMinimumPoints(fitter->GetMinimumPoints());
+  }
   fitter->ComputeBlendedErrorOff();
   const auto start = std::chrono::steady_clock::now();
   fitter->Update();
@@ -117,6 +125,7 @@ Figures FitAndMeasure(vtkPolyData* mesh,
   f.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   f.Samples = fitter->GetNumberOfFaceSamples();
   f.Nodes = fitter->GetNumberOfNodes();
+  f.MinimumPoints = fitter->GetUsedMinimumPoints();
   vtkPolyData* tree = fitter->GetOutput();
   Expect(vtkSLIMTree::IsValid(tree), "a valid tree");
   vtkNew<vtkSLIMImplicitFunction> implicit;
@@ -148,17 +157,21 @@ int TestSLIMFitterFaceSamples(int, char*[])
   {
     const char* Name;
     double Bound; // q99 with the faces sampled, x diagonal
+    bool Coarse;  // vtkSLIMFitter::FaceSampledMinimumPoints applies
   };
   // Bounds about 1.3x the q99 measured on 2026-12-17 with the faces sampled (docs/accuracy.md);
   // measured: fandisk 0.0032, block 0.0039, casting 0.0036, featuretype 0.0058, counter
   // 0.0048, bunny 0.00065; vertices only: fandisk 0.0055, block 0.0118, casting 0.0144,
-  // featuretype 0.235, counter 0.0326, bunny 0.00079, each above its bound.
-  const Part parts[] = { { "fandisk.obj", 4e-3 },
-    { "block.off", 5e-3 },
-    { "casting.off", 4.8e-3 },
-    { "featuretype.stl", 7.5e-3 },
-    { "counter.stl", 5.8e-3 },
-    { "bunny.ply", 7e-4 } };
+  // featuretype 0.235, counter 0.0326, bunny 0.00079, each above its bound. The coarse
+  // meshes' (FaceSampledMinimumPoints 8 instead of MinimumPoints 15) about 1.3x their q99
+  // then (2026-12-17): block 0.00102, casting 0.00092, featuretype 0.00157; with 15 they
+  // were 0.00164, 0.00131 and 0.00281, each above its bound.
+  const Part parts[] = { { "fandisk.obj", 4e-3, false },
+    { "block.off", 1.35e-3, true },
+    { "casting.off", 1.2e-3, true },
+    { "featuretype.stl", 2.1e-3, true },
+    { "counter.stl", 5.8e-3, false },
+    { "bunny.ply", 7e-4, false } };
   int found = 0;
   for (const Part& part : parts)
   {
@@ -179,6 +192,7 @@ int TestSLIMFitterFaceSamples(int, char*[])
     const Figures vertices = FitAndMeasure(mesh, false, truth);
     const Figures faces = FitAndMeasure(mesh, true, truth);
     const Figures full = FitAndMeasure(mesh, true, truth, false);
+    const Figures fifteen = FitAndMeasure(mesh, true, truth, true, false);
     std::cout << std::setprecision(3) << name << " (" << mesh->GetNumberOfPoints()
               << " vertices), distance of the mesh to the fit x diagonal, q50 / q90 / q99:"
               << " vertices only " << vertices.Q50 << " / " << vertices.Q90 << " / " << vertices.Q99
@@ -187,9 +201,26 @@ int TestSLIMFitterFaceSamples(int, char*[])
               << faces.Q99 << " (" << faces.Nodes << " nodes, " << faces.Seconds << " s, x"
               << faces.Seconds / vertices.Seconds << "); without the sharp preview " << full.Q50
               << " / " << full.Q90 << " / " << full.Q99 << " (" << full.Nodes << " nodes, "
-              << full.Seconds << " s)\n";
+              << full.Seconds << " s); min points " << faces.MinimumPoints << ", with "
+              << fifteen.MinimumPoints << ": " << fifteen.Q50 << " / " << fifteen.Q90 << " / "
+              << fifteen.Q99 << " (" << fifteen.Nodes << " nodes, " << fifteen.Seconds << " s)\n";
     Expect(faces.Q99 <= part.Bound, name + ": q99 with the faces sampled within its bound");
     Expect(faces.Q99 <= 1.05 * vertices.Q99, name + ": sampling the faces makes nothing worse");
+    // A coarse mesh's face samples lie exactly on its faces: 8 points per ball hold there,
+    // and smaller balls resolve its small steps (measured: q99 x0.56-0.70, nodes +7-12%).
+    // The dense meshes' fits (fandisk, counter, the bunny) are the same as with 15.
+    Expect(faces.MinimumPoints == (part.Coarse ? 8 : 15), name + ": the minimum points used");
+    if (part.Coarse)
+    {
+      Expect(faces.Q99 <= 0.85 * fifteen.Q99 &&
+          static_cast<double>(faces.Nodes) <= 1.2 * static_cast<double>(fifteen.Nodes),
+        name + ": the coarse mesh's minimum points make q99 lower for few more nodes");
+    }
+    else
+    {
+      Expect(faces.Nodes == fifteen.Nodes && faces.Q99 == fifteen.Q99,
+        name + ": a dense mesh's fit does not depend on FaceSampledMinimumPoints");
+    }
     // The preview of large cells' sharp attempts (vtkSLIMFitter::SharpPreview) is a speed-up
     // only: against the attempts on every point the same accuracy (measured 2026-12-17: q99
     // within 1%, q90 within 3%) and about as many nodes (within 3%: a wrongly stopped

@@ -95,6 +95,12 @@
         default_values="15">
         <IntRangeDomain name="range" min="1" max="100000" />
       </IntVectorProperty>
+      <IntVectorProperty name="FaceSampledMinimumPoints" command="SetFaceSampledMinimumPoints"
+        number_of_elements="1" default_values="8">
+        <IntRangeDomain name="range" min="1" max="100000" />
+        <Documentation>MinimumPoints of a coarse mesh's fit: where the face samples beyond
+          one per crease face are at least a quarter of the fitted points.</Documentation>
+      </IntVectorProperty>
       <!-- An IntVectorProperty for the vtkIdType setter, as ParaView's own vtkPointSource
            NumberOfPoints: ParaView has no IdTypeRangeDomain ("Could not create object of
            type: vtkSMIdTypeRangeDomain" on loading the plugin). -->
