@@ -219,8 +219,17 @@ if (EXISTS "${slim_block_off}")
         -q --threads ${threads})
     set_tests_properties(SLIM::Cli-FitBlockFaces${threads} PROPERTIES LABELS "cli"
       FIXTURES_SETUP slim_fit_block${threads}
-      PASS_REGULAR_EXPRESSION "\\(2132 points, [^\n]*\nfaces: +[0-9]+ points sampled on 4272 faces, spacing 0.01581 x diagonal")
+      PASS_REGULAR_EXPRESSION "\\(2132 points, [^\n]*\nfaces: +[0-9]+ points sampled on 4272 faces, spacing 0.01581 x diagonal[^\n]*\nmin points: +8 \\(a coarse mesh")
   endforeach ()
+  # A coarse mesh's balls hold 8 points (vtkSLIMFitter::FaceSampledMinimumPoints): with
+  # --face-min-points 15 the fit is the one of MinimumPoints 15 before it (4,941 nodes
+  # against the default's 5,381), and no line says otherwise.
+  add_test(NAME SLIM::Cli-FitBlockFaceMinPoints
+    COMMAND "$<TARGET_FILE:slim>" fit "${slim_block_off}" -o "${fit_out}/block-15.vtp"
+      -q --face-min-points 15)
+  set_tests_properties(SLIM::Cli-FitBlockFaceMinPoints PROPERTIES LABELS "cli"
+    PASS_REGULAR_EXPRESSION "crease faces with their face normal\\)\nnodes: +4941\n"
+    FAIL_REGULAR_EXPRESSION "min points:")
   add_test(NAME SLIM::Cli-FitBlockFacesIdentical
     COMMAND "${CMAKE_COMMAND}" -E compare_files "${fit_out}/block-1.vtp" "${fit_out}/block-2.vtp")
   set_tests_properties(SLIM::Cli-FitBlockFacesIdentical PROPERTIES LABELS "cli"

@@ -261,10 +261,11 @@ int Fit(const FitOptions& opt)
       << fitter->GetUsedFaceSampleSpacing() / diag << " x diagonal ("
       << fitter->GetNumberOfCreaseFaces() << " crease faces with their face normal)\n";
   }
-  s << "min points: " << fitter->GetUsedMinimumPoints()
-    << (fitter->GetUsedMinimumPoints() == opt.MinimumPoints
-           ? "\n"
-           : " (coarse mesh: --face-min-points)\n");
+  if (fitter->GetUsedMinimumPoints() != opt.MinimumPoints) // said only where it differs
+  {
+    s << "min points: " << fitter->GetUsedMinimumPoints()
+      << " (a coarse mesh: --face-min-points; --min-points elsewhere)\n";
+  }
   s << "nodes:      " << fitter->GetNumberOfNodes() << "\n";
   s << "leaves:     " << fitter->GetNumberOfLeaves() << " (" << fitter->GetNumberOfLinearLeaves()
     << " linear";
