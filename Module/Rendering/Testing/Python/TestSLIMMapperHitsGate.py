@@ -76,9 +76,12 @@ def main():
     # thresholds 0.7 / 0.2 (sharp fits by default): casting q99 0.00418 / 0.00150 x diag,
     # fringe 191 / 8 px, holes 0 / 1, enclosed 1 / 1; bunny q99 0.00056 / 0.00054, fringe
     # 28 / 0, holes 0 / 0, enclosed 0 / 0. (With the thresholds 0.5 / 0.1 before: casting
-    # 0.00604 / 0.00197, fringe 304 / 41, holes 0 / 3, enclosed 11 / 1.)
+    # 0.00604 / 0.00197, fringe 304 / 41, holes 0 / 3, enclosed 11 / 1.) Since the coarse
+    # meshes' support balls hold 8 points (vtkSLIMFitter::FaceSampledMinimumPoints, same
+    # VM): casting 0.00124 / 0.00076, fringe 112 / 1, holes 0 / 0, enclosed 0 / 0: the fit
+    # frays less, so the ungated casting is held to at least 0.0010 (0.0035 before).
     bounds = {  # gated: q99, fringe, holes, enclosed; ungated q99 at least (the gate's work)
-        "casting": (0.0020, 30, 6, 4, 0.0035),
+        "casting": (0.0020, 30, 6, 4, 0.0010),
         "bunny": (0.0007, 8, 2, 0, 0.0005),
     }
     failures = []
