@@ -24,6 +24,7 @@ set(fitter_tests)
 slim_add_tests_cxx(vtkSLIMCoreFitterCxxTests fitter_tests
   NO_DATA NO_VALID NO_OUTPUT
   TestSLIMFitterBadInput.cxx
+  TestSLIMFitterCoarseMesh.cxx
   TestSLIMFitterDegree.cxx
   TestSLIMFitterScans.cxx
   TestSLIMFitterShapes.cxx
