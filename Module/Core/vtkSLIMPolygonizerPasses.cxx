@@ -393,17 +393,9 @@ double vtkSLIMPolygonizerPasses::SampleOrExtrapolate(const vtkSLIMSupportIndex& 
     [&w, &fw, x](const vtkSLIMBlendNode& node, double k)
     {
       const double y[3] = { x[0] - node.C[0], x[1] - node.C[1], x[2] - node.C[2] };
-      const double u = k * std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]);
-      double wi;
-      if (u < 0.5)
-      {
-        wi = 0.75 - u * u;
-      }
-      else if (u < 1.5)
-      {
-        wi = 0.5 * (1.5 - u) * (1.5 - u);
-      }
-      else
+      const double wi = vtkSLIMQuadric::BSplineWeightWithScale(
+        std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]), k);
+      if (!(wi > 0.0))
       {
         return;
       }

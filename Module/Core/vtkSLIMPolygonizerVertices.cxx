@@ -318,8 +318,8 @@ struct PlaceVertices
   /// The blend at x over the candidates: the records of the nodes whose sphere holds x
   /// (near, written in place), the weight sum w, the blended gradient sum g (not
   /// normalized), F (in `value`); returns the exact derivative of F along the axis. The
-  /// weight and its derivative are vtkSLIMQuadric::BSplineWeight and
-  /// BSplineWeightDerivativeOverD with the candidate's scale k = 1.5 / s.
+  /// weight and its derivative are vtkSLIMQuadric's B-spline with the candidate's scale
+  /// k = 1.5 / s (BSplineWeightWithScale, BSplineWeightDerivativeOverDWithScale).
   static double Blend(const std::vector<Candidate>& candidates,
     const double x[3],
     int axis,
@@ -348,22 +348,7 @@ struct PlaceVertices
         continue;
       }
       const double dist = std::sqrt(m.D2);
-      const double u = c.K * dist;
-      double wi, dwOverD;
-      if (u < 0.5)
-      {
-        wi = 0.75 - u * u;
-        dwOverD = -2.0 * c.K * c.K;
-      }
-      else if (u < 1.5)
-      {
-        wi = 0.5 * (1.5 - u) * (1.5 - u);
-        dwOverD = -(1.5 - u) * c.K / dist;
-      }
-      else
-      {
-        continue;
-      }
+      const double wi = vtkSLIMQuadric::BSplineWeightWithScale(dist, c.K);
       if (!(wi > 0.0))
       {
         continue;
@@ -378,7 +363,8 @@ struct PlaceVertices
         m.F = vtkSLIMQuadric::Evaluate(node->A, m.Y);
         vtkSLIMQuadric::Gradient(node->A, m.Y, m.G);
       }
-      const double dwi = dwOverD * m.Y[axis];
+      const double dwi =
+        vtkSLIMQuadric::BSplineWeightDerivativeOverDWithScale(dist, c.K) * m.Y[axis];
       w += wi;
       fw += wi * m.F;
       dw += dwi;

@@ -129,13 +129,29 @@ inline T BSplineWeight(T d, T s)
 }
 
 /**
- * d/dd of BSplineWeight(d, s) (for exact gradients of the blend), divided by d so that
- * grad w = BSplineWeightDerivativeOverD(d, s) * (x - c) stays finite at the centre.
+ * BSplineWeight with the scale k = 1.5 / s given rather than s (u = k d), for callers
+ * that keep k per node (vtkSLIMPolygonizer's block node lists: no division per point).
  */
 template<typename T>
-inline T BSplineWeightDerivativeOverD(T d, T s)
+inline T BSplineWeightWithScale(T d, T k)
 {
-  const T k = T(1.5) / s;
+  const T u = k * d;
+  if (u < T(0.5))
+  {
+    return T(0.75) - u * u;
+  }
+  if (u < T(1.5))
+  {
+    const T v = T(1.5) - u;
+    return T(0.5) * v * v;
+  }
+  return T(0);
+}
+
+/** BSplineWeightDerivativeOverD with the scale k = 1.5 / s given (u = k d). */
+template<typename T>
+inline T BSplineWeightDerivativeOverDWithScale(T d, T k)
+{
   const T u = k * d;
   if (u < T(0.5))
   {
@@ -146,6 +162,16 @@ inline T BSplineWeightDerivativeOverD(T d, T s)
     return -(T(1.5) - u) * k / d; // d(0.5 (1.5 - k d)^2)/dd / d
   }
   return T(0);
+}
+
+/**
+ * d/dd of BSplineWeight(d, s) (for exact gradients of the blend), divided by d so that
+ * grad w = BSplineWeightDerivativeOverD(d, s) * (x - c) stays finite at the centre.
+ */
+template<typename T>
+inline T BSplineWeightDerivativeOverD(T d, T s)
+{
+  return BSplineWeightDerivativeOverDWithScale(d, T(1.5) / s);
 }
 } // namespace vtkSLIMQuadric
 
