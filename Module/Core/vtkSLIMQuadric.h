@@ -107,15 +107,10 @@ inline int SolveQuadratic(T A, T B, T C, T scale, T roots[2])
   return 2;
 }
 
-/**
- * Blending weight of a node at distance d from its centre, support radius s (the blend
- * radius, e.g. 1.5 R): the quadratic B-spline of u = 1.5 d / s, which is C1 and
- * reaches 0 continuously at d = s. Value 0.75 at the centre.
- */
+/** The quadratic B-spline of the blend at u = 1.5 d / s (0.75 at 0, 0 from 1.5 on, C1). */
 template<typename T>
-inline T BSplineWeight(T d, T s)
+inline T BSpline(T u)
 {
-  const T u = T(1.5) * d / s;
   if (u < T(0.5))
   {
     return T(0.75) - u * u;
@@ -129,23 +124,24 @@ inline T BSplineWeight(T d, T s)
 }
 
 /**
+ * Blending weight of a node at distance d from its centre, support radius s (the blend
+ * radius, e.g. 1.5 R): the quadratic B-spline of u = 1.5 d / s, which is C1 and
+ * reaches 0 continuously at d = s. Value 0.75 at the centre.
+ */
+template<typename T>
+inline T BSplineWeight(T d, T s)
+{
+  return BSpline(T(1.5) * d / s);
+}
+
+/**
  * BSplineWeight with the scale k = 1.5 / s given rather than s (u = k d), for callers
  * that keep k per node (vtkSLIMPolygonizer's block node lists: no division per point).
  */
 template<typename T>
 inline T BSplineWeightWithScale(T d, T k)
 {
-  const T u = k * d;
-  if (u < T(0.5))
-  {
-    return T(0.75) - u * u;
-  }
-  if (u < T(1.5))
-  {
-    const T v = T(1.5) - u;
-    return T(0.5) * v * v;
-  }
-  return T(0);
+  return BSpline(k * d);
 }
 
 /** BSplineWeightDerivativeOverD with the scale k = 1.5 / s given (u = k d). */
